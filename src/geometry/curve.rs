@@ -1,0 +1,1 @@
+//! Cubic Hermite (PCHIP) and cubic-spline path curves.

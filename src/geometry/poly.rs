@@ -1,0 +1,1 @@
+//! Small polynomial toolkit for rigorous range bounds.

@@ -1,0 +1,1 @@
+//! URDF robots. Being written; see issue 2.

@@ -1,0 +1,206 @@
+//! Robots: a footprint in the `base_link` frame and a curvature limit.
+//!
+//! The pose that follows a path is the robot's root-link origin with its x axis along the path
+//! tangent (Nav2's convention: the footprint is given in `base_link`, which for a car-like robot
+//! is the centre of the rear axle). A robot is normally loaded from URDF with
+//! [`crate::io::urdf::load_robot`].
+
+use crate::geometry::{Pose, Real, Vector};
+use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, SharedShape};
+
+/// One convex piece of a footprint, in the `base_link` frame (m, rad).
+#[derive(Debug, Clone, PartialEq)]
+pub enum FootprintShape {
+    /// A disc of the given radius (m) centred at `center`.
+    Disc {
+        /// Centre in `base_link`, m.
+        center: [Real; 2],
+        /// Radius, m.
+        radius: Real,
+    },
+    /// A rectangle: centre, full size (length along x, width along y) and yaw.
+    Rectangle {
+        /// Centre in `base_link`, m.
+        center: [Real; 2],
+        /// Full length and width, m.
+        size: [Real; 2],
+        /// Yaw in `base_link`, rad.
+        yaw: Real,
+    },
+    /// A convex polygon, counter-clockwise, in `base_link`, m.
+    ConvexPolygon {
+        /// Vertices, m.
+        vertices: Vec<[Real; 2]>,
+    },
+}
+
+impl FootprintShape {
+    /// The piece's outline as a closed polygon in `base_link` (discs as 32-gons), for drawing.
+    pub fn outline(&self) -> Vec<[Real; 2]> {
+        match self {
+            FootprintShape::Disc { center, radius } => (0..32)
+                .map(|i| {
+                    let a = i as Real * std::f64::consts::TAU / 32.0;
+                    [center[0] + radius * a.cos(), center[1] + radius * a.sin()]
+                })
+                .collect(),
+            FootprintShape::Rectangle { center, size, yaw } => {
+                let (s, c) = yaw.sin_cos();
+                let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
+                [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                    .iter()
+                    .map(|&(x, y)| [center[0] + c * x - s * y, center[1] + s * x + c * y])
+                    .collect()
+            }
+            FootprintShape::ConvexPolygon { vertices } => vertices.clone(),
+        }
+    }
+
+    /// The parry shape and its pose in `base_link`.
+    pub fn to_parry(&self) -> Option<(Pose, SharedShape)> {
+        match self {
+            FootprintShape::Disc { center, radius } => Some((
+                Pose::new(Vector::new(center[0], center[1]), 0.0),
+                SharedShape::new(Ball::new(*radius)),
+            )),
+            FootprintShape::Rectangle { center, size, yaw } => Some((
+                Pose::new(Vector::new(center[0], center[1]), *yaw),
+                SharedShape::new(Cuboid::new(Vector::new(size[0] / 2.0, size[1] / 2.0))),
+            )),
+            FootprintShape::ConvexPolygon { vertices } => {
+                let pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
+                ConvexPolygon::from_convex_hull(&pts)
+                    .map(|p| (Pose::IDENTITY, SharedShape::new(p)))
+            }
+        }
+    }
+
+    /// Largest distance from the `base_link` origin to any point of the piece, m.
+    pub fn circumradius(&self) -> Real {
+        match self {
+            FootprintShape::Disc { center, radius } => center[0].hypot(center[1]) + radius,
+            _ => self.outline().iter().map(|v| v[0].hypot(v[1])).fold(0.0, Real::max),
+        }
+    }
+}
+
+/// A robot's footprint: a union of convex pieces in `base_link`. No pieces means a point robot.
+///
+/// A union (rather than the convex hull) keeps concave footprints concave, e.g. a tractor with a
+/// narrower trailer hitch, at the price of one narrow-phase query per piece.
+#[derive(Debug, Clone)]
+pub struct Footprint {
+    pieces: Vec<FootprintShape>,
+    parts: Vec<(Pose, SharedShape)>,
+    circumradius: Real,
+}
+
+impl Footprint {
+    /// The footprint of a point robot (the paper's model).
+    pub fn point() -> Self {
+        Footprint { pieces: Vec::new(), parts: Vec::new(), circumradius: 0.0 }
+    }
+
+    /// A footprint from convex pieces in `base_link`.
+    ///
+    /// Returns `None` when a piece is degenerate (zero size, non-finite, fewer than three
+    /// non-collinear polygon vertices).
+    pub fn from_pieces(pieces: Vec<FootprintShape>) -> Option<Self> {
+        let mut parts = Vec::with_capacity(pieces.len());
+        for p in &pieces {
+            let ok = match p {
+                FootprintShape::Disc { center, radius } => {
+                    radius.is_finite() && *radius > 0.0 && center.iter().all(|c| c.is_finite())
+                }
+                FootprintShape::Rectangle { center, size, yaw } => {
+                    size.iter().all(|s| s.is_finite() && *s > 0.0)
+                        && center.iter().all(|c| c.is_finite())
+                        && yaw.is_finite()
+                }
+                FootprintShape::ConvexPolygon { vertices } => {
+                    vertices.len() >= 3 && vertices.iter().flatten().all(|c| c.is_finite())
+                }
+            };
+            if !ok {
+                return None;
+            }
+            parts.push(p.to_parry()?);
+        }
+        let circumradius = pieces.iter().map(FootprintShape::circumradius).fold(0.0, Real::max);
+        Some(Footprint { pieces, parts, circumradius })
+    }
+
+    /// A disc footprint of `radius` m centred on `base_link`.
+    pub fn disc(radius: Real) -> Option<Self> {
+        Self::from_pieces(vec![FootprintShape::Disc { center: [0.0, 0.0], radius }])
+    }
+
+    /// True for the point robot.
+    pub fn is_point(&self) -> bool {
+        self.pieces.is_empty()
+    }
+
+    /// The convex pieces.
+    pub fn pieces(&self) -> &[FootprintShape] {
+        &self.pieces
+    }
+
+    /// The pieces as parry shapes, each with its pose in `base_link`.
+    pub fn parts(&self) -> &[(Pose, SharedShape)] {
+        &self.parts
+    }
+
+    /// Largest distance from `base_link` to any footprint point, m. It bounds how far a footprint
+    /// point moves per radian of heading change, which the continuous certification relies on.
+    pub fn circumradius(&self) -> Real {
+        self.circumradius
+    }
+}
+
+/// Where a robot's curvature limit came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CurvatureSource {
+    /// `<planner><max_curvature value=".."/></planner>` in the URDF.
+    Explicit,
+    /// Derived from Ackermann steering geometry: κ_max = tan(δ_max) / L.
+    Ackermann {
+        /// Wheelbase L, m.
+        wheelbase: Real,
+        /// Steering limit δ_max, rad.
+        max_steering_angle: Real,
+    },
+    /// Set by the caller (e.g. a command-line override).
+    Override,
+    /// No limit: neither an explicit value nor steering joints were found.
+    Unconstrained,
+}
+
+/// A robot: a footprint and a curvature limit.
+#[derive(Debug, Clone)]
+pub struct Robot {
+    /// The URDF robot name.
+    pub name: String,
+    /// Footprint in `base_link`.
+    pub footprint: Footprint,
+    /// Curvature limit, 1/m; `None` when unconstrained.
+    pub max_curvature: Option<Real>,
+    /// Where `max_curvature` came from.
+    pub curvature_source: CurvatureSource,
+}
+
+impl Robot {
+    /// The paper's robot: a point with κ ≤ 1 /m.
+    pub fn paper_point() -> Self {
+        Robot {
+            name: "point".into(),
+            footprint: Footprint::point(),
+            max_curvature: Some(1.0),
+            curvature_source: CurvatureSource::Explicit,
+        }
+    }
+
+    /// Minimum turning radius, m (`None` when unconstrained).
+    pub fn min_turning_radius(&self) -> Option<Real> {
+        self.max_curvature.map(|k| 1.0 / k)
+    }
+}

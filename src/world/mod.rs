@@ -1,0 +1,447 @@
+//! The world: map bounds and obstacles as parry2d shapes, indexed by parry's BVH.
+//!
+//! Every obstacle becomes one or more convex parry parts: a circle is a `Ball`, a rectangle a
+//! `Cuboid` at a pose, a convex polygon a `ConvexPolygon`, and a concave polygon the convex pieces
+//! of an exact decomposition (ear clipping, then Hertel–Mehlhorn merging). The BVH is built over
+//! the parts' AABBs, so a query costs what its neighbourhood holds, not what the map holds.
+
+use crate::geometry::{Point, Pose, Real, Vector};
+use crate::robot::Footprint;
+use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
+use parry2d_f64::query;
+use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, SharedShape, TriMesh};
+
+/// An obstacle as the map describes it (m, rad).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ObstacleShape {
+    /// A disc.
+    Circle {
+        /// Centre, m.
+        center: [Real; 2],
+        /// Radius, m.
+        radius: Real,
+    },
+    /// A simple polygon, convex or concave, either winding.
+    Polygon {
+        /// Vertices, m.
+        vertices: Vec<[Real; 2]>,
+    },
+    /// A rectangle: centre, full width and height, and rotation.
+    Rectangle {
+        /// Centre, m.
+        center: [Real; 2],
+        /// Full width and height, m.
+        size: [Real; 2],
+        /// Rotation, rad.
+        angle: Real,
+    },
+}
+
+impl ObstacleShape {
+    /// The schema name: `Circle`, `Polygon` or `Rectangle`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ObstacleShape::Circle { .. } => "Circle",
+            ObstacleShape::Polygon { .. } => "Polygon",
+            ObstacleShape::Rectangle { .. } => "Rectangle",
+        }
+    }
+
+    /// Area, m².
+    pub fn area(&self) -> Real {
+        match self {
+            ObstacleShape::Circle { radius, .. } => std::f64::consts::PI * radius * radius,
+            ObstacleShape::Rectangle { size, .. } => size[0] * size[1],
+            ObstacleShape::Polygon { vertices } => signed_area(vertices).abs(),
+        }
+    }
+}
+
+/// Twice-signed area / 2 (positive for counter-clockwise), m².
+pub fn signed_area(v: &[[Real; 2]]) -> Real {
+    let n = v.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (v[i], v[(i + 1) % n]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum::<Real>()
+        / 2.0
+}
+
+/// One obstacle: its map description, convex parry parts, and the normalising scale of the
+/// collision penalty.
+#[derive(Debug, Clone)]
+pub struct Obstacle {
+    /// The obstacle as given.
+    pub shape: ObstacleShape,
+    /// Normalising length of the penetration penalty, m: the radius for a circle (which makes the
+    /// footprint-general penalty reduce to the paper's `max(0, 1 - d/r)` for a point robot), and
+    /// the equivalent-area radius `sqrt(A/π)` for other shapes.
+    pub scale: Real,
+    /// World-space AABB.
+    pub aabb: Aabb,
+}
+
+/// A convex part of an obstacle, the unit the BVH indexes.
+#[derive(Clone)]
+pub struct Part {
+    /// Index of the obstacle this part belongs to.
+    pub obstacle: usize,
+    /// Pose of the shape in the world.
+    pub pose: Pose,
+    /// The convex shape.
+    pub shape: SharedShape,
+    /// `Some(radius)` when the part is a ball: the point-robot fast path uses it.
+    pub ball_radius: Option<Real>,
+}
+
+/// Why an obstacle could not be built; the map loader adds the file and index.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObstacleError {
+    /// Index in the map's obstacle list.
+    pub index: usize,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// Axis-aligned map bounds, m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    /// Lower-left corner.
+    pub min: Point,
+    /// Upper-right corner.
+    pub max: Point,
+}
+
+impl Bounds {
+    /// Whether a point lies inside the closed box, with `tol` m of slack.
+    pub fn contains(&self, p: Point, tol: Real) -> bool {
+        p.x >= self.min.x - tol && p.x <= self.max.x + tol && p.y >= self.min.y - tol && p.y <= self.max.y + tol
+    }
+
+    /// Signed distance of an AABB to the outside of the bounds, m (negative when it sticks out).
+    pub fn inner_margin(&self, aabb: &Aabb) -> Real {
+        (aabb.mins.x - self.min.x)
+            .min(aabb.mins.y - self.min.y)
+            .min(self.max.x - aabb.maxs.x)
+            .min(self.max.y - aabb.maxs.y)
+    }
+}
+
+/// Map bounds plus obstacles, with a BVH over the obstacles' convex parts.
+pub struct World {
+    bounds: Bounds,
+    obstacles: Vec<Obstacle>,
+    parts: Vec<Part>,
+    bvh: Bvh,
+}
+
+impl std::fmt::Debug for World {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("World")
+            .field("bounds", &self.bounds)
+            .field("obstacles", &self.obstacles.len())
+            .field("parts", &self.parts.len())
+            .finish()
+    }
+}
+
+/// The nearest obstacle to a footprint, from [`World::clearance`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clearance {
+    /// Separation, m: 0 when touching or overlapping, at most the search radius.
+    pub distance: Real,
+    /// The obstacle, when one is within the search radius.
+    pub obstacle: Option<usize>,
+}
+
+impl World {
+    /// Builds a world. Obstacles must already be validated for finite numbers and positive sizes;
+    /// polygons are checked here for simplicity and decomposed.
+    ///
+    /// # Errors
+    /// An [`ObstacleError`] naming the first obstacle that cannot be built.
+    pub fn new(bounds: Bounds, shapes: Vec<ObstacleShape>) -> Result<World, ObstacleError> {
+        let mut obstacles = Vec::with_capacity(shapes.len());
+        let mut parts = Vec::new();
+        for (index, shape) in shapes.into_iter().enumerate() {
+            let err = |message: String| ObstacleError { index, message };
+            let first_part = parts.len();
+            match &shape {
+                ObstacleShape::Circle { center, radius } => parts.push(Part {
+                    obstacle: index,
+                    pose: Pose::new(Vector::new(center[0], center[1]), 0.0),
+                    shape: SharedShape::new(Ball::new(*radius)),
+                    ball_radius: Some(*radius),
+                }),
+                ObstacleShape::Rectangle { center, size, angle } => parts.push(Part {
+                    obstacle: index,
+                    pose: Pose::new(Vector::new(center[0], center[1]), *angle),
+                    shape: SharedShape::new(Cuboid::new(Vector::new(size[0] / 2.0, size[1] / 2.0))),
+                    ball_radius: None,
+                }),
+                ObstacleShape::Polygon { vertices } => {
+                    for piece in convex_decomposition(vertices).map_err(err)? {
+                        parts.push(Part {
+                            obstacle: index,
+                            pose: Pose::IDENTITY,
+                            shape: SharedShape::new(piece),
+                            ball_radius: None,
+                        });
+                    }
+                }
+            }
+            let aabb = parts[first_part..]
+                .iter()
+                .map(|p| p.shape.compute_aabb(&p.pose))
+                .reduce(|a, b| a.merged(&b))
+                .expect("every obstacle has at least one part");
+            let scale = match &shape {
+                ObstacleShape::Circle { radius, .. } => *radius,
+                s => (s.area() / std::f64::consts::PI).sqrt(),
+            };
+            obstacles.push(Obstacle { shape, scale, aabb });
+        }
+        let aabbs: Vec<Aabb> = parts.iter().map(|p| p.shape.compute_aabb(&p.pose)).collect();
+        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
+        Ok(World { bounds, obstacles, parts, bvh })
+    }
+
+    /// Map bounds.
+    pub fn bounds(&self) -> Bounds {
+        self.bounds
+    }
+
+    /// The obstacles, in map order.
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// The convex parts the BVH indexes.
+    pub fn parts(&self) -> &[Part] {
+        &self.parts
+    }
+
+    /// Calls `f` with every part whose AABB meets `aabb` (BVH broad phase).
+    #[inline]
+    pub fn for_each_candidate(&self, aabb: &Aabb, mut f: impl FnMut(&Part)) {
+        for leaf in self.bvh.intersect_aabb(aabb) {
+            f(&self.parts[leaf as usize]);
+        }
+    }
+
+    /// Whether the footprint at `pose` overlaps any obstacle.
+    pub fn intersects(&self, footprint: &Footprint, pose: &Pose) -> bool {
+        if footprint.is_point() {
+            let p = pose.translation;
+            let mut hit = false;
+            self.for_each_candidate(&Aabb::new(p, p), |part| {
+                hit |= part.shape.contains_point(&part.pose, p);
+            });
+            return hit;
+        }
+        footprint.parts().iter().any(|(local, shape)| {
+            let world_pose = *pose * *local;
+            let aabb = shape.compute_aabb(&world_pose);
+            let mut hit = false;
+            self.for_each_candidate(&aabb, |part| {
+                if !hit {
+                    hit = query::intersection_test(&world_pose, shape.as_ref(), &part.pose, part.shape.as_ref())
+                        .map(|r| r.intersecting)
+                        .unwrap_or(true);
+                }
+            });
+            hit
+        })
+    }
+
+    /// Separation between the footprint at `pose` and the nearest obstacle, searched up to
+    /// `search_radius` m (a result equal to `search_radius` means "at least that far").
+    pub fn clearance(&self, footprint: &Footprint, pose: &Pose, search_radius: Real) -> Clearance {
+        let mut best = Clearance { distance: search_radius, obstacle: None };
+        if footprint.is_point() {
+            let p = pose.translation;
+            let aabb = Aabb::new(p, p).loosened(search_radius);
+            self.for_each_candidate(&aabb, |part| {
+                let d = match part.ball_radius {
+                    Some(r) => ((p - part.pose.translation).length() - r).max(0.0),
+                    None => part.shape.distance_to_point(&part.pose, p, true),
+                };
+                if d < best.distance {
+                    best = Clearance { distance: d, obstacle: Some(part.obstacle) };
+                }
+            });
+            return best;
+        }
+        for (local, shape) in footprint.parts() {
+            let world_pose = *pose * *local;
+            let aabb = shape.compute_aabb(&world_pose).loosened(search_radius);
+            self.for_each_candidate(&aabb, |part| {
+                let d = query::distance(&world_pose, shape.as_ref(), &part.pose, part.shape.as_ref())
+                    .map(|r| r.distance)
+                    .unwrap_or(0.0);
+                if d < best.distance {
+                    best = Clearance { distance: d, obstacle: Some(part.obstacle) };
+                }
+            });
+        }
+        best
+    }
+
+    /// The deepest penetration of the footprint at `pose` into any obstacle, m (0 when clear),
+    /// and that obstacle.
+    pub fn penetration(&self, footprint: &Footprint, pose: &Pose) -> (Real, Option<usize>) {
+        let mut best = (0.0, None);
+        self.for_each_penetration(footprint, pose, 0.0, |part, depth| {
+            if depth > best.0 {
+                best = (depth, Some(part.obstacle));
+            }
+        });
+        best
+    }
+
+    /// Calls `f(part, depth)` for every part that the footprint at `pose`, inflated by `margin`
+    /// m, overlaps: `depth` is how far (m) the inflated footprint reaches into the part, i.e.
+    /// `margin - signed_distance`. With `margin = 0` this is the penetration depth.
+    #[inline]
+    pub fn for_each_penetration(
+        &self,
+        footprint: &Footprint,
+        pose: &Pose,
+        margin: Real,
+        mut f: impl FnMut(&Part, Real),
+    ) {
+        if footprint.is_point() {
+            let p = pose.translation;
+            let aabb = Aabb::new(p, p).loosened(margin);
+            self.for_each_candidate(&aabb, |part| {
+                let signed = match part.ball_radius {
+                    Some(r) => (p - part.pose.translation).length() - r,
+                    None => {
+                        let proj = part.shape.project_point(&part.pose, p, false);
+                        let d = (proj.point - p).length();
+                        if proj.is_inside { -d } else { d }
+                    }
+                };
+                if signed < margin {
+                    f(part, margin - signed);
+                }
+            });
+            return;
+        }
+        for (local, shape) in footprint.parts() {
+            let world_pose = *pose * *local;
+            let aabb = shape.compute_aabb(&world_pose).loosened(margin);
+            self.for_each_candidate(&aabb, |part| {
+                if let Ok(Some(c)) =
+                    query::contact(&world_pose, shape.as_ref(), &part.pose, part.shape.as_ref(), margin)
+                {
+                    if c.dist < margin {
+                        f(part, margin - c.dist);
+                    }
+                }
+            });
+        }
+    }
+
+    /// World AABB of the footprint at `pose` (a degenerate box for the point robot).
+    pub fn footprint_aabb(footprint: &Footprint, pose: &Pose) -> Aabb {
+        if footprint.is_point() {
+            return Aabb::new(pose.translation, pose.translation);
+        }
+        footprint
+            .parts()
+            .iter()
+            .map(|(local, shape)| shape.compute_aabb(&(*pose * *local)))
+            .reduce(|a, b| a.merged(&b))
+            .expect("non-point footprints have parts")
+    }
+}
+
+/// Splits a simple polygon (either winding) into convex pieces: exact, not approximate.
+fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<ConvexPolygon>, String> {
+    let mut pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
+    if signed_area(vertices) < 0.0 {
+        pts.reverse();
+    }
+    if let Some(p) = ConvexPolygon::from_convex_polyline(pts.clone()) {
+        if is_convex_ccw(&pts) {
+            return Ok(vec![p]);
+        }
+    }
+    let mesh = TriMesh::from_polygon(pts)
+        .ok_or_else(|| "the polygon could not be triangulated (is it simple?)".to_string())?;
+    let pieces = parry2d_f64::transformation::hertel_mehlhorn(mesh.vertices(), mesh.indices());
+    let mut out = Vec::with_capacity(pieces.len());
+    for piece in pieces {
+        out.push(
+            ConvexPolygon::from_convex_polyline(piece)
+                .ok_or_else(|| "the polygon has a degenerate convex piece".to_string())?,
+        );
+    }
+    if out.is_empty() {
+        return Err("the polygon has no area".into());
+    }
+    Ok(out)
+}
+
+fn is_convex_ccw(p: &[Vector]) -> bool {
+    let n = p.len();
+    (0..n).all(|i| {
+        let (a, b, c) = (p[i], p[(i + 1) % n], p[(i + 2) % n]);
+        (b - a).perp_dot(c - b) >= 0.0
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn world(shapes: Vec<ObstacleShape>) -> World {
+        let b = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
+        World::new(b, shapes).unwrap()
+    }
+
+    #[test]
+    fn concave_polygon_decomposes_exactly() {
+        // An L shape: area 3, the notch (1.5, 1.5) is outside.
+        let l = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
+        let w = world(vec![ObstacleShape::Polygon { vertices: l.clone() }]);
+        assert!(w.parts().len() >= 2);
+        let fp = Footprint::point();
+        let at = |x, y| Pose::new(Vector::new(x, y), 0.0);
+        assert!(w.intersects(&fp, &at(0.5, 1.5)));
+        assert!(w.intersects(&fp, &at(1.5, 0.5)));
+        assert!(!w.intersects(&fp, &at(1.5, 1.5)));
+        // Clockwise input gives the same world.
+        let mut cw = l;
+        cw.reverse();
+        let w2 = world(vec![ObstacleShape::Polygon { vertices: cw }]);
+        assert!(!w2.intersects(&fp, &at(1.5, 1.5)));
+        assert!(w2.intersects(&fp, &at(0.5, 0.5)));
+    }
+
+    #[test]
+    fn clearance_and_penetration_of_a_rectangle_footprint() {
+        let w = world(vec![ObstacleShape::Circle { center: [0.0, 0.0], radius: 1.0 }]);
+        let fp = Footprint::from_pieces(vec![crate::robot::FootprintShape::Rectangle {
+            center: [0.0, 0.0],
+            size: [1.0, 0.5],
+            yaw: 0.0,
+        }])
+        .unwrap();
+        // Rectangle centred at x = 2: its near edge is at 1.5, 0.5 m from the circle.
+        let c = w.clearance(&fp, &Pose::new(Vector::new(2.0, 0.0), 0.0), 5.0);
+        assert!((c.distance - 0.5).abs() < 1e-9, "{c:?}");
+        assert_eq!(c.obstacle, Some(0));
+        // Turned by 90°, the near edge is at 2 - 0.25 = 1.75.
+        let c = w.clearance(&fp, &Pose::new(Vector::new(2.0, 0.0), std::f64::consts::FRAC_PI_2), 5.0);
+        assert!((c.distance - 0.75).abs() < 1e-9, "{c:?}");
+        // Centred at x = 1.2: the edge at 0.7 is 0.3 deep.
+        let (depth, which) = w.penetration(&fp, &Pose::new(Vector::new(1.2, 0.0), 0.0));
+        assert!((depth - 0.3).abs() < 1e-9, "{depth}");
+        assert_eq!(which, Some(0));
+    }
+}
