@@ -6,6 +6,7 @@
 //! continuous curve.
 #![warn(missing_docs)]
 
+pub mod certify;
 pub mod error;
 pub mod geometry;
 pub mod io;

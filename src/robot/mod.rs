@@ -69,8 +69,7 @@ impl FootprintShape {
             )),
             FootprintShape::ConvexPolygon { vertices } => {
                 let pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
-                ConvexPolygon::from_convex_hull(&pts)
-                    .map(|p| (Pose::IDENTITY, SharedShape::new(p)))
+                ConvexPolygon::from_convex_hull(&pts).map(|p| (Pose::IDENTITY, SharedShape::new(p)))
             }
         }
     }
@@ -79,7 +78,11 @@ impl FootprintShape {
     pub fn circumradius(&self) -> Real {
         match self {
             FootprintShape::Disc { center, radius } => center[0].hypot(center[1]) + radius,
-            _ => self.outline().iter().map(|v| v[0].hypot(v[1])).fold(0.0, Real::max),
+            _ => self
+                .outline()
+                .iter()
+                .map(|v| v[0].hypot(v[1]))
+                .fold(0.0, Real::max),
         }
     }
 }
@@ -98,7 +101,11 @@ pub struct Footprint {
 impl Footprint {
     /// The footprint of a point robot (the paper's model).
     pub fn point() -> Self {
-        Footprint { pieces: Vec::new(), parts: Vec::new(), circumradius: 0.0 }
+        Footprint {
+            pieces: Vec::new(),
+            parts: Vec::new(),
+            circumradius: 0.0,
+        }
     }
 
     /// A footprint from convex pieces in `base_link`.
@@ -126,13 +133,23 @@ impl Footprint {
             }
             parts.push(p.to_parry()?);
         }
-        let circumradius = pieces.iter().map(FootprintShape::circumradius).fold(0.0, Real::max);
-        Some(Footprint { pieces, parts, circumradius })
+        let circumradius = pieces
+            .iter()
+            .map(FootprintShape::circumradius)
+            .fold(0.0, Real::max);
+        Some(Footprint {
+            pieces,
+            parts,
+            circumradius,
+        })
     }
 
     /// A disc footprint of `radius` m centred on `base_link`.
     pub fn disc(radius: Real) -> Option<Self> {
-        Self::from_pieces(vec![FootprintShape::Disc { center: [0.0, 0.0], radius }])
+        Self::from_pieces(vec![FootprintShape::Disc {
+            center: [0.0, 0.0],
+            radius,
+        }])
     }
 
     /// True for the point robot.
