@@ -7,6 +7,7 @@
 #![warn(missing_docs)]
 
 pub mod certify;
+pub mod cost;
 pub mod error;
 pub mod geometry;
 pub mod io;
