@@ -11,6 +11,7 @@ pub mod cost;
 pub mod error;
 pub mod geometry;
 pub mod io;
+pub mod optimizer;
 pub mod robot;
 pub mod world;
 

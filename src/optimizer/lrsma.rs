@@ -1,0 +1,511 @@
+//! LRSMA: SMA with the Lévy-flight and rotation operators of Chen et al. 2024 (§2; paper-spec §6).
+//!
+//! Per iteration, after the SMA move:
+//! 1. **Elite variable-neighbourhood Lévy step** on the leader: up to three candidates
+//!    `clamp(α (X_b + step · Lévy(β)))`, α = 1 + index · U(0, 0.5); the first improvement wins.
+//! 2. **Tolerance-based stagnation**: three consecutive iterations whose leader fitness moved by
+//!    less than F_min fire a stagnation.
+//! 3. **Rotation perturbation** (on stagnation): the best N·pr individuals each try
+//!    `X + ω (R ⊙ X)/‖X‖`, greedily.
+//! 4. **Metropolis acceptance** of the rotated population's best as leader, even if worse, with
+//!    probability exp(−Δ/λ). The elitist archive keeps the best ever, so the answer never gets
+//!    worse.
+
+use super::sma::sma_move;
+use super::{
+    clamp, evaluate, evaluate_all, initial_state, Event, Individual, Optimizer, Problem, Rng, State,
+};
+use crate::geometry::Real;
+use rand::RngExt;
+use rand_distr::{Distribution, Normal, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+/// LRSMA settings (defaults: paper-spec §10).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LrsmaConfig {
+    /// SMA restart probability z.
+    pub z: Real,
+    /// Lévy exponent β: 1.5 (paper-spec A15); the paper's table prints 0.15.
+    pub beta: Real,
+    /// Lévy step as a fraction of each component's range: 0.01 (0.2 on [-10, 10], A16).
+    pub step_fraction: Real,
+    /// Stagnation counter limit τ_max.
+    pub tau_max: u32,
+    /// Stagnation threshold F_min, fitness units.
+    pub f_min: Real,
+    /// Fraction of the population rotated, pr.
+    pub rotation_fraction: Real,
+    /// Range of the rotation magnitude ω.
+    pub omega: (Real, Real),
+    /// Metropolis temperature λ.
+    pub lambda: Real,
+}
+
+impl Default for LrsmaConfig {
+    fn default() -> Self {
+        LrsmaConfig {
+            z: 0.3,
+            beta: 1.5,
+            step_fraction: 0.01,
+            tau_max: 2,
+            f_min: 1.0,
+            rotation_fraction: 0.5,
+            omega: (0.1, 1.0),
+            lambda: 1000.0,
+        }
+    }
+}
+
+impl LrsmaConfig {
+    /// Checks ranges.
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidConfig`] naming the field.
+    pub fn validate(&self) -> crate::Result<()> {
+        let bad = |f: &str, why: &str| Err(crate::Error::config(f, why));
+        if !(0.0..=1.0).contains(&self.z) {
+            return bad("z", "must lie in [0, 1]");
+        }
+        if !(self.beta > 0.0 && self.beta <= 2.0) {
+            return bad("beta", "must lie in (0, 2]");
+        }
+        if !(self.step_fraction > 0.0 && self.step_fraction.is_finite()) {
+            return bad("step_fraction", "must be positive");
+        }
+        if !(0.0..=1.0).contains(&self.rotation_fraction) {
+            return bad("rotation_fraction", "must lie in [0, 1]");
+        }
+        if !(self.omega.0 <= self.omega.1 && self.omega.0 >= 0.0) {
+            return bad("omega", "must be an increasing, non-negative range");
+        }
+        if !(self.lambda > 0.0) {
+            return bad("lambda", "must be positive");
+        }
+        Ok(())
+    }
+}
+
+/// Mantegna's σ_u for a Lévy exponent β (σ_v = 1).
+pub fn mantegna_sigma(beta: Real) -> Real {
+    let num = gamma(1.0 + beta) * (std::f64::consts::PI * beta / 2.0).sin();
+    let den = gamma((1.0 + beta) / 2.0) * beta * 2f64.powf((beta - 1.0) / 2.0);
+    (num / den).powf(1.0 / beta)
+}
+
+/// Γ(x) for x > 0 (Lanczos, g = 7, 9 terms; ~1e-15 relative).
+pub fn gamma(x: Real) -> Real {
+    const G: Real = 7.0;
+    const C: [Real; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    if x < 0.5 {
+        return std::f64::consts::PI / ((std::f64::consts::PI * x).sin() * gamma(1.0 - x));
+    }
+    let x = x - 1.0;
+    let mut a = C[0];
+    let t = x + G + 0.5;
+    for (i, c) in C.iter().enumerate().skip(1) {
+        a += c / (x + i as Real);
+    }
+    (2.0 * std::f64::consts::PI).sqrt() * t.powf(x + 0.5) * (-t).exp() * a
+}
+
+/// Draws Lévy(β) steps with Mantegna's method.
+#[derive(Debug, Clone, Copy)]
+pub struct Levy {
+    u: Normal<Real>,
+}
+
+impl Levy {
+    /// A generator for exponent β.
+    pub fn new(beta: Real) -> Self {
+        Levy {
+            u: Normal::new(0.0, mantegna_sigma(beta))
+                .expect("σ_u is finite and positive for β in (0, 2]"),
+        }
+    }
+
+    /// One step u/|v|^{1/β}; `beta` must be the one given to [`Levy::new`].
+    pub fn sample(&self, beta: Real, rng: &mut Rng) -> Real {
+        let u = self.u.sample(rng);
+        let v: Real = StandardNormal.sample(rng);
+        u / v.abs().powf(1.0 / beta)
+    }
+}
+
+/// Tolerance-based stagnation detection (paper-spec §6.2).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StagnationDetector {
+    tau: u32,
+    previous: Option<Real>,
+}
+
+impl StagnationDetector {
+    /// Feeds the leader fitness at the end of an iteration; true when stagnation fires.
+    pub fn update(&mut self, fitness: Real, tau_max: u32, f_min: Real) -> bool {
+        let Some(prev) = self.previous else {
+            self.previous = Some(fitness);
+            return false;
+        };
+        let changed = (fitness - prev).abs() >= f_min;
+        if changed {
+            self.tau = 0;
+            false
+        } else if self.tau < tau_max {
+            self.tau += 1;
+            false
+        } else {
+            self.tau = 0;
+            true
+        }
+    }
+
+    /// Records the fitness that ends the iteration (after rotation and Metropolis).
+    pub fn record(&mut self, fitness: Real) {
+        self.previous = Some(fitness);
+    }
+
+    /// Resets τ and the reference fitness (after a node insertion).
+    pub fn reset(&mut self, fitness: Real) {
+        self.tau = 0;
+        self.previous = Some(fitness);
+    }
+}
+
+/// The LRSMA operators with their state, shared by [`Lrsma`] and adaptive LRSMA.
+#[derive(Debug, Clone)]
+pub(crate) struct Operators {
+    pub config: LrsmaConfig,
+    levy: Levy,
+    pub stagnation: StagnationDetector,
+}
+
+impl Operators {
+    pub fn new(config: LrsmaConfig) -> Self {
+        Operators {
+            levy: Levy::new(config.beta),
+            config,
+            stagnation: StagnationDetector::default(),
+        }
+    }
+
+    /// The elite variable-neighbourhood Lévy step (paper-spec §6.1). Returns the index that
+    /// improved, if any. The leader never gets worse here.
+    pub fn levy_step(
+        &self,
+        problem: &dyn Problem,
+        state: &mut State,
+        rng: &mut Rng,
+    ) -> Option<usize> {
+        let dim = state.dim();
+        for index in 0..3 {
+            let r_l = rng.random_range(0.0..0.5);
+            let alpha = 1.0 + index as Real * r_l;
+            let mut y: Vec<Real> = (0..dim)
+                .map(|j| {
+                    let (lo, hi) = problem.bounds(j);
+                    let l = self.levy.sample(self.config.beta, rng);
+                    alpha * (state.leader.x[j] + self.config.step_fraction * (hi - lo) * l)
+                })
+                .collect();
+            clamp(problem, &mut y);
+            let eval = evaluate(problem, &y);
+            state.evaluations += 1;
+            let cand = Individual { x: y, eval };
+            state.archive(&cand);
+            if eval.cost < state.leader.eval.cost {
+                state.leader = cand;
+                return Some(index);
+            }
+        }
+        None
+    }
+
+    /// Rotation of the best N·pr individuals, greedy (paper-spec §6.3); returns how many improved.
+    pub fn rotate(&self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) -> usize {
+        let n = state.population.len();
+        let k = ((n as Real * self.config.rotation_fraction).round() as usize).min(n);
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&a, &b| {
+            state.population[a]
+                .eval
+                .cost
+                .total_cmp(&state.population[b].eval.cost)
+        });
+        let chosen = &order[..k];
+        let mut candidates = Vec::with_capacity(k);
+        let mut slots = Vec::with_capacity(k);
+        for &i in chosen {
+            let x = &state.population[i].x;
+            let norm = x.iter().map(|v| v * v).sum::<Real>().sqrt();
+            let omega = rng.random_range(self.config.omega.0..=self.config.omega.1);
+            if norm == 0.0 {
+                continue;
+            }
+            let mut y: Vec<Real> = x
+                .iter()
+                .map(|&v| v + omega * rng.random_range(-1.0..=1.0) * v / norm)
+                .collect();
+            clamp(problem, &mut y);
+            candidates.push(y);
+            slots.push(i);
+        }
+        let evals = evaluate_all(problem, &candidates, state.parallel);
+        state.evaluations += candidates.len();
+        let mut improved = 0;
+        for ((x, eval), i) in candidates.into_iter().zip(evals).zip(slots) {
+            let cand = Individual { x, eval };
+            state.archive(&cand);
+            if eval.cost < state.population[i].eval.cost {
+                improved += 1;
+                if eval.cost < state.personal_best[i].eval.cost {
+                    state.personal_best[i] = cand.clone();
+                }
+                state.population[i] = cand;
+            }
+        }
+        improved
+    }
+
+    /// Metropolis acceptance of the population's best as leader (paper-spec §6.4); true when a
+    /// worse leader was accepted.
+    pub fn metropolis(&self, state: &mut State, rng: &mut Rng) -> bool {
+        let best = state
+            .population
+            .iter()
+            .min_by(|a, b| a.eval.cost.total_cmp(&b.eval.cost))
+            .cloned()
+            .expect("non-empty population");
+        let df = state.leader.eval.cost;
+        if best.eval.cost < df {
+            state.leader = best;
+            return false;
+        }
+        let p = (-(best.eval.cost - df) / self.config.lambda).exp();
+        if rng.random::<Real>() < p {
+            let worse = best.eval.cost > df;
+            state.leader = best;
+            return worse;
+        }
+        false
+    }
+
+    /// Lévy step, stagnation test, rotation and Metropolis: everything LRSMA adds after the SMA
+    /// move (paper-spec §8).
+    pub fn after_move(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
+        if let Some(index) = self.levy_step(problem, state, rng) {
+            state.events.push(Event::LevyImproved { index });
+        }
+        let (tau_max, f_min) = (self.config.tau_max, self.config.f_min);
+        if self
+            .stagnation
+            .update(state.leader.eval.cost, tau_max, f_min)
+        {
+            state.events.push(Event::Stagnation);
+            let improved = self.rotate(problem, state, rng);
+            state.events.push(Event::Rotation { improved });
+            if self.metropolis(state, rng) {
+                state.events.push(Event::MetropolisWorse);
+            }
+        }
+        self.stagnation.record(state.leader.eval.cost);
+    }
+}
+
+/// LRSMA (fixed dimension).
+#[derive(Debug, Clone)]
+pub struct Lrsma {
+    ops: Operators,
+}
+
+impl Lrsma {
+    /// LRSMA with the given settings.
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidConfig`] for an out-of-range setting.
+    pub fn new(config: LrsmaConfig) -> crate::Result<Self> {
+        config.validate()?;
+        Ok(Lrsma {
+            ops: Operators::new(config),
+        })
+    }
+}
+
+impl Optimizer for Lrsma {
+    fn name(&self) -> &'static str {
+        "lrsma"
+    }
+
+    fn init(
+        &mut self,
+        problem: &dyn Problem,
+        initial: Vec<Vec<Real>>,
+        max_iterations: usize,
+        parallel: bool,
+    ) -> State {
+        self.ops.stagnation = StagnationDetector::default();
+        initial_state(problem, initial, max_iterations, parallel)
+    }
+
+    fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
+        sma_move(problem, state, self.ops.config.z, rng);
+        self.ops.after_move(problem, state, rng);
+        state.iteration += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testfns::TestFn;
+    use super::super::{rng_from_seed, Driver};
+    use super::*;
+
+    #[test]
+    fn mantegna_sigma_matches_paper_spec() {
+        assert!(
+            (mantegna_sigma(1.5) - 0.696575).abs() < 5e-7,
+            "{}",
+            mantegna_sigma(1.5)
+        );
+        assert!(
+            (mantegna_sigma(0.15) - 4.623775).abs() < 5e-6,
+            "{}",
+            mantegna_sigma(0.15)
+        );
+        assert!((gamma(5.0) - 24.0).abs() < 1e-12);
+        assert!((gamma(0.5) - std::f64::consts::PI.sqrt()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn stagnation_fires_after_three_flat_iterations_and_not_before() {
+        let mut s = StagnationDetector::default();
+        assert!(!s.update(10.0, 2, 1.0)); // first iteration: no reference yet
+        s.record(10.0);
+        assert!(!s.update(9.5, 2, 1.0)); // τ = 1
+        s.record(9.5);
+        assert!(!s.update(9.2, 2, 1.0)); // τ = 2
+        s.record(9.2);
+        assert!(s.update(9.0, 2, 1.0)); // fires, τ back to 0
+        s.record(9.0);
+        assert!(!s.update(8.9, 2, 1.0));
+        s.record(8.9);
+        assert!(!s.update(7.0, 2, 1.0)); // a change of 1.9 resets τ
+        s.record(7.0);
+        assert!(!s.update(7.0, 2, 1.0));
+        s.record(7.0);
+        assert!(!s.update(7.0, 2, 1.0));
+        s.record(7.0);
+        assert!(s.update(7.0, 2, 1.0));
+    }
+
+    #[test]
+    fn levy_step_never_worsens_the_leader_and_keeps_the_better_candidate() {
+        let f = TestFn {
+            dim: 4,
+            rastrigin: false,
+            shift: 1.0,
+        };
+        let mut rng = rng_from_seed(3);
+        let ops = Operators::new(LrsmaConfig::default());
+        let init = super::super::uniform_population(&f, 4, 10, &mut rng);
+        let mut state = initial_state(&f, init, 10, false);
+        let mut improved_once = false;
+        for _ in 0..200 {
+            let before = state.leader.eval.cost;
+            let out = ops.levy_step(&f, &mut state, &mut rng);
+            assert!(state.leader.eval.cost <= before);
+            assert_eq!(out.is_some(), state.leader.eval.cost < before);
+            assert_eq!(f.evaluate(&state.leader.x).cost, state.leader.eval.cost);
+            improved_once |= out.is_some();
+        }
+        assert!(improved_once);
+    }
+
+    #[test]
+    fn rotation_is_greedy() {
+        let f = TestFn {
+            dim: 4,
+            rastrigin: true,
+            shift: 0.3,
+        };
+        let mut rng = rng_from_seed(5);
+        let ops = Operators::new(LrsmaConfig::default());
+        let init = super::super::uniform_population(&f, 4, 20, &mut rng);
+        let mut state = initial_state(&f, init, 10, false);
+        let before: Vec<Real> = state.population.iter().map(|i| i.eval.cost).collect();
+        let evals = state.evaluations;
+        ops.rotate(&f, &mut state, &mut rng);
+        assert_eq!(state.evaluations, evals + 10);
+        for (i, ind) in state.population.iter().enumerate() {
+            assert!(ind.eval.cost <= before[i]);
+        }
+    }
+
+    #[test]
+    fn lrsma_converges_on_sphere_and_rastrigin() {
+        let sphere = TestFn {
+            dim: 6,
+            rastrigin: false,
+            shift: 1.3,
+        };
+        let rastrigin = TestFn {
+            dim: 4,
+            rastrigin: true,
+            shift: 0.5,
+        };
+        for seed in 0..5 {
+            let mut rng = rng_from_seed(seed);
+            let cfg = LrsmaConfig {
+                z: 0.03,
+                ..Default::default()
+            };
+            let out = Driver::new(300).run(
+                &mut Lrsma::new(cfg).unwrap(),
+                &sphere,
+                30,
+                &mut rng,
+                &mut [],
+            );
+            assert!(
+                out.state.best.eval.cost < 1e-3,
+                "sphere seed {seed}: {}",
+                out.state.best.eval.cost
+            );
+            let out = Driver::new(500).run(
+                &mut Lrsma::new(cfg).unwrap(),
+                &rastrigin,
+                40,
+                &mut rng,
+                &mut [],
+            );
+            assert!(
+                out.state.best.eval.cost < 1e-3,
+                "rastrigin seed {seed}: {}",
+                out.state.best.eval.cost
+            );
+        }
+    }
+
+    #[test]
+    fn invalid_settings_are_rejected() {
+        assert!(Lrsma::new(LrsmaConfig {
+            beta: 0.0,
+            ..Default::default()
+        })
+        .is_err());
+        assert!(Lrsma::new(LrsmaConfig {
+            lambda: -1.0,
+            ..Default::default()
+        })
+        .is_err());
+    }
+}
