@@ -146,10 +146,10 @@ fn segment_max_curvature(p: &SegmentPolys, rel_tol: Real) -> (Real, Real) {
     let mut best = p.curvature(0.0).max(p.curvature(1.0)).max(p.curvature(0.5));
     let mut upper: Real = 0.0;
     let mut stack = vec![(0.0, 1.0)];
-    let mut budget = 20_000;
+    let mut budget: u32 = 20_000;
     while let Some((a, b)) = stack.pop() {
         let ub = p.curvature_bound(a, b);
-        budget -= 1;
+        budget = budget.saturating_sub(1);
         if ub <= best * (1.0 + rel_tol) + 1e-12 || b - a < 1e-9 || budget == 0 {
             upper = upper.max(ub);
             continue;

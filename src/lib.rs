@@ -12,6 +12,7 @@ pub mod error;
 pub mod geometry;
 pub mod io;
 pub mod optimizer;
+pub mod planner;
 pub mod robot;
 pub mod world;
 
