@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<!-- The paper's robot (Chen et al. 2024): a point that follows curves of curvature at most
+     1 /m. No collision geometry, so the footprint is a point; the limit is explicit. -->
+<robot name="point">
+  <link name="base_link"/>
+  <planner>
+    <max_curvature value="1.0"/>
+  </planner>
+</robot>
