@@ -5,6 +5,8 @@
 //! of an exact decomposition (ear clipping, then Hertel–Mehlhorn merging). The BVH is built over
 //! the parts' AABBs, so a query costs what its neighbourhood holds, not what the map holds.
 
+pub mod generate;
+
 use crate::geometry::{Point, Pose, Real, Vector};
 use crate::robot::Footprint;
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};

@@ -1,0 +1,171 @@
+//! Seeded random maps for tests and benchmarks: small convex polygons scattered at a constant
+//! density, so that 100, 1,000 and 10,000 obstacles differ in size, not in difficulty.
+
+use super::{Bounds, ObstacleShape};
+use crate::geometry::{Point, Real};
+use rand::{RngExt, SeedableRng};
+use std::f64::consts::TAU;
+
+/// Side of the square map for 100 obstacles, m; it grows with `sqrt(n)` to keep the density.
+pub const SIDE_PER_100: Real = 20.0;
+/// Smallest side, m, so that a map with few obstacles still has room for both clear zones.
+pub const MIN_SIDE: Real = 10.0;
+/// Radius of the obstacle-free discs around the start and the goal, m.
+pub const CLEAR_RADIUS: Real = 1.5;
+/// Distance of the start and goal from their corners, along each axis, m.
+pub const CORNER_OFFSET: Real = 2.0;
+/// Circumradius range of the obstacles, m.
+pub const RADIUS: std::ops::Range<Real> = 0.3..0.8;
+/// Least distance between the circumcircles of two obstacles, m: obstacles never overlap.
+pub const GAP: Real = 0.2;
+
+/// A square map of side `max(20·sqrt(n/100), 10)` m with its lower-left corner at the origin,
+/// holding `n_obstacles` random convex polygons (triangles, quadrilaterals and pentagons, randomly
+/// stretched and rotated, circumradius 0.3–0.8 m, vertices rounded to the millimetre), none
+/// within [`CLEAR_RADIUS`] of the start (near the lower-left corner) or the goal (near the
+/// upper-right one), and no two closer than [`GAP`] (measured between circumcircles).
+///
+/// Returns `(bounds, start, goal, obstacles)`; the same seed gives the same map. About 35% of
+/// the area is taken by the circumcircles inflated by half the gap, well below the ~55% at
+/// which random sequential placement jams, so placement always succeeds.
+pub fn generate_polygon_map(n_obstacles: usize, seed: u64) -> (Bounds, Point, Point, Vec<ObstacleShape>) {
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+    let side = (SIDE_PER_100 * (n_obstacles as Real / 100.0).sqrt()).max(MIN_SIDE);
+    let bounds = Bounds { min: Point::new(0.0, 0.0), max: Point::new(side, side) };
+    let start = Point::new(CORNER_OFFSET, CORNER_OFFSET);
+    let goal = Point::new(side - CORNER_OFFSET, side - CORNER_OFFSET);
+
+    // A uniform grid of placed circumcircles: cells as wide as the largest exclusion distance,
+    // so a candidate only needs the 3×3 cells around it.
+    let cell = 2.0 * RADIUS.end + GAP;
+    let cells = ((side / cell).ceil() as usize).max(1);
+    let mut grid: Vec<Vec<(Point, Real)>> = vec![Vec::new(); cells * cells];
+    let cell_of = |p: Point| {
+        let c = |v: Real| ((v / cell) as usize).min(cells - 1);
+        (c(p.x), c(p.y))
+    };
+
+    let mut obstacles = Vec::with_capacity(n_obstacles);
+    let budget = 1000 * (n_obstacles + 1);
+    let mut attempts = 0;
+    while obstacles.len() < n_obstacles {
+        attempts += 1;
+        assert!(attempts <= budget, "generate_polygon_map: could not place {n_obstacles} obstacles");
+        let r = rng.random_range(RADIUS);
+        let c = Point::new(rng.random_range(r..side - r), rng.random_range(r..side - r));
+        // The slack covers the millimetre rounding of the vertices.
+        if (c - start).length() < CLEAR_RADIUS + r + 0.01 || (c - goal).length() < CLEAR_RADIUS + r + 0.01 {
+            continue;
+        }
+        let (cx, cy) = cell_of(c);
+        let crowded = (cx.saturating_sub(1)..=(cx + 1).min(cells - 1)).any(|i| {
+            (cy.saturating_sub(1)..=(cy + 1).min(cells - 1))
+                .any(|j| grid[j * cells + i].iter().any(|&(q, rq)| (c - q).length() < r + rq + GAP))
+        });
+        if crowded {
+            continue;
+        }
+        grid[cy * cells + cx].push((c, r));
+        obstacles.push(ObstacleShape::Polygon { vertices: convex_polygon(&mut rng, c, r) });
+    }
+    (bounds, start, goal, obstacles)
+}
+
+/// A random convex polygon inside the circle of radius `r` about `c`, counter-clockwise.
+fn convex_polygon(rng: &mut impl RngExt, c: Point, r: Real) -> Vec<[Real; 2]> {
+    let k = rng.random_range(3..=5usize);
+    let step = TAU / k as Real;
+    // Points in increasing angular order on a circle are in convex position; jitter of at most
+    // a quarter step keeps the order and keeps neighbours far enough apart that millimetre
+    // rounding cannot make a vertex reflex. Stretching (aspect ≤ 1) and rotating preserve both
+    // convexity and the circumcircle bound.
+    let phase = rng.random_range(0.0..TAU);
+    let aspect = rng.random_range(0.6..=1.0);
+    let (sin, cos) = rng.random_range(0.0..TAU).sin_cos();
+    let mm = |v: Real| (v * 1000.0).round() / 1000.0;
+    (0..k)
+        .map(|i| {
+            let a = phase + i as Real * step + rng.random_range(-0.25..0.25) * step;
+            let (x, y) = (r * a.cos(), aspect * r * a.sin());
+            [mm(c.x + cos * x - sin * y), mm(c.y + sin * x + cos * y)]
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::Footprint;
+    use crate::world::World;
+
+    fn vertices(o: &ObstacleShape) -> &[[Real; 2]] {
+        match o {
+            ObstacleShape::Polygon { vertices } => vertices,
+            other => panic!("not a polygon: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn same_seed_same_map_different_seed_different_map() {
+        let a = generate_polygon_map(200, 42);
+        let b = generate_polygon_map(200, 42);
+        let c = generate_polygon_map(200, 43);
+        assert_eq!(a.3, b.3);
+        assert_eq!((a.0, a.1, a.2), (b.0, b.1, b.2));
+        assert_eq!(a.3.len(), 200);
+        assert_eq!(c.3.len(), 200);
+        assert_ne!(a.3, c.3);
+        // Same size box for the same count, whatever the seed.
+        assert_eq!(a.0, c.0);
+    }
+
+    #[test]
+    fn polygons_are_small_convex_disjoint_and_inside() {
+        let (bounds, start, goal, obstacles) = generate_polygon_map(500, 3);
+        let side = SIDE_PER_100 * 5f64.sqrt();
+        assert!((bounds.max.x - side).abs() < 1e-9 && bounds.max.y == bounds.max.x);
+        let mut kinds = [0usize; 6];
+        for o in &obstacles {
+            let v = vertices(o);
+            kinds[v.len()] += 1;
+            assert!(crate::io::map::polygon_problem(v).is_ok(), "{v:?}");
+            let n = v.len();
+            for i in 0..n {
+                let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);
+                let turn = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+                assert!(turn > 0.0, "not strictly convex and counter-clockwise: {v:?}");
+            }
+            assert!(v.iter().all(|p| bounds.contains(Point::new(p[0], p[1]), 0.0)));
+        }
+        assert!(kinds[3] > 100 && kinds[4] > 100 && kinds[5] > 100, "{kinds:?}");
+        // Non-overlapping, and the clear zones hold, checked on the real shapes.
+        let world = World::new(bounds, obstacles.clone()).unwrap();
+        let point = Footprint::point();
+        for p in [start, goal] {
+            let c = world.clearance(&point, &crate::geometry::Pose::new(p, 0.0), 10.0);
+            assert!(c.distance >= CLEAR_RADIUS, "{c:?} at {p:?}");
+        }
+        // Each polygon, used as a footprint inflated by half the gap, reaches no other obstacle.
+        for (i, o) in obstacles.iter().enumerate() {
+            let shape = crate::robot::FootprintShape::ConvexPolygon { vertices: vertices(o).to_vec() };
+            let fp = Footprint::from_pieces(vec![shape]).unwrap();
+            world.for_each_penetration(&fp, &crate::geometry::Pose::IDENTITY, GAP / 2.0, |part, depth| {
+                let gap = GAP / 2.0 - depth; // negative when they overlap
+                assert_eq!(part.obstacle, i, "obstacle {i} is {gap} m from obstacle {}", part.obstacle);
+            });
+        }
+    }
+
+    #[test]
+    fn density_is_constant_and_small_maps_have_room() {
+        let area = |n: usize| {
+            let (b, _, _, o) = generate_polygon_map(n, 1);
+            let fill = o.iter().map(ObstacleShape::area).sum::<Real>();
+            fill / ((b.max.x - b.min.x) * (b.max.y - b.min.y))
+        };
+        let (f100, f1000) = (area(100), area(1000));
+        assert!(f100 > 0.05 && f100 < 0.25 && (f100 - f1000).abs() < 0.03, "{f100} {f1000}");
+        let (b, s, g, o) = generate_polygon_map(0, 1);
+        assert!(o.is_empty() && b.max.x == MIN_SIDE && b.contains(s, 0.0) && b.contains(g, 0.0));
+    }
+}
