@@ -23,8 +23,8 @@
 //! (Polygon)`) or field concerned.
 //!
 //! ron 0.12 reports positions only for errors it raises itself, not for values that deserialise
-//! fine but are semantically wrong (a negative radius). For those, [`Skeleton`] re-scans the
-//! text, which has already parsed, to find where each field and obstacle starts.
+//! fine but are semantically wrong (a negative radius). For those, a bracket scan of the text,
+//! which has already parsed, finds where each field and obstacle starts.
 
 use crate::error::{Endpoint, Error, Location, Result};
 use crate::geometry::{Point, Real};
@@ -486,9 +486,8 @@ const BRUTE_FORCE_EDGES: usize = 64;
 
 /// Why `v` is not a simple polygon with non-zero area, and the vertex to point at; `Ok` when it
 /// is one. Checks, in order: at least 3 vertices; no repeated vertex (exactly equal); not all
-/// collinear; no edge
-/// that doubles back on its predecessor; no two non-adjacent edges that cross or touch; non-zero
-/// area. Coordinates must be finite.
+/// collinear; no edge that doubles back on its predecessor; no two non-adjacent edges that
+/// cross or touch; no sliver of (almost) zero area. Coordinates must be finite.
 pub(crate) fn polygon_problem(v: &[[Real; 2]]) -> std::result::Result<(), (String, Option<usize>)> {
     let n = v.len();
     if n < 3 {
