@@ -163,12 +163,7 @@ fn segment_max_curvature(p: &SegmentPolys, rel_tol: Real) -> (Real, Real) {
 }
 
 /// Certifies `curve` for `robot` in `world`. See the module docs for the method.
-pub fn certify(
-    curve: &PathCurve,
-    world: &World,
-    robot: &Robot,
-    config: &CertifyConfig,
-) -> Certificate {
+pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &CertifyConfig) -> Certificate {
     let fp = &robot.footprint;
     let radius = fp.circumradius();
     let mut cert = Certificate {
@@ -214,17 +209,11 @@ pub fn certify(
     // Conservative advancement, segment by segment, over sub-intervals small enough for tight
     // bounds. A footprint point's speed per unit u is at most v (1 + R κ).
     'segments: for (seg, p) in curve.segments().iter().zip(&polys) {
-        let mut intervals: Vec<(Real, Real)> = (0..8)
-            .map(|i| (i as Real / 8.0, (i + 1) as Real / 8.0))
-            .collect();
+        let mut intervals: Vec<(Real, Real)> = (0..8).map(|i| (i as Real / 8.0, (i + 1) as Real / 8.0)).collect();
         intervals.reverse();
         while let Some((a, b)) = intervals.pop() {
             let v = p.speed_bound(a, b);
-            let k = if radius > 0.0 {
-                p.curvature_bound(a, b)
-            } else {
-                0.0
-            };
+            let k = if radius > 0.0 { p.curvature_bound(a, b) } else { 0.0 };
             if !k.is_finite() || (radius * k > 50.0 && b - a > 1e-6) {
                 // Tighten the bound near sharp turns before stepping.
                 let m = 0.5 * (a + b);
@@ -253,13 +242,8 @@ pub fn certify(
                 if c.distance <= config.contact_tolerance {
                     let (depth, obstacle) = world.penetration(fp, &pose);
                     cert.collision_free = false;
-                    cert.first_collision = Some(Violation {
-                        t,
-                        x: pos.x,
-                        y: pos.y,
-                        obstacle: obstacle.or(c.obstacle),
-                        depth,
-                    });
+                    cert.first_collision =
+                        Some(Violation { t, x: pos.x, y: pos.y, obstacle: obstacle.or(c.obstacle), depth });
                     break 'segments;
                 }
                 let du = c.distance / rate;
@@ -313,13 +297,7 @@ fn bounds_check(
         let exact = b.inner_margin(&aabb);
         if exact < -tol {
             let t = seg.t0 + m * seg.h;
-            return BoundsOutcome::Outside(Violation {
-                t,
-                x: pos.x,
-                y: pos.y,
-                obstacle: None,
-                depth: -exact,
-            });
+            return BoundsOutcome::Outside(Violation { t, x: pos.x, y: pos.y, obstacle: None, depth: -exact });
         }
         let rot = if radius > 0.0 {
             radius * p.curvature_bound(ua, ub) * p.speed_bound(ua, ub) * (ub - ua) / 2.0
@@ -331,11 +309,8 @@ fn bounds_check(
         // Footprint extents relative to the root link at the mid heading.
         let (ex0, ex1) = (aabb.mins.x - pos.x, aabb.maxs.x - pos.x);
         let (ey0, ey1) = (aabb.mins.y - pos.y, aabb.maxs.y - pos.y);
-        let lower = (xlo + ex0 - b.min.x)
-            .min(b.max.x - (xhi + ex1))
-            .min(ylo + ey0 - b.min.y)
-            .min(b.max.y - (yhi + ey1))
-            - rot;
+        let lower =
+            (xlo + ex0 - b.min.x).min(b.max.x - (xhi + ex1)).min(ylo + ey0 - b.min.y).min(b.max.y - (yhi + ey1)) - rot;
         if lower >= -tol || ub - ua < 1e-10 {
             continue;
         }
@@ -346,16 +321,8 @@ fn bounds_check(
 }
 
 /// Convenience: certify the straight path between points, used to vet start and goal poses.
-pub fn pose_clearance(
-    world: &World,
-    robot: &Robot,
-    at: Point,
-    heading: Real,
-    search_radius: Real,
-) -> Real {
-    world
-        .clearance(&robot.footprint, &Pose::new(at, heading), search_radius)
-        .distance
+pub fn pose_clearance(world: &World, robot: &Robot, at: Point, heading: Real, search_radius: Real) -> Real {
+    world.clearance(&robot.footprint, &Pose::new(at, heading), search_radius).distance
 }
 
 #[cfg(test)]
@@ -366,51 +333,28 @@ mod tests {
     use crate::world::{Bounds, ObstacleShape};
 
     fn world(obstacles: Vec<ObstacleShape>) -> World {
-        World::new(
-            Bounds {
-                min: Vector::new(-10.0, -10.0),
-                max: Vector::new(10.0, 10.0),
-            },
-            obstacles,
-        )
-        .unwrap()
+        World::new(Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) }, obstacles).unwrap()
     }
 
     fn curve(p: &[(Real, Real)]) -> PathCurve {
         let pts: Vec<Point> = p.iter().map(|&(x, y)| Point::new(x, y)).collect();
-        PathCurve::new(
-            &pts,
-            Knots::Uniform,
-            Interpolation::Pchip,
-            EndHeadings::default(),
-        )
-        .unwrap()
+        PathCurve::new(&pts, Knots::Uniform, Interpolation::Pchip, EndHeadings::default()).unwrap()
     }
 
     #[test]
     fn a_straight_line_past_a_circle_is_clear_with_the_exact_clearance() {
-        let w = world(vec![ObstacleShape::Circle {
-            center: [0.0, 1.5],
-            radius: 1.0,
-        }]);
+        let w = world(vec![ObstacleShape::Circle { center: [0.0, 1.5], radius: 1.0 }]);
         let c = curve(&[(-5.0, 0.0), (0.0, 0.0), (5.0, 0.0)]);
         let cert = certify(&c, &w, &Robot::paper_point(), &CertifyConfig::default());
         assert!(cert.feasible(), "{cert:?}");
-        assert!(
-            (cert.min_clearance - 0.5).abs() < 1e-3,
-            "{}",
-            cert.min_clearance
-        );
+        assert!((cert.min_clearance - 0.5).abs() < 1e-3, "{}", cert.min_clearance);
         assert!(cert.max_curvature_bound < 1e-9);
     }
 
     #[test]
     fn a_line_through_a_thin_gap_between_samples_is_caught() {
         // A tiny circle on the segment: any sampling coarser than 2 cm would miss it.
-        let w = world(vec![ObstacleShape::Circle {
-            center: [0.123, 0.0],
-            radius: 0.01,
-        }]);
+        let w = world(vec![ObstacleShape::Circle { center: [0.123, 0.0], radius: 0.01 }]);
         let c = curve(&[(-5.0, 0.0), (0.0, 0.0), (5.0, 0.0)]);
         let cert = certify(&c, &w, &Robot::paper_point(), &CertifyConfig::default());
         assert!(!cert.collision_free);
@@ -423,20 +367,15 @@ mod tests {
     fn the_rotating_footprint_is_certified_not_just_its_centre() {
         // The centre line passes 0.2 m below a wall, but a 2 m-long rectangle tilting with the
         // heading sweeps its front corner into it.
-        let w = world(vec![ObstacleShape::Rectangle {
-            center: [0.0, 0.45],
-            size: [2.0, 0.4],
-            angle: 0.0,
-        }]);
+        let w = world(vec![ObstacleShape::Rectangle { center: [0.0, 0.45], size: [2.0, 0.4], angle: 0.0 }]);
         let point = Robot::paper_point();
         let mut car = Robot::paper_point();
-        car.footprint =
-            crate::robot::Footprint::from_pieces(vec![crate::robot::FootprintShape::Rectangle {
-                center: [0.0, 0.0],
-                size: [2.0, 0.2],
-                yaw: 0.0,
-            }])
-            .unwrap();
+        car.footprint = crate::robot::Footprint::from_pieces(vec![crate::robot::FootprintShape::Rectangle {
+            center: [0.0, 0.0],
+            size: [2.0, 0.2],
+            yaw: 0.0,
+        }])
+        .unwrap();
         car.max_curvature = None;
         let c = curve(&[(-3.0, -1.5), (0.0, 0.05), (3.0, -1.5)]);
         let dense_hit = (0..=20_000).any(|i| {
@@ -457,9 +396,7 @@ mod tests {
         let c = curve(&[(-2.0, 8.0), (2.0, -8.0), (6.0, 6.0), (10.0, -10.0)]);
         let w = world(vec![]);
         let cert = certify(&c, &w, &Robot::paper_point(), &CertifyConfig::default());
-        let dense = (0..=200_000)
-            .map(|i| c.curvature(i as Real / 200_000.0).abs())
-            .fold(0.0, Real::max);
+        let dense = (0..=200_000).map(|i| c.curvature(i as Real / 200_000.0).abs()).fold(0.0, Real::max);
         assert!(dense <= cert.max_curvature_bound * (1.0 + 1e-12));
         assert!(cert.max_curvature >= dense * (1.0 - 1e-6));
         assert!(cert.max_curvature_bound <= cert.max_curvature * (1.0 + 2e-6));
@@ -471,15 +408,8 @@ mod tests {
         let w = world(vec![]);
         let c = curve(&[(-10.0, 10.0), (-6.0, 9.5), (9.0, -9.5), (10.0, -10.0)]);
         // Not-a-knot splines overshoot; PCHIP would not.
-        let pts =
-            [(-10.0, 10.0), (-6.0, 9.5), (9.0, -9.5), (10.0, -10.0)].map(|(x, y)| Point::new(x, y));
-        let c2 = PathCurve::new(
-            &pts,
-            Knots::Uniform,
-            Interpolation::CubicSpline,
-            EndHeadings::default(),
-        )
-        .unwrap();
+        let pts = [(-10.0, 10.0), (-6.0, 9.5), (9.0, -9.5), (10.0, -10.0)].map(|(x, y)| Point::new(x, y));
+        let c2 = PathCurve::new(&pts, Knots::Uniform, Interpolation::CubicSpline, EndHeadings::default()).unwrap();
         assert!(certify(&c, &w, &Robot::paper_point(), &CertifyConfig::default()).in_bounds);
         let c = c2;
         let cert = certify(&c, &w, &Robot::paper_point(), &CertifyConfig::default());

@@ -88,11 +88,7 @@ impl Default for ObjectiveConfig {
 impl ObjectiveConfig {
     /// The paper's literal objective (paper-spec §4): 100 samples, sample-only f2.
     pub fn paper() -> Self {
-        ObjectiveConfig {
-            collision: CollisionTerm::PaperSamples,
-            curvature_at_knots: false,
-            ..Self::default()
-        }
+        ObjectiveConfig { collision: CollisionTerm::PaperSamples, curvature_at_knots: false, ..Self::default() }
     }
 }
 
@@ -162,20 +158,10 @@ impl<'a> Objective<'a> {
     pub fn curve<'s>(&self, nodes: &[Real], scratch: &'s mut Scratch) -> Option<&'s PathCurve> {
         scratch.points.clear();
         scratch.points.push(self.endpoints.start);
-        scratch
-            .points
-            .extend(nodes.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
+        scratch.points.extend(nodes.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
         scratch.points.push(self.endpoints.goal);
         let cfg = &self.config;
-        scratch
-            .curve
-            .rebuild(
-                &scratch.points,
-                cfg.knots,
-                cfg.interpolation,
-                self.endpoints.headings,
-            )
-            .ok()?;
+        scratch.curve.rebuild(&scratch.points, cfg.knots, cfg.interpolation, self.endpoints.headings).ok()?;
         Some(&scratch.curve)
     }
 
@@ -218,41 +204,23 @@ impl<'a> Objective<'a> {
         match cfg.collision {
             CollisionTerm::PaperSamples => {
                 for &(p, heading, _) in samples.iter() {
-                    self.world.for_each_penetration(
-                        fp,
-                        &Pose::new(p, heading),
-                        0.0,
-                        |part, depth| {
-                            f2 += depth / obstacles[part.obstacle].scale;
-                        },
-                    );
+                    self.world.for_each_penetration(fp, &Pose::new(p, heading), 0.0, |part, depth| {
+                        f2 += depth / obstacles[part.obstacle].scale;
+                    });
                 }
             }
             CollisionTerm::Swept => {
                 let r = fp.circumradius();
                 for j in 0..samples.len() {
                     let (p, heading, kappa) = samples[j];
-                    let prev = if j > 0 {
-                        (p - samples[j - 1].0).length()
-                    } else {
-                        0.0
-                    };
-                    let next = if j + 1 < samples.len() {
-                        (samples[j + 1].0 - p).length()
-                    } else {
-                        0.0
-                    };
+                    let prev = if j > 0 { (p - samples[j - 1].0).length() } else { 0.0 };
+                    let next = if j + 1 < samples.len() { (samples[j + 1].0 - p).length() } else { 0.0 };
                     let l = prev.max(next);
                     let k = kappa.abs();
                     let margin = 0.5 * l * (1.0 + r * k) + l * l * k / 8.0 + cfg.clearance_margin;
-                    self.world.for_each_penetration(
-                        fp,
-                        &Pose::new(p, heading),
-                        margin,
-                        |part, depth| {
-                            f2 += depth / obstacles[part.obstacle].scale;
-                        },
-                    );
+                    self.world.for_each_penetration(fp, &Pose::new(p, heading), margin, |part, depth| {
+                        f2 += depth / obstacles[part.obstacle].scale;
+                    });
                 }
             }
         }
@@ -263,14 +231,7 @@ impl<'a> Objective<'a> {
         };
         let [e1, e2, e3] = cfg.weights;
         let form1 = e1 * f1 + e2 * f2;
-        Breakdown {
-            f1,
-            f2,
-            f3,
-            max_curvature: kmax,
-            form1,
-            form2: form1 + e3 * f3,
-        }
+        Breakdown { f1, f2, f3, max_curvature: kmax, form1, form2: form1 + e3 * f3 }
     }
 }
 
@@ -292,10 +253,7 @@ mod tests {
             ];
             for (x, ys) in cols {
                 for y in ys {
-                    circles.push(ObstacleShape::Circle {
-                        center: [x, y],
-                        radius: 1.0,
-                    });
+                    circles.push(ObstacleShape::Circle { center: [x, y], radius: 1.0 });
                 }
             }
         } else {
@@ -310,20 +268,10 @@ mod tests {
                 (0.4, 5.7, 2.0),
                 (0.4, -6.6, 2.0),
             ] {
-                circles.push(ObstacleShape::Circle {
-                    center: [x, y],
-                    radius: r,
-                });
+                circles.push(ObstacleShape::Circle { center: [x, y], radius: r });
             }
         }
-        World::new(
-            Bounds {
-                min: Vector::new(-10.0, -10.0),
-                max: Vector::new(10.0, 10.0),
-            },
-            circles,
-        )
-        .unwrap()
+        World::new(Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) }, circles).unwrap()
     }
 
     /// paper-spec §4 test vectors, to 6 decimals.
@@ -372,20 +320,12 @@ mod tests {
                     goal: Point::new(10.0, -10.0),
                     headings: EndHeadings::default(),
                 },
-                config: ObjectiveConfig {
-                    knots,
-                    ..ObjectiveConfig::paper()
-                },
+                config: ObjectiveConfig { knots, ..ObjectiveConfig::paper() },
             };
             let b = obj.evaluate(&x, &mut Scratch::default());
             let got = [b.f1, b.f2, b.max_curvature, b.form1, b.form2];
             for i in 0..5 {
-                assert!(
-                    (got[i] - e[i]).abs() < 5e-7,
-                    "S{s} {knots:?} term {i}: {} vs {}",
-                    got[i],
-                    e[i]
-                );
+                assert!((got[i] - e[i]).abs() < 5e-7, "S{s} {knots:?} term {i}: {} vs {}", got[i], e[i]);
             }
         }
     }
@@ -394,14 +334,8 @@ mod tests {
     fn the_swept_term_sees_what_the_samples_miss() {
         // A straight path whose samples straddle a small circle: the paper term is 0.
         let world = World::new(
-            Bounds {
-                min: Vector::new(-10.0, -10.0),
-                max: Vector::new(10.0, 10.0),
-            },
-            vec![ObstacleShape::Circle {
-                center: [0.0, 0.0],
-                radius: 0.05,
-            }],
+            Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) },
+            vec![ObstacleShape::Circle { center: [0.0, 0.0], radius: 0.05 }],
         )
         .unwrap();
         let robot = Robot::paper_point();
@@ -417,10 +351,7 @@ mod tests {
         };
         let nodes = [-3.3, 0.0, 3.3, 0.0];
         let paper = obj.evaluate(&nodes, &mut Scratch::default());
-        assert_eq!(
-            paper.f2, 0.0,
-            "samples at x = -0.1 and 0.1 straddle the circle"
-        );
+        assert_eq!(paper.f2, 0.0, "samples at x = -0.1 and 0.1 straddle the circle");
         obj.config.collision = CollisionTerm::Swept;
         let swept = obj.evaluate(&nodes, &mut Scratch::default());
         assert!(swept.f2 > 0.0);

@@ -124,24 +124,12 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 impl Error {
     /// Shorthand for [`Error::Invalid`] without a location.
-    pub fn invalid(
-        path: impl Into<PathBuf>,
-        item: impl Into<String>,
-        message: impl Into<String>,
-    ) -> Self {
-        Error::Invalid {
-            path: path.into(),
-            location: None,
-            item: item.into(),
-            message: message.into(),
-        }
+    pub fn invalid(path: impl Into<PathBuf>, item: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::Invalid { path: path.into(), location: None, item: item.into(), message: message.into() }
     }
 
     /// Shorthand for [`Error::InvalidConfig`].
     pub fn config(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Error::InvalidConfig {
-            field: field.into(),
-            reason: reason.into(),
-        }
+        Error::InvalidConfig { field: field.into(), reason: reason.into() }
     }
 }

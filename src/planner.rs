@@ -7,7 +7,7 @@
 //! continuous curve ([`crate::certify`]). A plan is `feasible` only when that certificate says
 //! so.
 
-use crate::certify::{certify, CertifyConfig, Certificate};
+use crate::certify::{certify, Certificate, CertifyConfig};
 use crate::cost::{Breakdown, CollisionTerm, Endpoints, Form, Objective, ObjectiveConfig, Scratch};
 use crate::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Pose, Real};
@@ -437,7 +437,8 @@ impl<'a> Context<'a> {
         let b = problem.breakdown(&chosen.x);
         let curve = problem.curve(&chosen.x);
         let cert = curve.as_ref().map(|c| certify(c, self.world, self.robot, &self.config.certify));
-        let paper = Objective { config: ObjectiveConfig { collision: CollisionTerm::PaperSamples, ..config }, ..objective };
+        let paper =
+            Objective { config: ObjectiveConfig { collision: CollisionTerm::PaperSamples, ..config }, ..objective };
         let sample_clear = SCRATCH.with(|s| paper.evaluate(&chosen.x, &mut s.borrow_mut())).f2 == 0.0;
         let summary = RunSummary {
             name: name.to_string(),
@@ -511,14 +512,17 @@ pub fn plan_in(world: &World, robot: &Robot, endpoints: Endpoints, config: &Plan
     };
     let lrsma = || Lrsma::new(config.lrsma);
     let sma = Sma::new(SmaConfig { z: config.lrsma.z });
-    let adaptive_cfg =
-        AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * config.max_nodes.max(3) };
+    let adaptive_cfg = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * config.max_nodes.max(3) };
     use Interpolation::{CubicSpline, Pchip};
     let runs: Vec<RunResult> = match config.method {
         Method::LrsmaHermite { m } => vec![ctx.run("lrsma", &mut lrsma()?, m, Form::One, Pchip, 30, Pick::Best)],
         Method::SmaHermite { m } => vec![ctx.run("sma", &mut sma.clone(), m, Form::One, Pchip, 30, Pick::Best)],
-        Method::LrsmaSpline { m } => vec![ctx.run("lrsma-spline", &mut lrsma()?, m, Form::One, CubicSpline, 30, Pick::Best)],
-        Method::SmaSpline { m } => vec![ctx.run("sma-spline", &mut sma.clone(), m, Form::One, CubicSpline, 30, Pick::Best)],
+        Method::LrsmaSpline { m } => {
+            vec![ctx.run("lrsma-spline", &mut lrsma()?, m, Form::One, CubicSpline, 30, Pick::Best)]
+        }
+        Method::SmaSpline { m } => {
+            vec![ctx.run("sma-spline", &mut sma.clone(), m, Form::One, CubicSpline, 30, Pick::Best)]
+        }
         Method::Adaptive => vec![ctx.run(
             "adaptive",
             &mut AdaptiveLrsma::new(adaptive_cfg)?,
@@ -528,9 +532,19 @@ pub fn plan_in(world: &World, robot: &Robot, endpoints: Endpoints, config: &Plan
             40,
             Pick::BestFeasibleElseFinalDim,
         )],
-        Method::Form2 => vec![ctx.run("form2", &mut lrsma()?, 3, Form::Two, Pchip, config.form2_iterations, Pick::Best)],
+        Method::Form2 => {
+            vec![ctx.run("form2", &mut lrsma()?, 3, Form::Two, Pchip, config.form2_iterations, Pick::Best)]
+        }
         Method::Paper => vec![
-            ctx.run("adaptive", &mut AdaptiveLrsma::new(adaptive_cfg)?, 3, Form::One, Pchip, 40, Pick::BestFeasibleElseFinalDim),
+            ctx.run(
+                "adaptive",
+                &mut AdaptiveLrsma::new(adaptive_cfg)?,
+                3,
+                Form::One,
+                Pchip,
+                40,
+                Pick::BestFeasibleElseFinalDim,
+            ),
             ctx.run("form2", &mut lrsma()?, 3, Form::Two, Pchip, config.form2_iterations, Pick::Best),
         ],
         Method::PaperBaseline => vec![

@@ -193,18 +193,13 @@ impl PathCurve {
         if k < 2 {
             return Err(CurveError::TooFewPoints { given: k });
         }
-        if let Some(index) = points
-            .iter()
-            .position(|p| !(p.x.is_finite() && p.y.is_finite()))
-        {
+        if let Some(index) = points.iter().position(|p| !(p.x.is_finite() && p.y.is_finite())) {
             return Err(CurveError::NonFinite { index });
         }
         self.knots.clear();
         self.uniform = knots == Knots::Uniform;
         match knots {
-            Knots::Uniform => self
-                .knots
-                .extend((0..k).map(|i| i as Real / (k - 1) as Real)),
+            Knots::Uniform => self.knots.extend((0..k).map(|i| i as Real / (k - 1) as Real)),
             Knots::ChordLength => {
                 // +1e-9 per chord so coincident points cannot give zero-length intervals.
                 self.knots.push(0.0);
@@ -322,12 +317,7 @@ impl PathCurve {
         let (i, u) = self.locate(t);
         let s = &self.segments[i];
         let d = s.du(u);
-        CurveSample {
-            t,
-            position: s.position(u),
-            heading: d.y.atan2(d.x),
-            curvature: s.curvature(u),
-        }
+        CurveSample { t, position: s.position(u), heading: d.y.atan2(d.x), curvature: s.curvature(u) }
     }
 
     /// Calls `f` with `n` samples at t_j = j/(n-1) (endpoints included), in order.
@@ -343,10 +333,7 @@ impl PathCurve {
     /// Arc length, m (Gauss–Legendre, 5 points on 8 sub-intervals per segment: exact to ~1e-10
     /// for these smooth cubics).
     pub fn length(&self) -> Real {
-        self.segments
-            .iter()
-            .map(|s| segment_arc_length(s, 0.0, 1.0, 8))
-            .sum()
+        self.segments.iter().map(|s| segment_arc_length(s, 0.0, 1.0, 8)).sum()
     }
 
     /// Poses at most `max_spacing` m apart in arc length, from start to goal, equally spaced.
@@ -377,11 +364,7 @@ impl PathCurve {
             let (s1, i1, u1) = table[cursor + 1];
             // The left end of a table step lies on the same segment as its right end, at u1 - 1/SUB.
             let u0 = u1 - 1.0 / SUB as Real;
-            let w = if s1 > s0 {
-                ((s - s0) / (s1 - s0)).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
+            let w = if s1 > s0 { ((s - s0) / (s1 - s0)).clamp(0.0, 1.0) } else { 0.0 };
             let seg = &self.segments[i1];
             let mut u = u0 + w * (u1 - u0);
             // Two Newton steps on arc length make the spacing exact (linear-in-u is not).
@@ -394,13 +377,7 @@ impl PathCurve {
             }
             let p = seg.position(u);
             let d = seg.du(u);
-            out.push(ArcSample {
-                s,
-                x: p.x,
-                y: p.y,
-                theta: d.y.atan2(d.x),
-                kappa: seg.curvature(u),
-            });
+            out.push(ArcSample { s, x: p.x, y: p.y, theta: d.y.atan2(d.x), kappa: seg.curvature(u) });
         }
         out
     }
@@ -408,13 +385,8 @@ impl PathCurve {
 
 /// Arc length of a segment between local u0 and u1, with `pieces` Gauss–Legendre panels.
 pub fn segment_arc_length(seg: &Segment, u0: Real, u1: Real, pieces: usize) -> Real {
-    const X: [Real; 5] = [
-        0.0,
-        -0.538_469_310_105_683_1,
-        0.538_469_310_105_683_1,
-        -0.906_179_845_938_664,
-        0.906_179_845_938_664,
-    ];
+    const X: [Real; 5] =
+        [0.0, -0.538_469_310_105_683_1, 0.538_469_310_105_683_1, -0.906_179_845_938_664, 0.906_179_845_938_664];
     const W: [Real; 5] = [
         0.568_888_888_888_888_9,
         0.478_628_670_499_366_5,
@@ -438,12 +410,7 @@ pub fn segment_arc_length(seg: &Segment, u0: Real, u1: Real, pieces: usize) -> R
 /// v0, v1 and end derivatives (in u) m0, m1.
 #[inline]
 fn hermite_coeffs(v0: Real, v1: Real, m0: Real, m1: Real) -> [Real; 4] {
-    [
-        v0,
-        m0,
-        -3.0 * v0 - 2.0 * m0 + 3.0 * v1 - m1,
-        2.0 * v0 + m0 - 2.0 * v1 + m1,
-    ]
+    [v0, m0, -3.0 * v0 - 2.0 * m0 + 3.0 * v1 - m1, 2.0 * v0 + m0 - 2.0 * v1 + m1]
 }
 
 fn sign(x: Real) -> Real {
@@ -491,13 +458,7 @@ fn pchip_slopes(t: &[Real], p: &[Point], v: impl Fn(&Point) -> Real, d: &mut [Re
 
 /// Not-a-knot C2 cubic-spline slopes (SciPy `CubicSpline` formulation), solved with the Thomas
 /// algorithm. Three points give the interpolating parabola, as SciPy does.
-fn spline_slopes(
-    t: &[Real],
-    p: &[Point],
-    v: impl Fn(&Point) -> Real,
-    d: &mut [Real],
-    scratch: &mut Vec<Real>,
-) {
+fn spline_slopes(t: &[Real], p: &[Point], v: impl Fn(&Point) -> Real, d: &mut [Real], scratch: &mut Vec<Real>) {
     let k = t.len();
     let h = |i: usize| t[i + 1] - t[i];
     let delta = |i: usize| (v(&p[i + 1]) - v(&p[i])) / h(i);
@@ -534,9 +495,7 @@ fn spline_slopes(
     let spann = t[k - 1] - t[k - 3];
     a[k - 1] = spann;
     b[k - 1] = h(k - 3);
-    r[k - 1] = (h(k - 2) * h(k - 2) * delta(k - 3)
-        + (2.0 * spann + h(k - 2)) * h(k - 3) * delta(k - 2))
-        / spann;
+    r[k - 1] = (h(k - 2) * h(k - 2) * delta(k - 3) + (2.0 * spann + h(k - 2)) * h(k - 3) * delta(k - 2)) / spann;
     // Forward sweep.
     for i in 1..k {
         let m = a[i] / b[i - 1];
@@ -559,20 +518,8 @@ mod tests {
 
     #[test]
     fn pchip_slopes_match_paper_spec_section_4() {
-        let p = pts(&[
-            (-10.0, 10.0),
-            (-6.0, 3.0),
-            (0.0, -2.0),
-            (5.0, -5.0),
-            (10.0, -10.0),
-        ]);
-        let c = PathCurve::new(
-            &p,
-            Knots::Uniform,
-            Interpolation::Pchip,
-            EndHeadings::default(),
-        )
-        .unwrap();
+        let p = pts(&[(-10.0, 10.0), (-6.0, 3.0), (0.0, -2.0), (5.0, -5.0), (10.0, -10.0)]);
+        let c = PathCurve::new(&p, Knots::Uniform, Interpolation::Pchip, EndHeadings::default()).unwrap();
         let (dx, dy) = c.slopes();
         let ex = [12.0, 19.2, 21.818182, 20.0, 20.0];
         let ey = [-32.0, -23.333333, -15.0, -15.0, -24.0];
@@ -584,23 +531,14 @@ mod tests {
 
     #[test]
     fn curve_interpolates_its_points_and_slopes() {
-        let p = pts(&[
-            (-10.0, 10.0),
-            (-6.0, 3.0),
-            (0.0, -2.0),
-            (5.0, -5.0),
-            (10.0, -10.0),
-        ]);
+        let p = pts(&[(-10.0, 10.0), (-6.0, 3.0), (0.0, -2.0), (5.0, -5.0), (10.0, -10.0)]);
         for interp in [Interpolation::Pchip, Interpolation::CubicSpline] {
             for knots in [Knots::Uniform, Knots::ChordLength] {
                 let c = PathCurve::new(&p, knots, interp, EndHeadings::default()).unwrap();
                 for (i, &tk) in c.knots().iter().enumerate() {
                     assert!((c.position(tk) - p[i]).length() < 1e-12);
                     let v = c.velocity(tk);
-                    assert!(
-                        (v.x - c.slopes().0[i]).abs() < 1e-9
-                            && (v.y - c.slopes().1[i]).abs() < 1e-9
-                    );
+                    assert!((v.x - c.slopes().0[i]).abs() < 1e-9 && (v.y - c.slopes().1[i]).abs() < 1e-9);
                 }
             }
         }
@@ -612,13 +550,7 @@ mod tests {
         let ts = [0.0, 0.2, 0.5, 0.7, 1.0];
         let p: Vec<Point> = ts.iter().map(|&t| Point::new(t, t * t * t - t)).collect();
         let mut c = PathCurve::default();
-        c.rebuild(
-            &p,
-            Knots::Uniform,
-            Interpolation::CubicSpline,
-            EndHeadings::default(),
-        )
-        .unwrap();
+        c.rebuild(&p, Knots::Uniform, Interpolation::CubicSpline, EndHeadings::default()).unwrap();
         // Uniform knots are k/4, not ts, so compare against the parametric truth instead:
         // build with chord... simpler: check C2 continuity at interior knots.
         for i in 1..c.segments().len() {
@@ -639,32 +571,19 @@ mod tests {
         // Three points on y = x^2 with chord... a straight parametric parabola: the quadratic
         // spline through (-1,1), (0,0), (1,1) on uniform knots is x = 2t-1, y = (2t-1)^2.
         let p = pts(&[(-1.0, 1.0), (0.0, 0.0), (1.0, 1.0)]);
-        let c = PathCurve::new(
-            &p,
-            Knots::Uniform,
-            Interpolation::CubicSpline,
-            EndHeadings::default(),
-        )
-        .unwrap();
+        let c = PathCurve::new(&p, Knots::Uniform, Interpolation::CubicSpline, EndHeadings::default()).unwrap();
         for &t in &[0.0, 0.1, 0.3, 0.5, 0.77, 1.0] {
             let x: Real = 2.0 * t - 1.0;
             let exact = 2.0 / (1.0 + 4.0 * x * x).powf(1.5);
             assert!((c.position(t).y - x * x).abs() < 1e-12);
-            assert!(
-                (c.curvature(t) - exact).abs() < 1e-9,
-                "t={t}: {} vs {exact}",
-                c.curvature(t)
-            );
+            assert!((c.curvature(t) - exact).abs() < 1e-9, "t={t}: {} vs {exact}", c.curvature(t));
         }
     }
 
     #[test]
     fn fixed_heading_sets_the_end_tangent() {
         let p = pts(&[(0.0, 0.0), (5.0, 5.0), (10.0, 0.0)]);
-        let h = EndHeadings {
-            start: Some(0.0),
-            goal: Some(-std::f64::consts::FRAC_PI_2),
-        };
+        let h = EndHeadings { start: Some(0.0), goal: Some(-std::f64::consts::FRAC_PI_2) };
         let c = PathCurve::new(&p, Knots::Uniform, Interpolation::Pchip, h).unwrap();
         assert!(c.heading(0.0).abs() < 1e-12);
         assert!((c.heading(1.0) + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
@@ -672,20 +591,8 @@ mod tests {
 
     #[test]
     fn arc_length_sampling_is_even_and_complete() {
-        let p = pts(&[
-            (-10.0, 10.0),
-            (-6.0, 3.0),
-            (0.0, -2.0),
-            (5.0, -5.0),
-            (10.0, -10.0),
-        ]);
-        let c = PathCurve::new(
-            &p,
-            Knots::Uniform,
-            Interpolation::Pchip,
-            EndHeadings::default(),
-        )
-        .unwrap();
+        let p = pts(&[(-10.0, 10.0), (-6.0, 3.0), (0.0, -2.0), (5.0, -5.0), (10.0, -10.0)]);
+        let c = PathCurve::new(&p, Knots::Uniform, Interpolation::Pchip, EndHeadings::default()).unwrap();
         let s = c.sample_by_arc_length(0.05);
         let last = s.last().unwrap();
         assert!((last.s - c.length()).abs() < 1e-9);
@@ -700,13 +607,8 @@ mod tests {
     #[test]
     fn bad_points_are_errors() {
         assert_eq!(
-            PathCurve::new(
-                &pts(&[(0.0, 0.0)]),
-                Knots::Uniform,
-                Interpolation::Pchip,
-                EndHeadings::default()
-            )
-            .unwrap_err(),
+            PathCurve::new(&pts(&[(0.0, 0.0)]), Knots::Uniform, Interpolation::Pchip, EndHeadings::default())
+                .unwrap_err(),
             CurveError::TooFewPoints { given: 1 }
         );
         assert_eq!(

@@ -77,10 +77,7 @@ mod tests {
             for i in 0..=1000 {
                 let u = a + (b - a) * i as Real / 1000.0;
                 let v = eval(&p, u);
-                assert!(
-                    v >= lo - 1e-12 && v <= hi + 1e-12,
-                    "{v} not in [{lo}, {hi}]"
-                );
+                assert!(v >= lo - 1e-12 && v <= hi + 1e-12, "{v} not in [{lo}, {hi}]");
             }
             let q = restrict(&p, a, b);
             assert!((eval(&q, 0.0) - eval(&p, a)).abs() < 1e-12);

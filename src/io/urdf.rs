@@ -118,10 +118,7 @@ pub fn load_robot(path: &Path) -> Result<Robot> {
 ///
 /// A file that is not UTF-8 (e.g. binary garbage) is a syntax error at the first bad byte.
 pub fn load_robot_with(path: &Path, options: &UrdfOptions) -> Result<Robot> {
-    let bytes = std::fs::read(path).map_err(|source| Error::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let bytes = std::fs::read(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
     let text = match String::from_utf8(bytes) {
         Ok(text) => text,
         Err(e) => {
@@ -131,9 +128,7 @@ pub fn load_robot_with(path: &Path, options: &UrdfOptions) -> Result<Robot> {
             return Err(Error::Syntax {
                 path: path.to_path_buf(),
                 location: Some(location_at(prefix, prefix.len())),
-                message: format!(
-                    "not a text file: invalid UTF-8 at byte {valid} (a URDF is UTF-8 XML)"
-                ),
+                message: format!("not a text file: invalid UTF-8 at byte {valid} (a URDF is UTF-8 XML)"),
             });
         }
     };
@@ -159,50 +154,31 @@ pub fn parse_robot(text: &str, path: &Path, options: &UrdfOptions) -> Result<Rob
         return Err(ctx.invalid(
             root,
             "<robot>",
-            format!(
-                "the root element is <{}>, expected <robot>",
-                root.tag_name().name()
-            ),
+            format!("the root element is <{}>, expected <robot>", root.tag_name().name()),
         ));
     }
     validate(&ctx, root)?;
     // The tree is known to be well-formed and its numbers valid, so what urdf-rs still rejects is
     // structural and rare; its message has no context, so add ours.
-    let urdf = urdf_rs::read_from_string(text).map_err(|e| {
-        ctx.invalid(
-            root,
-            "robot",
-            format!("urdf-rs could not read the robot description: {e}"),
-        )
-    })?;
+    let urdf = urdf_rs::read_from_string(text)
+        .map_err(|e| ctx.invalid(root, "robot", format!("urdf-rs could not read the robot description: {e}")))?;
     let tree = Tree::new(&ctx, &urdf)?;
     let footprint = footprint(&ctx, &urdf, &tree, options)?;
     let (max_curvature, curvature_source) = match planner_limit(&ctx, root)? {
         Some(k) => (Some(k), CurvatureSource::Explicit),
         None => match ackermann(&ctx, &urdf, &tree)? {
-            Some((k, wheelbase, max_steering_angle)) => (
-                Some(k),
-                CurvatureSource::Ackermann {
-                    wheelbase,
-                    max_steering_angle,
-                },
-            ),
+            Some((k, wheelbase, max_steering_angle)) => {
+                (Some(k), CurvatureSource::Ackermann { wheelbase, max_steering_angle })
+            }
             None => (None, CurvatureSource::Unconstrained),
         },
     };
     let name = if urdf.name.is_empty() {
-        path.file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default()
+        path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
     } else {
         urdf.name.clone()
     };
-    Ok(Robot {
-        name,
-        footprint,
-        max_curvature,
-        curvature_source,
-    })
+    Ok(Robot { name, footprint, max_curvature, curvature_source })
 }
 
 /// A one-line human summary of a robot: its footprint and its curvature limit with the source.
@@ -218,15 +194,9 @@ pub fn describe(robot: &Robot) -> String {
     } else {
         let count = |f: fn(&FootprintShape) -> bool| pieces.iter().filter(|p| f(p)).count();
         let kinds: Vec<String> = [
-            (
-                count(|p| matches!(p, FootprintShape::Rectangle { .. })),
-                "rectangle",
-            ),
+            (count(|p| matches!(p, FootprintShape::Rectangle { .. })), "rectangle"),
             (count(|p| matches!(p, FootprintShape::Disc { .. })), "disc"),
-            (
-                count(|p| matches!(p, FootprintShape::ConvexPolygon { .. })),
-                "polygon",
-            ),
+            (count(|p| matches!(p, FootprintShape::ConvexPolygon { .. })), "polygon"),
         ]
         .iter()
         .filter(|(n, _)| *n > 0)
@@ -241,16 +211,11 @@ pub fn describe(robot: &Robot) -> String {
         )
     };
     let curvature = match (robot.max_curvature, &robot.curvature_source) {
-        (None, _) => {
-            "curvature unconstrained: no <planner> limit and no steering joints".to_string()
-        }
+        (None, _) => "curvature unconstrained: no <planner> limit and no steering joints".to_string(),
         (Some(k), source) => {
             let from = match source {
                 CurvatureSource::Explicit => "from <planner> in the URDF".to_string(),
-                CurvatureSource::Ackermann {
-                    wheelbase,
-                    max_steering_angle,
-                } => format!(
+                CurvatureSource::Ackermann { wheelbase, max_steering_angle } => format!(
                     "from Ackermann steering (wheelbase {wheelbase:.3} m, \
                      δ_max {max_steering_angle:.3} rad)"
                 ),
@@ -270,9 +235,7 @@ pub fn describe(robot: &Robot) -> String {
 /// extension, xacro elements (`<xacro:`) and, later, `${…}` substitutions count; a bare namespace
 /// declaration does not.
 fn reject_xacro(text: &str, path: &Path) -> Result<()> {
-    let by_name = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("xacro"));
+    let by_name = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("xacro"));
     let element = text.find("<xacro:");
     if by_name || element.is_some() {
         return Err(Error::Invalid {
@@ -286,10 +249,7 @@ fn reject_xacro(text: &str, path: &Path) -> Result<()> {
 }
 
 fn xacro_message(path: &Path) -> String {
-    format!(
-        "xacro files must be expanded first: run `xacro {} > robot.urdf` and load robot.urdf",
-        path.display()
-    )
+    format!("xacro files must be expanded first: run `xacro {} > robot.urdf` and load robot.urdf", path.display())
 }
 
 /// 1-based line and column (in characters) of byte offset `at` in `text`.
@@ -297,10 +257,7 @@ fn location_at(text: &str, at: usize) -> Location {
     let before = &text[..at.min(text.len())];
     let line = before.matches('\n').count() + 1;
     let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    Location {
-        line,
-        column: before[line_start..].chars().count() + 1,
-    }
+    Location { line, column: before[line_start..].chars().count() + 1 }
 }
 
 fn syntax_error(text: &str, path: &Path, e: &roxmltree::Error) -> Error {
@@ -310,23 +267,13 @@ fn syntax_error(text: &str, path: &Path, e: &roxmltree::Error) -> Error {
         roxmltree::Error::UnexpectedEndOfStream | roxmltree::Error::UnclosedRootNode => {
             location_at(text, text.trim_end().len())
         }
-        _ => Location {
-            line: pos.row as usize,
-            column: pos.col as usize,
-        },
+        _ => Location { line: pos.row as usize, column: pos.col as usize },
     };
     let message = e.to_string();
     // roxmltree appends " at ROW:COL", which the error's location already says.
     let suffix = format!(" at {}:{}", pos.row, pos.col);
-    let message = message
-        .strip_suffix(&suffix)
-        .map(str::to_string)
-        .unwrap_or(message);
-    Error::Syntax {
-        path: path.to_path_buf(),
-        location: Some(location),
-        message,
-    }
+    let message = message.strip_suffix(&suffix).map(str::to_string).unwrap_or(message);
+    Error::Syntax { path: path.to_path_buf(), location: Some(location), message }
 }
 
 /// The file and its XML tree, for errors with locations.
@@ -338,10 +285,7 @@ struct Ctx<'a, 'input> {
 impl<'a, 'i> Ctx<'a, 'i> {
     fn location(&self, node: Node) -> Location {
         let pos = self.doc.text_pos_at(node.range().start);
-        Location {
-            line: pos.row as usize,
-            column: pos.col as usize,
-        }
+        Location { line: pos.row as usize, column: pos.col as usize }
     }
 
     fn invalid(&self, node: Node, item: impl Into<String>, message: impl Into<String>) -> Error {
@@ -355,9 +299,10 @@ impl<'a, 'i> Ctx<'a, 'i> {
 
     /// The `<link>` or `<joint>` element child of `<robot>` with this name.
     fn named(&self, tag: &str, name: &str) -> Option<Node<'a, 'i>> {
-        self.doc.root_element().children().find(|n| {
-            n.is_element() && n.tag_name().name() == tag && n.attribute("name") == Some(name)
-        })
+        self.doc
+            .root_element()
+            .children()
+            .find(|n| n.is_element() && n.tag_name().name() == tag && n.attribute("name") == Some(name))
     }
 }
 
@@ -365,15 +310,7 @@ impl<'a, 'i> Ctx<'a, 'i> {
 // Validation of the XML tree, so urdf-rs never sees what it would reject without context (or,
 // worse, accept: its vectors skip unparsable tokens, so `xyz="1 x 2 3"` reads as 1 2 3).
 
-const JOINT_TYPES: [&str; 7] = [
-    "revolute",
-    "continuous",
-    "prismatic",
-    "fixed",
-    "floating",
-    "planar",
-    "spherical",
-];
+const JOINT_TYPES: [&str; 7] = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar", "spherical"];
 
 /// How an attribute's numbers are checked.
 #[derive(Clone, Copy, PartialEq)]
@@ -420,11 +357,7 @@ fn validate(ctx: &Ctx, root: Node) -> Result<()> {
         }
     }
     if !has_link {
-        return Err(ctx.invalid(
-            root,
-            "robot",
-            "no <link> elements: a robot needs at least one link",
-        ));
+        return Err(ctx.invalid(root, "robot", "no <link> elements: a robot needs at least one link"));
     }
     Ok(())
 }
@@ -432,11 +365,7 @@ fn validate(ctx: &Ctx, root: Node) -> Result<()> {
 fn required_name<'a>(ctx: &Ctx, node: Node<'a, '_>, tag: &str) -> Result<&'a str> {
     match node.attribute("name") {
         Some(name) if !name.trim().is_empty() => Ok(name),
-        _ => Err(ctx.invalid(
-            node,
-            format!("<{tag}>"),
-            format!("a <{tag}> needs a name attribute"),
-        )),
+        _ => Err(ctx.invalid(node, format!("<{tag}>"), format!("a <{tag}> needs a name attribute"))),
     }
 }
 
@@ -459,15 +388,8 @@ fn check_numbers(
             Ok(())
         };
     };
-    let numbers: Vec<Option<f64>> = value
-        .split_whitespace()
-        .map(|t| t.parse::<f64>().ok())
-        .collect();
-    let what = if count == 1 {
-        "a number".to_string()
-    } else {
-        format!("{count} numbers")
-    };
+    let numbers: Vec<Option<f64>> = value.split_whitespace().map(|t| t.parse::<f64>().ok()).collect();
+    let what = if count == 1 { "a number".to_string() } else { format!("{count} numbers") };
     if numbers.len() != count || numbers.iter().any(Option::is_none) {
         return Err(ctx.invalid(node, item(), format!("\"{value}\" is not {what}")));
     }
@@ -505,11 +427,7 @@ fn validate_link(ctx: &Ctx, link: Node) -> Result<()> {
             "visual" | "collision" => {
                 // Collision sizes must be positive: they become the footprint. Visual sizes are
                 // only checked to be numbers, because urdf-rs parses them too.
-                let kind = if tag == "collision" {
-                    Num::Positive
-                } else {
-                    Num::Finite
-                };
+                let kind = if tag == "collision" { Num::Positive } else { Num::Finite };
                 let mut geometry = None;
                 for c in element_children(part) {
                     match c.tag_name().name() {
@@ -519,11 +437,7 @@ fn validate_link(ctx: &Ctx, link: Node) -> Result<()> {
                     }
                 }
                 let Some(geometry) = geometry else {
-                    return Err(ctx.invalid(
-                        part,
-                        format!("{owner} <{tag}>"),
-                        "missing <geometry>",
-                    ));
+                    return Err(ctx.invalid(part, format!("{owner} <{tag}>"), "missing <geometry>"));
                 };
                 let shapes: Vec<Node> = element_children(geometry).collect();
                 let [shape] = shapes[..] else {
@@ -607,19 +521,10 @@ fn validate_joint(ctx: &Ctx, joint: Node, version: (u32, u32)) -> Result<()> {
             return Err(ctx.invalid(
                 joint,
                 format!("{owner} type"),
-                format!(
-                    "unknown joint type \"{t}\" (expected one of {})",
-                    JOINT_TYPES.join(", ")
-                ),
+                format!("unknown joint type \"{t}\" (expected one of {})", JOINT_TYPES.join(", ")),
             ))
         }
-        None => {
-            return Err(ctx.invalid(
-                joint,
-                format!("{owner} type"),
-                "missing required attribute type",
-            ))
-        }
+        None => return Err(ctx.invalid(joint, format!("{owner} type"), "missing required attribute type")),
     }
     for end in ["parent", "child"] {
         let node = element_children(joint).find(|c| c.tag_name().name() == end);
@@ -639,14 +544,7 @@ fn validate_joint(ctx: &Ctx, joint: Node, version: (u32, u32)) -> Result<()> {
             "origin" => check_origin(ctx, c, &owner)?,
             "axis" => check_numbers(ctx, c, &owner, "xyz", 3, Num::Finite, true)?,
             "limit" => {
-                for a in [
-                    "lower",
-                    "upper",
-                    "effort",
-                    "acceleration",
-                    "deceleration",
-                    "jerk",
-                ] {
+                for a in ["lower", "upper", "effort", "acceleration", "deceleration", "jerk"] {
                     check_numbers(ctx, c, &owner, a, 1, Num::NotNan, false)?;
                 }
                 // urdf-rs requires `velocity` before URDF 1.2 and defaults it to ∞ after.
@@ -664,11 +562,7 @@ fn validate_joint(ctx: &Ctx, joint: Node, version: (u32, u32)) -> Result<()> {
             }
             "mimic" => {
                 if c.attribute("joint").is_none() {
-                    return Err(ctx.invalid(
-                        c,
-                        format!("{owner} <mimic> joint"),
-                        "missing required attribute joint",
-                    ));
+                    return Err(ctx.invalid(c, format!("{owner} <mimic> joint"), "missing required attribute joint"));
                 }
                 for a in ["multiplier", "offset"] {
                     check_numbers(ctx, c, &owner, a, 1, Num::Finite, false)?;
@@ -694,10 +588,7 @@ fn isometry(pose: &urdf_rs::Pose) -> Isometry3<Real> {
     let [roll, pitch, yaw] = *pose.rpy;
     // nalgebra applies roll about X, then pitch about Y, then yaw about Z, all about fixed axes:
     // R = Rz(yaw)·Ry(pitch)·Rx(roll), exactly URDF's rpy.
-    Isometry3::from_parts(
-        Translation3::new(x, y, z),
-        UnitQuaternion::from_euler_angles(roll, pitch, yaw),
-    )
+    Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(roll, pitch, yaw))
 }
 
 struct Tree {
@@ -731,11 +622,7 @@ impl Tree {
                     .filter(|n| n.has_tag_name("link") && n.attribute("name") == Some(&link.name))
                     .nth(1)
                     .unwrap_or(ctx.doc.root_element());
-                return Err(ctx.invalid(
-                    node,
-                    format!("link '{}'", link.name),
-                    "duplicate link name",
-                ));
+                return Err(ctx.invalid(node, format!("link '{}'", link.name), "duplicate link name"));
             }
         }
         let n = urdf.links.len();
@@ -751,11 +638,7 @@ impl Tree {
             }
             let lookup = |end: &str, name: &str| {
                 index.get(name).copied().ok_or_else(|| {
-                    ctx.invalid(
-                        joint_node(&joint.name),
-                        format!("{item} <{end}>"),
-                        format!("no link named '{name}'"),
-                    )
+                    ctx.invalid(joint_node(&joint.name), format!("{item} <{end}>"), format!("no link named '{name}'"))
                 })
             };
             let parent = lookup("parent", &joint.parent.link)?;
@@ -787,17 +670,11 @@ impl Tree {
                 ))
             }
             _ => {
-                let names: Vec<String> = roots
-                    .iter()
-                    .map(|&i| format!("'{}'", urdf.links[i].name))
-                    .collect();
+                let names: Vec<String> = roots.iter().map(|&i| format!("'{}'", urdf.links[i].name)).collect();
                 return Err(ctx.invalid(
                     link_node(&urdf.links[roots[1]].name),
                     "robot",
-                    format!(
-                        "several root links ({}): every link but one must be a joint's child",
-                        names.join(", ")
-                    ),
+                    format!("several root links ({}): every link but one must be a joint's child", names.join(", ")),
                 ));
             }
         };
@@ -821,40 +698,22 @@ impl Tree {
             return Err(ctx.invalid(
                 link_node(name),
                 format!("link '{name}'"),
-                format!(
-                    "not connected to the root link '{}': its joints form a cycle",
-                    urdf.links[root].name
-                ),
+                format!("not connected to the root link '{}': its joints form a cycle", urdf.links[root].name),
             ));
         }
-        Ok(Tree {
-            root,
-            link_frame,
-            joint_frame,
-            parent_joint,
-            child_joints,
-            joint_parent,
-            joint_child,
-        })
+        Ok(Tree { root, link_frame, joint_frame, parent_joint, child_joints, joint_parent, joint_child })
     }
 
     /// The joints above joint `j`, nearest first.
     fn ancestors(&self, j: usize) -> impl Iterator<Item = usize> + '_ {
-        std::iter::successors(self.parent_joint[self.joint_parent[j]], |&a| {
-            self.parent_joint[self.joint_parent[a]]
-        })
+        std::iter::successors(self.parent_joint[self.joint_parent[j]], |&a| self.parent_joint[self.joint_parent[a]])
     }
 }
 
 // ------------------------------------------------------------------------------------------------
 // Footprint.
 
-fn footprint(
-    ctx: &Ctx,
-    urdf: &urdf_rs::Robot,
-    tree: &Tree,
-    options: &UrdfOptions,
-) -> Result<Footprint> {
+fn footprint(ctx: &Ctx, urdf: &urdf_rs::Robot, tree: &Tree, options: &UrdfOptions) -> Result<Footprint> {
     // The root and everything welded to it through fixed joints.
     let mut rigid = vec![tree.root];
     let mut i = 0;
@@ -871,14 +730,7 @@ fn footprint(
         let link = &urdf.links[l];
         for collision in &link.collision {
             let frame = tree.link_frame[l] * isometry(&collision.origin);
-            project(
-                ctx.path,
-                &link.name,
-                &frame,
-                &collision.geometry,
-                options,
-                &mut pieces,
-            )?;
+            project(ctx.path, &link.name, &frame, &collision.geometry, options, &mut pieces)?;
         }
     }
     if pieces.is_empty() {
@@ -920,11 +772,7 @@ fn bounding_rectangle(points: &[[Real; 2]], u: [Real; 2]) -> FootprintShape {
         }
     }
     let (mu, mv) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
-    FootprintShape::Rectangle {
-        center: [c * mu - s * mv, s * mu + c * mv],
-        size: [hi[0] - lo[0], hi[1] - lo[1]],
-        yaw,
-    }
+    FootprintShape::Rectangle { center: [c * mu - s * mv, s * mu + c * mv], size: [hi[0] - lo[0], hi[1] - lo[1]], yaw }
 }
 
 /// Appends the ground projection of one collision shape placed at `frame` (see the module docs).
@@ -937,11 +785,7 @@ fn project(
     out: &mut Vec<FootprintShape>,
 ) -> Result<()> {
     let invalid = |what: &str| {
-        Error::invalid(
-            path,
-            format!("link '{link}' collision"),
-            format!("{what}: sizes must be positive and finite"),
-        )
+        Error::invalid(path, format!("link '{link}' collision"), format!("{what}: sizes must be positive and finite"))
     };
     let positive = |v: Real| v.is_finite() && v > 0.0;
     let center = [frame.translation.x, frame.translation.y];
@@ -971,19 +815,14 @@ fn project(
                     let n = side.x.hypot(side.y);
                     out.push(bounding_rectangle(&corners, [side.x / n, side.y / n]));
                 }
-                None => out.push(FootprintShape::ConvexPolygon {
-                    vertices: convex_hull(&corners),
-                }),
+                None => out.push(FootprintShape::ConvexPolygon { vertices: convex_hull(&corners) }),
             }
         }
         urdf_rs::Geometry::Sphere { radius } => {
             if !positive(*radius) {
                 return Err(invalid("sphere"));
             }
-            out.push(FootprintShape::Disc {
-                center,
-                radius: *radius,
-            });
+            out.push(FootprintShape::Disc { center, radius: *radius });
         }
         urdf_rs::Geometry::Cylinder { radius, length } => {
             let (r, len) = (*radius, *length);
@@ -992,10 +831,7 @@ fn project(
             }
             if axis_xy <= SNAP {
                 // The end circles' centres project at most len/2·|axis_xy| from the centre.
-                out.push(FootprintShape::Disc {
-                    center,
-                    radius: r + len / 2.0 * axis_xy,
-                });
+                out.push(FootprintShape::Disc { center, radius: r + len / 2.0 * axis_xy });
             } else if axis.z.abs() <= SNAP {
                 // Exact extents: 2r across the axis; along it the ends' centres span
                 // len·|axis_xy| and each end circle projects to an ellipse of semi-axis r·|z|.
@@ -1022,9 +858,7 @@ fn project(
                         points.push([p.x, p.y]);
                     }
                 }
-                out.push(FootprintShape::ConvexPolygon {
-                    vertices: convex_hull(&points),
-                });
+                out.push(FootprintShape::ConvexPolygon { vertices: convex_hull(&points) });
             }
         }
         urdf_rs::Geometry::Capsule { radius, length } => {
@@ -1036,10 +870,7 @@ fn project(
             // radius r: a stadium, exactly a rectangle plus two end discs.
             let half = len / 2.0 * axis_xy;
             if axis_xy <= SNAP {
-                out.push(FootprintShape::Disc {
-                    center,
-                    radius: r + half,
-                });
+                out.push(FootprintShape::Disc { center, radius: r + half });
             } else {
                 let d = [axis.x / axis_xy, axis.y / axis_xy];
                 out.push(FootprintShape::Rectangle {
@@ -1073,16 +904,9 @@ fn mesh_message(filename: &str, options: &UrdfOptions) -> String {
         return format!("mesh '{filename}': {advice}");
     };
     let (package, file) = rest.split_once('/').unwrap_or((rest, ""));
-    match options
-        .package_paths
-        .iter()
-        .find(|(name, _)| name == package)
-    {
+    match options.package_paths.iter().find(|(name, _)| name == package) {
         Some((_, dir)) => {
-            format!(
-                "mesh '{filename}' (= {}): {advice}",
-                dir.join(file).display()
-            )
+            format!("mesh '{filename}' (= {}): {advice}", dir.join(file).display())
         }
         None => format!(
             "mesh '{filename}': {advice} (and package '{package}' has no configured path: \
@@ -1099,21 +923,15 @@ fn convex_hull(points: &[[Real; 2]]) -> Vec<[Real; 2]> {
     if p.len() < 3 {
         return p;
     }
-    let cross = |o: [Real; 2], a: [Real; 2], b: [Real; 2]| {
-        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-    };
+    let cross =
+        |o: [Real; 2], a: [Real; 2], b: [Real; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
     let mut hull: Vec<[Real; 2]> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &[Real; 2]>> = if pass == 0 {
-            Box::new(p.iter())
-        } else {
-            Box::new(p.iter().rev())
-        };
+        let iter: Box<dyn Iterator<Item = &[Real; 2]>> =
+            if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
         for &q in iter {
-            while hull.len() >= start + 2
-                && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0
-            {
+            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
                 hull.pop();
             }
             hull.push(q);
@@ -1129,9 +947,7 @@ fn convex_hull(points: &[[Real; 2]]) -> Vec<[Real; 2]> {
 
 /// `<planner><max_curvature value=".."/></planner>` (or `min_turning_radius`), κ in 1/m.
 fn planner_limit(ctx: &Ctx, root: Node) -> Result<Option<Real>> {
-    let planners: Vec<Node> = element_children(root)
-        .filter(|n| n.has_tag_name("planner"))
-        .collect();
+    let planners: Vec<Node> = element_children(root).filter(|n| n.has_tag_name("planner")).collect();
     let Some(&planner) = planners.first() else {
         return Ok(None);
     };
@@ -1150,11 +966,7 @@ fn planner_limit(ctx: &Ctx, root: Node) -> Result<Option<Real>> {
             ));
         }
         if let Some((_, first)) = found {
-            return Err(ctx.invalid(
-                c,
-                item,
-                format!("planner/{first} is already given; give one curvature limit"),
-            ));
+            return Err(ctx.invalid(c, item, format!("planner/{first} is already given; give one curvature limit")));
         }
         let Some(text) = c.attribute("value") else {
             return Err(ctx.invalid(c, item, "missing value attribute"));
@@ -1165,17 +977,9 @@ fn planner_limit(ctx: &Ctx, root: Node) -> Result<Option<Real>> {
             .map_err(|_| ctx.invalid(c, &item, format!("value \"{text}\" is not a number")))?;
         let unit = if name == "max_curvature" { "1/m" } else { "m" };
         if !(value.is_finite() && value > 0.0) {
-            return Err(ctx.invalid(
-                c,
-                item,
-                format!("value {text} must be a positive finite number ({unit})"),
-            ));
+            return Err(ctx.invalid(c, item, format!("value {text} must be a positive finite number ({unit})")));
         }
-        let kappa = if name == "max_curvature" {
-            value
-        } else {
-            1.0 / value
-        };
+        let kappa = if name == "max_curvature" { value } else { 1.0 / value };
         if !kappa.is_finite() {
             return Err(ctx.invalid(c, item, format!("value {text} gives an infinite curvature")));
         }
@@ -1201,17 +1005,11 @@ fn ackermann(ctx: &Ctx, urdf: &urdf_rs::Robot, tree: &Tree) -> Result<Option<(Re
         let moving = matches!(joint.joint_type, Revolute | Continuous);
         let norm = a.norm();
         if moving && (norm.is_nan() || norm <= 1e-12) {
-            let node = ctx
-                .named("joint", &joint.name)
-                .unwrap_or(ctx.doc.root_element());
+            let node = ctx.named("joint", &joint.name).unwrap_or(ctx.doc.root_element());
             return Err(ctx.invalid(node, format!("joint '{}' <axis>", joint.name), "zero axis"));
         }
         // The axis is given in the joint frame, which is the child link's frame at zero position.
-        axes.push(if moving {
-            tree.joint_frame[j].rotation * (a / norm)
-        } else {
-            Vector3::zeros()
-        });
+        axes.push(if moving { tree.joint_frame[j].rotation * (a / norm) } else { Vector3::zeros() });
     }
     let rotates = |j: usize| matches!(joints[j].joint_type, Revolute | Continuous);
     let vertical = |j: usize| rotates(j) && axes[j].z.abs() > STEERING_AXIS_MIN_Z;
@@ -1235,21 +1033,10 @@ fn ackermann(ctx: &Ctx, urdf: &urdf_rs::Robot, tree: &Tree) -> Result<Option<(Re
     for &s in &steering {
         delta_max = delta_max.min(steering_limit(ctx, &joints[s].name)?);
     }
-    let rear: Vec<usize> = (0..joints.len())
-        .filter(|&w| wheel(w) && !tree.ancestors(w).any(vertical))
-        .collect();
-    let names: Vec<String> = steering
-        .iter()
-        .map(|&s| format!("'{}'", joints[s].name))
-        .collect();
-    let item = format!(
-        "steering joint{} {}",
-        if names.len() == 1 { "" } else { "s" },
-        names.join(", ")
-    );
-    let first = ctx
-        .named("joint", &joints[steering[0]].name)
-        .unwrap_or(ctx.doc.root_element());
+    let rear: Vec<usize> = (0..joints.len()).filter(|&w| wheel(w) && !tree.ancestors(w).any(vertical)).collect();
+    let names: Vec<String> = steering.iter().map(|&s| format!("'{}'", joints[s].name)).collect();
+    let item = format!("steering joint{} {}", if names.len() == 1 { "" } else { "s" }, names.join(", "));
+    let first = ctx.named("joint", &joints[steering[0]].name).unwrap_or(ctx.doc.root_element());
     if rear.is_empty() {
         return Err(ctx.invalid(
             first,
@@ -1259,12 +1046,7 @@ fn ackermann(ctx: &Ctx, urdf: &urdf_rs::Robot, tree: &Tree) -> Result<Option<(Re
              <planner><max_curvature value=\"..\"/></planner>",
         ));
     }
-    let mean_x = |js: &[usize]| {
-        js.iter()
-            .map(|&j| tree.joint_frame[j].translation.x)
-            .sum::<Real>()
-            / js.len() as Real
-    };
+    let mean_x = |js: &[usize]| js.iter().map(|&j| tree.joint_frame[j].translation.x).sum::<Real>() / js.len() as Real;
     let wheelbase = mean_x(&steering) - mean_x(&rear);
     if wheelbase.is_nan() || wheelbase <= 1e-9 {
         return Err(ctx.invalid(
@@ -1284,8 +1066,7 @@ fn ackermann(ctx: &Ctx, urdf: &urdf_rs::Robot, tree: &Tree) -> Result<Option<(Re
 fn steering_limit(ctx: &Ctx, name: &str) -> Result<Real> {
     let item = format!("joint '{name}'");
     let joint = ctx.named("joint", name).unwrap_or(ctx.doc.root_element());
-    let set_explicitly =
-        "or set the curvature limit with <planner><max_curvature value=\"..\"/></planner>";
+    let set_explicitly = "or set the curvature limit with <planner><max_curvature value=\"..\"/></planner>";
     let Some(limit) = element_children(joint).find(|c| c.has_tag_name("limit")) else {
         return Err(ctx.invalid(
             joint,
@@ -1323,9 +1104,7 @@ fn steering_limit(ctx: &Ctx, name: &str) -> Result<Real> {
         return Err(ctx.invalid(
             limit,
             format!("{item} <limit>"),
-            format!(
-                "steering limits must satisfy lower < 0 < upper, got lower={lower}, upper={upper}"
-            ),
+            format!("steering limits must satisfy lower < 0 < upper, got lower={lower}, upper={upper}"),
         ));
     }
     let delta = (-lower).min(upper);
@@ -1379,9 +1158,7 @@ mod tests {
         // Round away -0.0 vs 0.0 and 1e-17 noise before sorting.
         v.sort_by(|a, b| {
             let r = |x: Real| (x * 1e9).round();
-            r(a[0])
-                .total_cmp(&r(b[0]))
-                .then(r(a[1]).total_cmp(&r(b[1])))
+            r(a[0]).total_cmp(&r(b[0])).then(r(a[1]).total_cmp(&r(b[1])))
         });
         v
     }
@@ -1389,19 +1166,13 @@ mod tests {
     fn assert_same_points(got: &[[Real; 2]], want: &[[Real; 2]], tol: Real) {
         assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");
         for (g, w) in got.iter().zip(want) {
-            assert!(
-                close(g[0], w[0], tol) && close(g[1], w[1], tol),
-                "{got:?} vs {want:?}"
-            );
+            assert!(close(g[0], w[0], tol) && close(g[1], w[1], tol), "{got:?} vs {want:?}");
         }
     }
 
     fn polygon_area(v: &[[Real; 2]]) -> Real {
         let n = v.len();
-        (0..n)
-            .map(|i| v[i][0] * v[(i + 1) % n][1] - v[(i + 1) % n][0] * v[i][1])
-            .sum::<Real>()
-            / 2.0
+        (0..n).map(|i| v[i][0] * v[(i + 1) % n][1] - v[(i + 1) % n][0] * v[i][1]).sum::<Real>() / 2.0
     }
 
     /// True when `p` is inside (or on) the CCW convex polygon, with slack `tol`.
@@ -1426,16 +1197,7 @@ mod tests {
     fn assert_invalid(result: Result<Robot>, item: &str) -> Error {
         let err = result.unwrap_err();
         assert!(invalid_item(&err).contains(item), "{err:?}");
-        assert!(
-            matches!(
-                err,
-                Error::Invalid {
-                    location: Some(_),
-                    ..
-                }
-            ),
-            "{err:?}"
-        );
+        assert!(matches!(err, Error::Invalid { location: Some(_), .. }), "{err:?}");
         let text = err.to_string();
         assert!(text.contains(FILE) && text.contains(item), "{text}");
         err
@@ -1446,20 +1208,14 @@ mod tests {
     #[test]
     fn rpy_is_fixed_axis_roll_pitch_yaw() {
         let (r, p, y) = (0.3, -0.7, 1.1);
-        let pose = urdf_rs::Pose {
-            xyz: urdf_rs::Vec3([1.0, 2.0, 3.0]),
-            rpy: urdf_rs::Vec3([r, p, y]),
-        };
+        let pose = urdf_rs::Pose { xyz: urdf_rs::Vec3([1.0, 2.0, 3.0]), rpy: urdf_rs::Vec3([r, p, y]) };
         let rx = nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), r);
         let ry = nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), p);
         let rz = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), y);
         let want = rz * ry * rx;
         let got = isometry(&pose).rotation.to_rotation_matrix();
         assert!((got.matrix() - want.matrix()).abs().max() < 1e-15);
-        assert_eq!(
-            isometry(&pose).translation.vector,
-            Vector3::new(1.0, 2.0, 3.0)
-        );
+        assert_eq!(isometry(&pose).translation.vector, Vector3::new(1.0, 2.0, 3.0));
     }
 
     // --- footprint -------------------------------------------------------------------------------
@@ -1480,22 +1236,11 @@ mod tests {
 
     #[test]
     fn yawed_box_is_a_rectangle_at_its_yaw() {
-        let p = pieces(&one_collision(
-            "xyz=\"0.1 0.2 0.3\" rpy=\"0 0 0.3\"",
-            "<box size=\"0.6 0.4 0.2\"/>",
-        ));
+        let p = pieces(&one_collision("xyz=\"0.1 0.2 0.3\" rpy=\"0 0 0.3\"", "<box size=\"0.6 0.4 0.2\"/>"));
         assert_eq!(p.len(), 1);
-        let FootprintShape::Rectangle { center, size, yaw } = p[0] else {
-            panic!("{p:?}")
-        };
-        assert!(
-            close(center[0], 0.1, 1e-12) && close(center[1], 0.2, 1e-12),
-            "{center:?}"
-        );
-        assert!(
-            close(size[0], 0.6, 1e-12) && close(size[1], 0.4, 1e-12),
-            "{size:?}"
-        );
+        let FootprintShape::Rectangle { center, size, yaw } = p[0] else { panic!("{p:?}") };
+        assert!(close(center[0], 0.1, 1e-12) && close(center[1], 0.2, 1e-12), "{center:?}");
+        assert!(close(size[0], 0.6, 1e-12) && close(size[1], 0.4, 1e-12), "{size:?}");
         assert!(close(yaw, 0.3, 1e-12), "{yaw}");
     }
 
@@ -1513,46 +1258,27 @@ mod tests {
              <joint name=\"jb\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>\
                <origin xyz=\"0.5 0 0\" rpy=\"0 0 0.25\"/></joint>",
         ));
-        let FootprintShape::Rectangle { center, size, yaw } = p[0] else {
-            panic!("{p:?}")
-        };
+        let FootprintShape::Rectangle { center, size, yaw } = p[0] else { panic!("{p:?}") };
         let cx = 1.0 + 0.5 * 0.5f64.cos() + 0.2 * 0.75f64.cos();
         let cy = 0.5 * 0.5f64.sin() + 0.2 * 0.75f64.sin();
-        assert!(
-            close(center[0], cx, 1e-12) && close(center[1], cy, 1e-12),
-            "{center:?}"
-        );
-        assert!(
-            close(size[0], 0.4, 1e-12) && close(size[1], 0.2, 1e-12),
-            "{size:?}"
-        );
+        assert!(close(center[0], cx, 1e-12) && close(center[1], cy, 1e-12), "{center:?}");
+        assert!(close(size[0], 0.4, 1e-12) && close(size[1], 0.2, 1e-12), "{size:?}");
         assert!(close(yaw, 0.75, 1e-12), "{yaw}");
     }
 
     #[test]
     fn box_rolled_a_quarter_turn_is_a_rectangle_with_swapped_sides() {
         // Roll π/2: the box's y axis (2 m) becomes vertical, its z axis (3 m) lies along -y.
-        let p = pieces(&one_collision(
-            "xyz=\"1 0 0\" rpy=\"1.5707963267948966 0 0\"",
-            "<box size=\"1 2 3\"/>",
-        ));
+        let p = pieces(&one_collision("xyz=\"1 0 0\" rpy=\"1.5707963267948966 0 0\"", "<box size=\"1 2 3\"/>"));
         assert!(matches!(p[0], FootprintShape::Rectangle { .. }), "{p:?}");
         let want = [[0.5, -1.5], [0.5, 1.5], [1.5, -1.5], [1.5, 1.5]];
         assert_same_points(&sorted_outline(&p[0]), &want, 1e-12);
         // And pitched a quarter turn plus yawed: x vertical, y and z in the plane.
-        let p = pieces(&one_collision(
-            "rpy=\"0 1.5707963267948966 0.4\"",
-            "<box size=\"1 2 3\"/>",
-        ));
-        let FootprintShape::Rectangle { size, .. } = p[0] else {
-            panic!("{p:?}")
-        };
+        let p = pieces(&one_collision("rpy=\"0 1.5707963267948966 0.4\"", "<box size=\"1 2 3\"/>"));
+        let FootprintShape::Rectangle { size, .. } = p[0] else { panic!("{p:?}") };
         let mut s = size;
         s.sort_by(Real::total_cmp);
-        assert!(
-            close(s[0], 2.0, 1e-12) && close(s[1], 3.0, 1e-12),
-            "{size:?}"
-        );
+        assert!(close(s[0], 2.0, 1e-12) && close(s[1], 3.0, 1e-12), "{size:?}");
     }
 
     #[test]
@@ -1563,19 +1289,13 @@ mod tests {
             &format!("xyz=\"0.5 -0.25 1\" rpy=\"{roll} {pitch} {yaw}\""),
             &format!("<box size=\"{sx} {sy} {sz}\"/>"),
         ));
-        let FootprintShape::ConvexPolygon { vertices } = &p[0] else {
-            panic!("{p:?}")
-        };
+        let FootprintShape::ConvexPolygon { vertices } = &p[0] else { panic!("{p:?}") };
         // The projected area of a box is Σ |n_k| · (area of the face normal to axis k), with n
         // the ground normal in the box frame: an independent check of the hull.
         let rot = UnitQuaternion::from_euler_angles(roll, pitch, yaw);
         let n = rot.inverse() * Vector3::z();
         let want = n.x.abs() * sy * sz + n.y.abs() * sx * sz + n.z.abs() * sx * sy;
-        assert!(
-            close(polygon_area(vertices), want, 1e-12),
-            "{} vs {want}",
-            polygon_area(vertices)
-        );
+        assert!(close(polygon_area(vertices), want, 1e-12), "{} vs {want}", polygon_area(vertices));
         assert!(polygon_area(vertices) > 0.0, "counter-clockwise");
         let mean_x = vertices.iter().map(|v| v[0]).sum::<Real>() / vertices.len() as Real;
         assert!(close(mean_x, 0.5, 0.3));
@@ -1583,28 +1303,10 @@ mod tests {
 
     #[test]
     fn vertical_cylinder_and_sphere_are_discs() {
-        let p = pieces(&one_collision(
-            "xyz=\"0.1 -0.2 0.5\"",
-            "<cylinder radius=\"0.3\" length=\"0.25\"/>",
-        ));
-        assert_eq!(
-            p,
-            vec![FootprintShape::Disc {
-                center: [0.1, -0.2],
-                radius: 0.3
-            }]
-        );
-        let p = pieces(&one_collision(
-            "xyz=\"0 0.4 0.5\" rpy=\"0.3 0.2 0.1\"",
-            "<sphere radius=\"0.2\"/>",
-        ));
-        assert_eq!(
-            p,
-            vec![FootprintShape::Disc {
-                center: [0.0, 0.4],
-                radius: 0.2
-            }]
-        );
+        let p = pieces(&one_collision("xyz=\"0.1 -0.2 0.5\"", "<cylinder radius=\"0.3\" length=\"0.25\"/>"));
+        assert_eq!(p, vec![FootprintShape::Disc { center: [0.1, -0.2], radius: 0.3 }]);
+        let p = pieces(&one_collision("xyz=\"0 0.4 0.5\" rpy=\"0.3 0.2 0.1\"", "<sphere radius=\"0.2\"/>"));
+        assert_eq!(p, vec![FootprintShape::Disc { center: [0.0, 0.4], radius: 0.2 }]);
     }
 
     #[test]
@@ -1620,31 +1322,19 @@ mod tests {
             ))
         };
         let p = pieces(&wheel("1.5707963267948966 0 0"));
-        let FootprintShape::Rectangle { center, size, yaw } = p[0] else {
-            panic!("{p:?}")
-        };
-        assert!(
-            close(center[0], 0.3, 1e-12) && close(center[1], 0.2, 1e-12),
-            "{center:?}"
-        );
-        assert!(
-            close(size[0], 0.2, 1e-12) && close(size[1], 0.05, 1e-12),
-            "{size:?}"
-        );
+        let FootprintShape::Rectangle { center, size, yaw } = p[0] else { panic!("{p:?}") };
+        assert!(close(center[0], 0.3, 1e-12) && close(center[1], 0.2, 1e-12), "{center:?}");
+        assert!(close(size[0], 0.2, 1e-12) && close(size[1], 0.05, 1e-12), "{size:?}");
         assert!(close(yaw, 0.0, 1e-12), "{yaw}");
         // rpy="1.5708 0 0" is not exact: still a rectangle, 2r exactly across and a covering
         // width along the axis, larger by 2r·|cos 1.5708| ≈ 7e-7 m.
         let p = pieces(&wheel("1.5708 0 0"));
-        let FootprintShape::Rectangle { size, .. } = p[0] else {
-            panic!("{p:?}")
-        };
+        let FootprintShape::Rectangle { size, .. } = p[0] else { panic!("{p:?}") };
         assert!(close(size[0], 0.2, 1e-12), "{size:?}");
         assert!(size[1] >= 0.05 && size[1] < 0.05 + 1e-6, "{size:?}");
         // The same wheel yawed by 0.4: the rectangle turns with it.
         let p = pieces(&wheel("1.5707963267948966 0 0.4"));
-        let FootprintShape::Rectangle { yaw, .. } = p[0] else {
-            panic!("{p:?}")
-        };
+        let FootprintShape::Rectangle { yaw, .. } = p[0] else { panic!("{p:?}") };
         assert!(close(yaw, 0.4, 1e-12), "{yaw}");
     }
 
@@ -1655,9 +1345,7 @@ mod tests {
             &format!("xyz=\"1 2 0\" rpy=\"{roll} 0 0\""),
             &format!("<cylinder radius=\"{r}\" length=\"{len}\"/>"),
         ));
-        let FootprintShape::ConvexPolygon { vertices } = &p[0] else {
-            panic!("{p:?}")
-        };
+        let FootprintShape::ConvexPolygon { vertices } = &p[0] else { panic!("{p:?}") };
         // Axis in the y-z plane: a = (0, -sin roll, cos roll). Sample the true end circles.
         let a = Vector3::new(0.0, -roll.sin(), roll.cos());
         let (u, v) = (Vector3::x(), a.cross(&Vector3::x()));
@@ -1672,44 +1360,24 @@ mod tests {
             }
         }
         // Not much bigger than needed: the 32-gon circumscribes each circle.
-        let top = vertices
-            .iter()
-            .map(|p| p[1])
-            .fold(Real::NEG_INFINITY, Real::max);
+        let top = vertices.iter().map(|p| p[1]).fold(Real::NEG_INFINITY, Real::max);
         let slack = r * (1.0 / (PI / 32.0).cos() - 1.0);
-        assert!(
-            top >= max_y && top <= max_y + slack + 1e-12,
-            "{top} vs {max_y}"
-        );
+        assert!(top >= max_y && top <= max_y + slack + 1e-12, "{top} vs {max_y}");
     }
 
     #[test]
     fn capsules_are_discs_or_exact_stadiums() {
-        let p = pieces(&one_collision(
-            "",
-            "<capsule radius=\"0.2\" length=\"1.0\"/>",
-        ));
-        assert_eq!(
-            p,
-            vec![FootprintShape::Disc {
-                center: [0.0, 0.0],
-                radius: 0.2
-            }]
-        );
+        let p = pieces(&one_collision("", "<capsule radius=\"0.2\" length=\"1.0\"/>"));
+        assert_eq!(p, vec![FootprintShape::Disc { center: [0.0, 0.0], radius: 0.2 }]);
         // Pitch π/2 lays the capsule's z axis along x.
         let p = pieces(&one_collision(
             "xyz=\"0.5 0 0.2\" rpy=\"0 1.5707963267948966 0\"",
             "<capsule radius=\"0.2\" length=\"1.0\"/>",
         ));
         assert_eq!(p.len(), 3, "{p:?}");
-        let FootprintShape::Rectangle { center, size, .. } = p[0] else {
-            panic!("{p:?}")
-        };
+        let FootprintShape::Rectangle { center, size, .. } = p[0] else { panic!("{p:?}") };
         assert!(close(center[0], 0.5, 1e-12) && close(center[1], 0.0, 1e-12));
-        assert!(
-            close(size[0], 1.0, 1e-12) && close(size[1], 0.4, 1e-12),
-            "{size:?}"
-        );
+        assert!(close(size[0], 1.0, 1e-12) && close(size[1], 0.4, 1e-12), "{size:?}");
         let discs: Vec<[Real; 2]> = p[1..]
             .iter()
             .map(|d| match d {
@@ -1722,10 +1390,7 @@ mod tests {
             .collect();
         let mut xs: Vec<Real> = discs.iter().map(|c| c[0]).collect();
         xs.sort_by(Real::total_cmp);
-        assert!(
-            close(xs[0], 0.0, 1e-12) && close(xs[1], 1.0, 1e-12),
-            "{discs:?}"
-        );
+        assert!(close(xs[0], 0.0, 1e-12) && close(xs[1], 1.0, 1e-12), "{discs:?}");
     }
 
     #[test]
@@ -1741,19 +1406,9 @@ mod tests {
         ))
         .unwrap();
         let p = r.footprint.pieces();
-        assert_eq!(
-            p.len(),
-            2,
-            "the wheel on a continuous joint is not part of it: {p:?}"
-        );
+        assert_eq!(p.len(), 2, "the wheel on a continuous joint is not part of it: {p:?}");
         assert!(matches!(p[0], FootprintShape::Rectangle { .. }));
-        assert_eq!(
-            p[1],
-            FootprintShape::Disc {
-                center: [0.6, 0.0],
-                radius: 0.1
-            }
-        );
+        assert_eq!(p[1], FootprintShape::Disc { center: [0.6, 0.0], radius: 0.1 });
         assert!(close(r.footprint.circumradius(), 0.7, 1e-12));
         assert_eq!(r.footprint.parts().len(), 2);
         assert_eq!(r.curvature_source, CurvatureSource::Unconstrained);
@@ -1762,14 +1417,7 @@ mod tests {
 
     #[test]
     fn hull_is_ccw_without_collinear_points() {
-        let h = convex_hull(&[
-            [0.0, 0.0],
-            [1.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 2.0],
-            [1.0, 1.0],
-            [0.0, 2.0],
-        ]);
+        let h = convex_hull(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 2.0], [1.0, 1.0], [0.0, 2.0]]);
         assert_eq!(h, vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]);
     }
 
@@ -1777,10 +1425,8 @@ mod tests {
 
     #[test]
     fn explicit_min_turning_radius() {
-        let r = parse(&robot(
-            "<link name=\"base_link\"/><planner><min_turning_radius value=\"2.5\"/></planner>",
-        ))
-        .unwrap();
+        let r =
+            parse(&robot("<link name=\"base_link\"/><planner><min_turning_radius value=\"2.5\"/></planner>")).unwrap();
         assert_eq!(r.max_curvature, Some(0.4));
         assert_eq!(r.curvature_source, CurvatureSource::Explicit);
     }
@@ -1809,16 +1455,8 @@ mod tests {
              <joint name=\"chassis_joint\" type=\"fixed\"><parent link=\"base_link\"/>\
              <child link=\"chassis\"/><origin xyz=\"0.8 0 0.5\"/></joint>\
              {}{}{}{}{}{}{planner}",
-            wheel(
-                "rear_left_wheel",
-                "chassis",
-                "<origin xyz=\"-0.8 0.5 -0.2\" rpy=\"-1.57 0 0\"/>"
-            ),
-            wheel(
-                "rear_right_wheel",
-                "chassis",
-                "<origin xyz=\"-0.8 -0.5 -0.2\" rpy=\"-1.57 0 0\"/>"
-            ),
+            wheel("rear_left_wheel", "chassis", "<origin xyz=\"-0.8 0.5 -0.2\" rpy=\"-1.57 0 0\"/>"),
+            wheel("rear_right_wheel", "chassis", "<origin xyz=\"-0.8 -0.5 -0.2\" rpy=\"-1.57 0 0\"/>"),
             steer("left_steering", "0.5"),
             steer("right_steering", "-0.5"),
             wheel("front_left_wheel", "left_steering", ""),
@@ -1831,20 +1469,14 @@ mod tests {
     #[test]
     fn ackermann_limit_from_composed_steering_frames() {
         let r = parse(&gz_demo(LIMIT, "")).unwrap();
-        let CurvatureSource::Ackermann {
-            wheelbase,
-            max_steering_angle,
-        } = r.curvature_source
-        else {
+        let CurvatureSource::Ackermann { wheelbase, max_steering_angle } = r.curvature_source else {
             panic!("{:?}", r.curvature_source)
         };
         assert!(close(wheelbase, 1.7, 1e-12), "{wheelbase}");
         assert_eq!(max_steering_angle, 0.6);
         assert!(close(r.max_curvature.unwrap(), 0.6f64.tan() / 1.7, 1e-12));
         // The chassis box, 0.8 m ahead of base_link.
-        let FootprintShape::Rectangle { center, size, .. } = r.footprint.pieces()[0] else {
-            panic!()
-        };
+        let FootprintShape::Rectangle { center, size, .. } = r.footprint.pieces()[0] else { panic!() };
         assert!(close(center[0], 0.8, 1e-12) && close(size[0], 2.5, 1e-12));
     }
 
@@ -1856,10 +1488,7 @@ mod tests {
             1,
         );
         let r = parse(&text).unwrap();
-        let CurvatureSource::Ackermann {
-            max_steering_angle, ..
-        } = r.curvature_source
-        else {
+        let CurvatureSource::Ackermann { max_steering_angle, .. } = r.curvature_source else {
             panic!("{:?}", r.curvature_source)
         };
         assert_eq!(max_steering_angle, 0.45);
@@ -1869,11 +1498,7 @@ mod tests {
     #[test]
     fn explicit_planner_limit_wins_over_steering() {
         // Even a steering joint without a limit is fine when the limit is explicit.
-        let r = parse(&gz_demo(
-            "",
-            "<planner><max_curvature value=\"0.25\"/></planner>",
-        ))
-        .unwrap();
+        let r = parse(&gz_demo("", "<planner><max_curvature value=\"0.25\"/></planner>")).unwrap();
         assert_eq!(r.max_curvature, Some(0.25));
         assert_eq!(r.curvature_source, CurvatureSource::Explicit);
     }
@@ -1914,32 +1539,22 @@ mod tests {
         assert!(err.to_string().contains("left_steering_joint"), "{err}");
         // A limit at π/2, and the ±1.57 placeholder within 0.01 rad of it.
         for bound in ["1.5707963267948966", "2", "1.57", "inf"] {
-            let big = format!(
-                "<limit lower=\"-{bound}\" upper=\"{bound}\" effort=\"25\" velocity=\"1\"/>"
-            );
+            let big = format!("<limit lower=\"-{bound}\" upper=\"{bound}\" effort=\"25\" velocity=\"1\"/>");
             let err = assert_invalid(parse(&gz_demo(&big, "")), "joint 'left_steering_joint'");
             assert!(err.to_string().contains("π/2"), "{err}");
         }
         // Not containing zero.
         let one_sided = "<limit lower=\"0.1\" upper=\"0.5\" effort=\"25\" velocity=\"1\"/>";
-        let err = assert_invalid(
-            parse(&gz_demo(one_sided, "")),
-            "joint 'left_steering_joint'",
-        );
+        let err = assert_invalid(parse(&gz_demo(one_sided, "")), "joint 'left_steering_joint'");
         assert!(err.to_string().contains("lower < 0 < upper"), "{err}");
     }
 
     #[test]
     fn steering_without_rear_wheels_or_with_rear_steering_is_invalid() {
         // Rear wheels removed: only the steered wheels are left.
-        let text = gz_demo(LIMIT, "").replace(
-            "type=\"continuous\"><parent link=\"chassis\"/>",
-            "type=\"fixed\"><parent link=\"chassis\"/>",
-        );
-        let err = assert_invalid(
-            parse(&text),
-            "steering joints 'left_steering_joint', 'right_steering_joint'",
-        );
+        let text = gz_demo(LIMIT, "")
+            .replace("type=\"continuous\"><parent link=\"chassis\"/>", "type=\"fixed\"><parent link=\"chassis\"/>");
+        let err = assert_invalid(parse(&text), "steering joints 'left_steering_joint', 'right_steering_joint'");
         assert!(err.to_string().contains("no rear wheel joints"), "{err}");
         // Steering behind the rear wheels.
         let text = gz_demo(LIMIT, "").replace("xyz=\"0.9 ", "xyz=\"-1.9 ");
@@ -1961,14 +1576,7 @@ mod tests {
                 "<link name=\"base_link\"/>\n<planner>\n  <max_curvature value=\"{value}\"/>\n</planner>"
             ));
             let err = assert_invalid(parse(&text), "planner/max_curvature");
-            let Error::Invalid {
-                location: Some(l),
-                message,
-                ..
-            } = &err
-            else {
-                panic!()
-            };
+            let Error::Invalid { location: Some(l), message, .. } = &err else { panic!() };
             assert_eq!((l.line, l.column), (5, 3), "{err}");
             assert!(message.contains(why), "{value}: {err}");
         }
@@ -1979,8 +1587,7 @@ mod tests {
              <min_turning_radius value=\"1\"/></planner>",
         );
         assert_invalid(parse(&both), "planner/min_turning_radius");
-        let typo =
-            robot("<link name=\"base_link\"/><planner><max_curvture value=\"1\"/></planner>");
+        let typo = robot("<link name=\"base_link\"/><planner><max_curvture value=\"1\"/></planner>");
         let err = assert_invalid(parse(&typo), "planner");
         assert!(err.to_string().contains("max_curvture"));
         let empty = robot("<link name=\"base_link\"/><planner/>");
@@ -1992,25 +1599,13 @@ mod tests {
     #[test]
     fn malformed_xml_is_a_syntax_error_with_a_location() {
         let err = parse("<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n").unwrap_err();
-        let Error::Syntax {
-            location: Some(l),
-            message,
-            ..
-        } = &err
-        else {
-            panic!("{err:?}")
-        };
+        let Error::Syntax { location: Some(l), message, .. } = &err else { panic!("{err:?}") };
         assert_eq!(l.line, 3, "{err}");
         assert!(message.contains("link"), "{err}");
         assert!(err.to_string().starts_with("test.urdf:3:"), "{err}");
         // Truncated: located at the end, not at 1:1.
         let err = parse("<robot name=\"r\">\n  <link name=\"a\"/>\n").unwrap_err();
-        let Error::Syntax {
-            location: Some(l), ..
-        } = &err
-        else {
-            panic!("{err:?}")
-        };
+        let Error::Syntax { location: Some(l), .. } = &err else { panic!("{err:?}") };
         assert_eq!(l.line, 2, "{err}");
     }
 
@@ -2020,42 +1615,18 @@ mod tests {
                     <collision><geometry><sphere radius=\"0.5\"/></geometry></collision>\
                     </link>\r\n</robot>\r\n";
         let r = parse(text).unwrap();
-        assert_eq!(
-            r.footprint.pieces(),
-            [FootprintShape::Disc {
-                center: [0.0, 0.0],
-                radius: 0.5
-            }]
-        );
+        assert_eq!(r.footprint.pieces(), [FootprintShape::Disc { center: [0.0, 0.0], radius: 0.5 }]);
     }
 
     #[test]
     fn empty_and_binary_input_are_syntax_errors() {
         for text in ["", "  \n\t\n"] {
             let err = parse(text).unwrap_err();
-            assert!(
-                matches!(
-                    err,
-                    Error::Syntax {
-                        location: Some(_),
-                        ..
-                    }
-                ),
-                "{err:?}"
-            );
+            assert!(matches!(err, Error::Syntax { location: Some(_), .. }), "{err:?}");
             assert!(err.to_string().contains("empty"), "{err}");
         }
         let err = parse("\u{7f}ELF\u{2}\u{1}\u{1}\u{0}\u{0}\u{13}7").unwrap_err();
-        assert!(
-            matches!(
-                err,
-                Error::Syntax {
-                    location: Some(_),
-                    ..
-                }
-            ),
-            "{err:?}"
-        );
+        assert!(matches!(err, Error::Syntax { location: Some(_), .. }), "{err:?}");
     }
 
     #[test]
@@ -2065,14 +1636,7 @@ mod tests {
         let file = dir.join("garbage.urdf");
         std::fs::write(&file, b"<robot>\n\xff\xfe\x00garbage").unwrap();
         let err = load_robot(&file).unwrap_err();
-        let Error::Syntax {
-            location: Some(l),
-            ref path,
-            ..
-        } = err
-        else {
-            panic!("{err:?}")
-        };
+        let Error::Syntax { location: Some(l), ref path, .. } = err else { panic!("{err:?}") };
         assert_eq!((l.line, l.column), (2, 1));
         assert_eq!(path, &file);
         std::fs::remove_dir_all(&dir).unwrap();
@@ -2083,20 +1647,11 @@ mod tests {
     #[test]
     fn no_links_wrong_root_and_broken_trees_are_invalid() {
         assert_invalid(parse("<robot name=\"r\"/>"), "robot");
-        assert_invalid(
-            parse(&robot("<planner><max_curvature value=\"1\"/></planner>")),
-            "robot",
-        );
+        assert_invalid(parse(&robot("<planner><max_curvature value=\"1\"/></planner>")), "robot");
         let err = parse("<model name=\"r\"><link name=\"a\"/></model>").unwrap_err();
         assert!(err.to_string().contains("expected <robot>"), "{err}");
-        assert_invalid(
-            parse(&robot("<link name=\"a\"/><link name=\"b\"/>")),
-            "robot",
-        );
-        assert_invalid(
-            parse(&robot("<link name=\"a\"/><link name=\"a\"/>")),
-            "link 'a'",
-        );
+        assert_invalid(parse(&robot("<link name=\"a\"/><link name=\"b\"/>")), "robot");
+        assert_invalid(parse(&robot("<link name=\"a\"/><link name=\"a\"/>")), "link 'a'");
         assert_invalid(parse(&robot("<link/>")), "<link>");
         let j = |name: &str, p: &str, c: &str| {
             format!("<joint name=\"{name}\" type=\"fixed\"><parent link=\"{p}\"/><child link=\"{c}\"/></joint>")
@@ -2140,24 +1695,15 @@ mod tests {
             parse(&one_collision("", "<cylinder radius=\"0\" length=\"1\"/>")),
             "link 'base_link' <cylinder> radius",
         );
-        assert_invalid(
-            parse(&one_collision("", "<sphere radius=\"-0.5\"/>")),
-            "link 'base_link' <sphere> radius",
-        );
-        assert_invalid(
-            parse(&one_collision("", "<capsule radius=\"0.5\"/>")),
-            "link 'base_link' <capsule> length",
-        );
+        assert_invalid(parse(&one_collision("", "<sphere radius=\"-0.5\"/>")), "link 'base_link' <sphere> radius");
+        assert_invalid(parse(&one_collision("", "<capsule radius=\"0.5\"/>")), "link 'base_link' <capsule> length");
         let joint = robot(
             "<link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\">\
              <parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/>\
              <limit lower=\"-0.5\" upper=\"half\" effort=\"1\" velocity=\"1\"/></joint>",
         );
         assert_invalid(parse(&joint), "joint 'j' <limit> upper");
-        let no_velocity = joint.replace(
-            "upper=\"half\" effort=\"1\" velocity=\"1\"",
-            "upper=\"0.5\"",
-        );
+        let no_velocity = joint.replace("upper=\"half\" effort=\"1\" velocity=\"1\"", "upper=\"0.5\"");
         assert_invalid(parse(&no_velocity), "joint 'j' <limit> velocity");
     }
 
@@ -2165,27 +1711,15 @@ mod tests {
     fn meshes_are_unsupported_and_name_the_link_and_file() {
         let text = one_collision("", "<mesh filename=\"package://car/meshes/body.stl\"/>");
         let err = parse(&text).unwrap_err();
-        let Error::UnsupportedGeometry { link, kind, .. } = &err else {
-            panic!("{err:?}")
-        };
+        let Error::UnsupportedGeometry { link, kind, .. } = &err else { panic!("{err:?}") };
         assert_eq!(link, "base_link");
         assert!(kind.contains("package://car/meshes/body.stl"), "{kind}");
-        assert!(
-            kind.contains("package 'car' has no configured path"),
-            "{kind}"
-        );
+        assert!(kind.contains("package 'car' has no configured path"), "{kind}");
         assert!(err.to_string().contains(FILE), "{err}");
-        let options = UrdfOptions {
-            package_paths: vec![("car".into(), PathBuf::from("/opt/car"))],
-        };
+        let options = UrdfOptions { package_paths: vec![("car".into(), PathBuf::from("/opt/car"))] };
         let err = parse_robot(&text, Path::new(FILE), &options).unwrap_err();
-        let Error::UnsupportedGeometry { kind, .. } = &err else {
-            panic!("{err:?}")
-        };
-        assert!(
-            kind.contains("/opt/car/meshes/body.stl") && !kind.contains("no configured"),
-            "{kind}"
-        );
+        let Error::UnsupportedGeometry { kind, .. } = &err else { panic!("{err:?}") };
+        assert!(kind.contains("/opt/car/meshes/body.stl") && !kind.contains("no configured"), "{kind}");
         let plain = one_collision("", "<mesh filename=\"meshes/body.dae\"/>");
         let err = parse(&plain).unwrap_err();
         assert!(matches!(err, Error::UnsupportedGeometry { .. }), "{err:?}");
@@ -2203,35 +1737,17 @@ mod tests {
     #[test]
     fn xacro_is_refused_with_the_command_to_expand_it() {
         let text = robot("<link name=\"base_link\"/>");
-        let err =
-            parse_robot(&text, Path::new("car.urdf.xacro"), &UrdfOptions::default()).unwrap_err();
+        let err = parse_robot(&text, Path::new("car.urdf.xacro"), &UrdfOptions::default()).unwrap_err();
         assert_eq!(invalid_item(&err), "xacro");
-        assert!(
-            err.to_string()
-                .contains("run `xacro car.urdf.xacro > robot.urdf`"),
-            "{err}"
-        );
+        assert!(err.to_string().contains("run `xacro car.urdf.xacro > robot.urdf`"), "{err}");
         let with_macro = "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n\
                           <xacro:property name=\"l\" value=\"1\"/>\n<link name=\"a\"/></robot>";
         let err = parse(with_macro).unwrap_err();
         assert_eq!(invalid_item(&err), "xacro");
-        assert!(
-            matches!(
-                err,
-                Error::Invalid {
-                    location: Some(Location { line: 2, column: 1 }),
-                    ..
-                }
-            ),
-            "{err:?}"
-        );
+        assert!(matches!(err, Error::Invalid { location: Some(Location { line: 2, column: 1 }), .. }), "{err:?}");
         let substitution = one_collision("", "<box size=\"${l} 1 1\"/>");
         let err = assert_invalid(parse(&substitution), "xacro");
-        assert!(
-            err.to_string()
-                .contains("xacro files must be expanded first"),
-            "{err}"
-        );
+        assert!(err.to_string().contains("xacro files must be expanded first"), "{err}");
         // An expanded file that kept the namespace declaration is fine.
         let expanded = "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\
                         <link name=\"a\"/></robot>";
@@ -2242,18 +1758,9 @@ mod tests {
     fn describe_summarises_footprint_and_limit() {
         let r = parse(&gz_demo(LIMIT, "")).unwrap();
         let d = describe(&r);
-        assert!(
-            d.starts_with("r: footprint 1 piece (1 rectangle), circumradius "),
-            "{d}"
-        );
-        assert!(
-            d.contains("from Ackermann steering (wheelbase 1.700 m, δ_max 0.600 rad)"),
-            "{d}"
-        );
+        assert!(d.starts_with("r: footprint 1 piece (1 rectangle), circumradius "), "{d}");
+        assert!(d.contains("from Ackermann steering (wheelbase 1.700 m, δ_max 0.600 rad)"), "{d}");
         let p = describe(&Robot::paper_point());
-        assert_eq!(
-            p,
-            "point: point footprint; κ_max 1.000 /m (R_min 1.000 m) from <planner> in the URDF"
-        );
+        assert_eq!(p, "point: point footprint; κ_max 1.000 /m (R_min 1.000 m) from <planner> in the URDF");
     }
 }

@@ -28,11 +28,7 @@ pub struct AdaptiveConfig {
 
 impl Default for AdaptiveConfig {
     fn default() -> Self {
-        AdaptiveConfig {
-            lrsma: LrsmaConfig::default(),
-            rho: 0.9,
-            max_dim: 8,
-        }
+        AdaptiveConfig { lrsma: LrsmaConfig::default(), rho: 0.9, max_dim: 8 }
     }
 }
 
@@ -42,17 +38,9 @@ pub fn hamming_closeness(population: &[Individual], personal_best: &[Individual]
     if n < 2 {
         return 1.0;
     }
-    let rows: Vec<Vec<Real>> = population
-        .iter()
-        .zip(personal_best)
-        .map(|(p, b)| p.x.iter().chain(&b.x).copied().collect())
-        .collect();
-    let (lo, hi) = rows
-        .iter()
-        .flatten()
-        .fold((Real::INFINITY, Real::NEG_INFINITY), |(l, h), &v| {
-            (l.min(v), h.max(v))
-        });
+    let rows: Vec<Vec<Real>> =
+        population.iter().zip(personal_best).map(|(p, b)| p.x.iter().chain(&b.x).copied().collect()).collect();
+    let (lo, hi) = rows.iter().flatten().fold((Real::INFINITY, Real::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
     if hi - lo <= 0.0 {
         return 1.0;
     }
@@ -61,12 +49,7 @@ pub fn hamming_closeness(population: &[Individual], personal_best: &[Individual]
     let mut pairs = 0usize;
     for f in 0..n {
         for g in f + 1..n {
-            let diff: Real = rows[f]
-                .iter()
-                .zip(&rows[g])
-                .map(|(a, b)| (a - b).abs())
-                .sum::<Real>()
-                / (hi - lo);
+            let diff: Real = rows[f].iter().zip(&rows[g]).map(|(a, b)| (a - b).abs()).sum::<Real>() / (hi - lo);
             total += 1.0 - diff / u;
             pairs += 1;
         }
@@ -91,22 +74,16 @@ impl AdaptiveLrsma {
         if !(config.rho > 0.0 && config.rho <= 1.0) {
             return Err(crate::Error::config("rho", "must lie in (0, 1]"));
         }
-        Ok(AdaptiveLrsma {
-            ops: Operators::new(config.lrsma),
-            config,
-        })
+        Ok(AdaptiveLrsma { ops: Operators::new(config.lrsma), config })
     }
 
     /// Grows every individual, personal best and the leader, and re-evaluates them.
     fn grow(&mut self, problem: &dyn Problem, state: &mut State) -> bool {
-        let grow_all = |inds: &[Individual]| -> Option<Vec<Vec<Real>>> {
-            inds.iter().map(|i| problem.grow(&i.x)).collect()
-        };
-        let (Some(pop), Some(pb), Some(leader)) = (
-            grow_all(&state.population),
-            grow_all(&state.personal_best),
-            problem.grow(&state.leader.x),
-        ) else {
+        let grow_all =
+            |inds: &[Individual]| -> Option<Vec<Vec<Real>>> { inds.iter().map(|i| problem.grow(&i.x)).collect() };
+        let (Some(pop), Some(pb), Some(leader)) =
+            (grow_all(&state.population), grow_all(&state.personal_best), problem.grow(&state.leader.x))
+        else {
             return false;
         };
         let n = pop.len();
@@ -115,11 +92,7 @@ impl AdaptiveLrsma {
         all.push(leader);
         let evals = evaluate_all(problem, &all, state.parallel);
         state.evaluations += all.len();
-        let mut inds: Vec<Individual> = all
-            .into_iter()
-            .zip(evals)
-            .map(|(x, eval)| Individual { x, eval })
-            .collect();
+        let mut inds: Vec<Individual> = all.into_iter().zip(evals).map(|(x, eval)| Individual { x, eval }).collect();
         let leader = inds.pop().expect("leader");
         let pbest = inds.split_off(n);
         state.population = inds;
@@ -148,13 +121,7 @@ impl Optimizer for AdaptiveLrsma {
         "adaptive-lrsma"
     }
 
-    fn init(
-        &mut self,
-        problem: &dyn Problem,
-        initial: Vec<Vec<Real>>,
-        max_iterations: usize,
-        parallel: bool,
-    ) -> State {
+    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State {
         self.ops.stagnation = StagnationDetector::default();
         initial_state(problem, initial, max_iterations, parallel)
     }
@@ -179,35 +146,19 @@ mod tests {
     use super::*;
 
     fn ind(x: Vec<Real>) -> Individual {
-        Individual {
-            x,
-            eval: Eval {
-                cost: 0.0,
-                feasible: true,
-            },
-        }
+        Individual { x, eval: Eval { cost: 0.0, feasible: true } }
     }
 
     #[test]
     fn maturity_is_one_for_identical_individuals_and_low_for_a_spread_population() {
         let same: Vec<Individual> = (0..10).map(|_| ind(vec![1.0, 2.0, 3.0, 4.0])).collect();
         assert_eq!(hamming_closeness(&same, &same), 1.0);
-        let spread: Vec<Individual> = (0..10)
-            .map(|i| {
-                ind(vec![
-                    i as Real,
-                    -(i as Real),
-                    (i * 7 % 10) as Real,
-                    (i * 3 % 10) as Real,
-                ])
-            })
-            .collect();
+        let spread: Vec<Individual> =
+            (0..10).map(|i| ind(vec![i as Real, -(i as Real), (i * 7 % 10) as Real, (i * 3 % 10) as Real])).collect();
         let a = hamming_closeness(&spread, &spread);
         assert!(a < 0.9, "{a}");
         // Nearly identical rows are mature.
-        let close: Vec<Individual> = (0..10)
-            .map(|i| ind(vec![0.0, 10.0, 5.0 + 0.01 * i as Real, 5.0]))
-            .collect();
+        let close: Vec<Individual> = (0..10).map(|i| ind(vec![0.0, 10.0, 5.0 + 0.01 * i as Real, 5.0])).collect();
         assert!(hamming_closeness(&close, &close) > 0.9);
     }
 }

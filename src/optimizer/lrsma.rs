@@ -12,9 +12,7 @@
 //!    worse.
 
 use super::sma::sma_move;
-use super::{
-    clamp, evaluate, evaluate_all, initial_state, Event, Individual, Optimizer, Problem, Rng, State,
-};
+use super::{clamp, evaluate, evaluate_all, initial_state, Event, Individual, Optimizer, Problem, Rng, State};
 use crate::geometry::Real;
 use rand::RngExt;
 use rand_distr::{Distribution, Normal, StandardNormal};
@@ -128,10 +126,7 @@ pub struct Levy {
 impl Levy {
     /// A generator for exponent β.
     pub fn new(beta: Real) -> Self {
-        Levy {
-            u: Normal::new(0.0, mantegna_sigma(beta))
-                .expect("σ_u is finite and positive for β in (0, 2]"),
-        }
+        Levy { u: Normal::new(0.0, mantegna_sigma(beta)).expect("σ_u is finite and positive for β in (0, 2]") }
     }
 
     /// One step u/|v|^{1/β}; `beta` must be the one given to [`Levy::new`].
@@ -191,21 +186,12 @@ pub(crate) struct Operators {
 
 impl Operators {
     pub fn new(config: LrsmaConfig) -> Self {
-        Operators {
-            levy: Levy::new(config.beta),
-            config,
-            stagnation: StagnationDetector::default(),
-        }
+        Operators { levy: Levy::new(config.beta), config, stagnation: StagnationDetector::default() }
     }
 
     /// The elite variable-neighbourhood Lévy step (paper-spec §6.1). Returns the index that
     /// improved, if any. The leader never gets worse here.
-    pub fn levy_step(
-        &self,
-        problem: &dyn Problem,
-        state: &mut State,
-        rng: &mut Rng,
-    ) -> Option<usize> {
+    pub fn levy_step(&self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) -> Option<usize> {
         let dim = state.dim();
         for index in 0..3 {
             let r_l = rng.random_range(0.0..0.5);
@@ -235,12 +221,7 @@ impl Operators {
         let n = state.population.len();
         let k = ((n as Real * self.config.rotation_fraction).round() as usize).min(n);
         let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by(|&a, &b| {
-            state.population[a]
-                .eval
-                .cost
-                .total_cmp(&state.population[b].eval.cost)
-        });
+        order.sort_by(|&a, &b| state.population[a].eval.cost.total_cmp(&state.population[b].eval.cost));
         let chosen = &order[..k];
         let mut candidates = Vec::with_capacity(k);
         let mut slots = Vec::with_capacity(k);
@@ -251,10 +232,7 @@ impl Operators {
             if norm == 0.0 {
                 continue;
             }
-            let mut y: Vec<Real> = x
-                .iter()
-                .map(|&v| v + omega * rng.random_range(-1.0..=1.0) * v / norm)
-                .collect();
+            let mut y: Vec<Real> = x.iter().map(|&v| v + omega * rng.random_range(-1.0..=1.0) * v / norm).collect();
             clamp(problem, &mut y);
             candidates.push(y);
             slots.push(i);
@@ -306,10 +284,7 @@ impl Operators {
             state.events.push(Event::LevyImproved { index });
         }
         let (tau_max, f_min) = (self.config.tau_max, self.config.f_min);
-        if self
-            .stagnation
-            .update(state.leader.eval.cost, tau_max, f_min)
-        {
+        if self.stagnation.update(state.leader.eval.cost, tau_max, f_min) {
             state.events.push(Event::Stagnation);
             let improved = self.rotate(problem, state, rng);
             state.events.push(Event::Rotation { improved });
@@ -334,9 +309,7 @@ impl Lrsma {
     /// [`crate::Error::InvalidConfig`] for an out-of-range setting.
     pub fn new(config: LrsmaConfig) -> crate::Result<Self> {
         config.validate()?;
-        Ok(Lrsma {
-            ops: Operators::new(config),
-        })
+        Ok(Lrsma { ops: Operators::new(config) })
     }
 }
 
@@ -345,13 +318,7 @@ impl Optimizer for Lrsma {
         "lrsma"
     }
 
-    fn init(
-        &mut self,
-        problem: &dyn Problem,
-        initial: Vec<Vec<Real>>,
-        max_iterations: usize,
-        parallel: bool,
-    ) -> State {
+    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State {
         self.ops.stagnation = StagnationDetector::default();
         initial_state(problem, initial, max_iterations, parallel)
     }
@@ -371,16 +338,8 @@ mod tests {
 
     #[test]
     fn mantegna_sigma_matches_paper_spec() {
-        assert!(
-            (mantegna_sigma(1.5) - 0.696575).abs() < 5e-7,
-            "{}",
-            mantegna_sigma(1.5)
-        );
-        assert!(
-            (mantegna_sigma(0.15) - 4.623775).abs() < 5e-6,
-            "{}",
-            mantegna_sigma(0.15)
-        );
+        assert!((mantegna_sigma(1.5) - 0.696575).abs() < 5e-7, "{}", mantegna_sigma(1.5));
+        assert!((mantegna_sigma(0.15) - 4.623775).abs() < 5e-6, "{}", mantegna_sigma(0.15));
         assert!((gamma(5.0) - 24.0).abs() < 1e-12);
         assert!((gamma(0.5) - std::f64::consts::PI.sqrt()).abs() < 1e-14);
     }
@@ -409,11 +368,7 @@ mod tests {
 
     #[test]
     fn levy_step_never_worsens_the_leader_and_keeps_the_better_candidate() {
-        let f = TestFn {
-            dim: 4,
-            rastrigin: false,
-            shift: 1.0,
-        };
+        let f = TestFn { dim: 4, rastrigin: false, shift: 1.0 };
         let mut rng = rng_from_seed(3);
         let ops = Operators::new(LrsmaConfig::default());
         let init = super::super::uniform_population(&f, 4, 10, &mut rng);
@@ -432,11 +387,7 @@ mod tests {
 
     #[test]
     fn rotation_is_greedy() {
-        let f = TestFn {
-            dim: 4,
-            rastrigin: true,
-            shift: 0.3,
-        };
+        let f = TestFn { dim: 4, rastrigin: true, shift: 0.3 };
         let mut rng = rng_from_seed(5);
         let ops = Operators::new(LrsmaConfig::default());
         let init = super::super::uniform_population(&f, 4, 20, &mut rng);
@@ -452,60 +403,21 @@ mod tests {
 
     #[test]
     fn lrsma_converges_on_sphere_and_rastrigin() {
-        let sphere = TestFn {
-            dim: 6,
-            rastrigin: false,
-            shift: 1.3,
-        };
-        let rastrigin = TestFn {
-            dim: 4,
-            rastrigin: true,
-            shift: 0.5,
-        };
+        let sphere = TestFn { dim: 6, rastrigin: false, shift: 1.3 };
+        let rastrigin = TestFn { dim: 4, rastrigin: true, shift: 0.5 };
         for seed in 0..5 {
             let mut rng = rng_from_seed(seed);
-            let cfg = LrsmaConfig {
-                z: 0.03,
-                ..Default::default()
-            };
-            let out = Driver::new(300).run(
-                &mut Lrsma::new(cfg).unwrap(),
-                &sphere,
-                30,
-                &mut rng,
-                &mut [],
-            );
-            assert!(
-                out.state.best.eval.cost < 1e-3,
-                "sphere seed {seed}: {}",
-                out.state.best.eval.cost
-            );
-            let out = Driver::new(500).run(
-                &mut Lrsma::new(cfg).unwrap(),
-                &rastrigin,
-                40,
-                &mut rng,
-                &mut [],
-            );
-            assert!(
-                out.state.best.eval.cost < 1e-3,
-                "rastrigin seed {seed}: {}",
-                out.state.best.eval.cost
-            );
+            let cfg = LrsmaConfig { z: 0.03, ..Default::default() };
+            let out = Driver::new(300).run(&mut Lrsma::new(cfg).unwrap(), &sphere, 30, &mut rng, &mut []);
+            assert!(out.state.best.eval.cost < 1e-3, "sphere seed {seed}: {}", out.state.best.eval.cost);
+            let out = Driver::new(500).run(&mut Lrsma::new(cfg).unwrap(), &rastrigin, 40, &mut rng, &mut []);
+            assert!(out.state.best.eval.cost < 1e-3, "rastrigin seed {seed}: {}", out.state.best.eval.cost);
         }
     }
 
     #[test]
     fn invalid_settings_are_rejected() {
-        assert!(Lrsma::new(LrsmaConfig {
-            beta: 0.0,
-            ..Default::default()
-        })
-        .is_err());
-        assert!(Lrsma::new(LrsmaConfig {
-            lambda: -1.0,
-            ..Default::default()
-        })
-        .is_err());
+        assert!(Lrsma::new(LrsmaConfig { beta: 0.0, ..Default::default() }).is_err());
+        assert!(Lrsma::new(LrsmaConfig { lambda: -1.0, ..Default::default() }).is_err());
     }
 }

@@ -140,19 +140,10 @@ impl State {
         if ind.eval.cost < self.best.eval.cost {
             self.best = ind.clone();
         }
-        if ind.eval.feasible
-            && self
-                .best_feasible
-                .as_ref()
-                .is_none_or(|b| ind.eval.cost < b.eval.cost)
-        {
+        if ind.eval.feasible && self.best_feasible.as_ref().is_none_or(|b| ind.eval.cost < b.eval.cost) {
             self.best_feasible = Some(ind.clone());
         }
-        match self
-            .best_per_dim
-            .iter_mut()
-            .find(|b| b.x.len() == ind.x.len())
-        {
+        match self.best_per_dim.iter_mut().find(|b| b.x.len() == ind.x.len()) {
             Some(b) if ind.eval.cost < b.eval.cost => *b = ind.clone(),
             Some(_) => {}
             None => {
@@ -168,13 +159,7 @@ pub trait Optimizer {
     /// Short name.
     fn name(&self) -> &'static str;
     /// Builds the initial state from `initial` (already inside the bounds).
-    fn init(
-        &mut self,
-        problem: &dyn Problem,
-        initial: Vec<Vec<Real>>,
-        max_iterations: usize,
-        parallel: bool,
-    ) -> State;
+    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State;
     /// Runs iteration `state.iteration + 1`.
     fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng);
 }
@@ -220,12 +205,7 @@ pub struct Outcome {
 impl Driver {
     /// A driver with an iteration budget only.
     pub fn new(max_iterations: usize) -> Self {
-        Driver {
-            max_iterations,
-            time_limit: None,
-            target_cost: None,
-            parallel: false,
-        }
+        Driver { max_iterations, time_limit: None, target_cost: None, parallel: false }
     }
 
     /// Runs `optimizer` on `problem` from a uniform random population of `population` vectors.
@@ -279,28 +259,13 @@ impl Driver {
         for o in observers.iter_mut() {
             o.on_finish(&state, termination);
         }
-        Outcome {
-            state,
-            termination,
-            elapsed: started.elapsed(),
-        }
+        Outcome { state, termination, elapsed: started.elapsed() }
     }
 }
 
 /// `n` vectors drawn uniformly inside the problem's bounds.
-pub fn uniform_population(
-    problem: &dyn Problem,
-    dim: usize,
-    n: usize,
-    rng: &mut Rng,
-) -> Vec<Vec<Real>> {
-    (0..n)
-        .map(|_| {
-            (0..dim)
-                .map(|i| uniform_in(problem.bounds(i), rng))
-                .collect()
-        })
-        .collect()
+pub fn uniform_population(problem: &dyn Problem, dim: usize, n: usize, rng: &mut Rng) -> Vec<Vec<Real>> {
+    (0..n).map(|_| (0..dim).map(|i| uniform_in(problem.bounds(i), rng)).collect()).collect()
 }
 
 #[inline]
@@ -312,11 +277,7 @@ pub(crate) fn uniform_in((lo, hi): (Real, Real), rng: &mut Rng) -> Real {
 pub(crate) fn clamp(problem: &dyn Problem, x: &mut [Real]) {
     for (i, v) in x.iter_mut().enumerate() {
         let (lo, hi) = problem.bounds(i);
-        *v = if v.is_finite() {
-            v.clamp(lo, hi)
-        } else {
-            0.5 * (lo + hi)
-        };
+        *v = if v.is_finite() { v.clamp(lo, hi) } else { 0.5 * (lo + hi) };
     }
 }
 
@@ -352,16 +313,9 @@ pub(crate) fn initial_state(
         clamp(problem, x);
     }
     let evals = evaluate_all(problem, &initial, parallel);
-    let population: Vec<Individual> = initial
-        .into_iter()
-        .zip(evals)
-        .map(|(x, eval)| Individual { x, eval })
-        .collect();
-    let leader = population
-        .iter()
-        .min_by(|a, b| a.eval.cost.total_cmp(&b.eval.cost))
-        .cloned()
-        .expect("non-empty population");
+    let population: Vec<Individual> = initial.into_iter().zip(evals).map(|(x, eval)| Individual { x, eval }).collect();
+    let leader =
+        population.iter().min_by(|a, b| a.eval.cost.total_cmp(&b.eval.cost)).cloned().expect("non-empty population");
     let mut state = State {
         personal_best: population.clone(),
         evaluations: population.len(),
@@ -413,10 +367,7 @@ pub(crate) mod testfns {
                     }
                 })
                 .sum();
-            Eval {
-                cost,
-                feasible: true,
-            }
+            Eval { cost, feasible: true }
         }
     }
 }

@@ -7,9 +7,7 @@
 //! uniformly with probability z, otherwise each component either moves around the leader,
 //! `X_b + vb (W X_A − X_B)` (with probability p = tanh|S_i − DF|), or contracts, `vc X`.
 
-use super::{
-    clamp, evaluate_all, initial_state, uniform_in, Individual, Optimizer, Problem, Rng, State,
-};
+use super::{clamp, evaluate_all, initial_state, uniform_in, Individual, Optimizer, Problem, Rng, State};
 use crate::geometry::Real;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -40,10 +38,7 @@ impl SmaConfig {
     /// [`crate::Error::InvalidConfig`] when it does not.
     pub fn with_z(mut self, z: Real) -> crate::Result<Self> {
         if !(0.0..=1.0).contains(&z) {
-            return Err(crate::Error::config(
-                "z",
-                format!("must lie in [0, 1], got {z}"),
-            ));
+            return Err(crate::Error::config("z", format!("must lie in [0, 1], got {z}")));
         }
         self.z = z;
         Ok(self)
@@ -69,13 +64,7 @@ impl Optimizer for Sma {
         "sma"
     }
 
-    fn init(
-        &mut self,
-        problem: &dyn Problem,
-        initial: Vec<Vec<Real>>,
-        max_iterations: usize,
-        parallel: bool,
-    ) -> State {
+    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State {
         initial_state(problem, initial, max_iterations, parallel)
     }
 
@@ -95,20 +84,14 @@ pub(crate) fn sma_move(problem: &dyn Problem, state: &mut State, z: Real, rng: &
 
     // Step 1: SmellIndex (ascending fitness).
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| {
-        state.population[a]
-            .eval
-            .cost
-            .total_cmp(&state.population[b].eval.cost)
-    });
+    order.sort_by(|&a, &b| state.population[a].eval.cost.total_cmp(&state.population[b].eval.cost));
     let best_f = state.population[order[0]].eval.cost;
     let worst_f = state.population[order[n - 1]].eval.cost;
 
     // Step 2: weights, a fresh r per (i, j); log10 as in the reference code (paper-spec A12).
     let mut weights = vec![0.0; n * dim];
     for (rank, &i) in order.iter().enumerate() {
-        let ratio =
-            (best_f - state.population[i].eval.cost) / (best_f - worst_f + Real::MIN_POSITIVE);
+        let ratio = (best_f - state.population[i].eval.cost) / (best_f - worst_f + Real::MIN_POSITIVE);
         let l = (ratio + 1.0).log10();
         let sign = if rank + 1 <= n / 2 { 1.0 } else { -1.0 };
         for j in 0..dim {
@@ -139,11 +122,8 @@ pub(crate) fn sma_move(problem: &dyn Problem, state: &mut State, z: Real, rng: &
                 let r: Real = rng.random();
                 let ia = rng.random_range(0..n);
                 let ib = rng.random_range(0..n);
-                x[j] = if r < p {
-                    leader[j] + vb * (weights[i * dim + j] * old[ia][j] - old[ib][j])
-                } else {
-                    vc * x[j]
-                };
+                x[j] =
+                    if r < p { leader[j] + vb * (weights[i * dim + j] * old[ia][j] - old[ib][j]) } else { vc * x[j] };
             }
         }
         clamp(problem, &mut x);
@@ -179,25 +159,11 @@ mod tests {
 
     #[test]
     fn sma_converges_on_the_shifted_sphere() {
-        let f = TestFn {
-            dim: 6,
-            rastrigin: false,
-            shift: 1.3,
-        };
+        let f = TestFn { dim: 6, rastrigin: false, shift: 1.3 };
         for seed in 0..5 {
             let mut rng = rng_from_seed(seed);
-            let out = Driver::new(300).run(
-                &mut Sma::new(SmaConfig::original()),
-                &f,
-                30,
-                &mut rng,
-                &mut [],
-            );
-            assert!(
-                out.state.best.eval.cost < 1e-3,
-                "seed {seed}: {}",
-                out.state.best.eval.cost
-            );
+            let out = Driver::new(300).run(&mut Sma::new(SmaConfig::original()), &f, 30, &mut rng, &mut []);
+            assert!(out.state.best.eval.cost < 1e-3, "seed {seed}: {}", out.state.best.eval.cost);
         }
     }
 
@@ -205,21 +171,11 @@ mod tests {
     fn sma_escapes_rastrigin_local_minima() {
         // Rastrigin in 4-D has ~10^4 local minima in the box; reaching within 1e-3 of the global
         // optimum requires more than local search.
-        let f = TestFn {
-            dim: 4,
-            rastrigin: true,
-            shift: 0.5,
-        };
+        let f = TestFn { dim: 4, rastrigin: true, shift: 0.5 };
         let mut solved = 0;
         for seed in 0..5 {
             let mut rng = rng_from_seed(seed);
-            let out = Driver::new(500).run(
-                &mut Sma::new(SmaConfig::original()),
-                &f,
-                40,
-                &mut rng,
-                &mut [],
-            );
+            let out = Driver::new(500).run(&mut Sma::new(SmaConfig::original()), &f, 40, &mut rng, &mut []);
             if out.state.best.eval.cost < 1e-3 {
                 solved += 1;
             }

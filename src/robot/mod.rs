@@ -59,10 +59,9 @@ impl FootprintShape {
     /// The parry shape and its pose in `base_link`.
     pub fn to_parry(&self) -> Option<(Pose, SharedShape)> {
         match self {
-            FootprintShape::Disc { center, radius } => Some((
-                Pose::new(Vector::new(center[0], center[1]), 0.0),
-                SharedShape::new(Ball::new(*radius)),
-            )),
+            FootprintShape::Disc { center, radius } => {
+                Some((Pose::new(Vector::new(center[0], center[1]), 0.0), SharedShape::new(Ball::new(*radius))))
+            }
             FootprintShape::Rectangle { center, size, yaw } => Some((
                 Pose::new(Vector::new(center[0], center[1]), *yaw),
                 SharedShape::new(Cuboid::new(Vector::new(size[0] / 2.0, size[1] / 2.0))),
@@ -78,11 +77,7 @@ impl FootprintShape {
     pub fn circumradius(&self) -> Real {
         match self {
             FootprintShape::Disc { center, radius } => center[0].hypot(center[1]) + radius,
-            _ => self
-                .outline()
-                .iter()
-                .map(|v| v[0].hypot(v[1]))
-                .fold(0.0, Real::max),
+            _ => self.outline().iter().map(|v| v[0].hypot(v[1])).fold(0.0, Real::max),
         }
     }
 }
@@ -101,11 +96,7 @@ pub struct Footprint {
 impl Footprint {
     /// The footprint of a point robot (the paper's model).
     pub fn point() -> Self {
-        Footprint {
-            pieces: Vec::new(),
-            parts: Vec::new(),
-            circumradius: 0.0,
-        }
+        Footprint { pieces: Vec::new(), parts: Vec::new(), circumradius: 0.0 }
     }
 
     /// A footprint from convex pieces in `base_link`.
@@ -133,23 +124,13 @@ impl Footprint {
             }
             parts.push(p.to_parry()?);
         }
-        let circumradius = pieces
-            .iter()
-            .map(FootprintShape::circumradius)
-            .fold(0.0, Real::max);
-        Some(Footprint {
-            pieces,
-            parts,
-            circumradius,
-        })
+        let circumradius = pieces.iter().map(FootprintShape::circumradius).fold(0.0, Real::max);
+        Some(Footprint { pieces, parts, circumradius })
     }
 
     /// A disc footprint of `radius` m centred on `base_link`.
     pub fn disc(radius: Real) -> Option<Self> {
-        Self::from_pieces(vec![FootprintShape::Disc {
-            center: [0.0, 0.0],
-            radius,
-        }])
+        Self::from_pieces(vec![FootprintShape::Disc { center: [0.0, 0.0], radius }])
     }
 
     /// True for the point robot.

@@ -120,10 +120,7 @@ pub struct Bounds {
 impl Bounds {
     /// Whether a point lies inside the closed box, with `tol` m of slack.
     pub fn contains(&self, p: Point, tol: Real) -> bool {
-        p.x >= self.min.x - tol
-            && p.x <= self.max.x + tol
-            && p.y >= self.min.y - tol
-            && p.y <= self.max.y + tol
+        p.x >= self.min.x - tol && p.x <= self.max.x + tol && p.y >= self.min.y - tol && p.y <= self.max.y + tol
     }
 
     /// Signed distance of an AABB to the outside of the bounds, m (negative when it sticks out).
@@ -181,11 +178,7 @@ impl World {
                     shape: SharedShape::new(Ball::new(*radius)),
                     ball_radius: Some(*radius),
                 }),
-                ObstacleShape::Rectangle {
-                    center,
-                    size,
-                    angle,
-                } => parts.push(Part {
+                ObstacleShape::Rectangle { center, size, angle } => parts.push(Part {
                     obstacle: index,
                     pose: Pose::new(Vector::new(center[0], center[1]), *angle),
                     shape: SharedShape::new(Cuboid::new(Vector::new(size[0] / 2.0, size[1] / 2.0))),
@@ -213,17 +206,9 @@ impl World {
             };
             obstacles.push(Obstacle { shape, scale, aabb });
         }
-        let aabbs: Vec<Aabb> = parts
-            .iter()
-            .map(|p| p.shape.compute_aabb(&p.pose))
-            .collect();
+        let aabbs: Vec<Aabb> = parts.iter().map(|p| p.shape.compute_aabb(&p.pose)).collect();
         let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
-        Ok(World {
-            bounds,
-            obstacles,
-            parts,
-            bvh,
-        })
+        Ok(World { bounds, obstacles, parts, bvh })
     }
 
     /// Map bounds.
@@ -265,14 +250,9 @@ impl World {
             let mut hit = false;
             self.for_each_candidate(&aabb, |part| {
                 if !hit {
-                    hit = query::intersection_test(
-                        &world_pose,
-                        shape.as_ref(),
-                        &part.pose,
-                        part.shape.as_ref(),
-                    )
-                    .map(|r| r.intersecting)
-                    .unwrap_or(true);
+                    hit = query::intersection_test(&world_pose, shape.as_ref(), &part.pose, part.shape.as_ref())
+                        .map(|r| r.intersecting)
+                        .unwrap_or(true);
                 }
             });
             hit
@@ -282,10 +262,7 @@ impl World {
     /// Separation between the footprint at `pose` and the nearest obstacle, searched up to
     /// `search_radius` m (a result equal to `search_radius` means "at least that far").
     pub fn clearance(&self, footprint: &Footprint, pose: &Pose, search_radius: Real) -> Clearance {
-        let mut best = Clearance {
-            distance: search_radius,
-            obstacle: None,
-        };
+        let mut best = Clearance { distance: search_radius, obstacle: None };
         if footprint.is_point() {
             let p = pose.translation;
             let aabb = Aabb::new(p, p).loosened(search_radius);
@@ -295,10 +272,7 @@ impl World {
                     None => part.shape.distance_to_point(&part.pose, p, true),
                 };
                 if d < best.distance {
-                    best = Clearance {
-                        distance: d,
-                        obstacle: Some(part.obstacle),
-                    };
+                    best = Clearance { distance: d, obstacle: Some(part.obstacle) };
                 }
             });
             return best;
@@ -307,15 +281,11 @@ impl World {
             let world_pose = *pose * *local;
             let aabb = shape.compute_aabb(&world_pose).loosened(search_radius);
             self.for_each_candidate(&aabb, |part| {
-                let d =
-                    query::distance(&world_pose, shape.as_ref(), &part.pose, part.shape.as_ref())
-                        .map(|r| r.distance)
-                        .unwrap_or(0.0);
+                let d = query::distance(&world_pose, shape.as_ref(), &part.pose, part.shape.as_ref())
+                    .map(|r| r.distance)
+                    .unwrap_or(0.0);
                 if d < best.distance {
-                    best = Clearance {
-                        distance: d,
-                        obstacle: Some(part.obstacle),
-                    };
+                    best = Clearance { distance: d, obstacle: Some(part.obstacle) };
                 }
             });
         }
@@ -371,13 +341,9 @@ impl World {
             let world_pose = *pose * *local;
             let aabb = shape.compute_aabb(&world_pose).loosened(margin);
             self.for_each_candidate(&aabb, |part| {
-                if let Ok(Some(c)) = query::contact(
-                    &world_pose,
-                    shape.as_ref(),
-                    &part.pose,
-                    part.shape.as_ref(),
-                    margin,
-                ) {
+                if let Ok(Some(c)) =
+                    query::contact(&world_pose, shape.as_ref(), &part.pose, part.shape.as_ref(), margin)
+                {
                     if c.dist < margin {
                         f(part, margin - c.dist);
                     }
@@ -440,27 +406,15 @@ mod tests {
     use super::*;
 
     fn world(shapes: Vec<ObstacleShape>) -> World {
-        let b = Bounds {
-            min: Vector::new(-10.0, -10.0),
-            max: Vector::new(10.0, 10.0),
-        };
+        let b = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
         World::new(b, shapes).unwrap()
     }
 
     #[test]
     fn concave_polygon_decomposes_exactly() {
         // An L shape: area 3, the notch (1.5, 1.5) is outside.
-        let l = vec![
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ];
-        let w = world(vec![ObstacleShape::Polygon {
-            vertices: l.clone(),
-        }]);
+        let l = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
+        let w = world(vec![ObstacleShape::Polygon { vertices: l.clone() }]);
         assert!(w.parts().len() >= 2);
         let fp = Footprint::point();
         let at = |x, y| Pose::new(Vector::new(x, y), 0.0);
@@ -477,10 +431,7 @@ mod tests {
 
     #[test]
     fn clearance_and_penetration_of_a_rectangle_footprint() {
-        let w = world(vec![ObstacleShape::Circle {
-            center: [0.0, 0.0],
-            radius: 1.0,
-        }]);
+        let w = world(vec![ObstacleShape::Circle { center: [0.0, 0.0], radius: 1.0 }]);
         let fp = Footprint::from_pieces(vec![crate::robot::FootprintShape::Rectangle {
             center: [0.0, 0.0],
             size: [1.0, 0.5],
@@ -492,11 +443,7 @@ mod tests {
         assert!((c.distance - 0.5).abs() < 1e-9, "{c:?}");
         assert_eq!(c.obstacle, Some(0));
         // Turned by 90°, the near edge is at 2 - 0.25 = 1.75.
-        let c = w.clearance(
-            &fp,
-            &Pose::new(Vector::new(2.0, 0.0), std::f64::consts::FRAC_PI_2),
-            5.0,
-        );
+        let c = w.clearance(&fp, &Pose::new(Vector::new(2.0, 0.0), std::f64::consts::FRAC_PI_2), 5.0);
         assert!((c.distance - 0.75).abs() < 1e-9, "{c:?}");
         // Centred at x = 1.2: the edge at 0.7 is 0.3 deep.
         let (depth, which) = w.penetration(&fp, &Pose::new(Vector::new(1.2, 0.0), 0.0));
