@@ -19,7 +19,7 @@ use crate::optimizer::{
 use crate::robot::Robot;
 use crate::world::World;
 use crate::{Error, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::time::{Duration, Instant};
 
@@ -256,7 +256,7 @@ impl Default for PlannerConfig {
 }
 
 /// Summary of one optimizer run inside a plan.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RunSummary {
     /// Which run (e.g. `adaptive`, `form2`).
     pub name: String,
@@ -390,16 +390,32 @@ struct RunResult {
     config: ObjectiveConfig,
 }
 
-struct Context<'a> {
+/// A callback that sees each run's state after every iteration (progress bars, logs).
+pub type ProgressFn<'p> = &'p mut dyn FnMut(&str, &State);
+
+struct Context<'a, 'p> {
     world: &'a World,
     robot: &'a Robot,
     endpoints: Endpoints,
     config: &'a PlannerConfig,
     rng: Rng,
     deadline: Option<Instant>,
+    progress: Option<ProgressFn<'p>>,
 }
 
-impl<'a> Context<'a> {
+struct ProgressObserver<'n, 'q, 'p> {
+    name: &'n str,
+    f: &'q mut ProgressFn<'p>,
+}
+
+impl Observer for ProgressObserver<'_, '_, '_> {
+    fn on_iter(&mut self, state: &State) -> std::ops::ControlFlow<()> {
+        (self.f)(self.name, state);
+        std::ops::ControlFlow::Continue(())
+    }
+}
+
+impl<'a> Context<'a, '_> {
     fn objective(&self, interpolation: Interpolation) -> Objective<'a> {
         Objective {
             world: self.world,
@@ -430,8 +446,17 @@ impl<'a> Context<'a> {
             parallel: self.config.parallel,
         };
         let mut history = ConvergenceHistory::default();
-        let mut observers: [&mut dyn Observer; 1] = [&mut history];
-        let out = driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers);
+        let out = match self.progress.as_mut() {
+            Some(f) => {
+                let mut p = ProgressObserver { name, f };
+                let mut observers: [&mut dyn Observer; 2] = [&mut history, &mut p];
+                driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers)
+            }
+            None => {
+                let mut observers: [&mut dyn Observer; 1] = [&mut history];
+                driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers)
+            }
+        };
         let candidates = pick.candidates(&out.state);
         let chosen = candidates.first().cloned().unwrap_or_else(|| out.state.best.clone());
         let b = problem.breakdown(&chosen.x);
@@ -494,6 +519,20 @@ pub fn plan(map: &Map, robot: &Robot, config: &PlannerConfig) -> Result<Plan> {
 /// # Errors
 /// As [`plan`].
 pub fn plan_in(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<Plan> {
+    plan_observed(world, robot, endpoints, config, None)
+}
+
+/// [`plan_in`] with a progress callback, called after every iteration of every run.
+///
+/// # Errors
+/// As [`plan`].
+pub fn plan_observed(
+    world: &World,
+    robot: &Robot,
+    endpoints: Endpoints,
+    config: &PlannerConfig,
+    progress: Option<ProgressFn<'_>>,
+) -> Result<Plan> {
     if config.population < 2 {
         return Err(Error::config("population", "must be at least 2"));
     }
@@ -509,6 +548,7 @@ pub fn plan_in(world: &World, robot: &Robot, endpoints: Endpoints, config: &Plan
         config,
         rng: rng_from_seed(config.seed),
         deadline: config.time_limit.map(|l| started + l),
+        progress,
     };
     let lrsma = || Lrsma::new(config.lrsma);
     let sma = Sma::new(SmaConfig { z: config.lrsma.z });
@@ -558,7 +598,7 @@ pub fn plan_in(world: &World, robot: &Robot, endpoints: Endpoints, config: &Plan
 
 /// Final selection (paper-spec §9.4): among the runs' certified-feasible answers keep the
 /// shortest; with none feasible, the best attempt (fewest violations, then shortest).
-fn finish(ctx: &Context<'_>, method: String, runs: Vec<RunResult>, started: Instant) -> Plan {
+fn finish(ctx: &Context<'_, '_>, method: String, runs: Vec<RunResult>, started: Instant) -> Plan {
     let mut best: Option<(bool, Real, Individual, ObjectiveConfig, Certificate, PathCurve)> = None;
     for run in &runs {
         for cand in &run.candidates {

@@ -2,4 +2,5 @@
 //! schemas, RON and urdf-rs types.
 
 pub mod map;
+pub mod output;
 pub mod urdf;

@@ -1,0 +1,489 @@
+//! Command-line front end. Flags become library objects here; everything else is the library.
+//!
+//! Exit codes (also in `--help` and the README):
+//! 0 feasible path / success, 1 internal or output error, 2 usage error, 3 invalid map, robot
+//! or path file, 4 start or goal in collision or out of bounds, 5 no feasible path.
+
+use anyhow::Context as _;
+use clap::{Parser, Subcommand, ValueEnum};
+use slimepath::certify::certify;
+use slimepath::cost::{CollisionTerm, Objective, ObjectiveConfig, Scratch};
+use slimepath::geometry::curve::{Interpolation, Knots, PathCurve};
+use slimepath::geometry::Point;
+use slimepath::io::output::{self, PathInput, PlanReport};
+use slimepath::io::{map, urdf};
+use slimepath::planner::{self, Method, PlannerConfig};
+use slimepath::Error;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+const EXIT_CODES: &str = "Exit codes:
+  0  success (plan/check: the path is certified feasible)
+  1  internal error, or an output file could not be written
+  2  usage error (bad flag or value)
+  3  invalid map, robot or path file (the message names file, line:column, field or obstacle)
+  4  start or goal in collision or outside the map bounds (says which, by how much, against what)
+  5  no feasible path (plan: within the budget; the best attempt is still written) / check: not feasible";
+
+#[derive(Parser)]
+#[command(name = "slimepath", version, about = "Certified, curvature-limited paths for robots with real footprints.", after_help = EXIT_CODES)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum KnotsArg {
+    Uniform,
+    Chord,
+}
+
+impl From<KnotsArg> for Knots {
+    fn from(k: KnotsArg) -> Knots {
+        match k {
+            KnotsArg::Uniform => Knots::Uniform,
+            KnotsArg::Chord => Knots::ChordLength,
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum CollisionArg {
+    /// The paper's sample-only violation (can be tunnelled).
+    Paper,
+    /// Samples inflated by half the motion to their neighbours (cannot be tunnelled).
+    Swept,
+}
+
+impl From<CollisionArg> for CollisionTerm {
+    fn from(c: CollisionArg) -> CollisionTerm {
+        match c {
+            CollisionArg::Paper => CollisionTerm::PaperSamples,
+            CollisionArg::Swept => CollisionTerm::Swept,
+        }
+    }
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan a certified path on a map for a robot.
+    #[command(after_help = EXIT_CODES)]
+    Plan {
+        /// Map file (RON).
+        #[arg(long)]
+        map: PathBuf,
+        /// Robot file (URDF).
+        #[arg(long)]
+        robot: PathBuf,
+        /// Planning procedure (see `--help` for names).
+        #[arg(long, default_value = "paper", long_help = format!("Planning procedure: {}", Method::NAMES.join(", ")))]
+        method: String,
+        /// Seed; without it one is picked and reported, so any run can be repeated.
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Iterations T of every optimizer run (default: the paper's per procedure).
+        #[arg(long)]
+        iterations: Option<usize>,
+        /// Population size N.
+        #[arg(long, default_value_t = 20)]
+        population: usize,
+        /// Wall-clock budget, s; the best result so far is returned.
+        #[arg(long)]
+        time_limit: Option<f64>,
+        /// Objective samples n_s.
+        #[arg(long, default_value_t = 100)]
+        samples: usize,
+        /// Knot spacing.
+        #[arg(long, value_enum, default_value = "uniform")]
+        knots: KnotsArg,
+        /// Collision term the optimizer sees (certification is always continuous).
+        #[arg(long, value_enum, default_value = "swept")]
+        collision: CollisionArg,
+        /// Largest node count for adaptive insertion.
+        #[arg(long, default_value_t = 4)]
+        max_nodes: usize,
+        /// Evaluate populations on all cores (same result as serial).
+        #[arg(long)]
+        parallel: bool,
+        /// Override the robot's curvature limit, 1/m.
+        #[arg(long)]
+        max_curvature: Option<f64>,
+        /// Write the plan: FILE.json (the full report) or FILE.csv (samples s,x,y,theta,kappa).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Draw the map, path and footprint to FILE.svg.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Draw the convergence history to FILE.svg.
+        #[arg(long)]
+        history: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Score given Hermite nodes with the paper's objective; prints one JSON object.
+    Eval {
+        /// Map file (RON).
+        #[arg(long)]
+        map: PathBuf,
+        /// Robot file (URDF).
+        #[arg(long)]
+        robot: PathBuf,
+        /// Nodes between start and goal: "x1,y1;x2,y2;…".
+        #[arg(long, allow_hyphen_values = true)]
+        nodes: String,
+        /// Knot spacing.
+        #[arg(long, value_enum, default_value = "uniform")]
+        knots: KnotsArg,
+        /// Samples n_s.
+        #[arg(long, default_value_t = 100)]
+        samples: usize,
+        /// Collision term for f2 (default: the paper's, which the test vectors use).
+        #[arg(long, value_enum, default_value = "paper")]
+        collision: CollisionArg,
+    },
+    /// Certify a path from any planner (JSON with `nodes` or `samples`, or CSV with x,y columns).
+    #[command(after_help = EXIT_CODES)]
+    Check {
+        /// Map file (RON).
+        #[arg(long)]
+        map: PathBuf,
+        /// Robot file (URDF).
+        #[arg(long)]
+        robot: PathBuf,
+        /// Path file.
+        #[arg(long)]
+        path: PathBuf,
+        /// Knot spacing of a node list.
+        #[arg(long, value_enum, default_value = "uniform")]
+        knots: KnotsArg,
+    },
+    /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
+    Info {
+        /// Map file (RON).
+        #[arg(long)]
+        map: Option<PathBuf>,
+        /// Robot file (URDF).
+        #[arg(long)]
+        robot: Option<PathBuf>,
+    },
+}
+
+/// An error with the exit code it maps to.
+struct Failure {
+    code: u8,
+    error: anyhow::Error,
+}
+
+fn code_of(e: &Error) -> u8 {
+    match e {
+        Error::Read { .. } | Error::Syntax { .. } | Error::Invalid { .. } | Error::UnsupportedGeometry { .. } => 3,
+        Error::Endpoint { .. } => 4,
+        Error::InvalidConfig { .. } => 2,
+        _ => 1,
+    }
+}
+
+impl From<Error> for Failure {
+    fn from(e: Error) -> Self {
+        Failure { code: code_of(&e), error: e.into() }
+    }
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(error: anyhow::Error) -> Self {
+        let code = error.downcast_ref::<Error>().map_or(1, code_of);
+        Failure { code, error }
+    }
+}
+
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            // clap prints help/version to stdout (exit 0) and usage errors to stderr (exit 2).
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
+    match run(cli) {
+        Ok(code) => ExitCode::from(code),
+        Err(f) => {
+            eprintln!("error: {:#}", f.error);
+            ExitCode::from(f.code)
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<u8, Failure> {
+    match cli.command {
+        Command::Plan {
+            map,
+            robot,
+            method,
+            seed,
+            iterations,
+            population,
+            time_limit,
+            samples,
+            knots,
+            collision,
+            max_nodes,
+            parallel,
+            max_curvature,
+            out,
+            svg,
+            history,
+            quiet,
+        } => {
+            let method = Method::from_name(&method)?;
+            let time_limit = match time_limit {
+                Some(t) if !(t.is_finite() && t > 0.0) => {
+                    return Err(Error::config("--time-limit", format!("must be a positive number of seconds, got {t}")).into())
+                }
+                t => t.map(Duration::from_secs_f64),
+            };
+            // Output paths are checked before any work, so a typo costs nothing.
+            for p in [&out, &svg, &history].into_iter().flatten() {
+                output::check_writable(p)?;
+            }
+            if let Some(o) = &out {
+                let ext = o.extension().and_then(|e| e.to_str()).unwrap_or("");
+                if !ext.eq_ignore_ascii_case("json") && !ext.eq_ignore_ascii_case("csv") {
+                    return Err(Error::config("--out", format!("must end in .json or .csv: {}", o.display())).into());
+                }
+            }
+            let m = map::load_map(&map)?;
+            let mut r = urdf::load_robot(&robot)?;
+            if let Some(k) = max_curvature {
+                if !(k.is_finite() && k > 0.0) {
+                    return Err(Error::config("--max-curvature", format!("must be positive, got {k}")).into());
+                }
+                r.max_curvature = Some(k);
+                r.curvature_source = slimepath::robot::CurvatureSource::Override;
+            }
+            let seed = seed.unwrap_or_else(|| {
+                let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+                (nanos as u64) ^ u64::from(std::process::id())
+            });
+            let config = PlannerConfig {
+                method,
+                seed,
+                population,
+                iterations,
+                max_nodes,
+                time_limit,
+                parallel,
+                objective: ObjectiveConfig { samples, knots: knots.into(), collision: collision.into(), ..Default::default() },
+                ..Default::default()
+            };
+            if !quiet {
+                eprintln!("map {}: {} obstacles; robot {}", m.name, m.world.obstacles().len(), urdf::describe(&r));
+                eprintln!("method {}, seed {seed}", method.name());
+            }
+            let bar = !quiet && std::io::stderr().is_terminal();
+            let mut progress = |run: &str, s: &slimepath::optimizer::State| {
+                let width = 30;
+                let done = (s.iteration * width / s.max_iterations.max(1)).min(width);
+                eprint!(
+                    "\r{run:>10} [{}{}] {:>4}/{:<4} best {:>10.3}  nodes {}   ",
+                    "#".repeat(done),
+                    "-".repeat(width - done),
+                    s.iteration,
+                    s.max_iterations,
+                    s.best.eval.cost,
+                    s.dim() / 2
+                );
+            };
+            let progress_fn: Option<planner::ProgressFn<'_>> = if bar { Some(&mut progress) } else { None };
+            let endpoints = planner::endpoints_of(&m);
+            let plan = planner::plan_observed(&m.world, &r, endpoints, &config, progress_fn)?;
+            if bar {
+                eprintln!();
+            }
+            let report = PlanReport::new(&plan, &map, &robot);
+            if let Some(o) = &out {
+                let bytes = if o.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
+                    output::samples_csv(&report.samples).into_bytes()
+                } else {
+                    serde_json::to_vec_pretty(&report).context("serialising the report")?
+                };
+                output::write_atomic(o, &bytes)?;
+            }
+            if let Some(p) = &svg {
+                output::write_atomic(p, output::plan_svg(&m.world, &r, &plan, &m.name).as_bytes())?;
+            }
+            if let Some(p) = &history {
+                let title = format!("{} — {} convergence", m.name, plan.method);
+                output::write_atomic(p, output::history_svg(&plan.history, &title).as_bytes())?;
+            }
+            let c = &plan.certificate;
+            println!(
+                "{}: length {:.3} m, max curvature {:.4} 1/m (limit {}), min clearance {:.4} m, {} evaluations, {:.1} ms, seed {seed}",
+                if plan.feasible() { "feasible" } else { "NOT feasible" },
+                c.length,
+                c.max_curvature,
+                r.max_curvature.map_or("none".into(), |k| format!("{k:.4}")),
+                c.min_clearance,
+                plan.evaluations,
+                plan.planning_time.as_secs_f64() * 1e3
+            );
+            if plan.feasible() {
+                Ok(0)
+            } else {
+                eprintln!(
+                    "error: no feasible path found within the budget: {}. The best attempt was written with \"feasible\": false.",
+                    output::failure_message(c, r.max_curvature, &m.world)
+                );
+                Ok(5)
+            }
+        }
+        Command::Eval { map, robot, nodes, knots, samples, collision } => {
+            let m = map::load_map(&map)?;
+            let r = urdf::load_robot(&robot)?;
+            let x = parse_nodes(&nodes)?;
+            if samples < 2 {
+                return Err(Error::config("--samples", "must be at least 2").into());
+            }
+            let objective = Objective {
+                world: &m.world,
+                robot: &r,
+                endpoints: planner::endpoints_of(&m),
+                config: ObjectiveConfig {
+                    samples,
+                    knots: knots.into(),
+                    collision: collision.into(),
+                    curvature_at_knots: false,
+                    ..ObjectiveConfig::paper()
+                },
+            };
+            let mut scratch = Scratch::default();
+            let b = objective.evaluate(&x, &mut scratch);
+            let curve = objective.curve(&x, &mut scratch).cloned().context("building the curve")?;
+            let cert = certify(&curve, &m.world, &r, &Default::default());
+            let doc = serde_json::json!({
+                "f1": b.f1, "f2": b.f2, "f3": b.f3, "max_curvature": b.max_curvature,
+                "form1": b.form1, "form2": b.form2,
+                "collision_free": cert.collision_free,
+                "certified_max_curvature": cert.max_curvature,
+                "in_bounds": cert.in_bounds,
+                "length": cert.length,
+            });
+            println!("{doc}");
+            Ok(0)
+        }
+        Command::Check { map, robot, path, knots } => {
+            let m = map::load_map(&map)?;
+            let r = urdf::load_robot(&robot)?;
+            let endpoints = planner::endpoints_of(&m);
+            let input = output::read_path(&path)?;
+            let curve = match &input {
+                PathInput::Nodes(nodes) => {
+                    let mut pts = vec![endpoints.start];
+                    pts.extend(nodes.iter().copied());
+                    pts.push(endpoints.goal);
+                    PathCurve::new(&pts, knots.into(), Interpolation::Pchip, endpoints.headings)
+                        .map_err(|e| Error::invalid(&path, "nodes", e.to_string()))?
+                }
+                PathInput::Samples(pts) => {
+                    let tol = 1e-3;
+                    let (first, last) = (pts[0], pts[pts.len() - 1]);
+                    for (what, p, want) in [("start", first, endpoints.start), ("goal", last, endpoints.goal)] {
+                        let d = (p - want).length();
+                        if d > tol {
+                            return Err(Error::invalid(
+                                &path,
+                                what,
+                                format!(
+                                    "the path's {what} ({:.3}, {:.3}) is {d:.3} m from the map's {what} ({:.3}, {:.3})",
+                                    p.x, p.y, want.x, want.y
+                                ),
+                            )
+                            .into());
+                        }
+                    }
+                    // A sample list is certified as the chord-length PCHIP curve through it:
+                    // a C1 reconstruction that, for dense samples, is the path the robot follows.
+                    let dedup: Vec<Point> = pts.iter().copied().fold(Vec::new(), |mut v, p| {
+                        if v.last().is_none_or(|q: &Point| (p - *q).length() > 1e-9) {
+                            v.push(p);
+                        }
+                        v
+                    });
+                    if dedup.len() < 2 {
+                        return Err(Error::invalid(&path, "path", "all points coincide").into());
+                    }
+                    PathCurve::new(&dedup, Knots::ChordLength, Interpolation::Pchip, endpoints.headings)
+                        .map_err(|e| Error::invalid(&path, "samples", e.to_string()))?
+                }
+            };
+            let cert = certify(&curve, &m.world, &r, &Default::default());
+            let doc = serde_json::json!({
+                "feasible": cert.feasible(),
+                "collision_free": cert.collision_free,
+                "in_bounds": cert.in_bounds,
+                "length": cert.length,
+                "max_curvature": cert.max_curvature,
+                "curvature_limit": r.max_curvature,
+                "min_clearance": cert.min_clearance,
+                "failure": output::failure_kind(&cert),
+            });
+            println!("{doc}");
+            if cert.feasible() {
+                Ok(0)
+            } else {
+                eprintln!("not feasible: {}", output::failure_message(&cert, r.max_curvature, &m.world));
+                Ok(5)
+            }
+        }
+        Command::Info { map, robot } => {
+            if map.is_none() && robot.is_none() {
+                return Err(Error::config("info", "give --map, --robot or both").into());
+            }
+            if let Some(p) = map {
+                let m = map::load_map(&p)?;
+                let b = m.world.bounds();
+                println!(
+                    "map {}: bounds [{}, {}] x [{}, {}], {} obstacles ({} convex parts), start ({}, {}), goal ({}, {})",
+                    m.name,
+                    b.min.x,
+                    b.max.x,
+                    b.min.y,
+                    b.max.y,
+                    m.world.obstacles().len(),
+                    m.world.parts().len(),
+                    m.start.x,
+                    m.start.y,
+                    m.goal.x,
+                    m.goal.y
+                );
+            }
+            if let Some(p) = robot {
+                let r = urdf::load_robot(&p)?;
+                println!("robot {}", urdf::describe(&r));
+            }
+            Ok(0)
+        }
+    }
+}
+
+fn parse_nodes(text: &str) -> Result<Vec<f64>, Failure> {
+    let mut x = Vec::new();
+    for (i, pair) in text.split(';').filter(|s| !s.trim().is_empty()).enumerate() {
+        let v: Vec<&str> = pair.split(',').map(str::trim).collect();
+        let parse = |s: &str| s.parse::<f64>().ok().filter(|v| v.is_finite());
+        match (v.len(), v.first().and_then(|s| parse(s)), v.get(1).and_then(|s| parse(s))) {
+            (2, Some(a), Some(b)) => x.extend([a, b]),
+            _ => {
+                return Err(Error::config("--nodes", format!("node {i} `{pair}` is not a finite `x,y` pair")).into());
+            }
+        }
+    }
+    if x.is_empty() {
+        return Err(Error::config("--nodes", "give at least one node as \"x,y\"").into());
+    }
+    Ok(x)
+}
+

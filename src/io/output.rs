@@ -1,0 +1,584 @@
+//! Plan output: the JSON contract, CSV samples, SVG pictures, and path input for `check`.
+//!
+//! Everything is written atomically ([`write_atomic`]): to a temporary file in the target's
+//! directory, then renamed over it, so a failed or interrupted run never leaves a half-written
+//! file.
+
+use crate::certify::Certificate;
+use crate::geometry::curve::{ArcSample, PathCurve};
+use crate::geometry::{Point, Real};
+use crate::optimizer::{ConvergenceHistory, Event};
+use crate::planner::{Plan, RunSummary};
+use crate::robot::Robot;
+use crate::world::{ObstacleShape, World};
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Largest spacing of output samples, m (the output contract).
+pub const SAMPLE_SPACING: Real = 0.05;
+
+/// Why a path is not feasible, in one word for machines.
+pub fn failure_kind(cert: &Certificate) -> Option<&'static str> {
+    match (cert.collision_free, cert.curvature_ok, cert.in_bounds) {
+        (true, true, true) => None,
+        _ if cert.inconclusive => Some("inconclusive"),
+        (false, false, _) => Some("collision_and_curvature"),
+        (false, true, _) => Some("collision"),
+        (true, false, _) => Some("curvature"),
+        (true, true, false) => Some("out_of_bounds"),
+    }
+}
+
+/// A human sentence on what failed, for exit code 5.
+pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -> String {
+    let mut parts = Vec::new();
+    if let Some(v) = cert.first_collision {
+        let o = v.obstacle.map_or("an obstacle".to_string(), |o| {
+            format!("obstacle {o} ({})", world.obstacles().get(o).map_or("?", |x| x.shape.kind()))
+        });
+        parts.push(format!("the footprint hits {o} at ({:.3}, {:.3}), {:.3} m deep", v.x, v.y, v.depth));
+    } else if !cert.collision_free {
+        parts.push("collision-freedom could not be proven within the step budget".to_string());
+    }
+    if !cert.curvature_ok {
+        parts.push(format!(
+            "curvature reaches {:.4} 1/m, above the limit {:.4} 1/m",
+            cert.max_curvature,
+            limit.unwrap_or(Real::INFINITY)
+        ));
+    }
+    if let Some(v) = cert.first_out_of_bounds {
+        parts.push(format!("the footprint leaves the map bounds at ({:.3}, {:.3}) by {:.3} m", v.x, v.y, v.depth));
+    }
+    parts.join("; ")
+}
+
+/// The `--out FILE.json` document.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PlanReport {
+    /// Certified collision-free AND inside the bounds AND max_curvature ≤ curvature_limit.
+    pub feasible: bool,
+    /// Certified on the continuous swept footprint.
+    pub collision_free: bool,
+    /// The swept footprint stays inside the map bounds.
+    pub in_bounds: bool,
+    /// Arc length, m.
+    pub length: Real,
+    /// Largest |κ| on the continuous curve, 1/m.
+    pub max_curvature: Real,
+    /// 1/m; null when unconstrained.
+    pub curvature_limit: Option<Real>,
+    /// Footprint to nearest obstacle over the whole path, m.
+    pub min_clearance: Real,
+    /// Why it is not feasible (`collision`, `curvature`, `collision_and_curvature`,
+    /// `out_of_bounds`, `inconclusive`), null when feasible.
+    pub failure: Option<String>,
+    /// Method name.
+    pub method: String,
+    /// Seed.
+    pub seed: u64,
+    /// Iterations over all runs.
+    pub iterations: usize,
+    /// Objective evaluations over all runs.
+    pub evaluations: usize,
+    /// Wall time, s.
+    pub planning_time_s: Real,
+    /// The map file.
+    pub map: String,
+    /// The robot file.
+    pub robot: String,
+    /// slimepath version.
+    pub version: String,
+    /// Planner-benchmark metrics under their Bench-MR names.
+    pub metrics: Metrics,
+    /// The runs behind the plan.
+    #[serde(default)]
+    pub runs: Vec<RunSummary>,
+    /// The optimised Hermite nodes (start and goal excluded), m.
+    pub nodes: Vec<[Real; 2]>,
+    /// Poses from start to goal, at most 0.05 m apart in arc length.
+    pub samples: Vec<ArcSample>,
+}
+
+/// Bench-MR / OMPL metric names (see `../shared/docs/ecosystem.md` §4.2).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Metrics {
+    /// A path was returned (always true: the best attempt is returned when none is feasible).
+    pub path_found: bool,
+    /// The certified path collides.
+    pub path_collides: bool,
+    /// Wall time, s.
+    pub planning_time: Real,
+    /// Arc length, m.
+    pub path_length: Real,
+    /// Analytic maximum curvature, 1/m.
+    pub max_curvature: Real,
+    /// Σ |κ| Δs over the samples.
+    pub normalized_curvature: Real,
+    /// Σ |Δθ| / length, rad/m.
+    pub aol: Real,
+    /// OMPL smoothness Σ (2 (π − angle)/(a + b))² over consecutive sample segments.
+    pub smoothness: Real,
+    /// Smallest footprint clearance, m.
+    pub min_clearing_distance: Real,
+    /// Cusps (always 0: paths are forward-only curves).
+    pub cusps: usize,
+}
+
+fn metrics(samples: &[ArcSample], cert: &Certificate, time: Real) -> Metrics {
+    let mut nc = 0.0;
+    let mut turn = 0.0;
+    let mut smooth = 0.0;
+    for w in samples.windows(2) {
+        nc += w[0].kappa.abs() * (w[1].s - w[0].s);
+        let mut d = w[1].theta - w[0].theta;
+        d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        turn += d.abs();
+    }
+    for w in samples.windows(3) {
+        let a = Point::new(w[1].x - w[0].x, w[1].y - w[0].y);
+        let b = Point::new(w[2].x - w[1].x, w[2].y - w[1].y);
+        let (la, lb) = (a.length(), b.length());
+        if la > 0.0 && lb > 0.0 {
+            let angle = std::f64::consts::PI - (a.dot(b) / (la * lb)).clamp(-1.0, 1.0).acos();
+            let k = 2.0 * (std::f64::consts::PI - angle) / (la + lb);
+            smooth += k * k;
+        }
+    }
+    Metrics {
+        path_found: true,
+        path_collides: !cert.collision_free,
+        planning_time: time,
+        path_length: cert.length,
+        max_curvature: cert.max_curvature,
+        normalized_curvature: nc,
+        aol: if cert.length > 0.0 { turn / cert.length } else { 0.0 },
+        smoothness: smooth,
+        min_clearing_distance: cert.min_clearance,
+        cusps: 0,
+    }
+}
+
+impl PlanReport {
+    /// The report of a plan.
+    pub fn new(plan: &Plan, map: &Path, robot: &Path) -> Self {
+        let samples = plan.curve.sample_by_arc_length(SAMPLE_SPACING * 0.999);
+        let c = &plan.certificate;
+        let time = plan.planning_time.as_secs_f64();
+        PlanReport {
+            feasible: c.feasible(),
+            collision_free: c.collision_free,
+            in_bounds: c.in_bounds,
+            length: c.length,
+            max_curvature: c.max_curvature,
+            curvature_limit: plan.curvature_limit,
+            min_clearance: c.min_clearance,
+            failure: failure_kind(c).map(str::to_string),
+            method: plan.method.clone(),
+            seed: plan.seed,
+            iterations: plan.iterations,
+            evaluations: plan.evaluations,
+            planning_time_s: time,
+            map: map.display().to_string(),
+            robot: robot.display().to_string(),
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            metrics: metrics(&samples, c, time),
+            runs: plan.runs.clone(),
+            nodes: plan.nodes.iter().map(|p| [p.x, p.y]).collect(),
+            samples,
+        }
+    }
+}
+
+/// Samples as CSV with the header `s,x,y,theta,kappa` (SI units, radians).
+pub fn samples_csv(samples: &[ArcSample]) -> String {
+    let mut out = String::from("s,x,y,theta,kappa\n");
+    for s in samples {
+        let _ = writeln!(out, "{},{},{},{},{}", s.s, s.x, s.y, s.theta, s.kappa);
+    }
+    out
+}
+
+/// Writes `contents` to `path` atomically: a temporary file beside it, flushed, then renamed.
+///
+/// # Errors
+/// [`Error::Write`] naming the file.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
+    let err = |message: String| Error::Write { path: path.to_path_buf(), message };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path.file_name().ok_or_else(|| err("not a file name".into()))?;
+    let tmp = dir.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
+    let result = (|| -> std::io::Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(contents)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(err(e.to_string()));
+    }
+    Ok(())
+}
+
+/// Checks, before any planning work, that `path` can be written: its directory exists and is
+/// writable, and the file itself is not read-only.
+///
+/// # Errors
+/// [`Error::Write`] saying what is wrong.
+pub fn check_writable(path: &Path) -> Result<()> {
+    let err = |message: String| Error::Write { path: path.to_path_buf(), message };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    if !dir.is_dir() {
+        return Err(err(format!("the directory {} does not exist", dir.display())));
+    }
+    if path.is_dir() {
+        return Err(err("is a directory".into()));
+    }
+    // Probe by creating (and removing) a temporary file, the same operation the real write does.
+    let probe = dir.join(format!(".slimepath-probe.{}.tmp", std::process::id()));
+    std::fs::File::create(&probe).map_err(|e| err(format!("the directory is not writable: {e}")))?;
+    let _ = std::fs::remove_file(&probe);
+    if let Ok(meta) = std::fs::metadata(path) {
+        if meta.permissions().readonly() {
+            return Err(err("the file is read-only".into()));
+        }
+    }
+    Ok(())
+}
+
+/// A path read from a file for `check`: points through which the path passes.
+#[derive(Debug, Clone)]
+pub enum PathInput {
+    /// Hermite nodes (start and goal excluded), from a slimepath plan JSON.
+    Nodes(Vec<Point>),
+    /// Dense samples from start to goal (a CSV, or a JSON without nodes).
+    Samples(Vec<Point>),
+}
+
+/// Reads a path file: slimepath's plan JSON (its `nodes`, or else its `samples`), or a CSV with
+/// `x` and `y` columns.
+///
+/// # Errors
+/// [`Error::Syntax`] / [`Error::Invalid`] naming the file, line and field.
+pub fn read_path(path: &Path) -> Result<PathInput> {
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+    let is_json = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) || text.trim_start().starts_with('{');
+    let input = if is_json {
+        #[derive(Deserialize)]
+        struct Xy {
+            x: Real,
+            y: Real,
+        }
+        #[derive(Deserialize)]
+        struct PathJson {
+            #[serde(default)]
+            nodes: Option<Vec<[Real; 2]>>,
+            #[serde(default)]
+            samples: Option<Vec<Xy>>,
+        }
+        let doc: PathJson = serde_json::from_str(&text).map_err(|e| Error::Syntax {
+            path: path.to_path_buf(),
+            location: Some(crate::error::Location { line: e.line(), column: e.column() }),
+            message: e.to_string(),
+        })?;
+        match (doc.nodes, doc.samples) {
+            (Some(n), _) => PathInput::Nodes(n.iter().map(|p| Point::new(p[0], p[1])).collect()),
+            (None, Some(s)) => PathInput::Samples(s.iter().map(|p| Point::new(p.x, p.y)).collect()),
+            (None, None) => return Err(Error::invalid(path, "path", "the JSON has neither `nodes` nor `samples`")),
+        }
+    } else {
+        let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+        let Some((_, header)) = lines.next() else {
+            return Err(Error::invalid(path, "path", "the file is empty"));
+        };
+        let cols: Vec<&str> = header.split(',').map(str::trim).collect();
+        let col = |name: &str| cols.iter().position(|c| *c == name);
+        let (Some(ix), Some(iy)) = (col("x"), col("y")) else {
+            return Err(Error::Invalid {
+                path: path.to_path_buf(),
+                location: Some(crate::error::Location { line: 1, column: 1 }),
+                item: "header".into(),
+                message: format!("needs `x` and `y` columns, found `{header}`"),
+            });
+        };
+        let mut pts = Vec::new();
+        for (i, line) in lines {
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            let get = |k: usize, name: &str| -> Result<Real> {
+                fields.get(k).and_then(|f| f.parse::<Real>().ok()).ok_or_else(|| Error::Invalid {
+                    path: path.to_path_buf(),
+                    location: Some(crate::error::Location { line: i + 1, column: 1 }),
+                    item: format!("column {name}"),
+                    message: format!("not a number in `{line}`"),
+                })
+            };
+            pts.push(Point::new(get(ix, "x")?, get(iy, "y")?));
+        }
+        PathInput::Samples(pts)
+    };
+    let pts = match &input {
+        PathInput::Nodes(p) | PathInput::Samples(p) => p,
+    };
+    if let Some(i) = pts.iter().position(|p| !(p.x.is_finite() && p.y.is_finite())) {
+        return Err(Error::invalid(path, format!("point {i}"), "coordinate is NaN or infinite"));
+    }
+    if let PathInput::Samples(p) = &input {
+        if p.len() < 2 {
+            return Err(Error::invalid(path, "path", format!("a path needs at least 2 points, got {}", p.len())));
+        }
+    }
+    Ok(input)
+}
+
+// ---------------------------------------------------------------------------------------------
+// SVG
+
+/// Escapes text for XML.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+struct Frame {
+    min: Point,
+    max: Point,
+    scale: Real,
+    margin: Real,
+}
+
+impl Frame {
+    fn new(world: &World, width_px: Real) -> Self {
+        let b = world.bounds();
+        let scale = width_px / (b.max.x - b.min.x);
+        Frame { min: b.min, max: b.max, scale, margin: 20.0 }
+    }
+    /// World to pixel (y up in the world, down on screen).
+    fn px(&self, p: Point) -> (Real, Real) {
+        (self.margin + (p.x - self.min.x) * self.scale, self.margin + (self.max.y - p.y) * self.scale)
+    }
+    fn size(&self) -> (Real, Real) {
+        let (w, h) = ((self.max.x - self.min.x) * self.scale, (self.max.y - self.min.y) * self.scale);
+        (w + 2.0 * self.margin, h + 2.0 * self.margin + 90.0)
+    }
+    fn points(&self, pts: impl IntoIterator<Item = Point>) -> String {
+        pts.into_iter()
+            .map(|p| {
+                let (x, y) = self.px(p);
+                format!("{x:.2},{y:.2}")
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+
+/// An SVG picture of the map, the path, the footprint along it, start, goal, nodes and a legend.
+pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> String {
+    let f = Frame::new(world, 800.0);
+    let (w, h) = f.size();
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(s, r#"<rect x="0" y="0" width="{w:.0}" height="{h:.0}" fill="white"/>"#);
+    let (x0, y0) = f.px(Point::new(f.min.x, f.max.y));
+    let (x1, y1) = f.px(Point::new(f.max.x, f.min.y));
+    let _ = writeln!(
+        s,
+        r##"<rect id="bounds" x="{x0:.2}" y="{y0:.2}" width="{:.2}" height="{:.2}" fill="#fafafa" stroke="#333" stroke-width="1.5"/>"##,
+        x1 - x0,
+        y1 - y0
+    );
+    for (i, o) in world.obstacles().iter().enumerate() {
+        let style = r##"fill="#9aa5b1" stroke="#52606d" stroke-width="1""##;
+        match &o.shape {
+            ObstacleShape::Circle { center, radius } => {
+                let (cx, cy) = f.px(Point::new(center[0], center[1]));
+                let _ = writeln!(
+                    s,
+                    r#"<circle class="obstacle" id="obstacle-{i}" cx="{cx:.2}" cy="{cy:.2}" r="{:.2}" {style}/>"#,
+                    radius * f.scale
+                );
+            }
+            ObstacleShape::Polygon { vertices } => {
+                let pts = f.points(vertices.iter().map(|v| Point::new(v[0], v[1])));
+                let _ = writeln!(s, r#"<polygon class="obstacle" id="obstacle-{i}" points="{pts}" {style}/>"#);
+            }
+            ObstacleShape::Rectangle { center, size, angle } => {
+                let (sn, cs) = angle.sin_cos();
+                let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
+                let pts = f.points(
+                    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                        .iter()
+                        .map(|&(x, y)| Point::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y)),
+                );
+                let _ = writeln!(s, r#"<polygon class="obstacle" id="obstacle-{i}" points="{pts}" {style}/>"#);
+            }
+        }
+    }
+    let samples = plan.curve.sample_by_arc_length(SAMPLE_SPACING);
+    // Footprint outlines about every metre (at most 60), so the swept area can be judged by eye.
+    if !robot.footprint.is_point() {
+        let step = (samples.len() / 60).max((1.0 / SAMPLE_SPACING) as usize).max(1);
+        for smp in samples.iter().step_by(step).chain(samples.last()) {
+            let (sn, cs) = smp.theta.sin_cos();
+            for piece in robot.footprint.pieces() {
+                let pts = f.points(
+                    piece.outline().iter().map(|v| Point::new(smp.x + cs * v[0] - sn * v[1], smp.y + sn * v[0] + cs * v[1])),
+                );
+                let _ = writeln!(
+                    s,
+                    r##"<polygon class="footprint" points="{pts}" fill="#4c9aff" fill-opacity="0.12" stroke="#1f6feb" stroke-width="0.8"/>"##
+                );
+            }
+        }
+    }
+    let color = if plan.feasible() { "#0a7d32" } else { "#c62828" };
+    let pts = f.points(samples.iter().map(|p| Point::new(p.x, p.y)));
+    let _ = writeln!(s, r#"<polyline id="path" points="{pts}" fill="none" stroke="{color}" stroke-width="2.5"/>"#);
+    if let Some(v) = plan.certificate.first_collision {
+        let (cx, cy) = f.px(Point::new(v.x, v.y));
+        let _ = writeln!(
+            s,
+            r##"<circle id="collision" cx="{cx:.2}" cy="{cy:.2}" r="7" fill="none" stroke="#c62828" stroke-width="2.5"/>"##
+        );
+    }
+    for (i, n) in plan.nodes.iter().enumerate() {
+        let (cx, cy) = f.px(*n);
+        let _ = writeln!(
+            s,
+            r##"<circle class="node" id="node-{i}" cx="{cx:.2}" cy="{cy:.2}" r="4" fill="white" stroke="#6b3fa0" stroke-width="2"/>"##
+        );
+    }
+    for (id, p, fill) in [("start", plan.endpoints.start, "#0a7d32"), ("goal", plan.endpoints.goal, "#c62828")] {
+        let (cx, cy) = f.px(p);
+        let _ = writeln!(s, r#"<circle id="{id}" cx="{cx:.2}" cy="{cy:.2}" r="6" fill="{fill}"/>"#);
+    }
+    // Legend under the map.
+    let c = &plan.certificate;
+    let ly = y1 + 24.0;
+    let status = if plan.feasible() {
+        "certified feasible".to_string()
+    } else {
+        format!("NOT feasible: {}", failure_kind(c).unwrap_or("?"))
+    };
+    let limit = plan.curvature_limit.map_or("none".to_string(), |k| format!("{k:.3}"));
+    let lines = [
+        format!("{} — {} (seed {})", esc(title), esc(&plan.method), plan.seed),
+        format!(
+            "length {:.3} m · max curvature {:.3} 1/m (limit {limit}) · min clearance {:.3} m · {status}",
+            c.length, c.max_curvature, c.min_clearance
+        ),
+        format!(
+            "{} nodes · {} evaluations · {:.1} ms · green: start, red: goal, purple: nodes",
+            plan.nodes.len(),
+            plan.evaluations,
+            plan.planning_time.as_secs_f64() * 1e3
+        ),
+    ];
+    for (i, l) in lines.iter().enumerate() {
+        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" font-size="14">{l}</text>"#, f.margin, ly + 20.0 * i as Real);
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// An SVG convergence chart: best fitness per iteration for each run (log scale), with node
+/// insertions (purple lines) and stagnation events (orange ticks) marked.
+pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> String {
+    let (w, h, ml, mr, mt, mb) = (820.0, 420.0, 70.0, 20.0, 40.0, 60.0);
+    let total: usize = history.iter().map(|(_, hst)| hst.records.len()).sum::<usize>().max(2);
+    let vals: Vec<Real> =
+        history.iter().flat_map(|(_, hst)| hst.records.iter().map(|r| r.best)).filter(|v| *v > 0.0 && v.is_finite()).collect();
+    let (lo, hi) = vals.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+    let (lo, hi) = if lo.is_finite() { (lo.log10(), (hi.log10()).max(lo.log10() + 1e-3)) } else { (0.0, 1.0) };
+    let xs = |i: usize| ml + (w - ml - mr) * i as Real / (total - 1) as Real;
+    let ys = |v: Real| mt + (h - mt - mb) * (1.0 - (v.max(1e-300).log10() - lo) / (hi - lo));
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = writeln!(s, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
+    let _ = writeln!(
+        s,
+        r##"<rect x="{ml}" y="{mt}" width="{}" height="{}" fill="none" stroke="#333"/>"##,
+        w - ml - mr,
+        h - mt - mb
+    );
+    for k in 0..=4 {
+        let v = 10f64.powf(lo + (hi - lo) * k as Real / 4.0);
+        let y = ys(v);
+        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{v:.3}</text>"#, ml - 6.0, y + 4.0);
+    }
+    let colors = ["#1f6feb", "#0a7d32", "#c62828", "#6b3fa0", "#b35900"];
+    let mut offset = 0;
+    for (k, (name, hst)) in history.iter().enumerate() {
+        let c = colors[k % colors.len()];
+        let pts: Vec<String> =
+            hst.records.iter().enumerate().map(|(i, r)| format!("{:.2},{:.2}", xs(offset + i), ys(r.best))).collect();
+        let _ = writeln!(
+            s,
+            r#"<polyline class="best" data-run="{}" points="{}" fill="none" stroke="{c}" stroke-width="2"/>"#,
+            esc(name),
+            pts.join(" ")
+        );
+        for (i, r) in hst.records.iter().enumerate() {
+            for e in &r.events {
+                let x = xs(offset + i);
+                match e {
+                    Event::Insertion { dim } => {
+                        let _ = writeln!(
+                            s,
+                            r##"<line class="insertion" x1="{x:.2}" x2="{x:.2}" y1="{mt}" y2="{}" stroke="#6b3fa0" stroke-dasharray="4 3"/><text x="{:.2}" y="{}" font-size="11" fill="#6b3fa0">m={}</text>"##,
+                            h - mb,
+                            x + 3.0,
+                            mt + 14.0,
+                            dim / 2
+                        );
+                    }
+                    Event::Stagnation => {
+                        let _ = writeln!(
+                            s,
+                            r##"<line class="stagnation" x1="{x:.2}" x2="{x:.2}" y1="{}" y2="{}" stroke="#e08a00" stroke-width="2"/>"##,
+                            h - mb,
+                            h - mb - 8.0
+                        );
+                    }
+                    _ => {}
+                }
+            }
+        }
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" font-size="12" fill="{c}">{}</text>"#,
+            xs(offset) + 4.0,
+            h - mb + 36.0 + 0.0 * k as Real,
+            esc(name)
+        );
+        offset += hst.records.len();
+    }
+    let _ = writeln!(
+        s,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">iteration (runs one after another) · best fitness, log scale · purple: node insertion · orange: stagnation</text>"#,
+        w / 2.0,
+        h - 8.0
+    );
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Samples of a curve for output.
+pub fn output_samples(curve: &PathCurve) -> Vec<ArcSample> {
+    curve.sample_by_arc_length(SAMPLE_SPACING * 0.999)
+}
