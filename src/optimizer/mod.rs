@@ -12,6 +12,7 @@
 //! bit-identical results whatever the thread count.
 
 pub mod adaptive;
+pub mod local;
 pub mod lrsma;
 pub mod observer;
 pub mod sma;

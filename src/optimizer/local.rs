@@ -1,0 +1,120 @@
+//! Hooke–Jeeves pattern search: a deterministic, derivative-free local refinement for a
+//! box-bounded problem. slimepath's default method uses it to polish the best individual of the
+//! population search (the paper's optimizers converge slowly near the optimum).
+//!
+//! Exploratory moves try ±step on each coordinate (keeping improvements at once); a successful
+//! sweep is followed by a pattern move along the last displacement; a failed sweep halves the
+//! steps. It stops when every step is below `min_step` (relative to each coordinate's range), the
+//! evaluation budget is spent, or the deadline passes.
+
+use super::{clamp, evaluate, Individual, Problem};
+use crate::geometry::Real;
+use std::time::Instant;
+
+/// Settings of [`pattern_search`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PatternSearchConfig {
+    /// Initial step as a fraction of each coordinate's range.
+    pub initial_step: Real,
+    /// Stop once every step is below this fraction of the range.
+    pub min_step: Real,
+    /// Evaluation budget.
+    pub max_evaluations: usize,
+}
+
+impl Default for PatternSearchConfig {
+    fn default() -> Self {
+        PatternSearchConfig { initial_step: 0.02, min_step: 1e-5, max_evaluations: 4000 }
+    }
+}
+
+/// Refines `start` and returns the best point found and the evaluations used. Never worse than
+/// `start`.
+pub fn pattern_search(
+    problem: &dyn Problem,
+    start: &Individual,
+    config: &PatternSearchConfig,
+    deadline: Option<Instant>,
+) -> (Individual, usize) {
+    let dim = start.x.len();
+    let ranges: Vec<Real> = (0..dim).map(|i| problem.bounds(i).1 - problem.bounds(i).0).collect();
+    let mut step = config.initial_step;
+    let mut best = start.clone();
+    let mut evals = 0;
+    let out_of_time = |evals: usize| evals >= config.max_evaluations || deadline.is_some_and(|d| Instant::now() >= d);
+    let mut probe = best.x.clone();
+    while step >= config.min_step && !out_of_time(evals) {
+        let base = best.x.clone();
+        // Exploratory sweep around the current best.
+        for i in 0..dim {
+            for dir in [1.0, -1.0] {
+                if out_of_time(evals) {
+                    break;
+                }
+                probe.copy_from_slice(&best.x);
+                probe[i] += dir * step * ranges[i];
+                clamp(problem, &mut probe);
+                if probe[i] == best.x[i] {
+                    continue;
+                }
+                let e = evaluate(problem, &probe);
+                evals += 1;
+                if e.cost < best.eval.cost {
+                    best = Individual { x: probe.clone(), eval: e };
+                    break;
+                }
+            }
+        }
+        if best.x == base {
+            step *= 0.5;
+            continue;
+        }
+        // Pattern move: one step further along the displacement that just worked.
+        if out_of_time(evals) {
+            break;
+        }
+        for i in 0..dim {
+            probe[i] = 2.0 * best.x[i] - base[i];
+        }
+        clamp(problem, &mut probe);
+        let e = evaluate(problem, &probe);
+        evals += 1;
+        if e.cost < best.eval.cost {
+            best = Individual { x: probe.clone(), eval: e };
+        }
+    }
+    (best, evals)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::testfns::TestFn;
+    use super::*;
+
+    #[test]
+    fn pattern_search_finds_the_shifted_sphere_minimum_precisely() {
+        let f = TestFn { dim: 8, rastrigin: false, shift: 1.3 };
+        let x0 = vec![-4.0; 8];
+        let start = Individual { eval: f.evaluate(&x0), x: x0 };
+        let (best, evals) = pattern_search(
+            &f,
+            &start,
+            &PatternSearchConfig { initial_step: 0.1, min_step: 1e-9, max_evaluations: 100_000 },
+            None,
+        );
+        assert!(best.eval.cost < 1e-12, "{}", best.eval.cost);
+        assert!(best.x.iter().all(|v| (v - 1.3).abs() < 1e-6));
+        assert!(evals < 100_000);
+    }
+
+    #[test]
+    fn pattern_search_never_worsens_and_respects_the_budget() {
+        let f = TestFn { dim: 4, rastrigin: true, shift: 0.5 };
+        let x0 = vec![3.3, -2.2, 1.1, 0.0];
+        let start = Individual { eval: f.evaluate(&x0), x: x0 };
+        let cfg = PatternSearchConfig { max_evaluations: 50, ..Default::default() };
+        let (best, evals) = pattern_search(&f, &start, &cfg, None);
+        assert!(best.eval.cost <= start.eval.cost);
+        assert!(evals <= 50);
+    }
+}
