@@ -137,7 +137,11 @@ impl SegmentPolys {
 
     fn curvature(&self, u: Real) -> Real {
         let s2 = poly::eval(&self.speed2, u);
-        poly::eval(&self.cross, u).abs() / (s2 * s2.sqrt()).max(1e-12)
+        // Zero speed: a cusp or a corner, where curvature is undefined; rightly infeasible.
+        if s2 <= 1e-24 {
+            return Real::INFINITY;
+        }
+        poly::eval(&self.cross, u).abs() / (s2 * s2.sqrt())
     }
 }
 

@@ -241,7 +241,9 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             let method = Method::from_name(&method)?;
             let time_limit = match time_limit {
                 Some(t) if !(t.is_finite() && t > 0.0) => {
-                    return Err(Error::config("--time-limit", format!("must be a positive number of seconds, got {t}")).into())
+                    return Err(
+                        Error::config("--time-limit", format!("must be a positive number of seconds, got {t}")).into()
+                    )
                 }
                 t => t.map(Duration::from_secs_f64),
             };
@@ -265,7 +267,8 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 r.curvature_source = slimepath::robot::CurvatureSource::Override;
             }
             let seed = seed.unwrap_or_else(|| {
-                let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+                let nanos =
+                    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
                 (nanos as u64) ^ u64::from(std::process::id())
             });
             let config = PlannerConfig {
@@ -276,7 +279,12 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 max_nodes,
                 time_limit,
                 parallel,
-                objective: ObjectiveConfig { samples, knots: knots.into(), collision: collision.into(), ..Default::default() },
+                objective: ObjectiveConfig {
+                    samples,
+                    knots: knots.into(),
+                    collision: collision.into(),
+                    ..Default::default()
+                },
                 ..Default::default()
             };
             if !quiet {
@@ -486,4 +494,3 @@ fn parse_nodes(text: &str) -> Result<Vec<f64>, Failure> {
     }
     Ok(x)
 }
-

@@ -18,7 +18,8 @@
 //!   every inflated sample is clear, the motion between samples is clear too (each point of it
 //!   is within half the motion of one end), so optimizing this term cannot tunnel. A sparse span
 //!   is penalised for its sparseness, which also pushes samples to spread evenly. The continuous
-//!   certificate ([`crate::certify`]) remains the judge.
+//!   certificate ([`crate::certify`]) remains the judge. The swept term is summed over samples,
+//!   not averaged, so that it acts as a near-hard constraint.
 
 use crate::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Pose, Real};
@@ -68,6 +69,9 @@ pub struct ObjectiveConfig {
     pub curvature_at_knots: bool,
     /// Extra clearance, m, demanded by the swept term (a safety margin).
     pub clearance_margin: Real,
+    /// f3 measures the excess over `curvature_safety × limit` (1 = the limit itself; slightly
+    /// below 1 leaves room for what the samples do not see).
+    pub curvature_safety: Real,
 }
 
 impl Default for ObjectiveConfig {
@@ -81,6 +85,7 @@ impl Default for ObjectiveConfig {
             weights: [1.0, 1000.0, 1000.0],
             curvature_at_knots: true,
             clearance_margin: 0.0,
+            curvature_safety: 1.0,
         }
     }
 }
@@ -193,9 +198,13 @@ impl<'a> Objective<'a> {
             kmax = kmax.max(s.2.abs());
         }
         if cfg.curvature_at_knots {
-            let segs = curve.segments();
-            for s in segs {
-                kmax = kmax.max(s.curvature(0.0).abs()).max(s.curvature(1.0).abs());
+            // PCHIP's curvature jumps at knots, and a knot where both slopes vanish is a corner
+            // (zero speed, undefined curvature) that the paper's formula reads as κ = 0.
+            for s in curve.segments() {
+                for u in [0.0, 1.0] {
+                    let k = if s.du(u).length_squared() <= 1e-18 { 1e6 } else { s.curvature(u).abs() };
+                    kmax = kmax.max(k);
+                }
             }
         }
         let fp = &self.robot.footprint;
@@ -224,9 +233,14 @@ impl<'a> Objective<'a> {
                 }
             }
         }
-        f2 /= n as Real;
+        // The paper averages over samples; the swept term sums. An average makes each sample's
+        // penalty shrink as samples are added, so a path grazing through the zero-width gap
+        // between touching circles costs almost nothing and optimizers take it.
+        if cfg.collision == CollisionTerm::PaperSamples {
+            f2 /= n as Real;
+        }
         let f3 = match self.robot.max_curvature {
-            Some(limit) => (kmax - limit).max(0.0),
+            Some(limit) => (kmax - limit * cfg.curvature_safety).max(0.0),
             None => 0.0,
         };
         let [e1, e2, e3] = cfg.weights;

@@ -272,7 +272,8 @@ pub enum PathInput {
 /// [`Error::Syntax`] / [`Error::Invalid`] naming the file, line and field.
 pub fn read_path(path: &Path) -> Result<PathInput> {
     let text = std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
-    let is_json = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) || text.trim_start().starts_with('{');
+    let is_json =
+        path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) || text.trim_start().starts_with('{');
     let input = if is_json {
         #[derive(Deserialize)]
         struct Xy {
@@ -433,7 +434,10 @@ pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> Strin
             let (sn, cs) = smp.theta.sin_cos();
             for piece in robot.footprint.pieces() {
                 let pts = f.points(
-                    piece.outline().iter().map(|v| Point::new(smp.x + cs * v[0] - sn * v[1], smp.y + sn * v[0] + cs * v[1])),
+                    piece
+                        .outline()
+                        .iter()
+                        .map(|v| Point::new(smp.x + cs * v[0] - sn * v[1], smp.y + sn * v[0] + cs * v[1])),
                 );
                 let _ = writeln!(
                     s,
@@ -497,8 +501,11 @@ pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> Strin
 pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> String {
     let (w, h, ml, mr, mt, mb) = (820.0, 420.0, 70.0, 20.0, 40.0, 60.0);
     let total: usize = history.iter().map(|(_, hst)| hst.records.len()).sum::<usize>().max(2);
-    let vals: Vec<Real> =
-        history.iter().flat_map(|(_, hst)| hst.records.iter().map(|r| r.best)).filter(|v| *v > 0.0 && v.is_finite()).collect();
+    let vals: Vec<Real> = history
+        .iter()
+        .flat_map(|(_, hst)| hst.records.iter().map(|r| r.best))
+        .filter(|v| *v > 0.0 && v.is_finite())
+        .collect();
     let (lo, hi) = vals.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
     let (lo, hi) = if lo.is_finite() { (lo.log10(), (hi.log10()).max(lo.log10() + 1e-3)) } else { (0.0, 1.0) };
     let xs = |i: usize| ml + (w - ml - mr) * i as Real / (total - 1) as Real;
@@ -519,7 +526,12 @@ pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> Str
     for k in 0..=4 {
         let v = 10f64.powf(lo + (hi - lo) * k as Real / 4.0);
         let y = ys(v);
-        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{v:.3}</text>"#, ml - 6.0, y + 4.0);
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{v:.3}</text>"#,
+            ml - 6.0,
+            y + 4.0
+        );
     }
     let colors = ["#1f6feb", "#0a7d32", "#c62828", "#6b3fa0", "#b35900"];
     let mut offset = 0;

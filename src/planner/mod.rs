@@ -23,6 +23,8 @@ use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::time::{Duration, Instant};
 
+mod slimepath;
+
 thread_local! {
     // One scratch per thread keeps evaluation allocation-free under rayon as well.
     static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
@@ -138,11 +140,16 @@ pub enum Method {
     Paper,
     /// The paper's baseline final selection: LRSMA m = 3 and m = 4 runs plus the form-2 run.
     PaperBaseline,
+    /// slimepath's default: adaptive LRSMA seeded from a geometric shortest path, chord-length
+    /// knots, curvature-constrained fitness, then pattern-search refinement and certification
+    /// with repair (see [`crate::planner`] docs).
+    Slimepath,
 }
 
 impl Method {
     /// Every method name `from_name` accepts.
     pub const NAMES: &'static [&'static str] = &[
+        "slimepath",
         "paper",
         "paper-baseline",
         "adaptive",
@@ -167,6 +174,7 @@ impl Method {
             (1..=32).contains(&m).then_some(m)
         };
         Ok(match name {
+            "slimepath" => Method::Slimepath,
             "paper" => Method::Paper,
             "paper-baseline" => Method::PaperBaseline,
             "adaptive" => Method::Adaptive,
@@ -200,6 +208,7 @@ impl Method {
             Method::Adaptive => "adaptive".into(),
             Method::Form2 => "form2".into(),
             Method::Paper => "paper".into(),
+            Method::Slimepath => "slimepath".into(),
             Method::PaperBaseline => "paper-baseline".into(),
         }
     }
@@ -386,8 +395,8 @@ pub fn endpoints_of(map: &Map) -> Endpoints {
 struct RunResult {
     summary: RunSummary,
     history: ConvergenceHistory,
-    candidates: Vec<Individual>,
-    config: ObjectiveConfig,
+    /// Answers to consider, each with the objective settings it was optimised under.
+    candidates: Vec<(Individual, ObjectiveConfig)>,
 }
 
 /// A callback that sees each run's state after every iteration (progress bars, logs).
@@ -425,6 +434,7 @@ impl<'a> Context<'a, '_> {
         }
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn run(
         &mut self,
         name: &str,
@@ -435,8 +445,24 @@ impl<'a> Context<'a, '_> {
         iterations: usize,
         pick: Pick,
     ) -> RunResult {
-        let started = Instant::now();
         let objective = self.objective(interpolation);
+        self.run_with(name, optimizer, objective, m, form, iterations, pick, None)
+    }
+
+    /// Runs `optimizer` on `objective`, from `initial` or a uniform random population.
+    #[allow(clippy::too_many_arguments)]
+    fn run_with(
+        &mut self,
+        name: &str,
+        optimizer: &mut dyn Optimizer,
+        objective: Objective<'a>,
+        m: usize,
+        form: Form,
+        iterations: usize,
+        pick: Pick,
+        initial: Option<Vec<Vec<Real>>>,
+    ) -> RunResult {
+        let started = Instant::now();
         let config = objective.config;
         let problem = PathProblem { objective, initial_nodes: m, form };
         let driver = Driver {
@@ -450,36 +476,64 @@ impl<'a> Context<'a, '_> {
             Some(f) => {
                 let mut p = ProgressObserver { name, f };
                 let mut observers: [&mut dyn Observer; 2] = [&mut history, &mut p];
-                driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers)
+                match initial {
+                    Some(init) => driver.run_from(optimizer, &problem, init, &mut self.rng, &mut observers),
+                    None => driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers),
+                }
             }
             None => {
                 let mut observers: [&mut dyn Observer; 1] = [&mut history];
-                driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers)
+                match initial {
+                    Some(init) => driver.run_from(optimizer, &problem, init, &mut self.rng, &mut observers),
+                    None => driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers),
+                }
             }
         };
         let candidates = pick.candidates(&out.state);
         let chosen = candidates.first().cloned().unwrap_or_else(|| out.state.best.clone());
-        let b = problem.breakdown(&chosen.x);
-        let curve = problem.curve(&chosen.x);
+        let summary = self.summary(
+            name,
+            &objective,
+            &chosen.x,
+            (out.state.iteration, out.state.evaluations),
+            started,
+            out.termination,
+        );
+        RunResult { summary, history, candidates: candidates.into_iter().map(|c| (c, config)).collect() }
+    }
+
+    /// Summarises a run's answer `x`, certifying it.
+    fn summary(
+        &self,
+        name: &str,
+        objective: &Objective<'a>,
+        x: &[Real],
+        (iterations, evaluations): (usize, usize),
+        started: Instant,
+        termination: Termination,
+    ) -> RunSummary {
+        let config = objective.config;
+        let mut scratch = Scratch::default();
+        let b = objective.evaluate(x, &mut scratch);
+        let curve = objective.curve(x, &mut scratch).cloned();
         let cert = curve.as_ref().map(|c| certify(c, self.world, self.robot, &self.config.certify));
         let paper =
-            Objective { config: ObjectiveConfig { collision: CollisionTerm::PaperSamples, ..config }, ..objective };
-        let sample_clear = SCRATCH.with(|s| paper.evaluate(&chosen.x, &mut s.borrow_mut())).f2 == 0.0;
-        let summary = RunSummary {
+            Objective { config: ObjectiveConfig { collision: CollisionTerm::PaperSamples, ..config }, ..*objective };
+        let sample_clear = paper.evaluate(x, &mut scratch).f2 == 0.0;
+        RunSummary {
             name: name.to_string(),
-            iterations: out.state.iteration,
-            evaluations: out.state.evaluations,
+            iterations,
+            evaluations,
             time_s: started.elapsed().as_secs_f64(),
-            termination: out.termination,
-            nodes: chosen.x.len() / 2,
+            termination,
+            nodes: x.len() / 2,
             f1: b.f1,
             feasible: cert.as_ref().is_some_and(|c| c.feasible()),
             sample_collision_free: sample_clear,
             collision_free: cert.as_ref().is_some_and(|c| c.collision_free),
             max_curvature: cert.as_ref().map_or(Real::INFINITY, |c| c.max_curvature),
             length: cert.as_ref().map_or(Real::INFINITY, |c| c.length),
-        };
-        RunResult { summary, history, candidates, config }
+        }
     }
 }
 
@@ -592,6 +646,7 @@ pub fn plan_observed(
             ctx.run("lrsma-m4", &mut lrsma()?, 4, Form::One, Pchip, 30, Pick::Best),
             ctx.run("form2", &mut lrsma()?, 3, Form::Two, Pchip, config.form2_iterations, Pick::Best),
         ],
+        Method::Slimepath => slimepath::run(&mut ctx)?,
     };
     Ok(finish(&ctx, config.method.name(), runs, started))
 }
@@ -601,8 +656,8 @@ pub fn plan_observed(
 fn finish(ctx: &Context<'_, '_>, method: String, runs: Vec<RunResult>, started: Instant) -> Plan {
     let mut best: Option<(bool, Real, Individual, ObjectiveConfig, Certificate, PathCurve)> = None;
     for run in &runs {
-        for cand in &run.candidates {
-            let objective = Objective { config: run.config, ..ctx.objective(run.config.interpolation) };
+        for (cand, config) in &run.candidates {
+            let objective = Objective { config: *config, ..ctx.objective(config.interpolation) };
             let mut scratch = Scratch::default();
             let Some(curve) = objective.curve(&cand.x, &mut scratch).cloned() else { continue };
             let cert = certify(&curve, ctx.world, ctx.robot, &ctx.config.certify);
@@ -612,7 +667,7 @@ fn finish(ctx: &Context<'_, '_>, method: String, runs: Vec<RunResult>, started: 
                 Some((bf, bl, ..)) => (feasible && !bf) || (feasible == *bf && cert.length < *bl),
             };
             if better {
-                best = Some((feasible, cert.length, cand.clone(), run.config, cert, curve));
+                best = Some((feasible, cert.length, cand.clone(), *config, cert, curve));
             }
         }
     }
