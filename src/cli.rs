@@ -90,7 +90,7 @@ enum Command {
         #[arg(long, default_value_t = 20)]
         population: usize,
         /// Wall-clock budget, s; the best result so far is returned.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         time_limit: Option<f64>,
         /// Objective samples n_s.
         #[arg(long, default_value_t = 100)]
@@ -108,7 +108,7 @@ enum Command {
         #[arg(long)]
         parallel: bool,
         /// Override the robot's curvature limit, 1/m.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         max_curvature: Option<f64>,
         /// Write the plan: FILE.json (the full report) or FILE.csv (samples s,x,y,theta,kappa).
         #[arg(long)]
@@ -412,8 +412,10 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                             .into());
                         }
                     }
-                    // A sample list is certified as the chord-length PCHIP curve through it:
-                    // a C1 reconstruction that, for dense samples, is the path the robot follows.
+                    // A sample list is certified as the chord-length C2 cubic spline through it:
+                    // for dense samples of a smooth path it is that path, curvature included.
+                    // (PCHIP would flatten every local extremum of x or y, which reads as
+                    // curvature spikes that the path does not have.)
                     let dedup: Vec<Point> = pts.iter().copied().fold(Vec::new(), |mut v, p| {
                         if v.last().is_none_or(|q: &Point| (p - *q).length() > 1e-9) {
                             v.push(p);
@@ -423,11 +425,19 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                     if dedup.len() < 2 {
                         return Err(Error::invalid(&path, "path", "all points coincide").into());
                     }
-                    PathCurve::new(&dedup, Knots::ChordLength, Interpolation::Pchip, endpoints.headings)
+                    PathCurve::new(&dedup, Knots::ChordLength, Interpolation::CubicSpline, endpoints.headings)
                         .map_err(|e| Error::invalid(&path, "samples", e.to_string()))?
                 }
             };
-            let cert = certify(&curve, &m.world, &r, &Default::default());
+            // A spline rebuilt from samples can differ from the original curve by round-off
+            // where the path runs exactly along the map edge (a C2 spline rings where a C1 path
+            // changes curvature abruptly); allow a millimetre there.
+            let tolerance = match input {
+                PathInput::Samples(_) => 1e-3,
+                PathInput::Nodes(_) => slimepath::certify::CertifyConfig::default().bounds_tolerance,
+            };
+            let cfg = slimepath::certify::CertifyConfig { bounds_tolerance: tolerance, ..Default::default() };
+            let cert = certify(&curve, &m.world, &r, &cfg);
             let doc = serde_json::json!({
                 "feasible": cert.feasible(),
                 "collision_free": cert.collision_free,

@@ -1,0 +1,337 @@
+//! The binary, driven as a user would: every exit code, the JSON contract parsed back, the SVG
+//! checked for the path and every obstacle, and a path that is clear at the samples but crosses
+//! an obstacle between them.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_slimepath"))
+}
+
+fn root(p: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
+}
+
+fn tmpdir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("slimepath-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("the binary runs")
+}
+
+fn code(o: &Output) -> i32 {
+    o.status.code().expect("exited normally, not by a signal")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn no_panic(o: &Output) {
+    let e = stderr(o);
+    assert!(!e.contains("panicked") && !e.contains("RUST_BACKTRACE"), "panic: {e}");
+    assert_ne!(code(o), 101);
+}
+
+#[test]
+fn eval_reproduces_the_paper_spec_test_vectors() {
+    let rows = [
+        ("paper-scenario-1", "-6,3;0,-2;5,-5", "uniform", [28.855174, 0.074865, 0.086767, 103.720051, 103.720051]),
+        ("paper-scenario-1", "-6,3;0,-2;5,-5", "chord", [28.862707, 0.068978, 0.097085, 97.840216, 97.840216]),
+        ("paper-scenario-2", "-6,3;0,-2;5,-5", "uniform", [28.855174, 0.213946, 0.086767, 242.801566, 242.801566]),
+        ("paper-scenario-1", "-2,8;2,-8;6,6", "uniform", [56.629401, 0.098804, 4.821568, 155.433203, 3977.001401]),
+        ("paper-scenario-2", "-2,8;2,-8;6,6", "chord", [56.713027, 0.176915, 5.812927, 233.628118, 5046.554823]),
+    ];
+    for (map, nodes, knots, expect) in rows {
+        let map = root(&format!("maps/{map}.ron"));
+        let robot = root("robots/point.urdf");
+        let o = run(&[
+            "eval",
+            "--map",
+            map.to_str().unwrap(),
+            "--robot",
+            robot.to_str().unwrap(),
+            "--nodes",
+            nodes,
+            "--knots",
+            knots,
+        ]);
+        assert_eq!(code(&o), 0, "{}", stderr(&o));
+        let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+        for (key, e) in ["f1", "f2", "max_curvature", "form1", "form2"].iter().zip(expect) {
+            let got = v[key].as_f64().unwrap();
+            assert!((got - e).abs() < 5e-7, "{map:?} {nodes} {knots} {key}: {got} vs {e}");
+        }
+        // Both test paths cross obstacles (f2 > 0), so neither is collision-free.
+        assert_eq!(v["collision_free"], Value::Bool(false));
+    }
+}
+
+#[test]
+fn plan_writes_a_certified_json_csv_and_svg() {
+    let d = tmpdir("plan");
+    let (json, csv, svg, hist) = (d.join("p.json"), d.join("p.csv"), d.join("p.svg"), d.join("h.svg"));
+    let map = root("maps/paper-scenario-1.ron");
+    let robot = root("robots/point.urdf");
+    let args = |out: &Path| {
+        vec![
+            "plan".to_string(),
+            "--map".into(),
+            map.to_str().unwrap().into(),
+            "--robot".into(),
+            robot.to_str().unwrap().into(),
+            "--seed".into(),
+            "3".into(),
+            "--out".into(),
+            out.to_str().unwrap().into(),
+            "--svg".into(),
+            svg.to_str().unwrap().into(),
+            "--history".into(),
+            hist.to_str().unwrap().into(),
+        ]
+    };
+    let o = bin().args(args(&json)).output().unwrap();
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(v["feasible"], Value::Bool(true));
+    assert_eq!(v["collision_free"], Value::Bool(true));
+    assert_eq!(v["seed"], Value::from(3));
+    assert!(v["max_curvature"].as_f64().unwrap() <= v["curvature_limit"].as_f64().unwrap());
+    assert!(v["min_clearance"].as_f64().unwrap() > 0.0);
+    let samples = v["samples"].as_array().unwrap();
+    let (first, last) = (&samples[0], samples.last().unwrap());
+    assert!((first["x"].as_f64().unwrap() + 10.0).abs() < 1e-9 && (first["y"].as_f64().unwrap() - 10.0).abs() < 1e-9);
+    assert!((last["x"].as_f64().unwrap() - 10.0).abs() < 1e-9 && (last["y"].as_f64().unwrap() + 10.0).abs() < 1e-9);
+    for w in samples.windows(2) {
+        let ds = w[1]["s"].as_f64().unwrap() - w[0]["s"].as_f64().unwrap();
+        assert!(ds > 0.0 && ds <= 0.05 + 1e-9, "sample spacing {ds}");
+    }
+    assert!((last["s"].as_f64().unwrap() - v["length"].as_f64().unwrap()).abs() < 1e-6);
+    assert_eq!(v["metrics"]["path_found"], Value::Bool(true));
+    assert_eq!(v["metrics"]["path_collides"], Value::Bool(false));
+
+    let pic = std::fs::read_to_string(&svg).unwrap();
+    assert!(pic.contains(r#"id="path""#));
+    assert_eq!(pic.matches(r#"class="obstacle""#).count(), 25, "every obstacle is drawn");
+    for i in 0..25 {
+        assert!(pic.contains(&format!(r#"id="obstacle-{i}""#)));
+    }
+    assert!(std::fs::read_to_string(&hist).unwrap().contains(r#"class="best""#));
+
+    // The same seed gives the same path, bit for bit; CSV has the contract header.
+    let o = bin().args(args(&csv)).output().unwrap();
+    assert_eq!(code(&o), 0);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("s,x,y,theta,kappa\n"));
+    assert_eq!(text.lines().count() - 1, samples.len());
+    let second: Vec<f64> = text.lines().nth(10).unwrap().split(',').map(|f| f.parse().unwrap()).collect();
+    assert_eq!(second[1], samples[9]["x"].as_f64().unwrap());
+
+    // `check` certifies the plan it wrote, and re-certifies the CSV samples as well.
+    for p in [&json, &csv] {
+        let o = run(&[
+            "check",
+            "--map",
+            map.to_str().unwrap(),
+            "--robot",
+            robot.to_str().unwrap(),
+            "--path",
+            p.to_str().unwrap(),
+        ]);
+        assert_eq!(code(&o), 0, "{}", stderr(&o));
+    }
+}
+
+/// A map with one small circle exactly between two of the 100 samples of the straight path.
+fn gap_map(dir: &Path) -> PathBuf {
+    let p = dir.join("gap.ron");
+    std::fs::write(
+        &p,
+        "(name: \"gap\", bounds: (min: (-10.0, -10.0), max: (10.0, 10.0)), start: (-9.9, 0.0), goal: (9.9, 0.0),
+          obstacles: [Circle(center: (0.0, 0.0), radius: 0.05)])",
+    )
+    .unwrap();
+    p
+}
+
+#[test]
+fn a_path_clear_at_the_samples_but_not_between_them_is_not_certified() {
+    let d = tmpdir("gap");
+    let map = gap_map(&d);
+    let robot = root("robots/point.urdf");
+    let (m, r) = (map.to_str().unwrap(), robot.to_str().unwrap());
+    let o = run(&["eval", "--map", m, "--robot", r, "--nodes", "-3.3,0;3.3,0"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["f2"].as_f64().unwrap(), 0.0, "the paper's term sees nothing");
+    assert_eq!(v["collision_free"], Value::Bool(false), "the continuous check does");
+    let path = d.join("nodes.json");
+    std::fs::write(&path, r#"{"nodes": [[-3.3, 0.0], [3.3, 0.0]]}"#).unwrap();
+    let o = run(&["check", "--map", m, "--robot", r, "--path", path.to_str().unwrap()]);
+    assert_eq!(code(&o), 5, "{}", stderr(&o));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["feasible"], Value::Bool(false));
+    assert_eq!(v["failure"], Value::from("collision"));
+    assert!(stderr(&o).contains("obstacle 0 (Circle)"), "{}", stderr(&o));
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    for args in
+        [vec!["plan"], vec!["frobnicate"], vec!["plan", "--map", "m.ron", "--robot", "r.urdf", "--seed", "minus-one"]]
+    {
+        let o = run(&args);
+        no_panic(&o);
+        assert_eq!(code(&o), 2, "{args:?}: {}", stderr(&o));
+    }
+    let map = root("maps/paper-scenario-1.ron");
+    let robot = root("robots/point.urdf");
+    let (m, r) = (map.to_str().unwrap(), robot.to_str().unwrap());
+    for extra in [["--method", "astar"], ["--time-limit", "-1"]] {
+        let mut args = vec!["plan", "--map", m, "--robot", r];
+        args.extend(extra);
+        let o = run(&args);
+        no_panic(&o);
+        assert_eq!(code(&o), 2, "{extra:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(&extra[0][2..]), "the message names the flag: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn invalid_files_exit_3_and_write_nothing() {
+    let d = tmpdir("invalid");
+    let bad_map = d.join("bad.ron");
+    std::fs::write(&bad_map, "(\n  name: \"x\",\n  bounds: (min: (0.0, 0.0) max: (1.0, 1.0)),\n)").unwrap();
+    let out = d.join("out.json");
+    let robot = root("robots/point.urdf");
+    let o = run(&[
+        "plan",
+        "--map",
+        bad_map.to_str().unwrap(),
+        "--robot",
+        robot.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    no_panic(&o);
+    assert_eq!(code(&o), 3, "{}", stderr(&o));
+    assert!(stderr(&o).contains("bad.ron:3:"), "names file and line: {}", stderr(&o));
+    assert!(!out.exists(), "invalid input writes no output");
+    let map = root("maps/paper-scenario-1.ron");
+    let bad_robot = root("tests/data/urdf/malformed.urdf");
+    let o = run(&[
+        "plan",
+        "--map",
+        map.to_str().unwrap(),
+        "--robot",
+        bad_robot.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    no_panic(&o);
+    assert_eq!(code(&o), 3, "{}", stderr(&o));
+    assert!(stderr(&o).contains("malformed.urdf"));
+    assert!(!out.exists());
+}
+
+#[test]
+fn start_in_collision_exits_4_and_says_against_what() {
+    let d = tmpdir("endpoint");
+    let map = d.join("blocked.ron");
+    std::fs::write(
+        &map,
+        "(bounds: (min: (-10.0, -10.0), max: (10.0, 10.0)), start: (-5.0, 0.0), goal: (5.0, 0.0),
+          obstacles: [Rectangle(center: (8.0, 8.0), size: (1.0, 1.0), angle: 0.0), Circle(center: (-5.2, 0.0), radius: 1.0)])",
+    )
+    .unwrap();
+    let robot = root("robots/point.urdf");
+    let o = run(&["plan", "--map", map.to_str().unwrap(), "--robot", robot.to_str().unwrap()]);
+    no_panic(&o);
+    assert_eq!(code(&o), 4, "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains("start") && e.contains("obstacle 1 (Circle)") && e.contains("0.800 m"), "{e}");
+}
+
+#[test]
+fn a_walled_off_goal_exits_5_with_the_best_attempt_written() {
+    let d = tmpdir("walled");
+    let out = d.join("best.json");
+    let map = root("maps/walled-off.ron");
+    let robot = root("robots/point.urdf");
+    let o = run(&[
+        "plan",
+        "--map",
+        map.to_str().unwrap(),
+        "--robot",
+        robot.to_str().unwrap(),
+        "--seed",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    no_panic(&o);
+    assert_eq!(code(&o), 5, "{}", stderr(&o));
+    assert!(stderr(&o).contains("no feasible path"), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["feasible"], Value::Bool(false));
+    assert_eq!(v["collision_free"], Value::Bool(false));
+}
+
+#[test]
+fn an_unwritable_output_is_an_error_before_planning() {
+    let map = root("maps/paper-scenario-1.ron");
+    let robot = root("robots/point.urdf");
+    let missing = std::env::temp_dir().join("slimepath-no-such-dir-xyz/plan.json");
+    let o = run(&[
+        "plan",
+        "--map",
+        map.to_str().unwrap(),
+        "--robot",
+        robot.to_str().unwrap(),
+        "--out",
+        missing.to_str().unwrap(),
+    ]);
+    no_panic(&o);
+    assert_eq!(code(&o), 1, "{}", stderr(&o));
+    assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("method"), "no planning was started: {}", stderr(&o));
+}
+
+#[test]
+fn bad_paths_given_to_check_exit_3() {
+    let d = tmpdir("check");
+    let map = root("maps/paper-scenario-1.ron");
+    let robot = root("robots/point.urdf");
+    let cases = [
+        ("empty.csv", "s,x,y,theta,kappa\n", "at least 2 points"),
+        ("one.csv", "x,y\n-10,10\n", "at least 2 points"),
+        ("nan.json", r#"{"nodes": [[0.0, 1.0], [NaN, 2.0]]}"#, "p.json"),
+        ("away.csv", "x,y\n-9,10\n10,-10\n", "from the map's start"),
+    ];
+    for (name, text, needle) in cases {
+        let p = d.join(name);
+        std::fs::write(&p, text).unwrap();
+        let o = run(&[
+            "check",
+            "--map",
+            map.to_str().unwrap(),
+            "--robot",
+            robot.to_str().unwrap(),
+            "--path",
+            p.to_str().unwrap(),
+        ]);
+        no_panic(&o);
+        assert_eq!(code(&o), 3, "{name}: {}", stderr(&o));
+        let e = stderr(&o);
+        assert!(e.contains(name), "{name}: names the file: {e}");
+        if !needle.ends_with(".json") {
+            assert!(e.contains(needle), "{name}: {e}");
+        }
+    }
+}
