@@ -307,7 +307,10 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             };
             let progress_fn: Option<planner::ProgressFn<'_>> = if bar { Some(&mut progress) } else { None };
             let endpoints = planner::endpoints_of(&m);
-            let plan = planner::plan_observed(&m.world, &r, endpoints, &config, progress_fn)?;
+            let plan = planner::plan_observed(&m.world, &r, endpoints, &config, progress_fn).map_err(|e| {
+                let code = code_of(&e);
+                Failure { code, error: anyhow::Error::from(e).context(format!("{}", map.display())) }
+            })?;
             if bar {
                 eprintln!();
             }

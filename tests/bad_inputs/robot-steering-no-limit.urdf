@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<!-- Bad: the steering joint has no <limit>, which urdf-rs would silently read as 0/0. -->
+<robot name="steering_no_limit">
+  <link name="base_link"/>
+  <link name="rear_wheel"/>
+  <joint name="rear_wheel_joint" type="continuous">
+    <parent link="base_link"/>
+    <child link="rear_wheel"/>
+    <axis xyz="0 1 0"/>
+  </joint>
+  <link name="knuckle"/>
+  <joint name="steering_joint" type="revolute">
+    <parent link="base_link"/>
+    <child link="knuckle"/>
+    <origin xyz="1.0 0 0"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+  <link name="front_wheel"/>
+  <joint name="front_wheel_joint" type="continuous">
+    <parent link="knuckle"/>
+    <child link="front_wheel"/>
+    <axis xyz="0 1 0"/>
+  </joint>
+</robot>
