@@ -218,6 +218,13 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
         while let Some((a, b)) = intervals.pop() {
             let v = p.speed_bound(a, b);
             let k = if radius > 0.0 { p.curvature_bound(a, b) } else { 0.0 };
+            if !k.is_finite() && b - a < 1e-9 {
+                // A cusp (zero speed): the heading, and so the footprint, jumps. It cannot be
+                // certified, which is the honest answer for a robot that would have to spin.
+                cert.inconclusive = true;
+                cert.collision_free = false;
+                break 'segments;
+            }
             if !k.is_finite() || (radius * k > 50.0 && b - a > 1e-6) {
                 // Tighten the bound near sharp turns before stepping.
                 let m = 0.5 * (a + b);
