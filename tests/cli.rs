@@ -335,3 +335,26 @@ fn bad_paths_given_to_check_exit_3() {
         }
     }
 }
+
+#[test]
+fn interrupting_plan_never_leaves_a_truncated_output() {
+    let d = tmpdir("interrupt");
+    let map = root("maps/paper-scenario-1.ron");
+    let robot = root("robots/point.urdf");
+    for signal in ["-INT", "-KILL"] {
+        let out = d.join("plan.json");
+        std::fs::write(&out, "{\"previous\": true}\n").unwrap();
+        let mut child = bin()
+            .args(["plan", "--map", map.to_str().unwrap(), "--robot", robot.to_str().unwrap(), "--method", "paper"])
+            .args(["--iterations", "100000000", "--out", out.to_str().unwrap(), "-q"])
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        let status = Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap();
+        assert!(status.success());
+        let exit = child.wait().unwrap();
+        assert!(!exit.success(), "{signal}: the run was interrupted");
+        // The old file is intact: output is only ever replaced whole, by rename.
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), "{\"previous\": true}\n", "{signal}");
+    }
+}
