@@ -1,0 +1,77 @@
+//! Objective evaluation, `Objective::evaluate` with a warm `Scratch` (allocation-free):
+//! - `objective/point/{paper,swept}-s1`: the point robot on paper scenario 1 (25 unit circles,
+//!   100 samples), nodes (-6,3), (0,-2), (5,-5) (the paper-spec §4 test vector), with the
+//!   paper's sample-only term (`ObjectiveConfig::paper()`) and the default swept term;
+//! - `objective/rect/warehouse-{line,aisles}`: the 0.6 × 0.4 m rectangle on `maps/warehouse.ron`,
+//!   3 nodes on the straight start–goal line (through the racks), and 3 nodes along the aisles
+//!   (a clear path);
+//! - `objective/rect/generated/N`: the rectangle on generated maps of N = 100, 1,000, 10,000
+//!   polygons (seed 1), 3 nodes on the start–goal diagonal; `objective/rect-paper-term/…` the
+//!   same with the paper's sample-only term (no swept margin), as a diagnostic.
+//!
+//! `cargo bench --bench objective -- --warm-up-time 1 --measurement-time 3`
+
+mod common;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use slimepath::cost::{Endpoints, Objective, ObjectiveConfig, Scratch};
+use slimepath::geometry::Real;
+use slimepath::planner::endpoints_of;
+use slimepath::robot::Robot;
+use slimepath::world::World;
+use std::hint::black_box;
+use std::time::Duration;
+
+fn run(c: &mut Criterion, id: &str, objective: &Objective<'_>, nodes: &[Real]) {
+    let mut scratch = Scratch::default();
+    objective.evaluate(nodes, &mut scratch);
+    c.bench_function(&format!("objective/{id}"), |b| b.iter(|| objective.evaluate(black_box(nodes), &mut scratch)));
+}
+
+fn objective<'a>(world: &'a World, robot: &'a Robot, endpoints: Endpoints, config: ObjectiveConfig) -> Objective<'a> {
+    Objective { world, robot, endpoints, config }
+}
+
+fn bench_point(c: &mut Criterion) {
+    let map = common::map("paper-scenario-1.ron");
+    let robot = common::robot("point.urdf");
+    let nodes = [-6.0, 3.0, 0.0, -2.0, 5.0, -5.0];
+    for (name, config) in [("paper-s1", ObjectiveConfig::paper()), ("swept-s1", ObjectiveConfig::default())] {
+        let obj = objective(&map.world, &robot, endpoints_of(&map), config);
+        run(c, &format!("point/{name}"), &obj, &nodes);
+    }
+}
+
+fn bench_rect_warehouse(c: &mut Criterion) {
+    let map = common::map("warehouse.ron");
+    let robot = common::robot("rect-diffdrive.urdf");
+    let ends = endpoints_of(&map);
+    let line = common::nodes_on_line(ends.start, ends.goal, 3);
+    // Bottom aisle → cross aisle x in [14, 16.5] → aisle between rows 4 and 5.
+    let aisles = [9.0, 1.0, 15.25, 7.0, 15.25, 13.8];
+    let obj = objective(&map.world, &robot, ends, ObjectiveConfig::default());
+    run(c, "rect/warehouse-line", &obj, &line);
+    run(c, "rect/warehouse-aisles", &obj, &aisles);
+}
+
+fn bench_rect_generated(c: &mut Criterion) {
+    let robot = common::robot("rect-diffdrive.urdf");
+    for n in [100, 1_000, 10_000] {
+        let (world, ends) = common::generated(n);
+        let nodes = common::nodes_on_line(ends.start, ends.goal, 3);
+        let obj = objective(&world, &robot, ends, ObjectiveConfig::default());
+        run(c, &format!("rect/generated/{n}"), &obj, &nodes);
+        // Diagnostic: the paper's sample-only term has no swept margin, whose size grows with
+        // the sample spacing (the path is 10x longer on the 10,000-polygon map), so this isolates
+        // how the broad and narrow phase scale with the obstacle count.
+        let obj = objective(&world, &robot, ends, ObjectiveConfig::paper());
+        run(c, &format!("rect-paper-term/generated/{n}"), &obj, &nodes);
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
+    targets = bench_point, bench_rect_warehouse, bench_rect_generated
+}
+criterion_main!(benches);

@@ -1,0 +1,69 @@
+//! One optimizer iteration (`Optimizer::next_iter`) of SMA, LRSMA and adaptive LRSMA on the
+//! paper scenario 1 `PathProblem` (point robot, default objective = swept term, form 1, N = 20,
+//! m = 3, serial evaluation).
+//!
+//! The state is prepared once per optimizer: a uniform population (seed 0), `init`, then
+//! `WARM` iterations so the step measured is a mid-run one (iteration 11 of T = 30, or of
+//! T = 40 for adaptive, as in the planner). Each measured iteration starts from a clone of that
+//! state, generator and optimizer (`iter_batched`), so every sample does the same work.
+//!
+//! `cargo bench --bench optimizer_step -- --warm-up-time 1 --measurement-time 3`
+
+mod common;
+
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
+use slimepath::cost::{Form, Objective, ObjectiveConfig};
+use slimepath::optimizer::{
+    rng_from_seed, uniform_population, AdaptiveConfig, AdaptiveLrsma, Lrsma, LrsmaConfig, Optimizer, Problem, Sma,
+    SmaConfig,
+};
+use slimepath::planner::{endpoints_of, PathProblem};
+use std::time::Duration;
+
+const POPULATION: usize = 20;
+const NODES: usize = 3;
+const WARM: usize = 10;
+
+fn bench_step<O: Optimizer + Clone>(c: &mut Criterion, id: &str, problem: &PathProblem<'_>, mut opt: O, t: usize) {
+    let mut rng = rng_from_seed(0);
+    let initial = uniform_population(problem, problem.initial_dim(), POPULATION, &mut rng);
+    let mut state = opt.init(problem, initial, t, false);
+    for _ in 0..WARM {
+        state.events.clear();
+        opt.next_iter(problem, &mut state, &mut rng);
+    }
+    c.bench_function(id, |b| {
+        b.iter_batched(
+            || (opt.clone(), state.clone(), rng.clone()),
+            |(mut opt, mut state, mut rng)| {
+                opt.next_iter(problem, &mut state, &mut rng);
+                state
+            },
+            BatchSize::SmallInput,
+        )
+    });
+}
+
+fn bench_optimizers(c: &mut Criterion) {
+    let map = common::map("paper-scenario-1.ron");
+    let robot = common::robot("point.urdf");
+    let objective = Objective {
+        world: &map.world,
+        robot: &robot,
+        endpoints: endpoints_of(&map),
+        config: ObjectiveConfig::default(),
+    };
+    let problem = PathProblem { objective, initial_nodes: NODES, form: Form::One };
+    let lrsma = LrsmaConfig::default();
+    bench_step(c, "optimizer_step/sma/s1", &problem, Sma::new(SmaConfig { z: lrsma.z }), 30);
+    bench_step(c, "optimizer_step/lrsma/s1", &problem, Lrsma::new(lrsma).expect("valid"), 30);
+    let adaptive = AdaptiveConfig { lrsma, rho: 0.9, max_dim: 8 };
+    bench_step(c, "optimizer_step/adaptive/s1", &problem, AdaptiveLrsma::new(adaptive).expect("valid"), 40);
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
+    targets = bench_optimizers
+}
+criterion_main!(benches);

@@ -1,0 +1,73 @@
+//! Whole plans, certification included (`planner::plan` / `plan_in`), seed 0:
+//! - `plan/{default,paper}/s{1,2}`: the point robot on the paper scenarios with
+//!   `PlannerConfig::default()` and with the method pinned to `Method::Paper` (today the same
+//!   method; the default may change), and `plan/adaptive/s1` (the adaptive run alone);
+//! - `plan/rect/generated/10000`: the 0.6 × 0.4 m rectangle on the generated 10,000-polygon map;
+//! - `plan/rect/generated/1000/{serial,parallel}`: the rectangle on the 1,000-polygon map, with
+//!   population evaluation serial and with rayon (`config.parallel`).
+//!
+//! `cargo bench --bench plan -- --warm-up-time 1 --measurement-time 3`
+
+mod common;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use slimepath::planner::{plan, plan_in, Method, Plan, PlannerConfig};
+use std::time::Duration;
+
+/// Prints what one run of a benchmarked plan produced, so the timing can be read with it.
+fn report(id: &str, p: &Plan) {
+    eprintln!(
+        "{id}: feasible {}, length {:.2} m, {} nodes, {} evaluations, {} iterations",
+        p.feasible(),
+        p.certificate.length,
+        p.nodes.len(),
+        p.evaluations,
+        p.iterations
+    );
+}
+
+fn bench_paper_scenarios(c: &mut Criterion) {
+    let robot = common::robot("point.urdf");
+    let paper = PlannerConfig { method: Method::from_name("paper").expect("known method"), ..PlannerConfig::default() };
+    let mut g = c.benchmark_group("plan");
+    g.sample_size(10);
+    for s in [1, 2] {
+        let map = common::map(&format!("paper-scenario-{s}.ron"));
+        for (name, config) in [("default", PlannerConfig::default()), ("paper", paper.clone())] {
+            let id = format!("{name}/s{s}");
+            report(&format!("plan/{id}"), &plan(&map, &robot, &config).expect("plans"));
+            g.bench_function(id, |b| b.iter(|| plan(&map, &robot, &config).expect("plans")));
+        }
+    }
+    // The paper's adaptive run alone (its Table 2-3 time is for this procedure).
+    let adaptive = PlannerConfig { method: Method::Adaptive, ..PlannerConfig::default() };
+    let map = common::map("paper-scenario-1.ron");
+    report("plan/adaptive/s1", &plan(&map, &robot, &adaptive).expect("plans"));
+    g.bench_function("adaptive/s1", |b| b.iter(|| plan(&map, &robot, &adaptive).expect("plans")));
+    g.finish();
+}
+
+fn bench_rect_generated(c: &mut Criterion) {
+    let robot = common::robot("rect-diffdrive.urdf");
+    let mut g = c.benchmark_group("plan/rect/generated");
+    g.sample_size(10);
+    let (world, ends) = common::generated(10_000);
+    let config = PlannerConfig::default();
+    report("plan/rect/generated/10000", &plan_in(&world, &robot, ends, &config).expect("plans"));
+    g.bench_function("10000", |b| b.iter(|| plan_in(&world, &robot, ends, &config).expect("plans")));
+    let (world, ends) = common::generated(1_000);
+    for parallel in [false, true] {
+        let config = PlannerConfig { parallel, ..PlannerConfig::default() };
+        let name = if parallel { "1000/parallel" } else { "1000/serial" };
+        report(&format!("plan/rect/generated/{name}"), &plan_in(&world, &robot, ends, &config).expect("plans"));
+        g.bench_function(name, |b| b.iter(|| plan_in(&world, &robot, ends, &config).expect("plans")));
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
+    targets = bench_paper_scenarios, bench_rect_generated
+}
+criterion_main!(benches);
