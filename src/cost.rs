@@ -25,6 +25,7 @@ use crate::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Pose, Real};
 use crate::robot::Robot;
 use crate::world::World;
+use parry2d_f64::math::Rot2;
 use serde::{Deserialize, Serialize};
 
 /// Which collision term f2 uses.
@@ -129,7 +130,13 @@ impl Breakdown {
 pub struct Scratch {
     points: Vec<Point>,
     curve: PathCurve,
-    samples: Vec<(Point, Real, Real)>,
+    samples: Vec<(Point, Point, Real)>,
+}
+
+/// The pose at `p` heading along the unit `tangent`, without trigonometry.
+#[inline]
+fn frame(p: Point, tangent: Point) -> Pose {
+    Pose::from_parts(p, Rot2::from_cos_sin_unchecked(tangent.x, tangent.y))
 }
 
 /// Start, goal and fixed headings: what is not optimised.
@@ -187,7 +194,7 @@ impl<'a> Objective<'a> {
         let n = cfg.samples.max(2);
         let Scratch { curve, samples, .. } = scratch;
         samples.clear();
-        curve.for_each_sample(n, |_, s| samples.push((s.position, s.heading, s.curvature)));
+        curve.for_each_frame(n, |p, tangent, kappa| samples.push((p, tangent, kappa)));
 
         let mut f1 = 0.0;
         let mut kmax: Real = 0.0;
@@ -212,8 +219,8 @@ impl<'a> Objective<'a> {
         let mut f2 = 0.0;
         match cfg.collision {
             CollisionTerm::PaperSamples => {
-                for &(p, heading, _) in samples.iter() {
-                    self.world.for_each_penetration(fp, &Pose::new(p, heading), 0.0, |part, depth| {
+                for &(p, tangent, _) in samples.iter() {
+                    self.world.for_each_penetration(fp, &frame(p, tangent), 0.0, |part, depth| {
                         f2 += depth / obstacles[part.obstacle].scale;
                     });
                 }
@@ -221,13 +228,13 @@ impl<'a> Objective<'a> {
             CollisionTerm::Swept => {
                 let r = fp.circumradius();
                 for j in 0..samples.len() {
-                    let (p, heading, kappa) = samples[j];
+                    let (p, tangent, kappa) = samples[j];
                     let prev = if j > 0 { (p - samples[j - 1].0).length() } else { 0.0 };
                     let next = if j + 1 < samples.len() { (samples[j + 1].0 - p).length() } else { 0.0 };
                     let l = prev.max(next);
                     let k = kappa.abs();
                     let margin = 0.5 * l * (1.0 + r * k) + l * l * k / 8.0 + cfg.clearance_margin;
-                    self.world.for_each_penetration(fp, &Pose::new(p, heading), margin, |part, depth| {
+                    self.world.for_each_penetration(fp, &frame(p, tangent), margin, |part, depth| {
                         f2 += depth / obstacles[part.obstacle].scale;
                     });
                 }

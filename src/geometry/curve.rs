@@ -330,6 +330,31 @@ impl PathCurve {
         }
     }
 
+    /// Calls `f(position, unit tangent, signed curvature)` at `n` samples t_j = j/(n-1): the
+    /// hot-loop variant of [`for_each_sample`](Self::for_each_sample). It walks the segments in
+    /// order and never calls `atan2` (the heading is only needed as a rotation, and the unit
+    /// tangent *is* that rotation). A zero-speed point gets the tangent (1, 0).
+    #[inline]
+    pub fn for_each_frame(&self, n: usize, mut f: impl FnMut(Point, Point, Real)) {
+        let denom = (n.max(2) - 1) as Real;
+        let nseg = self.segments.len();
+        let mut i = 0;
+        for j in 0..n {
+            let t = j as Real / denom;
+            // Knots belong to the segment on their right (paper-spec §3.5).
+            while i + 1 < nseg && self.segments[i + 1].t0 <= t {
+                i += 1;
+            }
+            let seg = &self.segments[i];
+            let u = (t - seg.t0) / seg.h;
+            let d = seg.du(u);
+            let dd = seg.du2(u);
+            let speed = d.length();
+            let tangent = if speed > 0.0 { d / speed } else { Point::new(1.0, 0.0) };
+            f(seg.position(u), tangent, signed_curvature(d, dd));
+        }
+    }
+
     /// Arc length, m (Gauss–Legendre, 5 points on 8 sub-intervals per segment: exact to ~1e-10
     /// for these smooth cubics).
     pub fn length(&self) -> Real {

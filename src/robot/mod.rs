@@ -82,6 +82,20 @@ impl FootprintShape {
     }
 }
 
+/// Whether the convex `outer` part contains the whole `inner` piece.
+fn contains(outer: &(Pose, SharedShape), inner: &FootprintShape) -> bool {
+    let (pose, shape) = outer;
+    match inner {
+        FootprintShape::Disc { center, radius } => {
+            let c = Vector::new(center[0], center[1]);
+            let proj = shape.project_point(pose, c, false);
+            proj.is_inside && (proj.point - c).length() >= *radius
+        }
+        // A convex piece lies inside a convex part when all its vertices do.
+        other => other.outline().iter().all(|v| shape.contains_point(pose, Vector::new(v[0], v[1]))),
+    }
+}
+
 /// A robot's footprint: a union of convex pieces in `base_link`. No pieces means a point robot.
 ///
 /// A union (rather than the convex hull) keeps concave footprints concave, e.g. a tractor with a
@@ -125,6 +139,15 @@ impl Footprint {
             parts.push(p.to_parry()?);
         }
         let circumradius = pieces.iter().map(FootprintShape::circumradius).fold(0.0, Real::max);
+        // A piece inside another (a caster inside the chassis box) adds nothing to the union
+        // but a narrow-phase query per sample; keep it for drawing, drop it from the parts.
+        let contained: Vec<bool> = (0..pieces.len())
+            .map(|i| {
+                (0..pieces.len())
+                    .any(|j| j != i && contains(&parts[j], &pieces[i]) && (i > j || !contains(&parts[i], &pieces[j])))
+            })
+            .collect();
+        let parts = parts.into_iter().zip(contained).filter(|(_, c)| !c).map(|(p, _)| p).collect();
         Some(Footprint { pieces, parts, circumradius })
     }
 
@@ -200,5 +223,24 @@ impl Robot {
     /// Minimum turning radius, m (`None` when unconstrained).
     pub fn min_turning_radius(&self) -> Option<Real> {
         self.max_curvature.map(|k| 1.0 / k)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_caster_inside_the_chassis_is_dropped_from_the_collision_parts_only() {
+        let chassis = FootprintShape::Rectangle { center: [0.0, 0.0], size: [0.6, 0.4], yaw: 0.0 };
+        let inside = FootprintShape::Disc { center: [0.2, 0.0], radius: 0.05 };
+        let poking_out = FootprintShape::Disc { center: [0.28, 0.0], radius: 0.05 };
+        let f = Footprint::from_pieces(vec![chassis.clone(), inside]).unwrap();
+        assert_eq!((f.pieces().len(), f.parts().len()), (2, 1));
+        let f = Footprint::from_pieces(vec![chassis.clone(), poking_out]).unwrap();
+        assert_eq!(f.parts().len(), 2);
+        // Two identical pieces keep exactly one.
+        let f = Footprint::from_pieces(vec![chassis.clone(), chassis]).unwrap();
+        assert_eq!(f.parts().len(), 1);
     }
 }

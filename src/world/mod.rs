@@ -10,7 +10,7 @@ pub mod generate;
 use crate::geometry::{Point, Pose, Real, Vector};
 use crate::robot::Footprint;
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
-use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhNode, TraversalAction};
 use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, SharedShape, TriMesh};
 
@@ -229,9 +229,18 @@ impl World {
     /// Calls `f` with every part whose AABB meets `aabb` (BVH broad phase).
     #[inline]
     pub fn for_each_candidate(&self, aabb: &Aabb, mut f: impl FnMut(&Part)) {
-        for leaf in self.bvh.intersect_aabb(aabb) {
-            f(&self.parts[leaf as usize]);
-        }
+        // A closure traversal rather than `intersect_aabb`: its iterator carries a 32-entry
+        // stack that is copied on every query, which showed up in profiles of the hot loop.
+        let query = BvhNode::leaf(*aabb, 0);
+        self.bvh.traverse(|node| {
+            if !node.intersects(&query) {
+                return TraversalAction::Prune;
+            }
+            if let Some(leaf) = node.leaf_data() {
+                f(&self.parts[leaf as usize]);
+            }
+            TraversalAction::Continue
+        });
     }
 
     /// Whether the footprint at `pose` overlaps any obstacle.
