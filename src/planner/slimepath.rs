@@ -1,10 +1,10 @@
 //! slimepath's default method: the paper's adaptive LRSMA, made to deliver certified,
 //! near-shortest paths in milliseconds.
 //!
-//! 1. **Seeds.** Geometric seed polylines from start to goal (see [`seed_polylines`]) are
-//!    resampled into node vectors at equal arc-length fractions. The initial population mixes
-//!    the seeds, jittered copies of them and uniform random individuals, so the search still
-//!    explores globally.
+//! 1. **Seeds.** The exact shortest path of a disc (the footprint's half-width, and its
+//!    circumradius; [`crate::bound`]) gives nodes where it turns ([`seed_node_sets`]). The
+//!    initial population mixes the seeds, jittered copies of them and uniform random
+//!    individuals, so the search still explores globally.
 //! 2. **Search.** Adaptive LRSMA with chord-length knots (nodes stay evenly spread, which the
 //!    swept collision term rewards), the swept collision term (no tunnelling), and the
 //!    curvature-constrained fitness (form 2), with node insertion up to `seed nodes + 4`.
@@ -29,10 +29,70 @@ use rand::RngExt;
 use rand_distr::{Distribution, Normal};
 use std::time::Instant;
 
-/// Seed polylines from start to goal: the straight line, plus geometric shortest paths where
-/// available.
-pub(super) fn seed_polylines(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
-    vec![vec![ctx.endpoints.start, ctx.endpoints.goal]]
+/// Clearance added to the seed radius, m, so a seed does not start out touching obstacles.
+const SEED_CLEARANCE: Real = 0.05;
+
+/// Seed node sets from start to goal: the exact shortest path of a disc (see [`crate::bound`])
+/// with nodes where it turns, for the footprint's inscribed half-width and for its
+/// circumradius, and the straight line as a fallback. Each seed is a list of points (start and
+/// goal excluded).
+pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
+    let fp = &ctx.robot.footprint;
+    let mut radii = vec![];
+    if fp.is_point() {
+        radii.push(0.0);
+    } else {
+        let aabb = crate::world::World::footprint_aabb(fp, &crate::geometry::Pose::IDENTITY);
+        let half_width = (aabb.maxs.y - aabb.mins.y).min(aabb.maxs.x - aabb.mins.x) / 2.0;
+        radii.push(half_width);
+        if fp.circumradius() > half_width * 1.2 {
+            radii.push(fp.circumradius());
+        }
+    }
+    let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
+    let mut seeds = Vec::new();
+    for r in radii {
+        // The start and goal may lie closer than r to an obstacle or the bounds; shrink the
+        // radius until the search accepts them, down to a point.
+        let mut radius = r;
+        let path = loop {
+            match crate::bound::shortest_path(ctx.world, start, goal, radius) {
+                Some(p) => break Some(p),
+                None if radius > 1e-3 => radius *= 0.5,
+                None if radius > 0.0 => radius = 0.0,
+                None => break None,
+            }
+        };
+        if let Some(p) = path {
+            seeds.push(turn_nodes(&p));
+        }
+    }
+    seeds.push(Vec::new());
+    seeds
+}
+
+/// Points where a shortest path turns: along each arc, nodes at most 0.6 rad apart (both ends
+/// included), pushed [`SEED_CLEARANCE`] outwards, and merged when closer than 0.5 m.
+fn turn_nodes(path: &crate::bound::ShortestPath) -> Vec<Point> {
+    use crate::bound::PathPiece;
+    let mut pts: Vec<Point> = Vec::new();
+    for piece in &path.pieces {
+        if let PathPiece::Arc { center, radius, from_angle, sweep } = *piece {
+            let k = ((sweep.abs() / 0.6).ceil() as usize).max(1);
+            for i in 0..=k {
+                let a = from_angle + sweep * i as Real / k as Real;
+                pts.push(center + Point::new(a.cos(), a.sin()) * (radius + SEED_CLEARANCE));
+            }
+        }
+    }
+    let mut merged: Vec<Point> = Vec::new();
+    for p in pts {
+        match merged.last_mut() {
+            Some(q) if (p - *q).length() < 0.5 => *q = (*q + p) * 0.5,
+            _ => merged.push(p),
+        }
+    }
+    merged
 }
 
 /// `m` points at equal arc-length fractions k/(m+1) of a polyline, interleaved.
@@ -60,12 +120,20 @@ fn polyline_length(poly: &[Point]) -> Real {
 
 pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let config = ctx.config;
-    let seeds = seed_polylines(ctx);
-    let seed_len = seeds.iter().map(|s| polyline_length(s)).fold(Real::INFINITY, Real::min);
-    // Nodes: about one per 2.5 m of seed path, within [3, 12]; samples: one per ~10 cm.
-    let m0 = ((seed_len / 2.5).round() as usize).clamp(3, 12);
+    let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
+    let seeds = seed_node_sets(ctx);
+    let poly = |nodes: &Vec<Point>| {
+        let mut v = vec![start];
+        v.extend(nodes.iter().copied());
+        v.push(goal);
+        v
+    };
+    let seed_len = polyline_length(&poly(&seeds[0]));
+    // Nodes: the first seed's turn points, at least 3 and at most 14; samples: one per ~15 cm
+    // while searching and one per ~6 cm while refining.
+    let m0 = seeds[0].len().clamp(3, 14);
     let search_samples = ((seed_len / 0.15).ceil() as usize).clamp(config.objective.samples, 400);
-    let refine_samples = ((seed_len / 0.05).ceil() as usize).clamp(search_samples, 1200);
+    let refine_samples = ((seed_len / 0.06).ceil() as usize).clamp(search_samples, 1000);
     let base = ObjectiveConfig {
         samples: search_samples,
         knots: Knots::ChordLength,
@@ -84,7 +152,9 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let jitter = Normal::new(0.0, 0.3).expect("finite σ");
     for s in &seeds {
         if initial.len() < n {
-            initial.push(resample_polyline(s, m0));
+            // A seed with exactly m0 turn nodes is used as is; others are resampled.
+            let x = if s.len() == m0 { s.iter().flat_map(|p| [p.x, p.y]).collect() } else { resample_polyline(&poly(s), m0) };
+            initial.push(x);
         }
     }
     let seeded = initial.clone();
@@ -129,6 +199,10 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         let Some(curve) = problem.curve(&best.x) else { break };
         let cert = certify(&curve, ctx.world, ctx.robot, &config.certify);
         rounds.push((objective.config, best.clone()));
+        if std::env::var("SLIMEPATH_DEBUG").is_ok() {
+            let b = problem.breakdown(&best.x);
+            eprintln!("round {round}: samples {} margin {:.3} safety {:.3}: f1 {:.3} f2 {:.3e} f3 {:.3e} kmax {:.4} | cert len {:.3} cf {} k {:.4} kub {:.4} coll {:?}", objective.config.samples, objective.config.clearance_margin, objective.config.curvature_safety, b.f1, b.f2, b.f3, b.max_curvature, cert.length, cert.collision_free, cert.max_curvature, cert.max_curvature_bound, cert.first_collision);
+        }
         if cert.feasible() || ctx.deadline.is_some_and(|d| Instant::now() >= d) {
             break;
         }
