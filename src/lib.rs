@@ -6,6 +6,7 @@
 //! continuous curve.
 #![warn(missing_docs)]
 
+pub mod bound;
 pub mod certify;
 pub mod cost;
 pub mod error;
