@@ -49,6 +49,19 @@ pub enum Form {
     Two,
 }
 
+/// How f3 measures a curvature-limit violation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CurvaturePenalty {
+    /// The paper's `max(0, κ_max − κ_limit)`.
+    #[default]
+    Max,
+    /// The maximum excess plus the excess integrated over arc length. The paper's max-only term
+    /// is flat in every direction but the one that lowers the single worst sample, which stalls
+    /// local search; the integral gives every violating stretch a slope.
+    Integral,
+}
+
 /// Objective settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -73,6 +86,8 @@ pub struct ObjectiveConfig {
     /// f3 measures the excess over `curvature_safety × limit` (1 = the limit itself; slightly
     /// below 1 leaves room for what the samples do not see).
     pub curvature_safety: Real,
+    /// How the curvature excess is measured.
+    pub curvature_penalty: CurvaturePenalty,
 }
 
 impl Default for ObjectiveConfig {
@@ -87,6 +102,7 @@ impl Default for ObjectiveConfig {
             curvature_at_knots: true,
             clearance_margin: 0.0,
             curvature_safety: 1.0,
+            curvature_penalty: CurvaturePenalty::Max,
         }
     }
 }
@@ -247,7 +263,22 @@ impl<'a> Objective<'a> {
             f2 /= n as Real;
         }
         let f3 = match self.robot.max_curvature {
-            Some(limit) => (kmax - limit * cfg.curvature_safety).max(0.0),
+            Some(limit) => {
+                let limit = limit * cfg.curvature_safety;
+                let mut f3 = (kmax - limit).max(0.0);
+                if cfg.curvature_penalty == CurvaturePenalty::Integral && f3 > 0.0 {
+                    for j in 0..samples.len() {
+                        let excess = samples[j].2.abs() - limit;
+                        if excess > 0.0 {
+                            let prev = if j > 0 { (samples[j].0 - samples[j - 1].0).length() } else { 0.0 };
+                            let next =
+                                if j + 1 < samples.len() { (samples[j + 1].0 - samples[j].0).length() } else { 0.0 };
+                            f3 += excess * 0.5 * (prev + next);
+                        }
+                    }
+                }
+                f3
+            }
             None => 0.0,
         };
         let [e1, e2, e3] = cfg.weights;

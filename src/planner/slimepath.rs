@@ -16,7 +16,7 @@
 
 use super::{Context, Pick, RunResult};
 use crate::certify::certify;
-use crate::cost::{CollisionTerm, Form, Objective, ObjectiveConfig};
+use crate::cost::{CollisionTerm, CurvaturePenalty, Form, Objective, ObjectiveConfig};
 use crate::geometry::curve::{Interpolation, Knots};
 use crate::geometry::{Point, Real};
 use crate::optimizer::local::{pattern_search, PatternSearchConfig};
@@ -141,6 +141,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         collision: CollisionTerm::Swept,
         form: Form::Two,
         curvature_safety: 0.995,
+        curvature_penalty: CurvaturePenalty::Integral,
         ..config.objective
     };
     let search_objective = Objective { config: base, ..ctx.objective(Interpolation::Pchip) };
@@ -153,11 +154,16 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     for s in &seeds {
         if initial.len() < n {
             // A seed with exactly m0 turn nodes is used as is; others are resampled.
-            let x = if s.len() == m0 { s.iter().flat_map(|p| [p.x, p.y]).collect() } else { resample_polyline(&poly(s), m0) };
+            let x = if s.len() == m0 {
+                s.iter().flat_map(|p| [p.x, p.y]).collect()
+            } else {
+                resample_polyline(&poly(s), m0)
+            };
             initial.push(x);
         }
     }
     let seeded = initial.clone();
+    let seed_vectors = seeded.clone();
     let mut k = 0;
     while initial.len() < n / 2 {
         let mut x = seeded[k % seeded.len()].clone();
@@ -179,46 +185,75 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let mut optimizer = AdaptiveLrsma::new(adaptive)?;
     let search = ctx.run_with("search", &mut optimizer, search_objective, m0, Form::Two, 60, Pick::Best, Some(initial));
 
-    // Refinement with denser samples, then certification with repair.
+    // Refinement with denser samples, then certification with repair. It starts from the
+    // search's best; if that cannot be made feasible (it may sit in a wrong homotopy, e.g.
+    // through the zero-width gap between touching obstacles), from each seed in turn.
     let started = Instant::now();
-    let mut objective = Objective { config: ObjectiveConfig { samples: refine_samples, ..base }, ..search_objective };
-    let mut best = search.candidates[0].0.clone();
+    let refine_objective =
+        Objective { config: ObjectiveConfig { samples: refine_samples, ..base }, ..search_objective };
+    let mut starts = vec![search.candidates[0].0.x.clone()];
+    starts.extend(seed_vectors.into_iter().filter(|x| x.len() == 2 * m0 || x.len() >= 6));
     let mut evaluations = 0;
-    let mut rounds = Vec::new();
-    for round in 0..4 {
-        let problem = PathProblem { objective, initial_nodes: best.x.len() / 2, form: Form::Two };
-        let start = Individual { eval: problem.evaluate(&best.x), x: best.x.clone() };
-        let ps = PatternSearchConfig {
-            initial_step: if round == 0 { 0.01 } else { 0.002 },
-            min_step: 2e-5,
-            max_evaluations: 3000,
-        };
-        let (refined, used) = pattern_search(&problem, &start, &ps, ctx.deadline);
-        evaluations += used + 1;
-        best = refined;
-        let Some(curve) = problem.curve(&best.x) else { break };
-        let cert = certify(&curve, ctx.world, ctx.robot, &config.certify);
-        rounds.push((objective.config, best.clone()));
-        if std::env::var("SLIMEPATH_DEBUG").is_ok() {
-            let b = problem.breakdown(&best.x);
-            eprintln!("round {round}: samples {} margin {:.3} safety {:.3}: f1 {:.3} f2 {:.3e} f3 {:.3e} kmax {:.4} | cert len {:.3} cf {} k {:.4} kub {:.4} coll {:?}", objective.config.samples, objective.config.clearance_margin, objective.config.curvature_safety, b.f1, b.f2, b.f3, b.max_curvature, cert.length, cert.collision_free, cert.max_curvature, cert.max_curvature_bound, cert.first_collision);
+    let mut rounds: Vec<(ObjectiveConfig, Individual)> = Vec::new();
+    'starts: for x0 in starts {
+        let mut objective = refine_objective;
+        let mut best_x = x0;
+        for round in 0..3 {
+            let problem = PathProblem { objective, initial_nodes: best_x.len() / 2, form: Form::Two };
+            let start = Individual { eval: problem.evaluate(&best_x), x: best_x.clone() };
+            let ps = PatternSearchConfig {
+                initial_step: if round == 0 { 0.01 } else { 0.002 },
+                min_step: 2e-5,
+                max_evaluations: 3000,
+            };
+            let (refined, used) = pattern_search(&problem, &start, &ps, ctx.deadline);
+            evaluations += used + 1;
+            best_x = refined.x.clone();
+            let Some(curve) = problem.curve(&best_x) else { break };
+            let cert = certify(&curve, ctx.world, ctx.robot, &config.certify);
+            rounds.push((objective.config, refined));
+            let b = problem.breakdown(&best_x);
+            if std::env::var("SLIMEPATH_DEBUG").is_ok() {
+                eprintln!(
+                    "round {round}: margin {:.3} safety {:.3}: f1 {:.3} f2 {:.3e} f3 {:.3e} | len {:.3} clear {} κ {:.4}",
+                    objective.config.clearance_margin,
+                    objective.config.curvature_safety,
+                    b.f1,
+                    b.f2,
+                    b.f3,
+                    cert.length,
+                    cert.collision_free,
+                    cert.max_curvature
+                );
+            }
+            if ctx.deadline.is_some_and(|d| Instant::now() >= d) {
+                break 'starts;
+            }
+            if cert.feasible() {
+                // Refine every start: they may lie in different homotopy classes, and the final
+                // selection keeps the shortest certified one.
+                continue 'starts;
+            }
+            if b.f2 > 1e-3 {
+                // The objective itself is violated: a tighter margin will not help; try the
+                // next start.
+                break;
+            }
+            // Repair: demand more clearance where the footprint touched, a lower curvature
+            // target where the limit broke.
+            let mut cfg = objective.config;
+            if let Some(v) = cert.first_collision {
+                cfg.clearance_margin += v.depth + 0.01;
+            } else if !cert.collision_free {
+                cfg.clearance_margin += 0.02;
+            }
+            if !cert.curvature_ok {
+                cfg.curvature_safety *= 0.98;
+            }
+            objective = Objective { config: cfg, ..objective };
         }
-        if cert.feasible() || ctx.deadline.is_some_and(|d| Instant::now() >= d) {
-            break;
-        }
-        // Repair: demand more clearance where the footprint touched, a lower curvature target
-        // where the limit broke.
-        let mut cfg = objective.config;
-        if let Some(v) = cert.first_collision {
-            cfg.clearance_margin += v.depth + 0.01;
-        } else if !cert.collision_free {
-            cfg.clearance_margin += 0.02;
-        }
-        if !cert.curvature_ok {
-            cfg.curvature_safety *= 0.98;
-        }
-        objective = Objective { config: cfg, ..objective };
     }
+    let objective = refine_objective;
     let (last_cfg, last) = rounds.last().cloned().expect("at least one refinement round");
     let summary = ctx.summary(
         "refine",
