@@ -66,6 +66,18 @@ impl From<CollisionArg> for CollisionTerm {
     }
 }
 
+#[derive(Clone, Copy, ValueEnum)]
+enum ScenarioArg {
+    /// Scenario 1 (25 unit circles).
+    #[value(name = "1")]
+    One,
+    /// Scenario 2 (9 large circles).
+    #[value(name = "2")]
+    Two,
+    /// Both.
+    All,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Plan a certified path on a map for a robot.
@@ -159,6 +171,40 @@ enum Command {
         /// Knot spacing of a node list.
         #[arg(long, value_enum, default_value = "uniform")]
         knots: KnotsArg,
+    },
+    /// Regenerate the paper's Tables 2–5 and Figures 3–5, side by side with the paper's numbers.
+    ///
+    /// Writes DIR/report.md and DIR/figures/*.svg (DIR and DIR/figures are created if missing)
+    /// and prints the report to stdout; progress goes to stderr.
+    #[command(after_help = EXIT_CODES)]
+    Reproduce {
+        /// Independent runs R per method and scenario.
+        #[arg(long, default_value_t = 100)]
+        runs: usize,
+        /// Scenario: 1, 2 or all.
+        #[arg(long, value_enum, default_value = "all")]
+        scenario: ScenarioArg,
+        /// Output directory.
+        #[arg(long, default_value = "reproduction")]
+        out: PathBuf,
+        /// Worker threads (default: one per core); the report does not depend on it, timings aside.
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Base seed of every run's seed.
+        #[arg(long, default_value_t = 2024)]
+        seed: u64,
+        /// Collision term the optimizer sees: the paper's (as written) or the swept one.
+        #[arg(long, value_enum, default_value = "paper")]
+        collision: CollisionArg,
+        /// Directory with paper-scenario-1.ron and paper-scenario-2.ron.
+        #[arg(long, default_value = "maps")]
+        maps: PathBuf,
+        /// The robot (the paper's point robot with κ ≤ 1 /m).
+        #[arg(long, default_value = "robots/point.urdf")]
+        robot: PathBuf,
+        /// No progress output.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
     Info {
@@ -456,6 +502,62 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 Ok(5)
             }
         }
+        Command::Reproduce { runs, scenario, out, threads, seed, collision, maps, robot, quiet } => {
+            let scenarios = match scenario {
+                ScenarioArg::One => vec![1],
+                ScenarioArg::Two => vec![2],
+                ScenarioArg::All => vec![1, 2],
+            };
+            let config = slimepath::reproduce::ReproduceConfig {
+                runs,
+                scenarios,
+                base_seed: seed,
+                threads,
+                collision: collision.into(),
+                maps_dir: maps,
+                robot,
+            };
+            config.validate()?;
+            // Unlike `plan --out`, the output directory is created: it is a directory of results.
+            let figures = out.join("figures");
+            std::fs::create_dir_all(&figures)
+                .map_err(|e| Error::Write { path: figures.clone(), message: e.to_string() })?;
+            output::check_writable(&out.join("report.md"))?;
+            let bar = std::io::stderr().is_terminal();
+            let progress = |done: usize, total: usize| {
+                if quiet {
+                    return;
+                }
+                if bar {
+                    let width = 40;
+                    let filled = done * width / total.max(1);
+                    eprint!("\r[{}{}] {done}/{total}", "#".repeat(filled), "-".repeat(width - filled));
+                    if done == total {
+                        eprintln!();
+                    }
+                } else if done * 10 / total.max(1) > (done - 1) * 10 / total.max(1) {
+                    eprintln!("reproduce: {done}/{total} runs");
+                }
+            };
+            let report = slimepath::reproduce::reproduce(&config, &progress)?;
+            let argv: Vec<String> = std::iter::once("slimepath".to_string()).chain(std::env::args().skip(1)).collect();
+            let markdown = report.to_markdown(&shell_join(&argv));
+            output::write_atomic(&out.join("report.md"), markdown.as_bytes())?;
+            for f in &report.figures {
+                output::write_atomic(&figures.join(&f.file), f.svg.as_bytes())?;
+            }
+            print!("{markdown}");
+            if !quiet {
+                eprintln!(
+                    "wrote {} and {} figures in {} ({:.1} s)",
+                    out.join("report.md").display(),
+                    report.figures.len(),
+                    figures.display(),
+                    report.wall_time.as_secs_f64()
+                );
+            }
+            Ok(0)
+        }
         Command::Info { map, robot } => {
             if map.is_none() && robot.is_none() {
                 return Err(Error::config("info", "give --map, --robot or both").into());
@@ -485,6 +587,15 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             Ok(0)
         }
     }
+}
+
+/// Joins arguments into a command line a POSIX shell reads back the same way.
+fn shell_join(args: &[String]) -> String {
+    let safe = |a: &str| !a.is_empty() && a.chars().all(|c| c.is_ascii_alphanumeric() || "-_./=:,+@%".contains(c));
+    args.iter()
+        .map(|a| if safe(a) { a.clone() } else { format!("'{}'", a.replace('\'', "'\\''")) })
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn parse_nodes(text: &str) -> Result<Vec<f64>, Failure> {

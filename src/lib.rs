@@ -13,6 +13,7 @@ pub mod geometry;
 pub mod io;
 pub mod optimizer;
 pub mod planner;
+pub mod reproduce;
 pub mod robot;
 pub mod world;
 
