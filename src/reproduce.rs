@@ -729,6 +729,7 @@ const C_FEASIBLE: Column = ("feasible", |r| count_of(r, RunOutcome::feasible));
 const C_SAMPLE_ONLY: Column = ("sample-only", |r| count_of(r, RunOutcome::sample_only));
 const C_OUT: Column = ("out of bounds", |r| count_of(r, |o| !o.in_bounds));
 const C_KAPPA_BAD: Column = ("κ > 1", |r| count_of(r, |o| !o.curvature_ok));
+const C_KAPPA_UNSEEN: Column = ("κ > 1 unseen", |r| count_of(r, |o| !o.curvature_ok && o.sampled_curvature <= 1.0));
 const C_FROM: Column = ("selects among", |r| r.components.join(" + "));
 const C_SUM_T: Column = ("Σ min t (ms)", |r| opt(r.summed_min_time_ms, |v| format!("{v:.1}")));
 const C_P_TOTAL: Column =
@@ -767,6 +768,7 @@ const HERMITE_COLUMNS: &[Column] = &[
     C_SAMPLE_ONLY,
     C_OUT,
     C_KAPPA_BAD,
+    C_KAPPA_UNSEEN,
 ];
 
 const FINAL_COLUMNS: &[Column] = &[
@@ -821,6 +823,7 @@ const SPLINE_COLUMNS: &[Column] = &[
     C_SAMPLE_ONLY,
     C_OUT,
     C_KAPPA_BAD,
+    C_KAPPA_UNSEEN,
 ];
 
 fn table(out: &mut String, columns: &[Column], rows: &[&Row]) {
@@ -880,9 +883,9 @@ impl Report {
         );
         let _ = writeln!(s, "## Legend\n");
         for line in [
-            "**L** is the certified arc length of the continuous curve, m. **min L (all)**, **avg L (all)**: over all R \
-             runs, colliding or not. **min L (f2 = 0)**, **avg L (f2 = 0)**: over the runs whose path is clear at the \
-             100 samples (the paper's f2 = 0), which is all the paper can check, so these are the columns to hold \
+            "**L** is the certified arc length of the continuous curve, m. **min L (all)**, **avg L (all)**: over all \
+             R runs, colliding or not. **min L (f2 = 0)**, **avg L (f2 = 0)**: over the runs whose path is clear at \
+             the 100 samples (the paper's f2 = 0), which is all the paper can check, so these are the columns to hold \
              against the paper's. **min L (collision-free)**: over the runs collision-free on the continuous curve (κ \
              not considered). **min L (feasible)**, **avg L (feasible)**: over the certified-feasible runs only.",
             "**best** is the paper's best path: the shortest run with f2 = 0 (the shortest run if none has); \
@@ -892,16 +895,17 @@ impl Report {
              **nodes (best)** its m; **f1 (best)** its length as the paper measures it (the 100-sample polyline).",
             "**f2 = 0**: runs clear at the samples. **collision-free**: runs whose path is collision-free on the \
              continuous curve. **feasible**: also inside the search area and within κ ≤ 1 everywhere.",
-            "**sample-only**: runs whose path is clear at the 100 samples (the paper's \
-             f2 = 0) but crosses an obstacle between them (tunnelling, paper-spec A28). **out of bounds**: the curve \
-             leaves the search area [−10, 10]². **κ > 1**: the curvature limit is broken somewhere on the curve.",
+            "**sample-only**: runs whose path is clear at the 100 samples (the paper's f2 = 0) but crosses an obstacle \
+             between them (tunnelling, paper-spec A28). **out of bounds**: the curve leaves the search area [−10, \
+             10]². **κ > 1**: the curvature limit is broken somewhere on the curve; **κ > 1 unseen**: broken, but not \
+             at any of the 100 samples (κ ≤ 1 there), so the paper's check would pass it.",
             "**paper** columns: the paper's values (paper-spec §10b); † marks an average below the paper's own minimum \
              (impossible, a data error in the paper). **t** is wall time per run, ms; the paper's is in s.",
-            "Table 5 is composed run by run from the runs of Tables 2–4: run k of \"LRSMA (final)\" is the selection of \
-             `paper-baseline` among run k of lrsma-m3, lrsma-m4 and form2, run k of \"adaptive (final)\" that of \
-             `paper` among run k of adaptive and form2 (certified-feasible first, then the shorter L). Its time is \
-             the sum of the sub-runs'; **Σ min t** sums the sub-methods' minimum times, which is how the paper's \
-             totals add up (e.g. 3.76 + 4.17 + 9.98 = 17.91 s). **picked**: how often each sub-run was selected.",
+            "Table 5 is composed run by run from the runs of Tables 2–4: run k of \"LRSMA (final)\" is the selection \
+             of `paper-baseline` among run k of lrsma-m3, lrsma-m4 and form2, run k of \"adaptive (final)\" that of \
+             `paper` among run k of adaptive and form2 (certified-feasible first, then the shorter L). Its time is the \
+             sum of the sub-runs'; **Σ min t** sums the sub-methods' minimum times, which is how the paper's totals \
+             add up (e.g. 3.76 + 4.17 + 9.98 = 17.91 s). **picked**: how often each sub-run was selected.",
         ] {
             let _ = writeln!(s, "- {line}");
         }
@@ -934,7 +938,8 @@ impl Report {
             for row in rows.iter().filter(|r| r.label == "adaptive") {
                 let _ = writeln!(
                     s,
-                    "Adaptive, scenario {}: a node was inserted in {}/{} runs; the returned path has m = 4 in {} of them.\n",
+                    "Adaptive, scenario {}: a node was inserted in {}/{} runs; the returned path has m = 4 in {} \
+                     of them.\n",
                     row.scenario,
                     row.count(|o| o.inserted),
                     row.runs.len(),
@@ -963,9 +968,9 @@ impl Report {
         let _ = writeln!(s, "## Figures\n");
         let _ = writeln!(
             s,
-            "In `figures/`: Figs 3–4 are the best path of every row (`-feasible`: the shortest certified-feasible one, when the best is not; green when certified feasible, red with the \
-             first contact circled when not), Fig 5 the adaptive method's convergence with the node insertions \
-             (purple) and stagnation events (orange).\n"
+            "In `figures/`: Figs 3–4 are the best path of every row (`-feasible`: the shortest certified-feasible one, \
+             when the best is not; green when certified feasible, red with the first contact circled when not), Fig 5 \
+             the adaptive method's convergence with the node insertions (purple) and stagnation events (orange).\n"
         );
         let _ = writeln!(s, "| file | shows |\n|---|---|");
         for f in &self.figures {
