@@ -178,20 +178,39 @@ impl World {
                     shape: SharedShape::new(Ball::new(*radius)),
                     ball_radius: Some(*radius),
                 }),
-                ObstacleShape::Rectangle { center, size, angle } => parts.push(Part {
-                    obstacle: index,
-                    pose: Pose::new(Vector::new(center[0], center[1]), *angle),
-                    shape: SharedShape::new(Cuboid::new(Vector::new(size[0] / 2.0, size[1] / 2.0))),
-                    ball_radius: None,
-                }),
-                ObstacleShape::Polygon { vertices } => {
-                    for piece in convex_decomposition(vertices).map_err(err)? {
+                ObstacleShape::Rectangle { center, size, angle } if size[0].max(size[1]) <= BROAD_PHASE_CELL => parts
+                    .push(Part {
+                        obstacle: index,
+                        pose: Pose::new(Vector::new(center[0], center[1]), *angle),
+                        shape: SharedShape::new(Cuboid::new(Vector::new(size[0] / 2.0, size[1] / 2.0))),
+                        ball_radius: None,
+                    }),
+                ObstacleShape::Rectangle { center, size, angle } => {
+                    let (sn, cs) = angle.sin_cos();
+                    let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
+                    let corners: Vec<Vector> = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                        .iter()
+                        .map(|&(x, y)| Vector::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y))
+                        .collect();
+                    for piece in split_into_cells(&corners) {
                         parts.push(Part {
                             obstacle: index,
                             pose: Pose::IDENTITY,
                             shape: SharedShape::new(piece),
                             ball_radius: None,
                         });
+                    }
+                }
+                ObstacleShape::Polygon { vertices } => {
+                    for piece in convex_decomposition(vertices).map_err(err)? {
+                        for cell in split_into_cells(piece.points()) {
+                            parts.push(Part {
+                                obstacle: index,
+                                pose: Pose::IDENTITY,
+                                shape: SharedShape::new(cell),
+                                ball_radius: None,
+                            });
+                        }
                     }
                 }
             }
@@ -375,6 +394,84 @@ impl World {
     }
 }
 
+/// Largest extent, m, of a convex part before it is split along a grid for the broad phase.
+///
+/// An exact convex decomposition of a concave wall can contain slivers that span the whole map;
+/// their AABBs overlap every query, so each sample would pay a narrow-phase test against most
+/// of the wall. Splitting along a 2 m grid keeps the union exact and every AABB tight.
+pub const BROAD_PHASE_CELL: Real = 2.0;
+
+/// Splits a convex polygon (counter-clockwise) into the convex pieces it has in each cell of a
+/// [`BROAD_PHASE_CELL`] grid; the union is the polygon itself.
+fn split_into_cells(points: &[Vector]) -> Vec<ConvexPolygon> {
+    let (mut lo, mut hi) = (points[0], points[0]);
+    for p in points {
+        lo = lo.min(*p);
+        hi = hi.max(*p);
+    }
+    let whole = || ConvexPolygon::from_convex_polyline(points.to_vec()).into_iter().collect::<Vec<_>>();
+    if (hi - lo).max_element() <= BROAD_PHASE_CELL {
+        return whole();
+    }
+    let cells = |a: Real, b: Real| ((b - a) / BROAD_PHASE_CELL).ceil().max(1.0) as usize;
+    let (nx, ny) = (cells(lo.x, hi.x), cells(lo.y, hi.y));
+    let (wx, wy) = ((hi.x - lo.x) / nx as Real, (hi.y - lo.y) / ny as Real);
+    let mut out = Vec::new();
+    for i in 0..nx {
+        // Cell edges of the outermost cells are the polygon's own extremes, exactly.
+        let x0 = if i == 0 { Real::NEG_INFINITY } else { lo.x + wx * i as Real };
+        let x1 = if i + 1 == nx { Real::INFINITY } else { lo.x + wx * (i + 1) as Real };
+        let column = clip(clip(points.to_vec(), 0, x0, true), 0, x1, false);
+        if column.len() < 3 {
+            continue;
+        }
+        for j in 0..ny {
+            let y0 = if j == 0 { Real::NEG_INFINITY } else { lo.y + wy * j as Real };
+            let y1 = if j + 1 == ny { Real::INFINITY } else { lo.y + wy * (j + 1) as Real };
+            let cell = clip(clip(column.clone(), 1, y0, true), 1, y1, false);
+            let area = signed_area(&cell.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>());
+            if cell.len() >= 3 && area > 1e-12 {
+                if let Some(c) = ConvexPolygon::from_convex_polyline(cell) {
+                    out.push(c);
+                }
+            }
+        }
+    }
+    if out.is_empty() {
+        return whole();
+    }
+    out
+}
+
+/// Sutherland–Hodgman: keeps the part of a convex polygon with coordinate `axis` ≥ `at`
+/// (`keep_above`) or ≤ `at`.
+fn clip(poly: Vec<Vector>, axis: usize, at: Real, keep_above: bool) -> Vec<Vector> {
+    if !at.is_finite() || poly.is_empty() {
+        return poly;
+    }
+    let inside = |p: &Vector| if keep_above { p[axis] >= at } else { p[axis] <= at };
+    let mut out = Vec::with_capacity(poly.len() + 2);
+    for i in 0..poly.len() {
+        let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+        let (ia, ib) = (inside(&a), inside(&b));
+        if ia {
+            out.push(a);
+        }
+        if ia != ib {
+            let t = (at - a[axis]) / (b[axis] - a[axis]);
+            let mut q = a + (b - a) * t;
+            q[axis] = at;
+            out.push(q);
+        }
+    }
+    // Drop repeated points that clipping through a vertex can create.
+    out.dedup_by(|a, b| (*a - *b).length() < 1e-12);
+    if out.len() > 1 && (out[0] - out[out.len() - 1]).length() < 1e-12 {
+        out.pop();
+    }
+    out
+}
+
 /// Splits a simple polygon (either winding) into convex pieces: exact, not approximate.
 fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<ConvexPolygon>, String> {
     let mut pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
@@ -413,6 +510,7 @@ fn is_convex_ccw(p: &[Vector]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use parry2d_f64::query::PointQuery;
 
     fn world(shapes: Vec<ObstacleShape>) -> World {
         let b = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
@@ -436,6 +534,51 @@ mod tests {
         let w2 = world(vec![ObstacleShape::Polygon { vertices: cw }]);
         assert!(!w2.intersects(&fp, &at(1.5, 1.5)));
         assert!(w2.intersects(&fp, &at(0.5, 0.5)));
+    }
+
+    #[test]
+    fn large_parts_are_split_for_the_broad_phase_without_changing_the_union() {
+        // A 9 m × 1 m rotated wall and a concave 12 m U: every part fits a grid cell, and point
+        // membership agrees with the unsplit shapes on a dense grid.
+        let wall = ObstacleShape::Rectangle { center: [0.0, 0.0], size: [9.0, 1.0], angle: 0.4 };
+        let u = vec![
+            [-6.0, -6.0],
+            [6.0, -6.0],
+            [6.0, 6.0],
+            [4.0, 6.0],
+            [4.0, -4.0],
+            [-4.0, -4.0],
+            [-4.0, 6.0],
+            [-6.0, 6.0],
+        ];
+        let w = world(vec![wall, ObstacleShape::Polygon { vertices: u.clone() }]);
+        assert!(w.parts().len() > 10);
+        for p in w.parts() {
+            let a = p.shape.compute_aabb(&p.pose);
+            assert!((a.maxs - a.mins).max_element() <= BROAD_PHASE_CELL + 1e-9);
+        }
+        let fp = Footprint::point();
+        let rect = Cuboid::new(Vector::new(4.5, 0.5));
+        let rect_pose = Pose::new(Vector::ZERO, 0.4);
+        let u_pts: Vec<Vector> = u.iter().map(|v| Vector::new(v[0], v[1])).collect();
+        let in_u = |p: Vector| {
+            // Ray casting on the outline.
+            let mut inside = false;
+            for i in 0..u_pts.len() {
+                let (a, b) = (u_pts[i], u_pts[(i + 1) % u_pts.len()]);
+                if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+                    inside = !inside;
+                }
+            }
+            inside
+        };
+        for i in 0..=150 {
+            for j in 0..=150 {
+                let p = Vector::new(-7.0 + 14.0 * i as Real / 150.0 + 1e-4, -7.0 + 14.0 * j as Real / 150.0 + 1e-4);
+                let truth = rect.contains_point(&rect_pose, p) || in_u(p);
+                assert_eq!(w.intersects(&fp, &Pose::new(p, 0.0)), truth, "at {p:?}");
+            }
+        }
     }
 
     #[test]
