@@ -241,6 +241,20 @@ impl<'a> Objective<'a> {
                     });
                 }
             }
+            CollisionTerm::Swept if fp.is_point() => {
+                // A point robot sweeps the curve itself: between two samples it stays within
+                // the chord's sagitta ℓ²κ/8 of the chord, so the chord inflated by that much
+                // (κ: the larger end value, with 50 % slack) must be clear. Far tighter than
+                // half the sample spacing, which a footprint needs for its rotation.
+                for w in samples.windows(2) {
+                    let ((a, _, ka), (b, _, kb)) = (w[0], w[1]);
+                    let l = (b - a).length();
+                    let margin = 1.5 * l * l * ka.abs().max(kb.abs()) / 8.0 + 1e-4 + cfg.clearance_margin;
+                    self.world.for_each_segment_penetration(a, b, margin, |part, depth| {
+                        f2 += depth / obstacles[part.obstacle].scale;
+                    });
+                }
+            }
             CollisionTerm::Swept => {
                 let r = fp.circumradius();
                 for j in 0..samples.len() {

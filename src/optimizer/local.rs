@@ -2,9 +2,9 @@
 //! box-bounded problem. slimepath's default method uses it to polish the best individual of the
 //! population search (the paper's optimizers converge slowly near the optimum).
 //!
-//! Exploratory moves try ±step on each coordinate (keeping improvements at once); a successful
-//! sweep is followed by a pattern move along the last displacement; a failed sweep halves the
-//! steps. It stops when every step is below `min_step` (relative to each coordinate's range), the
+//! Exploratory moves try ±step on each coordinate (keeping improvements at once), each
+//! coordinate with its own step that doubles after a success and halves after a failure; a
+//! successful sweep is followed by a pattern move along the last displacement. It stops when every step is below `min_step` (relative to each coordinate's range), the
 //! evaluation budget is spent, or the deadline passes.
 
 use super::{clamp, evaluate, Individual, Problem};
@@ -38,21 +38,28 @@ pub fn pattern_search(
 ) -> (Individual, usize) {
     let dim = start.x.len();
     let ranges: Vec<Real> = (0..dim).map(|i| problem.bounds(i).1 - problem.bounds(i).0).collect();
-    let mut step = config.initial_step;
+    // One step per coordinate: it doubles after a success and halves after a failure, so
+    // coordinates that still have room move fast while settled ones stop costing evaluations.
+    let mut step = vec![config.initial_step; dim];
+    let max_step = 4.0 * config.initial_step;
     let mut best = start.clone();
     let mut evals = 0;
     let out_of_time = |evals: usize| evals >= config.max_evaluations || deadline.is_some_and(|d| Instant::now() >= d);
     let mut probe = best.x.clone();
-    while step >= config.min_step && !out_of_time(evals) {
+    while step.iter().any(|&s| s >= config.min_step) && !out_of_time(evals) {
         let base = best.x.clone();
         // Exploratory sweep around the current best.
         for i in 0..dim {
+            if step[i] < config.min_step {
+                continue;
+            }
+            let mut improved = false;
             for dir in [1.0, -1.0] {
                 if out_of_time(evals) {
                     break;
                 }
                 probe.copy_from_slice(&best.x);
-                probe[i] += dir * step * ranges[i];
+                probe[i] += dir * step[i] * ranges[i];
                 clamp(problem, &mut probe);
                 if probe[i] == best.x[i] {
                     continue;
@@ -61,18 +68,16 @@ pub fn pattern_search(
                 evals += 1;
                 if e.cost < best.eval.cost {
                     best = Individual { x: probe.clone(), eval: e };
+                    improved = true;
                     break;
                 }
             }
+            step[i] = if improved { (step[i] * 2.0).min(max_step) } else { step[i] * 0.5 };
         }
-        if best.x == base {
-            step *= 0.5;
+        if best.x == base || out_of_time(evals) {
             continue;
         }
         // Pattern move: one step further along the displacement that just worked.
-        if out_of_time(evals) {
-            break;
-        }
         for i in 0..dim {
             probe[i] = 2.0 * best.x[i] - base[i];
         }

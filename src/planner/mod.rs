@@ -91,7 +91,7 @@ impl Problem for PathProblem<'_> {
                 }
             }
             Knots::ChordLength => {
-                let samples = curve.sample_by_arc_length(curve.length() / (200 * (m + 1)) as Real);
+                let samples = curve.sample_by_arc_length(curve.length() / (20 * (m + 1)) as Real);
                 let total = samples.last()?.s;
                 for k in 1..=m {
                     let s = total * k as Real / (m + 1) as Real;

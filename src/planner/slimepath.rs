@@ -64,7 +64,17 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
             }
         };
         if let Some(p) = path {
-            seeds.push(turn_nodes(&p));
+            // A little above the turning radius, so the seed does not start at the limit.
+            let min_radius = ctx.robot.max_curvature.map_or(0.0, |k| 1.05 / k);
+            let turns = turn_nodes(&p, min_radius);
+            // Also the path itself, resampled evenly with as many nodes as it has turn points:
+            // a different start for the same homotopy class.
+            let even: Vec<Point> = resample_polyline(&p.waypoints, turns.len().max(3))
+                .chunks_exact(2)
+                .map(|c| Point::new(c[0], c[1]))
+                .collect();
+            seeds.push(turns);
+            seeds.push(even);
         }
     }
     seeds.push(Vec::new());
@@ -73,15 +83,28 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
 
 /// Points where a shortest path turns: along each arc, nodes at most 0.6 rad apart (both ends
 /// included), pushed [`SEED_CLEARANCE`] outwards, and merged when closer than 0.5 m.
-fn turn_nodes(path: &crate::bound::ShortestPath) -> Vec<Point> {
+///
+/// An arc tighter than the robot's turning radius (a polygon corner, radius = the footprint's
+/// half-width) is replaced by the fillet of radius `min_radius` that turns through the same
+/// angle between the same two tangent lines: it lies further from the corner than the arc does,
+/// so it is a curvature-feasible seed for the same turn.
+fn turn_nodes(path: &crate::bound::ShortestPath, min_radius: Real) -> Vec<Point> {
     use crate::bound::PathPiece;
     let mut pts: Vec<Point> = Vec::new();
     for piece in &path.pieces {
         if let PathPiece::Arc { center, radius, from_angle, sweep } = *piece {
+            let ring = radius + SEED_CLEARANCE;
+            let r = ring.max(min_radius);
+            let mid = from_angle + sweep / 2.0;
+            let normal = Point::new(mid.cos(), mid.sin());
+            let half = (sweep.abs() / 2.0).cos();
+            // Centre of the fillet: on the bisector, where a circle of radius r touches both
+            // tangent lines; near a U-turn the lines barely meet, so keep the far point instead.
+            let c = if half > 0.2 { center + normal * ((ring - r) / half) } else { center + normal * (ring - r) };
             let k = ((sweep.abs() / 0.6).ceil() as usize).max(1);
             for i in 0..=k {
                 let a = from_angle + sweep * i as Real / k as Real;
-                pts.push(center + Point::new(a.cos(), a.sin()) * (radius + SEED_CLEARANCE));
+                pts.push(c + Point::new(a.cos(), a.sin()) * r);
             }
         }
     }
@@ -130,10 +153,10 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     };
     let seed_len = polyline_length(&poly(&seeds[0]));
     // Nodes: the first seed's turn points, at least 3 and at most 14; samples: one per ~15 cm
-    // while searching and one per ~6 cm while refining.
+    // while searching and one per ~5 cm while refining.
     let m0 = seeds[0].len().clamp(3, 14);
     let search_samples = ((seed_len / 0.15).ceil() as usize).clamp(config.objective.samples, 400);
-    let refine_samples = ((seed_len / 0.06).ceil() as usize).clamp(search_samples, 1000);
+    let refine_samples = ((seed_len / 0.05).ceil() as usize).clamp(search_samples, 1000);
     let base = ObjectiveConfig {
         samples: search_samples,
         knots: Knots::ChordLength,

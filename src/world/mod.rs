@@ -12,7 +12,7 @@ use crate::robot::Footprint;
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhNode, TraversalAction};
 use parry2d_f64::query;
-use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, SharedShape, TriMesh};
+use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, Segment, SharedShape, TriMesh};
 
 /// An obstacle as the map describes it (m, rad).
 #[derive(Debug, Clone, PartialEq)]
@@ -378,6 +378,32 @@ impl World {
                 }
             });
         }
+    }
+
+    /// Calls `f(part, depth)` for every part that the segment `a`–`b`, inflated by `margin` m,
+    /// overlaps: `depth = margin − signed distance` (a point robot's swept term).
+    #[inline]
+    pub fn for_each_segment_penetration(&self, a: Point, b: Point, margin: Real, mut f: impl FnMut(&Part, Real)) {
+        let aabb = Aabb::new(a.min(b), a.max(b)).loosened(margin);
+        let segment = Segment::new(a, b);
+        self.for_each_candidate(&aabb, |part| {
+            let signed = match part.ball_radius {
+                Some(r) => {
+                    let c = part.pose.translation;
+                    let ab = b - a;
+                    let len2 = ab.length_squared();
+                    let t = if len2 > 0.0 { ((c - a).dot(ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+                    (a + ab * t - c).length() - r
+                }
+                None => match query::contact(&Pose::IDENTITY, &segment, &part.pose, part.shape.as_ref(), margin) {
+                    Ok(Some(c)) => c.dist,
+                    _ => return,
+                },
+            };
+            if signed < margin {
+                f(part, margin - signed);
+            }
+        });
     }
 
     /// World AABB of the footprint at `pose` (a degenerate box for the point robot).
