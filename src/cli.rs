@@ -55,6 +55,8 @@ enum CollisionArg {
     Paper,
     /// Samples inflated by half the motion to their neighbours (cannot be tunnelled).
     Swept,
+    /// Point robots: chords inflated by their sagitta (tight; needs dense samples).
+    Chord,
 }
 
 impl From<CollisionArg> for CollisionTerm {
@@ -62,6 +64,7 @@ impl From<CollisionArg> for CollisionTerm {
         match c {
             CollisionArg::Paper => CollisionTerm::PaperSamples,
             CollisionArg::Swept => CollisionTerm::Swept,
+            CollisionArg::Chord => CollisionTerm::Chord,
         }
     }
 }
@@ -90,7 +93,7 @@ enum Command {
         #[arg(long)]
         robot: PathBuf,
         /// Planning procedure (see `--help` for names).
-        #[arg(long, default_value = "paper", long_help = format!("Planning procedure: {}", Method::NAMES.join(", ")))]
+        #[arg(long, default_value = "slimepath", long_help = format!("Planning procedure: {}", Method::NAMES.join(", ")))]
         method: String,
         /// Seed; without it one is picked and reported, so any run can be repeated.
         #[arg(long)]
@@ -168,9 +171,9 @@ enum Command {
         /// Path file.
         #[arg(long)]
         path: PathBuf,
-        /// Knot spacing of a node list.
-        #[arg(long, value_enum, default_value = "uniform")]
-        knots: KnotsArg,
+        /// Knot spacing of a node list (default: what the file says, else uniform).
+        #[arg(long, value_enum)]
+        knots: Option<KnotsArg>,
     },
     /// Regenerate the paper's Tables 2–5 and Figures 3–5, side by side with the paper's numbers.
     ///
@@ -437,11 +440,13 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             let endpoints = planner::endpoints_of(&m);
             let input = output::read_path(&path)?;
             let curve = match &input {
-                PathInput::Nodes(nodes) => {
+                PathInput::Nodes(nodes, file_knots, file_interpolation) => {
                     let mut pts = vec![endpoints.start];
                     pts.extend(nodes.iter().copied());
                     pts.push(endpoints.goal);
-                    PathCurve::new(&pts, knots.into(), Interpolation::Pchip, endpoints.headings)
+                    let k = knots.map(Knots::from).or(*file_knots).unwrap_or_default();
+                    let interpolation = file_interpolation.unwrap_or_default();
+                    PathCurve::new(&pts, k, interpolation, endpoints.headings)
                         .map_err(|e| Error::invalid(&path, "nodes", e.to_string()))?
                 }
                 PathInput::Samples(pts) => {
@@ -483,7 +488,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             // changes curvature abruptly); allow a millimetre there.
             let tolerance = match input {
                 PathInput::Samples(_) => 1e-3,
-                PathInput::Nodes(_) => slimepath::certify::CertifyConfig::default().bounds_tolerance,
+                PathInput::Nodes(..) => slimepath::certify::CertifyConfig::default().bounds_tolerance,
             };
             let cfg = slimepath::certify::CertifyConfig { bounds_tolerance: tolerance, ..Default::default() };
             let cert = certify(&curve, &m.world, &r, &cfg);

@@ -37,6 +37,10 @@ pub enum CollisionTerm {
     /// Samples inflated by half the motion to their neighbours (cannot be tunnelled).
     #[default]
     Swept,
+    /// For a point robot, the chords between samples inflated by their sagitta: much tighter
+    /// than [`CollisionTerm::Swept`] and still tunnel-proof, but it relies on dense samples
+    /// (slimepath's refinement uses it). Footprints fall back to [`CollisionTerm::Swept`].
+    Chord,
 }
 
 /// Form 1 (no curvature term) or form 2 (curvature constrained).
@@ -101,7 +105,8 @@ impl Default for ObjectiveConfig {
             weights: [1.0, 1000.0, 1000.0],
             curvature_at_knots: true,
             clearance_margin: 0.0,
-            curvature_safety: 1.0,
+            // The limit holds everywhere only if the samples keep a little below it.
+            curvature_safety: 0.995,
             curvature_penalty: CurvaturePenalty::Max,
         }
     }
@@ -110,7 +115,12 @@ impl Default for ObjectiveConfig {
 impl ObjectiveConfig {
     /// The paper's literal objective (paper-spec §4): 100 samples, sample-only f2.
     pub fn paper() -> Self {
-        ObjectiveConfig { collision: CollisionTerm::PaperSamples, curvature_at_knots: false, ..Self::default() }
+        ObjectiveConfig {
+            collision: CollisionTerm::PaperSamples,
+            curvature_at_knots: false,
+            curvature_safety: 1.0,
+            ..Self::default()
+        }
     }
 }
 
@@ -241,21 +251,25 @@ impl<'a> Objective<'a> {
                     });
                 }
             }
-            CollisionTerm::Swept if fp.is_point() => {
+            CollisionTerm::Chord if fp.is_point() => {
                 // A point robot sweeps the curve itself: between two samples it stays within
                 // the chord's sagitta ℓ²κ/8 of the chord, so the chord inflated by that much
-                // (κ: the larger end value, with 50 % slack) must be clear. Far tighter than
-                // half the sample spacing, which a footprint needs for its rotation.
+                // must be clear. κ is the larger of the end values and the robot's limit (which
+                // a feasible path never exceeds between samples either), with 50 % slack and
+                // 1 mm more. Far tighter than half the sample spacing, which a footprint needs
+                // for its rotation.
+                let k_floor = self.robot.max_curvature.unwrap_or(0.0);
                 for w in samples.windows(2) {
                     let ((a, _, ka), (b, _, kb)) = (w[0], w[1]);
                     let l = (b - a).length();
-                    let margin = 1.5 * l * l * ka.abs().max(kb.abs()) / 8.0 + 1e-4 + cfg.clearance_margin;
+                    let k = ka.abs().max(kb.abs()).max(k_floor);
+                    let margin = 1.5 * l * l * k / 8.0 + 1e-3 + cfg.clearance_margin;
                     self.world.for_each_segment_penetration(a, b, margin, |part, depth| {
                         f2 += depth / obstacles[part.obstacle].scale;
                     });
                 }
             }
-            CollisionTerm::Swept => {
+            CollisionTerm::Swept | CollisionTerm::Chord => {
                 let r = fp.circumradius();
                 for j in 0..samples.len() {
                     let (p, tangent, kappa) = samples[j];

@@ -854,6 +854,7 @@ impl Report {
         let term = match self.collision {
             CollisionTerm::PaperSamples => "the paper's sample-only f2 (`--collision paper`, the paper as written)",
             CollisionTerm::Swept => "the swept, tunnelling-proof f2 (`--collision swept`; not the paper's)",
+            CollisionTerm::Chord => "the chord (sagitta) f2 (`--collision chord`; not the paper's)",
         };
         let _ = writeln!(s, "# Reproduction of Chen et al. 2024, Tables 2–5 and Figures 3–5\n");
         let _ = writeln!(s, "Produced by `{command}`.\n");

@@ -27,7 +27,13 @@ fn same_seed_same_plan_different_seed_different_plan_any_thread_count() {
         assert_eq!(bits(&a), bits(&b), "{method:?}: same seed, same nodes bit for bit");
         assert_eq!(bits(&a), bits(&c), "{method:?}: parallel evaluation changes nothing");
         assert_eq!(a.evaluations, c.evaluations);
-        assert_ne!(bits(&a), bits(&d), "{method:?}: another seed explores differently");
+        // Another seed explores differently (slimepath may still converge to the same answer,
+        // from its deterministic geometric seed, so compare the search itself).
+        let trace = |p: &planner::Plan| {
+            p.history.iter().flat_map(|(_, h)| h.records.iter().map(|r| r.mean.to_bits())).collect::<Vec<_>>()
+        };
+        assert_ne!(trace(&a), trace(&d), "{method:?}: another seed explores differently");
+        assert_eq!(trace(&a), trace(&c));
     }
 }
 

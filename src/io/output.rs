@@ -5,7 +5,7 @@
 //! file.
 
 use crate::certify::Certificate;
-use crate::geometry::curve::{ArcSample, PathCurve};
+use crate::geometry::curve::{ArcSample, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Real};
 use crate::optimizer::{ConvergenceHistory, Event};
 use crate::planner::{Plan, RunSummary};
@@ -99,6 +99,10 @@ pub struct PlanReport {
     pub runs: Vec<RunSummary>,
     /// The optimised Hermite nodes (start and goal excluded), m.
     pub nodes: Vec<[Real; 2]>,
+    /// Knot spacing of the curve through start, nodes and goal (`uniform` or `chord_length`).
+    pub knots: Knots,
+    /// Slope rule of the curve (`pchip` or `cubic_spline`).
+    pub interpolation: Interpolation,
     /// Poses from start to goal, at most 0.05 m apart in arc length.
     pub samples: Vec<ArcSample>,
 }
@@ -188,6 +192,8 @@ impl PlanReport {
             metrics: metrics(&samples, c, time),
             runs: plan.runs.clone(),
             nodes: plan.nodes.iter().map(|p| [p.x, p.y]).collect(),
+            knots: plan.knots,
+            interpolation: plan.interpolation,
             samples,
         }
     }
@@ -259,8 +265,9 @@ pub fn check_writable(path: &Path) -> Result<()> {
 /// A path read from a file for `check`: points through which the path passes.
 #[derive(Debug, Clone)]
 pub enum PathInput {
-    /// Hermite nodes (start and goal excluded), from a slimepath plan JSON.
-    Nodes(Vec<Point>),
+    /// Hermite nodes (start and goal excluded), from a slimepath plan JSON, with the curve's
+    /// knot spacing and slope rule when the file gives them.
+    Nodes(Vec<Point>, Option<Knots>, Option<Interpolation>),
     /// Dense samples from start to goal (a CSV, or a JSON without nodes).
     Samples(Vec<Point>),
 }
@@ -286,6 +293,10 @@ pub fn read_path(path: &Path) -> Result<PathInput> {
             nodes: Option<Vec<[Real; 2]>>,
             #[serde(default)]
             samples: Option<Vec<Xy>>,
+            #[serde(default)]
+            knots: Option<Knots>,
+            #[serde(default)]
+            interpolation: Option<Interpolation>,
         }
         let doc: PathJson = serde_json::from_str(&text).map_err(|e| Error::Syntax {
             path: path.to_path_buf(),
@@ -293,7 +304,9 @@ pub fn read_path(path: &Path) -> Result<PathInput> {
             message: e.to_string(),
         })?;
         match (doc.nodes, doc.samples) {
-            (Some(n), _) => PathInput::Nodes(n.iter().map(|p| Point::new(p[0], p[1])).collect()),
+            (Some(n), _) => {
+                PathInput::Nodes(n.iter().map(|p| Point::new(p[0], p[1])).collect(), doc.knots, doc.interpolation)
+            }
             (None, Some(s)) => PathInput::Samples(s.iter().map(|p| Point::new(p.x, p.y)).collect()),
             (None, None) => return Err(Error::invalid(path, "path", "the JSON has neither `nodes` nor `samples`")),
         }
@@ -328,7 +341,7 @@ pub fn read_path(path: &Path) -> Result<PathInput> {
         PathInput::Samples(pts)
     };
     let pts = match &input {
-        PathInput::Nodes(p) | PathInput::Samples(p) => p,
+        PathInput::Nodes(p, ..) | PathInput::Samples(p) => p,
     };
     if let Some(i) = pts.iter().position(|p| !(p.x.is_finite() && p.y.is_finite())) {
         return Err(Error::invalid(path, format!("point {i}"), "coordinate is NaN or infinite"));

@@ -248,7 +248,7 @@ pub struct PlannerConfig {
 impl Default for PlannerConfig {
     fn default() -> Self {
         PlannerConfig {
-            method: Method::Paper,
+            method: Method::Slimepath,
             seed: 0,
             population: 20,
             iterations: None,
@@ -322,6 +322,10 @@ pub struct Plan {
     pub planning_time: Duration,
     /// Curvature limit used, 1/m.
     pub curvature_limit: Option<Real>,
+    /// Knot spacing of `curve` (needed to rebuild it from `nodes`).
+    pub knots: Knots,
+    /// Slope rule of `curve`.
+    pub interpolation: Interpolation,
 }
 
 impl Plan {
@@ -688,5 +692,7 @@ fn finish(ctx: &Context<'_, '_>, method: String, runs: Vec<RunResult>, started: 
         runs: runs.into_iter().map(|r| r.summary).collect(),
         planning_time: started.elapsed(),
         curvature_limit: ctx.robot.max_curvature,
+        knots: config.knots,
+        interpolation: config.interpolation,
     }
 }

@@ -161,7 +161,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         samples: search_samples,
         knots: Knots::ChordLength,
         interpolation: Interpolation::Pchip,
-        collision: CollisionTerm::Swept,
+        collision: CollisionTerm::Chord,
         form: Form::Two,
         curvature_safety: 0.995,
         curvature_penalty: CurvaturePenalty::Integral,
