@@ -209,6 +209,39 @@ enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Exact shortest collision-free path for a point or disc robot (ignoring curvature): a
+    /// lower bound on the length any planner can reach. Prints JSON.
+    Bound {
+        /// Map file (RON).
+        #[arg(long)]
+        map: PathBuf,
+        /// Robot file (URDF): a point robot, or a disc footprint's radius; other footprints use
+        /// their inscribed half-width (still a valid lower bound).
+        #[arg(long)]
+        robot: Option<PathBuf>,
+        /// Disc radius, m (instead of --robot).
+        #[arg(long)]
+        radius: Option<f64>,
+        /// Write the bound path's waypoints as CSV `x,y`.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Plan many seeds and print statistics (median, worst, best length, certified count, time):
+    /// how `docs/quality.md` was measured. Prints one JSON object.
+    Batch {
+        /// Map file (RON).
+        #[arg(long)]
+        map: PathBuf,
+        /// Robot file (URDF).
+        #[arg(long)]
+        robot: PathBuf,
+        /// Planning procedure.
+        #[arg(long, default_value = "slimepath")]
+        method: String,
+        /// Seeds 0..N.
+        #[arg(long, default_value_t = 20)]
+        seeds: u64,
+    },
     /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
     Info {
         /// Map file (RON).
@@ -564,6 +597,97 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                     report.wall_time.as_secs_f64()
                 );
             }
+            Ok(0)
+        }
+        Command::Bound { map, robot, radius, out } => {
+            let m = map::load_map(&map)?;
+            if let Some(o) = &out {
+                output::check_writable(o)?;
+            }
+            let r = match (robot, radius) {
+                (Some(_), Some(_)) => {
+                    return Err(Error::config("--radius", "give --robot or --radius, not both").into())
+                }
+                (None, None) => 0.0,
+                (None, Some(r)) if r.is_finite() && r >= 0.0 => r,
+                (None, Some(r)) => return Err(Error::config("--radius", format!("must be ≥ 0, got {r}")).into()),
+                (Some(p), None) => {
+                    let robot = urdf::load_robot(&p)?;
+                    let fp = &robot.footprint;
+                    if fp.is_point() {
+                        0.0
+                    } else {
+                        let aabb = slimepath::world::World::footprint_aabb(fp, &slimepath::geometry::Pose::IDENTITY);
+                        (aabb.maxs - aabb.mins).min_element() / 2.0
+                    }
+                }
+            };
+            let started = std::time::Instant::now();
+            let path = slimepath::bound::shortest_path(&m.world, m.start, m.goal, r);
+            let time = started.elapsed().as_secs_f64();
+            match path {
+                Some(p) => {
+                    if let Some(o) = &out {
+                        let mut csv = String::from("x,y\n");
+                        for w in &p.waypoints {
+                            csv.push_str(&format!("{},{}\n", w.x, w.y));
+                        }
+                        output::write_atomic(o, csv.as_bytes())?;
+                    }
+                    println!(
+                        "{}",
+                        serde_json::json!({"length": p.length, "radius": r, "pieces": p.pieces.len(), "time_s": time})
+                    );
+                    Ok(0)
+                }
+                None => {
+                    println!("{}", serde_json::json!({"length": null, "radius": r, "time_s": time}));
+                    eprintln!(
+                        "no collision-free path for a disc of radius {r} m (or more than {} tangent circles in reach)",
+                        slimepath::bound::MAX_CIRCLES
+                    );
+                    Ok(5)
+                }
+            }
+        }
+        Command::Batch { map, robot, method, seeds } => {
+            let method = Method::from_name(&method)?;
+            let m = map::load_map(&map)?;
+            let r = urdf::load_robot(&robot)?;
+            let mut lengths = Vec::new();
+            let mut times = Vec::new();
+            let mut certified = 0;
+            for seed in 0..seeds {
+                let config = PlannerConfig { method, seed, ..Default::default() };
+                let plan = planner::plan(&m, &r, &config)?;
+                times.push(plan.planning_time.as_secs_f64());
+                if plan.feasible() {
+                    certified += 1;
+                    lengths.push(plan.certificate.length);
+                }
+                if std::io::stderr().is_terminal() {
+                    eprint!("\r{}/{seeds}", seed + 1);
+                }
+            }
+            let median = |v: &mut Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                if v.is_empty() {
+                    None
+                } else {
+                    Some(v[v.len() / 2])
+                }
+            };
+            let (best, worst) = (lengths.iter().copied().reduce(f64::min), lengths.iter().copied().reduce(f64::max));
+            let doc = serde_json::json!({
+                "map": map.display().to_string(), "robot": robot.display().to_string(), "method": method.name(),
+                "seeds": seeds, "certified": certified,
+                "median_length": median(&mut lengths), "best_length": best, "worst_length": worst,
+                "median_time_s": median(&mut times), "max_time_s": times.iter().copied().reduce(f64::max),
+            });
+            if std::io::stderr().is_terminal() {
+                eprintln!();
+            }
+            println!("{doc}");
             Ok(0)
         }
         Command::Info { map, robot } => {
