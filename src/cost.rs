@@ -37,9 +37,10 @@ pub enum CollisionTerm {
     /// Samples inflated by half the motion to their neighbours (cannot be tunnelled).
     #[default]
     Swept,
-    /// For a point robot, the chords between samples inflated by their sagitta: much tighter
-    /// than [`CollisionTerm::Swept`] and still tunnel-proof, but it relies on dense samples
-    /// (slimepath's refinement uses it). Footprints fall back to [`CollisionTerm::Swept`].
+    /// For a point robot (or a disc centred on `base_link`, as a point inflated by its radius),
+    /// the chords between samples inflated by their sagitta: much tighter than
+    /// [`CollisionTerm::Swept`] and still tunnel-proof, but it relies on dense samples
+    /// (slimepath's refinement uses it). Other footprints fall back to [`CollisionTerm::Swept`].
     Chord,
 }
 
@@ -251,7 +252,10 @@ impl<'a> Objective<'a> {
                     });
                 }
             }
-            CollisionTerm::Chord if fp.is_point() => {
+            CollisionTerm::Chord if fp.is_point() || fp.centered_disc_radius().is_some() => {
+                // A disc centred on base_link sweeps like a point inflated by its radius: its
+                // heading does not matter, so no rotation margin is needed.
+                let radius = fp.centered_disc_radius().unwrap_or(0.0);
                 // A point robot sweeps the curve itself: between two samples it stays within
                 // the chord's sagitta ℓ²κ/8 of the chord, so the chord inflated by that much
                 // must be clear. κ is the larger of the end values and the robot's limit (which
@@ -263,7 +267,7 @@ impl<'a> Objective<'a> {
                     let ((a, _, ka), (b, _, kb)) = (w[0], w[1]);
                     let l = (b - a).length();
                     let k = ka.abs().max(kb.abs()).max(k_floor);
-                    let margin = 1.5 * l * l * k / 8.0 + 1e-3 + cfg.clearance_margin;
+                    let margin = radius + 1.5 * l * l * k / 8.0 + 1e-3 + cfg.clearance_margin;
                     self.world.for_each_segment_penetration(a, b, margin, |part, depth| {
                         f2 += depth / obstacles[part.obstacle].scale;
                     });

@@ -40,7 +40,8 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
     let fp = &ctx.robot.footprint;
     let mut radii = vec![];
     if fp.is_point() {
-        radii.push(0.0);
+        // The exact path hugs obstacles; one kept 0.25 m off them is a second, roomier start.
+        radii.extend([0.0, 0.25]);
     } else {
         let aabb = crate::world::World::footprint_aabb(fp, &crate::geometry::Pose::IDENTITY);
         let half_width = (aabb.maxs.y - aabb.mins.y).min(aabb.maxs.x - aabb.mins.x) / 2.0;
@@ -218,6 +219,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     starts.extend(seed_vectors.into_iter().filter(|x| x.len() == 2 * m0 || x.len() >= 6));
     let mut evaluations = 0;
     let mut rounds: Vec<(ObjectiveConfig, Individual)> = Vec::new();
+    let mut any_feasible = false;
     'starts: for x0 in starts {
         let mut objective = refine_objective;
         let mut best_x = x0;
@@ -253,6 +255,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
                 break 'starts;
             }
             if cert.feasible() {
+                any_feasible = true;
                 // Refine every start: they may lie in different homotopy classes, and the final
                 // selection keeps the shortest certified one.
                 continue 'starts;
@@ -292,5 +295,29 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         history: ConvergenceHistory::default(),
         candidates: rounds.into_iter().map(|(c, i)| (i, c)).collect(),
     };
-    Ok(vec![search, refine])
+    let mut results = vec![search, refine];
+    if !any_feasible && !ctx.deadline.is_some_and(|d| Instant::now() >= d) {
+        // Nothing certified: fall back on the paper's full method (adaptive LRSMA and the
+        // form-2 run) from random populations, so slimepath never does worse than it.
+        let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * config.max_nodes.max(3) };
+        results.push(ctx.run(
+            "fallback-adaptive",
+            &mut AdaptiveLrsma::new(adaptive)?,
+            3,
+            Form::One,
+            Interpolation::Pchip,
+            40,
+            Pick::BestFeasibleElseFinalDim,
+        ));
+        results.push(ctx.run(
+            "fallback-form2",
+            &mut crate::optimizer::Lrsma::new(config.lrsma)?,
+            3,
+            Form::Two,
+            Interpolation::Pchip,
+            config.form2_iterations,
+            Pick::Best,
+        ));
+    }
+    Ok(results)
 }

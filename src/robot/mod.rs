@@ -156,6 +156,15 @@ impl Footprint {
         Self::from_pieces(vec![FootprintShape::Disc { center: [0.0, 0.0], radius }])
     }
 
+    /// The radius when the collision footprint is one disc centred on `base_link` (its sweep
+    /// then does not depend on the heading).
+    pub fn centered_disc_radius(&self) -> Option<Real> {
+        match self.parts.as_slice() {
+            [(pose, shape)] if pose.translation.length() == 0.0 => shape.as_ball().map(|b| b.radius),
+            _ => None,
+        }
+    }
+
     /// True for the point robot.
     pub fn is_point(&self) -> bool {
         self.pieces.is_empty()

@@ -1,0 +1,47 @@
+//! Path quality of the default method, CI-sized: certified feasibility and length bounds on both
+//! paper scenarios and on polygon maps with footprints. The lower bounds are exact shortest
+//! paths (`slimepath::bound`), so "within x % of the bound" is a statement about optimality.
+
+use slimepath::io::{map, urdf};
+use slimepath::planner::{self, PlannerConfig};
+use std::path::Path;
+
+fn load(m: &str, r: &str) -> (map::Map, slimepath::robot::Robot) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    (map::load_map(&root.join("maps").join(m)).unwrap(), urdf::load_robot(&root.join("robots").join(r)).unwrap())
+}
+
+/// Plans `seeds` seeds with the default method; every plan must be certified feasible, and
+/// every length between the exact lower bound and `max_ratio` times it.
+fn check(m: &str, r: &str, seeds: u64, bound_radius: f64, max_ratio: f64) {
+    let (map, robot) = load(m, r);
+    let bound = slimepath::bound::shortest_path(&map.world, map.start, map.goal, bound_radius).unwrap().length;
+    for seed in 0..seeds {
+        let plan = planner::plan(&map, &robot, &PlannerConfig { seed, ..Default::default() }).unwrap();
+        let c = &plan.certificate;
+        assert!(plan.feasible(), "{m} {r} seed {seed}: {c:?}");
+        assert!(c.length >= bound - 1e-6, "{m} {r} seed {seed}: {} below the lower bound {bound}", c.length);
+        assert!(c.length <= bound * max_ratio, "{m} {r} seed {seed}: {} > {max_ratio} × {bound}", c.length);
+    }
+}
+
+#[test]
+fn paper_scenario_1_within_2_percent_of_the_shortest_path() {
+    // Bound 30.971 m; issue target for the median 31.50 m (1.7 %).
+    check("paper-scenario-1.ron", "point.urdf", 3, 0.0, 1.02);
+}
+
+#[test]
+fn paper_scenario_2_within_1_percent_of_the_shortest_path() {
+    // Bound 29.695 m; issue target for the median 30.20 m (1.7 %).
+    check("paper-scenario-2.ron", "point.urdf", 3, 0.0, 1.01);
+}
+
+#[test]
+fn footprints_on_polygon_maps_are_certified_and_near_the_bound() {
+    // Lower bound: the disc of the footprint's inscribed half-width (0.2 m for the 0.6 × 0.4 m
+    // robot, 0.3 m for the disc AGV); the curvature limit and the real footprint cost more.
+    check("u-trap.ron", "rect-diffdrive.urdf", 2, 0.2, 1.05);
+    check("warehouse.ron", "disc-agv.urdf", 2, 0.3, 1.08);
+    check("warehouse.ron", "rect-diffdrive.urdf", 2, 0.2, 1.15);
+}
