@@ -238,19 +238,6 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
             let cert = certify(&curve, ctx.world, ctx.robot, &config.certify);
             rounds.push((objective.config, refined));
             let b = problem.breakdown(&best_x);
-            if std::env::var("SLIMEPATH_DEBUG").is_ok() {
-                eprintln!(
-                    "round {round}: margin {:.3} safety {:.3}: f1 {:.3} f2 {:.3e} f3 {:.3e} | len {:.3} clear {} κ {:.4}",
-                    objective.config.clearance_margin,
-                    objective.config.curvature_safety,
-                    b.f1,
-                    b.f2,
-                    b.f3,
-                    cert.length,
-                    cert.collision_free,
-                    cert.max_curvature
-                );
-            }
             if ctx.deadline.is_some_and(|d| Instant::now() >= d) {
                 break 'starts;
             }
