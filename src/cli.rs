@@ -122,6 +122,10 @@ enum Command {
         /// Evaluate populations on all cores (same result as serial).
         #[arg(long)]
         parallel: bool,
+        /// Threads for parallel evaluation (implies --parallel when above 1; the result does not
+        /// depend on it).
+        #[arg(long)]
+        threads: Option<usize>,
         /// Override the robot's curvature limit, 1/m.
         #[arg(long, allow_hyphen_values = true)]
         max_curvature: Option<f64>,
@@ -314,6 +318,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             collision,
             max_nodes,
             parallel,
+            threads,
             max_curvature,
             out,
             svg,
@@ -321,6 +326,17 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             quiet,
         } => {
             let method = Method::from_name(&method)?;
+            let parallel = match threads {
+                Some(0) => return Err(Error::config("--threads", "must be at least 1").into()),
+                Some(n) => {
+                    rayon::ThreadPoolBuilder::new()
+                        .num_threads(n)
+                        .build_global()
+                        .context("starting the thread pool")?;
+                    n > 1
+                }
+                None => parallel,
+            };
             let time_limit = match time_limit {
                 Some(t) if !(t.is_finite() && t > 0.0) => {
                     return Err(

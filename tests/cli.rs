@@ -358,3 +358,32 @@ fn interrupting_plan_never_leaves_a_truncated_output() {
         assert_eq!(std::fs::read_to_string(&out).unwrap(), "{\"previous\": true}\n", "{signal}");
     }
 }
+
+#[test]
+fn the_same_seed_gives_the_same_path_whatever_the_thread_count() {
+    let d = tmpdir("threads");
+    let map = root("maps/warehouse.ron");
+    let robot = root("robots/rect-diffdrive.urdf");
+    let mut outputs = Vec::new();
+    for threads in ["1", "2"] {
+        let out = d.join(format!("t{threads}.json"));
+        let o = run(&[
+            "plan",
+            "--map",
+            map.to_str().unwrap(),
+            "--robot",
+            robot.to_str().unwrap(),
+            "--seed",
+            "4",
+            "--threads",
+            threads,
+            "--out",
+            out.to_str().unwrap(),
+            "-q",
+        ]);
+        no_panic(&o);
+        let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        outputs.push((v["nodes"].clone(), v["samples"].clone(), v["evaluations"].clone()));
+    }
+    assert_eq!(outputs[0], outputs[1], "bit-identical nodes, samples and evaluation counts");
+}

@@ -605,7 +605,9 @@ pub fn plan_observed(
         endpoints,
         config,
         rng: rng_from_seed(config.seed),
-        deadline: config.time_limit.map(|l| started + l),
+        // 5 % of the budget is kept for certifying and selecting the candidates after the
+        // optimizers stop, so the whole call stays within the limit.
+        deadline: config.time_limit.map(|l| started + l.mul_f64(0.95)),
         progress,
     };
     let lrsma = || Lrsma::new(config.lrsma);

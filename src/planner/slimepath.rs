@@ -53,17 +53,18 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
     let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
     let mut seeds = Vec::new();
     for r in radii {
-        // The start and goal may lie closer than r to an obstacle or the bounds; shrink the
-        // radius until the search accepts them, down to a point.
-        let mut radius = r;
-        let path = loop {
-            match crate::bound::shortest_path(ctx.world, start, goal, radius) {
-                Some(p) => break Some(p),
-                None if radius > 1e-3 => radius *= 0.5,
-                None if radius > 0.0 => radius = 0.0,
-                None => break None,
-            }
+        // The start and goal may lie closer than r to an obstacle or the bounds (a point robot
+        // starts on the map corner): use the largest radius that fits there. (Other reasons for
+        // no path, such as too many obstacles in reach, do not improve with a smaller radius.)
+        let b = ctx.world.bounds();
+        let room = |p: Point| {
+            let walls = (p.x - b.min.x).min(b.max.x - p.x).min(p.y - b.min.y).min(b.max.y - p.y);
+            let point = crate::robot::Footprint::point();
+            let c = ctx.world.clearance(&point, &crate::geometry::Pose::new(p, 0.0), r.max(1e-9)).distance;
+            walls.min(c)
         };
+        let radius = r.min(room(start).min(room(goal)) - 1e-9).max(0.0);
+        let path = crate::bound::shortest_path(ctx.world, start, goal, radius);
         if let Some(p) = path {
             // A little above the turning radius, so the seed does not start at the limit.
             let min_radius = ctx.robot.max_curvature.map_or(0.0, |k| 1.05 / k);
