@@ -2,7 +2,7 @@
 //!
 //! Every variant carries enough context to act on without a debugger: the file, the line and
 //! column where the parser gives them, and the field, obstacle, link or joint that is wrong.
-//! "The optimizer found no feasible path" is *not* an error: it is a [`crate::Plan`] whose
+//! "The optimizer found no feasible path" is *not* an error: it is a [`crate::planner::Plan`] whose
 //! `feasible` flag is false.
 
 use std::path::PathBuf;

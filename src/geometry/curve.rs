@@ -37,7 +37,7 @@ pub enum Interpolation {
     CubicSpline,
 }
 
-/// One cubic segment: x(u) = Σ cx[i] u^i, y(u) = Σ cy[i] u^i for u in [0, 1].
+/// One cubic segment: x(u) = Σ cx_i u^i, y(u) = Σ cy_i u^i for u in [0, 1].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Segment {
     /// Power-basis coefficients of x in the local parameter u.

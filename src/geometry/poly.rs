@@ -7,7 +7,7 @@
 
 use super::Real;
 
-/// Degree-≤4 polynomial in power basis: p(u) = Σ c[i] u^i.
+/// Degree-≤4 polynomial in power basis: p(u) = Σ c_i u^i.
 pub type Poly4 = [Real; 5];
 
 /// Evaluates a [`Poly4`].
