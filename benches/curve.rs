@@ -2,6 +2,11 @@
 //! followed by 100 samples, for m = 3..6 free nodes (PCHIP, uniform knots) and the cubic spline
 //! with m = 3.
 //!
+//! `curve/pchip/*` and `curve/spline/*` sample with `for_each_frame` (position, unit tangent,
+//! curvature; no `atan2`), which is what `Objective::evaluate` does. `curve/pchip-heading/m3`
+//! samples the same curve with `for_each_sample`, which also computes the heading angle with
+//! `atan2` (the objective's sampling before the hot-loop change).
+//!
 //! `cargo bench --bench curve -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -27,6 +32,13 @@ fn points(m: usize) -> Vec<Point> {
 fn build_and_sample(curve: &mut PathCurve, pts: &[Point], interpolation: Interpolation) -> Real {
     curve.rebuild(pts, Knots::Uniform, interpolation, EndHeadings::default()).expect("finite points");
     let mut acc = 0.0;
+    curve.for_each_frame(100, |p, tangent, kappa| acc += p.x + tangent.y + kappa);
+    acc
+}
+
+fn build_and_sample_headings(curve: &mut PathCurve, pts: &[Point]) -> Real {
+    curve.rebuild(pts, Knots::Uniform, Interpolation::Pchip, EndHeadings::default()).expect("finite points");
+    let mut acc = 0.0;
     curve.for_each_sample(100, |_, s| acc += s.position.x + s.heading + s.curvature);
     acc
 }
@@ -44,6 +56,9 @@ fn bench_curve(c: &mut Criterion) {
     let mut curve = PathCurve::default();
     g.bench_with_input(BenchmarkId::new("spline", "m3"), &pts, |b, pts| {
         b.iter(|| build_and_sample(&mut curve, black_box(pts), Interpolation::CubicSpline))
+    });
+    g.bench_with_input(BenchmarkId::new("pchip-heading", "m3"), &pts, |b, pts| {
+        b.iter(|| build_and_sample_headings(&mut curve, black_box(pts)))
     });
     g.finish();
 }

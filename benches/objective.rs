@@ -1,7 +1,14 @@
 //! Objective evaluation, `Objective::evaluate` with a warm `Scratch` (allocation-free):
 //! - `objective/point/{paper,swept}-s1`: the point robot on paper scenario 1 (25 unit circles,
 //!   100 samples), nodes (-6,3), (0,-2), (5,-5) (the paper-spec §4 test vector), with the
-//!   paper's sample-only term (`ObjectiveConfig::paper()`) and the default swept term;
+//!   paper's sample-only term (`ObjectiveConfig::paper()`), the default swept term, and the
+//!   chord term (`CollisionTerm::Chord`, what slimepath's search and refinement use for a point
+//!   robot; here with the default 100 samples and uniform knots);
+//! - `objective/point/mine-drift`: the point robot on `maps/mine-drift.ron` (two large concave
+//!   polygons, split into convex parts and, for the broad phase, along a 2 m grid), default swept
+//!   term, 100 samples, nodes on the drift's centreline (12.5,7), (20.5,15.5), (30.5,18.2);
+//!   `objective/ackermann/mine-drift` the same with `robots/ackermann-car.urdf` (1.2 × 0.6 m
+//!   chassis and a lidar disc);
 //! - `objective/rect/warehouse-{line,aisles}`: the 0.6 × 0.4 m rectangle on `maps/warehouse.ron`,
 //!   3 nodes on the straight start–goal line (through the racks), and 3 nodes along the aisles
 //!   (a clear path);
@@ -14,7 +21,7 @@
 mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use slimepath::cost::{Endpoints, Objective, ObjectiveConfig, Scratch};
+use slimepath::cost::{CollisionTerm, Endpoints, Objective, ObjectiveConfig, Scratch};
 use slimepath::geometry::Real;
 use slimepath::planner::endpoints_of;
 use slimepath::robot::Robot;
@@ -36,10 +43,20 @@ fn bench_point(c: &mut Criterion) {
     let map = common::map("paper-scenario-1.ron");
     let robot = common::robot("point.urdf");
     let nodes = [-6.0, 3.0, 0.0, -2.0, 5.0, -5.0];
-    for (name, config) in [("paper-s1", ObjectiveConfig::paper()), ("swept-s1", ObjectiveConfig::default())] {
+    let chord = ObjectiveConfig { collision: CollisionTerm::Chord, ..Default::default() };
+    for (name, config) in
+        [("paper-s1", ObjectiveConfig::paper()), ("swept-s1", ObjectiveConfig::default()), ("chord-s1", chord)]
+    {
         let obj = objective(&map.world, &robot, endpoints_of(&map), config);
         run(c, &format!("point/{name}"), &obj, &nodes);
     }
+    let map = common::map("mine-drift.ron");
+    let obj = objective(&map.world, &robot, endpoints_of(&map), ObjectiveConfig::default());
+    let centreline = [12.5, 7.0, 20.5, 15.5, 30.5, 18.2];
+    run(c, "point/mine-drift", &obj, &centreline);
+    let car = common::robot("ackermann-car.urdf");
+    let obj = objective(&map.world, &car, endpoints_of(&map), ObjectiveConfig::default());
+    run(c, "ackermann/mine-drift", &obj, &centreline);
 }
 
 fn bench_rect_warehouse(c: &mut Criterion) {

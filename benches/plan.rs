@@ -1,10 +1,17 @@
 //! Whole plans, certification included (`planner::plan` / `plan_in`), seed 0:
-//! - `plan/{default,paper}/s{1,2}`: the point robot on the paper scenarios with
-//!   `PlannerConfig::default()` and with the method pinned to `Method::Paper` (today the same
-//!   method; the default may change), and `plan/adaptive/s1` (the adaptive run alone);
-//! - `plan/rect/generated/10000`: the 0.6 × 0.4 m rectangle on the generated 10,000-polygon map;
-//! - `plan/rect/generated/1000/{serial,parallel}`: the rectangle on the 1,000-polygon map, with
-//!   population evaluation serial and with rayon (`config.parallel`).
+//! - `plan/default/s{1,2}`: the point robot on the paper scenarios with
+//!   `PlannerConfig::default()`, i.e. `Method::Slimepath` (seeded adaptive LRSMA, pattern-search
+//!   refinement, certification with repair);
+//! - `plan/paper/s{1,2}`: the same with `Method::Paper` (the paper's full method: adaptive run
+//!   and form-2 run), and `plan/adaptive/s1` (the paper's adaptive run alone);
+//! - `plan/default/warehouse-rect`: `robots/rect-diffdrive.urdf` on `maps/warehouse.ron`;
+//! - `plan/default/mine-drift-ackermann`: `robots/ackermann-car.urdf` on `maps/mine-drift.ron`;
+//! - `plan/rect/generated/10000`: the 0.6 × 0.4 m rectangle on the generated 10,000-polygon map
+//!   (default method); `plan/rect-paper/generated/10000` the same with `Method::Paper`;
+//! - `plan/rect/generated/1000/{serial,parallel}`: the rectangle on the 1,000-polygon map with
+//!   the default method, population evaluation serial and with rayon (`config.parallel`);
+//!   `plan/rect-paper/generated/1000/{serial,parallel}` the same with `Method::Paper`, whose
+//!   time is all population evaluation.
 //!
 //! `cargo bench --bench plan -- --warm-up-time 1 --measurement-time 3`
 
@@ -28,7 +35,8 @@ fn report(id: &str, p: &Plan) {
 
 fn bench_paper_scenarios(c: &mut Criterion) {
     let robot = common::robot("point.urdf");
-    let paper = PlannerConfig { method: Method::from_name("paper").expect("known method"), ..PlannerConfig::default() };
+    let paper = PlannerConfig { method: Method::Paper, ..PlannerConfig::default() };
+    assert_eq!(PlannerConfig::default().method, Method::Slimepath, "plan/default/* is meant to time slimepath");
     let mut g = c.benchmark_group("plan");
     g.sample_size(10);
     for s in [1, 2] {
@@ -47,27 +55,46 @@ fn bench_paper_scenarios(c: &mut Criterion) {
     g.finish();
 }
 
-fn bench_rect_generated(c: &mut Criterion) {
-    let robot = common::robot("rect-diffdrive.urdf");
-    let mut g = c.benchmark_group("plan/rect/generated");
+fn bench_footprints(c: &mut Criterion) {
+    let mut g = c.benchmark_group("plan/default");
     g.sample_size(10);
-    let (world, ends) = common::generated(10_000);
     let config = PlannerConfig::default();
-    report("plan/rect/generated/10000", &plan_in(&world, &robot, ends, &config).expect("plans"));
-    g.bench_function("10000", |b| b.iter(|| plan_in(&world, &robot, ends, &config).expect("plans")));
-    let (world, ends) = common::generated(1_000);
-    for parallel in [false, true] {
-        let config = PlannerConfig { parallel, ..PlannerConfig::default() };
-        let name = if parallel { "1000/parallel" } else { "1000/serial" };
-        report(&format!("plan/rect/generated/{name}"), &plan_in(&world, &robot, ends, &config).expect("plans"));
-        g.bench_function(name, |b| b.iter(|| plan_in(&world, &robot, ends, &config).expect("plans")));
+    for (id, map, robot) in [
+        ("warehouse-rect", "warehouse.ron", "rect-diffdrive.urdf"),
+        ("mine-drift-ackermann", "mine-drift.ron", "ackermann-car.urdf"),
+    ] {
+        let (map, robot) = (common::map(map), common::robot(robot));
+        report(&format!("plan/default/{id}"), &plan(&map, &robot, &config).expect("plans"));
+        g.bench_function(id, |b| b.iter(|| plan(&map, &robot, &config).expect("plans")));
     }
     g.finish();
+}
+
+fn bench_rect_generated(c: &mut Criterion) {
+    let robot = common::robot("rect-diffdrive.urdf");
+    let large = common::generated(10_000);
+    let small = common::generated(1_000);
+    for (group, method) in [("plan/rect/generated", Method::Slimepath), ("plan/rect-paper/generated", Method::Paper)] {
+        let mut g = c.benchmark_group(group);
+        g.sample_size(10);
+        let (world, ends) = &large;
+        let config = PlannerConfig { method, ..PlannerConfig::default() };
+        report(&format!("{group}/10000"), &plan_in(world, &robot, *ends, &config).expect("plans"));
+        g.bench_function("10000", |b| b.iter(|| plan_in(world, &robot, *ends, &config).expect("plans")));
+        let (world, ends) = &small;
+        for parallel in [false, true] {
+            let config = PlannerConfig { parallel, method, ..PlannerConfig::default() };
+            let name = if parallel { "1000/parallel" } else { "1000/serial" };
+            report(&format!("{group}/{name}"), &plan_in(world, &robot, *ends, &config).expect("plans"));
+            g.bench_function(name, |b| b.iter(|| plan_in(world, &robot, *ends, &config).expect("plans")));
+        }
+        g.finish();
+    }
 }
 
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
-    targets = bench_paper_scenarios, bench_rect_generated
+    targets = bench_paper_scenarios, bench_footprints, bench_rect_generated
 }
 criterion_main!(benches);
