@@ -31,6 +31,8 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("map-start-outside-bounds.ron", 4, &["FILE", "start", "outside the bounds", "2.000 m"]),
     ("map-empty.ron", 3, &["FILE", "empty"]),
     ("map-binary-garbage.ron", 3, &["FILE:1:", "UTF-8"]),
+    // Found by the fuzzer: a far-away obstacle that f64 cannot resolve once used to panic.
+    ("map-coordinate-too-large.ron", 3, &["FILE", "obstacle 0 (Rectangle)", "not within"]),
     // Robots: `plan --map tests/bad_inputs/ok-map.ron --robot CASE`.
     ("robot-malformed.urdf", 3, &["FILE:6:3", "collision"]),
     ("robot-empty.urdf", 3, &["FILE", "empty"]),

@@ -52,6 +52,7 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
     }
     let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
     let mut seeds = Vec::new();
+    let mut used = Vec::new();
     for r in radii {
         // The start and goal may lie closer than r to an obstacle or the bounds (a point robot
         // starts on the map corner): use the largest radius that fits there. (Other reasons for
@@ -64,6 +65,11 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
             walls.min(c)
         };
         let radius = r.min(room(start).min(room(goal)) - 1e-9).max(0.0);
+        // Two requested radii can shrink to the same one; its seeds would only repeat work.
+        if used.iter().any(|u: &Real| (u - radius).abs() < 1e-6) {
+            continue;
+        }
+        used.push(radius);
         let path = crate::bound::shortest_path(ctx.world, start, goal, radius);
         if let Some(p) = path {
             // A little above the turning radius, so the seed does not start at the limit.

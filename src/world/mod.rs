@@ -170,6 +170,16 @@ impl World {
         let mut parts = Vec::new();
         for (index, shape) in shapes.into_iter().enumerate() {
             let err = |message: String| ObstacleError { index, message };
+            // Beyond this, f64 cannot resolve a millimetre (and a grid split of such a shape
+            // would be astronomically large).
+            let coords: Vec<Real> = match &shape {
+                ObstacleShape::Circle { center, radius } => vec![center[0], center[1], *radius],
+                ObstacleShape::Rectangle { center, size, .. } => vec![center[0], center[1], size[0], size[1]],
+                ObstacleShape::Polygon { vertices } => vertices.iter().flatten().copied().collect(),
+            };
+            if let Some(v) = coords.iter().find(|v| !(v.abs() <= MAX_COORDINATE)) {
+                return Err(err(format!("coordinate {v} is not within ±{MAX_COORDINATE:e} m")));
+            }
             let first_part = parts.len();
             match &shape {
                 ObstacleShape::Circle { center, radius } => parts.push(Part {
@@ -214,11 +224,13 @@ impl World {
                     }
                 }
             }
-            let aabb = parts[first_part..]
-                .iter()
-                .map(|p| p.shape.compute_aabb(&p.pose))
-                .reduce(|a, b| a.merged(&b))
-                .expect("every obstacle has at least one part");
+            let Some(aabb) =
+                parts[first_part..].iter().map(|p| p.shape.compute_aabb(&p.pose)).reduce(|a, b| a.merged(&b))
+            else {
+                return Err(err(
+                    "the shape is degenerate at this scale: its size vanishes next to its coordinates".into()
+                ));
+            };
             let scale = match &shape {
                 ObstacleShape::Circle { radius, .. } => *radius,
                 s => (s.area() / std::f64::consts::PI).sqrt(),
@@ -420,6 +432,9 @@ impl World {
     }
 }
 
+/// Largest obstacle coordinate or size accepted, m.
+pub const MAX_COORDINATE: Real = 1e7;
+
 /// Largest extent, m, of a convex part before it is split along a grid for the broad phase.
 ///
 /// An exact convex decomposition of a concave wall can contain slivers that span the whole map;
@@ -439,7 +454,8 @@ fn split_into_cells(points: &[Vector]) -> Vec<ConvexPolygon> {
     if (hi - lo).max_element() <= BROAD_PHASE_CELL {
         return whole();
     }
-    let cells = |a: Real, b: Real| ((b - a) / BROAD_PHASE_CELL).ceil().max(1.0) as usize;
+    // At most 64 cells a side: a 10 km wall gets 156 m cells rather than millions of 2 m ones.
+    let cells = |a: Real, b: Real| ((b - a) / BROAD_PHASE_CELL).ceil().clamp(1.0, 64.0) as usize;
     let (nx, ny) = (cells(lo.x, hi.x), cells(lo.y, hi.y));
     let (wx, wy) = ((hi.x - lo.x) / nx as Real, (hi.y - lo.y) / ny as Real);
     let mut out = Vec::new();
