@@ -453,6 +453,21 @@ impl<'a> Context<'a, '_> {
         self.run_with(name, optimizer, objective, m, form, iterations, pick, None)
     }
 
+    /// The paper's adaptive run: adaptive LRSMA, m from 3, T = 40, form 1 (paper-spec §9.2).
+    fn adaptive_run(&mut self, name: &str) -> Result<RunResult> {
+        let c = self.config;
+        let adaptive = AdaptiveConfig { lrsma: c.lrsma, rho: c.rho, max_dim: 2 * c.max_nodes.max(3) };
+        let mut optimizer = AdaptiveLrsma::new(adaptive)?;
+        Ok(self.run(name, &mut optimizer, 3, Form::One, Interpolation::Pchip, 40, Pick::BestFeasibleElseFinalDim))
+    }
+
+    /// The paper's curvature-constrained run: LRSMA, m = 3, form 2 (paper-spec §9.3).
+    fn form2_run(&mut self, name: &str) -> Result<RunResult> {
+        let c = self.config;
+        let mut optimizer = Lrsma::new(c.lrsma)?;
+        Ok(self.run(name, &mut optimizer, 3, Form::Two, Interpolation::Pchip, c.form2_iterations, Pick::Best))
+    }
+
     /// Runs `optimizer` on `objective`, from `initial` or a uniform random population.
     #[allow(clippy::too_many_arguments)]
     fn run_with(
@@ -612,7 +627,6 @@ pub fn plan_observed(
     };
     let lrsma = || Lrsma::new(config.lrsma);
     let sma = Sma::new(SmaConfig { z: config.lrsma.z });
-    let adaptive_cfg = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * config.max_nodes.max(3) };
     use Interpolation::{CubicSpline, Pchip};
     let runs: Vec<RunResult> = match config.method {
         Method::LrsmaHermite { m } => vec![ctx.run("lrsma", &mut lrsma()?, m, Form::One, Pchip, 30, Pick::Best)],
@@ -623,34 +637,13 @@ pub fn plan_observed(
         Method::SmaSpline { m } => {
             vec![ctx.run("sma-spline", &mut sma.clone(), m, Form::One, CubicSpline, 30, Pick::Best)]
         }
-        Method::Adaptive => vec![ctx.run(
-            "adaptive",
-            &mut AdaptiveLrsma::new(adaptive_cfg)?,
-            3,
-            Form::One,
-            Pchip,
-            40,
-            Pick::BestFeasibleElseFinalDim,
-        )],
-        Method::Form2 => {
-            vec![ctx.run("form2", &mut lrsma()?, 3, Form::Two, Pchip, config.form2_iterations, Pick::Best)]
-        }
-        Method::Paper => vec![
-            ctx.run(
-                "adaptive",
-                &mut AdaptiveLrsma::new(adaptive_cfg)?,
-                3,
-                Form::One,
-                Pchip,
-                40,
-                Pick::BestFeasibleElseFinalDim,
-            ),
-            ctx.run("form2", &mut lrsma()?, 3, Form::Two, Pchip, config.form2_iterations, Pick::Best),
-        ],
+        Method::Adaptive => vec![ctx.adaptive_run("adaptive")?],
+        Method::Form2 => vec![ctx.form2_run("form2")?],
+        Method::Paper => vec![ctx.adaptive_run("adaptive")?, ctx.form2_run("form2")?],
         Method::PaperBaseline => vec![
             ctx.run("lrsma-m3", &mut lrsma()?, 3, Form::One, Pchip, 30, Pick::Best),
             ctx.run("lrsma-m4", &mut lrsma()?, 4, Form::One, Pchip, 30, Pick::Best),
-            ctx.run("form2", &mut lrsma()?, 3, Form::Two, Pchip, config.form2_iterations, Pick::Best),
+            ctx.form2_run("form2")?,
         ],
         Method::Slimepath => slimepath::run(&mut ctx)?,
     };

@@ -293,25 +293,8 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     if !any_feasible && !ctx.deadline.is_some_and(|d| Instant::now() >= d) {
         // Nothing certified: fall back on the paper's full method (adaptive LRSMA and the
         // form-2 run) from random populations, so slimepath never does worse than it.
-        let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * config.max_nodes.max(3) };
-        results.push(ctx.run(
-            "fallback-adaptive",
-            &mut AdaptiveLrsma::new(adaptive)?,
-            3,
-            Form::One,
-            Interpolation::Pchip,
-            40,
-            Pick::BestFeasibleElseFinalDim,
-        ));
-        results.push(ctx.run(
-            "fallback-form2",
-            &mut crate::optimizer::Lrsma::new(config.lrsma)?,
-            3,
-            Form::Two,
-            Interpolation::Pchip,
-            config.form2_iterations,
-            Pick::Best,
-        ));
+        results.push(ctx.adaptive_run("fallback-adaptive")?);
+        results.push(ctx.form2_run("fallback-form2")?);
     }
     Ok(results)
 }
