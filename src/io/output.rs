@@ -548,7 +548,8 @@ pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> Str
     }
     let colors = ["#1f6feb", "#0a7d32", "#c62828", "#6b3fa0", "#b35900"];
     let mut offset = 0;
-    for (k, (name, hst)) in history.iter().enumerate() {
+    let mut insertions = 0;
+    for (k, (name, hst)) in history.iter().filter(|(_, h)| !h.records.is_empty()).enumerate() {
         let c = colors[k % colors.len()];
         let pts: Vec<String> =
             hst.records.iter().enumerate().map(|(i, r)| format!("{:.2},{:.2}", xs(offset + i), ys(r.best))).collect();
@@ -563,12 +564,15 @@ pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> Str
                 let x = xs(offset + i);
                 match e {
                     Event::Insertion { dim } => {
+                        // Stagger the labels: insertions often come a few iterations apart.
+                        let label_y = mt + 14.0 + 13.0 * (insertions % 4) as Real;
+                        insertions += 1;
                         let _ = writeln!(
                             s,
                             r##"<line class="insertion" x1="{x:.2}" x2="{x:.2}" y1="{mt}" y2="{}" stroke="#6b3fa0" stroke-dasharray="4 3"/><text x="{:.2}" y="{}" font-size="11" fill="#6b3fa0">m={}</text>"##,
                             h - mb,
                             x + 3.0,
-                            mt + 14.0,
+                            label_y,
                             dim / 2
                         );
                     }
