@@ -29,6 +29,7 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("map-start-in-obstacle.ron", 4, &["FILE", "start", "obstacle 0 (Circle)", "penetration 0.500 m"]),
     ("map-goal-in-obstacle.ron", 4, &["FILE", "goal", "obstacle 0 (Rectangle)", "penetration 0.500 m"]),
     ("map-start-outside-bounds.ron", 4, &["FILE", "start", "outside the bounds", "2.000 m"]),
+    ("map-goal-equals-start.ron", 4, &["FILE", "goal", "coincides with the start"]),
     ("map-empty.ron", 3, &["FILE", "empty"]),
     ("map-binary-garbage.ron", 3, &["FILE:1:", "UTF-8"]),
     // Found by the fuzzer: a far-away obstacle that f64 cannot resolve once used to panic.

@@ -179,7 +179,13 @@ proptest! {
         robot in robot(),
         seed in 0u64..1000,
         slimepath_method in any::<bool>(),
+        near in prop::option::weighted(0.15, (-0.5..0.5f64, -0.5..0.5f64)),
     ) {
+        // Sometimes put the goal right next to the start (or on it): degenerate but legal input.
+        let goal = match near {
+            Some((dx, dy)) => ((start.0 + dx).clamp(-9.9, 9.9), (start.1 + dy).clamp(-9.9, 9.9)),
+            None => goal,
+        };
         let bounds = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
         let world = World::new(bounds, obstacles.clone()).unwrap();
         let endpoints = Endpoints { start: Point::new(start.0, start.1), goal: Point::new(goal.0, goal.1), headings: EndHeadings::default() };

@@ -344,6 +344,16 @@ impl Plan {
 /// [`Error::Endpoint`] saying which end, by how much, and against which obstacle.
 pub fn check_endpoints(world: &World, robot: &Robot, endpoints: &Endpoints) -> Result<()> {
     use crate::error::Endpoint;
+    let gap = (endpoints.goal - endpoints.start).length();
+    if gap < 1e-6 {
+        // A curve from a point to itself is a loop or a cusp, not a plan.
+        return Err(Error::Endpoint {
+            which: Endpoint::Goal,
+            x: endpoints.goal.x,
+            y: endpoints.goal.y,
+            message: format!("the goal coincides with the start ({gap:.1e} m apart): nothing to plan"),
+        });
+    }
     let ends = [
         (Endpoint::Start, endpoints.start, endpoints.headings.start),
         (Endpoint::Goal, endpoints.goal, endpoints.headings.goal),

@@ -128,6 +128,9 @@ fn turn_nodes(path: &crate::bound::ShortestPath, min_radius: Real) -> Vec<Point>
 
 /// `m` points at equal arc-length fractions k/(m+1) of a polyline, interleaved.
 pub(super) fn resample_polyline(poly: &[Point], m: usize) -> Vec<Real> {
+    if poly.len() < 2 {
+        return poly.iter().cycle().take(m).flat_map(|p| [p.x, p.y]).collect();
+    }
     let lengths: Vec<Real> = poly.windows(2).map(|w| (w[1] - w[0]).length()).collect();
     let total: Real = lengths.iter().sum();
     let mut out = Vec::with_capacity(2 * m);
