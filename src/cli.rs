@@ -407,7 +407,13 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             let endpoints = planner::endpoints_of(&m);
             let plan = planner::plan_observed(&m.world, &r, endpoints, &config, progress_fn).map_err(|e| {
                 let code = code_of(&e);
-                Failure { code, error: anyhow::Error::from(e).context(format!("{}", map.display())) }
+                // Start/goal problems are about the map file; configuration errors are not.
+                let error = if matches!(e, Error::Endpoint { .. }) {
+                    anyhow::Error::from(e).context(format!("{}", map.display()))
+                } else {
+                    e.into()
+                };
+                Failure { code, error }
             })?;
             if bar {
                 eprintln!();
