@@ -77,10 +77,11 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
             let turns = turn_nodes(&p, min_radius);
             // Also the path itself, resampled evenly with as many nodes as it has turn points:
             // a different start for the same homotopy class.
-            let even: Vec<Point> = resample_polyline(&p.waypoints, turns.len().max(3))
-                .chunks_exact(2)
-                .map(|c| Point::new(c[0], c[1]))
-                .collect();
+            // At least one node per 5 m: a few sharp corners (polygon maps) give few turn
+            // points, and three nodes cannot follow a 25 m path through aisles.
+            let m = turns.len().max((p.length / 5.0).ceil() as usize).clamp(3, 14);
+            let even: Vec<Point> =
+                resample_polyline(&p.waypoints, m).chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect();
             seeds.push(turns);
             seeds.push(even);
         }
@@ -165,7 +166,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let seed_len = polyline_length(&poly(&seeds[0]));
     // Nodes: the first seed's turn points, at least 3 and at most 14; samples: one per ~15 cm
     // while searching and one per ~5 cm while refining.
-    let m0 = seeds[0].len().clamp(3, 14);
+    let m0 = seeds[0].len().max((seed_len / 5.0).ceil() as usize).clamp(3, 14);
     let search_samples = ((seed_len / 0.15).ceil() as usize).clamp(config.objective.samples, 400);
     let refine_samples = ((seed_len / 0.05).ceil() as usize).clamp(search_samples, 1000);
     let base = ObjectiveConfig {
