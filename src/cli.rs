@@ -164,6 +164,10 @@ enum Command {
         collision: CollisionArg,
     },
     /// Certify a path from any planner (JSON with `nodes` or `samples`, or CSV with x,y columns).
+    ///
+    /// A node list is rebuilt exactly. A sample list is certified as the chord-length C2 spline
+    /// through its points, with 1 mm of slack on the map bounds and 1 % on the curvature limit
+    /// for the reconstruction (reported as `curvature_tolerance`).
     #[command(after_help = EXIT_CODES)]
     Check {
         /// Map file (RON).
@@ -546,8 +550,18 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 PathInput::Nodes(..) => slimepath::certify::CertifyConfig::default().bounds_tolerance,
             };
             let cfg = slimepath::certify::CertifyConfig { bounds_tolerance: tolerance, ..Default::default() };
-            let cert = certify(&curve, &m.world, &r, &cfg);
+            let mut cert = certify(&curve, &m.world, &r, &cfg);
+            // The same for curvature: where the original path's curvature jumps (a PCHIP knot),
+            // any C2 curve through its samples rings by up to about 1 %.
+            let curvature_tolerance = match input {
+                PathInput::Samples(_) => 0.01,
+                PathInput::Nodes(..) => 0.0,
+            };
+            if let Some(limit) = r.max_curvature {
+                cert.curvature_ok = cert.max_curvature_bound <= limit * (1.0 + curvature_tolerance) * (1.0 + 1e-9);
+            }
             let doc = serde_json::json!({
+                "curvature_tolerance": curvature_tolerance,
                 "feasible": cert.feasible(),
                 "collision_free": cert.collision_free,
                 "in_bounds": cert.in_bounds,
