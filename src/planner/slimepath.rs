@@ -166,7 +166,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let seed_len = polyline_length(&poly(&seeds[0]));
     // Nodes: the first seed's turn points, at least 3 and at most 14; samples: one per ~15 cm
     // while searching and one per ~5 cm while refining.
-    let m0 = seeds[0].len().max((seed_len / 5.0).ceil() as usize).clamp(3, 14);
+    let m0 = seeds[0].len().clamp(3, 14);
     let search_samples = ((seed_len / 0.15).ceil() as usize).clamp(config.objective.samples, 400);
     let refine_samples = ((seed_len / 0.05).ceil() as usize).clamp(search_samples, 1000);
     let base = ObjectiveConfig {
@@ -198,7 +198,6 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         }
     }
     let seeded = initial.clone();
-    let seed_vectors = seeded.clone();
     let mut k = 0;
     while initial.len() < n / 2 {
         let mut x = seeded[k % seeded.len()].clone();
@@ -227,7 +226,14 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let refine_objective =
         Objective { config: ObjectiveConfig { samples: refine_samples, ..base }, ..search_objective };
     let mut starts = vec![search.candidates[0].0.x.clone()];
-    starts.extend(seed_vectors.into_iter().filter(|x| x.len() == 2 * m0 || x.len() >= 6));
+    // Each seed also starts a refinement at its own node count (the population needed m0).
+    starts.extend(seeds.iter().filter(|s| !s.is_empty()).map(|s| {
+        if s.len() >= 3 {
+            s.iter().flat_map(|p| [p.x, p.y]).collect()
+        } else {
+            resample_polyline(&poly(s), 3)
+        }
+    }));
     let mut evaluations = 0;
     let mut rounds: Vec<(ObjectiveConfig, Individual)> = Vec::new();
     let mut any_feasible = false;
