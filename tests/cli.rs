@@ -25,6 +25,11 @@ fn run(args: &[&str]) -> Output {
     bin().args(args).output().expect("the binary runs")
 }
 
+/// `slimepath plan --map MAP --robot ROBOT EXTRA…`.
+fn plan(map: &Path, robot: &Path, extra: &[&str]) -> Output {
+    bin().arg("plan").arg("--map").arg(map).arg("--robot").arg(robot).args(extra).output().expect("the binary runs")
+}
+
 fn code(o: &Output) -> i32 {
     o.status.code().expect("exited normally, not by a signal")
 }
@@ -210,30 +215,14 @@ fn invalid_files_exit_3_and_write_nothing() {
     std::fs::write(&bad_map, "(\n  name: \"x\",\n  bounds: (min: (0.0, 0.0) max: (1.0, 1.0)),\n)").unwrap();
     let out = d.join("out.json");
     let robot = root("robots/point.urdf");
-    let o = run(&[
-        "plan",
-        "--map",
-        bad_map.to_str().unwrap(),
-        "--robot",
-        robot.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = plan(&bad_map, &robot, &["--out", out.to_str().unwrap()]);
     no_panic(&o);
     assert_eq!(code(&o), 3, "{}", stderr(&o));
     assert!(stderr(&o).contains("bad.ron:3:"), "names file and line: {}", stderr(&o));
     assert!(!out.exists(), "invalid input writes no output");
     let map = root("maps/paper-scenario-1.ron");
     let bad_robot = root("tests/data/urdf/malformed.urdf");
-    let o = run(&[
-        "plan",
-        "--map",
-        map.to_str().unwrap(),
-        "--robot",
-        bad_robot.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = plan(&map, &bad_robot, &["--out", out.to_str().unwrap()]);
     no_panic(&o);
     assert_eq!(code(&o), 3, "{}", stderr(&o));
     assert!(stderr(&o).contains("malformed.urdf"));
@@ -251,7 +240,7 @@ fn start_in_collision_exits_4_and_says_against_what() {
     )
     .unwrap();
     let robot = root("robots/point.urdf");
-    let o = run(&["plan", "--map", map.to_str().unwrap(), "--robot", robot.to_str().unwrap()]);
+    let o = plan(&map, &robot, &[]);
     no_panic(&o);
     assert_eq!(code(&o), 4, "{}", stderr(&o));
     let e = stderr(&o);
@@ -264,17 +253,7 @@ fn a_walled_off_goal_exits_5_with_the_best_attempt_written() {
     let out = d.join("best.json");
     let map = root("maps/walled-off.ron");
     let robot = root("robots/point.urdf");
-    let o = run(&[
-        "plan",
-        "--map",
-        map.to_str().unwrap(),
-        "--robot",
-        robot.to_str().unwrap(),
-        "--seed",
-        "1",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = plan(&map, &robot, &["--seed", "1", "--out", out.to_str().unwrap()]);
     no_panic(&o);
     assert_eq!(code(&o), 5, "{}", stderr(&o));
     assert!(stderr(&o).contains("no feasible path"), "{}", stderr(&o));
@@ -288,15 +267,7 @@ fn an_unwritable_output_is_an_error_before_planning() {
     let map = root("maps/paper-scenario-1.ron");
     let robot = root("robots/point.urdf");
     let missing = std::env::temp_dir().join("slimepath-no-such-dir-xyz/plan.json");
-    let o = run(&[
-        "plan",
-        "--map",
-        map.to_str().unwrap(),
-        "--robot",
-        robot.to_str().unwrap(),
-        "--out",
-        missing.to_str().unwrap(),
-    ]);
+    let o = plan(&map, &robot, &["--out", missing.to_str().unwrap()]);
     no_panic(&o);
     assert_eq!(code(&o), 1, "{}", stderr(&o));
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
@@ -367,20 +338,7 @@ fn the_same_seed_gives_the_same_path_whatever_the_thread_count() {
     let mut outputs = Vec::new();
     for threads in ["1", "2"] {
         let out = d.join(format!("t{threads}.json"));
-        let o = run(&[
-            "plan",
-            "--map",
-            map.to_str().unwrap(),
-            "--robot",
-            robot.to_str().unwrap(),
-            "--seed",
-            "4",
-            "--threads",
-            threads,
-            "--out",
-            out.to_str().unwrap(),
-            "-q",
-        ]);
+        let o = plan(&map, &robot, &["--seed", "4", "--threads", threads, "--out", out.to_str().unwrap(), "-q"]);
         no_panic(&o);
         let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
         outputs.push((v["nodes"].clone(), v["samples"].clone(), v["evaluations"].clone()));
