@@ -15,7 +15,7 @@
 
 use crate::geometry::curve::{PathCurve, Segment};
 use crate::geometry::poly::{self, Poly4};
-use crate::geometry::{Point, Pose, Real};
+use crate::geometry::{Pose, Real};
 use crate::robot::Robot;
 use crate::world::World;
 use serde::Serialize;
@@ -329,11 +329,6 @@ fn bounds_check(
         stack.push((ua, m));
     }
     BoundsOutcome::Inside
-}
-
-/// Convenience: certify the straight path between points, used to vet start and goal poses.
-pub fn pose_clearance(world: &World, robot: &Robot, at: Point, heading: Real, search_radius: Real) -> Real {
-    world.clearance(&robot.footprint, &Pose::new(at, heading), search_radius).distance
 }
 
 #[cfg(test)]

@@ -30,6 +30,20 @@ fn plan(map: &Path, robot: &Path, extra: &[&str]) -> Output {
     bin().arg("plan").arg("--map").arg(map).arg("--robot").arg(robot).args(extra).output().expect("the binary runs")
 }
 
+/// `slimepath check --map MAP --robot ROBOT --path PATH`.
+fn check(map: &Path, robot: &Path, path: &Path) -> Output {
+    bin()
+        .arg("check")
+        .arg("--map")
+        .arg(map)
+        .arg("--robot")
+        .arg(robot)
+        .arg("--path")
+        .arg(path)
+        .output()
+        .expect("the binary runs")
+}
+
 fn code(o: &Output) -> i32 {
     o.status.code().expect("exited normally, not by a signal")
 }
@@ -140,15 +154,7 @@ fn plan_writes_a_certified_json_csv_and_svg() {
 
     // `check` certifies the plan it wrote, and re-certifies the CSV samples as well.
     for p in [&json, &csv] {
-        let o = run(&[
-            "check",
-            "--map",
-            map.to_str().unwrap(),
-            "--robot",
-            robot.to_str().unwrap(),
-            "--path",
-            p.to_str().unwrap(),
-        ]);
+        let o = check(&map, &robot, p);
         assert_eq!(code(&o), 0, "{}", stderr(&o));
     }
 }
@@ -178,7 +184,7 @@ fn a_path_clear_at_the_samples_but_not_between_them_is_not_certified() {
     assert_eq!(v["collision_free"], Value::Bool(false), "the continuous check does");
     let path = d.join("nodes.json");
     std::fs::write(&path, r#"{"nodes": [[-3.3, 0.0], [3.3, 0.0]]}"#).unwrap();
-    let o = run(&["check", "--map", m, "--robot", r, "--path", path.to_str().unwrap()]);
+    let o = check(&map, &robot, &path);
     assert_eq!(code(&o), 5, "{}", stderr(&o));
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["feasible"], Value::Bool(false));
@@ -280,28 +286,20 @@ fn bad_paths_given_to_check_exit_3() {
     let map = root("maps/paper-scenario-1.ron");
     let robot = root("robots/point.urdf");
     let cases = [
-        ("empty.csv", "s,x,y,theta,kappa\n", "at least 2 points"),
-        ("one.csv", "x,y\n-10,10\n", "at least 2 points"),
-        ("nan.json", r#"{"nodes": [[0.0, 1.0], [NaN, 2.0]]}"#, "p.json"),
-        ("away.csv", "x,y\n-9,10\n10,-10\n", "from the map's start"),
+        ("empty.csv", "s,x,y,theta,kappa\n", Some("at least 2 points")),
+        ("one.csv", "x,y\n-10,10\n", Some("at least 2 points")),
+        ("nan.json", r#"{"nodes": [[0.0, 1.0], [NaN, 2.0]]}"#, None),
+        ("away.csv", "x,y\n-9,10\n10,-10\n", Some("from the map's start")),
     ];
     for (name, text, needle) in cases {
         let p = d.join(name);
         std::fs::write(&p, text).unwrap();
-        let o = run(&[
-            "check",
-            "--map",
-            map.to_str().unwrap(),
-            "--robot",
-            robot.to_str().unwrap(),
-            "--path",
-            p.to_str().unwrap(),
-        ]);
+        let o = check(&map, &robot, &p);
         no_panic(&o);
         assert_eq!(code(&o), 3, "{name}: {}", stderr(&o));
         let e = stderr(&o);
         assert!(e.contains(name), "{name}: names the file: {e}");
-        if !needle.ends_with(".json") {
+        if let Some(needle) = needle {
             assert!(e.contains(needle), "{name}: {e}");
         }
     }

@@ -5,7 +5,7 @@
 //! file.
 
 use crate::certify::Certificate;
-use crate::geometry::curve::{ArcSample, Interpolation, Knots, PathCurve};
+use crate::geometry::curve::{ArcSample, Interpolation, Knots};
 use crate::geometry::{Point, Real};
 use crate::optimizer::{ConvergenceHistory, Event};
 use crate::planner::{Plan, RunSummary};
@@ -605,9 +605,4 @@ pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> Str
     );
     s.push_str("</svg>\n");
     s
-}
-
-/// Samples of a curve for output.
-pub fn output_samples(curve: &PathCurve) -> Vec<ArcSample> {
-    curve.sample_by_arc_length(SAMPLE_SPACING * 0.999)
 }
