@@ -335,7 +335,7 @@ fn bounds_check(
 mod tests {
     use super::*;
     use crate::geometry::curve::{EndHeadings, Interpolation, Knots};
-    use crate::geometry::Vector;
+    use crate::geometry::{Point, Vector};
     use crate::world::{Bounds, ObstacleShape};
 
     fn world(obstacles: Vec<ObstacleShape>) -> World {
