@@ -27,6 +27,7 @@ use crate::planner::PathProblem;
 use crate::Result;
 use rand::RngExt;
 use rand_distr::{Distribution, Normal};
+use rayon::prelude::*;
 use std::time::Instant;
 
 /// Clearance added to the seed radius, m, so a seed does not start out touching obstacles.
@@ -234,55 +235,33 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
             resample_polyline(&poly(s), 3)
         }
     }));
-    let mut evaluations = 0;
-    let mut rounds: Vec<(ObjectiveConfig, Individual)> = Vec::new();
-    let mut any_feasible = false;
-    'starts: for x0 in starts {
-        let mut objective = refine_objective;
-        let mut best_x = x0;
-        for round in 0..3 {
-            let problem = PathProblem { objective, initial_nodes: best_x.len() / 2, form: Form::Two };
-            let start = Individual { eval: problem.evaluate(&best_x), x: best_x.clone() };
-            let ps = PatternSearchConfig {
-                initial_step: if round == 0 { 0.01 } else { 0.002 },
-                min_step: 2e-5,
-                max_evaluations: 3000,
-            };
-            let (refined, used) = pattern_search(&problem, &start, &ps, ctx.deadline);
-            evaluations += used + 1;
-            best_x = refined.x.clone();
-            let Some(curve) = problem.curve(&best_x) else { break };
-            let cert = certify(&curve, ctx.world, ctx.robot, &config.certify);
-            rounds.push((objective.config, refined));
-            let b = problem.breakdown(&best_x);
-            if ctx.deadline.is_some_and(|d| Instant::now() >= d) {
-                break 'starts;
-            }
-            if cert.feasible() {
-                any_feasible = true;
-                // Refine every start: they may lie in different homotopy classes, and the final
-                // selection keeps the shortest certified one.
-                continue 'starts;
-            }
-            if b.f2 > 1e-3 {
-                // The objective itself is violated: a tighter margin will not help; try the
-                // next start.
-                break;
-            }
-            // Repair: demand more clearance where the footprint touched, a lower curvature
-            // target where the limit broke.
-            let mut cfg = objective.config;
-            if let Some(v) = cert.first_collision {
-                cfg.clearance_margin += v.depth + 0.01;
-            } else if !cert.collision_free {
-                cfg.clearance_margin += 0.02;
-            }
-            if !cert.curvature_ok {
-                cfg.curvature_safety *= 0.98;
-            }
-            objective = Objective { config: cfg, ..objective };
+    // Each start is refined twice: with the search's PCHIP curve and with the C2 cubic spline
+    // through the same nodes. PCHIP is only C1, so its curvature jumps at every node; near a
+    // tight turning radius (the car in 2 m aisles) that jump is what breaks the limit, while the
+    // spline's curvature is continuous (and so is a car's steering angle along it). Around
+    // obstacle-hugging corners PCHIP's shape preservation is often shorter. Both candidates go
+    // to the final selection. The refinements are independent, deterministic and coarse (tens
+    // of milliseconds each), so they always run on rayon's pool: the candidates and their order
+    // are the same on any number of threads, and `--threads 1` runs them one after another.
+    let jobs: Vec<(Vec<Real>, Interpolation)> = starts
+        .into_iter()
+        .flat_map(|x0| [(x0.clone(), Interpolation::Pchip), (x0, Interpolation::CubicSpline)])
+        .collect();
+    let refine_one = |(i, (x0, interpolation)): (usize, &(Vec<Real>, Interpolation))| {
+        // Past the deadline only the first job runs (one round), so there is always a result.
+        if i > 0 && ctx.deadline.is_some_and(|d| Instant::now() >= d) {
+            return Refinement { rounds: Vec::new(), evaluations: 0, feasible: false };
         }
-    }
+        let objective = Objective {
+            config: ObjectiveConfig { interpolation: *interpolation, ..refine_objective.config },
+            ..refine_objective
+        };
+        refine_and_repair(objective, x0.clone(), ctx.world, ctx.robot, &config.certify, ctx.deadline)
+    };
+    let refined: Vec<Refinement> = jobs.par_iter().enumerate().map(refine_one).collect();
+    let evaluations: usize = refined.iter().map(|r| r.evaluations).sum();
+    let any_feasible = refined.iter().any(|r| r.feasible);
+    let rounds: Vec<(ObjectiveConfig, Individual)> = refined.into_iter().flat_map(|r| r.rounds).collect();
     let objective = refine_objective;
     let (last_cfg, last) = rounds.last().cloned().expect("at least one refinement round");
     let summary = ctx.summary(
@@ -307,4 +286,61 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         results.push(ctx.form2_run("fallback-form2")?);
     }
     Ok(results)
+}
+
+/// The outcome of refining one start: every round's candidate (its objective settings and the
+/// refined individual), the evaluations spent, and whether a round certified.
+struct Refinement {
+    rounds: Vec<(ObjectiveConfig, Individual)>,
+    evaluations: usize,
+    feasible: bool,
+}
+
+/// Hooke–Jeeves refinement of `x0` under `objective`, then certification on the continuous
+/// curve; when certification fails, at most two repair rounds with a larger clearance margin
+/// (where the footprint touched) or a lower curvature target (where the limit broke).
+fn refine_and_repair(
+    mut objective: Objective<'_>,
+    x0: Vec<Real>,
+    world: &crate::world::World,
+    robot: &crate::robot::Robot,
+    certify_config: &crate::certify::CertifyConfig,
+    deadline: Option<Instant>,
+) -> Refinement {
+    let mut out = Refinement { rounds: Vec::new(), evaluations: 0, feasible: false };
+    let mut best_x = x0;
+    for round in 0..3 {
+        let problem = PathProblem { objective, initial_nodes: best_x.len() / 2, form: Form::Two };
+        let start = Individual { eval: problem.evaluate(&best_x), x: best_x.clone() };
+        let ps = PatternSearchConfig {
+            initial_step: if round == 0 { 0.01 } else { 0.002 },
+            min_step: 2e-5,
+            max_evaluations: 3000,
+        };
+        let (refined, used) = pattern_search(&problem, &start, &ps, deadline);
+        out.evaluations += used + 1;
+        best_x = refined.x.clone();
+        let Some(curve) = problem.curve(&best_x) else { break };
+        let cert = certify(&curve, world, robot, certify_config);
+        out.rounds.push((objective.config, refined));
+        if cert.feasible() {
+            out.feasible = true;
+            break;
+        }
+        if deadline.is_some_and(|d| Instant::now() >= d) || problem.breakdown(&best_x).f2 > 1e-3 {
+            // Out of time, or the objective itself is violated: a tighter margin will not help.
+            break;
+        }
+        let mut cfg = objective.config;
+        if let Some(v) = cert.first_collision {
+            cfg.clearance_margin += v.depth + 0.01;
+        } else if !cert.collision_free {
+            cfg.clearance_margin += 0.02;
+        }
+        if !cert.curvature_ok {
+            cfg.curvature_safety *= 0.98;
+        }
+        objective = Objective { config: cfg, ..objective };
+    }
+    out
 }
