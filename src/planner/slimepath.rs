@@ -8,7 +8,8 @@
 //! 2. **Search.** Adaptive LRSMA with chord-length knots (nodes stay evenly spread, which the
 //!    swept collision term rewards), the swept collision term (no tunnelling), and the
 //!    curvature-constrained fitness (form 2), with node insertion up to `seed nodes + 4`.
-//! 3. **Refinement.** Hooke–Jeeves pattern search on the best individual with denser samples, so
+//! 3. **Refinement.** Hooke–Jeeves pattern search on the best individual and on each seed, each
+//!    both as PCHIP and as the C2 cubic spline through the same nodes, with denser samples, so
 //!    the swept term's margin (half the sample spacing) shrinks to a few centimetres.
 //! 4. **Certification with repair.** The refined path is certified on the continuous curve. If
 //!    it fails, the clearance margin (collision) or curvature safety factor (curvature) is
