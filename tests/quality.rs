@@ -55,3 +55,10 @@ fn a_car_in_two_metre_aisles_and_a_rectangle_in_clutter_are_certified() {
     check("warehouse.ron", "ackermann-car.urdf", 2, 0.3, 1.04);
     check("clutter-100.ron", "rect-diffdrive.urdf", 2, 0.2, 1.05);
 }
+
+#[test]
+fn a_disc_in_clutter_is_not_trapped_by_a_gap_exactly_its_width() {
+    // The exact shortest path of the 0.3 m disc (23.27 m) squeezes through a gap with no room
+    // to spare; the roomier seed (a 0.45 m disc) leads to certified 23.93 m paths.
+    check("clutter-100.ron", "disc-agv.urdf", 3, 0.3, 1.035);
+}

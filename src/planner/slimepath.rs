@@ -35,8 +35,8 @@ use std::time::Instant;
 const SEED_CLEARANCE: Real = 0.05;
 
 /// Seed node sets from start to goal: the exact shortest path of a disc (see [`crate::bound`])
-/// with nodes where it turns, for the footprint's inscribed half-width and for its
-/// circumradius, and the straight line as a fallback. Each seed is a list of points (start and
+/// with nodes where it turns, for the footprint's inscribed half-width and for a roomier disc
+/// (see below), and the straight line as a fallback. Each seed is a list of points (start and
 /// goal excluded).
 pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
     let fp = &ctx.robot.footprint;
@@ -48,8 +48,14 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
         let aabb = crate::world::World::footprint_aabb(fp, &crate::geometry::Pose::IDENTITY);
         let half_width = (aabb.maxs.y - aabb.mins.y).min(aabb.maxs.x - aabb.mins.x) / 2.0;
         radii.push(half_width);
+        // A second, roomier seed: the exact shortest path of a disc may squeeze through a gap
+        // exactly as wide as the disc, where no path with clearance exists. An elongated
+        // footprint gets its circumradius; a round one a disc 0.15 m larger (this took the disc
+        // AGV in `clutter-100` from 5/20 to 20/20 certified, and a shorter median).
         if fp.circumradius() > half_width * 1.2 {
             radii.push(fp.circumradius());
+        } else {
+            radii.push(half_width + 0.15);
         }
     }
     let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
