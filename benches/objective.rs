@@ -14,7 +14,13 @@
 //!   (a clear path);
 //! - `objective/rect/generated/N`: the rectangle on generated maps of N = 100, 1,000, 10,000
 //!   polygons (seed 1), 3 nodes on the start–goal diagonal; `objective/rect-paper-term/…` the
-//!   same with the paper's sample-only term (no swept margin), as a diagnostic.
+//!   same with the paper's sample-only term (no swept margin), as a diagnostic;
+//! - `objective/rect/generated-local/N`: the same maps, but always the same 22.6 m path, from
+//!   (2, 2) to (18, 18) with 3 nodes on that diagonal (the 100-polygon map's start and goal).
+//!   The generator keeps the obstacle density constant, so this path meets as many obstacles on
+//!   every map and the growth isolates the obstacle count (the BVH's depth), which is what the
+//!   ≤ 3× target is about; on `generated/N` the path is also 10× longer with the same 100
+//!   samples, so each sample's swept margin (half the spacing) covers 10× more area.
 //!
 //! `cargo bench --bench objective -- --warm-up-time 1 --measurement-time 3`
 
@@ -22,7 +28,7 @@ mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use slimepath::cost::{CollisionTerm, Endpoints, Objective, ObjectiveConfig, Scratch};
-use slimepath::geometry::Real;
+use slimepath::geometry::{Point, Real};
 use slimepath::planner::endpoints_of;
 use slimepath::robot::Robot;
 use slimepath::world::World;
@@ -83,6 +89,11 @@ fn bench_rect_generated(c: &mut Criterion) {
         // how the broad and narrow phase scale with the obstacle count.
         let obj = objective(&world, &robot, ends, ObjectiveConfig::paper());
         run(c, &format!("rect-paper-term/generated/{n}"), &obj, &nodes);
+        let (start, goal) = (Point::new(2.0, 2.0), Point::new(18.0, 18.0));
+        let local = Endpoints { start, goal, headings: Default::default() };
+        let nodes = common::nodes_on_line(start, goal, 3);
+        let obj = objective(&world, &robot, local, ObjectiveConfig::default());
+        run(c, &format!("rect/generated-local/{n}"), &obj, &nodes);
     }
 }
 
