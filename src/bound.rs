@@ -70,6 +70,17 @@ use std::f64::consts::{PI, TAU};
 /// second on one core.
 pub const MAX_CIRCLES: usize = 2000;
 
+/// Most tangent circles one [`seed_path`] corridor round may take; its pairs are limited to
+/// [`CORRIDOR_MAX_EDGE`], so the work grows linearly with this number.
+pub const MAX_CORRIDOR_CIRCLES: usize = 40_000;
+
+/// Longest tangent edge of a [`seed_path`] corridor search, m.
+pub const CORRIDOR_MAX_EDGE: Real = 4.0;
+
+/// First half-width of a [`seed_path`] corridor around the start–goal segment, m; it doubles
+/// while the corridor holds no path.
+pub const CORRIDOR_HALF_WIDTH: Real = 2.5;
+
 /// Largest spacing of [`ShortestPath::waypoints`] along an arc, m.
 pub const WAYPOINT_SPACING: Real = 0.05;
 
@@ -166,19 +177,60 @@ impl PathPiece {
 /// start or goal is inside a grown obstacle or outside the shrunk bounds, when no path exists,
 /// and when the search would need more than [`MAX_CIRCLES`] tangent circles.
 pub fn shortest_path(world: &World, start: Point, goal: Point, robot_radius: Real) -> Option<ShortestPath> {
-    if !(robot_radius.is_finite() && robot_radius >= 0.0 && start.is_finite() && goal.is_finite()) {
-        return None;
+    exact(world, start, goal, robot_radius).ok().flatten()
+}
+
+/// How [`seed_path`] found its path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PathKind {
+    /// The exact shortest path: a lower bound on any path's length.
+    Exact,
+    /// The shortest path in a corridor: collision-free, but not a lower bound.
+    Corridor,
+}
+
+/// A collision-free path for a disc of radius `robot_radius` from `start` to `goal`, ignoring
+/// curvature, also on maps too large for [`shortest_path`]: the exact shortest path when its
+/// search fits in [`MAX_CIRCLES`], and otherwise the shortest path in a *corridor* — the
+/// tangent graph over the circles within [`CORRIDOR_HALF_WIDTH`] of the start–goal segment
+/// (doubling while no path is found, up to [`MAX_CORRIDOR_CIRCLES`]) with tangent edges at
+/// most [`CORRIDOR_MAX_EDGE`] long. A corridor path is exactly collision-free for the disc,
+/// but it is **not** a lower bound: a shorter path may leave the corridor or need a longer
+/// edge. `None` as for [`shortest_path`], or when even the widest corridor that fits holds no
+/// path.
+pub fn seed_path(world: &World, start: Point, goal: Point, robot_radius: Real) -> Option<(ShortestPath, PathKind)> {
+    match exact(world, start, goal, robot_radius) {
+        Ok(path) => path.map(|p| (p, PathKind::Exact)),
+        Err(TooLarge) => {
+            let scene = Scene::new(world, start, goal, robot_radius)?;
+            let mut half_width = CORRIDOR_HALF_WIDTH;
+            loop {
+                let region = Region::Corridor { half_width, max_edge: CORRIDOR_MAX_EDGE };
+                match scene.solve_in(region) {
+                    Ok(Some((length, pieces))) => return Some((finish(start, length, pieces), PathKind::Corridor)),
+                    Ok(None) => half_width *= 2.0,
+                    Err(TooLarge) => return None,
+                }
+            }
+        }
     }
-    let scene = Scene::new(world, start, goal, robot_radius)?;
+}
+
+/// [`shortest_path`], telling "too large to search" apart from the other reasons for `None`.
+fn exact(world: &World, start: Point, goal: Point, robot_radius: Real) -> Result<Option<ShortestPath>, TooLarge> {
+    if !(robot_radius.is_finite() && robot_radius >= 0.0 && start.is_finite() && goal.is_finite()) {
+        return Ok(None);
+    }
+    let Some(scene) = Scene::new(world, start, goal, robot_radius) else { return Ok(None) };
     if !scene.point_free(start) || !scene.point_free(goal) {
-        return None;
+        return Ok(None);
     }
     let direct = (goal - start).length();
     if direct < MIN_SEGMENT {
-        return Some(ShortestPath { length: 0.0, waypoints: vec![start], pieces: Vec::new() });
+        return Ok(Some(ShortestPath { length: 0.0, waypoints: vec![start], pieces: Vec::new() }));
     }
     if scene.segment_free(start, goal) {
-        return Some(finish(start, direct, vec![PathPiece::Line { from: start, to: goal }]));
+        return Ok(Some(finish(start, direct, vec![PathPiece::Line { from: start, to: goal }])));
     }
     // Every point of the (shrunk) bounds is within this sum of distances to start and goal, so
     // a search limit of `whole` takes every circle: the last round searches without limits.
@@ -192,14 +244,14 @@ pub fn shortest_path(world: &World, start: Point, goal: Point, robot_radius: Rea
     loop {
         let round = if limit >= whole { None } else { Some(limit) };
         match scene.solve(round) {
-            Err(TooLarge) => return None,
+            Err(TooLarge) => return Err(TooLarge),
             Ok(Some((length, pieces))) if round.is_none() || length <= limit + TOL => {
-                return Some(finish(start, length, pieces));
+                return Ok(Some(finish(start, length, pieces)));
             }
             // A path exists but longer than the limit: a shorter one might touch circles left
             // out. With the limit raised to its length the next round is exact.
             Ok(Some((length, _))) => limit = length,
-            Ok(None) if round.is_none() => return None,
+            Ok(None) if round.is_none() => return Ok(None),
             Ok(None) => limit = direct + 4.0 * (limit - direct),
         }
     }
@@ -281,6 +333,18 @@ struct Scene {
 
 /// The search would need more than [`MAX_CIRCLES`] circles.
 struct TooLarge;
+
+/// Which circles and circle pairs one search round takes.
+#[derive(Clone, Copy)]
+enum Region {
+    /// All of them.
+    All,
+    /// Those a path of at most this length (m) could visit.
+    Ellipse(Real),
+    /// Circles within `half_width` (m) of the start–goal segment, and pairs at most `max_edge`
+    /// (m) apart.
+    Corridor { half_width: Real, max_edge: Real },
+}
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum Side {
@@ -786,15 +850,51 @@ impl Scene {
     /// could visit; without, all. Returns the length and pieces of the shortest path in the
     /// graph, if the goal is reachable.
     fn solve(&self, limit: Option<Real>) -> Result<Option<(Real, Vec<PathPiece>)>, TooLarge> {
+        self.solve_in(match limit {
+            Some(l) => Region::Ellipse(l),
+            None => Region::All,
+        })
+    }
+
+    /// One search round over the circles and circle pairs of `region`.
+    fn solve_in(&self, region: Region) -> Result<Option<(Real, Vec<PathPiece>)>, TooLarge> {
         let (s, g) = (self.circles[0].c, self.circles[1].c);
         let n = self.circles.len();
         let to_start: Vec<Real> = self.circles.iter().map(|c| ((c.c - s).length() - c.rho).max(0.0)).collect();
         let to_goal: Vec<Real> = self.circles.iter().map(|c| ((c.c - g).length() - c.rho).max(0.0)).collect();
+        let limit = match region {
+            Region::Ellipse(l) => Some(l),
+            _ => None,
+        };
         let within = |l: Real| l <= limit.unwrap_or(Real::INFINITY) + TOL;
-        let selected: Vec<usize> = (0..n).filter(|&i| i < 2 || within(to_start[i] + to_goal[i])).collect();
-        if selected.len() - 2 > MAX_CIRCLES {
+        let selected: Vec<usize> = match region {
+            Region::Corridor { half_width, .. } => (0..n)
+                .filter(|&i| {
+                    let c = &self.circles[i];
+                    i < 2 || point_segment_distance(c.c, s, g) - c.rho <= half_width
+                })
+                .collect(),
+            _ => (0..n).filter(|&i| i < 2 || within(to_start[i] + to_goal[i])).collect(),
+        };
+        let cap = match region {
+            Region::Corridor { .. } => MAX_CORRIDOR_CIRCLES,
+            _ => MAX_CIRCLES,
+        };
+        if selected.len() - 2 > cap {
             return Err(TooLarge);
         }
+        // In a corridor, pairs further apart than `max_edge` get no tangents: sorted by x, each
+        // circle only meets the circles within that reach, so the work is linear in the
+        // circle count rather than quadratic.
+        let max_edge = match region {
+            Region::Corridor { max_edge, .. } => Some(max_edge),
+            _ => None,
+        };
+        let mut selected = selected;
+        if max_edge.is_some() {
+            selected[2..].sort_by(|&a, &b| self.circles[a].c.x.total_cmp(&self.circles[b].c.x));
+        }
+        let rho_max = selected.iter().map(|&i| self.circles[i].rho).fold(0.0, Real::max);
 
         let mut graph = Graph::default();
         let mut point_node: Vec<Option<usize>> = vec![None; n];
@@ -828,6 +928,15 @@ impl Scene {
                     continue; // the caller tested the straight line
                 }
                 let cj = &self.circles[j];
+                if let Some(reach) = max_edge {
+                    // Start and goal (the first two) meet every circle; the rest are sorted by x.
+                    if k >= 2 && cj.c.x - ci.c.x > reach + 2.0 * rho_max {
+                        break;
+                    }
+                    if (cj.c - ci.c).length() - ci.rho - cj.rho > reach {
+                        continue;
+                    }
+                }
                 if limit.is_some() {
                     let gap = ((cj.c - ci.c).length() - ci.rho - cj.rho).max(0.0);
                     if !within((to_start[i] + gap + to_goal[j]).min(to_start[j] + gap + to_goal[i])) {

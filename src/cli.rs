@@ -234,6 +234,19 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Write a seeded random map of small convex polygons at constant density (the benchmark
+    /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners).
+    Generate {
+        /// Number of polygons.
+        #[arg(long, default_value_t = 100)]
+        obstacles: usize,
+        /// Seed of the map (the benchmarks use 1).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Output map file (RON).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Plan many seeds and print statistics (median, worst, best length, certified count, time):
     /// how `docs/quality.md` was measured. Prints one JSON object.
     Batch {
@@ -635,6 +648,22 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             }
             Ok(0)
         }
+        Command::Generate { obstacles, seed, out } => {
+            // The generator places by rejection at ~35 % coverage; beyond this it only costs
+            // memory and time without making a different kind of map.
+            const MAX_OBSTACLES: usize = 1_000_000;
+            if obstacles == 0 || obstacles > MAX_OBSTACLES {
+                return Err(
+                    Error::config("--obstacles", format!("must be 1 to {MAX_OBSTACLES}, got {obstacles}")).into()
+                );
+            }
+            output::check_writable(&out)?;
+            let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(obstacles, seed);
+            let name = format!("generated, {obstacles} polygons, seed {seed}");
+            output::write_atomic(&out, map::format_map(&name, &bounds, start, goal, &shapes).as_bytes())?;
+            eprintln!("wrote {} ({obstacles} polygons, {:.0} m square)", out.display(), bounds.max.x - bounds.min.x);
+            Ok(0)
+        }
         Command::Bound { map, robot, radius, out } => {
             let m = map::load_map(&map)?;
             if let Some(o) = &out {
@@ -659,10 +688,10 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 }
             };
             let started = std::time::Instant::now();
-            let path = slimepath::bound::shortest_path(&m.world, m.start, m.goal, r);
+            let path = slimepath::bound::seed_path(&m.world, m.start, m.goal, r);
             let time = started.elapsed().as_secs_f64();
             match path {
-                Some(p) => {
+                Some((p, kind)) => {
                     if let Some(o) = &out {
                         let mut csv = String::from("x,y\n");
                         for w in &p.waypoints {
@@ -670,17 +699,26 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                         }
                         output::write_atomic(o, csv.as_bytes())?;
                     }
+                    let exact = kind == slimepath::bound::PathKind::Exact;
+                    if !exact {
+                        eprintln!(
+                            "more than {} tangent circles in reach: this is the shortest path in a corridor along \
+                             the start-goal line, collision-free for the disc but NOT a lower bound",
+                            slimepath::bound::MAX_CIRCLES
+                        );
+                    }
                     println!(
                         "{}",
-                        serde_json::json!({"length": p.length, "radius": r, "pieces": p.pieces.len(), "time_s": time})
+                        serde_json::json!({"length": p.length, "exact": exact, "radius": r, "pieces": p.pieces.len(), "time_s": time})
                     );
                     Ok(0)
                 }
                 None => {
                     println!("{}", serde_json::json!({"length": null, "radius": r, "time_s": time}));
                     eprintln!(
-                        "no collision-free path for a disc of radius {r} m (or more than {} tangent circles in reach)",
-                        slimepath::bound::MAX_CIRCLES
+                        "no collision-free path for a disc of radius {r} m (or, on a map too large for the \
+                         exact search, none in the widest corridor of at most {} tangent circles)",
+                        slimepath::bound::MAX_CORRIDOR_CIRCLES
                     );
                     Ok(5)
                 }

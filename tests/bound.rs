@@ -399,3 +399,44 @@ fn timings() {
         println!("timing {:<22} r = {r}: {:.2} ms", map.name, best * 1e3);
     }
 }
+
+#[test]
+fn a_corridor_seed_path_crosses_the_10000_polygon_map() {
+    // Too many tangent circles for the exact search (it gives up), but `seed_path` searches a
+    // corridor along the start–goal line and must return a path that is really clear.
+    let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(10_000, 1);
+    let world = World::new(bounds, shapes).unwrap();
+    let map = Map {
+        name: "generated-10000".into(),
+        path: Default::default(),
+        world,
+        start,
+        goal,
+        start_heading: None,
+        goal_heading: None,
+    };
+    let r = 0.2;
+    assert!(shortest_path(&map.world, start, goal, r).is_none(), "the exact search should give up here");
+    let t = Instant::now();
+    let (path, kind) = slimepath::bound::seed_path(&map.world, start, goal, r).expect("a corridor path");
+    assert_eq!(kind, slimepath::bound::PathKind::Corridor);
+    println!(
+        "corridor path: {:.3} m, {} pieces, {:.1} ms",
+        path.length,
+        path.pieces.len(),
+        t.elapsed().as_secs_f64() * 1e3
+    );
+    assert!(path.length >= (goal - start).length());
+    assert_consistent(&map, &path);
+    assert_clear(&map, &path, r);
+}
+
+#[test]
+fn seed_path_is_the_exact_path_where_the_exact_search_fits() {
+    for name in MAPS {
+        let map = load(name);
+        let exact = shortest_path(&map.world, map.start, map.goal, 0.0);
+        let seed = slimepath::bound::seed_path(&map.world, map.start, map.goal, 0.0);
+        assert_eq!(exact.map(|p| (p, slimepath::bound::PathKind::Exact)), seed, "{name}");
+    }
+}

@@ -343,3 +343,34 @@ fn the_same_seed_gives_the_same_path_whatever_the_thread_count() {
     }
     assert_eq!(outputs[0], outputs[1], "bit-identical nodes, samples and evaluation counts");
 }
+
+#[test]
+fn generate_writes_a_map_that_loads_and_bound_says_when_it_is_not_exact() {
+    let d = tmpdir("generate");
+    let small = d.join("g100.ron");
+    let out = run(&["generate", "--obstacles", "100", "--seed", "3", "--out", small.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let map = slimepath::io::map::load_map(&small).unwrap();
+    assert_eq!(map.world.obstacles().len(), 100);
+    // The same seed gives the same map as the library generator, number for number.
+    let (_, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(100, 3);
+    assert_eq!((map.start, map.goal), (start, goal));
+    assert!(map.world.obstacles().iter().zip(&shapes).all(|(o, s)| &o.shape == s));
+    let out = run(&["bound", "--map", small.to_str().unwrap(), "--radius", "0.2"]);
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["exact"], true);
+
+    let large = d.join("g10k.ron");
+    assert!(run(&["generate", "--obstacles", "10000", "--out", large.to_str().unwrap()]).status.success());
+    let out = run(&["bound", "--map", large.to_str().unwrap(), "--radius", "0.2"]);
+    assert_eq!(out.status.code(), Some(0));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["exact"], false);
+    assert!(json["length"].as_f64().unwrap() > 277.0);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("NOT a lower bound"));
+
+    let out = run(&["generate", "--obstacles", "0", "--out", d.join("none.ron").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--obstacles"));
+    assert!(!d.join("none.ron").exists());
+}
