@@ -72,7 +72,11 @@ pub const MAX_CIRCLES: usize = 2000;
 
 /// Most tangent circles one [`seed_path`] corridor round may take; its pairs are limited to
 /// [`CORRIDOR_MAX_EDGE`], so the work grows linearly with this number.
-pub const MAX_CORRIDOR_CIRCLES: usize = 40_000;
+pub const MAX_CORRIDOR_CIRCLES: usize = 12_000;
+
+/// Corridor rounds of [`seed_path`]: the half-width starts at [`CORRIDOR_HALF_WIDTH`] and
+/// doubles after each round without a path, so the last round is 2^(rounds−1) times as wide.
+pub const CORRIDOR_ROUNDS: usize = 3;
 
 /// Longest tangent edge of a [`seed_path`] corridor search, m.
 pub const CORRIDOR_MAX_EDGE: Real = 4.0;
@@ -193,8 +197,8 @@ pub enum PathKind {
 /// curvature, also on maps too large for [`shortest_path`]: the exact shortest path when its
 /// search fits in [`MAX_CIRCLES`], and otherwise the shortest path in a *corridor* — the
 /// tangent graph over the circles within [`CORRIDOR_HALF_WIDTH`] of the start–goal segment
-/// (doubling while no path is found, up to [`MAX_CORRIDOR_CIRCLES`]) with tangent edges at
-/// most [`CORRIDOR_MAX_EDGE`] long. A corridor path is exactly collision-free for the disc,
+/// (doubling while no path is found, at most [`CORRIDOR_ROUNDS`] rounds of at most
+/// [`MAX_CORRIDOR_CIRCLES`] circles) with tangent edges at most [`CORRIDOR_MAX_EDGE`] long. A corridor path is exactly collision-free for the disc,
 /// but it is **not** a lower bound: a shorter path may leave the corridor or need a longer
 /// edge. `None` as for [`shortest_path`], or when even the widest corridor that fits holds no
 /// path.
@@ -204,7 +208,7 @@ pub fn seed_path(world: &World, start: Point, goal: Point, robot_radius: Real) -
         Err(TooLarge) => {
             let scene = Scene::new(world, start, goal, robot_radius)?;
             let mut half_width = CORRIDOR_HALF_WIDTH;
-            loop {
+            for _ in 0..CORRIDOR_ROUNDS {
                 let region = Region::Corridor { half_width, max_edge: CORRIDOR_MAX_EDGE };
                 match scene.solve_in(region) {
                     Ok(Some((length, pieces))) => return Some((finish(start, length, pieces), PathKind::Corridor)),
@@ -212,6 +216,7 @@ pub fn seed_path(world: &World, start: Point, goal: Point, robot_radius: Real) -
                     Err(TooLarge) => return None,
                 }
             }
+            None
         }
     }
 }
