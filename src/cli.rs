@@ -34,6 +34,32 @@ struct Cli {
     command: Command,
 }
 
+/// Formats of `plan --out`.
+#[derive(Clone, Copy, Debug, PartialEq, ValueEnum)]
+enum OutFormat {
+    /// The full report (the JSON contract).
+    Json,
+    /// Samples: s,x,y,theta,kappa.
+    Csv,
+    /// nav_msgs/Path as YAML.
+    NavPath,
+    /// A GeoJSON LineString feature.
+    Geojson,
+}
+
+impl OutFormat {
+    fn from_extension(path: &std::path::Path) -> Option<OutFormat> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "json" => Some(OutFormat::Json),
+            "csv" => Some(OutFormat::Csv),
+            "yaml" | "yml" => Some(OutFormat::NavPath),
+            "geojson" => Some(OutFormat::Geojson),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum KnotsArg {
     Uniform,
@@ -129,9 +155,17 @@ enum Command {
         /// Override the robot's curvature limit, 1/m.
         #[arg(long, allow_hyphen_values = true)]
         max_curvature: Option<f64>,
-        /// Write the plan: FILE.json (the full report) or FILE.csv (samples s,x,y,theta,kappa).
+        /// Write the plan to FILE; the format follows --format, else the extension: .json (the
+        /// full report), .csv (samples s,x,y,theta,kappa), .yaml/.yml (nav_msgs/Path),
+        /// .geojson (a LineString feature).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Format of --out (default: from its extension).
+        #[arg(long, value_enum)]
+        format: Option<OutFormat>,
+        /// frame_id of a nav-path output.
+        #[arg(long, default_value = "map")]
+        frame_id: String,
         /// Draw the map, path and footprint to FILE.svg.
         #[arg(long)]
         svg: Option<PathBuf>,
@@ -338,6 +372,8 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             threads,
             max_curvature,
             out,
+            format,
+            frame_id,
             svg,
             history,
             quiet,
@@ -366,12 +402,19 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             for p in [&out, &svg, &history].into_iter().flatten() {
                 output::check_writable(p)?;
             }
-            if let Some(o) = &out {
-                let ext = o.extension().and_then(|e| e.to_str()).unwrap_or("");
-                if !ext.eq_ignore_ascii_case("json") && !ext.eq_ignore_ascii_case("csv") {
-                    return Err(Error::config("--out", format!("must end in .json or .csv: {}", o.display())).into());
-                }
-            }
+            let out_format = match (&out, format) {
+                (_, Some(f)) => f,
+                (Some(o), None) => OutFormat::from_extension(o).ok_or_else(|| {
+                    Error::config(
+                        "--out",
+                        format!(
+                            "cannot tell the format from {}: end it in .json, .csv, .yaml or .geojson, or give --format",
+                            o.display()
+                        ),
+                    )
+                })?,
+                (None, None) => OutFormat::Json,
+            };
             let m = map::load_map(&map)?;
             let mut r = urdf::load_robot(&robot)?;
             if let Some(k) = max_curvature {
@@ -437,10 +480,13 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             }
             let report = PlanReport::new(&plan, &map, &robot);
             if let Some(o) = &out {
-                let bytes = if o.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv")) {
-                    output::samples_csv(&report.samples).into_bytes()
-                } else {
-                    serde_json::to_vec_pretty(&report).context("serialising the report")?
+                let bytes = match out_format {
+                    OutFormat::Json => serde_json::to_vec_pretty(&report).context("serialising the report")?,
+                    OutFormat::Csv => output::samples_csv(&report.samples).into_bytes(),
+                    OutFormat::NavPath => output::nav_path_yaml(&report, &frame_id).into_bytes(),
+                    OutFormat::Geojson => {
+                        serde_json::to_vec(&output::geojson(&report)).context("serialising the path")?
+                    }
                 };
                 output::write_atomic(o, &bytes)?;
             }

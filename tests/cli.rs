@@ -374,3 +374,68 @@ fn generate_writes_a_map_that_loads_and_bound_says_when_it_is_not_exact() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--obstacles"));
     assert!(!d.join("none.ron").exists());
 }
+
+#[test]
+fn plan_writes_nav_path_yaml_and_geojson_with_the_same_samples_as_the_json() {
+    let d = tmpdir("formats");
+    let (map, robot) = (root("maps/u-trap.ron"), root("robots/disc-agv.urdf"));
+    let json = d.join("plan.json");
+    assert!(plan(&map, &robot, &["--seed", "2", "--out", json.to_str().unwrap()]).status.success());
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let samples = report["samples"].as_array().unwrap();
+    // `check` reads the nodes back bit for bit (serde_json's float_roundtrip), so it rebuilds
+    // exactly the planned curve and certifies the same length.
+    let checked = check(&map, &robot, &json);
+    assert!(checked.status.success());
+    let checked: serde_json::Value = serde_json::from_slice(&checked.stdout).unwrap();
+    assert_eq!(checked["length"], report["length"]);
+
+    // nav_msgs/Path: one pose per sample, floats with a decimal point, unit quaternions whose
+    // yaw is the sample's heading.
+    let yaml = d.join("plan.yaml");
+    let out = plan(&map, &robot, &["--seed", "2", "--out", yaml.to_str().unwrap(), "--frame-id", "odom"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&yaml).unwrap();
+    assert!(text.starts_with("# slimepath") && text.contains("feasible true"));
+    assert!(text.contains("header:\n  frame_id: odom\nposes:\n"));
+    let field = |line: &str, key: &str| -> f64 {
+        let rest = &line[line.find(&format!("{key}: ")).unwrap() + key.len() + 2..];
+        let v = &rest[..rest.find([',', '}']).unwrap()];
+        assert!(v.contains('.') || v.contains('e'), "{key} = {v} has no decimal point");
+        v.parse().unwrap()
+    };
+    let positions: Vec<&str> = text.lines().filter(|l| l.trim_start().starts_with("position:")).collect();
+    let orientations: Vec<&str> = text.lines().filter(|l| l.trim_start().starts_with("orientation:")).collect();
+    assert_eq!(positions.len(), samples.len());
+    assert_eq!(orientations.len(), samples.len());
+    for ((p, o), s) in positions.iter().zip(&orientations).zip(samples) {
+        assert_eq!(field(p, "x"), s["x"].as_f64().unwrap());
+        assert_eq!(field(p, "y"), s["y"].as_f64().unwrap());
+        let (z, w) = (field(o, "z"), field(o, "w"));
+        assert!((z * z + w * w - 1.0).abs() < 1e-12);
+        let yaw = 2.0 * z.atan2(w);
+        let theta = s["theta"].as_f64().unwrap();
+        assert!((yaw - theta).sin().abs() < 1e-9 && (yaw - theta).cos() > 0.0, "yaw {yaw} vs theta {theta}");
+    }
+
+    let geo = d.join("plan.geojson");
+    assert!(plan(&map, &robot, &["--seed", "2", "--out", geo.to_str().unwrap()]).status.success());
+    let g: serde_json::Value = serde_json::from_slice(&std::fs::read(&geo).unwrap()).unwrap();
+    assert_eq!(g["type"], "Feature");
+    assert_eq!(g["geometry"]["type"], "LineString");
+    let coords = g["geometry"]["coordinates"].as_array().unwrap();
+    assert_eq!(coords.len(), samples.len());
+    assert_eq!(coords[0][0], samples[0]["x"]);
+    assert_eq!(g["properties"]["feasible"], report["feasible"]);
+    assert_eq!(g["properties"]["length_m"], report["length"]);
+
+    // An extension that names no format is a usage error before any planning.
+    let txt = d.join("plan.txt");
+    let out = plan(&map, &robot, &["--out", txt.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--format"));
+    assert!(!txt.exists());
+    // --format overrides the extension.
+    assert!(plan(&map, &robot, &["--seed", "2", "--out", txt.to_str().unwrap(), "--format", "csv"]).status.success());
+    assert!(std::fs::read_to_string(&txt).unwrap().starts_with("s,x,y,theta,kappa\n"));
+}

@@ -208,6 +208,61 @@ pub fn samples_csv(samples: &[ArcSample]) -> String {
     out
 }
 
+/// Samples as a `nav_msgs/Path` in YAML, the form `ros2 topic pub /plan nav_msgs/msg/Path
+/// "$(cat plan.yaml)"` and rosbridge accept: `header.frame_id` set on the path and every pose,
+/// positions in m with z = 0, and the heading as the quaternion (0, 0, sin θ/2, cos θ/2) on
+/// every pose (a planner that leaves orientations at zero is a known nuisance in Nav2). Stamps
+/// are left to the publisher. Leading comments record the verdict, so a file that is not
+/// feasible says so where it is used.
+pub fn nav_path_yaml(report: &PlanReport, frame_id: &str) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "# slimepath {}: feasible {}, length {:.3} m, max curvature {:.4} 1/m, min clearance {:.4} m",
+        report.version, report.feasible, report.length, report.max_curvature, report.min_clearance
+    );
+    let _ =
+        writeln!(out, "# map {}, robot {}, method {}, seed {}", report.map, report.robot, report.method, report.seed);
+    let _ = writeln!(out, "header:\n  frame_id: {frame_id}\nposes:");
+    for s in &report.samples {
+        let (sin, cos) = (s.theta / 2.0).sin_cos();
+        let _ = writeln!(
+            out,
+            // `{:?}` always writes a decimal point: rclpy rejects an integer for a float64 field.
+            "  - header: {{frame_id: {frame_id}}}\n    pose:\n      position: {{x: {:?}, y: {:?}, z: 0.0}}\n      orientation: {{x: 0.0, y: 0.0, z: {sin:?}, w: {cos:?}}}",
+            s.x, s.y
+        );
+    }
+    out
+}
+
+/// The path as a GeoJSON `Feature` with a `LineString` of the samples and the verdict in its
+/// properties. Coordinates are the map frame's x and y in m, not longitude and latitude (RFC
+/// 7946 assumes WGS 84): load it in a GIS with the site's local metric CRS.
+pub fn geojson(report: &PlanReport) -> serde_json::Value {
+    let coordinates: Vec<[Real; 2]> = report.samples.iter().map(|s| [s.x, s.y]).collect();
+    serde_json::json!({
+        "type": "Feature",
+        "geometry": {"type": "LineString", "coordinates": coordinates},
+        "properties": {
+            "feasible": report.feasible,
+            "collision_free": report.collision_free,
+            "in_bounds": report.in_bounds,
+            "length_m": report.length,
+            "max_curvature_per_m": report.max_curvature,
+            "curvature_limit_per_m": report.curvature_limit,
+            "min_clearance_m": report.min_clearance,
+            "failure": report.failure,
+            "method": report.method,
+            "seed": report.seed,
+            "map": report.map,
+            "robot": report.robot,
+            "heading_rad": report.samples.iter().map(|s| s.theta).collect::<Vec<_>>(),
+            "curvature_per_m": report.samples.iter().map(|s| s.kappa).collect::<Vec<_>>(),
+        }
+    })
+}
+
 /// Writes `contents` to `path` atomically: a temporary file beside it, flushed, then renamed.
 ///
 /// # Errors
