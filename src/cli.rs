@@ -706,7 +706,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             output::check_writable(&out)?;
             let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(obstacles, seed);
             let name = format!("generated, {obstacles} polygons, seed {seed}");
-            output::write_atomic(&out, map::format_map(&name, &bounds, start, goal, &shapes).as_bytes())?;
+            output::write_atomic(&out, map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes).as_bytes())?;
             eprintln!("wrote {} ({obstacles} polygons, {:.0} m square)", out.display(), bounds.max.x - bounds.min.x);
             Ok(0)
         }

@@ -841,40 +841,6 @@ fn skip_atom(s: &[u8], mut i: usize) -> Option<usize> {
     Some(i)
 }
 
-/// A map as text in the `maps/*.ron` schema, so that [`load_map`] reads back exactly these
-/// numbers (floats are written in Rust's shortest round-trip form).
-pub fn format_map(name: &str, bounds: &Bounds, start: Point, goal: Point, obstacles: &[ObstacleShape]) -> String {
-    let pt = |x: Real, y: Real| format!("({x:?}, {y:?})");
-    let mut s = String::new();
-    let _ = writeln!(s, "(");
-    let _ = writeln!(s, "    name: {name:?},");
-    let _ =
-        writeln!(s, "    bounds: (min: {}, max: {}),", pt(bounds.min.x, bounds.min.y), pt(bounds.max.x, bounds.max.y));
-    let _ = writeln!(s, "    start: {},", pt(start.x, start.y));
-    let _ = writeln!(s, "    goal: {},", pt(goal.x, goal.y));
-    let _ = writeln!(s, "    obstacles: [");
-    for o in obstacles {
-        let _ = match o {
-            ObstacleShape::Circle { center, radius } => {
-                writeln!(s, "        Circle(center: {}, radius: {radius:?}),", pt(center[0], center[1]))
-            }
-            ObstacleShape::Rectangle { center, size, angle } => writeln!(
-                s,
-                "        Rectangle(center: {}, size: {}, angle: {angle:?}),",
-                pt(center[0], center[1]),
-                pt(size[0], size[1])
-            ),
-            ObstacleShape::Polygon { vertices } => {
-                let v: Vec<String> = vertices.iter().map(|v| pt(v[0], v[1])).collect();
-                writeln!(s, "        Polygon(vertices: [{}]),", v.join(", "))
-            }
-        };
-    }
-    let _ = writeln!(s, "    ],");
-    let _ = writeln!(s, ")");
-    s
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
