@@ -268,6 +268,25 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Convert a ROS map_server map (YAML + PGM) to a slimepath map: occupied cells (and unknown
+    /// ones, unless --unknown-free) become exact axis-aligned rectangles.
+    ImportRos {
+        /// The map_server YAML file.
+        #[arg(long)]
+        yaml: PathBuf,
+        /// Start position "x,y", m, in the map frame.
+        #[arg(long, allow_hyphen_values = true)]
+        start: String,
+        /// Goal position "x,y", m, in the map frame.
+        #[arg(long, allow_hyphen_values = true)]
+        goal: String,
+        /// Treat unknown cells as free (default: occupied, as Nav2's Smac planner does).
+        #[arg(long)]
+        unknown_free: bool,
+        /// Output map file (RON).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Write a seeded random map of small convex polygons at constant density (the benchmark
     /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners).
     Generate {
@@ -694,6 +713,36 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             }
             Ok(0)
         }
+        Command::ImportRos { yaml, start, goal, unknown_free, out } => {
+            let point = |flag: &str, text: &str| -> Result<Point, Error> {
+                let v: Vec<f64> = text.split(',').filter_map(|t| t.trim().parse().ok()).collect();
+                match v[..] {
+                    [x, y] if x.is_finite() && y.is_finite() => Ok(Point::new(x, y)),
+                    _ => Err(Error::config(flag, format!("expected \"x,y\" in metres, got \"{text}\""))),
+                }
+            };
+            let (start, goal) = (point("--start", &start)?, point("--goal", &goal)?);
+            output::check_writable(&out)?;
+            let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
+            let obstacles = grid.obstacles(unknown_free);
+            let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
+            let text = map::to_ron_string(&name, &grid.bounds(), start, goal, (None, None), &obstacles);
+            // Validate before writing: the map as `plan` reads it, and start and goal in free
+            // space (for a point; the robot's footprint is checked when it plans).
+            let parsed = map::parse_map(&text, &out)?;
+            let robot = slimepath::robot::Robot::paper_point();
+            planner::check_endpoints(&parsed.world, &robot, &planner::endpoints_of(&parsed))?;
+            output::write_atomic(&out, text.as_bytes())?;
+            eprintln!(
+                "wrote {}: {} × {} cells at {} m, {} rectangles",
+                out.display(),
+                grid.width,
+                grid.height,
+                grid.meta.resolution,
+                obstacles.len()
+            );
+            Ok(0)
+        }
         Command::Generate { obstacles, seed, out } => {
             // The generator places by rejection at ~35 % coverage; beyond this it only costs
             // memory and time without making a different kind of map.
@@ -706,7 +755,10 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             output::check_writable(&out)?;
             let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(obstacles, seed);
             let name = format!("generated, {obstacles} polygons, seed {seed}");
-            output::write_atomic(&out, map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes).as_bytes())?;
+            output::write_atomic(
+                &out,
+                map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes).as_bytes(),
+            )?;
             eprintln!("wrote {} ({obstacles} polygons, {:.0} m square)", out.display(), bounds.max.x - bounds.min.x);
             Ok(0)
         }

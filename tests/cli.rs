@@ -439,3 +439,83 @@ fn plan_writes_nav_path_yaml_and_geojson_with_the_same_samples_as_the_json() {
     assert!(plan(&map, &robot, &["--seed", "2", "--out", txt.to_str().unwrap(), "--format", "csv"]).status.success());
     assert!(std::fs::read_to_string(&txt).unwrap().starts_with("s,x,y,theta,kappa\n"));
 }
+
+#[test]
+fn import_ros_turns_a_map_server_map_into_a_plannable_map() {
+    let d = tmpdir("import-ros");
+    let yaml = root("maps/ros/office.yaml");
+    let ron = d.join("office.ron");
+    let args = |out: &Path, start: &str| {
+        run(&[
+            "import-ros",
+            "--yaml",
+            yaml.to_str().unwrap(),
+            "--start",
+            start,
+            "--goal",
+            "16.5,12.5",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    let out = args(&ron, "1.5,4.5");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let map = slimepath::io::map::load_map(&ron).unwrap();
+    // 200 × 140 cells at 0.1 m from origin (-0.5, -0.5).
+    let b = map.world.bounds();
+    assert_eq!((b.min.x, b.min.y, b.max.x, b.max.y), (-0.5, -0.5, 19.5, 13.5));
+    // Unknown cells block by default: the closed storeroom's inside (around (16.5, 4.6)) is an
+    // obstacle; with --unknown-free it is not. (Off its exact centre: the world splits parts
+    // larger than 2 m along a grid, and a point on a seam touches both halves at depth 0.)
+    let blocked = |m: &slimepath::io::map::Map| {
+        let (depth, _) = m.world.penetration(
+            &slimepath::robot::Footprint::point(),
+            &slimepath::geometry::Pose::new(slimepath::geometry::Point::new(16.5, 4.6), 0.0),
+        );
+        depth > 0.0
+    };
+    assert!(blocked(&map));
+    let free = d.join("office-unknown-free.ron");
+    assert!(run(&[
+        "import-ros",
+        "--yaml",
+        yaml.to_str().unwrap(),
+        "--start",
+        "1.5,4.5",
+        "--goal",
+        "16.5,12.5",
+        "--unknown-free",
+        "--out",
+        free.to_str().unwrap()
+    ])
+    .status
+    .success());
+    assert!(!blocked(&slimepath::io::map::load_map(&free).unwrap()));
+    // It plans and certifies like any map.
+    let plan_json = d.join("plan.json");
+    let out = plan(&ron, &root("robots/disc-agv.urdf"), &["--seed", "1", "--out", plan_json.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+
+    // A start inside a wall is refused before anything is written (exit 4).
+    let bad = d.join("bad.ron");
+    let out = args(&bad, "6.5,3.0"); // the room divider at x in [6.4, 6.6] (image x 6.9–7.1)
+    assert_eq!(out.status.code(), Some(4), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(!bad.exists());
+    // A YAML naming a missing image: exit 3, naming the image file.
+    let broken = d.join("broken.yaml");
+    std::fs::write(&broken, "image: nowhere.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n").unwrap();
+    let out = run(&[
+        "import-ros",
+        "--yaml",
+        broken.to_str().unwrap(),
+        "--start",
+        "1,1",
+        "--goal",
+        "2,2",
+        "--out",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(3));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("nowhere.pgm"));
+    assert!(!bad.exists());
+}
