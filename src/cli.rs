@@ -727,6 +727,20 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             let obstacles = grid.obstacles(unknown_free);
             let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
             let text = map::to_ron_string(&name, &grid.bounds(), start, goal, (None, None), &obstacles);
+            if text.len() as u64 > map::MAX_FILE_BYTES {
+                return Err(Error::invalid(
+                    &yaml,
+                    "map",
+                    format!(
+                        "{} rectangles make a {} MiB map, more than the {} MiB a map may have; \
+                         clean up isolated cells or downsample the image",
+                        obstacles.len(),
+                        text.len() >> 20,
+                        map::MAX_FILE_BYTES >> 20
+                    ),
+                )
+                .into());
+            }
             // Validate before writing: the map as `plan` reads it, and start and goal in free
             // space (for a point; the robot's footprint is checked when it plans).
             let parsed = map::parse_map(&text, &out)?;

@@ -1,4 +1,5 @@
-//! A proptest-based fuzzer for the map parser and the URDF loader (runs on stable, in CI).
+//! A proptest-based fuzzer for the map parser, the URDF loader and the ROS map importer (runs on
+//! stable, in CI).
 //!
 //! Inputs are random byte strings and random mutations (insert, delete, replace, duplicate a
 //! span) of every shipped map and robot. The property: parsing returns `Ok` or an `Error`,
@@ -7,7 +8,7 @@
 //! by `regressions_do_not_panic`.
 
 use proptest::prelude::*;
-use slimepath::io::{map, urdf};
+use slimepath::io::{map, ros_map, urdf};
 use std::path::Path;
 
 fn cases() -> u32 {
@@ -115,7 +116,37 @@ proptest! {
     }
 
     #[test]
+    fn mutated_ros_maps_never_panic(yaml_muts in prop::collection::vec(mutation(), 0..4), pgm_muts in prop::collection::vec(mutation(), 0..4)) {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/ros");
+        let yaml = apply(&std::fs::read_to_string(root.join("office.yaml")).unwrap(), &yaml_muts);
+        // The PGM is bytes; mutating its Latin-1 reading keeps every byte value reachable.
+        let pgm: String = std::fs::read(root.join("office.pgm")).unwrap().iter().map(|&b| b as char).collect();
+        let pgm: Vec<u8> = apply(&pgm, &pgm_muts).chars().map(|c| c as u32 as u8).collect();
+        if let Ok(grid) = ros_map::parse_ros_map(&yaml, &root.join("office.yaml"), &pgm) {
+            let _ = grid.obstacles(false);
+        }
+    }
+
+    #[test]
+    fn random_pgm_headers_never_panic(
+        ascii in any::<bool>(),
+        w in 0usize..100_000,
+        h in 0usize..100_000,
+        maxval in 0u32..70_000,
+        data in prop::collection::vec(any::<u8>(), 0..200),
+    ) {
+        let yaml = "image: m.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+        let mut pgm = format!("P{}\n{w} {h}\n{maxval}\n", if ascii { 2 } else { 5 }).into_bytes();
+        pgm.extend(data);
+        if let Ok(grid) = ros_map::parse_ros_map(yaml, Path::new("m.yaml"), &pgm) {
+            prop_assert_eq!(grid.cells.len(), grid.width * grid.height);
+            let _ = grid.obstacles(true);
+        }
+    }
+
+    #[test]
     fn random_text_never_panics(text in any::<String>()) {
+        let _ = ros_map::parse_ros_map(&text, Path::new("fuzz.yaml"), text.as_bytes());
         let _ = map::parse_map(&text, Path::new("fuzz.ron"));
         let _ = urdf::parse_robot(&text, Path::new("fuzz.urdf"), &urdf::UrdfOptions::default());
     }

@@ -77,7 +77,20 @@ pub fn load_ros_map(yaml: &Path) -> Result<Grid> {
     let text = std::fs::read_to_string(yaml).map_err(|source| Error::Read { path: yaml.to_path_buf(), source })?;
     let meta = parse_meta(&text, yaml)?;
     let bytes = std::fs::read(&meta.image).map_err(|source| Error::Read { path: meta.image.clone(), source })?;
-    let (width, height, maxval, pixels) = parse_pgm(&bytes, &meta.image)?;
+    grid(meta, &bytes)
+}
+
+/// [`load_ros_map`] on text and bytes already read: `yaml_text` read from `yaml_path` (which
+/// names the file in errors and resolves the image path), `image` the PGM file's bytes.
+///
+/// # Errors
+/// As [`load_ros_map`], except [`Error::Read`].
+pub fn parse_ros_map(yaml_text: &str, yaml_path: &Path, image: &[u8]) -> Result<Grid> {
+    grid(parse_meta(yaml_text, yaml_path)?, image)
+}
+
+fn grid(meta: RosMapMeta, bytes: &[u8]) -> Result<Grid> {
+    let (width, height, maxval, pixels) = parse_pgm(bytes, &meta.image)?;
     let mut cells = Vec::with_capacity(width * height);
     // Image row 0 is the top edge: the grid's row r is image row height - 1 - r.
     for r in 0..height {
@@ -261,7 +274,16 @@ fn parse_pgm(bytes: &[u8], path: &Path) -> Result<(usize, usize, u32, Vec<u32>)>
         .checked_mul(height)
         .filter(|&n| n <= MAX_PIXELS)
         .ok_or_else(|| bad(format!("{width} × {height} pixels is more than the {MAX_PIXELS} slimepath accepts")))?;
-    let mut pixels = Vec::with_capacity(n);
+    let bytes_per = if maxval > 255 { 2 } else { 1 };
+    if !ascii && bytes.len().saturating_sub(pos + 1) < n * bytes_per {
+        // Checked before allocating: a forged header must not reserve gigabytes.
+        return Err(bad(format!(
+            "truncated: {} pixel bytes for {width} × {height}",
+            bytes.len().saturating_sub(pos + 1)
+        )));
+    }
+    // An ASCII pixel takes at least two bytes ("0 "), which bounds what can be there.
+    let mut pixels = Vec::with_capacity(if ascii { n.min(bytes.len() / 2 + 1) } else { n });
     if ascii {
         let text = std::str::from_utf8(&bytes[pos..]).map_err(|_| bad("non-ASCII data in a P2 image".into()))?;
         for token in text.split_ascii_whitespace().take(n) {
@@ -274,7 +296,6 @@ fn parse_pgm(bytes: &[u8], path: &Path) -> Result<(usize, usize, u32, Vec<u32>)>
     } else {
         // Exactly one whitespace byte separates the header from the pixels.
         pos += 1;
-        let bytes_per = if maxval > 255 { 2 } else { 1 };
         let data = bytes.get(pos..).unwrap_or(&[]);
         if data.len() < n * bytes_per {
             return Err(bad(format!("truncated: {} pixel bytes for {width} × {height}", data.len())));
