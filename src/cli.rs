@@ -34,6 +34,16 @@ struct Cli {
     command: Command,
 }
 
+/// Grows the robot's footprint by `--padding` (m), returning the padding applied.
+fn apply_padding(robot: &mut slimepath::robot::Robot, padding: Option<f64>) -> Result<f64, Error> {
+    let Some(p) = padding else { return Ok(0.0) };
+    robot.footprint = robot
+        .footprint
+        .padded(p)
+        .ok_or_else(|| Error::config("--padding", format!("must be a finite distance ≥ 0 m, got {p}")))?;
+    Ok(p)
+}
+
 /// Formats of `plan --out`.
 #[derive(Clone, Copy, Debug, PartialEq, ValueEnum)]
 enum OutFormat {
@@ -155,6 +165,11 @@ enum Command {
         /// Override the robot's curvature limit, 1/m.
         #[arg(long, allow_hyphen_values = true)]
         max_curvature: Option<f64>,
+        /// Keep the footprint at least this far from every obstacle and the map edge, m: the
+        /// footprint is grown by it before planning and certification (Nav2's
+        /// footprint_padding). The certificate is then for the padded footprint.
+        #[arg(long, allow_hyphen_values = true)]
+        padding: Option<f64>,
         /// Write the plan to FILE; the format follows --format, else the extension: .json (the
         /// full report), .csv (samples s,x,y,theta,kappa), .yaml/.yml (nav_msgs/Path),
         /// .geojson (a LineString feature).
@@ -216,6 +231,9 @@ enum Command {
         /// Knot spacing of a node list (default: what the file says, else uniform).
         #[arg(long, value_enum)]
         knots: Option<KnotsArg>,
+        /// Certify the footprint grown by this much, m (as `plan --padding`).
+        #[arg(long, allow_hyphen_values = true)]
+        padding: Option<f64>,
     },
     /// Regenerate the paper's Tables 2–5 and Figures 3–5, side by side with the paper's numbers.
     ///
@@ -390,6 +408,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             parallel,
             threads,
             max_curvature,
+            padding,
             out,
             format,
             frame_id,
@@ -443,6 +462,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 r.max_curvature = Some(k);
                 r.curvature_source = slimepath::robot::CurvatureSource::Override;
             }
+            let padding = apply_padding(&mut r, padding)?;
             let seed = seed.unwrap_or_else(|| {
                 let nanos =
                     std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
@@ -488,7 +508,9 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 let code = code_of(&e);
                 // Start/goal problems are about the map file; configuration errors are not.
                 let error = if matches!(e, Error::Endpoint { .. }) {
-                    anyhow::Error::from(e).context(format!("{}", map.display()))
+                    let padded =
+                        if padding > 0.0 { format!(" (footprint padded by {padding} m)") } else { String::new() };
+                    anyhow::Error::from(e).context(format!("{}{padded}", map.display()))
                 } else {
                     e.into()
                 };
@@ -497,7 +519,8 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             if bar {
                 eprintln!();
             }
-            let report = PlanReport::new(&plan, &map, &robot);
+            let mut report = PlanReport::new(&plan, &map, &robot);
+            report.padding = padding;
             if let Some(o) = &out {
                 let bytes = match out_format {
                     OutFormat::Json => serde_json::to_vec_pretty(&report).context("serialising the report")?,
@@ -571,9 +594,10 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             println!("{doc}");
             Ok(0)
         }
-        Command::Check { map, robot, path, knots } => {
+        Command::Check { map, robot, path, knots, padding } => {
             let m = map::load_map(&map)?;
-            let r = urdf::load_robot(&robot)?;
+            let mut r = urdf::load_robot(&robot)?;
+            apply_padding(&mut r, padding)?;
             let endpoints = planner::endpoints_of(&m);
             let input = output::read_path(&path)?;
             let curve = match &input {

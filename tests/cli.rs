@@ -519,3 +519,38 @@ fn import_ros_turns_a_map_server_map_into_a_plannable_map() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("nowhere.pgm"));
     assert!(!bad.exists());
 }
+
+#[test]
+fn padding_keeps_the_real_footprint_that_far_from_obstacles() {
+    let d = tmpdir("padding");
+    let (map, robot) = (root("maps/warehouse.ron"), root("robots/rect-diffdrive.urdf"));
+    let out = d.join("padded.json");
+    let o = plan(&map, &robot, &["--seed", "1", "--padding", "0.2", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(report["padding"], 0.2);
+    assert_eq!(report["feasible"], true);
+    // Certified again for the real footprint, the clearance is at least the padding more.
+    let c = check(&map, &robot, &out);
+    assert!(c.status.success());
+    let real: serde_json::Value = serde_json::from_slice(&c.stdout).unwrap();
+    let padded_clearance = report["min_clearance"].as_f64().unwrap();
+    let real_clearance = real["min_clearance"].as_f64().unwrap();
+    assert!(real_clearance >= padded_clearance + 0.2 - 1e-9, "{real_clearance} vs {padded_clearance} + 0.2");
+    // `check --padding` certifies the padded footprint, as `plan` did.
+    let c = bin()
+        .args(["check", "--map", map.to_str().unwrap(), "--robot", robot.to_str().unwrap(), "--padding", "0.2"])
+        .arg("--path")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let again: serde_json::Value = serde_json::from_slice(&c.stdout).unwrap();
+    assert_eq!(again["min_clearance"], report["min_clearance"]);
+    // A padding that cannot fit at the start is an endpoint error that says so; a negative one
+    // is a usage error.
+    let o = plan(&map, &robot, &["--padding", "0.8"]);
+    assert_eq!(o.status.code(), Some(4));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("padded by 0.8 m"));
+    let o = plan(&map, &robot, &["--padding", "-0.1"]);
+    assert_eq!(o.status.code(), Some(2));
+}

@@ -92,6 +92,11 @@ pub struct PlanReport {
     pub robot: String,
     /// slimepath version.
     pub version: String,
+    /// Padding added around the footprint before planning and certification, m (`--padding`):
+    /// `collision_free` and `min_clearance` are for the padded footprint, so the real one
+    /// clears every obstacle by at least `min_clearance + padding`.
+    #[serde(default)]
+    pub padding: Real,
     /// Planner-benchmark metrics under their Bench-MR names.
     pub metrics: Metrics,
     /// The runs behind the plan.
@@ -189,6 +194,7 @@ impl PlanReport {
             map: map.display().to_string(),
             robot: robot.display().to_string(),
             version: env!("CARGO_PKG_VERSION").to_string(),
+            padding: 0.0,
             metrics: metrics(&samples, c, time),
             runs: plan.runs.clone(),
             nodes: plan.nodes.iter().map(|p| [p.x, p.y]).collect(),

@@ -151,6 +151,42 @@ impl Footprint {
         Some(Footprint { pieces, parts, circumradius })
     }
 
+    /// The footprint grown by `padding` m on every side (Nav2's `footprint_padding`): a point
+    /// becomes a disc, a disc grows its radius, a rectangle its size by twice the padding, and
+    /// a convex polygon moves every edge out by the padding (vertices at the mitred corners).
+    /// Each grown piece contains the piece's Minkowski sum with a disc of that radius, so a path
+    /// certified for the padded footprint keeps the real one at least `padding` from every
+    /// obstacle. `None` when the padding is negative or not finite.
+    pub fn padded(&self, padding: Real) -> Option<Footprint> {
+        if !(padding.is_finite() && padding >= 0.0) {
+            return None;
+        }
+        if padding == 0.0 {
+            return Some(self.clone());
+        }
+        if self.is_point() {
+            return Footprint::disc(padding);
+        }
+        let pieces = self
+            .pieces
+            .iter()
+            .map(|p| match p {
+                FootprintShape::Disc { center, radius } => {
+                    FootprintShape::Disc { center: *center, radius: radius + padding }
+                }
+                FootprintShape::Rectangle { center, size, yaw } => FootprintShape::Rectangle {
+                    center: *center,
+                    size: [size[0] + 2.0 * padding, size[1] + 2.0 * padding],
+                    yaw: *yaw,
+                },
+                FootprintShape::ConvexPolygon { vertices } => {
+                    FootprintShape::ConvexPolygon { vertices: mitred_offset(vertices, padding) }
+                }
+            })
+            .collect();
+        Footprint::from_pieces(pieces)
+    }
+
     /// A disc footprint of `radius` m centred on `base_link`.
     pub fn disc(radius: Real) -> Option<Self> {
         Self::from_pieces(vec![FootprintShape::Disc { center: [0.0, 0.0], radius }])
@@ -235,6 +271,36 @@ impl Robot {
     }
 }
 
+/// A convex polygon's edges moved out by `d`: each vertex goes along the bisector of its two
+/// outward edge normals to where both offset edges meet.
+fn mitred_offset(vertices: &[[Real; 2]], d: Real) -> Vec<[Real; 2]> {
+    let n = vertices.len();
+    let area2: Real = (0..n)
+        .map(|i| {
+            let (a, b) = (vertices[i], vertices[(i + 1) % n]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum();
+    // Outward normal of the edge a → b: to the right for counter-clockwise order.
+    let sign = if area2 >= 0.0 { 1.0 } else { -1.0 };
+    let normal = |a: [Real; 2], b: [Real; 2]| {
+        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+        let l = ex.hypot(ey).max(Real::MIN_POSITIVE);
+        [sign * ey / l, -sign * ex / l]
+    };
+    (0..n)
+        .map(|i| {
+            let (prev, v, next) = (vertices[(i + n - 1) % n], vertices[i], vertices[(i + 1) % n]);
+            let (n1, n2) = (normal(prev, v), normal(v, next));
+            let dot = n1[0] * n2[0] + n1[1] * n2[1];
+            // v + d (n1 + n2) / (1 + n1·n2) lies at distance d from both edge lines; a duplicate
+            // or collinear vertex (n1 = n2) just moves by d.
+            let k = d / (1.0 + dot).max(1e-9);
+            [v[0] + k * (n1[0] + n2[0]), v[1] + k * (n1[1] + n2[1])]
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -251,5 +317,37 @@ mod tests {
         // Two identical pieces keep exactly one.
         let f = Footprint::from_pieces(vec![chassis.clone(), chassis]).unwrap();
         assert_eq!(f.parts().len(), 1);
+    }
+
+    #[test]
+    fn padding_keeps_every_point_within_the_padding_inside() {
+        // Points at distance < d from the original footprint must lie in the padded one, and
+        // the padded one must not reach further than the mitre allows.
+        let triangle = FootprintShape::ConvexPolygon { vertices: vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]] };
+        let clockwise = FootprintShape::ConvexPolygon { vertices: vec![[0.0, 0.0], [0.0, 1.0], [1.0, 0.0]] };
+        let rect = FootprintShape::Rectangle { center: [0.3, 0.0], size: [0.6, 0.4], yaw: 0.4 };
+        let disc = FootprintShape::Disc { center: [0.1, 0.2], radius: 0.3 };
+        let d = 0.1;
+        for piece in [triangle, clockwise, rect, disc] {
+            let f = Footprint::from_pieces(vec![piece.clone()]).unwrap();
+            let g = f.padded(d).unwrap();
+            let (op, os) = &f.parts()[0];
+            let (gp, gs) = &g.parts()[0];
+            for i in 0..60 {
+                for j in 0..60 {
+                    let p = Vector::new(-0.6 + i as Real * 0.04, -0.6 + j as Real * 0.04);
+                    let dist = os.distance_to_point(op, p, true);
+                    if dist < d - 1e-9 {
+                        assert!(gs.contains_point(gp, p), "{piece:?}: {p:?} at {dist} not in the padded piece");
+                    }
+                    if gs.contains_point(gp, p) {
+                        // A mitred corner of a 45° vertex reaches d / sin(22.5°) ≈ 2.61 d.
+                        assert!(dist <= 2.62 * d, "{piece:?}: {p:?} at {dist} is inside the padded piece");
+                    }
+                }
+            }
+        }
+        assert_eq!(Footprint::point().padded(0.2).unwrap().centered_disc_radius(), Some(0.2));
+        assert!(Footprint::point().padded(-0.1).is_none() && Footprint::point().padded(Real::NAN).is_none());
     }
 }
