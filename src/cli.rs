@@ -187,6 +187,9 @@ enum Command {
         /// Draw the convergence history to FILE.svg.
         #[arg(long)]
         history: Option<PathBuf>,
+        /// Draw curvature and clearance along the path to FILE.svg.
+        #[arg(long)]
+        profile: Option<PathBuf>,
         /// No progress bar.
         #[arg(long, short)]
         quiet: bool,
@@ -414,6 +417,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             frame_id,
             svg,
             history,
+            profile,
             quiet,
         } => {
             let method = Method::from_name(&method)?;
@@ -437,7 +441,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 t => t.map(Duration::from_secs_f64),
             };
             // Output paths are checked before any work, so a typo costs nothing.
-            for p in [&out, &svg, &history].into_iter().flatten() {
+            for p in [&out, &svg, &history, &profile].into_iter().flatten() {
                 output::check_writable(p)?;
             }
             let out_format = match (&out, format) {
@@ -534,6 +538,11 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             }
             if let Some(p) = &svg {
                 output::write_atomic(p, output::plan_svg(&m.world, &r, &plan, &m.name).as_bytes())?;
+            }
+            if let Some(p) = &profile {
+                let title =
+                    format!("{} — {} (seed {}): curvature and clearance along the path", m.name, plan.method, seed);
+                output::write_atomic(p, output::profile_svg(&m.world, &r, &report, &title).as_bytes())?;
             }
             if let Some(p) = &history {
                 let title = format!("{} — {} convergence", m.name, plan.method);

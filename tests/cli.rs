@@ -554,3 +554,29 @@ fn padding_keeps_the_real_footprint_that_far_from_obstacles() {
     let o = plan(&map, &robot, &["--padding", "-0.1"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn profile_svg_plots_curvature_against_the_limit_and_clearance_along_the_path() {
+    let d = tmpdir("profile");
+    let (map, robot) = (root("maps/u-trap.ron"), root("robots/ackermann-car.urdf"));
+    let (json, svg) = (d.join("plan.json"), d.join("profile.svg"));
+    let o = plan(&map, &robot, &["--seed", "1", "--out", json.to_str().unwrap(), "--profile", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let n = report["samples"].as_array().unwrap().len();
+    let points = |class: &str| -> usize {
+        let line = text.lines().find(|l| l.contains(&format!("class=\"{class}\""))).unwrap();
+        line.split("points=\"").nth(1).unwrap().split('"').next().unwrap().split(' ').count()
+    };
+    assert_eq!(points("kappa"), n);
+    assert_eq!(points("clearance"), n);
+    assert_eq!(text.matches("class=\"limit\"").count(), 2, "±κ_max");
+    // A certified path has no sample over the limit, and its smallest sampled clearance is at
+    // least the certified minimum over the continuous curve.
+    assert_eq!(report["feasible"], true);
+    assert!(!text.contains("class=\"over\""));
+    let label = text.split("min ").nth(1).unwrap();
+    let sampled_min: f64 = label.split(' ').next().unwrap().parse().unwrap();
+    assert!(sampled_min + 5e-4 >= report["min_clearance"].as_f64().unwrap());
+}

@@ -570,6 +570,159 @@ pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> Strin
     s
 }
 
+/// Clearance of the footprint at each sample's pose, m, up to `cap` (further is reported as
+/// `cap`). Obstacles only: the map edge is not counted.
+pub fn sample_clearances(world: &World, robot: &Robot, samples: &[ArcSample], cap: Real) -> Vec<Real> {
+    samples
+        .iter()
+        .map(|s| {
+            world.clearance(&robot.footprint, &crate::geometry::Pose::new(Point::new(s.x, s.y), s.theta), cap).distance
+        })
+        .collect()
+}
+
+/// The path's profile along its arc length, as an SVG: signed curvature κ(s) with the limit
+/// ±κ_max as dashed lines (the parts above it drawn red), and the footprint's clearance to the
+/// nearest obstacle at each sample (capped at 2 m) with the smallest marked. The picture a
+/// controls engineer checks before driving a path.
+pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &str) -> String {
+    const CAP: Real = 2.0;
+    let samples = &report.samples;
+    let clear = sample_clearances(world, robot, samples, CAP);
+    let (w, ml, mr, mt, panel, gap) = (820.0, 70.0, 20.0, 40.0, 200.0, 50.0);
+    let h = mt + 2.0 * panel + gap + 50.0;
+    let length = samples.last().map_or(1.0, |s| s.s).max(1e-9);
+    let xs = |s: Real| ml + (w - ml - mr) * s / length;
+    let kmax_seen = samples.iter().map(|s| s.kappa.abs()).fold(0.0, Real::max);
+    let limit = report.curvature_limit;
+    let kscale = (limit.unwrap_or(0.0) * 1.25).max(kmax_seen * 1.05).max(1e-6);
+    let y_k = |k: Real| mt + panel / 2.0 - (panel / 2.0) * (k / kscale);
+    let top2 = mt + panel + gap;
+    let cmax = clear.iter().copied().fold(0.0, Real::max).max(0.05);
+    let y_c = |c: Real| top2 + panel - panel * (c / cmax);
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(out, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = writeln!(out, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
+    for top in [mt, top2] {
+        let _ = writeln!(
+            out,
+            r##"<rect x="{ml}" y="{top}" width="{}" height="{panel}" fill="none" stroke="#333"/>"##,
+            w - ml - mr
+        );
+    }
+    // Curvature panel.
+    let _ =
+        writeln!(out, r##"<line x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#bbb"/>"##, w - mr, y_k(0.0), y_k(0.0));
+    if let Some(l) = limit {
+        for k in [l, -l] {
+            let _ = writeln!(
+                out,
+                r##"<line class="limit" x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#c62828" stroke-dasharray="6 4"/>"##,
+                w - mr,
+                y_k(k),
+                y_k(k)
+            );
+        }
+        let _ = writeln!(
+            out,
+            r##"<text x="{:.1}" y="{:.1}" font-size="11" fill="#c62828" text-anchor="end">±{l:.3} 1/m limit</text>"##,
+            w - mr - 4.0,
+            y_k(l) - 4.0
+        );
+    }
+    let pts: Vec<String> = samples.iter().map(|s| format!("{:.2},{:.2}", xs(s.s), y_k(s.kappa))).collect();
+    let _ = writeln!(
+        out,
+        r##"<polyline class="kappa" points="{}" fill="none" stroke="#1f6feb" stroke-width="1.5"/>"##,
+        pts.join(" ")
+    );
+    if let Some(l) = limit {
+        for s in samples.iter().filter(|s| s.kappa.abs() > l) {
+            let _ = writeln!(
+                out,
+                r##"<circle class="over" cx="{:.2}" cy="{:.2}" r="2" fill="#c62828"/>"##,
+                xs(s.s),
+                y_k(s.kappa)
+            );
+        }
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" transform="rotate(-90 {:.1} {:.1})" text-anchor="middle">κ (1/m)</text>"#,
+        ml - 40.0,
+        mt + panel / 2.0,
+        ml - 40.0,
+        mt + panel / 2.0
+    );
+    for k in [kscale, 0.0, -kscale] {
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{k:.2}</text>"#,
+            ml - 6.0,
+            y_k(k) + 4.0
+        );
+    }
+    // Clearance panel.
+    let pts: Vec<String> = samples.iter().zip(&clear).map(|(s, c)| format!("{:.2},{:.2}", xs(s.s), y_c(*c))).collect();
+    let _ = writeln!(
+        out,
+        r##"<polyline class="clearance" points="{}" fill="none" stroke="#0a7d32" stroke-width="1.5"/>"##,
+        pts.join(" ")
+    );
+    if let Some((j, c)) = clear.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)) {
+        let s = samples[j].s;
+        // The label goes left of the mark in the right third, so it stays inside the picture.
+        let (dx, anchor) = if xs(s) > ml + (w - ml - mr) * 2.0 / 3.0 { (-6.0, "end") } else { (6.0, "start") };
+        let _ = writeln!(
+            out,
+            r##"<circle class="min-clearance" cx="{:.2}" cy="{:.2}" r="4" fill="none" stroke="#c62828" stroke-width="2"/><text x="{:.2}" y="{:.2}" font-size="11" fill="#c62828" text-anchor="{anchor}">min {c:.3} m at s = {s:.2} m</text>"##,
+            xs(s),
+            y_c(*c),
+            xs(s) + dx,
+            (y_c(*c) - 6.0).max(top2 + 12.0)
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" transform="rotate(-90 {:.1} {:.1})" text-anchor="middle">clearance (m)</text>"#,
+        ml - 40.0,
+        top2 + panel / 2.0,
+        ml - 40.0,
+        top2 + panel / 2.0
+    );
+    for c in [cmax, 0.0] {
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{c:.2}</text>"#,
+            ml - 6.0,
+            y_c(c) + 4.0
+        );
+    }
+    // The s axis, under both panels.
+    for k in 0..=5 {
+        let s = length * k as Real / 5.0;
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="middle">{s:.1}</text>"#,
+            xs(s),
+            top2 + panel + 16.0
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">arc length s (m) · {} · clearance of the footprint to obstacles, samples every ≤ 5 cm, capped at {CAP} m</text>"#,
+        (ml + w - mr) / 2.0,
+        top2 + panel + 36.0,
+        if report.feasible { "certified feasible" } else { "NOT feasible" }
+    );
+    out.push_str("</svg>\n");
+    out
+}
+
 /// An SVG convergence chart: best fitness per iteration for each run (log scale), with node
 /// insertions (purple lines) and stagnation events (orange ticks) marked.
 pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> String {
