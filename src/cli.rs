@@ -34,6 +34,17 @@ struct Cli {
     command: Command,
 }
 
+/// Parses `x,y` or `x,y,yaw` (m, m, rad) from a command-line flag.
+fn parse_pose(flag: &str, text: &str) -> Result<(Point, Option<f64>), Error> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let v: Vec<f64> = parts.iter().filter_map(|t| t.parse().ok()).filter(|x: &f64| x.is_finite()).collect();
+    match (parts.len(), &v[..]) {
+        (2, [x, y]) => Ok((Point::new(*x, *y), None)),
+        (3, [x, y, yaw]) => Ok((Point::new(*x, *y), Some(*yaw))),
+        _ => Err(Error::config(flag, format!("expected \"x,y\" or \"x,y,yaw\" (m, m, rad), got \"{text}\""))),
+    }
+}
+
 /// Grows the robot's footprint by `--padding` (m), returning the padding applied.
 fn apply_padding(robot: &mut slimepath::robot::Robot, padding: Option<f64>) -> Result<f64, Error> {
     let Some(p) = padding else { return Ok(0.0) };
@@ -165,6 +176,13 @@ enum Command {
         /// Override the robot's curvature limit, 1/m.
         #[arg(long, allow_hyphen_values = true)]
         max_curvature: Option<f64>,
+        /// Start "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (its heading is then free
+        /// unless given).
+        #[arg(long, allow_hyphen_values = true)]
+        start: Option<String>,
+        /// Goal "x,y" or "x,y,yaw" (m, m, rad), instead of the map's.
+        #[arg(long, allow_hyphen_values = true)]
+        goal: Option<String>,
         /// Keep the footprint at least this far from every obstacle and the map edge, m: the
         /// footprint is grown by it before planning and certification (Nav2's
         /// footprint_padding). The certificate is then for the padded footprint.
@@ -295,10 +313,10 @@ enum Command {
         /// The map_server YAML file.
         #[arg(long)]
         yaml: PathBuf,
-        /// Start position "x,y", m, in the map frame.
+        /// Start "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
         #[arg(long, allow_hyphen_values = true)]
         start: String,
-        /// Goal position "x,y", m, in the map frame.
+        /// Goal "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
         #[arg(long, allow_hyphen_values = true)]
         goal: String,
         /// Treat unknown cells as free (default: occupied, as Nav2's Smac planner does).
@@ -411,6 +429,8 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             parallel,
             threads,
             max_curvature,
+            start,
+            goal,
             padding,
             out,
             format,
@@ -457,7 +477,13 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 })?,
                 (None, None) => OutFormat::Json,
             };
-            let m = map::load_map(&map)?;
+            let mut m = map::load_map(&map)?;
+            if let Some(text) = &start {
+                (m.start, m.start_heading) = parse_pose("--start", text)?;
+            }
+            if let Some(text) = &goal {
+                (m.goal, m.goal_heading) = parse_pose("--goal", text)?;
+            }
             let mut r = urdf::load_robot(&robot)?;
             if let Some(k) = max_curvature {
                 if !(k.is_finite() && k > 0.0) {
@@ -514,7 +540,11 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 let error = if matches!(e, Error::Endpoint { .. }) {
                     let padded =
                         if padding > 0.0 { format!(" (footprint padded by {padding} m)") } else { String::new() };
-                    anyhow::Error::from(e).context(format!("{}{padded}", map.display()))
+                    let given = match (&start, &goal) {
+                        (None, None) => "",
+                        _ => " with --start/--goal",
+                    };
+                    anyhow::Error::from(e).context(format!("{}{given}{padded}", map.display()))
                 } else {
                     e.into()
                 };
@@ -747,19 +777,14 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             Ok(0)
         }
         Command::ImportRos { yaml, start, goal, unknown_free, out } => {
-            let point = |flag: &str, text: &str| -> Result<Point, Error> {
-                let v: Vec<f64> = text.split(',').filter_map(|t| t.trim().parse().ok()).collect();
-                match v[..] {
-                    [x, y] if x.is_finite() && y.is_finite() => Ok(Point::new(x, y)),
-                    _ => Err(Error::config(flag, format!("expected \"x,y\" in metres, got \"{text}\""))),
-                }
-            };
-            let (start, goal) = (point("--start", &start)?, point("--goal", &goal)?);
+            let ((start, start_heading), (goal, goal_heading)) =
+                (parse_pose("--start", &start)?, parse_pose("--goal", &goal)?);
             output::check_writable(&out)?;
             let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
             let obstacles = grid.obstacles(unknown_free);
             let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
-            let text = map::to_ron_string(&name, &grid.bounds(), start, goal, (None, None), &obstacles);
+            let text =
+                map::to_ron_string(&name, &grid.bounds(), start, goal, (start_heading, goal_heading), &obstacles);
             if text.len() as u64 > map::MAX_FILE_BYTES {
                 return Err(Error::invalid(
                     &yaml,

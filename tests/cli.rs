@@ -580,3 +580,30 @@ fn profile_svg_plots_curvature_against_the_limit_and_clearance_along_the_path() 
     let sampled_min: f64 = label.split(' ').next().unwrap().parse().unwrap();
     assert!(sampled_min + 5e-4 >= report["min_clearance"].as_f64().unwrap());
 }
+
+#[test]
+fn start_and_goal_on_the_command_line_replace_the_maps() {
+    let d = tmpdir("endpoints");
+    let (map, robot) = (root("maps/warehouse.ron"), root("robots/ackermann-car.urdf"));
+    let json = d.join("plan.json");
+    let o = plan(
+        &map,
+        &robot,
+        &["--seed", "1", "--start", "2,1,1.5708", "--goal", "20,13.8,0", "--out", json.to_str().unwrap()],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let samples = report["samples"].as_array().unwrap();
+    let (first, last) = (&samples[0], samples.last().unwrap());
+    assert_eq!((first["x"].as_f64().unwrap(), first["y"].as_f64().unwrap()), (2.0, 1.0));
+    assert!((first["theta"].as_f64().unwrap() - 1.5708).abs() < 1e-9, "the given start heading");
+    assert!(last["theta"].as_f64().unwrap().abs() < 1e-9, "the given goal heading");
+    // In a rack: exit 4, saying the endpoint came from the command line.
+    let o = plan(&map, &robot, &["--start", "9,2.6"]);
+    assert_eq!(o.status.code(), Some(4));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("with --start/--goal"));
+    // Not a pose: a usage error.
+    let o = plan(&map, &robot, &["--goal", "9,a"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--goal"));
+}
