@@ -206,6 +206,33 @@ impl<'a> Objective<'a> {
 
     /// Evaluates `nodes`. Allocation-free once `scratch` has grown to size.
     pub fn evaluate(&self, nodes: &[Real], scratch: &mut Scratch) -> Breakdown {
+        self.evaluate_impl(nodes, scratch, None)
+    }
+
+    /// Evaluates only the part of the curve of `nodes` made of the segments `segments`, with
+    /// `samples` samples on it (instead of [`ObjectiveConfig::samples`] on the whole curve):
+    /// f1 is that part's length and f2 and f3 count only its samples (and its knots).
+    ///
+    /// A refinement that moves only a few nodes of a long path compares candidates on the
+    /// segments they change: with PCHIP, moving node i changes only the four segments around
+    /// it, so this is exact there and costs a fraction of a whole evaluation. Over all
+    /// segments with `samples` = `config.samples` it equals [`evaluate`](Self::evaluate).
+    pub fn evaluate_segments(
+        &self,
+        nodes: &[Real],
+        scratch: &mut Scratch,
+        segments: std::ops::Range<usize>,
+        samples: usize,
+    ) -> Breakdown {
+        self.evaluate_impl(nodes, scratch, Some((segments, samples)))
+    }
+
+    fn evaluate_impl(
+        &self,
+        nodes: &[Real],
+        scratch: &mut Scratch,
+        window: Option<(std::ops::Range<usize>, usize)>,
+    ) -> Breakdown {
         let bad = Breakdown {
             f1: Real::INFINITY,
             f2: Real::INFINITY,
@@ -218,10 +245,14 @@ impl<'a> Objective<'a> {
             return bad;
         }
         let cfg = &self.config;
-        let n = cfg.samples.max(2);
         let Scratch { curve, samples, .. } = scratch;
+        let nseg = curve.segments().len();
+        let (range, n) = match window {
+            Some((r, n)) => (r.start.min(nseg)..r.end.min(nseg), n.max(2)),
+            None => (0..nseg, cfg.samples.max(2)),
+        };
         samples.clear();
-        curve.for_each_frame(n, |p, tangent, kappa| samples.push((p, tangent, kappa)));
+        curve.for_each_frame_in(range.clone(), n, |p, tangent, kappa| samples.push((p, tangent, kappa)));
 
         let mut f1 = 0.0;
         let mut kmax: Real = 0.0;
@@ -234,7 +265,7 @@ impl<'a> Objective<'a> {
         if cfg.curvature_at_knots {
             // PCHIP's curvature jumps at knots, and a knot where both slopes vanish is a corner
             // (zero speed, undefined curvature) that the paper's formula reads as κ = 0.
-            for s in curve.segments() {
+            for s in &curve.segments()[range] {
                 for u in [0.0, 1.0] {
                     let k = if s.du(u).length_squared() <= 1e-18 { 1e6 } else { s.curvature(u).abs() };
                     kmax = kmax.max(k);

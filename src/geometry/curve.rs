@@ -335,14 +335,33 @@ impl PathCurve {
     /// order and never calls `atan2` (the heading is only needed as a rotation, and the unit
     /// tangent *is* that rotation). A zero-speed point gets the tangent (1, 0).
     #[inline]
-    pub fn for_each_frame(&self, n: usize, mut f: impl FnMut(Point, Point, Real)) {
-        let denom = (n.max(2) - 1) as Real;
+    pub fn for_each_frame(&self, n: usize, f: impl FnMut(Point, Point, Real)) {
+        self.for_each_frame_in(0..self.segments.len(), n, f);
+    }
+
+    /// [`for_each_frame`](Self::for_each_frame) over the segments `segments` only: `n` samples
+    /// equally spaced in t from the first one's start to the last one's end. Over all segments
+    /// it is exactly `for_each_frame`. A windowed refinement scores only the segments its
+    /// nodes move, with this.
+    #[inline]
+    pub fn for_each_frame_in(&self, segments: std::ops::Range<usize>, n: usize, mut f: impl FnMut(Point, Point, Real)) {
         let nseg = self.segments.len();
-        let mut i = 0;
+        if segments.is_empty() || segments.end > nseg {
+            return;
+        }
+        let (t_lo, t_hi) = if segments.start == 0 && segments.end == nseg {
+            (0.0, 1.0)
+        } else {
+            let last = &self.segments[segments.end - 1];
+            (self.segments[segments.start].t0, last.t0 + last.h)
+        };
+        let denom = (n.max(2) - 1) as Real;
+        let mut i = segments.start;
         for j in 0..n {
-            let t = j as Real / denom;
+            let t =
+                if t_lo == 0.0 && t_hi == 1.0 { j as Real / denom } else { t_lo + (t_hi - t_lo) * (j as Real / denom) };
             // Knots belong to the segment on their right (paper-spec §3.5).
-            while i + 1 < nseg && self.segments[i + 1].t0 <= t {
+            while i + 1 < segments.end && self.segments[i + 1].t0 <= t {
                 i += 1;
             }
             let seg = &self.segments[i];

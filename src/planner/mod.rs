@@ -24,6 +24,7 @@ use std::cell::RefCell;
 use std::time::{Duration, Instant};
 
 mod slimepath;
+mod window;
 
 thread_local! {
     // One scratch per thread keeps evaluation allocation-free under rayon as well.

@@ -31,6 +31,12 @@ use rand_distr::{Distribution, Normal};
 use rayon::prelude::*;
 use std::time::Instant;
 
+/// Above this many free nodes, refinement goes window by window ([`super::window`]).
+const LONG_PATH_NODES: usize = 24;
+
+/// Most samples of a whole evaluation of a long path.
+const MAX_LONG_PATH_SAMPLES: usize = 50_000;
+
 /// Clearance added to the seed radius, m, so a seed does not start out touching obstacles.
 const SEED_CLEARANCE: Real = 0.05;
 
@@ -78,7 +84,7 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
             continue;
         }
         used.push(radius);
-        let path = crate::bound::shortest_path(ctx.world, start, goal, radius);
+        let path = crate::bound::seed_path(ctx.world, start, goal, radius).map(|(p, _)| p);
         if let Some(p) = path {
             // A little above the turning radius, so the seed does not start at the limit.
             let min_radius = ctx.robot.max_curvature.map_or(0.0, |k| 1.05 / k);
@@ -316,7 +322,18 @@ fn refine_and_repair(
 ) -> Refinement {
     let mut out = Refinement { rounds: Vec::new(), evaluations: 0, feasible: false };
     let mut best_x = x0;
-    for round in 0..3 {
+    if best_x.len() / 2 > LONG_PATH_NODES {
+        // Whole evaluations of a long path are rare (once per round), so they can afford one
+        // sample per 5 cm however long it is: fewer would widen the swept margin.
+        let mut poly = vec![objective.endpoints.start];
+        poly.extend(best_x.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
+        poly.push(objective.endpoints.goal);
+        let samples = (polyline_length(&poly) / 0.05).ceil() as usize;
+        objective.config.samples = objective.config.samples.max(samples.min(MAX_LONG_PATH_SAMPLES));
+    }
+    let long = best_x.len() / 2 > LONG_PATH_NODES;
+    let rounds = if long { 6 } else { 3 };
+    for round in 0..rounds {
         let problem = PathProblem { objective, initial_nodes: best_x.len() / 2, form: Form::Two };
         let start = Individual { eval: problem.evaluate(&best_x), x: best_x.clone() };
         let ps = PatternSearchConfig {
@@ -324,8 +341,26 @@ fn refine_and_repair(
             min_step: 2e-5,
             max_evaluations: 3000,
         };
-        let (refined, used) = pattern_search(&problem, &start, &ps, deadline);
-        out.evaluations += used + 1;
+        let refined = if best_x.len() / 2 > LONG_PATH_NODES {
+            // A long path: window by window (see `window`), then one whole evaluation.
+            let w = super::window::refine_windows(
+                objective,
+                best_x.clone(),
+                0.05,
+                if round % 2 == 0 { 6 } else { 10 },
+                3,
+                600,
+                true,
+                deadline,
+            );
+            out.evaluations += w.evaluations;
+            Individual { eval: problem.evaluate(&w.x), x: w.x }
+        } else {
+            let (refined, used) = pattern_search(&problem, &start, &ps, deadline);
+            out.evaluations += used;
+            refined
+        };
+        out.evaluations += 1;
         best_x = refined.x.clone();
         let Some(curve) = problem.curve(&best_x) else { break };
         let cert = certify(&curve, world, robot, certify_config);
@@ -334,7 +369,7 @@ fn refine_and_repair(
             out.feasible = true;
             break;
         }
-        if deadline.is_some_and(|d| Instant::now() >= d) || problem.breakdown(&best_x).f2 > 1e-3 {
+        if deadline.is_some_and(|d| Instant::now() >= d) || (!long && problem.breakdown(&best_x).f2 > 1e-3) {
             // Out of time, or the objective itself is violated: a tighter margin will not help.
             break;
         }

@@ -1,0 +1,166 @@
+//! Windowed refinement for long paths.
+//!
+//! Pattern search on a whole path costs one whole-curve evaluation per probe, and a path of a
+//! few hundred metres needs a hundred nodes or more, so the search would spend seconds on
+//! probes that each move one node. A Hermite curve is local: with PCHIP slopes, moving node i
+//! changes only the four segments around it. [`refine_windows`] therefore refines a few nodes
+//! at a time (a *window*), scoring each probe on the segments that window can change
+//! ([`Objective::evaluate_segments`]), and slides the window along the path with overlap.
+//!
+//! With PCHIP the window's score differs from the whole path's score only by the parts the
+//! window cannot change, so each window step never worsens the whole path. The C2 spline is
+//! global, but a node's influence decays by a factor of about 0.27 per node, so the window is
+//! scored over three more segments on each side; whatever the approximation misses, the
+//! continuous certification of the whole curve that follows still catches.
+
+use crate::cost::{Objective, Scratch};
+use crate::geometry::curve::Interpolation;
+use crate::geometry::Real;
+use crate::optimizer::local::{pattern_search, PatternSearchConfig};
+use crate::optimizer::{Eval, Individual, Problem};
+use std::cell::RefCell;
+use std::ops::Range;
+use std::time::Instant;
+
+/// How far (m) a window's nodes may move from where the window found them: the box that the
+/// pattern search's relative steps are taken in.
+const WINDOW_REACH: Real = 2.0;
+
+thread_local! {
+    static WINDOW_SCRATCH: RefCell<(Scratch, Vec<Real>)> = RefCell::new((Scratch::default(), Vec::new()));
+}
+
+/// The nodes `first .. first + len` of a path as a problem of their own; the other nodes stay
+/// where `full` has them.
+struct WindowProblem<'a, 'b> {
+    objective: Objective<'a>,
+    full: &'b [Real],
+    /// Index of the window's first free node.
+    first: usize,
+    /// Segments the window's nodes can change (segment k joins points k and k + 1, point 0
+    /// being the start).
+    segments: Range<usize>,
+    samples: usize,
+    /// The box around the window's starting position, per coordinate.
+    lower: Vec<Real>,
+    upper: Vec<Real>,
+}
+
+impl Problem for WindowProblem<'_, '_> {
+    fn initial_dim(&self) -> usize {
+        self.lower.len()
+    }
+
+    fn bounds(&self, i: usize) -> (Real, Real) {
+        (self.lower[i], self.upper[i])
+    }
+
+    fn evaluate(&self, x: &[Real]) -> Eval {
+        WINDOW_SCRATCH.with(|cell| {
+            let (scratch, nodes) = &mut *cell.borrow_mut();
+            nodes.clear();
+            nodes.extend_from_slice(self.full);
+            nodes[2 * self.first..2 * self.first + x.len()].copy_from_slice(x);
+            let b = self.objective.evaluate_segments(nodes, scratch, self.segments.clone(), self.samples);
+            Eval { cost: b.form2, feasible: b.f2 == 0.0 && b.f3 == 0.0 }
+        })
+    }
+}
+
+/// What one window pass did.
+pub(super) struct WindowOutcome {
+    /// The refined nodes (interleaved x, y), as many as given.
+    pub x: Vec<Real>,
+    /// Objective evaluations spent (window evaluations, each a fraction of a whole one).
+    pub evaluations: usize,
+}
+
+/// Refines the free nodes `x` of a long path window by window: `sweeps` passes from start to
+/// goal, each window a pattern search of at most `max_evaluations` probes scored on the
+/// segments it can change with one sample per `spacing` m. With `only_infeasible`, windows
+/// whose segments are already free of penalties are left alone (repair, not shortening).
+/// Stops after a pass that improves nothing, and at `deadline`.
+pub(super) fn refine_windows(
+    objective: Objective<'_>,
+    mut x: Vec<Real>,
+    spacing: Real,
+    window_nodes: usize,
+    sweeps: usize,
+    max_evaluations: usize,
+    only_infeasible: bool,
+    deadline: Option<Instant>,
+) -> WindowOutcome {
+    let m = x.len() / 2;
+    let mut evaluations = 0;
+    #[allow(non_snake_case)]
+    let WINDOW_NODES = window_nodes;
+    // Consecutive windows overlap by half.
+    #[allow(non_snake_case)]
+    let WINDOW_STRIDE = (window_nodes / 2).max(1);
+    if m < WINDOW_NODES {
+        return WindowOutcome { x, evaluations };
+    }
+    let n_segments = m + 1;
+    // Point i (1-based among the free nodes) moves the PCHIP slopes at i - 1, i and i + 1, so
+    // the segments i - 2 ..= i + 1; the spline reaches further (see the module docs).
+    let reach = match objective.config.interpolation {
+        Interpolation::Pchip => 0,
+        Interpolation::CubicSpline => 3,
+    };
+    let bounds = objective.world.bounds();
+    let starts: Vec<usize> = (0..=m - WINDOW_NODES)
+        .step_by(WINDOW_STRIDE)
+        .chain(std::iter::once(m - WINDOW_NODES))
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    for _ in 0..sweeps {
+        let mut improved = false;
+        for &first in &starts {
+            if deadline.is_some_and(|d| Instant::now() >= d) {
+                return WindowOutcome { x, evaluations };
+            }
+            let (p_lo, p_hi) = (first + 1, first + WINDOW_NODES);
+            let segments = p_lo.saturating_sub(2 + reach)..(p_hi + 2 + reach).min(n_segments);
+            // Samples in proportion to the chord length of those segments.
+            let point = |k: usize| -> crate::geometry::Point {
+                if k == 0 {
+                    objective.endpoints.start
+                } else if k == m + 1 {
+                    objective.endpoints.goal
+                } else {
+                    crate::geometry::Point::new(x[2 * (k - 1)], x[2 * (k - 1) + 1])
+                }
+            };
+            let chord: Real = segments.clone().map(|k| (point(k + 1) - point(k)).length()).sum();
+            let samples = ((chord / spacing).ceil() as usize).max(8);
+            let window = &x[2 * first..2 * (first + WINDOW_NODES)];
+            let (lower, upper): (Vec<Real>, Vec<Real>) = window
+                .iter()
+                .enumerate()
+                .map(|(i, &v)| {
+                    let (lo, hi) = if i % 2 == 0 { (bounds.min.x, bounds.max.x) } else { (bounds.min.y, bounds.max.y) };
+                    ((v - WINDOW_REACH).max(lo), (v + WINDOW_REACH).min(hi))
+                })
+                .unzip();
+            let problem = WindowProblem { objective, full: &x, first, segments, samples, lower, upper };
+            let start = Individual { eval: problem.evaluate(window), x: window.to_vec() };
+            evaluations += 1;
+            if only_infeasible && start.eval.feasible {
+                continue;
+            }
+            // Steps are fractions of the 4 m box: 20 cm down to 1 mm.
+            let ps = PatternSearchConfig { initial_step: 0.05, min_step: 2.5e-4, max_evaluations };
+            let (best, used) = pattern_search(&problem, &start, &ps, deadline);
+            evaluations += used;
+            if best.eval.cost < start.eval.cost {
+                improved = true;
+                x[2 * first..2 * (first + WINDOW_NODES)].copy_from_slice(&best.x);
+            }
+        }
+        if !improved {
+            break;
+        }
+    }
+    WindowOutcome { x, evaluations }
+}
