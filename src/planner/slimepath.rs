@@ -32,7 +32,7 @@ use rayon::prelude::*;
 use std::time::Instant;
 
 /// Above this many free nodes, refinement goes window by window ([`super::window`]).
-const LONG_PATH_NODES: usize = 24;
+const LONG_PATH_NODES: usize = 40;
 
 /// Most samples of a whole evaluation of a long path.
 const MAX_LONG_PATH_SAMPLES: usize = 50_000;
@@ -256,9 +256,15 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     // to the final selection. The refinements are independent, deterministic and coarse (tens
     // of milliseconds each), so they always run on rayon's pool: the candidates and their order
     // are the same on any number of threads, and `--threads 1` runs them one after another.
+    // A long path is refined as the spline only: with a hundred nodes PCHIP's curvature jumps
+    // at the nodes add up to violations that node insertion makes worse, not better.
     let jobs: Vec<(Vec<Real>, Interpolation)> = starts
         .into_iter()
-        .flat_map(|x0| [(x0.clone(), Interpolation::Pchip), (x0, Interpolation::CubicSpline)])
+        .flat_map(|x0| {
+            let long = x0.len() / 2 > LONG_PATH_NODES;
+            let pchip = (!long).then(|| (x0.clone(), Interpolation::Pchip));
+            pchip.into_iter().chain(std::iter::once((x0, Interpolation::CubicSpline)))
+        })
         .collect();
     let refine_one = |(i, (x0, interpolation)): (usize, &(Vec<Real>, Interpolation))| {
         // Past the deadline only the first job runs (one round), so there is always a result.
@@ -332,7 +338,8 @@ fn refine_and_repair(
         objective.config.samples = objective.config.samples.max(samples.min(MAX_LONG_PATH_SAMPLES));
     }
     let long = best_x.len() / 2 > LONG_PATH_NODES;
-    let rounds = if long { 6 } else { 3 };
+    let rounds = if long { 4 } else { 3 };
+    let mut last_f3 = Real::INFINITY;
     for round in 0..rounds {
         let problem = PathProblem { objective, initial_nodes: best_x.len() / 2, form: Form::Two };
         let start = Individual { eval: problem.evaluate(&best_x), x: best_x.clone() };
@@ -369,7 +376,12 @@ fn refine_and_repair(
             out.feasible = true;
             break;
         }
-        if deadline.is_some_and(|d| Instant::now() >= d) || (!long && problem.breakdown(&best_x).f2 > 1e-3) {
+        let b = problem.breakdown(&best_x);
+        // A long path whose objective still sees deep collisions after its windows, or whose
+        // curvature excess stopped falling, is in the wrong corridor: give up on it.
+        let hopeless = if long { b.f2 > 1.0 || b.f3 >= last_f3 } else { b.f2 > 1e-3 };
+        last_f3 = b.f3;
+        if deadline.is_some_and(|d| Instant::now() >= d) || hopeless {
             // Out of time, or the objective itself is violated: a tighter margin will not help.
             break;
         }
@@ -380,9 +392,40 @@ fn refine_and_repair(
             cfg.clearance_margin += 0.02;
         }
         if !cert.curvature_ok {
-            cfg.curvature_safety *= 0.98;
+            if long {
+                // The paper's remedy for a curvature violation, applied locally: a node at the
+                // middle of each segment where |κ| breaks the limit, on the current curve (so the
+                // shape is kept), gives the next windows more freedom exactly there.
+                best_x =
+                    insert_nodes_where_curvature_breaks(&curve, &best_x, robot.max_curvature.unwrap_or(Real::INFINITY));
+            } else {
+                cfg.curvature_safety *= 0.98;
+            }
         }
         objective = Objective { config: cfg, ..objective };
+    }
+    out
+}
+
+/// `x` with one more node at the parameter midpoint of every segment of `curve` whose |κ|
+/// exceeds `limit` somewhere (checked at 32 points per segment).
+fn insert_nodes_where_curvature_breaks(
+    curve: &crate::geometry::curve::PathCurve,
+    x: &[Real],
+    limit: Real,
+) -> Vec<Real> {
+    let segs = curve.segments();
+    let mut out = Vec::with_capacity(x.len() + 16);
+    for (k, seg) in segs.iter().enumerate() {
+        // Segment k ends at node k (free node index k, 0-based), except the last, at the goal.
+        let breaks = (0..=32).any(|j| seg.curvature(j as Real / 32.0).abs() > limit);
+        if breaks {
+            let p = seg.position(0.5);
+            out.extend([p.x, p.y]);
+        }
+        if k < x.len() / 2 {
+            out.extend([x[2 * k], x[2 * k + 1]]);
+        }
     }
     out
 }
