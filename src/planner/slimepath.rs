@@ -229,9 +229,18 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         initial.swap(i, j);
     }
 
-    let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * (m0 + 4) };
-    let mut optimizer = AdaptiveLrsma::new(adaptive)?;
-    let search = ctx.run_with("search", &mut optimizer, search_objective, m0, Form::Two, 60, Pick::Best, Some(initial));
+    // A seed with more than LONG_PATH_NODES turn points is a long path through clutter (the
+    // 280 m crossing of the 10,000-polygon map has 131): a global search over at most 14 + 4
+    // nodes cannot follow it, and refinements of short node lists only cost time there, so
+    // such a problem goes straight to the windowed refinement of its long seeds.
+    let long_seeds = seeds.iter().any(|s| s.len() > LONG_PATH_NODES);
+    let search = if long_seeds {
+        None
+    } else {
+        let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * (m0 + 4) };
+        let mut optimizer = AdaptiveLrsma::new(adaptive)?;
+        Some(ctx.run_with("search", &mut optimizer, search_objective, m0, Form::Two, 60, Pick::Best, Some(initial)))
+    };
 
     // Refinement with denser samples, then certification with repair. It starts from the
     // search's best; if that cannot be made feasible (it may sit in a wrong homotopy, e.g.
@@ -239,9 +248,9 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let started = Instant::now();
     let refine_objective =
         Objective { config: ObjectiveConfig { samples: refine_samples, ..base }, ..search_objective };
-    let mut starts = vec![search.candidates[0].0.x.clone()];
+    let mut starts: Vec<Vec<Real>> = search.iter().map(|r| r.candidates[0].0.x.clone()).collect();
     // Each seed also starts a refinement at its own node count (the population needed m0).
-    starts.extend(seeds.iter().filter(|s| !s.is_empty()).map(|s| {
+    starts.extend(seeds.iter().filter(|s| !s.is_empty() && (!long_seeds || s.len() > LONG_PATH_NODES)).map(|s| {
         if s.len() >= 3 {
             s.iter().flat_map(|p| [p.x, p.y]).collect()
         } else {
@@ -258,6 +267,24 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     // are the same on any number of threads, and `--threads 1` runs them one after another.
     // A long path is refined as the spline only: with a hundred nodes PCHIP's curvature jumps
     // at the nodes add up to violations that node insertion makes worse, not better.
+    if long_seeds && starts.len() > 1 {
+        // Long seeds from different disc radii follow different corridors. One whose footprint
+        // starts out in deep collision all along (the rectangle on its half-width disc's path:
+        // collision sum 92 against 0.18 for the circumradius disc's, on the 10,000-polygon map)
+        // costs seconds of windows and is dropped after them anyway; keep the corridors within
+        // ten times the cleanest one's collision sum.
+        let f2: Vec<Real> = starts
+            .iter()
+            .map(|x| {
+                let mut objective = refine_objective;
+                objective.config.samples = long_path_samples(&objective, x);
+                PathProblem { objective, initial_nodes: x.len() / 2, form: Form::Two }.breakdown(x).f2
+            })
+            .collect();
+        let cleanest = f2.iter().copied().fold(Real::INFINITY, Real::min);
+        let keep: Vec<bool> = f2.iter().map(|&v| v <= 10.0 * cleanest + 1.0).collect();
+        starts = starts.into_iter().zip(keep).filter(|(_, k)| *k).map(|(x, _)| x).collect();
+    }
     let jobs: Vec<(Vec<Real>, Interpolation)> = starts
         .into_iter()
         .flat_map(|x0| {
@@ -297,7 +324,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         history: ConvergenceHistory::default(),
         candidates: rounds.into_iter().map(|(c, i)| (i, c)).collect(),
     };
-    let mut results = vec![search, refine];
+    let mut results: Vec<RunResult> = search.into_iter().chain(std::iter::once(refine)).collect();
     if !any_feasible && !ctx.deadline.is_some_and(|d| Instant::now() >= d) {
         // Nothing certified: fall back on the paper's full method (adaptive LRSMA and the
         // form-2 run) from random populations, so slimepath never does worse than it.
@@ -305,6 +332,17 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         results.push(ctx.form2_run("fallback-form2")?);
     }
     Ok(results)
+}
+
+/// Samples of a whole evaluation of the long path `x`: one per 5 cm of its polyline, however
+/// long (whole evaluations of a long path are rare, once per round, and fewer samples would
+/// widen the swept margin), at most [`MAX_LONG_PATH_SAMPLES`].
+fn long_path_samples(objective: &Objective<'_>, x: &[Real]) -> usize {
+    let mut poly = vec![objective.endpoints.start];
+    poly.extend(x.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
+    poly.push(objective.endpoints.goal);
+    let samples = (polyline_length(&poly) / 0.05).ceil() as usize;
+    objective.config.samples.max(samples.min(MAX_LONG_PATH_SAMPLES))
 }
 
 /// The outcome of refining one start: every round's candidate (its objective settings and the
@@ -329,13 +367,7 @@ fn refine_and_repair(
     let mut out = Refinement { rounds: Vec::new(), evaluations: 0, feasible: false };
     let mut best_x = x0;
     if best_x.len() / 2 > LONG_PATH_NODES {
-        // Whole evaluations of a long path are rare (once per round), so they can afford one
-        // sample per 5 cm however long it is: fewer would widen the swept margin.
-        let mut poly = vec![objective.endpoints.start];
-        poly.extend(best_x.chunks_exact(2).map(|c| Point::new(c[0], c[1])));
-        poly.push(objective.endpoints.goal);
-        let samples = (polyline_length(&poly) / 0.05).ceil() as usize;
-        objective.config.samples = objective.config.samples.max(samples.min(MAX_LONG_PATH_SAMPLES));
+        objective.config.samples = long_path_samples(&objective, &best_x);
     }
     let long = best_x.len() / 2 > LONG_PATH_NODES;
     let rounds = if long { 4 } else { 3 };

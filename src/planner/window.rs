@@ -18,6 +18,7 @@ use crate::geometry::curve::Interpolation;
 use crate::geometry::Real;
 use crate::optimizer::local::{pattern_search, PatternSearchConfig};
 use crate::optimizer::{Eval, Individual, Problem};
+use rayon::prelude::*;
 use std::cell::RefCell;
 use std::ops::Range;
 use std::time::Instant;
@@ -114,48 +115,64 @@ pub(super) fn refine_windows(
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();
+    // One window's pattern search from the current nodes `x`: the evaluations it spent, and
+    // its nodes when they improved on the window's score.
+    let optimize = |first: usize, x: &[Real]| -> (usize, Option<Vec<Real>>) {
+        if deadline.is_some_and(|d| Instant::now() >= d) {
+            return (0, None);
+        }
+        let (p_lo, p_hi) = (first + 1, first + WINDOW_NODES);
+        let segments = p_lo.saturating_sub(2 + reach)..(p_hi + 2 + reach).min(n_segments);
+        // Samples in proportion to the chord length of those segments.
+        let point = |k: usize| -> crate::geometry::Point {
+            if k == 0 {
+                objective.endpoints.start
+            } else if k == m + 1 {
+                objective.endpoints.goal
+            } else {
+                crate::geometry::Point::new(x[2 * (k - 1)], x[2 * (k - 1) + 1])
+            }
+        };
+        let chord: Real = segments.clone().map(|k| (point(k + 1) - point(k)).length()).sum();
+        let samples = ((chord / spacing).ceil() as usize).max(8);
+        let window = &x[2 * first..2 * (first + WINDOW_NODES)];
+        let (lower, upper): (Vec<Real>, Vec<Real>) = window
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| {
+                let (lo, hi) = if i % 2 == 0 { (bounds.min.x, bounds.max.x) } else { (bounds.min.y, bounds.max.y) };
+                ((v - WINDOW_REACH).max(lo), (v + WINDOW_REACH).min(hi))
+            })
+            .unzip();
+        let problem = WindowProblem { objective, full: x, first, segments, samples, lower, upper };
+        let start = Individual { eval: problem.evaluate(window), x: window.to_vec() };
+        if only_infeasible && start.eval.feasible {
+            return (1, None);
+        }
+        // Steps are fractions of the 4 m box: 20 cm down to 1 mm.
+        let ps = PatternSearchConfig { initial_step: 0.05, min_step: 2.5e-4, max_evaluations };
+        let (best, used) = pattern_search(&problem, &start, &ps, deadline);
+        (used + 1, (best.eval.cost < start.eval.cost).then_some(best.x))
+    };
+    // Windows four apart in `starts` share no nodes (they are at least 3 × stride ≥ the window
+    // width apart), so each sweep runs in four phases whose windows are optimised in parallel,
+    // all from the same nodes, and then written back in order: the result does not depend on
+    // the thread count.
     for _ in 0..sweeps {
         let mut improved = false;
-        for &first in &starts {
+        for phase in 0..4 {
+            let batch: Vec<usize> =
+                starts.iter().enumerate().filter(|(i, _)| i % 4 == phase).map(|(_, &f)| f).collect();
+            let results: Vec<(usize, Option<Vec<Real>>)> = batch.par_iter().map(|&first| optimize(first, &x)).collect();
+            for (&first, (used, best)) in batch.iter().zip(results) {
+                evaluations += used;
+                if let Some(b) = best {
+                    improved = true;
+                    x[2 * first..2 * (first + WINDOW_NODES)].copy_from_slice(&b);
+                }
+            }
             if deadline.is_some_and(|d| Instant::now() >= d) {
                 return WindowOutcome { x, evaluations };
-            }
-            let (p_lo, p_hi) = (first + 1, first + WINDOW_NODES);
-            let segments = p_lo.saturating_sub(2 + reach)..(p_hi + 2 + reach).min(n_segments);
-            // Samples in proportion to the chord length of those segments.
-            let point = |k: usize| -> crate::geometry::Point {
-                if k == 0 {
-                    objective.endpoints.start
-                } else if k == m + 1 {
-                    objective.endpoints.goal
-                } else {
-                    crate::geometry::Point::new(x[2 * (k - 1)], x[2 * (k - 1) + 1])
-                }
-            };
-            let chord: Real = segments.clone().map(|k| (point(k + 1) - point(k)).length()).sum();
-            let samples = ((chord / spacing).ceil() as usize).max(8);
-            let window = &x[2 * first..2 * (first + WINDOW_NODES)];
-            let (lower, upper): (Vec<Real>, Vec<Real>) = window
-                .iter()
-                .enumerate()
-                .map(|(i, &v)| {
-                    let (lo, hi) = if i % 2 == 0 { (bounds.min.x, bounds.max.x) } else { (bounds.min.y, bounds.max.y) };
-                    ((v - WINDOW_REACH).max(lo), (v + WINDOW_REACH).min(hi))
-                })
-                .unzip();
-            let problem = WindowProblem { objective, full: &x, first, segments, samples, lower, upper };
-            let start = Individual { eval: problem.evaluate(window), x: window.to_vec() };
-            evaluations += 1;
-            if only_infeasible && start.eval.feasible {
-                continue;
-            }
-            // Steps are fractions of the 4 m box: 20 cm down to 1 mm.
-            let ps = PatternSearchConfig { initial_step: 0.05, min_step: 2.5e-4, max_evaluations };
-            let (best, used) = pattern_search(&problem, &start, &ps, deadline);
-            evaluations += used;
-            if best.eval.cost < start.eval.cost {
-                improved = true;
-                x[2 * first..2 * (first + WINDOW_NODES)].copy_from_slice(&best.x);
             }
         }
         if !improved {
