@@ -600,6 +600,14 @@ pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &st
     let top2 = mt + panel + gap;
     let cmax = clear.iter().copied().fold(0.0, Real::max).max(0.05);
     let y_c = |c: Real| top2 + panel - panel * (c / cmax);
+    // A vertical axis title, centred on `y`, left of the panel.
+    let y_label = |out: &mut String, label: &str, y: Real| {
+        let x = ml - 40.0;
+        let _ = writeln!(
+            out,
+            r#"<text x="{x:.1}" y="{y:.1}" font-size="12" transform="rotate(-90 {x:.1} {y:.1})" text-anchor="middle">{label}</text>"#
+        );
+    };
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -650,14 +658,7 @@ pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &st
             );
         }
     }
-    let _ = writeln!(
-        out,
-        r#"<text x="{:.1}" y="{:.1}" font-size="12" transform="rotate(-90 {:.1} {:.1})" text-anchor="middle">κ (1/m)</text>"#,
-        ml - 40.0,
-        mt + panel / 2.0,
-        ml - 40.0,
-        mt + panel / 2.0
-    );
+    y_label(&mut out, "κ (1/m)", mt + panel / 2.0);
     for k in [kscale, 0.0, -kscale] {
         let _ = writeln!(
             out,
@@ -686,14 +687,7 @@ pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &st
             (y_c(*c) - 6.0).max(top2 + 12.0)
         );
     }
-    let _ = writeln!(
-        out,
-        r#"<text x="{:.1}" y="{:.1}" font-size="12" transform="rotate(-90 {:.1} {:.1})" text-anchor="middle">clearance (m)</text>"#,
-        ml - 40.0,
-        top2 + panel / 2.0,
-        ml - 40.0,
-        top2 + panel / 2.0
-    );
+    y_label(&mut out, "clearance (m)", top2 + panel / 2.0);
     for c in [cmax, 0.0] {
         let _ = writeln!(
             out,
