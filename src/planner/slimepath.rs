@@ -14,6 +14,11 @@
 //! 4. **Certification with repair.** The refined path is certified on the continuous curve. If
 //!    it fails, the clearance margin (collision) or curvature safety factor (curvature) is
 //!    tightened and refinement repeats, at most three times.
+//! 5. **Long paths.** When a seed has more than [`LONG_PATH_NODES`] turn points (a map too large
+//!    for the exact seed search, crossed through a corridor; [`crate::bound::seed_path`]), the
+//!    global search is skipped: the long seeds are refined as splines window by window
+//!    ([`super::window`]), with nodes inserted where the curvature limit breaks — the paper's
+//!    adaptive insertion, applied locally.
 
 use super::{Context, Pick, RunResult};
 use crate::certify::certify;
@@ -356,6 +361,11 @@ struct Refinement {
 /// Hooke–Jeeves refinement of `x0` under `objective`, then certification on the continuous
 /// curve; when certification fails, at most two repair rounds with a larger clearance margin
 /// (where the footprint touched) or a lower curvature target (where the limit broke).
+///
+/// A long path (more than [`LONG_PATH_NODES`] nodes) is refined window by window instead, with
+/// one sample per 5 cm, for at most four rounds; between rounds a node is inserted in every
+/// segment that breaks the curvature limit, and it stops when deep collisions remain or the
+/// curvature excess stops falling.
 fn refine_and_repair(
     mut objective: Objective<'_>,
     x0: Vec<Real>,
@@ -374,13 +384,7 @@ fn refine_and_repair(
     let mut last_f3 = Real::INFINITY;
     for round in 0..rounds {
         let problem = PathProblem { objective, initial_nodes: best_x.len() / 2, form: Form::Two };
-        let start = Individual { eval: problem.evaluate(&best_x), x: best_x.clone() };
-        let ps = PatternSearchConfig {
-            initial_step: if round == 0 { 0.01 } else { 0.002 },
-            min_step: 2e-5,
-            max_evaluations: 3000,
-        };
-        let refined = if best_x.len() / 2 > LONG_PATH_NODES {
+        let refined = if long {
             // A long path: window by window (see `window`), then one whole evaluation.
             let w = super::window::refine_windows(
                 objective,
@@ -395,6 +399,12 @@ fn refine_and_repair(
             out.evaluations += w.evaluations;
             Individual { eval: problem.evaluate(&w.x), x: w.x }
         } else {
+            let start = Individual { eval: problem.evaluate(&best_x), x: best_x.clone() };
+            let ps = PatternSearchConfig {
+                initial_step: if round == 0 { 0.01 } else { 0.002 },
+                min_step: 2e-5,
+                max_evaluations: 3000,
+            };
             let (refined, used) = pattern_search(&problem, &start, &ps, deadline);
             out.evaluations += used;
             refined
