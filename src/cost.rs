@@ -471,4 +471,27 @@ mod tests {
         let swept = obj.evaluate(&nodes, &mut Scratch::default());
         assert!(swept.f2 > 0.0);
     }
+
+    #[test]
+    fn evaluate_segments_over_everything_is_evaluate_and_a_part_scores_only_its_part() {
+        let world = scenario(1);
+        let robot = Robot::paper_point();
+        let endpoints =
+            Endpoints { start: Vector::new(-10.0, 10.0), goal: Vector::new(10.0, -10.0), headings: Default::default() };
+        let config =
+            ObjectiveConfig { knots: Knots::ChordLength, collision: CollisionTerm::Chord, ..Default::default() };
+        let objective = Objective { world: &world, robot: &robot, endpoints, config };
+        let nodes = [-6.0, 3.0, -2.0, 1.0, 0.0, -2.0, 5.0, -5.0];
+        let mut scratch = Scratch::default();
+        let whole = objective.evaluate(&nodes, &mut scratch);
+        let all = objective.evaluate_segments(&nodes, &mut scratch, 0..5, config.samples);
+        assert_eq!(whole, all, "bit for bit");
+        // The first two segments' length is the polyline of their own samples: less than the
+        // whole, and within 1 mm of the exact arc length of those segments.
+        let part = objective.evaluate_segments(&nodes, &mut scratch, 0..2, 2000);
+        let curve = objective.curve(&nodes, &mut scratch).unwrap();
+        let exact: Real =
+            curve.segments()[..2].iter().map(|s| crate::geometry::curve::segment_arc_length(s, 0.0, 1.0, 8)).sum();
+        assert!(part.f1 < whole.f1 && (part.f1 - exact).abs() < 1e-3, "{} vs {exact}", part.f1);
+    }
 }

@@ -93,12 +93,9 @@ pub(super) fn refine_windows(
 ) -> WindowOutcome {
     let m = x.len() / 2;
     let mut evaluations = 0;
-    #[allow(non_snake_case)]
-    let WINDOW_NODES = window_nodes;
     // Consecutive windows overlap by half.
-    #[allow(non_snake_case)]
-    let WINDOW_STRIDE = (window_nodes / 2).max(1);
-    if m < WINDOW_NODES {
+    let stride = (window_nodes / 2).max(1);
+    if m < window_nodes {
         return WindowOutcome { x, evaluations };
     }
     let n_segments = m + 1;
@@ -109,9 +106,9 @@ pub(super) fn refine_windows(
         Interpolation::CubicSpline => 3,
     };
     let bounds = objective.world.bounds();
-    let starts: Vec<usize> = (0..=m - WINDOW_NODES)
-        .step_by(WINDOW_STRIDE)
-        .chain(std::iter::once(m - WINDOW_NODES))
+    let starts: Vec<usize> = (0..=m - window_nodes)
+        .step_by(stride)
+        .chain(std::iter::once(m - window_nodes))
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();
@@ -121,7 +118,7 @@ pub(super) fn refine_windows(
         if deadline.is_some_and(|d| Instant::now() >= d) {
             return (0, None);
         }
-        let (p_lo, p_hi) = (first + 1, first + WINDOW_NODES);
+        let (p_lo, p_hi) = (first + 1, first + window_nodes);
         let segments = p_lo.saturating_sub(2 + reach)..(p_hi + 2 + reach).min(n_segments);
         // Samples in proportion to the chord length of those segments.
         let point = |k: usize| -> crate::geometry::Point {
@@ -135,7 +132,7 @@ pub(super) fn refine_windows(
         };
         let chord: Real = segments.clone().map(|k| (point(k + 1) - point(k)).length()).sum();
         let samples = ((chord / spacing).ceil() as usize).max(8);
-        let window = &x[2 * first..2 * (first + WINDOW_NODES)];
+        let window = &x[2 * first..2 * (first + window_nodes)];
         let (lower, upper): (Vec<Real>, Vec<Real>) = window
             .iter()
             .enumerate()
@@ -168,7 +165,7 @@ pub(super) fn refine_windows(
                 evaluations += used;
                 if let Some(b) = best {
                     improved = true;
-                    x[2 * first..2 * (first + WINDOW_NODES)].copy_from_slice(&b);
+                    x[2 * first..2 * (first + window_nodes)].copy_from_slice(&b);
                 }
             }
             if deadline.is_some_and(|d| Instant::now() >= d) {
@@ -180,4 +177,68 @@ pub(super) fn refine_windows(
         }
     }
     WindowOutcome { x, evaluations }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cost::{CollisionTerm, Endpoints, ObjectiveConfig};
+    use crate::geometry::curve::Knots;
+    use crate::geometry::Point;
+    use crate::robot::Robot;
+    use crate::world::generate::generate_polygon_map;
+    use crate::world::World;
+
+    #[test]
+    fn pchip_windows_never_worsen_the_whole_path_and_are_deterministic() {
+        // 60 nodes on the diagonal of a 100-polygon map: the straight line runs through
+        // obstacles, so the windows have work to do.
+        let (bounds, start, goal, shapes) = generate_polygon_map(100, 1);
+        let world = World::new(bounds, shapes).unwrap();
+        let robot = Robot::paper_point();
+        let m = 60;
+        let x: Vec<Real> = (1..=m)
+            .flat_map(|k| {
+                let p = start + (goal - start) * (k as Real / (m + 1) as Real);
+                [p.x, p.y]
+            })
+            .collect();
+        let config = ObjectiveConfig {
+            knots: Knots::ChordLength,
+            interpolation: Interpolation::Pchip,
+            collision: CollisionTerm::Chord,
+            samples: 2000,
+            ..Default::default()
+        };
+        let endpoints = Endpoints { start, goal, headings: Default::default() };
+        let objective = Objective { world: &world, robot: &robot, endpoints, config };
+        let whole = |x: &[Real]| objective.evaluate(x, &mut Scratch::default()).form2;
+        let out = refine_windows(objective, x.clone(), 0.05, 6, 1, 200, false, None);
+        assert_eq!(out.x.len(), x.len());
+        assert!(whole(&out.x) < whole(&x), "{} !< {}", whole(&out.x), whole(&x));
+        let again = refine_windows(objective, x.clone(), 0.05, 6, 1, 200, false, None);
+        assert_eq!(out.x, again.x);
+        // Moving a window's nodes changes only the segments it is scored on: the rest of the
+        // path scores the same, up to rounding (chord-length knots rescale the parameter).
+        let first = 20;
+        let nodes = 6;
+        let segments = (first + 1 - 2)..(first + nodes + 2);
+        let before = objective.evaluate_segments(&x, &mut Scratch::default(), segments.clone(), 400).form2;
+        let mut moved = x.clone();
+        for v in &mut moved[2 * first..2 * (first + nodes)] {
+            *v += 0.3;
+        }
+        let after = objective.evaluate_segments(&moved, &mut Scratch::default(), segments, 400).form2;
+        let outside = |x: &[Real]| {
+            let mut s = Scratch::default();
+            let n = objective.curve(x, &mut s).unwrap().segments().len();
+            (
+                objective.evaluate_segments(x, &mut s, 0..(first - 1), 400).form2,
+                objective.evaluate_segments(x, &mut s, (first + nodes + 2)..n, 400).form2,
+            )
+        };
+        let ((a0, a1), (b0, b1)) = (outside(&x), outside(&moved));
+        assert!((a0 - b0).abs() <= 1e-9 * a0 && (a1 - b1).abs() <= 1e-9 * a1, "{a0} {b0} {a1} {b1}");
+        assert_ne!(before, after);
+    }
 }
