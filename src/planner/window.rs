@@ -184,7 +184,6 @@ mod tests {
     use super::*;
     use crate::cost::{CollisionTerm, Endpoints, ObjectiveConfig};
     use crate::geometry::curve::Knots;
-    use crate::geometry::Point;
     use crate::robot::Robot;
     use crate::world::generate::generate_polygon_map;
     use crate::world::World;
