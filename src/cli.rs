@@ -291,7 +291,8 @@ enum Command {
         quiet: bool,
     },
     /// Exact shortest collision-free path for a point or disc robot (ignoring curvature): a
-    /// lower bound on the length any planner can reach. Prints JSON.
+    /// lower bound on the length any planner can reach. Prints JSON; on a map too large for the
+    /// exact search, a corridor path instead, with "exact": false (collision-free, not a bound).
     Bound {
         /// Map file (RON).
         #[arg(long)]
