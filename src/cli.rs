@@ -914,20 +914,19 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                     eprint!("\r{}/{seeds}", seed + 1);
                 }
             }
-            let median = |v: &mut Vec<f64>| {
-                v.sort_by(f64::total_cmp);
-                if v.is_empty() {
-                    None
-                } else {
-                    Some(v[v.len() / 2])
-                }
-            };
-            let (best, worst) = (lengths.iter().copied().reduce(f64::min), lengths.iter().copied().reduce(f64::max));
+            // Nearest-rank quantiles of the sorted values (the median is the upper one for an
+            // even count), `None` when there are none.
+            lengths.sort_by(f64::total_cmp);
+            times.sort_by(f64::total_cmp);
+            let quantile =
+                |v: &[f64], q: f64| (!v.is_empty()).then(|| v[((v.len() as f64 * q) as usize).min(v.len() - 1)]);
             let doc = serde_json::json!({
                 "map": map.display().to_string(), "robot": robot.display().to_string(), "method": method.name(),
                 "seeds": seeds, "certified": certified,
-                "median_length": median(&mut lengths), "best_length": best, "worst_length": worst,
-                "median_time_s": median(&mut times), "max_time_s": times.iter().copied().reduce(f64::max),
+                "success_rate": if seeds > 0 { certified as f64 / seeds as f64 } else { 0.0 },
+                "median_length": quantile(&lengths, 0.5), "best_length": lengths.first(), "worst_length": lengths.last(),
+                "q1_length": quantile(&lengths, 0.25), "q3_length": quantile(&lengths, 0.75),
+                "median_time_s": quantile(&times, 0.5), "max_time_s": times.last(),
             });
             if std::io::stderr().is_terminal() {
                 eprintln!();

@@ -607,3 +607,29 @@ fn start_and_goal_on_the_command_line_replace_the_maps() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--goal"));
 }
+
+#[test]
+fn batch_reports_success_rate_and_ordered_quantiles() {
+    let out = run(&[
+        "batch",
+        "--map",
+        root("maps/paper-scenario-2.ron").to_str().unwrap(),
+        "--robot",
+        root("robots/point.urdf").to_str().unwrap(),
+        "--seeds",
+        "5",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let d: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(d["seeds"], 5);
+    let certified = d["certified"].as_u64().unwrap();
+    assert_eq!(d["success_rate"].as_f64().unwrap(), certified as f64 / 5.0);
+    let q: Vec<f64> = ["best_length", "q1_length", "median_length", "q3_length", "worst_length"]
+        .iter()
+        .map(|k| d[*k].as_f64().unwrap_or_else(|| panic!("{k}: {d}")))
+        .collect();
+    assert!(q.windows(2).all(|w| w[0] <= w[1]), "{q:?}");
+    // Paper scenario 2's exact shortest path is 29.695 m: nothing certified can be shorter.
+    assert!(q[0] >= 29.695);
+    assert!(d["median_time_s"].as_f64().unwrap() <= d["max_time_s"].as_f64().unwrap());
+}
