@@ -847,16 +847,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 (None, None) => 0.0,
                 (None, Some(r)) if r.is_finite() && r >= 0.0 => r,
                 (None, Some(r)) => return Err(Error::config("--radius", format!("must be ≥ 0, got {r}")).into()),
-                (Some(p), None) => {
-                    let robot = urdf::load_robot(&p)?;
-                    let fp = &robot.footprint;
-                    if fp.is_point() {
-                        0.0
-                    } else {
-                        let aabb = slimepath::world::World::footprint_aabb(fp, &slimepath::geometry::Pose::IDENTITY);
-                        (aabb.maxs - aabb.mins).min_element() / 2.0
-                    }
-                }
+                (Some(p), None) => urdf::load_robot(&p)?.footprint.half_width(),
             };
             let started = std::time::Instant::now();
             let path = slimepath::bound::seed_path(&m.world, m.start, m.goal, r);

@@ -56,8 +56,7 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
         // The exact path hugs obstacles; one kept 0.25 m off them is a second, roomier start.
         radii.extend([0.0, 0.25]);
     } else {
-        let aabb = crate::world::World::footprint_aabb(fp, &crate::geometry::Pose::IDENTITY);
-        let half_width = (aabb.maxs.y - aabb.mins.y).min(aabb.maxs.x - aabb.mins.x) / 2.0;
+        let half_width = fp.half_width();
         radii.push(half_width);
         // A second, roomier seed: the exact shortest path of a disc may squeeze through a gap
         // exactly as wide as the disc, where no path with clearance exists. An elongated

@@ -216,6 +216,18 @@ impl Footprint {
         &self.parts
     }
 
+    /// Half the shorter side of the footprint's bounding box in `base_link`, m (0 for a point):
+    /// the radius of a disc that passes wherever the footprint can, heading along the gap.
+    /// The lower bounds and the planner's seeds use a disc of this radius.
+    pub fn half_width(&self) -> Real {
+        use parry2d_f64::bounding_volume::BoundingVolume;
+        self.parts
+            .iter()
+            .map(|(pose, shape)| shape.compute_aabb(pose))
+            .reduce(|a, b| a.merged(&b))
+            .map_or(0.0, |aabb| (aabb.maxs - aabb.mins).min_element() / 2.0)
+    }
+
     /// Largest distance from `base_link` to any footprint point, m. It bounds how far a footprint
     /// point moves per radian of heading change, which the continuous certification relies on.
     pub fn circumradius(&self) -> Real {
