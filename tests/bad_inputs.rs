@@ -98,6 +98,62 @@ fn every_bad_input_gives_its_exit_code_and_message() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// Whole command lines that must be refused: (arguments, exit code, texts the message must
+/// contain). `BAD` stands for `tests/bad_inputs`, `ROOT` for the repository root and `OUT` for a
+/// fresh output path in a temporary folder (which must not exist afterwards: nothing is written
+/// for a refused command).
+const ARG_CASES: &[(&[&str], i32, &[&str])] = &[(
+    &[
+        "plan",
+        "--map",
+        "ROOT/maps/paper-scenario-1.ron",
+        "--robot",
+        "ROOT/robots/point.urdf",
+        "--seed",
+        "x",
+        "--out",
+        "OUT",
+    ],
+    2,
+    &["--seed"],
+)];
+
+fn expand(arg: &str, out: &Path) -> String {
+    let root = env!("CARGO_MANIFEST_DIR");
+    arg.replace("BAD", &format!("{root}/tests/bad_inputs")).replace("ROOT", root).replace("OUT", &out.to_string_lossy())
+}
+
+#[test]
+fn every_bad_command_line_gives_its_exit_code_and_message() {
+    let out_dir = std::env::temp_dir().join(format!("slimepath-bad-args-{}", std::process::id()));
+    std::fs::create_dir_all(&out_dir).unwrap();
+    let mut failures = Vec::new();
+    for (i, (args, code, texts)) in ARG_CASES.iter().enumerate() {
+        let out = out_dir.join(format!("case-{i}.json"));
+        let argv: Vec<String> = args.iter().map(|a| expand(a, &out)).collect();
+        let o = Command::new(env!("CARGO_BIN_EXE_slimepath")).args(&argv).output().expect("the binary runs");
+        let err = String::from_utf8_lossy(&o.stderr);
+        let name = argv.join(" ");
+        if o.status.code() != Some(*code) {
+            failures.push(format!("`{name}`: exit {:?}, expected {code}: {err}", o.status.code()));
+        }
+        if err.contains("panicked") || err.contains("RUST_BACKTRACE") {
+            failures.push(format!("`{name}`: panicked: {err}"));
+        }
+        for t in texts.iter() {
+            let t = expand(t, &out);
+            if !err.contains(&t) {
+                failures.push(format!("`{name}`: message lacks `{t}`: {err}"));
+            }
+        }
+        if out.exists() {
+            failures.push(format!("`{name}`: an output file was written for a refused command"));
+        }
+    }
+    let _ = std::fs::remove_dir_all(&out_dir);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 #[test]
 fn every_file_in_the_catalogue_is_a_case() {
     for entry in std::fs::read_dir(dir()).unwrap() {
