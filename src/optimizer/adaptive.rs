@@ -127,6 +127,10 @@ impl Optimizer for AdaptiveLrsma {
     }
 
     fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
+        // Past T the schedules are undefined (an empty random range): a documented no-op.
+        if state.iteration >= state.max_iterations {
+            return;
+        }
         sma_move(problem, state, self.ops.config.z, rng);
         self.ops.after_move(problem, state, rng);
         if state.dim() + 2 <= self.config.max_dim

@@ -162,6 +162,10 @@ pub trait Optimizer {
     /// Builds the initial state from `initial` (already inside the bounds).
     fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State;
     /// Runs iteration `state.iteration + 1`.
+    ///
+    /// Past the budget (`state.iteration >= state.max_iterations`) it is a no-op: the schedules
+    /// are only defined for t ≤ T, so the state, the generator and `state.iteration` are left
+    /// exactly as they were. [`Driver`] never calls it there.
     fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng);
 }
 
@@ -369,6 +373,62 @@ pub(crate) mod testfns {
                 })
                 .sum();
             Eval { cost, feasible: true }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testfns::TestFn;
+    use super::*;
+
+    fn optimizers() -> Vec<Box<dyn Optimizer>> {
+        let adaptive = AdaptiveConfig { lrsma: LrsmaConfig::default(), rho: 0.9, max_dim: 8 };
+        vec![
+            Box::new(Sma::new(SmaConfig::default())),
+            Box::new(Lrsma::new(LrsmaConfig::default()).unwrap()),
+            Box::new(AdaptiveLrsma::new(adaptive).unwrap()),
+        ]
+    }
+
+    /// `next_iter` past T used to panic on an empty random range (b = 1 - t/T < 0).
+    #[test]
+    fn next_iter_past_the_budget_is_a_no_op() {
+        let f = TestFn { dim: 4, rastrigin: false, shift: 0.5 };
+        for mut opt in optimizers() {
+            let mut rng = rng_from_seed(7);
+            let initial = uniform_population(&f, 4, 6, &mut rng);
+            let mut state = opt.init(&f, initial, 2, false);
+            for _ in 0..2 {
+                opt.next_iter(&f, &mut state, &mut rng);
+            }
+            assert_eq!(state.iteration, 2, "{}", opt.name());
+            let (before, evaluations, rng_before) = (state.population.clone(), state.evaluations, rng.clone());
+            for _ in 0..3 {
+                opt.next_iter(&f, &mut state, &mut rng);
+            }
+            assert_eq!(state.iteration, 2, "{}", opt.name());
+            assert_eq!(state.population, before, "{}", opt.name());
+            assert_eq!(state.evaluations, evaluations, "{}", opt.name());
+            assert_eq!(rng, rng_before, "{}: the generator was drawn from", opt.name());
+        }
+    }
+
+    /// A budget T so large that 1 - 1/T rounds to 1 used to give atanh(1) = ∞ and an `unwrap`
+    /// panic on a non-finite range in the SMA move.
+    #[test]
+    fn a_huge_iteration_budget_still_iterates() {
+        let f = TestFn { dim: 4, rastrigin: false, shift: 0.5 };
+        for mut opt in optimizers() {
+            let mut rng = rng_from_seed(3);
+            let initial = uniform_population(&f, 4, 6, &mut rng);
+            let mut state = opt.init(&f, initial, 100_000_000_000_000_000, false);
+            for _ in 0..3 {
+                opt.next_iter(&f, &mut state, &mut rng);
+            }
+            assert_eq!(state.iteration, 3, "{}", opt.name());
+            assert!(state.best.eval.cost.is_finite(), "{}", opt.name());
+            assert!(state.population.iter().flat_map(|i| &i.x).all(|v| v.is_finite()), "{}", opt.name());
         }
     }
 }

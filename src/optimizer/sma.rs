@@ -69,6 +69,10 @@ impl Optimizer for Sma {
     }
 
     fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
+        // Past T the schedules are undefined (an empty random range): a documented no-op.
+        if state.iteration >= state.max_iterations {
+            return;
+        }
         sma_move(problem, state, self.config.z, rng);
         state.iteration += 1;
     }
@@ -99,8 +103,10 @@ pub(crate) fn sma_move(problem: &dyn Problem, state: &mut State, z: Real, rng: &
         }
     }
 
-    // Step 3: schedules; atanh(1 - t/T) is 0 at t = T.
-    let a = (1.0 - t / tmax).atanh();
+    // Step 3: schedules; atanh(1 - t/T) is 0 at t = T. For T beyond about 2^52, 1 - 1/T rounds
+    // to 1 and atanh to infinity, an unusable range: keep the argument below 1 (a no-op for
+    // every T the CLI accepts, so results do not change).
+    let a = (1.0 - t / tmax).min(1.0 - Real::EPSILON).atanh();
     let b = 1.0 - t / tmax;
 
     // Step 4: move. Partners X_A, X_B come from the pre-update population (as mealpy does).
