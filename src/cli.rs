@@ -34,25 +34,117 @@ struct Cli {
     command: Command,
 }
 
-/// Parses `x,y` or `x,y,yaw` (m, m, rad) from a command-line flag.
+/// Ranges of the numeric flags: what the code handles in bounded time and memory. Values
+/// outside are refused with exit 2, never clamped (a clamped curvature limit or padding would
+/// certify something other than what was asked).
+mod limits {
+    /// `--iterations`: the paper uses 30 to 100; a million keeps the history and the time
+    /// bounded (the SMA schedules need 1 - 1/T < 1 in f64 anyway).
+    pub const MAX_ITERATIONS: usize = 1_000_000;
+    /// `--population`: N = 20 in the paper; 10,000 vectors of a few dozen nodes stay small.
+    pub const MAX_POPULATION: usize = 10_000;
+    /// `--time-limit`, s (about 11.6 days; `Duration` itself overflows near 1.8e19 s).
+    pub const MAX_TIME_LIMIT: f64 = 1e6;
+    /// `--samples` of the `slimepath` method, which raises it to one per 15 cm up to 400.
+    pub const MAX_SAMPLES_SLIMEPATH: usize = 400;
+    /// `--samples` of every other method and of `eval`.
+    pub const MAX_SAMPLES: usize = 10_000;
+    /// `--max-nodes`: the adaptive run starts from 3 nodes.
+    pub const MIN_NODES: usize = 3;
+    /// `--max-nodes`.
+    pub const MAX_NODES: usize = 100;
+    /// `--max-curvature`, 1/m: a turning radius of 1e9 m is 100 × the largest map coordinate
+    /// (1e7 m); below it the seeding geometry overflows (1/κ squared).
+    pub const MIN_CURVATURE: f64 = 1e-9;
+    /// `--max-curvature`, 1/m: a turning radius of 1 nm.
+    pub const MAX_CURVATURE: f64 = 1e9;
+    /// `--padding`, m.
+    pub const MAX_PADDING: f64 = 1000.0;
+    /// `batch --seeds` and `reproduce --runs`.
+    pub const MAX_RUNS: u64 = 100_000;
+    /// |yaw| of `--start`/`--goal`, rad.
+    pub const MAX_YAW: f64 = std::f64::consts::TAU;
+}
+
+/// `value` if it lies in `lo..=hi`, else a usage error naming the flag, the value and the range.
+fn in_range<T: PartialOrd + std::fmt::Display>(flag: &str, value: T, lo: T, hi: T, what: &str) -> Result<T, Error> {
+    if value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(Error::config(flag, format!("{value} is out of range: allowed {lo} to {hi}{what}")))
+    }
+}
+
+/// A float for a message: exponent form when it is very large or small, so `1e300` does not
+/// print as 301 digits.
+fn num(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// A finite `value` (a float flag) in `lo..=hi`, else a usage error.
+fn float_in_range(flag: &str, value: f64, lo: f64, hi: f64, what: &str) -> Result<f64, Error> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(Error::config(flag, format!("{} is out of range: allowed {} to {}{what}", num(value), num(lo), num(hi))))
+    }
+}
+
+/// Parses `x,y` or `x,y,yaw` (m, m, rad) from a command-line flag: coordinates within the
+/// ±1e7 m every map coordinate must be in, a yaw within ±2π.
 fn parse_pose(flag: &str, text: &str) -> Result<(Point, Option<f64>), Error> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     let v: Vec<f64> = parts.iter().filter_map(|t| t.parse().ok()).filter(|x: &f64| x.is_finite()).collect();
-    match (parts.len(), &v[..]) {
-        (2, [x, y]) => Ok((Point::new(*x, *y), None)),
-        (3, [x, y, yaw]) => Ok((Point::new(*x, *y), Some(*yaw))),
-        _ => Err(Error::config(flag, format!("expected \"x,y\" or \"x,y,yaw\" (m, m, rad), got \"{text}\""))),
+    let (p, yaw) = match (parts.len(), &v[..]) {
+        (2, [x, y]) => (Point::new(*x, *y), None),
+        (3, [x, y, yaw]) => (Point::new(*x, *y), Some(*yaw)),
+        _ => return Err(Error::config(flag, format!("expected \"x,y\" or \"x,y,yaw\" (m, m, rad), got \"{text}\""))),
+    };
+    let max = slimepath::world::MAX_COORDINATE;
+    if let Some(c) = [p.x, p.y].into_iter().find(|c| c.abs() > max) {
+        return Err(Error::config(flag, format!("coordinate {} is out of range: allowed ±{max:e} m", num(c))));
     }
+    if let Some(y) = yaw.filter(|y| y.abs() > limits::MAX_YAW) {
+        return Err(Error::config(flag, format!("yaw {} is out of range: allowed ±2π rad", num(y))));
+    }
+    Ok((p, yaw))
 }
 
 /// Grows the robot's footprint by `--padding` (m), returning the padding applied.
 fn apply_padding(robot: &mut slimepath::robot::Robot, padding: Option<f64>) -> Result<f64, Error> {
     let Some(p) = padding else { return Ok(0.0) };
+    float_in_range("--padding", p, 0.0, limits::MAX_PADDING, " m")?;
     robot.footprint = robot
         .footprint
         .padded(p)
         .ok_or_else(|| Error::config("--padding", format!("must be a finite distance ≥ 0 m, got {p}")))?;
     Ok(p)
+}
+
+/// `--threads N` capped at the machine's cores (more only adds start-up time: 3,000 threads
+/// took a minute to start), saying so on stderr when it caps.
+fn thread_count(flag_value: usize) -> Result<usize, Error> {
+    if flag_value == 0 {
+        return Err(Error::config("--threads", "0 is out of range: allowed 1 or more (capped at the machine's cores)"));
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if flag_value > cores {
+        eprintln!("note: --threads {flag_value} capped at {cores}, the machine's cores");
+    }
+    Ok(flag_value.min(cores))
+}
+
+/// Whether `id` is a ROS frame id slimepath writes: `[A-Za-z_/][A-Za-z0-9_/]*` (the ROS 1 graph
+/// resource name rule, which TF2 and Nav2 frame names follow). Anything else is refused rather
+/// than quoted, so the nav_msgs YAML never needs escaping.
+fn is_ros_frame_id(id: &str) -> bool {
+    let mut chars = id.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_' || c == '/')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '/')
 }
 
 /// Formats of `plan --out`.
@@ -442,9 +534,46 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             quiet,
         } => {
             let method = Method::from_name(&method)?;
+            if let Some(t) = iterations {
+                in_range("--iterations", t, 1, limits::MAX_ITERATIONS, "")?;
+            }
+            in_range("--population", population, 2, limits::MAX_POPULATION, "")?;
+            let max_samples =
+                if matches!(method, Method::Slimepath) { limits::MAX_SAMPLES_SLIMEPATH } else { limits::MAX_SAMPLES };
+            in_range("--samples", samples, 2, max_samples, &format!(" with --method {}", method.name()))?;
+            in_range("--max-nodes", max_nodes, limits::MIN_NODES, limits::MAX_NODES, "")?;
+            if let Some(k) = max_curvature {
+                float_in_range("--max-curvature", k, limits::MIN_CURVATURE, limits::MAX_CURVATURE, " 1/m")?;
+            }
+            if let Some(p) = padding {
+                float_in_range("--padding", p, 0.0, limits::MAX_PADDING, " m")?;
+            }
+            if !is_ros_frame_id(&frame_id) {
+                return Err(Error::config(
+                    "--frame-id",
+                    format!("{frame_id:?} is not a ROS frame id: use letters, digits, '_' and '/', not starting with a digit"),
+                )
+                .into());
+            }
+            let time_limit = match time_limit {
+                Some(t) if !(t.is_finite() && t > 0.0 && t <= limits::MAX_TIME_LIMIT) => {
+                    return Err(Error::config(
+                        "--time-limit",
+                        format!(
+                            "{} is out of range: allowed a positive number of seconds up to {}",
+                            num(t),
+                            num(limits::MAX_TIME_LIMIT)
+                        ),
+                    )
+                    .into())
+                }
+                t => t.map(Duration::from_secs_f64),
+            };
+            let start_pose = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
+            let goal_pose = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
             let parallel = match threads {
-                Some(0) => return Err(Error::config("--threads", "must be at least 1").into()),
                 Some(n) => {
+                    let n = thread_count(n)?;
                     rayon::ThreadPoolBuilder::new()
                         .num_threads(n)
                         .build_global()
@@ -452,14 +581,6 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                     n > 1
                 }
                 None => parallel,
-            };
-            let time_limit = match time_limit {
-                Some(t) if !(t.is_finite() && t > 0.0) => {
-                    return Err(
-                        Error::config("--time-limit", format!("must be a positive number of seconds, got {t}")).into()
-                    )
-                }
-                t => t.map(Duration::from_secs_f64),
             };
             // Output paths are checked before any work, so a typo costs nothing.
             for p in [&out, &svg, &history, &profile].into_iter().flatten() {
@@ -479,17 +600,14 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 (None, None) => OutFormat::Json,
             };
             let mut m = map::load_map(&map)?;
-            if let Some(text) = &start {
-                (m.start, m.start_heading) = parse_pose("--start", text)?;
+            if let Some(pose) = start_pose {
+                (m.start, m.start_heading) = pose;
             }
-            if let Some(text) = &goal {
-                (m.goal, m.goal_heading) = parse_pose("--goal", text)?;
+            if let Some(pose) = goal_pose {
+                (m.goal, m.goal_heading) = pose;
             }
             let mut r = urdf::load_robot(&robot)?;
             if let Some(k) = max_curvature {
-                if !(k.is_finite() && k > 0.0) {
-                    return Err(Error::config("--max-curvature", format!("must be positive, got {k}")).into());
-                }
                 r.max_curvature = Some(k);
                 r.curvature_source = slimepath::robot::CurvatureSource::Override;
             }
@@ -601,12 +719,13 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             }
         }
         Command::Eval { map, robot, nodes, knots, samples, collision } => {
+            // Flags first: a bad flag costs nothing, whatever the files.
+            parse_nodes(&nodes)?;
+            in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
             let m = map::load_map(&map)?;
             let r = urdf::load_robot(&robot)?;
             let x = parse_nodes(&nodes)?;
-            if samples < 2 {
-                return Err(Error::config("--samples", "must be at least 2").into());
-            }
+            in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
             let objective = Objective {
                 world: &m.world,
                 robot: &r,
@@ -727,6 +846,8 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 ScenarioArg::Two => vec![2],
                 ScenarioArg::All => vec![1, 2],
             };
+            in_range("--runs", runs as u64, 1, limits::MAX_RUNS, "")?;
+            let threads = threads.map(thread_count).transpose()?;
             let config = slimepath::reproduce::ReproduceConfig {
                 runs,
                 scenarios,
@@ -736,7 +857,11 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 maps_dir: maps,
                 robot,
             };
-            config.validate()?;
+            // Inputs are read before anything is created: a typo in --maps leaves no empty folder.
+            config.check_inputs()?;
+            if out.exists() && !out.is_dir() {
+                return Err(Error::Write { path: out.clone(), message: "exists and is not a directory".into() }.into());
+            }
             // Unlike `plan --out`, the output directory is created: it is a directory of results.
             let figures = out.join("figures");
             std::fs::create_dir_all(&figures)
@@ -888,6 +1013,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
         }
         Command::Batch { map, robot, method, seeds } => {
             let method = Method::from_name(&method)?;
+            in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
             let m = map::load_map(&map)?;
             let r = urdf::load_robot(&robot)?;
             let mut lengths = Vec::new();
@@ -970,7 +1096,17 @@ fn parse_nodes(text: &str) -> Result<Vec<f64>, Failure> {
     for (i, pair) in text.split(';').filter(|s| !s.trim().is_empty()).enumerate() {
         let v: Vec<&str> = pair.split(',').map(str::trim).collect();
         let parse = |s: &str| s.parse::<f64>().ok().filter(|v| v.is_finite());
+        let max = slimepath::world::MAX_COORDINATE;
         match (v.len(), v.first().and_then(|s| parse(s)), v.get(1).and_then(|s| parse(s))) {
+            // Far nodes overflow the curve's squared speed to infinity, whose curvature reads
+            // as 0: refused, as map coordinates beyond the same range are.
+            (2, Some(a), Some(b)) if a.abs() > max || b.abs() > max => {
+                return Err(Error::config(
+                    "--nodes",
+                    format!("node {i} `{pair}` is out of range: coordinates must be within ±{max:e} m"),
+                )
+                .into());
+            }
             (2, Some(a), Some(b)) => x.extend([a, b]),
             _ => {
                 return Err(Error::config("--nodes", format!("node {i} `{pair}` is not a finite `x,y` pair")).into());

@@ -109,6 +109,22 @@ impl ReproduceConfig {
     }
 }
 
+impl ReproduceConfig {
+    /// [`ReproduceConfig::validate`], then reads the scenario maps and the robot, so that a
+    /// caller can refuse bad input before it creates any output folder.
+    ///
+    /// # Errors
+    /// As [`ReproduceConfig::validate`]; file errors for the maps or the robot.
+    pub fn check_inputs(&self) -> Result<()> {
+        self.validate()?;
+        for s in &self.scenarios {
+            load_map(&self.maps_dir.join(format!("paper-scenario-{s}.ron")))?;
+        }
+        load_robot(&self.robot)?;
+        Ok(())
+    }
+}
+
 /// One step of splitmix64 (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
 pub fn splitmix64(x: u64) -> u64 {
     let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
