@@ -907,7 +907,19 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 (parse_pose("--start", &start)?, parse_pose("--goal", &goal)?);
             output::check_writable(&out)?;
             let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
-            let obstacles = grid.obstacles(unknown_free);
+            let max_rectangles = slimepath::io::ros_map::MAX_RECTANGLES;
+            let Some(obstacles) = grid.obstacles_at_most(unknown_free, max_rectangles) else {
+                return Err(Error::invalid(
+                    &grid.meta.image,
+                    "map",
+                    format!(
+                        "the blocking cells make more than {max_rectangles} rectangles, more than a {} MiB map \
+                         holds; clean up isolated cells or downsample the image",
+                        map::MAX_FILE_BYTES >> 20
+                    ),
+                )
+                .into());
+            };
             let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
             let text =
                 map::to_ron_string(&name, &grid.bounds(), start, goal, (start_heading, goal_heading), &obstacles);
@@ -927,9 +939,18 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             }
             // Validate before writing: the map as `plan` reads it, and start and goal in free
             // space (for a point; the robot's footprint is checked when it plans).
-            let parsed = map::parse_map(&text, &out)?;
+            // Errors name the YAML file, the input, not --out, which is never written; a line and
+            // column in the generated text would mean nothing there, so they are dropped.
+            let parsed = map::parse_map(&text, &yaml).map_err(|e| match e {
+                Error::Invalid { item, message, .. } => Error::invalid(&yaml, item, message),
+                Error::Syntax { message, .. } => Error::invalid(&yaml, "map", message),
+                e => e,
+            })?;
             let robot = slimepath::robot::Robot::paper_point();
-            planner::check_endpoints(&parsed.world, &robot, &planner::endpoints_of(&parsed))?;
+            planner::check_endpoints(&parsed.world, &robot, &planner::endpoints_of(&parsed)).map_err(|e| Failure {
+                code: code_of(&e),
+                error: anyhow::Error::from(e).context(format!("{} with --start/--goal", yaml.display())),
+            })?;
             output::write_atomic(&out, text.as_bytes())?;
             eprintln!(
                 "wrote {}: {} × {} cells at {} m, {} rectangles",

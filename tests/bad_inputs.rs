@@ -950,6 +950,27 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
         2,
         &["--goal", "yaw 7"],
     ),
+    // Size caps on every file read: an endless file is refused after the cap, a directory at once.
+    (
+        &["check", "--map", "BAD/ok-map.ron", "--robot", "ROOT/robots/point.urdf", "--path", "/dev/zero"],
+        3,
+        &["/dev/zero: file: file too large", "16 MiB a path file"],
+    ),
+    (
+        &["check", "--map", "BAD/ok-map.ron", "--robot", "ROOT/robots/point.urdf", "--path", "ROOT/tests"],
+        3,
+        &["is a directory, not a path file"],
+    ),
+    (
+        &["import-ros", "--yaml", "/dev/zero", "--start", "1,1", "--goal", "2,2", "--out", "OUT"],
+        3,
+        &["/dev/zero: file: file too large", "1 MiB a map_server YAML file"],
+    ),
+    (
+        &["import-ros", "--yaml", "ROOT/tests", "--start", "1,1", "--goal", "2,2", "--out", "OUT"],
+        3,
+        &["is a directory, not a map_server YAML file"],
+    ),
     // --- robust: end ---
 ];
 

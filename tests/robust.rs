@@ -54,3 +54,89 @@ fn threads_beyond_the_cores_are_capped_with_a_note() {
     assert_eq!(nodes(&d.join("many.json")), nodes(&d.join("one.json")));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// A 12 km path used to be written as 240,000 samples 5 cm apart (a 2,000 km one as an 8 GB
+/// JSON); output is capped at 200,000 samples, equally spaced.
+#[test]
+fn output_samples_are_capped_on_a_long_path() {
+    let d = tmpdir("long");
+    let map = d.join("long.ron");
+    std::fs::write(
+        &map,
+        "(name: \"long\", bounds: (min: (-6100.0, -100.0), max: (6100.0, 100.0)), start: (-6000.0, 0.0), \
+         goal: (6000.0, 0.0), obstacles: [Circle(center: (0.0, 50.0), radius: 10.0)])",
+    )
+    .unwrap();
+    let out = d.join("long.csv");
+    let o = bin()
+        .args(["plan", "--map"])
+        .arg(&map)
+        .arg("--robot")
+        .arg(root("robots/point.urdf"))
+        .args(["--seed", "1", "--quiet", "--time-limit", "2", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(matches!(o.status.code(), Some(0 | 5)), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let s: Vec<f64> = text.lines().skip(1).map(|l| l.split(',').next().unwrap().parse().unwrap()).collect();
+    assert!(s.len() <= 200_000 && s.len() >= 199_998, "{} samples", s.len());
+    let length = *s.last().unwrap();
+    assert!(length > 11_999.0, "{length}");
+    let spacing = length / (s.len() - 1) as f64;
+    assert!(s.windows(2).all(|w| (w[1] - w[0] - spacing).abs() < 1e-6 * spacing));
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// An error in the map converted by `import-ros` used to name its `--out` file, which is never
+/// written, as the place of the error.
+#[test]
+fn import_ros_errors_name_the_yaml_not_the_output() {
+    let d = tmpdir("import");
+    std::fs::copy(root("maps/ros/office.pgm"), d.join("office.pgm")).unwrap();
+    let yaml = std::fs::read_to_string(root("maps/ros/office.yaml")).unwrap();
+    let yaml = yaml.replace("origin: [-0.5, -0.5, 0.0]", "origin: [9999990.0, 0.0, 0.0]");
+    std::fs::write(d.join("edge.yaml"), yaml).unwrap();
+    let out = d.join("never-written.ron");
+    let o = bin()
+        .args(["import-ros", "--yaml"])
+        .arg(d.join("edge.yaml"))
+        .args(["--start", "9999991,1", "--goal", "9999992,1", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(err.contains("edge.yaml: obstacle") && err.contains("not within ±1e7 m"), "{err}");
+    assert!(!err.contains("never-written"), "{err}");
+    assert!(!out.exists());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// A PGM whose header claims 6,000 × 6,000 pixels is refused from its header: it used to be read
+/// whole and classified (2.4 GB for a 36 MB file) before the map was found too large.
+#[test]
+fn a_huge_pgm_is_refused_from_its_header() {
+    let d = tmpdir("pgm");
+    let yaml = std::fs::read_to_string(root("maps/ros/office.yaml")).unwrap();
+    std::fs::write(d.join("big.yaml"), yaml.replace("office.pgm", "big.pgm")).unwrap();
+    {
+        use std::io::Write;
+        let mut f = std::fs::File::create(d.join("big.pgm")).unwrap();
+        f.write_all(b"P5\n6000 6000\n255\n").unwrap();
+        f.set_len(36_000_020).unwrap();
+    }
+    let out = d.join("big.ron");
+    let o = bin()
+        .args(["import-ros", "--yaml"])
+        .arg(d.join("big.yaml"))
+        .args(["--start", "1,1", "--goal", "2,2", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    assert!(err.contains("big.pgm: PGM image: 6000 × 6000 pixels is more than the 25000000"), "{err}");
+    assert!(!out.exists());
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -5,7 +5,7 @@
 //! file.
 
 use crate::certify::Certificate;
-use crate::geometry::curve::{ArcSample, Interpolation, Knots};
+use crate::geometry::curve::{ArcSample, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Real};
 use crate::optimizer::{ConvergenceHistory, Event};
 use crate::planner::{Plan, RunSummary};
@@ -17,8 +17,16 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-/// Largest spacing of output samples, m (the output contract).
+/// Largest spacing of output samples, m (the output contract), on paths up to
+/// [`MAX_SAMPLES`] × 5 cm = 10 km long.
 pub const SAMPLE_SPACING: Real = 0.05;
+
+/// Most output samples of one path: longer paths are sampled every length / `MAX_SAMPLES`
+/// instead of every 5 cm, so a 2,000 km path still writes a JSON of about 30 MB, not 8 GB.
+pub const MAX_SAMPLES: usize = 200_000;
+
+/// Largest path file `check` reads, bytes (about 400,000 CSV points).
+pub const MAX_PATH_BYTES: u64 = 16 << 20;
 
 /// Why a path is not feasible, in one word for machines.
 pub fn failure_kind(cert: &Certificate) -> Option<&'static str> {
@@ -32,7 +40,8 @@ pub fn failure_kind(cert: &Certificate) -> Option<&'static str> {
     }
 }
 
-/// A human sentence on what failed, for exit code 5.
+/// A human sentence on what failed, for exit code 5: never empty for a certificate that is not
+/// feasible (every way [`Certificate::feasible`] can be false has its own clause).
 pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -> String {
     let mut parts = Vec::new();
     if let Some(v) = cert.first_collision {
@@ -41,17 +50,34 @@ pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -
         });
         parts.push(format!("the footprint hits {o} at ({:.3}, {:.3}), {:.3} m deep", v.x, v.y, v.depth));
     } else if !cert.collision_free {
-        parts.push("collision-freedom could not be proven within the step budget".to_string());
+        parts.push(
+            "collision-freedom could not be proven (the certifier's step budget ran out, or the curve has a cusp \
+             where the heading jumps)"
+                .to_string(),
+        );
     }
     if !cert.curvature_ok {
-        parts.push(format!(
-            "curvature reaches {:.4} 1/m, above the limit {:.4} 1/m",
-            cert.max_curvature,
-            limit.unwrap_or(Real::INFINITY)
-        ));
+        let limit = limit.unwrap_or(Real::INFINITY);
+        if cert.max_curvature > limit {
+            parts.push(format!("curvature reaches {:.4} 1/m, above the limit {limit:.4} 1/m", cert.max_curvature));
+        } else {
+            // The attained maximum is within the limit, but its proven upper bound is not.
+            parts.push(format!(
+                "the curvature's proven upper bound {:.4} 1/m is above the limit {limit:.4} 1/m (largest value \
+                 found {:.4} 1/m)",
+                cert.max_curvature_bound, cert.max_curvature
+            ));
+        }
     }
     if let Some(v) = cert.first_out_of_bounds {
         parts.push(format!("the footprint leaves the map bounds at ({:.3}, {:.3}) by {:.3} m", v.x, v.y, v.depth));
+    } else if !cert.in_bounds {
+        parts.push(
+            "staying inside the map bounds could not be proven (the bounds check ran out of subdivisions)".into(),
+        );
+    }
+    if parts.is_empty() && !cert.feasible() {
+        parts.push("the certificate is not conclusive".into());
     }
     parts.join("; ")
 }
@@ -174,7 +200,7 @@ fn metrics(samples: &[ArcSample], cert: &Certificate, time: Real) -> Metrics {
 impl PlanReport {
     /// The report of a plan.
     pub fn new(plan: &Plan, map: &Path, robot: &Path) -> Self {
-        let samples = plan.curve.sample_by_arc_length(SAMPLE_SPACING * 0.999);
+        let samples = output_samples(&plan.curve, SAMPLE_SPACING * 0.999);
         let c = &plan.certificate;
         let time = plan.planning_time.as_secs_f64();
         PlanReport {
@@ -203,6 +229,15 @@ impl PlanReport {
             samples,
         }
     }
+}
+
+/// Samples of `curve` at most `spacing` m apart, or, on a path longer than `spacing` ×
+/// [`MAX_SAMPLES`], exactly [`MAX_SAMPLES`] or fewer equally spaced ones: output stays bounded
+/// whatever the length, and paths up to 10 km keep the 5 cm contract.
+pub fn output_samples(curve: &PathCurve, spacing: Real) -> Vec<ArcSample> {
+    // n intervals of length / n give n + 1 samples; ceil() may add one interval for round-off.
+    let capped = curve.length() / (MAX_SAMPLES - 2) as Real;
+    curve.sample_by_arc_length(if capped.is_finite() { spacing.max(capped) } else { spacing })
 }
 
 /// Samples as CSV with the header `s,x,y,theta,kappa` (SI units, radians).
@@ -339,7 +374,7 @@ pub enum PathInput {
 /// # Errors
 /// [`Error::Syntax`] / [`Error::Invalid`] naming the file, line and field.
 pub fn read_path(path: &Path) -> Result<PathInput> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+    let text = crate::io::read_capped_text(path, MAX_PATH_BYTES, "path file")?;
     let is_json =
         path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) || text.trim_start().starts_with('{');
     let input = if is_json {
@@ -500,7 +535,7 @@ pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> Strin
             }
         }
     }
-    let samples = plan.curve.sample_by_arc_length(SAMPLE_SPACING);
+    let samples = output_samples(&plan.curve, SAMPLE_SPACING);
     // Footprint outlines about every metre (at most 60), so the swept area can be judged by eye.
     if !robot.footprint.is_point() {
         let step = (samples.len() / 60).max((1.0 / SAMPLE_SPACING) as usize).max(1);
@@ -813,4 +848,66 @@ pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> Str
     );
     s.push_str("</svg>\n");
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::curve::PathCurve;
+    use crate::world::Bounds;
+
+    fn straight() -> (World, Robot, Certificate) {
+        let bounds = Bounds { min: Point::new(-10.0, -10.0), max: Point::new(10.0, 10.0) };
+        let world = World::new(bounds, vec![]).unwrap();
+        let robot = Robot::paper_point();
+        let curve = PathCurve::new(
+            &[Point::new(-5.0, 0.0), Point::new(5.0, 0.0)],
+            Knots::Uniform,
+            Interpolation::Pchip,
+            Default::default(),
+        )
+        .unwrap();
+        let cert = crate::certify::certify(&curve, &world, &robot, &Default::default());
+        assert!(cert.feasible());
+        (world, robot, cert)
+    }
+
+    /// "not feasible: " used to be printed with nothing after it when the bounds check was
+    /// inconclusive (in_bounds false, no violation).
+    #[test]
+    fn every_infeasible_certificate_has_a_reason() {
+        let (world, robot, cert) = straight();
+        let limit = robot.max_curvature;
+        assert_eq!(failure_message(&cert, limit, &world), "");
+        let bounds = Certificate { in_bounds: false, inconclusive: true, ..cert.clone() };
+        assert!(failure_message(&bounds, limit, &world).contains("map bounds could not be proven"));
+        let collision = Certificate { collision_free: false, inconclusive: true, ..cert.clone() };
+        assert!(failure_message(&collision, limit, &world).contains("collision-freedom could not be proven"));
+        let bound_only =
+            Certificate { curvature_ok: false, max_curvature: 0.5, max_curvature_bound: 1.2, ..cert.clone() };
+        let m = failure_message(&bound_only, Some(1.0), &world);
+        assert!(m.contains("proven upper bound 1.2000 1/m is above the limit 1.0000"), "{m}");
+    }
+
+    /// Output samples keep the 5 cm spacing on short paths and are capped on long ones.
+    #[test]
+    fn output_samples_are_capped_on_long_paths() {
+        let line = |l: Real| {
+            PathCurve::new(
+                &[Point::new(0.0, 0.0), Point::new(l, 0.0)],
+                Knots::Uniform,
+                Interpolation::Pchip,
+                Default::default(),
+            )
+            .unwrap()
+        };
+        let short = output_samples(&line(30.0), SAMPLE_SPACING * 0.999);
+        assert_eq!(short.len(), 602);
+        assert!(short.windows(2).all(|w| w[1].s - w[0].s <= SAMPLE_SPACING));
+        for l in [10_000.0, 2e6, 2e7] {
+            let long = output_samples(&line(l), SAMPLE_SPACING * 0.999);
+            assert!(long.len() <= MAX_SAMPLES && long.len() >= MAX_SAMPLES - 2, "{l}: {}", long.len());
+            assert!((long.last().unwrap().s - l).abs() < 1e-6 * l);
+        }
+    }
 }

@@ -21,8 +21,21 @@ use crate::geometry::{Point, Real};
 use crate::world::{Bounds, ObstacleShape};
 use std::path::{Path, PathBuf};
 
-/// Largest image accepted, pixels (a 10,000 × 10,000 map at 5 cm is 500 m square).
-pub const MAX_PIXELS: usize = 100_000_000;
+/// Largest image accepted, pixels (5,000 × 5,000: at 5 cm, 250 m square). The grid costs one
+/// byte a pixel; the pixels themselves are classified as they are read, never stored.
+pub const MAX_PIXELS: usize = 25_000_000;
+
+/// Largest map_server YAML file, bytes (a handful of `key: value` lines).
+pub const MAX_YAML_BYTES: u64 = 1 << 20;
+
+/// Largest PGM file, bytes: a 16-bit binary image of [`MAX_PIXELS`] plus room for comments.
+/// (An ASCII P2 image of that many pixels can be larger: convert it to binary P5.)
+pub const MAX_PGM_BYTES: u64 = 64 << 20;
+
+/// Largest number of rectangles a converted map may have: a map file holds at most
+/// [`crate::io::map::MAX_FILE_BYTES`], and a rectangle takes at least 50 bytes of RON. The
+/// conversion stops there, so a noisy image costs bounded memory before it is refused.
+pub const MAX_RECTANGLES: usize = (crate::io::map::MAX_FILE_BYTES / 50) as usize;
 
 /// The map_server YAML fields.
 #[derive(Debug, Clone, PartialEq)]
@@ -74,9 +87,22 @@ pub struct Grid {
 /// that is not `key: value`, [`Error::Invalid`] naming the field (a missing or bad value, a
 /// non-zero origin yaw, a PNG image) or the image (a bad header, truncated pixels).
 pub fn load_ros_map(yaml: &Path) -> Result<Grid> {
-    let text = std::fs::read_to_string(yaml).map_err(|source| Error::Read { path: yaml.to_path_buf(), source })?;
+    let text = crate::io::read_capped_text(yaml, MAX_YAML_BYTES, "map_server YAML file")?;
     let meta = parse_meta(&text, yaml)?;
-    let bytes = std::fs::read(&meta.image).map_err(|source| Error::Read { path: meta.image.clone(), source })?;
+    // The header comes first: an image too large for the pixel cap is refused from its first
+    // bytes, before the file is read (a forged 36 MB header used to cost gigabytes).
+    {
+        use std::io::Read as _;
+        let read_err = |source| Error::Read { path: meta.image.clone(), source };
+        let mut head = Vec::new();
+        std::fs::File::open(&meta.image).map_err(read_err)?.take(64 << 10).read_to_end(&mut head).map_err(read_err)?;
+        match pgm_header(&head, &meta.image) {
+            Err(e) if head.len() < 64 << 10 => return Err(e),
+            // A header cut off by the 64 KiB window (long comments): judged on the whole file.
+            _ => {}
+        }
+    }
+    let bytes = crate::io::read_capped(&meta.image, MAX_PGM_BYTES, "PGM image")?;
     grid(meta, &bytes)
 }
 
@@ -90,15 +116,16 @@ pub fn parse_ros_map(yaml_text: &str, yaml_path: &Path, image: &[u8]) -> Result<
 }
 
 fn grid(meta: RosMapMeta, bytes: &[u8]) -> Result<Grid> {
-    let (width, height, maxval, pixels) = parse_pgm(bytes, &meta.image)?;
-    let mut cells = Vec::with_capacity(width * height);
-    // Image row 0 is the top edge: the grid's row r is image row height - 1 - r.
-    for r in 0..height {
-        let row = height - 1 - r;
-        for c in 0..width {
-            cells.push(classify(pixels[row * width + c], maxval, &meta));
-        }
-    }
+    let header = pgm_header(bytes, &meta.image)?;
+    let (width, height) = (header.width, header.height);
+    let mut cells = vec![Cell::Free; width * height];
+    // Image row 0 is the top edge: image row `row` is the grid's row height - 1 - row.
+    let mut k = 0;
+    pgm_pixels(bytes, &header, &meta.image, |v| {
+        let (row, col) = (k / width, k % width);
+        cells[(height - 1 - row) * width + col] = classify(v, header.maxval, &meta);
+        k += 1;
+    })?;
     Ok(Grid { width, height, cells, meta })
 }
 
@@ -233,8 +260,19 @@ fn parse_meta(text: &str, path: &Path) -> Result<RosMapMeta> {
     })
 }
 
-/// A PGM image: width, height, maxval and the pixels, row 0 at the top.
-fn parse_pgm(bytes: &[u8], path: &Path) -> Result<(usize, usize, u32, Vec<u32>)> {
+/// A PGM header: the image's size, maxval, kind and where its pixels start.
+struct PgmHeader {
+    width: usize,
+    height: usize,
+    maxval: u32,
+    ascii: bool,
+    /// Offset of the byte after the maxval field.
+    pos: usize,
+}
+
+/// Parses the header and checks the pixel count against [`MAX_PIXELS`] and, for a binary
+/// image, against the bytes there are, all before anything is allocated.
+fn pgm_header(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
     let bad = |message: String| Error::invalid(path, "PGM image", message);
     if bytes.len() < 2 || bytes[0] != b'P' || !(bytes[1] == b'2' || bytes[1] == b'5') {
         return Err(bad("not a PGM file (expected the magic number P2 or P5)".into()));
@@ -270,46 +308,53 @@ fn parse_pgm(bytes: &[u8], path: &Path) -> Result<(usize, usize, u32, Vec<u32>)>
     if maxval > 65535 {
         return Err(bad(format!("maxval {maxval} is above 65535")));
     }
-    let n = width
-        .checked_mul(height)
-        .filter(|&n| n <= MAX_PIXELS)
-        .ok_or_else(|| bad(format!("{width} × {height} pixels is more than the {MAX_PIXELS} slimepath accepts")))?;
-    let bytes_per = if maxval > 255 { 2 } else { 1 };
-    if !ascii && bytes.len().saturating_sub(pos + 1) < n * bytes_per {
-        // Checked before allocating: a forged header must not reserve gigabytes.
-        return Err(bad(format!(
-            "truncated: {} pixel bytes for {width} × {height}",
-            bytes.len().saturating_sub(pos + 1)
-        )));
-    }
-    // An ASCII pixel takes at least two bytes ("0 "), which bounds what can be there.
-    let mut pixels = Vec::with_capacity(if ascii { n.min(bytes.len() / 2 + 1) } else { n });
-    if ascii {
-        let text = std::str::from_utf8(&bytes[pos..]).map_err(|_| bad("non-ASCII data in a P2 image".into()))?;
+    width.checked_mul(height).filter(|&n| n <= MAX_PIXELS).ok_or_else(|| {
+        bad(format!("{width} × {height} pixels is more than the {MAX_PIXELS} slimepath accepts (5,000 × 5,000)"))
+    })?;
+    Ok(PgmHeader { width, height, maxval: maxval as u32, ascii, pos })
+}
+
+/// Calls `f` with every pixel value in file order (row 0 at the top).
+fn pgm_pixels(bytes: &[u8], h: &PgmHeader, path: &Path, mut f: impl FnMut(u32)) -> Result<()> {
+    let bad = |message: String| Error::invalid(path, "PGM image", message);
+    let (width, height, n) = (h.width, h.height, h.width * h.height);
+    let bytes_per = if h.maxval > 255 { 2 } else { 1 };
+    if h.ascii {
+        let text = std::str::from_utf8(&bytes[h.pos..]).map_err(|_| bad("non-ASCII data in a P2 image".into()))?;
+        let mut count = 0;
         for token in text.split_ascii_whitespace().take(n) {
             let v: u32 = token.parse().map_err(|_| bad(format!("pixel `{token}` is not a number")))?;
-            if v > maxval as u32 {
-                return Err(bad(format!("pixel {v} is above maxval {maxval}")));
+            if v > h.maxval {
+                return Err(bad(format!("pixel {v} is above maxval {}", h.maxval)));
             }
-            pixels.push(v);
+            f(v);
+            count += 1;
+        }
+        if count < n {
+            return Err(bad(format!("truncated: {count} of {n} pixels")));
         }
     } else {
         // Exactly one whitespace byte separates the header from the pixels.
-        pos += 1;
-        let data = bytes.get(pos..).unwrap_or(&[]);
+        let data = bytes.get(h.pos + 1..).unwrap_or(&[]);
         if data.len() < n * bytes_per {
             return Err(bad(format!("truncated: {} pixel bytes for {width} × {height}", data.len())));
         }
         if bytes_per == 1 {
-            pixels.extend(data[..n].iter().map(|&b| b as u32));
+            data[..n].iter().for_each(|&b| f(b as u32));
         } else {
-            pixels.extend(data[..2 * n].chunks_exact(2).map(|c| u16::from_be_bytes([c[0], c[1]]) as u32));
+            data[..2 * n].chunks_exact(2).for_each(|c| f(u16::from_be_bytes([c[0], c[1]]) as u32));
         }
     }
-    if pixels.len() < n {
-        return Err(bad(format!("truncated: {} of {n} pixels", pixels.len())));
-    }
-    Ok((width, height, maxval as u32, pixels))
+    Ok(())
+}
+
+/// A PGM image: width, height, maxval and the pixels, row 0 at the top.
+#[cfg(test)]
+fn parse_pgm(bytes: &[u8], path: &Path) -> Result<(usize, usize, u32, Vec<u32>)> {
+    let h = pgm_header(bytes, path)?;
+    let mut pixels = Vec::new();
+    pgm_pixels(bytes, &h, path, |v| pixels.push(v))?;
+    Ok((h.width, h.height, h.maxval, pixels))
 }
 
 impl Grid {
@@ -324,6 +369,12 @@ impl Grid {
     /// rectangles whose union is exactly those cells: runs along each row, merged downwards
     /// with identical runs in the next rows.
     pub fn obstacles(&self, unknown_is_free: bool) -> Vec<ObstacleShape> {
+        self.obstacles_at_most(unknown_is_free, usize::MAX).unwrap_or_default()
+    }
+
+    /// [`Grid::obstacles`], or `None` as soon as there are more than `max` rectangles (so a noisy
+    /// image is refused at bounded cost; see [`MAX_RECTANGLES`]).
+    pub fn obstacles_at_most(&self, unknown_is_free: bool, max: usize) -> Option<Vec<ObstacleShape>> {
         let blocks = |c: Cell| c == Cell::Occupied || (c == Cell::Unknown && !unknown_is_free);
         let r = self.meta.resolution;
         let [ox, oy, _] = self.meta.origin;
@@ -375,8 +426,11 @@ impl Grid {
                 emit(o, row, &mut out);
             }
             open = next_open;
+            if out.len() + open.len() > max {
+                return None;
+            }
         }
-        out
+        Some(out)
     }
 }
 
