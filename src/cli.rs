@@ -583,7 +583,13 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 None => parallel,
             };
             // Output paths are checked before any work, so a typo costs nothing.
-            for p in [&out, &svg, &history, &profile].into_iter().flatten() {
+            let outputs: Vec<(&str, &std::path::Path)> =
+                [("--out", &out), ("--svg", &svg), ("--history", &history), ("--profile", &profile)]
+                    .into_iter()
+                    .filter_map(|(f, p)| p.as_deref().map(|p| (f, p)))
+                    .collect();
+            output::check_distinct(&[("--map", &map), ("--robot", &robot)], &outputs)?;
+            for (_, p) in &outputs {
                 output::check_writable(p)?;
             }
             let out_format = match (&out, format) {
@@ -905,8 +911,10 @@ fn run(cli: Cli) -> Result<u8, Failure> {
         Command::ImportRos { yaml, start, goal, unknown_free, out } => {
             let ((start, start_heading), (goal, goal_heading)) =
                 (parse_pose("--start", &start)?, parse_pose("--goal", &goal)?);
+            output::check_distinct(&[("--yaml", &yaml)], &[("--out", &out)])?;
             output::check_writable(&out)?;
             let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
+            output::check_distinct(&[("the image of --yaml", &grid.meta.image)], &[("--out", &out)])?;
             let max_rectangles = slimepath::io::ros_map::MAX_RECTANGLES;
             let Some(obstacles) = grid.obstacles_at_most(unknown_free, max_rectangles) else {
                 return Err(Error::invalid(
@@ -982,10 +990,11 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             Ok(0)
         }
         Command::Bound { map, robot, radius, out } => {
-            let m = map::load_map(&map)?;
             if let Some(o) = &out {
+                output::check_distinct(&[("--map", &map)], &[("--out", o)])?;
                 output::check_writable(o)?;
             }
+            let m = map::load_map(&map)?;
             let r = match (robot, radius) {
                 (Some(_), Some(_)) => {
                     return Err(Error::config("--radius", "give --robot or --radius, not both").into())

@@ -140,3 +140,82 @@ fn a_huge_pgm_is_refused_from_its_header() {
     assert!(!out.exists());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+fn plan_to(map: &Path, extra: &[&str]) -> Output {
+    bin()
+        .args(["plan", "--map"])
+        .arg(map)
+        .arg("--robot")
+        .arg(root("robots/point.urdf"))
+        .args(["--seed", "1", "--quiet", "--iterations", "3"])
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
+/// A map path with a newline and `: ` used to break the nav_msgs YAML's comment line, giving a
+/// file ROS cannot read with exit 0. Every line is now a comment or one of the document's keys.
+#[test]
+fn the_nav_path_yaml_survives_odd_file_names() {
+    let d = tmpdir("yaml");
+    let map = d.join("we\nird: map # x.ron");
+    std::fs::copy(root("maps/paper-scenario-1.ron"), &map).unwrap();
+    let out = d.join("plan.yaml");
+    let o = plan_to(&map, &["--frame-id", "odom_1/base", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let keys = ["header:", "  frame_id: odom_1/base", "poses:", "  - header: {frame_id: odom_1/base}", "    pose:"];
+    for line in text.lines() {
+        let ok = line.starts_with("# ")
+            || keys.contains(&line)
+            || line.starts_with("      position: {x: ")
+            || line.starts_with("      orientation: {x: 0.0, y: 0.0, z: ");
+        assert!(ok, "not a line of the document: {line:?}");
+    }
+    assert!(text.contains("we?ird: map # x.ron"), "{text:.300}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Bounds of ±1e308 used to give an SVG with `width="NaN"`: it is drawn at 800 px, or the map
+/// is refused.
+#[test]
+fn an_svg_of_huge_bounds_has_no_nan() {
+    let d = tmpdir("svg");
+    let map = d.join("huge.ron");
+    std::fs::write(
+        &map,
+        "(name: \"huge\", bounds: (min: (-1e308, -1e308), max: (1e308, 1e308)), start: (-5.0, 0.0), \
+         goal: (5.0, 0.0), obstacles: [Circle(center: (0.0, 3.0), radius: 1.0)])",
+    )
+    .unwrap();
+    let svg = d.join("huge.svg");
+    let o = plan_to(&map, &["--svg", svg.to_str().unwrap()]);
+    if o.status.code() == Some(3) {
+        assert!(!svg.exists());
+    } else {
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(!text.contains("NaN") && !text.contains("inf"), "{text:.400}");
+        assert!(text.starts_with(r#"<svg xmlns="http://www.w3.org/2000/svg" width="840" height="930""#), "{text:.200}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// `--out` naming a FIFO used to be replaced by a regular file (the rename of the atomic write);
+/// a device or FIFO is refused, and left as it was.
+#[test]
+fn a_fifo_given_as_out_is_refused_and_left_alone() {
+    let d = tmpdir("fifo");
+    let fifo = d.join("plan.json");
+    if !Command::new("mkfifo").arg(&fifo).status().is_ok_and(|s| s.success()) {
+        eprintln!("no mkfifo here: skipped");
+        return;
+    }
+    let o = plan_to(&root("maps/paper-scenario-1.ron"), &["--out", fifo.to_str().unwrap()]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("is a FIFO; slimepath only replaces regular files"), "{err}");
+    use std::os::unix::fs::FileTypeExt as _;
+    assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -255,15 +255,31 @@ pub fn samples_csv(samples: &[ArcSample]) -> String {
 /// every pose (a planner that leaves orientations at zero is a known nuisance in Nav2). Stamps
 /// are left to the publisher. Leading comments record the verdict, so a file that is not
 /// feasible says so where it is used.
+///
+/// A `frame_id` that is not a plain ROS name (`[A-Za-z_/][A-Za-z0-9_/]*`) is written as a
+/// double-quoted scalar with JSON escapes, which YAML reads back as the same string; the map and
+/// robot paths in the comments have control characters replaced, so no input can end a comment
+/// line early. (The CLI refuses such frame ids outright.)
 pub fn nav_path_yaml(report: &PlanReport, frame_id: &str) -> String {
+    let plain = frame_id.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_' || c == '/')
+        && frame_id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '/');
+    let frame_id =
+        if plain { frame_id.to_string() } else { serde_json::to_string(frame_id).unwrap_or_else(|_| "\"map\"".into()) };
+    let comment = |s: &str| s.chars().map(|c| if c.is_control() { '?' } else { c }).collect::<String>();
     let mut out = String::new();
     let _ = writeln!(
         out,
         "# slimepath {}: feasible {}, length {:.3} m, max curvature {:.4} 1/m, min clearance {:.4} m",
         report.version, report.feasible, report.length, report.max_curvature, report.min_clearance
     );
-    let _ =
-        writeln!(out, "# map {}, robot {}, method {}, seed {}", report.map, report.robot, report.method, report.seed);
+    let _ = writeln!(
+        out,
+        "# map {}, robot {}, method {}, seed {}",
+        comment(&report.map),
+        comment(&report.robot),
+        comment(&report.method),
+        report.seed
+    );
     let _ = writeln!(out, "header:\n  frame_id: {frame_id}\nposes:");
     for s in &report.samples {
         let (sin, cos) = (s.theta / 2.0).sin_cos();
@@ -315,6 +331,7 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
         _ => PathBuf::from("."),
     };
     let name = path.file_name().ok_or_else(|| err("not a file name".into()))?;
+    refuse_special(path)?;
     let tmp = dir.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
     let result = (|| -> std::io::Result<()> {
         let mut f = std::fs::File::create(&tmp)?;
@@ -343,9 +360,7 @@ pub fn check_writable(path: &Path) -> Result<()> {
     if !dir.is_dir() {
         return Err(err(format!("the directory {} does not exist", dir.display())));
     }
-    if path.is_dir() {
-        return Err(err("is a directory".into()));
-    }
+    refuse_special(path)?;
     // Probe by creating (and removing) a temporary file, the same operation the real write does.
     let probe = dir.join(format!(".slimepath-probe.{}.tmp", std::process::id()));
     std::fs::File::create(&probe).map_err(|e| err(format!("the directory is not writable: {e}")))?;
@@ -353,6 +368,98 @@ pub fn check_writable(path: &Path) -> Result<()> {
     if let Ok(meta) = std::fs::metadata(path) {
         if meta.permissions().readonly() {
             return Err(err("the file is read-only".into()));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses to replace anything but a regular file: the rename of [`write_atomic`] would put a
+/// file in place of a device, FIFO, socket or directory (`--out /dev/null` used to replace the
+/// device node). A symbolic link is judged by what it points to.
+///
+/// # Errors
+/// [`Error::Write`] saying what is there.
+fn refuse_special(path: &Path) -> Result<()> {
+    let Ok(meta) = std::fs::metadata(path) else { return Ok(()) };
+    let what = if meta.is_file() {
+        return Ok(());
+    } else if meta.is_dir() {
+        "a directory"
+    } else {
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::FileTypeExt as _;
+            let t = meta.file_type();
+            if t.is_char_device() || t.is_block_device() {
+                "a device"
+            } else if t.is_fifo() {
+                "a FIFO"
+            } else if t.is_socket() {
+                "a socket"
+            } else {
+                "not a regular file"
+            }
+        }
+        #[cfg(not(unix))]
+        {
+            "not a regular file"
+        }
+    };
+    Err(Error::Write { path: path.to_path_buf(), message: format!("is {what}; slimepath only replaces regular files") })
+}
+
+/// What `path` names, for comparing paths: the canonical path when it exists (symbolic links
+/// and `..` resolved), else its canonical directory joined with its name.
+fn identity(path: &Path) -> PathBuf {
+    if let Ok(c) = path.canonicalize() {
+        return c;
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    match (dir.canonicalize(), path.file_name()) {
+        (Ok(d), Some(name)) => d.join(name),
+        _ => path.to_path_buf(),
+    }
+}
+
+/// Whether `a` and `b` are the same file: the same canonical path, or (both existing) the same
+/// device and inode, which catches hard links.
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    if identity(a) == identity(b) {
+        return true;
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt as _;
+        if let (Ok(x), Ok(y)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            return x.dev() == y.dev() && x.ino() == y.ino();
+        }
+    }
+    false
+}
+
+/// Refuses an output that is also an input, or two outputs that are the same file (flag names
+/// with their paths, e.g. `("--out", out)`), before any work: the second write would silently
+/// replace the first, or the input.
+///
+/// # Errors
+/// [`Error::InvalidConfig`] naming both flags and the file.
+pub fn check_distinct(inputs: &[(&str, &Path)], outputs: &[(&str, &Path)]) -> Result<()> {
+    for (i, (flag, out)) in outputs.iter().enumerate() {
+        for (other, p) in inputs.iter().chain(&outputs[..i]) {
+            if same_file(out, p) {
+                let why = if inputs.iter().any(|(f, _)| f == other) {
+                    "an input would be overwritten"
+                } else {
+                    "two outputs cannot share a file"
+                };
+                return Err(Error::config(
+                    *flag,
+                    format!("{} is also {other}: {why}; give a different file", out.display()),
+                ));
+            }
         }
     }
     Ok(())
@@ -461,22 +568,38 @@ fn esc(s: &str) -> String {
 struct Frame {
     min: Point,
     max: Point,
+    /// Pixels per metre.
     scale: Real,
+    /// Pixels per half metre: extents are taken as differences of halves, which cannot
+    /// overflow (bounds of ±1e308 gave `width="NaN"`) and are exact otherwise, so pictures of
+    /// ordinary maps are unchanged bit for bit.
+    half_scale: Real,
     margin: Real,
 }
 
 impl Frame {
     fn new(world: &World, width_px: Real) -> Self {
         let b = world.bounds();
-        let scale = width_px / (b.max.x - b.min.x);
-        Frame { min: b.min, max: b.max, scale, margin: 20.0 }
+        let half = |hi: Real, lo: Real| 0.5 * hi - 0.5 * lo;
+        let mut half_scale = width_px / half(b.max.x, b.min.x);
+        // A map more than 125 times taller than wide is drawn 100,000 px tall at most.
+        if half(b.max.y, b.min.y) * half_scale > 1e5 {
+            half_scale = 1e5 / half(b.max.y, b.min.y);
+        }
+        Frame { min: b.min, max: b.max, scale: 0.5 * half_scale, half_scale, margin: 20.0 }
     }
     /// World to pixel (y up in the world, down on screen).
     fn px(&self, p: Point) -> (Real, Real) {
-        (self.margin + (p.x - self.min.x) * self.scale, self.margin + (self.max.y - p.y) * self.scale)
+        (
+            self.margin + (0.5 * p.x - 0.5 * self.min.x) * self.half_scale,
+            self.margin + (0.5 * self.max.y - 0.5 * p.y) * self.half_scale,
+        )
     }
     fn size(&self) -> (Real, Real) {
-        let (w, h) = ((self.max.x - self.min.x) * self.scale, (self.max.y - self.min.y) * self.scale);
+        let (w, h) = (
+            (0.5 * self.max.x - 0.5 * self.min.x) * self.half_scale,
+            (0.5 * self.max.y - 0.5 * self.min.y) * self.half_scale,
+        );
         (w + 2.0 * self.margin, h + 2.0 * self.margin + 90.0)
     }
     fn points(&self, pts: impl IntoIterator<Item = Point>) -> String {
