@@ -113,8 +113,9 @@ fn import_ros_errors_name_the_yaml_not_the_output() {
     let _ = std::fs::remove_dir_all(&d);
 }
 
-/// A PGM whose header claims 6,000 × 6,000 pixels is refused from its header: it used to be read
-/// whole and classified (2.4 GB for a 36 MB file) before the map was found too large.
+/// A PGM whose header claims 6,000 × 6,000 pixels is refused from its first bytes, for its pixel
+/// count: it used to be read whole and classified (2.4 GB for a 36 MB file) before the map was
+/// found too large.
 #[test]
 fn a_huge_pgm_is_refused_from_its_header() {
     let d = tmpdir("pgm");
@@ -124,7 +125,8 @@ fn a_huge_pgm_is_refused_from_its_header() {
         use std::io::Write;
         let mut f = std::fs::File::create(d.join("big.pgm")).unwrap();
         f.write_all(b"P5\n6000 6000\n255\n").unwrap();
-        f.set_len(36_000_020).unwrap();
+        // Sparse and larger than the 64 MiB a PGM may have: only the header may be read.
+        f.set_len(100_000_000).unwrap();
     }
     let out = d.join("big.ron");
     let o = bin()

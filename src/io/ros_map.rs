@@ -96,10 +96,11 @@ pub fn load_ros_map(yaml: &Path) -> Result<Grid> {
         let read_err = |source| Error::Read { path: meta.image.clone(), source };
         let mut head = Vec::new();
         std::fs::File::open(&meta.image).map_err(read_err)?.take(64 << 10).read_to_end(&mut head).map_err(read_err)?;
-        match pgm_header(&head, &meta.image) {
+        match pgm_fields(&head, &meta.image) {
+            Ok(h) => check_pixel_count(&h, &meta.image)?,
             Err(e) if head.len() < 64 << 10 => return Err(e),
             // A header cut off by the 64 KiB window (long comments): judged on the whole file.
-            _ => {}
+            Err(_) => {}
         }
     }
     let bytes = crate::io::read_capped(&meta.image, MAX_PGM_BYTES, "PGM image")?;
@@ -270,9 +271,27 @@ struct PgmHeader {
     pos: usize,
 }
 
-/// Parses the header and checks the pixel count against [`MAX_PIXELS`] and, for a binary
-/// image, against the bytes there are, all before anything is allocated.
+/// Parses the header and checks the pixel count against [`MAX_PIXELS`], before anything is
+/// allocated.
 fn pgm_header(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
+    let h = pgm_fields(bytes, path)?;
+    check_pixel_count(&h, path)?;
+    Ok(h)
+}
+
+fn check_pixel_count(h: &PgmHeader, path: &Path) -> Result<()> {
+    let (width, height) = (h.width, h.height);
+    width.checked_mul(height).filter(|&n| n <= MAX_PIXELS).map(|_| ()).ok_or_else(|| {
+        Error::invalid(
+            path,
+            "PGM image",
+            format!("{width} × {height} pixels is more than the {MAX_PIXELS} slimepath accepts (5,000 × 5,000)"),
+        )
+    })
+}
+
+/// The header's fields (magic, width, height, maxval), unchecked against [`MAX_PIXELS`].
+fn pgm_fields(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
     let bad = |message: String| Error::invalid(path, "PGM image", message);
     if bytes.len() < 2 || bytes[0] != b'P' || !(bytes[1] == b'2' || bytes[1] == b'5') {
         return Err(bad("not a PGM file (expected the magic number P2 or P5)".into()));
@@ -308,9 +327,6 @@ fn pgm_header(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
     if maxval > 65535 {
         return Err(bad(format!("maxval {maxval} is above 65535")));
     }
-    width.checked_mul(height).filter(|&n| n <= MAX_PIXELS).ok_or_else(|| {
-        bad(format!("{width} × {height} pixels is more than the {MAX_PIXELS} slimepath accepts (5,000 × 5,000)"))
-    })?;
     Ok(PgmHeader { width, height, maxval: maxval as u32, ascii, pos })
 }
 
