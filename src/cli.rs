@@ -66,6 +66,14 @@ mod limits {
     pub const MAX_YAW: f64 = std::f64::consts::TAU;
 }
 
+/// `--method NAME`, with the error naming the flag.
+fn method_flag(name: &str) -> Result<Method, Error> {
+    Method::from_name(name).map_err(|e| match e {
+        Error::InvalidConfig { reason, .. } => Error::config("--method", reason),
+        e => e,
+    })
+}
+
 /// `value` if it lies in `lo..=hi`, else a usage error naming the flag, the value and the range.
 fn in_range<T: PartialOrd + std::fmt::Display>(flag: &str, value: T, lo: T, hi: T, what: &str) -> Result<T, Error> {
     if value >= lo && value <= hi {
@@ -235,19 +243,19 @@ enum Command {
         #[arg(long, default_value = "slimepath", long_help = format!("Planning procedure: {}", Method::NAMES.join(", ")))]
         method: String,
         /// Seed; without it one is picked and reported, so any run can be repeated.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         seed: Option<u64>,
         /// Iterations T of every optimizer run (default: the paper's per procedure).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         iterations: Option<usize>,
         /// Population size N.
-        #[arg(long, default_value_t = 20)]
+        #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
         population: usize,
         /// Wall-clock budget, s; the best result so far is returned.
         #[arg(long, allow_hyphen_values = true)]
         time_limit: Option<f64>,
         /// Objective samples n_s.
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
         samples: usize,
         /// Knot spacing.
         #[arg(long, value_enum, default_value = "uniform")]
@@ -256,14 +264,14 @@ enum Command {
         #[arg(long, value_enum, default_value = "swept")]
         collision: CollisionArg,
         /// Largest node count for adaptive insertion.
-        #[arg(long, default_value_t = 4)]
+        #[arg(long, default_value_t = 4, allow_hyphen_values = true)]
         max_nodes: usize,
         /// Evaluate populations on all cores (same result as serial).
         #[arg(long)]
         parallel: bool,
         /// Threads for parallel evaluation (implies --parallel when above 1; the result does not
         /// depend on it).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         threads: Option<usize>,
         /// Override the robot's curvature limit, 1/m.
         #[arg(long, allow_hyphen_values = true)]
@@ -319,7 +327,7 @@ enum Command {
         #[arg(long, value_enum, default_value = "uniform")]
         knots: KnotsArg,
         /// Samples n_s.
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
         samples: usize,
         /// Collision term for f2 (default: the paper's, which the test vectors use).
         #[arg(long, value_enum, default_value = "paper")]
@@ -355,7 +363,7 @@ enum Command {
     #[command(after_help = EXIT_CODES)]
     Reproduce {
         /// Independent runs R per method and scenario.
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
         runs: usize,
         /// Scenario: 1, 2 or all.
         #[arg(long, value_enum, default_value = "all")]
@@ -364,10 +372,10 @@ enum Command {
         #[arg(long, default_value = "reproduction")]
         out: PathBuf,
         /// Worker threads (default: one per core); the report does not depend on it, timings aside.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         threads: Option<usize>,
         /// Base seed of every run's seed.
-        #[arg(long, default_value_t = 2024)]
+        #[arg(long, default_value_t = 2024, allow_hyphen_values = true)]
         seed: u64,
         /// Collision term the optimizer sees: the paper's (as written) or the swept one.
         #[arg(long, value_enum, default_value = "paper")]
@@ -426,7 +434,7 @@ enum Command {
         #[arg(long, default_value_t = 100)]
         obstacles: usize,
         /// Seed of the map (the benchmarks use 1).
-        #[arg(long, default_value_t = 1)]
+        #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
         seed: u64,
         /// Output map file (RON).
         #[arg(long)]
@@ -445,7 +453,7 @@ enum Command {
         #[arg(long, default_value = "slimepath")]
         method: String,
         /// Seeds 0..N.
-        #[arg(long, default_value_t = 20)]
+        #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
         seeds: u64,
     },
     /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
@@ -533,7 +541,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             profile,
             quiet,
         } => {
-            let method = Method::from_name(&method)?;
+            let method = method_flag(&method)?;
             if let Some(t) = iterations {
                 in_range("--iterations", t, 1, limits::MAX_ITERATIONS, "")?;
             }
@@ -1042,7 +1050,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             }
         }
         Command::Batch { map, robot, method, seeds } => {
-            let method = Method::from_name(&method)?;
+            let method = method_flag(&method)?;
             in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
             let m = map::load_map(&map)?;
             let r = urdf::load_robot(&robot)?;

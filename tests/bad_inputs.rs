@@ -1075,6 +1075,148 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
         1,
         &["ROOT/tests: cannot write: is a directory"],
     ),
+    // Other usage errors.
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "1",
+            "--out",
+            "OUT",
+            "--method",
+            "bogus",
+        ],
+        2,
+        &["--method: unknown method 'bogus'", "paper-baseline"],
+    ),
+    (
+        &[
+            "batch",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--method",
+            "sma-m9x",
+        ],
+        2,
+        &["--method: unknown method 'sma-m9x'"],
+    ),
+    (&["info"], 2, &["give --map, --robot or both"]),
+    (
+        &[
+            "bound",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--radius",
+            "1",
+            "--out",
+            "OUT",
+        ],
+        2,
+        &["--radius: give --robot or --radius, not both"],
+    ),
+    (
+        &["eval", "--map", "ROOT/maps/paper-scenario-1.ron", "--robot", "ROOT/robots/point.urdf", "--nodes", ";"],
+        2,
+        &["--nodes: give at least one node"],
+    ),
+    (
+        &["eval", "--map", "ROOT/maps/paper-scenario-1.ron", "--robot", "ROOT/robots/point.urdf", "--nodes", "1,2,3"],
+        2,
+        &["--nodes: node 0 `1,2,3` is not a finite `x,y` pair"],
+    ),
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "1",
+            "--out",
+            "OUT.txt",
+        ],
+        2,
+        &["--out: cannot tell the format from", "OUT.txt"],
+    ),
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "1",
+            "--out",
+            "ROOT/no-such-dir/plan.json",
+        ],
+        1,
+        &["ROOT/no-such-dir/plan.json: cannot write: the directory ROOT/no-such-dir does not exist"],
+    ),
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "1",
+            "--out",
+            "OUT",
+            "--threads",
+            "-1",
+        ],
+        2,
+        &["invalid value '-1' for '--threads <THREADS>'"],
+    ),
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "1",
+            "--out",
+            "OUT",
+            "--iterations",
+            "-5",
+        ],
+        2,
+        &["invalid value '-5' for '--iterations <ITERATIONS>'"],
+    ),
+    (
+        &["batch", "--map", "ROOT/maps/paper-scenario-1.ron", "--robot", "ROOT/robots/point.urdf", "--seeds", "-3"],
+        2,
+        &["invalid value '-3' for '--seeds <SEEDS>'"],
+    ),
+    (
+        &[
+            "reproduce",
+            "--maps",
+            "ROOT/maps",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--out",
+            "OUT",
+            "--quiet",
+            "--scenario",
+            "3",
+        ],
+        2,
+        &["invalid value '3' for '--scenario <SCENARIO>'"],
+    ),
     // --- robust: end ---
 ];
 
@@ -1085,6 +1227,8 @@ fn expand(arg: &str, out: &Path) -> String {
 
 #[test]
 fn every_bad_command_line_gives_its_exit_code_and_message() {
+    // Issue 13: the catalogue only grows (80 command lines when the flag ranges were added).
+    assert!(ARG_CASES.len() >= 80, "{} ARG_CASES", ARG_CASES.len());
     let out_dir = std::env::temp_dir().join(format!("slimepath-bad-args-{}", std::process::id()));
     std::fs::create_dir_all(&out_dir).unwrap();
     let mut failures = Vec::new();
