@@ -25,7 +25,7 @@
 //! [`robot`] (footprints), [`io`] (maps, URDF, output), [`cost`] (the objective), [`certify`]
 //! (continuous certification), [`optimizer`] (SMA, LRSMA, adaptive LRSMA; path-agnostic),
 //! [`planner`] (the procedures and [`planner::Plan`]), [`bound`] (exact lower bounds),
-//! [`reproduce`] (the paper's tables).
+//! [`reproduce`] (the paper's tables), [`search`] (Hybrid-A* over position and heading).
 #![warn(missing_docs)]
 
 pub mod bound;
@@ -38,6 +38,7 @@ pub mod optimizer;
 pub mod planner;
 pub mod reproduce;
 pub mod robot;
+pub mod search;
 pub mod world;
 
 pub use error::{Error, Result};

@@ -1,0 +1,167 @@
+//! An obstacle-aware 2-D distance: Dijkstra on an 8-connected grid from the goal.
+//!
+//! A cell is open when the disc of radius `r` (the largest disc about `base_link` inside the
+//! footprint) fits at its centre, and two neighbouring cells are joined when that disc can
+//! slide along the segment between their centres. Every route that exists at grid resolution
+//! is found: any corridor wider than `2r` plus a cell diagonal has a chain of joined centres.
+//! Far from obstacles (centre clearance of at least `r` plus a cell diagonal) the edges are
+//! clear by the Lipschitz bound without a query, so only cells near walls cost segment tests.
+//! As a distance it is a heuristic (the 8-connected metric overstates Euclidean distance by up
+//! to 8 %), as in Nav2's Smac planner; an unreached cell means "no route at this resolution",
+//! not a proof that none exists.
+
+use crate::geometry::{Point, Pose, Real, Vector};
+use crate::robot::Footprint;
+use crate::world::World;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// Grid distances to the goal, m (`INFINITY` where the goal cannot be reached).
+#[derive(Debug, Clone)]
+pub struct DistanceGrid {
+    origin: Point,
+    cell: Real,
+    nx: usize,
+    ny: usize,
+    distance: Vec<Real>,
+}
+
+/// `f64` with a total order, for the priority queue.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Ordered(pub Real);
+
+impl Eq for Ordered {}
+impl PartialOrd for Ordered {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Ordered {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+impl DistanceGrid {
+    /// Builds the grid over the world's bounds with square cells of `cell` m, for a disc of
+    /// radius `disc_radius` m, with distances to `goal`.
+    pub fn new(world: &World, cell: Real, disc_radius: Real, goal: Point) -> DistanceGrid {
+        let b = world.bounds();
+        let nx = (((b.max.x - b.min.x) / cell).ceil() as usize).max(1);
+        let ny = (((b.max.y - b.min.y) / cell).ceil() as usize).max(1);
+        let diag = cell * std::f64::consts::SQRT_2;
+        let point = Footprint::point();
+        let centre = |i: usize| {
+            Vector::new(b.min.x + (i % nx) as Real * cell + 0.5 * cell, b.min.y + (i / nx) as Real * cell + 0.5 * cell)
+        };
+        // Centre clearance, capped at r + diagonal: beyond that every edge is clear.
+        let cap = disc_radius + diag;
+        let clearance: Vec<Real> = (0..nx * ny)
+            .map(|i| {
+                let pose = Pose::new(centre(i), 0.0);
+                if world.intersects(&point, &pose) {
+                    -1.0
+                } else {
+                    world.clearance(&point, &pose, cap).distance
+                }
+            })
+            .collect();
+        let joined = |i: usize, j: usize| -> bool {
+            if clearance[i] < disc_radius || clearance[j] < disc_radius {
+                return false;
+            }
+            if clearance[i] >= cap || clearance[j] >= cap {
+                return true;
+            }
+            let mut hit = false;
+            world.for_each_segment_penetration(centre(i), centre(j), disc_radius, |_, depth| hit |= depth > 0.0);
+            !hit
+        };
+        let mut grid = DistanceGrid { origin: b.min, cell, nx, ny, distance: vec![Real::INFINITY; nx * ny] };
+        let Some(start) = grid.index_of(goal) else { return grid };
+        // Seeds: the goal's cell, and the centres around it that the disc reaches straight
+        // from the goal (the goal may sit closer to a wall than its cell's centre can).
+        let mut heap = BinaryHeap::new();
+        let (gx, gy) = ((start % nx) as isize, (start / nx) as isize);
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (x, y) = (gx + dx, gy + dy);
+                if x < 0 || y < 0 || x >= nx as isize || y >= ny as isize {
+                    continue;
+                }
+                let j = y as usize * nx + x as usize;
+                let c = centre(j);
+                let mut hit = clearance[j] < disc_radius;
+                if !hit {
+                    world.for_each_segment_penetration(goal, c, disc_radius, |_, depth| hit |= depth > 0.0);
+                }
+                if !hit {
+                    let d = (c - goal).length();
+                    grid.distance[j] = d;
+                    heap.push(Reverse((Ordered(d), j)));
+                }
+            }
+        }
+        grid.distance[start] = 0.0;
+        while let Some(Reverse((Ordered(d), i))) = heap.pop() {
+            if d > grid.distance[i] {
+                continue;
+            }
+            let (cx, cy) = ((i % nx) as isize, (i / nx) as isize);
+            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                let (x, y) = (cx + dx, cy + dy);
+                if x < 0 || y < 0 || x >= nx as isize || y >= ny as isize {
+                    continue;
+                }
+                let j = y as usize * nx + x as usize;
+                let nd = d + if dx != 0 && dy != 0 { diag } else { cell };
+                if nd < grid.distance[j] && joined(i, j) {
+                    grid.distance[j] = nd;
+                    heap.push(Reverse((Ordered(nd), j)));
+                }
+            }
+        }
+        grid
+    }
+
+    fn index_of(&self, p: Point) -> Option<usize> {
+        let fx = ((p.x - self.origin.x) / self.cell).floor();
+        let fy = ((p.y - self.origin.y) / self.cell).floor();
+        // The closed upper bound belongs to the last cell.
+        let x = (fx.max(0.0) as usize).min(self.nx - 1);
+        let y = (fy.max(0.0) as usize).min(self.ny - 1);
+        (fx > -1.0 && fy > -1.0 && fx <= self.nx as Real && fy <= self.ny as Real).then_some(y * self.nx + x)
+    }
+
+    /// Grid distance from `p`'s cell to the goal, m (`INFINITY`: unreachable, or off the grid).
+    /// A cell whose centre is too close to a wall takes its best neighbour's distance plus a
+    /// diagonal, so a robot squeezing past a wall is not cut off by the grid's resolution.
+    pub fn distance(&self, p: Point) -> Real {
+        let Some(i) = self.index_of(p) else { return Real::INFINITY };
+        let d = self.distance[i];
+        if d.is_finite() {
+            return d;
+        }
+        let (cx, cy) = ((i % self.nx) as isize, (i / self.nx) as isize);
+        let mut best = Real::INFINITY;
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (x, y) = (cx + dx, cy + dy);
+                if x >= 0 && y >= 0 && x < self.nx as isize && y < self.ny as isize {
+                    best = best.min(self.distance[y as usize * self.nx + x as usize]);
+                }
+            }
+        }
+        best + self.cell * std::f64::consts::SQRT_2
+    }
+
+    /// Cell size, m.
+    pub fn cell(&self) -> Real {
+        self.cell
+    }
+
+    /// Cells along x and y.
+    pub fn dims(&self) -> (usize, usize) {
+        (self.nx, self.ny)
+    }
+}
