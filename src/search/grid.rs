@@ -16,6 +16,65 @@ use crate::world::World;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+/// Point clearance (m) at every cell centre of a grid over the map, capped at `cap`: a cheap,
+/// conservative lower bound on the clearance anywhere (`field(centre) − half diagonal`, since
+/// clearance is 1-Lipschitz), computed once with parry.
+#[derive(Debug, Clone)]
+pub struct ClearanceField {
+    origin: Point,
+    cell: Real,
+    nx: usize,
+    ny: usize,
+    cap: Real,
+    /// Negative inside an obstacle.
+    values: Vec<Real>,
+}
+
+impl ClearanceField {
+    /// Samples the world's point clearance at cell centres, capped at `cap` m.
+    pub fn new(world: &World, cell: Real, cap: Real) -> ClearanceField {
+        let b = world.bounds();
+        let nx = (((b.max.x - b.min.x) / cell).ceil() as usize).max(1);
+        let ny = (((b.max.y - b.min.y) / cell).ceil() as usize).max(1);
+        let point = Footprint::point();
+        let mut f = ClearanceField { origin: b.min, cell, nx, ny, cap, values: Vec::with_capacity(nx * ny) };
+        for i in 0..nx * ny {
+            let pose = Pose::new(f.centre(i), 0.0);
+            let v = if world.intersects(&point, &pose) { -1.0 } else { world.clearance(&point, &pose, cap).distance };
+            f.values.push(v);
+        }
+        f
+    }
+
+    fn centre(&self, i: usize) -> Point {
+        Vector::new(
+            self.origin.x + (i % self.nx) as Real * self.cell + 0.5 * self.cell,
+            self.origin.y + (i / self.nx) as Real * self.cell + 0.5 * self.cell,
+        )
+    }
+
+    fn index_of(&self, p: Point) -> Option<usize> {
+        let fx = ((p.x - self.origin.x) / self.cell).floor();
+        let fy = ((p.y - self.origin.y) / self.cell).floor();
+        (fx >= 0.0 && fy >= 0.0 && fx < self.nx as Real && fy < self.ny as Real)
+            .then(|| fy as usize * self.nx + fx as usize)
+    }
+
+    /// A lower bound on the point clearance at `p`, m (−∞ off the grid or inside an obstacle).
+    #[inline]
+    pub fn lower_bound(&self, p: Point) -> Real {
+        match self.index_of(p) {
+            Some(i) if self.values[i] >= 0.0 => self.values[i] - self.cell * std::f64::consts::FRAC_1_SQRT_2,
+            _ => Real::NEG_INFINITY,
+        }
+    }
+
+    /// The cap the values were computed with, m.
+    pub fn cap(&self) -> Real {
+        self.cap
+    }
+}
+
 /// Grid distances to the goal, m (`INFINITY` where the goal cannot be reached).
 #[derive(Debug, Clone)]
 pub struct DistanceGrid {
@@ -43,29 +102,25 @@ impl Ord for Ordered {
 }
 
 impl DistanceGrid {
-    /// Builds the grid over the world's bounds with square cells of `cell` m, for a disc of
-    /// radius `disc_radius` m, with distances to `goal`.
-    pub fn new(world: &World, cell: Real, disc_radius: Real, goal: Point) -> DistanceGrid {
-        let b = world.bounds();
-        let nx = (((b.max.x - b.min.x) / cell).ceil() as usize).max(1);
-        let ny = (((b.max.y - b.min.y) / cell).ceil() as usize).max(1);
+    /// Builds the grid over the world's bounds on `field`'s cells, for a disc of radius
+    /// `disc_radius` m, with distances to `goal`.
+    ///
+    /// `field` must have been built with this cell size and a cap of at least `disc_radius`
+    /// plus a cell diagonal (it is rebuilt otherwise).
+    pub fn new(world: &World, field: &ClearanceField, disc_radius: Real, goal: Point) -> DistanceGrid {
+        let cell = field.cell;
         let diag = cell * std::f64::consts::SQRT_2;
-        let point = Footprint::point();
-        let centre = |i: usize| {
-            Vector::new(b.min.x + (i % nx) as Real * cell + 0.5 * cell, b.min.y + (i / nx) as Real * cell + 0.5 * cell)
+        let rebuilt;
+        let field = if field.cap >= disc_radius + diag {
+            field
+        } else {
+            rebuilt = ClearanceField::new(world, cell, disc_radius + diag);
+            &rebuilt
         };
-        // Centre clearance, capped at r + diagonal: beyond that every edge is clear.
+        let (nx, ny, b) = (field.nx, field.ny, world.bounds());
+        let centre = |i: usize| field.centre(i);
         let cap = disc_radius + diag;
-        let clearance: Vec<Real> = (0..nx * ny)
-            .map(|i| {
-                let pose = Pose::new(centre(i), 0.0);
-                if world.intersects(&point, &pose) {
-                    -1.0
-                } else {
-                    world.clearance(&point, &pose, cap).distance
-                }
-            })
-            .collect();
+        let clearance = &field.values;
         let joined = |i: usize, j: usize| -> bool {
             if clearance[i] < disc_radius || clearance[j] < disc_radius {
                 return false;

@@ -43,7 +43,7 @@ pub mod grid;
 mod sweep;
 
 pub use arc::{Arc, ArcPath, Pose2};
-pub use grid::DistanceGrid;
+pub use grid::{ClearanceField, DistanceGrid};
 
 use crate::geometry::{Point, Real};
 use crate::robot::Footprint;
@@ -233,12 +233,17 @@ pub fn hybrid_astar(
     // One query proves a whole primitive clear when the clearance covers its sweep; a larger
     // radius only makes each query slower (more BVH candidates).
     let search_radius = step * (1.0 + footprint.circumradius() * kappa_max) * 1.01 + config.margin;
-    let sweeper = Sweeper::new(world, footprint, config.margin, search_radius);
+    let cover = sweep::cover_discs(footprint);
+    let cover_radius = cover.iter().map(|c| c.1).fold(0.0, Real::max);
+    let r_in = inscribed_radius(footprint);
+    let field_cap = (cover_radius + search_radius + cell).max(r_in + 1.5 * cell);
+    let field = grid::ClearanceField::new(world, cell, field_cap);
+    let sweeper = Sweeper::new(world, footprint, config.margin, search_radius).with_field(&field);
     if !sweeper.pose_is_free(start) {
         out.stop = SearchStop::StartBlocked;
         return out;
     }
-    let grid = DistanceGrid::new(world, cell, inscribed_radius(footprint), Point::new(goal.x, goal.y));
+    let grid = DistanceGrid::new(world, &field, r_in, Point::new(goal.x, goal.y));
     let rho = 1.0 / kappa_max;
     let heuristic = |p: Pose2| -> Real {
         let h2 = grid.distance(Point::new(p.x, p.y));

@@ -8,6 +8,7 @@
 //! start exactly on the boundary (the steps then grow geometrically away from it).
 
 use super::arc::{Arc, Pose2};
+use super::grid::ClearanceField;
 use crate::geometry::{Pose, Real, Vector};
 use crate::robot::Footprint;
 use crate::world::World;
@@ -25,6 +26,40 @@ pub(crate) struct Sweeper<'a> {
     pub max_steps: usize,
     circumradius: Real,
     search_radius: Real,
+    /// Discs (centre in `base_link`, radius) whose union covers the footprint, and a clearance
+    /// field: together a cheap lower bound on the clearance that spares most parry queries.
+    cover: Vec<([Real; 2], Real)>,
+    field: Option<&'a ClearanceField>,
+}
+
+/// Discs covering the footprint: its centred disc, or its bounding box in `base_link` cut
+/// along the long side into near-squares, each in the disc through its corners.
+pub(crate) fn cover_discs(footprint: &Footprint) -> Vec<([Real; 2], Real)> {
+    use parry2d_f64::bounding_volume::BoundingVolume;
+    if let Some(r) = footprint.centered_disc_radius() {
+        return vec![([0.0, 0.0], r)];
+    }
+    let Some(aabb) = footprint.parts().iter().map(|(pose, shape)| shape.compute_aabb(pose)).reduce(|a, b| a.merged(&b))
+    else {
+        return vec![([0.0, 0.0], 0.0)];
+    };
+    let (w, h) = (aabb.maxs.x - aabb.mins.x, aabb.maxs.y - aabb.mins.y);
+    let along_x = w >= h;
+    let (long, short) = if along_x { (w, h) } else { (h, w) };
+    let k = (long / short.max(1e-9)).ceil().clamp(1.0, 16.0);
+    let piece = long / k;
+    let radius = 0.5 * piece.hypot(short);
+    (0..k as usize)
+        .map(|i| {
+            let t = (i as Real + 0.5) * piece;
+            let c = if along_x {
+                [aabb.mins.x + t, 0.5 * (aabb.mins.y + aabb.maxs.y)]
+            } else {
+                [0.5 * (aabb.mins.x + aabb.maxs.x), aabb.mins.y + t]
+            };
+            (c, radius)
+        })
+        .collect()
 }
 
 impl<'a> Sweeper<'a> {
@@ -37,7 +72,26 @@ impl<'a> Sweeper<'a> {
             max_steps: 2_000,
             circumradius: footprint.circumradius(),
             search_radius,
+            cover: cover_discs(footprint),
+            field: None,
         }
+    }
+
+    /// Uses `field` for cheap lower bounds before any exact query.
+    pub fn with_field(mut self, field: &'a ClearanceField) -> Self {
+        self.field = Some(field);
+        self
+    }
+
+    /// A lower bound on the obstacle clearance at `pose` from the field and the cover discs
+    /// (−∞ without a field).
+    fn field_bound(&self, pose: Pose2) -> Real {
+        let Some(field) = self.field else { return Real::NEG_INFINITY };
+        let (s, c) = pose.theta.sin_cos();
+        self.cover
+            .iter()
+            .map(|&([x, y], r)| field.lower_bound(Vector::new(pose.x + c * x - s * y, pose.y + s * x + c * y)) - r)
+            .fold(Real::INFINITY, Real::min)
     }
 
     /// Clearance of the footprint at `pose` to obstacles (capped at the search radius) and its
@@ -62,7 +116,16 @@ impl<'a> Sweeper<'a> {
         let mut s = 0.0;
         let mut smallest = Real::INFINITY;
         for _ in 0..self.max_steps {
-            let (c, b) = self.clearance(arc.advance(from, s));
+            let pose = arc.advance(from, s);
+            // The field's bound is a true lower bound, so advancing by it is as sound as by
+            // the exact clearance; the exact query is needed only where the bound is small.
+            let quick = self.field_bound(pose);
+            let (c, b) = if quick > self.margin + 0.02 {
+                let p = Pose::new(Vector::new(pose.x, pose.y), pose.theta);
+                (quick, self.world.bounds().inner_margin(&World::footprint_aabb(self.footprint, &p)))
+            } else {
+                self.clearance(pose)
+            };
             if c <= self.margin || b < -self.bounds_tolerance {
                 return None;
             }
