@@ -104,8 +104,57 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
             seeds.push(even);
         }
     }
+    if let Some(route) = search_seed(ctx, seeds.is_empty()) {
+        seeds.push(route);
+    }
     seeds.push(Vec::new());
     seeds
+}
+
+/// Most expansions of the seed search: enough for the warehouse's 40 m detour around the row
+/// ends (about 47,000), bounded so a hopeless problem costs at most a few seconds.
+const SEARCH_SEED_EXPANSIONS: usize = 150_000;
+
+/// The seed search turns at most this fraction of κ_max: a smooth curve through points of an
+/// arc at exactly κ_max overshoots it between the points, and the refinement needs the slack.
+const SEARCH_SEED_CURVATURE: Real = 0.85;
+
+/// Node spacing of the search seed, in turning radii.
+const SEARCH_SEED_NODE_SPACING: Real = 0.8;
+
+/// A seed from the Hybrid-A* search over position and heading ([`crate::search`]), for a
+/// curvature-limited robot when an end heading is fixed (where the route depends on the
+/// turning radius, which the disc seeds ignore) or when no disc seed was found. Its nodes are
+/// spaced 0.8 turning radii apart along the route, so the curve through them can follow its
+/// arcs; `None` when the robot is unconstrained or the search finds nothing.
+fn search_seed(ctx: &Context<'_, '_>, no_disc_seed: bool) -> Option<Vec<Point>> {
+    use crate::search::{hybrid_astar, Pose2, SearchConfig};
+    let kappa = ctx.robot.max_curvature?;
+    let headings = ctx.endpoints.headings;
+    if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed {
+        return None;
+    }
+    let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
+    let chord = (goal.y - start.y).atan2(goal.x - start.x);
+    let config = SearchConfig {
+        max_expansions: SEARCH_SEED_EXPANSIONS,
+        time_limit: ctx.deadline.map(|d| d.saturating_duration_since(Instant::now())),
+        ..SearchConfig::default()
+    };
+    let out = hybrid_astar(
+        ctx.world,
+        &ctx.robot.footprint,
+        kappa * SEARCH_SEED_CURVATURE,
+        Pose2::new(start.x, start.y, headings.start.unwrap_or(chord)),
+        headings.goal,
+        Pose2::new(goal.x, goal.y, headings.goal.unwrap_or(0.0)),
+        &config,
+    );
+    let route = out.path?;
+    let m = ((route.length() * kappa / SEARCH_SEED_NODE_SPACING).ceil() as usize).max(3);
+    let poses = route.sample(route.length() / (8 * (m + 1)) as Real);
+    let poly: Vec<Point> = poses.iter().map(|p| Point::new(p.x, p.y)).collect();
+    Some(resample_polyline(&poly, m).chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect())
 }
 
 /// Points where a shortest path turns: along each arc, nodes at most 0.6 rad apart (both ends

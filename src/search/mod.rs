@@ -35,7 +35,8 @@
 //! let out = hybrid_astar(&world, &car, 1.0 / 1.5, start, Some(goal.theta), goal, &SearchConfig::default());
 //! let path = out.path.expect("a route through the gap");
 //! assert!(path.max_curvature() <= 1.0 / 1.5 + 1e-12);
-//! assert!(path.length() > 14.0 + 2.0 * 14.0); // it has to climb to the gap and back down
+//! // It has to climb to the gap at y = 17 and come back down: at least 2·√(7² + 14²) m.
+//! assert!(path.length() > 2.0 * (7.0f64).hypot(14.0));
 //! ```
 
 pub mod arc;
