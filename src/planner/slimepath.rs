@@ -104,9 +104,6 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
             seeds.push(even);
         }
     }
-    if let Some(route) = search_seed(ctx, seeds.is_empty()) {
-        seeds.push(route);
-    }
     seeds.push(Vec::new());
     seeds
 }
@@ -124,26 +121,36 @@ const SEARCH_SEED_NODE_SPACING: Real = 0.8;
 
 /// A seed from the Hybrid-A* search over position and heading ([`crate::search`]), for a
 /// curvature-limited robot when an end heading is fixed (where the route depends on the
-/// turning radius, which the disc seeds ignore) or when no disc seed was found. Its nodes are
+/// turning radius, which the disc seeds ignore), when its footprint turns with the heading,
+/// or when no disc seed was found. Its nodes are
 /// spaced 0.8 turning radii apart along the route, so the curve through them can follow its
 /// arcs; `None` when the robot is unconstrained or the search finds nothing.
-fn search_seed(ctx: &Context<'_, '_>, no_disc_seed: bool) -> Option<Vec<Point>> {
+fn search_seed(
+    world: &crate::world::World,
+    robot: &crate::robot::Robot,
+    endpoints: &crate::cost::Endpoints,
+    deadline: Option<Instant>,
+    no_disc_seed: bool,
+) -> Option<Vec<Point>> {
     use crate::search::{hybrid_astar, Pose2, SearchConfig};
-    let kappa = ctx.robot.max_curvature?;
-    let headings = ctx.endpoints.headings;
-    if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed {
+    let kappa = robot.max_curvature?;
+    let headings = endpoints.headings;
+    // A footprint that turns with the heading (not a point or a centred disc) sweeps more than
+    // the disc seeds assume, so it gets a search seed as well.
+    let heading_free_sweep = robot.footprint.is_point() || robot.footprint.centered_disc_radius().is_some();
+    if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed && heading_free_sweep {
         return None;
     }
-    let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
+    let (start, goal) = (endpoints.start, endpoints.goal);
     let chord = (goal.y - start.y).atan2(goal.x - start.x);
     let config = SearchConfig {
         max_expansions: SEARCH_SEED_EXPANSIONS,
-        time_limit: ctx.deadline.map(|d| d.saturating_duration_since(Instant::now())),
+        time_limit: deadline.map(|d| d.saturating_duration_since(Instant::now())),
         ..SearchConfig::default()
     };
     let out = hybrid_astar(
-        ctx.world,
-        &ctx.robot.footprint,
+        world,
+        &robot.footprint,
         kappa * SEARCH_SEED_CURVATURE,
         Pose2::new(start.x, start.y, headings.start.unwrap_or(chord)),
         headings.goal,
@@ -287,13 +294,22 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     // nodes cannot follow it, and refinements of short node lists only cost time there, so
     // such a problem goes straight to the windowed refinement of its long seeds.
     let long_seeds = seeds.iter().any(|s| s.len() > LONG_PATH_NODES);
-    let search = if long_seeds {
-        None
-    } else {
-        let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * (m0 + 4) };
-        let mut optimizer = AdaptiveLrsma::new(adaptive)?;
-        Some(ctx.run_with("search", &mut optimizer, search_objective, m0, Form::Two, 60, Pick::Best, Some(initial)))
-    };
+    // The Hybrid-A* route runs beside the population search (on its own thread; both are
+    // deterministic and independent, so the result does not depend on the thread count).
+    let no_disc_seed = seeds.iter().all(|s| s.is_empty());
+    let (world, robot, endpoints, deadline) = (ctx.world, ctx.robot, ctx.endpoints, ctx.deadline);
+    let (route, search) = std::thread::scope(|scope| -> Result<_> {
+        let route = scope.spawn(move || search_seed(world, robot, &endpoints, deadline, no_disc_seed));
+        let search = if long_seeds {
+            None
+        } else {
+            let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * (m0 + 4) };
+            let mut optimizer = AdaptiveLrsma::new(adaptive)?;
+            Some(ctx.run_with("search", &mut optimizer, search_objective, m0, Form::Two, 60, Pick::Best, Some(initial)))
+        };
+        let route = route.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        Ok((route, search))
+    })?;
 
     // Refinement with denser samples, then certification with repair. It starts from the
     // search's best; if that cannot be made feasible (it may sit in a wrong homotopy, e.g.
@@ -310,6 +326,11 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
             resample_polyline(&poly(s), 3)
         }
     }));
+    // The search's route is one more start, for refinement only: the population, and so
+    // every other candidate, stays what it is without it (the final selection can only gain).
+    if let Some(route) = route {
+        starts.push(route.iter().flat_map(|p| [p.x, p.y]).collect());
+    }
     // Each start is refined twice: with the search's PCHIP curve and with the C2 cubic spline
     // through the same nodes. PCHIP is only C1, so its curvature jumps at every node; near a
     // tight turning radius (the car in 2 m aisles) that jump is what breaks the limit, while the
