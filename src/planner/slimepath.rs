@@ -89,6 +89,16 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
         }
         used.push(radius);
         let path = crate::bound::seed_path(ctx.world, start, goal, radius).map(|(p, _)| p);
+        if path.is_none() {
+            // No tangent-graph path (a map too large for it, and the corridor along the
+            // start–goal line holds none: a long detour). The grid route finds every route
+            // that exists at its resolution; its nodes are spaced about a metre apart.
+            if let Some(route) = grid_route(ctx, radius + SEED_CLEARANCE).or_else(|| grid_route(ctx, radius)) {
+                let length = polyline_length(&route);
+                let m = ((length / GRID_ROUTE_NODE_SPACING).ceil() as usize).max(3);
+                seeds.push(resample_polyline(&route, m).chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect());
+            }
+        }
         if let Some(p) = path {
             // A little above the turning radius, so the seed does not start at the limit.
             let min_radius = ctx.robot.max_curvature.map_or(0.0, |k| 1.05 / k);
@@ -108,6 +118,21 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
     seeds
 }
 
+/// Node spacing of a grid-route seed, m.
+const GRID_ROUTE_NODE_SPACING: Real = 1.0;
+
+/// A polyline route for a disc of `radius` m on the obstacle-aware grid of [`crate::search`],
+/// on cells of a tenth of a metre or finer (at most 4 million cells over the map).
+fn grid_route(ctx: &Context<'_, '_>, radius: Real) -> Option<Vec<Point>> {
+    use crate::search::{ClearanceField, DistanceGrid};
+    let b = ctx.world.bounds();
+    let area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+    let cell = (radius / 2.0).clamp(0.02, 0.1).max((area / 4e6).sqrt());
+    let field = ClearanceField::new(ctx.world, cell, radius + 1.5 * cell, ctx.deadline)?;
+    let grid = DistanceGrid::new(ctx.world, &field, radius, ctx.endpoints.goal);
+    grid.route(ctx.world, ctx.endpoints.start)
+}
+
 /// Most expansions of the seed search: enough for the warehouse's 40 m detour around the row
 /// ends (about 47,000), bounded so a hopeless problem costs at most a few seconds.
 const SEARCH_SEED_EXPANSIONS: usize = 150_000;
@@ -121,8 +146,9 @@ const SEARCH_SEED_NODE_SPACING: Real = 0.8;
 
 /// A seed from the Hybrid-A* search over position and heading ([`crate::search`]), for a
 /// curvature-limited robot when an end heading is fixed (where the route depends on the
-/// turning radius, which the disc seeds ignore), when its footprint turns with the heading,
-/// or when no disc seed was found. Its nodes are
+/// turning radius, which the disc seeds ignore), when its footprint turns with the heading
+/// (unless the disc seeds are long paths, which the windowed refinement handles), or when no
+/// disc seed was found. Its nodes are
 /// spaced 0.8 turning radii apart along the route, so the curve through them can follow its
 /// arcs; `None` when the robot is unconstrained or the search finds nothing.
 fn search_seed(
@@ -131,6 +157,7 @@ fn search_seed(
     endpoints: &crate::cost::Endpoints,
     deadline: Option<Instant>,
     no_disc_seed: bool,
+    long_seeds: bool,
 ) -> Option<Vec<Point>> {
     use crate::search::{hybrid_astar, Pose2, SearchConfig};
     let kappa = robot.max_curvature?;
@@ -138,7 +165,7 @@ fn search_seed(
     // A footprint that turns with the heading (not a point or a centred disc) sweeps more than
     // the disc seeds assume, so it gets a search seed as well.
     let heading_free_sweep = robot.footprint.is_point() || robot.footprint.centered_disc_radius().is_some();
-    if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed && heading_free_sweep {
+    if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed && (heading_free_sweep || long_seeds) {
         return None;
     }
     let (start, goal) = (endpoints.start, endpoints.goal);
@@ -299,7 +326,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let no_disc_seed = seeds.iter().all(|s| s.is_empty());
     let (world, robot, endpoints, deadline) = (ctx.world, ctx.robot, ctx.endpoints, ctx.deadline);
     let (route, search) = std::thread::scope(|scope| -> Result<_> {
-        let route = scope.spawn(move || search_seed(world, robot, &endpoints, deadline, no_disc_seed));
+        let route = scope.spawn(move || search_seed(world, robot, &endpoints, deadline, no_disc_seed, long_seeds));
         let search = if long_seeds {
             None
         } else {

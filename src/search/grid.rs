@@ -15,6 +15,7 @@ use crate::robot::Footprint;
 use crate::world::World;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
+use std::time::Instant;
 
 /// Point clearance (m) at every cell centre of a grid over the map, capped at `cap`: a cheap,
 /// conservative lower bound on the clearance anywhere (`field(centre) − half diagonal`, since
@@ -31,19 +32,23 @@ pub struct ClearanceField {
 }
 
 impl ClearanceField {
-    /// Samples the world's point clearance at cell centres, capped at `cap` m.
-    pub fn new(world: &World, cell: Real, cap: Real) -> ClearanceField {
+    /// Samples the world's point clearance at cell centres, capped at `cap` m; `None` when
+    /// `deadline` passes first (checked once per row of cells).
+    pub fn new(world: &World, cell: Real, cap: Real, deadline: Option<Instant>) -> Option<ClearanceField> {
         let b = world.bounds();
         let nx = (((b.max.x - b.min.x) / cell).ceil() as usize).max(1);
         let ny = (((b.max.y - b.min.y) / cell).ceil() as usize).max(1);
         let point = Footprint::point();
         let mut f = ClearanceField { origin: b.min, cell, nx, ny, cap, values: Vec::with_capacity(nx * ny) };
         for i in 0..nx * ny {
+            if i % nx == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
+                return None;
+            }
             let pose = Pose::new(f.centre(i), 0.0);
             let v = if world.intersects(&point, &pose) { -1.0 } else { world.clearance(&point, &pose, cap).distance };
             f.values.push(v);
         }
-        f
+        Some(f)
     }
 
     fn centre(&self, i: usize) -> Point {
@@ -83,6 +88,10 @@ pub struct DistanceGrid {
     nx: usize,
     ny: usize,
     distance: Vec<Real>,
+    /// The next cell on the way to the goal (`u32::MAX`: straight to the goal point).
+    toward: Vec<u32>,
+    disc_radius: Real,
+    goal: Point,
 }
 
 /// `f64` with a total order, for the priority queue.
@@ -105,21 +114,17 @@ impl DistanceGrid {
     /// Builds the grid over the world's bounds on `field`'s cells, for a disc of radius
     /// `disc_radius` m, with distances to `goal`.
     ///
-    /// `field` must have been built with this cell size and a cap of at least `disc_radius`
-    /// plus a cell diagonal (it is rebuilt otherwise).
+    /// `field`'s cap must be at least `disc_radius` plus a cell diagonal, so that "far from
+    /// obstacles" can be read off it; a smaller cap is raised to the field's own (a grid that
+    /// tests more edges exactly, never a wrong one).
     pub fn new(world: &World, field: &ClearanceField, disc_radius: Real, goal: Point) -> DistanceGrid {
         let cell = field.cell;
         let diag = cell * std::f64::consts::SQRT_2;
-        let rebuilt;
-        let field = if field.cap >= disc_radius + diag {
-            field
-        } else {
-            rebuilt = ClearanceField::new(world, cell, disc_radius + diag);
-            &rebuilt
-        };
         let (nx, ny, b) = (field.nx, field.ny, world.bounds());
         let centre = |i: usize| field.centre(i);
-        let cap = disc_radius + diag;
+        // Values are exact below the field's cap, so "at least r + diagonal" can be read off
+        // only when the cap reaches that far.
+        let cap = if field.cap >= disc_radius + diag { disc_radius + diag } else { Real::INFINITY };
         let clearance = &field.values;
         let joined = |i: usize, j: usize| -> bool {
             if clearance[i] < disc_radius || clearance[j] < disc_radius {
@@ -132,7 +137,16 @@ impl DistanceGrid {
             world.for_each_segment_penetration(centre(i), centre(j), disc_radius, |_, depth| hit |= depth > 0.0);
             !hit
         };
-        let mut grid = DistanceGrid { origin: b.min, cell, nx, ny, distance: vec![Real::INFINITY; nx * ny] };
+        let mut grid = DistanceGrid {
+            origin: b.min,
+            cell,
+            nx,
+            ny,
+            distance: vec![Real::INFINITY; nx * ny],
+            toward: vec![u32::MAX; nx * ny],
+            disc_radius,
+            goal,
+        };
         let Some(start) = grid.index_of(goal) else { return grid };
         // Seeds: the goal's cell, and the centres around it that the disc reaches straight
         // from the goal (the goal may sit closer to a wall than its cell's centre can).
@@ -172,6 +186,7 @@ impl DistanceGrid {
                 let nd = d + if dx != 0 && dy != 0 { diag } else { cell };
                 if nd < grid.distance[j] && joined(i, j) {
                     grid.distance[j] = nd;
+                    grid.toward[j] = i as u32;
                     heap.push(Reverse((Ordered(nd), j)));
                 }
             }
@@ -208,6 +223,85 @@ impl DistanceGrid {
             }
         }
         best + self.cell * std::f64::consts::SQRT_2
+    }
+
+    /// A collision-free polyline for the disc from `start` to the goal, following the grid's
+    /// descent and then shortened where straight segments are clear, or `None` when the grid
+    /// does not reach `start`. Every segment is checked exactly against the world.
+    pub fn route(&self, world: &World, start: Point) -> Option<Vec<Point>> {
+        let clear = |a: Point, b: Point| {
+            let mut hit = false;
+            world.for_each_segment_penetration(a, b, self.disc_radius, |_, depth| hit |= depth > 0.0);
+            !hit
+        };
+        let centre = |i: usize| {
+            Vector::new(
+                self.origin.x + (i % self.nx) as Real * self.cell + 0.5 * self.cell,
+                self.origin.y + (i / self.nx) as Real * self.cell + 0.5 * self.cell,
+            )
+        };
+        if clear(start, self.goal) {
+            return Some(vec![start, self.goal]);
+        }
+        // Enter the grid at the reachable centre around the start that is nearest the goal.
+        let s = self.index_of(start)?;
+        let (sx, sy) = ((s % self.nx) as isize, (s / self.nx) as isize);
+        let mut entry: Option<(Real, usize)> = None;
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (x, y) = (sx + dx, sy + dy);
+                if x < 0 || y < 0 || x >= self.nx as isize || y >= self.ny as isize {
+                    continue;
+                }
+                let j = y as usize * self.nx + x as usize;
+                let total = (centre(j) - start).length() + self.distance[j];
+                if total.is_finite() && entry.is_none_or(|(t, _)| total < t) && clear(start, centre(j)) {
+                    entry = Some((total, j));
+                }
+            }
+        }
+        let (_, mut at) = entry?;
+        let mut raw = vec![start];
+        let mut guard = self.nx * self.ny;
+        loop {
+            raw.push(centre(at));
+            let next = self.toward[at];
+            guard -= 1;
+            if next == u32::MAX || guard == 0 {
+                break;
+            }
+            at = next as usize;
+        }
+        raw.push(self.goal);
+        // The grid's edges were tested centre to centre; test every link once more so the
+        // route is clear whatever the grid's corner cases (the goal's own cell).
+        if !raw.windows(2).all(|w| clear(w[0], w[1])) {
+            return None;
+        }
+        // Shortcuts: from each kept point, the farthest later point in a straight clear line,
+        // found by doubling then bisection (O(n log n) segment tests).
+        let mut out = vec![raw[0]];
+        let mut i = 0;
+        while i + 1 < raw.len() {
+            let mut good = i + 1;
+            let mut step = 1;
+            while good + step < raw.len() && clear(raw[i], raw[good + step]) {
+                good += step;
+                step *= 2;
+            }
+            let mut hi = (good + step).min(raw.len());
+            while hi - good > 1 {
+                let mid = (good + hi) / 2;
+                if clear(raw[i], raw[mid]) {
+                    good = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            out.push(raw[good]);
+            i = good;
+        }
+        Some(out)
     }
 
     /// Cell size, m.

@@ -238,7 +238,11 @@ pub fn hybrid_astar(
     let cover_radius = cover.iter().map(|c| c.1).fold(0.0, Real::max);
     let r_in = inscribed_radius(footprint);
     let field_cap = (cover_radius + search_radius + cell).max(r_in + 1.5 * cell);
-    let field = grid::ClearanceField::new(world, cell, field_cap);
+    let deadline = config.time_limit.map(|t| began + t);
+    let Some(field) = grid::ClearanceField::new(world, cell, field_cap, deadline) else {
+        out.stop = SearchStop::TimeLimit;
+        return out;
+    };
     let sweeper = Sweeper::new(world, footprint, config.margin, search_radius).with_field(&field);
     if !sweeper.pose_is_free(start) {
         out.stop = SearchStop::StartBlocked;
