@@ -1,0 +1,72 @@
+//! The global search alone ([`slimepath::search::hybrid_astar`]) and whole plans that need it:
+//! - `search/warehouse-car/{east,west}`: Hybrid-A* for `robots/ackermann-car.urdf` on
+//!   `maps/warehouse.ron` from (2, 1, 0) to (20, 13.8) heading east (0) and west (π);
+//! - `plan/warehouse-car/{east,west}`: `slimepath plan` on the same problems (search seed,
+//!   refinement, certification);
+//! - `plan/clutter-100-car`: the car on `maps/clutter-100.ron`, free headings.
+//!
+//! `cargo bench --bench search -- --warm-up-time 1 --measurement-time 5`
+
+mod common;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use slimepath::cost::Endpoints;
+use slimepath::geometry::curve::EndHeadings;
+use slimepath::geometry::Point;
+use slimepath::planner::{plan_in, PlannerConfig};
+use slimepath::search::{hybrid_astar, Pose2, SearchConfig};
+use std::f64::consts::PI;
+
+fn bench_search(c: &mut Criterion) {
+    let map = common::map("warehouse.ron");
+    let car = common::robot("ackermann-car.urdf");
+    let kappa = car.max_curvature.expect("the car has a limit");
+    let mut g = c.benchmark_group("search/warehouse-car");
+    g.sample_size(10);
+    for (name, heading) in [("east", 0.0), ("west", PI)] {
+        let (start, goal) = (Pose2::new(2.0, 1.0, 0.0), Pose2::new(20.0, 13.8, heading));
+        let run =
+            || hybrid_astar(&map.world, &car.footprint, kappa, start, Some(heading), goal, &SearchConfig::default());
+        let out = run();
+        eprintln!(
+            "search/warehouse-car/{name}: {:?}, {:.2} m, {} expansions",
+            out.stop,
+            out.path.as_ref().map_or(f64::NAN, |p| p.length()),
+            out.expansions
+        );
+        g.bench_function(name, |b| b.iter(run));
+    }
+    g.finish();
+}
+
+fn bench_plans(c: &mut Criterion) {
+    let car = common::robot("ackermann-car.urdf");
+    let mut g = c.benchmark_group("plan");
+    g.sample_size(10);
+    let warehouse = common::map("warehouse.ron");
+    for (name, heading) in [("east", 0.0), ("west", PI)] {
+        let endpoints = Endpoints {
+            start: Point::new(2.0, 1.0),
+            goal: Point::new(20.0, 13.8),
+            headings: EndHeadings { start: Some(0.0), goal: Some(heading) },
+        };
+        let config = PlannerConfig::default();
+        let p = plan_in(&warehouse.world, &car, endpoints, &config).expect("plans");
+        eprintln!("plan/warehouse-car/{name}: feasible {}, {:.2} m", p.feasible(), p.certificate.length);
+        g.bench_function(format!("warehouse-car/{name}"), |b| {
+            b.iter(|| plan_in(&warehouse.world, &car, endpoints, &config).expect("plans"))
+        });
+    }
+    let clutter = common::map("clutter-100.ron");
+    let endpoints = Endpoints { start: clutter.start, goal: clutter.goal, headings: EndHeadings::default() };
+    let config = PlannerConfig::default();
+    let p = plan_in(&clutter.world, &car, endpoints, &config).expect("plans");
+    eprintln!("plan/clutter-100-car: feasible {}, {:.2} m", p.feasible(), p.certificate.length);
+    g.bench_function("clutter-100-car", |b| {
+        b.iter(|| plan_in(&clutter.world, &car, endpoints, &config).expect("plans"))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench_search, bench_plans);
+criterion_main!(benches);
