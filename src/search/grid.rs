@@ -1,0 +1,316 @@
+//! An obstacle-aware 2-D distance: Dijkstra on an 8-connected grid from the goal.
+//!
+//! A cell is open when the disc of radius `r` (the largest disc about `base_link` inside the
+//! footprint) fits at its centre, and two neighbouring cells are joined when that disc can
+//! slide along the segment between their centres. Every route that exists at grid resolution
+//! is found: any corridor wider than `2r` plus a cell diagonal has a chain of joined centres.
+//! Far from obstacles (centre clearance of at least `r` plus a cell diagonal) the edges are
+//! clear by the Lipschitz bound without a query, so only cells near walls cost segment tests.
+//! As a distance it is a heuristic (the 8-connected metric overstates Euclidean distance by up
+//! to 8 %), as in Nav2's Smac planner; an unreached cell means "no route at this resolution",
+//! not a proof that none exists.
+
+use crate::geometry::{Point, Pose, Real, Vector};
+use crate::robot::Footprint;
+use crate::world::World;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+use std::time::Instant;
+
+/// Point clearance (m) at every cell centre of a grid over the map, capped at `cap`: a cheap,
+/// conservative lower bound on the clearance anywhere (`field(centre) − half diagonal`, since
+/// clearance is 1-Lipschitz), computed once with parry.
+#[derive(Debug, Clone)]
+pub struct ClearanceField {
+    origin: Point,
+    cell: Real,
+    nx: usize,
+    ny: usize,
+    cap: Real,
+    /// Negative inside an obstacle.
+    values: Vec<Real>,
+}
+
+impl ClearanceField {
+    /// Samples the world's point clearance at cell centres, capped at `cap` m; `None` when
+    /// `deadline` passes first (checked once per row of cells).
+    pub fn new(world: &World, cell: Real, cap: Real, deadline: Option<Instant>) -> Option<ClearanceField> {
+        let b = world.bounds();
+        let nx = (((b.max.x - b.min.x) / cell).ceil() as usize).max(1);
+        let ny = (((b.max.y - b.min.y) / cell).ceil() as usize).max(1);
+        let point = Footprint::point();
+        let mut f = ClearanceField { origin: b.min, cell, nx, ny, cap, values: Vec::with_capacity(nx * ny) };
+        for i in 0..nx * ny {
+            if i % nx == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
+                return None;
+            }
+            let pose = Pose::new(f.centre(i), 0.0);
+            let v = if world.intersects(&point, &pose) { -1.0 } else { world.clearance(&point, &pose, cap).distance };
+            f.values.push(v);
+        }
+        Some(f)
+    }
+
+    fn centre(&self, i: usize) -> Point {
+        Vector::new(
+            self.origin.x + (i % self.nx) as Real * self.cell + 0.5 * self.cell,
+            self.origin.y + (i / self.nx) as Real * self.cell + 0.5 * self.cell,
+        )
+    }
+
+    fn index_of(&self, p: Point) -> Option<usize> {
+        let fx = ((p.x - self.origin.x) / self.cell).floor();
+        let fy = ((p.y - self.origin.y) / self.cell).floor();
+        (fx >= 0.0 && fy >= 0.0 && fx < self.nx as Real && fy < self.ny as Real)
+            .then(|| fy as usize * self.nx + fx as usize)
+    }
+
+    /// A lower bound on the point clearance at `p`, m (−∞ off the grid or inside an obstacle).
+    #[inline]
+    pub fn lower_bound(&self, p: Point) -> Real {
+        match self.index_of(p) {
+            Some(i) if self.values[i] >= 0.0 => self.values[i] - self.cell * std::f64::consts::FRAC_1_SQRT_2,
+            _ => Real::NEG_INFINITY,
+        }
+    }
+
+    /// The cap the values were computed with, m.
+    pub fn cap(&self) -> Real {
+        self.cap
+    }
+}
+
+/// Grid distances to the goal, m (`INFINITY` where the goal cannot be reached).
+#[derive(Debug, Clone)]
+pub struct DistanceGrid {
+    origin: Point,
+    cell: Real,
+    nx: usize,
+    ny: usize,
+    distance: Vec<Real>,
+    /// The next cell on the way to the goal (`u32::MAX`: straight to the goal point).
+    toward: Vec<u32>,
+    disc_radius: Real,
+    goal: Point,
+}
+
+/// `f64` with a total order, for the priority queue.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Ordered(pub Real);
+
+impl Eq for Ordered {}
+impl PartialOrd for Ordered {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Ordered {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+impl DistanceGrid {
+    /// Builds the grid over the world's bounds on `field`'s cells, for a disc of radius
+    /// `disc_radius` m, with distances to `goal`.
+    ///
+    /// `field`'s cap must be at least `disc_radius` plus a cell diagonal, so that "far from
+    /// obstacles" can be read off it; a smaller cap is raised to the field's own (a grid that
+    /// tests more edges exactly, never a wrong one).
+    pub fn new(world: &World, field: &ClearanceField, disc_radius: Real, goal: Point) -> DistanceGrid {
+        let cell = field.cell;
+        let diag = cell * std::f64::consts::SQRT_2;
+        let (nx, ny, b) = (field.nx, field.ny, world.bounds());
+        let centre = |i: usize| field.centre(i);
+        // Values are exact below the field's cap, so "at least r + diagonal" can be read off
+        // only when the cap reaches that far.
+        let cap = if field.cap >= disc_radius + diag { disc_radius + diag } else { Real::INFINITY };
+        let clearance = &field.values;
+        let joined = |i: usize, j: usize| -> bool {
+            if clearance[i] < disc_radius || clearance[j] < disc_radius {
+                return false;
+            }
+            if clearance[i] >= cap || clearance[j] >= cap {
+                return true;
+            }
+            let mut hit = false;
+            world.for_each_segment_penetration(centre(i), centre(j), disc_radius, |_, depth| hit |= depth > 0.0);
+            !hit
+        };
+        let mut grid = DistanceGrid {
+            origin: b.min,
+            cell,
+            nx,
+            ny,
+            distance: vec![Real::INFINITY; nx * ny],
+            toward: vec![u32::MAX; nx * ny],
+            disc_radius,
+            goal,
+        };
+        let Some(start) = grid.index_of(goal) else { return grid };
+        // Seeds: the goal's cell, and the centres around it that the disc reaches straight
+        // from the goal (the goal may sit closer to a wall than its cell's centre can).
+        let mut heap = BinaryHeap::new();
+        let (gx, gy) = ((start % nx) as isize, (start / nx) as isize);
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (x, y) = (gx + dx, gy + dy);
+                if x < 0 || y < 0 || x >= nx as isize || y >= ny as isize {
+                    continue;
+                }
+                let j = y as usize * nx + x as usize;
+                let c = centre(j);
+                let mut hit = clearance[j] < disc_radius;
+                if !hit {
+                    world.for_each_segment_penetration(goal, c, disc_radius, |_, depth| hit |= depth > 0.0);
+                }
+                if !hit {
+                    let d = (c - goal).length();
+                    grid.distance[j] = d;
+                    heap.push(Reverse((Ordered(d), j)));
+                }
+            }
+        }
+        grid.distance[start] = 0.0;
+        while let Some(Reverse((Ordered(d), i))) = heap.pop() {
+            if d > grid.distance[i] {
+                continue;
+            }
+            let (cx, cy) = ((i % nx) as isize, (i / nx) as isize);
+            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                let (x, y) = (cx + dx, cy + dy);
+                if x < 0 || y < 0 || x >= nx as isize || y >= ny as isize {
+                    continue;
+                }
+                let j = y as usize * nx + x as usize;
+                let nd = d + if dx != 0 && dy != 0 { diag } else { cell };
+                if nd < grid.distance[j] && joined(i, j) {
+                    grid.distance[j] = nd;
+                    grid.toward[j] = i as u32;
+                    heap.push(Reverse((Ordered(nd), j)));
+                }
+            }
+        }
+        grid
+    }
+
+    fn index_of(&self, p: Point) -> Option<usize> {
+        let fx = ((p.x - self.origin.x) / self.cell).floor();
+        let fy = ((p.y - self.origin.y) / self.cell).floor();
+        // The closed upper bound belongs to the last cell.
+        let x = (fx.max(0.0) as usize).min(self.nx - 1);
+        let y = (fy.max(0.0) as usize).min(self.ny - 1);
+        (fx > -1.0 && fy > -1.0 && fx <= self.nx as Real && fy <= self.ny as Real).then_some(y * self.nx + x)
+    }
+
+    /// Grid distance from `p`'s cell to the goal, m (`INFINITY`: unreachable, or off the grid).
+    /// A cell whose centre is too close to a wall takes its best neighbour's distance plus a
+    /// diagonal, so a robot squeezing past a wall is not cut off by the grid's resolution.
+    pub fn distance(&self, p: Point) -> Real {
+        let Some(i) = self.index_of(p) else { return Real::INFINITY };
+        let d = self.distance[i];
+        if d.is_finite() {
+            return d;
+        }
+        let (cx, cy) = ((i % self.nx) as isize, (i / self.nx) as isize);
+        let mut best = Real::INFINITY;
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (x, y) = (cx + dx, cy + dy);
+                if x >= 0 && y >= 0 && x < self.nx as isize && y < self.ny as isize {
+                    best = best.min(self.distance[y as usize * self.nx + x as usize]);
+                }
+            }
+        }
+        best + self.cell * std::f64::consts::SQRT_2
+    }
+
+    /// A collision-free polyline for the disc from `start` to the goal, following the grid's
+    /// descent and then shortened where straight segments are clear, or `None` when the grid
+    /// does not reach `start`. Every segment is checked exactly against the world.
+    pub fn route(&self, world: &World, start: Point) -> Option<Vec<Point>> {
+        let clear = |a: Point, b: Point| {
+            let mut hit = false;
+            world.for_each_segment_penetration(a, b, self.disc_radius, |_, depth| hit |= depth > 0.0);
+            !hit
+        };
+        let centre = |i: usize| {
+            Vector::new(
+                self.origin.x + (i % self.nx) as Real * self.cell + 0.5 * self.cell,
+                self.origin.y + (i / self.nx) as Real * self.cell + 0.5 * self.cell,
+            )
+        };
+        if clear(start, self.goal) {
+            return Some(vec![start, self.goal]);
+        }
+        // Enter the grid at the reachable centre around the start that is nearest the goal.
+        let s = self.index_of(start)?;
+        let (sx, sy) = ((s % self.nx) as isize, (s / self.nx) as isize);
+        let mut entry: Option<(Real, usize)> = None;
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let (x, y) = (sx + dx, sy + dy);
+                if x < 0 || y < 0 || x >= self.nx as isize || y >= self.ny as isize {
+                    continue;
+                }
+                let j = y as usize * self.nx + x as usize;
+                let total = (centre(j) - start).length() + self.distance[j];
+                if total.is_finite() && entry.is_none_or(|(t, _)| total < t) && clear(start, centre(j)) {
+                    entry = Some((total, j));
+                }
+            }
+        }
+        let (_, mut at) = entry?;
+        let mut raw = vec![start];
+        let mut guard = self.nx * self.ny;
+        loop {
+            raw.push(centre(at));
+            let next = self.toward[at];
+            guard -= 1;
+            if next == u32::MAX || guard == 0 {
+                break;
+            }
+            at = next as usize;
+        }
+        raw.push(self.goal);
+        // The grid's edges were tested centre to centre; test every link once more so the
+        // route is clear whatever the grid's corner cases (the goal's own cell).
+        if !raw.windows(2).all(|w| clear(w[0], w[1])) {
+            return None;
+        }
+        // Shortcuts: from each kept point, the farthest later point in a straight clear line,
+        // found by doubling then bisection (O(n log n) segment tests).
+        let mut out = vec![raw[0]];
+        let mut i = 0;
+        while i + 1 < raw.len() {
+            let mut good = i + 1;
+            let mut step = 1;
+            while good + step < raw.len() && clear(raw[i], raw[good + step]) {
+                good += step;
+                step *= 2;
+            }
+            let mut hi = (good + step).min(raw.len());
+            while hi - good > 1 {
+                let mid = (good + hi) / 2;
+                if clear(raw[i], raw[mid]) {
+                    good = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            out.push(raw[good]);
+            i = good;
+        }
+        Some(out)
+    }
+
+    /// Cell size, m.
+    pub fn cell(&self) -> Real {
+        self.cell
+    }
+
+    /// Cells along x and y.
+    pub fn dims(&self) -> (usize, usize) {
+        (self.nx, self.ny)
+    }
+}

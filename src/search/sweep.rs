@@ -1,0 +1,141 @@
+//! The swept footprint of an arc, checked conservatively against the parry world.
+//!
+//! Driving `ds` m along an arc of curvature κ moves every footprint point by at most
+//! `(1 + R |κ|) ds`, where R is the footprint's circumradius about `base_link` (translation plus
+//! rotation). So if the footprint has clearance `c` at arc length `s`, nothing can touch before
+//! `s + c / (1 + R|κ|)`: conservative advancement never skips a contact, however thin the
+//! obstacle. The same bound holds for the distance to the map's edge, which lets a point robot
+//! start exactly on the boundary (the steps then grow geometrically away from it).
+
+use super::arc::{Arc, Pose2};
+use super::grid::ClearanceField;
+use crate::geometry::{Pose, Real, Vector};
+use crate::robot::Footprint;
+use crate::world::World;
+
+/// What one swept check needs: the world, the footprint and the tolerances.
+pub(crate) struct Sweeper<'a> {
+    pub world: &'a World,
+    pub footprint: &'a Footprint,
+    /// Clearance (m) at or below which the footprint counts as touching an obstacle.
+    pub margin: Real,
+    /// Slack on the map bounds, m (as the certifier's).
+    pub bounds_tolerance: Real,
+    /// Most clearance queries one arc may take; past it the arc counts as blocked, which is
+    /// the conservative answer for an arc grazing a wall.
+    pub max_steps: usize,
+    circumradius: Real,
+    search_radius: Real,
+    /// Discs (centre in `base_link`, radius) whose union covers the footprint, and a clearance
+    /// field: together a cheap lower bound on the clearance that spares most parry queries.
+    cover: Vec<([Real; 2], Real)>,
+    field: Option<&'a ClearanceField>,
+}
+
+/// Discs covering the footprint: its centred disc, or its bounding box in `base_link` cut
+/// along the long side into near-squares, each in the disc through its corners.
+pub(crate) fn cover_discs(footprint: &Footprint) -> Vec<([Real; 2], Real)> {
+    use parry2d_f64::bounding_volume::BoundingVolume;
+    if let Some(r) = footprint.centered_disc_radius() {
+        return vec![([0.0, 0.0], r)];
+    }
+    let Some(aabb) = footprint.parts().iter().map(|(pose, shape)| shape.compute_aabb(pose)).reduce(|a, b| a.merged(&b))
+    else {
+        return vec![([0.0, 0.0], 0.0)];
+    };
+    let (w, h) = (aabb.maxs.x - aabb.mins.x, aabb.maxs.y - aabb.mins.y);
+    let along_x = w >= h;
+    let (long, short) = if along_x { (w, h) } else { (h, w) };
+    let k = (long / short.max(1e-9)).ceil().clamp(1.0, 16.0);
+    let piece = long / k;
+    let radius = 0.5 * piece.hypot(short);
+    (0..k as usize)
+        .map(|i| {
+            let t = (i as Real + 0.5) * piece;
+            let c = if along_x {
+                [aabb.mins.x + t, 0.5 * (aabb.mins.y + aabb.maxs.y)]
+            } else {
+                [0.5 * (aabb.mins.x + aabb.maxs.x), aabb.mins.y + t]
+            };
+            (c, radius)
+        })
+        .collect()
+}
+
+impl<'a> Sweeper<'a> {
+    pub fn new(world: &'a World, footprint: &'a Footprint, margin: Real, search_radius: Real) -> Self {
+        Sweeper {
+            world,
+            footprint,
+            margin,
+            bounds_tolerance: 1e-9,
+            max_steps: 2_000,
+            circumradius: footprint.circumradius(),
+            search_radius,
+            cover: cover_discs(footprint),
+            field: None,
+        }
+    }
+
+    /// Uses `field` for cheap lower bounds before any exact query.
+    pub fn with_field(mut self, field: &'a ClearanceField) -> Self {
+        self.field = Some(field);
+        self
+    }
+
+    /// A lower bound on the obstacle clearance at `pose` from the field and the cover discs
+    /// (−∞ without a field).
+    fn field_bound(&self, pose: Pose2) -> Real {
+        let Some(field) = self.field else { return Real::NEG_INFINITY };
+        let (s, c) = pose.theta.sin_cos();
+        self.cover
+            .iter()
+            .map(|&([x, y], r)| field.lower_bound(Vector::new(pose.x + c * x - s * y, pose.y + s * x + c * y)) - r)
+            .fold(Real::INFINITY, Real::min)
+    }
+
+    /// Clearance of the footprint at `pose` to obstacles (capped at the search radius) and its
+    /// signed margin to the map's edge, m.
+    pub fn clearance(&self, pose: Pose2) -> (Real, Real) {
+        let p = Pose::new(Vector::new(pose.x, pose.y), pose.theta);
+        let c = self.world.clearance(self.footprint, &p, self.search_radius).distance;
+        let aabb = World::footprint_aabb(self.footprint, &p);
+        (c, self.world.bounds().inner_margin(&aabb))
+    }
+
+    /// Whether the footprint at `pose` is clear of obstacles and inside the bounds.
+    pub fn pose_is_free(&self, pose: Pose2) -> bool {
+        let (c, b) = self.clearance(pose);
+        c > self.margin && b >= -self.bounds_tolerance
+    }
+
+    /// Whether the footprint swept along `arc` from `from` stays clear and inside the bounds,
+    /// with the smallest obstacle clearance seen (m) when it does.
+    pub fn arc_is_free(&self, from: Pose2, arc: &Arc) -> Option<Real> {
+        let rate = 1.0 + self.circumradius * arc.kappa.abs();
+        let mut s = 0.0;
+        let mut smallest = Real::INFINITY;
+        for _ in 0..self.max_steps {
+            let pose = arc.advance(from, s);
+            // The field's bound is a true lower bound, so advancing by it is as sound as by
+            // the exact clearance; the exact query is needed only where the bound is small.
+            let quick = self.field_bound(pose);
+            let (c, b) = if quick > self.margin + 0.02 {
+                let p = Pose::new(Vector::new(pose.x, pose.y), pose.theta);
+                (quick, self.world.bounds().inner_margin(&World::footprint_aabb(self.footprint, &p)))
+            } else {
+                self.clearance(pose)
+            };
+            if c <= self.margin || b < -self.bounds_tolerance {
+                return None;
+            }
+            smallest = smallest.min(c);
+            if s >= arc.length {
+                return Some(smallest);
+            }
+            let room = (c - self.margin).min(b + self.bounds_tolerance);
+            s = (s + room / rate).min(arc.length);
+        }
+        None
+    }
+}
