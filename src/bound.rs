@@ -203,22 +203,90 @@ pub enum PathKind {
 /// edge. `None` as for [`shortest_path`], or when even the widest corridor that fits holds no
 /// path.
 pub fn seed_path(world: &World, start: Point, goal: Point, robot_radius: Real) -> Option<(ShortestPath, PathKind)> {
+    match search(world, start, goal, robot_radius) {
+        Search::Found(p, kind) => Some((p, kind)),
+        Search::NoneExists | Search::NoneFound => None,
+    }
+}
+
+/// The outcome of [`search`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Search {
+    /// A path, exact or from the corridor search.
+    Found(ShortestPath, PathKind),
+    /// The exact search is exhaustive and found nothing: no collision-free path exists for the
+    /// disc (or the radius, start or goal is invalid, or an endpoint is blocked).
+    NoneExists,
+    /// Only the (non-exhaustive) corridor search ran, and it found nothing: a path may still
+    /// exist outside the corridors tried.
+    NoneFound,
+}
+
+/// [`seed_path`], telling "no path exists" (exhaustive search) apart from "none found" (the
+/// corridor search gave up), so that a caller never claims the first when only the second holds.
+pub fn search(world: &World, start: Point, goal: Point, robot_radius: Real) -> Search {
     match exact(world, start, goal, robot_radius) {
-        Ok(path) => path.map(|p| (p, PathKind::Exact)),
+        Ok(Some(p)) => Search::Found(p, PathKind::Exact),
+        Ok(None) => Search::NoneExists,
         Err(TooLarge) => {
-            let scene = Scene::new(world, start, goal, robot_radius)?;
+            let Some(scene) = Scene::new(world, start, goal, robot_radius) else { return Search::NoneExists };
             let mut half_width = CORRIDOR_HALF_WIDTH;
             for _ in 0..CORRIDOR_ROUNDS {
                 let region = Region::Corridor { half_width, max_edge: CORRIDOR_MAX_EDGE };
                 match scene.solve_in(region) {
-                    Ok(Some((length, pieces))) => return Some((finish(start, length, pieces), PathKind::Corridor)),
+                    Ok(Some((length, pieces))) => {
+                        return Search::Found(finish(start, length, pieces), PathKind::Corridor)
+                    }
                     Ok(None) => half_width *= 2.0,
-                    Err(TooLarge) => return None,
+                    Err(TooLarge) => return Search::NoneFound,
                 }
             }
-            None
+            Search::NoneFound
         }
     }
+}
+
+/// Radius of the largest disc centred at `base_link` (the origin) that lies inside one piece of
+/// `footprint`, m (0 for a point robot, or when the origin is outside every piece).
+///
+/// Any place the footprint can be, this disc can be too (it is a subset of the footprint at
+/// every heading), so the disc's shortest path is a lower bound on the footprint's. The
+/// inscribed half-width is not: for a car whose `base_link` is the rear axle, a disc of the
+/// half-width about the axle sticks out behind the chassis. A disc that fits only in the union
+/// of several pieces is not found; the radius is then smaller than it could be, which keeps the
+/// bound valid.
+pub fn base_link_disc_radius(footprint: &crate::robot::Footprint) -> Real {
+    use crate::robot::FootprintShape;
+    let piece = |p: &FootprintShape| -> Real {
+        match p {
+            FootprintShape::Disc { center, radius } => radius - center[0].hypot(center[1]),
+            FootprintShape::Rectangle { center, size, yaw } => {
+                // The origin in the rectangle's frame.
+                let (s, c) = yaw.sin_cos();
+                let (dx, dy) = (-center[0], -center[1]);
+                let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
+                (size[0] / 2.0 - lx.abs()).min(size[1] / 2.0 - ly.abs())
+            }
+            FootprintShape::ConvexPolygon { vertices } => {
+                // Signed distance of the origin to each edge's line, positive inside, for either
+                // winding.
+                let sign = if signed_area(vertices) >= 0.0 { 1.0 } else { -1.0 };
+                let n = vertices.len();
+                (0..n)
+                    .map(|i| {
+                        let (a, b) = (vertices[i], vertices[(i + 1) % n]);
+                        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+                        let len = ex.hypot(ey);
+                        if len == 0.0 {
+                            return Real::INFINITY;
+                        }
+                        sign * (ex * (-a[1]) - ey * (-a[0])) / len
+                    })
+                    .fold(Real::INFINITY, Real::min)
+            }
+        }
+    };
+    footprint.pieces().iter().map(piece).filter(|r| r.is_finite()).fold(0.0, Real::max)
 }
 
 /// [`shortest_path`], telling "too large to search" apart from the other reasons for `None`.

@@ -13,11 +13,12 @@
 //!   sub-intervals with Bernstein bounds, so advancing by c / bound can never skip a contact.
 //!   Clearance 0 means contact: the path is not collision-free.
 
+use crate::geometry::curve::EndHeadings;
 use crate::geometry::curve::{PathCurve, Segment};
 use crate::geometry::poly::{self, Poly4};
-use crate::geometry::{Pose, Real};
-use crate::robot::Robot;
-use crate::world::World;
+use crate::geometry::{Point, Pose, Real};
+use crate::robot::{Footprint, Robot};
+use crate::world::{Clearance, World};
 use serde::Serialize;
 
 /// Settings of [`certify`].
@@ -33,6 +34,11 @@ pub struct CertifyConfig {
     pub max_steps: usize,
     /// Relative tolerance of the curvature maximum.
     pub curvature_rel_tol: Real,
+    /// Relative tolerance of the proven clearance bound: steps near the smallest clearance are
+    /// refined until the bound is within this fraction of the smallest clearance seen (or the
+    /// refinement budget, as many queries again as the advancement made, runs out: the bound is
+    /// then looser, never wrong).
+    pub clearance_rel_tol: Real,
 }
 
 impl Default for CertifyConfig {
@@ -43,6 +49,7 @@ impl Default for CertifyConfig {
             search_radius: 2.0,
             max_steps: 2_000_000,
             curvature_rel_tol: 1e-6,
+            clearance_rel_tol: 1e-3,
         }
     }
 }
@@ -77,8 +84,13 @@ pub struct Certificate {
     pub max_curvature: Real,
     /// Proven upper bound on |κ|, 1/m.
     pub max_curvature_bound: Real,
-    /// Smallest footprint-to-obstacle distance seen, m (capped at the search radius).
+    /// Proven lower bound on the footprint-to-obstacle distance over the whole continuous path,
+    /// m (capped at the search radius; 0 when a contact was found or nothing was proven). With
+    /// the default settings it is within 0.1 % of the true minimum.
     pub min_clearance: Real,
+    /// Smallest footprint-to-obstacle distance at the certifier's clearance queries, m: an upper
+    /// bound on the true minimum (`min_clearance <= true minimum <= min_clearance_sampled`).
+    pub min_clearance_sampled: Real,
     /// The obstacle at the smallest clearance.
     pub min_clearance_obstacle: Option<usize>,
     /// First contact, if any.
@@ -178,6 +190,7 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
         max_curvature: 0.0,
         max_curvature_bound: 0.0,
         min_clearance: config.search_radius,
+        min_clearance_sampled: config.search_radius,
         min_clearance_obstacle: None,
         first_collision: None,
         first_out_of_bounds: None,
@@ -210,14 +223,112 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
         }
     }
 
-    // Conservative advancement, segment by segment, over sub-intervals small enough for tight
-    // bounds. A footprint point's speed per unit u is at most v (1 + R κ).
-    'segments: for (seg, p) in curve.segments().iter().zip(&polys) {
-        let mut intervals: Vec<(Real, Real)> = (0..8).map(|i| (i as Real / 8.0, (i + 1) as Real / 8.0)).collect();
-        intervals.reverse();
+    let pieces: Vec<Piece<'_>> = curve.segments().iter().zip(&polys).map(|(s, p)| Piece::Curve(s, p)).collect();
+    advance(&pieces, world, fp, radius, config, &mut cert);
+    cert
+}
+
+/// What the footprint follows: a cubic segment with the heading along its tangent, or a turn in
+/// place at a polyline vertex (heading `from` + u · `turn`, u in [0, 1]).
+enum Piece<'a> {
+    Curve(&'a Segment, &'a SegmentPolys),
+    Turn { at: Point, from: Real, turn: Real, t: Real },
+}
+
+impl Piece<'_> {
+    fn pose(&self, u: Real) -> Pose {
+        match self {
+            Piece::Curve(seg, _) => {
+                let d = seg.du(u);
+                Pose::new(seg.position(u), d.y.atan2(d.x))
+            }
+            Piece::Turn { at, from, turn, .. } => Pose::new(*at, from + u * turn),
+        }
+    }
+    fn t(&self, u: Real) -> Real {
+        match self {
+            Piece::Curve(seg, _) => seg.t0 + u * seg.h,
+            Piece::Turn { t, .. } => *t,
+        }
+    }
+}
+
+/// Two consecutive clearance queries of conservative advancement on one segment, at local
+/// parameters u0 < u1, with the speed bound `rate` (m per unit u) that holds between them.
+#[derive(Debug, Clone, Copy)]
+struct Pair {
+    seg: usize,
+    u0: Real,
+    c0: Real,
+    u1: Real,
+    c1: Real,
+    rate: Real,
+}
+
+impl Pair {
+    /// Proven lower bound of the clearance on [u0, u1]: it is at least c0 − rate (u − u0) and at
+    /// least c1 − rate (u1 − u), so at least the smaller end value or the crossing of the two.
+    fn lower(&self) -> Real {
+        let cross = 0.5 * (self.c0 + self.c1 - self.rate * (self.u1 - self.u0));
+        self.c0.min(self.c1).min(cross).max(0.0)
+    }
+}
+
+/// The clearance at local `u` of `piece`.
+fn clearance_at(
+    piece: &Piece<'_>,
+    u: Real,
+    world: &World,
+    fp: &Footprint,
+    config: &CertifyConfig,
+) -> (Pose, Clearance) {
+    let pose = piece.pose(u);
+    let c = world.clearance(fp, &pose, config.search_radius);
+    (pose, c)
+}
+
+/// Conservative advancement over `pieces`, one by one, over sub-intervals small enough for tight
+/// bounds (on a curve a footprint point's speed per unit u is at most v (1 + R κ); in a turn in
+/// place it is R |turn|); then the proven clearance bound is tightened near its minimum. Updates
+/// the collision fields of `cert`.
+fn advance(
+    pieces: &[Piece<'_>],
+    world: &World,
+    fp: &Footprint,
+    radius: Real,
+    config: &CertifyConfig,
+    cert: &mut Certificate,
+) {
+    // Pairs whose bound may end up near the minimum are kept for refinement; the others only
+    // contribute their bound. The kept set is those below (1 − tol) × the smallest clearance seen
+    // so far, which only shrinks, so no pair that is needed is dropped.
+    let keep = |sampled: Real| sampled * (1.0 - config.clearance_rel_tol);
+    let mut pairs: Vec<Pair> = Vec::new();
+    let mut dropped_min = config.search_radius;
+    let note = |cert: &mut Certificate, c: &Clearance| {
+        if c.distance < cert.min_clearance_sampled {
+            cert.min_clearance_sampled = c.distance;
+            cert.min_clearance_obstacle = c.obstacle;
+        }
+    };
+    'segments: for (si, piece) in pieces.iter().enumerate() {
+        let (mut intervals, p): (Vec<(Real, Real)>, _) = match piece {
+            Piece::Curve(_, p) => ((0..8).rev().map(|i| (i as Real / 8.0, (i + 1) as Real / 8.0)).collect(), Some(p)),
+            Piece::Turn { .. } => (vec![(0.0, 1.0)], None),
+        };
         while let Some((a, b)) = intervals.pop() {
-            let v = p.speed_bound(a, b);
-            let k = if radius > 0.0 { p.curvature_bound(a, b) } else { 0.0 };
+            let (v, k) = match (piece, p) {
+                (Piece::Curve(..), Some(p)) => {
+                    (p.speed_bound(a, b), if radius > 0.0 { p.curvature_bound(a, b) } else { 0.0 })
+                }
+                // A turn in place: every footprint point moves at most R |turn| per unit u.
+                (Piece::Turn { turn, .. }, _) => (0.0, turn.abs()),
+                _ => unreachable!("a curve piece always has its polynomials"),
+            };
+            let rate_of = |v: Real, k: Real| match piece {
+                Piece::Curve(..) => v * (1.0 + radius * k),
+                Piece::Turn { .. } => radius * k,
+            };
             if !k.is_finite() && b - a < 1e-9 {
                 // A cusp (zero speed): the heading, and so the footprint, jumps. It cannot be
                 // certified, which is the honest answer for a robot that would have to spin.
@@ -225,15 +336,16 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
                 cert.collision_free = false;
                 break 'segments;
             }
-            if !k.is_finite() || (radius * k > 50.0 && b - a > 1e-6) {
+            if matches!(piece, Piece::Curve(..)) && (!k.is_finite() || (radius * k > 50.0 && b - a > 1e-6)) {
                 // Tighten the bound near sharp turns before stepping.
                 let m = 0.5 * (a + b);
                 intervals.push((m, b));
                 intervals.push((a, m));
                 continue;
             }
-            let rate = (v * (1.0 + radius * k)).max(1e-12);
+            let rate = rate_of(v, k).max(1e-12);
             let mut u = a;
+            let mut prev: Option<(Real, Real)> = None;
             loop {
                 cert.steps += 1;
                 if cert.steps > config.max_steps {
@@ -241,22 +353,26 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
                     cert.collision_free = false;
                     break 'segments;
                 }
-                let pos = seg.position(u);
-                let d = seg.du(u);
-                let pose = Pose::new(pos, d.y.atan2(d.x));
-                let c = world.clearance(fp, &pose, config.search_radius);
-                if c.distance < cert.min_clearance {
-                    cert.min_clearance = c.distance;
-                    cert.min_clearance_obstacle = c.obstacle;
-                }
-                let t = seg.t0 + u * seg.h;
+                let (pose, c) = clearance_at(piece, u, world, fp, config);
+                note(cert, &c);
                 if c.distance <= config.contact_tolerance {
                     let (depth, obstacle) = world.penetration(fp, &pose);
                     cert.collision_free = false;
+                    let pos = pose.translation;
                     cert.first_collision =
-                        Some(Violation { t, x: pos.x, y: pos.y, obstacle: obstacle.or(c.obstacle), depth });
+                        Some(Violation { t: piece.t(u), x: pos.x, y: pos.y, obstacle: obstacle.or(c.obstacle), depth });
                     break 'segments;
                 }
+                if let Some((u0, c0)) = prev {
+                    let pair = Pair { seg: si, u0, c0, u1: u, c1: c.distance, rate };
+                    let lb = pair.lower();
+                    if lb < keep(cert.min_clearance_sampled) {
+                        pairs.push(pair);
+                    } else {
+                        dropped_min = dropped_min.min(lb);
+                    }
+                }
+                prev = Some((u, c.distance));
                 let du = c.distance / rate;
                 if u >= b {
                     break;
@@ -265,7 +381,225 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
             }
         }
     }
-    cert
+    if !cert.collision_free {
+        cert.min_clearance = 0.0;
+        return;
+    }
+    // Refine the pairs whose bound is below the target by bisection: each new query splits a
+    // pair in two, and a half of length Δ has a bound of about c − rate Δ / 4.
+    let mut budget = cert.steps.max(1000);
+    let mut bound = dropped_min;
+    while let Some(pair) = pairs.pop() {
+        let lb = pair.lower();
+        if lb >= keep(cert.min_clearance_sampled) || budget == 0 || pair.u1 - pair.u0 < 1e-12 {
+            bound = bound.min(lb);
+            continue;
+        }
+        budget -= 1;
+        let um = 0.5 * (pair.u0 + pair.u1);
+        let (_, c) = clearance_at(&pieces[pair.seg], um, world, fp, config);
+        note(cert, &c);
+        if c.distance <= config.contact_tolerance {
+            // Cannot happen when the advancement was sound; never claim a clearance then.
+            bound = 0.0;
+            continue;
+        }
+        pairs.push(Pair { u1: um, c1: c.distance, ..pair });
+        pairs.push(Pair { u0: um, c0: c.distance, ..pair });
+    }
+    cert.min_clearance = bound.min(cert.min_clearance_sampled);
+}
+
+/// The outcome of [`certify_polyline`]: the [`Certificate`] of the polyline, plus its corners.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PolylineCertificate {
+    /// Collision, bounds and curvature verdicts. `max_curvature` and `max_curvature_bound` are 0
+    /// for a straight line and infinite when there is a corner (a turn in place).
+    pub certificate: Certificate,
+    /// Vertices (and ends, against a fixed end heading) where the heading jumps.
+    pub corners: usize,
+    /// The largest heading jump, rad.
+    pub max_turn: Real,
+}
+
+/// Certifies the polyline through `points` (consecutive points distinct) for `robot`: the
+/// root link moves along each straight piece with the heading along it and turns in place at
+/// every vertex, the shorter way round (and at the ends, from or to a fixed end heading). This
+/// is the path a list of waypoints describes, certified exactly: conservative advancement along
+/// the pieces and through the turns (a footprint point moves at most R per radian of turn),
+/// branch and bound against the map bounds.
+///
+/// A corner has infinite curvature, so with a curvature limit a polyline with corners is never
+/// curvature-compliant (`curvature_ok` is false); an unconstrained robot may turn in place.
+pub fn certify_polyline(
+    points: &[Point],
+    headings: EndHeadings,
+    world: &World,
+    robot: &Robot,
+    config: &CertifyConfig,
+) -> PolylineCertificate {
+    let fp = &robot.footprint;
+    let radius = fp.circumradius();
+    let segments: Vec<Segment> = points
+        .windows(2)
+        .enumerate()
+        .map(|(i, w)| Segment {
+            cx: [w[0].x, w[1].x - w[0].x, 0.0, 0.0],
+            cy: [w[0].y, w[1].y - w[0].y, 0.0, 0.0],
+            t0: i as Real,
+            h: 1.0,
+        })
+        .collect();
+    let length = segments.iter().map(|s| s.cx[1].hypot(s.cy[1])).sum();
+    let polys: Vec<SegmentPolys> = segments.iter().map(SegmentPolys::new).collect();
+    let heading = |s: &Segment| s.cy[1].atan2(s.cx[1]);
+    let wrap = |a: Real| {
+        let w = (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        if w == -std::f64::consts::PI {
+            std::f64::consts::PI
+        } else {
+            w
+        }
+    };
+    let mut pieces: Vec<Piece<'_>> = Vec::with_capacity(2 * segments.len() + 1);
+    let mut turns = Vec::new();
+    if let (Some(h), Some(first)) = (headings.start, segments.first()) {
+        let turn = wrap(heading(first) - h);
+        turns.push(turn);
+        pieces.push(Piece::Turn { at: points[0], from: h, turn, t: 0.0 });
+    }
+    for (i, (seg, p)) in segments.iter().zip(&polys).enumerate() {
+        if i > 0 {
+            let from = heading(&segments[i - 1]);
+            let turn = wrap(heading(seg) - from);
+            turns.push(turn);
+            pieces.push(Piece::Turn { at: points[i], from, turn, t: i as Real });
+        }
+        pieces.push(Piece::Curve(seg, p));
+    }
+    if let (Some(h), Some(last)) = (headings.goal, segments.last()) {
+        let from = heading(last);
+        let turn = wrap(h - from);
+        turns.push(turn);
+        pieces.push(Piece::Turn { at: points[points.len() - 1], from, turn, t: segments.len() as Real });
+    }
+    let corners = turns.iter().filter(|t| **t != 0.0).count();
+    let max_turn = turns.iter().fold(0.0, |m: Real, t| m.max(t.abs()));
+    let kappa = if corners > 0 { Real::INFINITY } else { 0.0 };
+    let mut cert = Certificate {
+        collision_free: true,
+        in_bounds: true,
+        curvature_ok: corners == 0 || robot.max_curvature.is_none(),
+        inconclusive: false,
+        max_curvature: kappa,
+        max_curvature_bound: kappa,
+        min_clearance: config.search_radius,
+        min_clearance_sampled: config.search_radius,
+        min_clearance_obstacle: None,
+        first_collision: None,
+        first_out_of_bounds: None,
+        length,
+        steps: 0,
+    };
+    for piece in &pieces {
+        let outcome = match piece {
+            Piece::Curve(seg, p) => bounds_check(seg, p, world, robot, config),
+            Piece::Turn { at, from, turn, t } => bounds_turn(*at, *from, *turn, *t, world, robot, config),
+        };
+        match outcome {
+            BoundsOutcome::Inside => {}
+            BoundsOutcome::Outside(v) => {
+                cert.in_bounds = false;
+                cert.first_out_of_bounds = Some(v);
+                break;
+            }
+            BoundsOutcome::Inconclusive => {
+                cert.in_bounds = false;
+                cert.inconclusive = true;
+                break;
+            }
+        }
+    }
+    advance(&pieces, world, fp, radius, config, &mut cert);
+    PolylineCertificate { certificate: cert, corners, max_turn }
+}
+
+/// [`bounds_check`] for a turn in place at `at`: the footprint's extent changes by at most
+/// R · |turn| · Δu over a parameter interval Δu.
+fn bounds_turn(
+    at: Point,
+    from: Real,
+    turn: Real,
+    t: Real,
+    world: &World,
+    robot: &Robot,
+    config: &CertifyConfig,
+) -> BoundsOutcome {
+    let fp = &robot.footprint;
+    let radius = fp.circumradius();
+    let b = world.bounds();
+    let tol = config.bounds_tolerance;
+    let mut stack = vec![(0.0, 1.0)];
+    let mut budget = 200_000;
+    while let Some((ua, ub)) = stack.pop() {
+        budget -= 1;
+        if budget == 0 {
+            return BoundsOutcome::Inconclusive;
+        }
+        let m = 0.5 * (ua + ub);
+        let aabb = World::footprint_aabb(fp, &Pose::new(at, from + m * turn));
+        let exact = b.inner_margin(&aabb);
+        if exact < -tol {
+            return BoundsOutcome::Outside(Violation { t, x: at.x, y: at.y, obstacle: None, depth: -exact });
+        }
+        if exact - radius * turn.abs() * (ub - ua) / 2.0 >= -tol || ub - ua < 1e-10 {
+            continue;
+        }
+        stack.push((m, ub));
+        stack.push((ua, m));
+    }
+    BoundsOutcome::Inside
+}
+
+/// A proven bound on how far the cubic `seg` strays from the chord between its end points, and
+/// on the angle between its tangent and the chord, over u in [0, 1] (the chord point taken at
+/// the same u): `(distance m, angle rad)`. Infinite when the tangent may turn 90° or more from
+/// the chord. A footprint at the chord's pose then lies inside the footprint at the curve's
+/// pose grown by `distance + R · angle`.
+pub fn chord_deviation(seg: &Segment) -> (Real, Real) {
+    let (ex, ey) = (seg.cx[1] + seg.cx[2] + seg.cx[3], seg.cy[1] + seg.cy[2] + seg.cy[3]);
+    let len = ex.hypot(ey);
+    if !(len > 0.0) {
+        return (Real::INFINITY, Real::INFINITY);
+    }
+    let (ux, uy) = (ex / len, ey / len);
+    // p(u) − chord(u): the linear terms cancel the chord's.
+    let dx: Poly4 = [0.0, seg.cx[1] - ex, seg.cx[2], seg.cx[3], 0.0];
+    let dy: Poly4 = [0.0, seg.cy[1] - ey, seg.cy[2], seg.cy[3], 0.0];
+    // p'(u) along and across the chord.
+    let xd: Poly4 = [seg.cx[1], 2.0 * seg.cx[2], 3.0 * seg.cx[3], 0.0, 0.0];
+    let yd: Poly4 = [seg.cy[1], 2.0 * seg.cy[2], 3.0 * seg.cy[3], 0.0, 0.0];
+    let along: Poly4 = std::array::from_fn(|i| xd[i] * ux + yd[i] * uy);
+    let across: Poly4 = std::array::from_fn(|i| yd[i] * ux - xd[i] * uy);
+    let (mut dist, mut angle): (Real, Real) = (0.0, 0.0);
+    // Bernstein bounds on eight sub-intervals are tight to a few per cent.
+    for k in 0..8 {
+        let (a, b) = (k as Real / 8.0, (k + 1) as Real / 8.0);
+        let (xlo, xhi) = poly::range_bounds(&dx, a, b);
+        let (ylo, yhi) = poly::range_bounds(&dy, a, b);
+        let mx = xlo.abs().max(xhi.abs());
+        let my = ylo.abs().max(yhi.abs());
+        dist = dist.max(mx.hypot(my));
+        let (alo, _) = poly::range_bounds(&along, a, b);
+        let (clo, chi) = poly::range_bounds(&across, a, b);
+        if !(alo > 0.0) {
+            return (dist.max(mx.hypot(my)), Real::INFINITY);
+        }
+        angle = angle.max(clo.abs().max(chi.abs()).atan2(alo));
+    }
+    // Round-off in the coefficients: a relative 1e-12 of the segment's extent.
+    let slack = 1e-12 * (seg.cx.iter().chain(&seg.cy).fold(0.0, |m: Real, c| m.max(c.abs())) + len);
+    (dist + slack, angle + 1e-12)
 }
 
 enum BoundsOutcome {
@@ -355,6 +689,138 @@ mod tests {
         assert!(cert.feasible(), "{cert:?}");
         assert!((cert.min_clearance - 0.5).abs() < 1e-3, "{}", cert.min_clearance);
         assert!(cert.max_curvature_bound < 1e-9);
+    }
+
+    #[test]
+    fn min_clearance_is_a_proven_lower_bound_tight_to_a_tenth_of_a_percent() {
+        // A wavy path past a circle and a rotated box, for the 0.6 x 0.4 m rectangle: a dense
+        // oracle (1e5 poses) can only find clearances at or above the bound, and the bound is
+        // within 0.1 % of what it finds.
+        let w = world(vec![
+            ObstacleShape::Circle { center: [0.3, 1.1], radius: 0.7 },
+            ObstacleShape::Rectangle { center: [3.0, -1.0], size: [1.0, 0.6], angle: 0.4 },
+        ]);
+        let mut robot = Robot::paper_point();
+        robot.footprint = crate::robot::Footprint::from_pieces(vec![crate::robot::FootprintShape::Rectangle {
+            center: [0.1, 0.0],
+            size: [0.6, 0.4],
+            yaw: 0.0,
+        }])
+        .unwrap();
+        robot.max_curvature = None;
+        let c = curve(&[(-5.0, 0.0), (-1.0, -0.3), (1.5, 0.2), (5.0, 0.0)]);
+        let cert = certify(&c, &w, &robot, &CertifyConfig::default());
+        assert!(cert.collision_free, "{cert:?}");
+        let n = 100_000;
+        let oracle = (0..=n)
+            .map(|i| {
+                let s = c.sample(i as Real / n as Real);
+                w.clearance(&robot.footprint, &Pose::new(s.position, s.heading), 2.0).distance
+            })
+            .fold(Real::INFINITY, Real::min);
+        assert!(cert.min_clearance <= oracle, "bound {} above the dense minimum {oracle}", cert.min_clearance);
+        assert!(cert.min_clearance >= oracle * (1.0 - 1e-3), "bound {} vs {oracle}", cert.min_clearance);
+        assert!(cert.min_clearance <= cert.min_clearance_sampled);
+        // On the straight line past the circle the true minimum is 0.5 exactly.
+        let line = curve(&[(-5.0, 0.0), (0.0, 0.0), (5.0, 0.0)]);
+        let w = world(vec![ObstacleShape::Circle { center: [0.01234, 1.5], radius: 1.0 }]);
+        let cert = certify(&line, &w, &Robot::paper_point(), &CertifyConfig::default());
+        assert!(cert.min_clearance <= 0.5 && cert.min_clearance >= 0.5 * (1.0 - 1e-3), "{}", cert.min_clearance);
+    }
+
+    #[test]
+    fn a_polyline_is_certified_as_straight_pieces_and_turns_in_place() {
+        let w = world(vec![ObstacleShape::Circle { center: [0.0, 0.0], radius: 1.0 }]);
+        // Around the circle by two corners: clear for a point, and its corners have infinite
+        // curvature, so it is compliant only for an unconstrained robot.
+        let pts = [(-5.0, 0.0), (-1.0, 2.0), (1.0, 2.0), (5.0, 0.0)].map(|(x, y)| Point::new(x, y));
+        let mut point = Robot::paper_point();
+        let p = certify_polyline(&pts, EndHeadings::default(), &w, &point, &CertifyConfig::default());
+        assert!(p.certificate.collision_free && p.certificate.in_bounds, "{p:?}");
+        assert!(!p.certificate.curvature_ok);
+        assert_eq!(p.corners, 2);
+        assert!((p.max_turn - (0.5 as Real).atan()).abs() < 1e-12);
+        assert!((p.certificate.length - 2.0 * 20.0_f64.sqrt() - 2.0).abs() < 1e-12);
+        point.max_curvature = None;
+        let p = certify_polyline(&pts, EndHeadings::default(), &w, &point, &CertifyConfig::default());
+        assert!(p.certificate.feasible());
+        // Proven clearance: the middle piece runs along y = 2, 1 m from the circle.
+        assert!(p.certificate.min_clearance <= 1.0);
+        assert!(p.certificate.min_clearance >= 1.0 - 1e-3, "{}", p.certificate.min_clearance);
+        // Straight through the circle: the chord hits it.
+        let through = [Point::new(-5.0, 0.0), Point::new(5.0, 0.0)];
+        let p = certify_polyline(&through, EndHeadings::default(), &w, &point, &CertifyConfig::default());
+        assert!(!p.certificate.collision_free);
+        assert_eq!(p.certificate.first_collision.unwrap().obstacle, Some(0));
+        // A 2 m bar along x, then down −y, turning clockwise in place at (0, 1.7): the circle
+        // above-right of the corner is clear of the pieces and of that turn.
+        let w = world(vec![ObstacleShape::Circle { center: [0.9, 2.6], radius: 0.3 }]);
+        let mut bar = Robot::paper_point();
+        bar.max_curvature = None;
+        bar.footprint = crate::robot::Footprint::from_pieces(vec![crate::robot::FootprintShape::Rectangle {
+            center: [0.0, 0.0],
+            size: [2.0, 0.1],
+            yaw: 0.0,
+        }])
+        .unwrap();
+        let corner = [Point::new(-6.0, 1.7), Point::new(0.0, 1.7), Point::new(0.0, -6.0)];
+        let turn_hits = (0..=10_000).any(|i| {
+            let a = -std::f64::consts::FRAC_PI_2 * i as Real / 10_000.0;
+            w.intersects(&bar.footprint, &Pose::new(corner[1], a))
+        });
+        assert!(!turn_hits, "test geometry: the clockwise turn misses the circle");
+        let p = certify_polyline(&corner, EndHeadings::default(), &w, &bar, &CertifyConfig::default());
+        assert!(p.certificate.collision_free, "{p:?}");
+        // A goal heading of +π/2 adds a half turn in place at the end (the verdict must match a
+        // dense check of that turn).
+        let h = EndHeadings { start: None, goal: Some(std::f64::consts::FRAC_PI_2) };
+        let p = certify_polyline(&corner, h, &w, &bar, &CertifyConfig::default());
+        let end = Point::new(0.0, -6.0);
+        let end_hits = (0..=10_000).any(|i| {
+            let a = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * i as Real / 10_000.0;
+            w.intersects(&bar.footprint, &Pose::new(end, a))
+        });
+        assert_eq!(p.certificate.collision_free, !end_hits);
+        assert_eq!(p.corners, 2);
+        assert!((p.max_turn - std::f64::consts::PI).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_polyline_corner_turn_that_sweeps_into_an_obstacle_is_caught() {
+        // A 2 m bar at (0, 0) turning from +x to +y sweeps the quadrant; a small circle at 45°
+        // inside it is missed by both straight pieces.
+        let w = world(vec![ObstacleShape::Circle { center: [0.6, 0.6], radius: 0.1 }]);
+        let mut bar = Robot::paper_point();
+        bar.max_curvature = None;
+        bar.footprint = crate::robot::Footprint::from_pieces(vec![crate::robot::FootprintShape::Rectangle {
+            center: [0.0, 0.0],
+            size: [2.0, 0.1],
+            yaw: 0.0,
+        }])
+        .unwrap();
+        let pts = [Point::new(-5.0, 0.0), Point::new(0.0, 0.0), Point::new(0.0, 5.0)];
+        let p = certify_polyline(&pts, EndHeadings::default(), &w, &bar, &CertifyConfig::default());
+        assert!(!p.certificate.collision_free, "{p:?}");
+        assert_eq!(p.certificate.first_collision.unwrap().t, 1.0);
+    }
+
+    #[test]
+    fn chord_deviation_bounds_the_distance_and_angle_to_the_chord() {
+        let c = curve(&[(-5.0, 0.0), (-1.0, 2.0), (1.0, 2.5), (5.0, 0.0)]);
+        for seg in c.segments() {
+            let (d, a) = chord_deviation(seg);
+            let (p0, p1) = (seg.position(0.0), seg.position(1.0));
+            let e = p1 - p0;
+            let (mut dmax, mut amax): (Real, Real) = (0.0, 0.0);
+            for i in 0..=10_000 {
+                let u = i as Real / 10_000.0;
+                dmax = dmax.max((seg.position(u) - (p0 + e * u)).length());
+                let t = seg.du(u);
+                amax = amax.max((e.perp_dot(t)).atan2(e.dot(t)).abs());
+            }
+            assert!(dmax <= d && d <= dmax * 1.2 + 1e-9, "{dmax} {d}");
+            assert!(amax <= a && a <= amax * 1.2 + 1e-9, "{amax} {a}");
+        }
     }
 
     #[test]

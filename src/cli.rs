@@ -297,8 +297,8 @@ enum Command {
         /// Map file (RON).
         #[arg(long)]
         map: PathBuf,
-        /// Robot file (URDF): a point robot, or a disc footprint's radius; other footprints use
-        /// their inscribed half-width (still a valid lower bound).
+        /// Robot file (URDF): the largest disc centred at `base_link` inside the footprint (a
+        /// point robot is a disc of radius 0), which goes wherever the footprint can.
         #[arg(long)]
         robot: Option<PathBuf>,
         /// Disc radius, m (instead of --robot).
@@ -847,13 +847,13 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 (None, None) => 0.0,
                 (None, Some(r)) if r.is_finite() && r >= 0.0 => r,
                 (None, Some(r)) => return Err(Error::config("--radius", format!("must be ≥ 0, got {r}")).into()),
-                (Some(p), None) => urdf::load_robot(&p)?.footprint.half_width(),
+                (Some(p), None) => slimepath::bound::base_link_disc_radius(&urdf::load_robot(&p)?.footprint),
             };
             let started = std::time::Instant::now();
-            let path = slimepath::bound::seed_path(&m.world, m.start, m.goal, r);
+            let path = slimepath::bound::search(&m.world, m.start, m.goal, r);
             let time = started.elapsed().as_secs_f64();
             match path {
-                Some((p, kind)) => {
+                slimepath::bound::Search::Found(p, kind) => {
                     if let Some(o) = &out {
                         let mut csv = String::from("x,y\n");
                         for w in &p.waypoints {
@@ -875,11 +875,23 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                     );
                     Ok(0)
                 }
-                None => {
-                    println!("{}", serde_json::json!({"length": null, "radius": r, "time_s": time}));
+                slimepath::bound::Search::NoneExists => {
+                    println!(
+                        "{}",
+                        serde_json::json!({"length": null, "exact": true, "result": "none_exists", "radius": r, "time_s": time})
+                    );
+                    eprintln!("no collision-free path exists for a disc of radius {r} m (the search was exhaustive)");
+                    Ok(5)
+                }
+                slimepath::bound::Search::NoneFound => {
+                    println!(
+                        "{}",
+                        serde_json::json!({"length": null, "exact": false, "result": "none_found", "radius": r, "time_s": time})
+                    );
                     eprintln!(
-                        "no collision-free path for a disc of radius {r} m (or, on a map too large for the \
-                         exact search, none in the widest corridor of at most {} tangent circles)",
+                        "none found: no collision-free path for a disc of radius {r} m in the widest corridor of at \
+                         most {} tangent circles; the map is too large for the exhaustive search, so a path may \
+                         still exist",
                         slimepath::bound::MAX_CORRIDOR_CIRCLES
                     );
                     Ok(5)
