@@ -13,7 +13,7 @@
 //!   sub-intervals with Bernstein bounds, so advancing by c / bound can never skip a contact.
 //!   Clearance 0 means contact: the path is not collision-free.
 
-use crate::geometry::curve::EndHeadings;
+use crate::geometry::curve::{EndHeadings, Interpolation, Knots};
 use crate::geometry::curve::{PathCurve, Segment};
 use crate::geometry::poly::{self, Poly4};
 use crate::geometry::{Point, Pose, Real};
@@ -36,9 +36,11 @@ pub struct CertifyConfig {
     pub curvature_rel_tol: Real,
     /// Relative tolerance of the proven clearance bound: steps near the smallest clearance are
     /// refined until the bound is within this fraction of the smallest clearance seen (or the
-    /// refinement budget, as many queries again as the advancement made, runs out: the bound is
-    /// then looser, never wrong).
+    /// refinement budget runs out: the bound is then looser, never wrong).
     pub clearance_rel_tol: Real,
+    /// Budget of that refinement, in clearance queries per query of the advancement (at least
+    /// 250 of them in all when not 0); 0 (the default) skips it. See [`CertifyConfig::reporting`].
+    pub clearance_refine_factor: usize,
 }
 
 impl Default for CertifyConfig {
@@ -49,8 +51,19 @@ impl Default for CertifyConfig {
             search_radius: 2.0,
             max_steps: 2_000_000,
             curvature_rel_tol: 1e-6,
-            clearance_rel_tol: 1e-3,
+            clearance_rel_tol: 1e-2,
+            clearance_refine_factor: 0,
         }
+    }
+}
+
+impl CertifyConfig {
+    /// These settings with the clearance bound refined to `clearance_rel_tol` (a budget of four
+    /// queries per advancement query): for the certificate a plan or `check` reports. The
+    /// planner's many intermediate certifications skip the refinement (their bound is proven but
+    /// may be half the true minimum), which would otherwise double to triple planning time.
+    pub fn reporting(self) -> Self {
+        CertifyConfig { clearance_refine_factor: 4, ..self }
     }
 }
 
@@ -86,7 +99,9 @@ pub struct Certificate {
     pub max_curvature_bound: Real,
     /// Proven lower bound on the footprint-to-obstacle distance over the whole continuous path,
     /// m (capped at the search radius; 0 when a contact was found or nothing was proven). With
-    /// the default settings it is within 0.1 % of the true minimum.
+    /// [`CertifyConfig::reporting`] it is within 1 % of the true minimum unless the refinement
+    /// budget ran out (`min_clearance_sampled` shows how close); without, it may be as low as
+    /// half of it.
     pub min_clearance: Real,
     /// Smallest footprint-to-obstacle distance at the certifier's clearance queries, m: an upper
     /// bound on the true minimum (`min_clearance <= true minimum <= min_clearance_sampled`).
@@ -274,6 +289,32 @@ impl Pair {
     }
 }
 
+/// A [`Pair`] ordered so that a max-heap pops the lowest bound first.
+struct ByLower(Pair);
+
+impl PartialEq for ByLower {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == std::cmp::Ordering::Equal
+    }
+}
+impl Eq for ByLower {}
+impl PartialOrd for ByLower {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for ByLower {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        // Ties broken by position, so the order (and so the result) is deterministic.
+        other
+            .0
+            .lower()
+            .total_cmp(&self.0.lower())
+            .then(other.0.seg.cmp(&self.0.seg))
+            .then(other.0.u0.total_cmp(&self.0.u0))
+    }
+}
+
 /// The clearance at local `u` of `piece`.
 fn clearance_at(
     piece: &Piece<'_>,
@@ -385,13 +426,24 @@ fn advance(
         cert.min_clearance = 0.0;
         return;
     }
-    // Refine the pairs whose bound is below the target by bisection: each new query splits a
+    // Refine the pairs whose bound is below the target by bisection, lowest bound first (the
+    // reported bound is the lowest, so that is where a query helps): each new query splits a
     // pair in two, and a half of length Δ has a bound of about c − rate Δ / 4.
-    let mut budget = cert.steps.max(1000);
+    let mut budget = config.clearance_refine_factor * cert.steps.max(250);
+    if budget == 0 {
+        cert.min_clearance = pairs.iter().map(Pair::lower).fold(dropped_min, Real::min).min(cert.min_clearance_sampled);
+        return;
+    }
+    let mut heap: std::collections::BinaryHeap<ByLower> = pairs.into_iter().map(ByLower).collect();
     let mut bound = dropped_min;
-    while let Some(pair) = pairs.pop() {
+    while let Some(ByLower(pair)) = heap.pop() {
         let lb = pair.lower();
-        if lb >= keep(cert.min_clearance_sampled) || budget == 0 || pair.u1 - pair.u0 < 1e-12 {
+        if lb >= keep(cert.min_clearance_sampled) || budget == 0 {
+            // Every pair left has a bound at least this one's.
+            bound = bound.min(lb);
+            break;
+        }
+        if pair.u1 - pair.u0 < 1e-12 {
             bound = bound.min(lb);
             continue;
         }
@@ -402,10 +454,10 @@ fn advance(
         if c.distance <= config.contact_tolerance {
             // Cannot happen when the advancement was sound; never claim a clearance then.
             bound = 0.0;
-            continue;
+            break;
         }
-        pairs.push(Pair { u1: um, c1: c.distance, ..pair });
-        pairs.push(Pair { u0: um, c0: c.distance, ..pair });
+        heap.push(ByLower(Pair { u1: um, c1: c.distance, ..pair }));
+        heap.push(ByLower(Pair { u0: um, c0: c.distance, ..pair }));
     }
     cert.min_clearance = bound.min(cert.min_clearance_sampled);
 }
@@ -522,6 +574,72 @@ pub fn certify_polyline(
     }
     advance(&pieces, world, fp, radius, config, &mut cert);
     PolylineCertificate { certificate: cert, corners, max_turn }
+}
+
+/// What [`certify_samples`] certified.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SamplesCertificate {
+    /// `"polyline"`: the polyline through the samples itself (it has no corners, or the robot
+    /// may turn in place); `"c2-spline-through-samples"`: the chord-length C2 cubic spline
+    /// through them, within `deviation_bound` of the polyline, certified together with it.
+    pub certified: &'static str,
+    /// The verdict on the certified object. For the spline, collision-freedom and the bounds
+    /// are proven for both the spline and the polyline, the curvature for the spline.
+    pub certificate: Certificate,
+    /// The verdict on the polyline itself.
+    pub polyline: PolylineCertificate,
+    /// For the spline: proven bound on the distance between any footprint point on the spline
+    /// and the same point on the polyline at the same parameter, m (position deviation plus R
+    /// times the heading deviation; R = 0 for a disc about `base_link`, which turning does not
+    /// move). `None` when the polyline was certified, or no finite bound exists.
+    pub deviation_bound: Option<Real>,
+}
+
+/// Certifies a list of waypoints as the polyline they describe ([`certify_polyline`]). When the
+/// polyline has corners and the robot a curvature limit, the polyline cannot comply; then the
+/// chord-length C2 cubic spline through the waypoints is certified as well, and reported with a
+/// proven bound on its distance to the polyline ([`chord_deviation`]). The result is feasible
+/// only when *both* the polyline and the spline are collision-free and inside the bounds and the
+/// spline is within the curvature limit: the path the samples describe is clear, and so is a
+/// drivable curve at most `deviation_bound` from it. Sparse waypoints whose chord crosses an
+/// obstacle are therefore never called clear, however well the spline avoids it.
+///
+/// `points` must have consecutive points distinct.
+pub fn certify_samples(
+    points: &[Point],
+    headings: EndHeadings,
+    world: &World,
+    robot: &Robot,
+    config: &CertifyConfig,
+) -> SamplesCertificate {
+    let polyline = certify_polyline(points, headings, world, robot, config);
+    let fallback = |polyline: PolylineCertificate| SamplesCertificate {
+        certified: "polyline",
+        certificate: polyline.certificate.clone(),
+        polyline,
+        deviation_bound: None,
+    };
+    if polyline.certificate.curvature_ok {
+        return fallback(polyline);
+    }
+    let Ok(curve) = PathCurve::new(points, Knots::ChordLength, Interpolation::CubicSpline, headings) else {
+        return fallback(polyline);
+    };
+    let radius = if robot.footprint.centered_disc_radius().is_some() { 0.0 } else { robot.footprint.circumradius() };
+    let d = curve.segments().iter().map(chord_deviation).map(|(d, a)| d + radius * a).fold(0.0, Real::max);
+    let mut cert = certify(&curve, world, robot, config);
+    let p = &polyline.certificate;
+    cert.collision_free &= p.collision_free;
+    cert.in_bounds &= p.in_bounds;
+    cert.inconclusive |= p.inconclusive;
+    cert.first_collision = p.first_collision.or(cert.first_collision);
+    cert.first_out_of_bounds = p.first_out_of_bounds.or(cert.first_out_of_bounds);
+    SamplesCertificate {
+        certified: "c2-spline-through-samples",
+        certificate: cert,
+        polyline,
+        deviation_bound: d.is_finite().then_some(d),
+    }
 }
 
 /// [`bounds_check`] for a turn in place at `at`: the footprint's extent changes by at most
@@ -685,17 +803,18 @@ mod tests {
     fn a_straight_line_past_a_circle_is_clear_with_the_exact_clearance() {
         let w = world(vec![ObstacleShape::Circle { center: [0.0, 1.5], radius: 1.0 }]);
         let c = curve(&[(-5.0, 0.0), (0.0, 0.0), (5.0, 0.0)]);
-        let cert = certify(&c, &w, &Robot::paper_point(), &CertifyConfig::default());
+        let cert = certify(&c, &w, &Robot::paper_point(), &CertifyConfig::default().reporting());
         assert!(cert.feasible(), "{cert:?}");
-        assert!((cert.min_clearance - 0.5).abs() < 1e-3, "{}", cert.min_clearance);
+        // A proven lower bound, within 1 % of the true 0.5 m.
+        assert!(cert.min_clearance <= 0.5 && cert.min_clearance > 0.495, "{}", cert.min_clearance);
         assert!(cert.max_curvature_bound < 1e-9);
     }
 
     #[test]
-    fn min_clearance_is_a_proven_lower_bound_tight_to_a_tenth_of_a_percent() {
+    fn min_clearance_is_a_proven_lower_bound_tight_to_a_percent() {
         // A wavy path past a circle and a rotated box, for the 0.6 x 0.4 m rectangle: a dense
         // oracle (1e5 poses) can only find clearances at or above the bound, and the bound is
-        // within 0.1 % of what it finds.
+        // within 1 % of what it finds.
         let w = world(vec![
             ObstacleShape::Circle { center: [0.3, 1.1], radius: 0.7 },
             ObstacleShape::Rectangle { center: [3.0, -1.0], size: [1.0, 0.6], angle: 0.4 },
@@ -709,8 +828,10 @@ mod tests {
         .unwrap();
         robot.max_curvature = None;
         let c = curve(&[(-5.0, 0.0), (-1.0, -0.3), (1.5, 0.2), (5.0, 0.0)]);
-        let cert = certify(&c, &w, &robot, &CertifyConfig::default());
+        let cert = certify(&c, &w, &robot, &CertifyConfig::default().reporting());
         assert!(cert.collision_free, "{cert:?}");
+        let loose = certify(&c, &w, &robot, &CertifyConfig::default());
+        assert!(loose.min_clearance <= cert.min_clearance && loose.min_clearance > 0.0);
         let n = 100_000;
         let oracle = (0..=n)
             .map(|i| {
@@ -719,13 +840,13 @@ mod tests {
             })
             .fold(Real::INFINITY, Real::min);
         assert!(cert.min_clearance <= oracle, "bound {} above the dense minimum {oracle}", cert.min_clearance);
-        assert!(cert.min_clearance >= oracle * (1.0 - 1e-3), "bound {} vs {oracle}", cert.min_clearance);
+        assert!(cert.min_clearance >= oracle * (1.0 - 1e-2), "bound {} vs {oracle}", cert.min_clearance);
         assert!(cert.min_clearance <= cert.min_clearance_sampled);
         // On the straight line past the circle the true minimum is 0.5 exactly.
         let line = curve(&[(-5.0, 0.0), (0.0, 0.0), (5.0, 0.0)]);
         let w = world(vec![ObstacleShape::Circle { center: [0.01234, 1.5], radius: 1.0 }]);
-        let cert = certify(&line, &w, &Robot::paper_point(), &CertifyConfig::default());
-        assert!(cert.min_clearance <= 0.5 && cert.min_clearance >= 0.5 * (1.0 - 1e-3), "{}", cert.min_clearance);
+        let cert = certify(&line, &w, &Robot::paper_point(), &CertifyConfig::default().reporting());
+        assert!(cert.min_clearance <= 0.5 && cert.min_clearance >= 0.5 * (1.0 - 1e-2), "{}", cert.min_clearance);
     }
 
     #[test]
@@ -742,11 +863,11 @@ mod tests {
         assert!((p.max_turn - (0.5 as Real).atan()).abs() < 1e-12);
         assert!((p.certificate.length - 2.0 * 20.0_f64.sqrt() - 2.0).abs() < 1e-12);
         point.max_curvature = None;
-        let p = certify_polyline(&pts, EndHeadings::default(), &w, &point, &CertifyConfig::default());
+        let p = certify_polyline(&pts, EndHeadings::default(), &w, &point, &CertifyConfig::default().reporting());
         assert!(p.certificate.feasible());
         // Proven clearance: the middle piece runs along y = 2, 1 m from the circle.
         assert!(p.certificate.min_clearance <= 1.0);
-        assert!(p.certificate.min_clearance >= 1.0 - 1e-3, "{}", p.certificate.min_clearance);
+        assert!(p.certificate.min_clearance >= 1.0 - 1e-2, "{}", p.certificate.min_clearance);
         // Straight through the circle: the chord hits it.
         let through = [Point::new(-5.0, 0.0), Point::new(5.0, 0.0)];
         let p = certify_polyline(&through, EndHeadings::default(), &w, &point, &CertifyConfig::default());

@@ -8,7 +8,7 @@ use anyhow::Context as _;
 use clap::{Parser, Subcommand, ValueEnum};
 use slimepath::certify::certify;
 use slimepath::cost::{CollisionTerm, Objective, ObjectiveConfig, Scratch};
-use slimepath::geometry::curve::{Interpolation, Knots, PathCurve};
+use slimepath::geometry::curve::{Knots, PathCurve};
 use slimepath::geometry::Point;
 use slimepath::io::output::{self, PathInput, PlanReport};
 use slimepath::io::{map, urdf};
@@ -233,11 +233,15 @@ enum Command {
         #[arg(long, value_enum, default_value = "paper")]
         collision: CollisionArg,
     },
-    /// Certify a path from any planner (JSON with `nodes` or `samples`, or CSV with x,y columns).
+    /// Certify a path from any planner (plan JSON with `nodes` or `samples`, CSV with x,y columns,
+    /// nav_msgs/Path YAML, GeoJSON LineString).
     ///
-    /// A node list is rebuilt exactly. A sample list is certified as the chord-length C2 spline
-    /// through its points, with 1 mm of slack on the map bounds and 1 % on the curvature limit
-    /// for the reconstruction (reported as `curvature_tolerance`).
+    /// A node list is rebuilt exactly, from the start, goal and headings the plan file records
+    /// (a file that disagrees with the map, or with --start/--goal, is refused). A list of
+    /// samples is certified as the polyline through them (turning in place at its corners); when
+    /// it has corners and the robot a curvature limit, as the C2 spline through them with the
+    /// footprint grown by the proven distance between the two (`deviation_bound`). The output
+    /// says which (`certified`).
     #[command(after_help = EXIT_CODES)]
     Check {
         /// Map file (RON).
@@ -252,9 +256,17 @@ enum Command {
         /// Knot spacing of a node list (default: what the file says, else uniform).
         #[arg(long, value_enum)]
         knots: Option<KnotsArg>,
-        /// Certify the footprint grown by this much, m (as `plan --padding`).
+        /// Certify the footprint grown by this much, m (as `plan --padding`; default: the padding
+        /// the plan file records, else 0).
         #[arg(long, allow_hyphen_values = true)]
         padding: Option<f64>,
+        /// Start "x,y" or "x,y,yaw" (m, m, rad) the path was planned from, instead of the map's
+        /// (as `plan --start`).
+        #[arg(long, allow_hyphen_values = true)]
+        start: Option<String>,
+        /// Goal "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (as `plan --goal`).
+        #[arg(long, allow_hyphen_values = true)]
+        goal: Option<String>,
     },
     /// Regenerate the paper's Tables 2–5 and Figures 3–5, side by side with the paper's numbers.
     ///
@@ -634,85 +646,84 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             println!("{doc}");
             Ok(0)
         }
-        Command::Check { map, robot, path, knots, padding } => {
+        Command::Check { map, robot, path, knots, padding, start, goal } => {
+            let given_start = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
+            let given_goal = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
             let m = map::load_map(&map)?;
             let mut r = urdf::load_robot(&robot)?;
-            apply_padding(&mut r, padding)?;
-            let endpoints = planner::endpoints_of(&m);
-            let input = output::read_path(&path)?;
-            let curve = match &input {
+            let file = output::read_path(&path)?;
+            // The padding the file was certified with, unless the command line asks for another.
+            let padding = apply_padding(&mut r, padding.or(file.padding))?;
+            let mut reference = planner::endpoints_of(&m);
+            if let Some((p, h)) = given_start {
+                (reference.start, reference.headings.start) = (p, h);
+            }
+            if let Some((p, h)) = given_goal {
+                (reference.goal, reference.headings.goal) = (p, h);
+            }
+            let source = |given: bool, what: &str| {
+                if given {
+                    format!("--{what}")
+                } else {
+                    format!("the map's {what}")
+                }
+            };
+            let sources = (source(given_start.is_some(), "start"), source(given_goal.is_some(), "goal"));
+            let endpoints = match file.endpoints {
+                Some(stored) => output::agree(&path, &stored, &reference, (&sources.0, &sources.1))?,
+                None => reference,
+            };
+            let cfg = slimepath::certify::CertifyConfig::default().reporting();
+            let (certified, cert, extra) = match &file.input {
                 PathInput::Nodes(nodes, file_knots, file_interpolation) => {
                     let mut pts = vec![endpoints.start];
                     pts.extend(nodes.iter().copied());
                     pts.push(endpoints.goal);
                     let k = knots.map(Knots::from).or(*file_knots).unwrap_or_default();
                     let interpolation = file_interpolation.unwrap_or_default();
-                    PathCurve::new(&pts, k, interpolation, endpoints.headings)
-                        .map_err(|e| Error::invalid(&path, "nodes", e.to_string()))?
+                    let curve = PathCurve::new(&pts, k, interpolation, endpoints.headings)
+                        .map_err(|e| Error::invalid(&path, "nodes", e.to_string()))?;
+                    ("hermite-nodes", certify(&curve, &m.world, &r, &cfg), serde_json::Value::Null)
                 }
-                PathInput::Samples(pts) => {
-                    let tol = 1e-3;
-                    let (first, last) = (pts[0], pts[pts.len() - 1]);
-                    for (what, p, want) in [("start", first, endpoints.start), ("goal", last, endpoints.goal)] {
-                        let d = (p - want).length();
-                        if d > tol {
-                            return Err(Error::invalid(
-                                &path,
-                                what,
-                                format!(
-                                    "the path's {what} ({:.3}, {:.3}) is {d:.3} m from the map's {what} ({:.3}, {:.3})",
-                                    p.x, p.y, want.x, want.y
-                                ),
-                            )
-                            .into());
-                        }
-                    }
-                    // A sample list is certified as the chord-length C2 cubic spline through it:
-                    // for dense samples of a smooth path it is that path, curvature included.
-                    // (PCHIP would flatten every local extremum of x or y, which reads as
-                    // curvature spikes that the path does not have.)
-                    let dedup: Vec<Point> = pts.iter().copied().fold(Vec::new(), |mut v, p| {
-                        if v.last().is_none_or(|q: &Point| (p - *q).length() > 1e-9) {
-                            v.push(p);
-                        }
-                        v
+                PathInput::Samples(samples) => {
+                    let pts = output::waypoints(&path, samples, &endpoints)?;
+                    let s = slimepath::certify::certify_samples(&pts, endpoints.headings, &m.world, &r, &cfg);
+                    let p = &s.polyline;
+                    let extra = serde_json::json!({
+                        "deviation_bound": s.deviation_bound,
+                        "polyline": {
+                            "collision_free": p.certificate.collision_free,
+                            "in_bounds": p.certificate.in_bounds,
+                            "length": p.certificate.length,
+                            "min_clearance": p.certificate.min_clearance,
+                            "corners": p.corners,
+                            "max_turn": p.max_turn,
+                        },
                     });
-                    if dedup.len() < 2 {
-                        return Err(Error::invalid(&path, "path", "all points coincide").into());
-                    }
-                    PathCurve::new(&dedup, Knots::ChordLength, Interpolation::CubicSpline, endpoints.headings)
-                        .map_err(|e| Error::invalid(&path, "samples", e.to_string()))?
+                    (s.certified, s.certificate, extra)
                 }
             };
-            // A spline rebuilt from samples can differ from the original curve by round-off
-            // where the path runs exactly along the map edge (a C2 spline rings where a C1 path
-            // changes curvature abruptly); allow a millimetre there.
-            let tolerance = match input {
-                PathInput::Samples(_) => 1e-3,
-                PathInput::Nodes(..) => slimepath::certify::CertifyConfig::default().bounds_tolerance,
-            };
-            let cfg = slimepath::certify::CertifyConfig { bounds_tolerance: tolerance, ..Default::default() };
-            let mut cert = certify(&curve, &m.world, &r, &cfg);
-            // The same for curvature: where the original path's curvature jumps (a PCHIP knot),
-            // any C2 curve through its samples rings by up to about 1 %.
-            let curvature_tolerance = match input {
-                PathInput::Samples(_) => 0.01,
-                PathInput::Nodes(..) => 0.0,
-            };
-            if let Some(limit) = r.max_curvature {
-                cert.curvature_ok = cert.max_curvature_bound <= limit * (1.0 + curvature_tolerance) * (1.0 + 1e-9);
-            }
-            let doc = serde_json::json!({
-                "curvature_tolerance": curvature_tolerance,
+            let mut doc = serde_json::json!({
+                "certified": certified,
                 "feasible": cert.feasible(),
                 "collision_free": cert.collision_free,
                 "in_bounds": cert.in_bounds,
                 "length": cert.length,
                 "max_curvature": cert.max_curvature,
+                "max_curvature_bound": cert.max_curvature_bound,
                 "curvature_limit": r.max_curvature,
                 "min_clearance": cert.min_clearance,
+                "min_clearance_sampled": cert.min_clearance_sampled,
+                "padding": padding,
+                "start": [endpoints.start.x, endpoints.start.y],
+                "goal": [endpoints.goal.x, endpoints.goal.y],
+                "start_heading": endpoints.headings.start,
+                "goal_heading": endpoints.headings.goal,
                 "failure": output::failure_kind(&cert),
             });
+            if let (Some(d), serde_json::Value::Object(e)) = (doc.as_object_mut(), extra) {
+                d.extend(e);
+            }
             println!("{doc}");
             if cert.feasible() {
                 Ok(0)

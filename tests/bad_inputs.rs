@@ -51,6 +51,29 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("path-one-point.csv", 3, &["FILE", "at least 2 points, got 1"]),
     ("path-nan.json", 3, &["FILE:1:26"]),
     ("path-wrong-start.csv", 3, &["FILE", "start", "1.118 m from the map's start"]),
+    // Plan files record the endpoints their curve was built for; `check` refuses disagreement.
+    ("path-start-disagrees.json", 3, &["FILE", "start", "0.500000 m from the map's start", "--start/--goal"]),
+    ("path-goal-disagrees.json", 3, &["FILE", "goal", "2.000000 m from the map's goal", "--start/--goal"]),
+    ("path-geojson-start-disagrees.geojson", 3, &["FILE", "start", "1.000000 m from the map's start"]),
+    ("path-start-without-goal.json", 3, &["FILE", "goal", "gives a start but no goal"]),
+    ("path-goal-without-start.json", 3, &["FILE", "start", "gives a goal but no start"]),
+    ("path-start-not-a-point.json", 3, &["FILE:1:18", "invalid type", "array of length 2"]),
+    ("path-negative-padding.json", 3, &["FILE", "padding", "got -0.1"]),
+    ("path-wrong-goal.csv", 3, &["FILE", "goal", "1.000 m from the map's goal"]),
+    // nav_msgs/Path YAML and GeoJSON path files.
+    ("path-yaml-missing-y.yaml", 3, &["FILE:5:", "position", "needs both x and y"]),
+    ("path-yaml-bad-number.yaml", 3, &["FILE:7:", "position.x", "not a number: \"one\""]),
+    ("path-yaml-block-bad-number.yaml", 3, &["FILE:11:", "position.y", "not a number: \"nope\""]),
+    ("path-yaml-unclosed.yaml", 3, &["FILE:5:", "position", "must end on its line"]),
+    ("path-yaml-scalar-position.yaml", 3, &["FILE:5:", "position", "expected a mapping with x and y"]),
+    ("path-yaml-no-poses.yaml", 3, &["FILE", "at least 2 points, got 0"]),
+    ("path-geojson-no-geometry.geojson", 3, &["FILE", "neither `nodes` nor `samples`", "geometry.coordinates"]),
+    ("path-geojson-one-point.geojson", 3, &["FILE", "at least 2 points, got 1"]),
+    ("path-geojson-out-of-range.geojson", 3, &["FILE:1:90", "number out of range"]),
+    // A byte-order mark is skipped; other invisible characters are shown escaped.
+    ("path-bom-bad-number.csv", 3, &["FILE:3:", "column x", "\"abc,0\""]),
+    ("path-double-bom.csv", 3, &["FILE:1:1", "header", "\\u{feff}x,y"]),
+    ("path-zero-width-header.csv", 3, &["FILE:1:1", "header", "\\u{200b}x,y"]),
 ];
 
 fn run_case(file: &str, out: &Path) -> std::process::Output {
@@ -102,21 +125,177 @@ fn every_bad_input_gives_its_exit_code_and_message() {
 /// contain). `BAD` stands for `tests/bad_inputs`, `ROOT` for the repository root and `OUT` for a
 /// fresh output path in a temporary folder (which must not exist afterwards: nothing is written
 /// for a refused command).
-const ARG_CASES: &[(&[&str], i32, &[&str])] = &[(
-    &[
-        "plan",
-        "--map",
-        "ROOT/maps/paper-scenario-1.ron",
-        "--robot",
-        "ROOT/robots/point.urdf",
-        "--seed",
-        "x",
-        "--out",
-        "OUT",
-    ],
-    2,
-    &["--seed"],
-)];
+const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "x",
+            "--out",
+            "OUT",
+        ],
+        2,
+        &["--seed"],
+    ),
+    // `check --start/--goal`: the endpoints a plan file is checked against.
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--start",
+            "a,b",
+        ],
+        2,
+        &["--start", "expected \"x,y\" or \"x,y,yaw\""],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--goal",
+            "1,2,3,4",
+        ],
+        2,
+        &["--goal", "got \"1,2,3,4\""],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--start",
+            "nan,0",
+        ],
+        2,
+        &["--start", "got \"nan,0\""],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--start",
+            "-8,0,0.2",
+        ],
+        3,
+        &["plan-heading.json", "start_heading", "0.5 rad differs from --start's 0.2 rad by 0.300000 rad"],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--goal",
+            "8,0,1",
+        ],
+        3,
+        &["plan-heading.json", "goal_heading", "free heading", "--goal fixes it at 1 rad"],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--start",
+            "-8,1,0.5",
+        ],
+        3,
+        &["plan-heading.json", "start", "1.000000 m from --start (-8, 1)"],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--padding",
+            "-1",
+        ],
+        2,
+        &["--padding", "got -1"],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--padding",
+            "inf",
+        ],
+        2,
+        &["--padding", "got inf"],
+    ),
+    (
+        &[
+            "check",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--path",
+            "ROOT/tests/data/check/plan-heading.json",
+            "--knots",
+            "bogus",
+        ],
+        2,
+        &["--knots", "bogus"],
+    ),
+    // `bound`: radius flags, and a disc that fits nowhere (exhaustive: "exists", nothing written).
+    (
+        &["bound", "--map", "BAD/ok-map.ron", "--robot", "ROOT/robots/point.urdf", "--radius", "1", "--out", "OUT"],
+        2,
+        &["--radius", "not both"],
+    ),
+    (&["bound", "--map", "BAD/ok-map.ron", "--radius=-1", "--out", "OUT"], 2, &["--radius", "got -1"]),
+    (&["bound", "--map", "BAD/ok-map.ron", "--radius", "nan", "--out", "OUT"], 2, &["--radius", "got NaN"]),
+    (
+        &["bound", "--map", "BAD/ok-map.ron", "--radius", "20", "--out", "OUT"],
+        5,
+        &["no collision-free path exists for a disc of radius 20 m", "exhaustive"],
+    ),
+    (
+        &["bound", "--map", "BAD/ok-map.ron", "--robot", "BAD/robot-empty.urdf", "--out", "OUT"],
+        3,
+        &["robot-empty.urdf:1:1", "empty"],
+    ),
+];
 
 fn expand(arg: &str, out: &Path) -> String {
     let root = env!("CARGO_MANIFEST_DIR");

@@ -530,13 +530,20 @@ fn padding_keeps_the_real_footprint_that_far_from_obstacles() {
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
     assert_eq!(report["padding"], 0.2);
     assert_eq!(report["feasible"], true);
-    // Certified again for the real footprint, the clearance is at least the padding more.
-    let c = check(&map, &robot, &out);
+    // Certified again for the real footprint (`--padding 0`: by default `check` uses the padding
+    // the file records), the clearance is at least the padding more. Both are proven lower
+    // bounds within 1 % of the true clearance.
+    let c = bin()
+        .args(["check", "--map", map.to_str().unwrap(), "--robot", robot.to_str().unwrap(), "--padding", "0"])
+        .arg("--path")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert!(c.status.success());
     let real: serde_json::Value = serde_json::from_slice(&c.stdout).unwrap();
     let padded_clearance = report["min_clearance"].as_f64().unwrap();
     let real_clearance = real["min_clearance"].as_f64().unwrap();
-    assert!(real_clearance >= padded_clearance + 0.2 - 1e-9, "{real_clearance} vs {padded_clearance} + 0.2");
+    assert!(real_clearance >= (padded_clearance + 0.2) * 0.99, "{real_clearance} vs {padded_clearance} + 0.2");
     // `check --padding` certifies the padded footprint, as `plan` did.
     let c = bin()
         .args(["check", "--map", map.to_str().unwrap(), "--robot", robot.to_str().unwrap(), "--padding", "0.2"])

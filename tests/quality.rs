@@ -50,9 +50,10 @@ fn footprints_on_polygon_maps_are_certified_and_near_the_bound() {
 fn a_car_in_two_metre_aisles_and_a_rectangle_in_clutter_are_certified() {
     // The Ackermann car (1.65 m turning radius, 1.2 × 0.6 m body) in the warehouse's 2 m aisles
     // and the rectangle among 100 polygons: both needed the C2-spline refinement (PCHIP's
-    // curvature jumps at the nodes broke the car's limit). Car: 26.05 m against the 0.3 m disc's
-    // 25.53 m; rectangle: 23.79 m against the 0.2 m disc's 23.01 m.
-    check("warehouse.ron", "ackermann-car.urdf", 2, 0.3, 1.04);
+    // curvature jumps at the nodes broke the car's limit). Car: 26.05 m against the 25.07 m of
+    // the 0.15 m disc about its rear axle (the largest inside the chassis; `bound --robot`);
+    // rectangle: 23.79 m against the 0.2 m disc's 23.01 m.
+    check("warehouse.ron", "ackermann-car.urdf", 2, 0.15, 1.04);
     check("clutter-100.ron", "rect-diffdrive.urdf", 2, 0.2, 1.05);
 }
 

@@ -43,15 +43,23 @@ pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -
     } else if !cert.collision_free {
         parts.push("collision-freedom could not be proven within the step budget".to_string());
     }
-    if !cert.curvature_ok {
+    if !cert.curvature_ok && cert.max_curvature.is_infinite() {
         parts.push(format!(
-            "curvature reaches {:.4} 1/m, above the limit {:.4} 1/m",
+            "the path has corners (the heading jumps: infinite curvature), above the limit {:.4} 1/m",
+            limit.unwrap_or(Real::INFINITY)
+        ));
+    } else if !cert.curvature_ok {
+        parts.push(format!(
+            "curvature reaches {:.4} 1/m (proven bound {:.4}), above the limit {:.4} 1/m",
             cert.max_curvature,
+            cert.max_curvature_bound,
             limit.unwrap_or(Real::INFINITY)
         ));
     }
     if let Some(v) = cert.first_out_of_bounds {
         parts.push(format!("the footprint leaves the map bounds at ({:.3}, {:.3}) by {:.3} m", v.x, v.y, v.depth));
+    } else if !cert.in_bounds {
+        parts.push("staying inside the map bounds could not be proven within the budget".to_string());
     }
     parts.join("; ")
 }
@@ -71,8 +79,13 @@ pub struct PlanReport {
     pub max_curvature: Real,
     /// 1/m; null when unconstrained.
     pub curvature_limit: Option<Real>,
-    /// Footprint to nearest obstacle over the whole path, m.
+    /// Proven lower bound on the footprint-to-obstacle distance over the whole continuous path,
+    /// m (capped at 2 m; within about 1 % of the true minimum).
     pub min_clearance: Real,
+    /// Smallest footprint-to-obstacle distance at the certifier's queries, m: an upper bound on
+    /// the true minimum.
+    #[serde(default)]
+    pub min_clearance_sampled: Real,
     /// Why it is not feasible (`collision`, `curvature`, `collision_and_curvature`,
     /// `out_of_bounds`, `inconclusive`), null when feasible.
     pub failure: Option<String>,
@@ -97,6 +110,19 @@ pub struct PlanReport {
     /// clears every obstacle by at least `min_clearance + padding`.
     #[serde(default)]
     pub padding: Real,
+    /// Start position the curve was built from (the map's, or `plan --start`), m. `check` rebuilds
+    /// the curve from it and refuses a file that disagrees with the map.
+    #[serde(default)]
+    pub start: Option<[Real; 2]>,
+    /// Goal position the curve was built from, m.
+    #[serde(default)]
+    pub goal: Option<[Real; 2]>,
+    /// Fixed start heading of the curve, rad (null: free).
+    #[serde(default)]
+    pub start_heading: Option<Real>,
+    /// Fixed goal heading of the curve, rad (null: free).
+    #[serde(default)]
+    pub goal_heading: Option<Real>,
     /// Planner-benchmark metrics under their Bench-MR names.
     pub metrics: Metrics,
     /// The runs behind the plan.
@@ -185,6 +211,7 @@ impl PlanReport {
             max_curvature: c.max_curvature,
             curvature_limit: plan.curvature_limit,
             min_clearance: c.min_clearance,
+            min_clearance_sampled: c.min_clearance_sampled,
             failure: failure_kind(c).map(str::to_string),
             method: plan.method.clone(),
             seed: plan.seed,
@@ -195,6 +222,10 @@ impl PlanReport {
             robot: robot.display().to_string(),
             version: env!("CARGO_PKG_VERSION").to_string(),
             padding: 0.0,
+            start: Some([plan.endpoints.start.x, plan.endpoints.start.y]),
+            goal: Some([plan.endpoints.goal.x, plan.endpoints.goal.y]),
+            start_heading: plan.endpoints.headings.start,
+            goal_heading: plan.endpoints.headings.goal,
             metrics: metrics(&samples, c, time),
             runs: plan.runs.clone(),
             nodes: plan.nodes.iter().map(|p| [p.x, p.y]).collect(),
@@ -261,6 +292,11 @@ pub fn geojson(report: &PlanReport) -> serde_json::Value {
             "failure": report.failure,
             "method": report.method,
             "seed": report.seed,
+            "padding_m": report.padding,
+            "start": report.start,
+            "goal": report.goal,
+            "start_heading_rad": report.start_heading,
+            "goal_heading_rad": report.goal_heading,
             "map": report.map,
             "robot": report.robot,
             "heading_rad": report.samples.iter().map(|s| s.theta).collect::<Vec<_>>(),
@@ -329,24 +365,77 @@ pub enum PathInput {
     /// Hermite nodes (start and goal excluded), from a slimepath plan JSON, with the curve's
     /// knot spacing and slope rule when the file gives them.
     Nodes(Vec<Point>, Option<Knots>, Option<Interpolation>),
-    /// Dense samples from start to goal (a CSV, or a JSON without nodes).
+    /// Waypoints from start to goal (a CSV, a nav_msgs/Path YAML, a GeoJSON LineString, or a
+    /// JSON without nodes): the polyline through them.
     Samples(Vec<Point>),
 }
 
-/// Reads a path file: slimepath's plan JSON (its `nodes`, or else its `samples`), or a CSV with
-/// `x` and `y` columns.
+/// Start, goal and end headings as a plan file stores them (slimepath 0.x plan JSON and
+/// GeoJSON): the curve was built from exactly these.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StoredEndpoints {
+    /// Start, m.
+    pub start: Point,
+    /// Goal, m.
+    pub goal: Point,
+    /// Start heading, rad (`None`: free).
+    pub start_heading: Option<Real>,
+    /// Goal heading, rad (`None`: free).
+    pub goal_heading: Option<Real>,
+}
+
+/// A path file for `check`.
+#[derive(Debug, Clone)]
+pub struct PathFile {
+    /// The path.
+    pub input: PathInput,
+    /// The endpoints the file says the path was built for, when it says.
+    pub endpoints: Option<StoredEndpoints>,
+    /// The footprint padding the file says the path was certified with, m.
+    pub padding: Option<Real>,
+}
+
+/// The bytes every text format may start with but none of our parsers expects.
+const BOM: char = '\u{feff}';
+
+/// Reads a path file: slimepath's plan JSON (its `nodes`, or else its `samples`), a GeoJSON
+/// `Feature` with a `LineString`, a `nav_msgs/Path` YAML (`poses[].pose.position.x/y`, flow or
+/// block style), or a CSV with `x` and `y` columns. A UTF-8 byte-order mark is skipped.
 ///
 /// # Errors
 /// [`Error::Syntax`] / [`Error::Invalid`] naming the file, line and field.
-pub fn read_path(path: &Path) -> Result<PathInput> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
-    let is_json =
-        path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) || text.trim_start().starts_with('{');
+pub fn read_path(path: &Path) -> Result<PathFile> {
+    let raw = std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+    // Spreadsheet programs on Windows write CSV with a byte-order mark; it is not data.
+    let text = raw.strip_prefix(BOM).unwrap_or(&raw);
+    let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+    let is_json = matches!(ext.as_str(), "json" | "geojson") || text.trim_start().starts_with('{');
+    let is_yaml = matches!(ext.as_str(), "yaml" | "yml")
+        || (!is_json && text.lines().any(|l| l.trim_start().starts_with("poses:")));
+    let mut stored = None;
+    let mut padding = None;
     let input = if is_json {
         #[derive(Deserialize)]
         struct Xy {
             x: Real,
             y: Real,
+        }
+        #[derive(Deserialize)]
+        struct Geometry {
+            coordinates: Vec<[Real; 2]>,
+        }
+        #[derive(Deserialize, Default)]
+        struct Properties {
+            #[serde(default)]
+            start: Option<[Real; 2]>,
+            #[serde(default)]
+            goal: Option<[Real; 2]>,
+            #[serde(default)]
+            start_heading_rad: Option<Real>,
+            #[serde(default)]
+            goal_heading_rad: Option<Real>,
+            #[serde(default)]
+            padding_m: Option<Real>,
         }
         #[derive(Deserialize)]
         struct PathJson {
@@ -358,19 +447,77 @@ pub fn read_path(path: &Path) -> Result<PathInput> {
             knots: Option<Knots>,
             #[serde(default)]
             interpolation: Option<Interpolation>,
+            #[serde(default)]
+            start: Option<[Real; 2]>,
+            #[serde(default)]
+            goal: Option<[Real; 2]>,
+            #[serde(default)]
+            start_heading: Option<Real>,
+            #[serde(default)]
+            goal_heading: Option<Real>,
+            #[serde(default)]
+            padding: Option<Real>,
+            // GeoJSON.
+            #[serde(default)]
+            geometry: Option<Geometry>,
+            #[serde(default)]
+            properties: Option<Properties>,
         }
-        let doc: PathJson = serde_json::from_str(&text).map_err(|e| Error::Syntax {
+        let doc: PathJson = serde_json::from_str(text).map_err(|e| Error::Syntax {
             path: path.to_path_buf(),
             location: Some(crate::error::Location { line: e.line(), column: e.column() }),
             message: e.to_string(),
         })?;
-        match (doc.nodes, doc.samples) {
-            (Some(n), _) => {
+        let props = doc.properties.unwrap_or_default();
+        let (start, goal) = (doc.start.or(props.start), doc.goal.or(props.goal));
+        let (sh, gh) = (doc.start_heading.or(props.start_heading_rad), doc.goal_heading.or(props.goal_heading_rad));
+        padding = doc.padding.or(props.padding_m);
+        for (name, v) in [("start", start), ("goal", goal)] {
+            if let Some(p) = v {
+                if !(p[0].is_finite() && p[1].is_finite()) {
+                    return Err(Error::invalid(path, name, "coordinate is NaN or infinite"));
+                }
+            }
+        }
+        for (name, v) in [("start_heading", sh), ("goal_heading", gh)] {
+            if v.is_some_and(|h| !h.is_finite()) {
+                return Err(Error::invalid(path, name, "is NaN or infinite"));
+            }
+        }
+        if let Some(p) = padding {
+            if !(p.is_finite() && p >= 0.0) {
+                return Err(Error::invalid(path, "padding", format!("must be a finite distance ≥ 0 m, got {p}")));
+            }
+        }
+        match (start, goal) {
+            (Some(s), Some(g)) => {
+                stored = Some(StoredEndpoints {
+                    start: Point::new(s[0], s[1]),
+                    goal: Point::new(g[0], g[1]),
+                    start_heading: sh,
+                    goal_heading: gh,
+                })
+            }
+            (None, None) => {}
+            (Some(_), None) => return Err(Error::invalid(path, "goal", "the file gives a start but no goal")),
+            (None, Some(_)) => return Err(Error::invalid(path, "start", "the file gives a goal but no start")),
+        }
+        match (doc.nodes, doc.samples, doc.geometry) {
+            (Some(n), ..) => {
                 PathInput::Nodes(n.iter().map(|p| Point::new(p[0], p[1])).collect(), doc.knots, doc.interpolation)
             }
-            (None, Some(s)) => PathInput::Samples(s.iter().map(|p| Point::new(p.x, p.y)).collect()),
-            (None, None) => return Err(Error::invalid(path, "path", "the JSON has neither `nodes` nor `samples`")),
+            (None, Some(s), _) => PathInput::Samples(s.iter().map(|p| Point::new(p.x, p.y)).collect()),
+            (None, None, Some(g)) => PathInput::Samples(g.coordinates.iter().map(|p| Point::new(p[0], p[1])).collect()),
+            (None, None, None) => {
+                return Err(Error::invalid(
+                    path,
+                    "path",
+                    "the JSON has neither `nodes` nor `samples` (nor a GeoJSON `geometry.coordinates`)",
+                ))
+            }
         }
+    } else if is_yaml {
+        PathInput::Samples(read_nav_path_yaml(path, text)?)
     } else {
         let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
         let Some((_, header)) = lines.next() else {
@@ -383,7 +530,8 @@ pub fn read_path(path: &Path) -> Result<PathInput> {
                 path: path.to_path_buf(),
                 location: Some(crate::error::Location { line: 1, column: 1 }),
                 item: "header".into(),
-                message: format!("needs `x` and `y` columns, found `{header}`"),
+                // `{:?}` shows invisible characters (a second BOM, a zero-width space) escaped.
+                message: format!("needs `x` and `y` columns, found {header:?}"),
             });
         };
         let mut pts = Vec::new();
@@ -394,7 +542,7 @@ pub fn read_path(path: &Path) -> Result<PathInput> {
                     path: path.to_path_buf(),
                     location: Some(crate::error::Location { line: i + 1, column: 1 }),
                     item: format!("column {name}"),
-                    message: format!("not a number in `{line}`"),
+                    message: format!("not a number in {line:?}"),
                 })
             };
             pts.push(Point::new(get(ix, "x")?, get(iy, "y")?));
@@ -412,7 +560,181 @@ pub fn read_path(path: &Path) -> Result<PathInput> {
             return Err(Error::invalid(path, "path", format!("a path needs at least 2 points, got {}", p.len())));
         }
     }
-    Ok(input)
+    Ok(PathFile { input, endpoints: stored, padding })
+}
+
+/// The endpoints to rebuild a plan file's curve from: the file's own (`stored`), after checking
+/// that they agree with `reference` (the map's, or `--start`/`--goal`; `sources` name them for
+/// the message). Positions must agree to 1 nm and fixed headings to 1 nrad; a heading the file
+/// fixes where the reference leaves it free is kept (it is still a path between the endpoints).
+///
+/// # Errors
+/// [`Error::Invalid`] naming the field and by how much it differs.
+pub fn agree(
+    path: &Path,
+    stored: &StoredEndpoints,
+    reference: &crate::cost::Endpoints,
+    sources: (&str, &str),
+) -> Result<crate::cost::Endpoints> {
+    const TOL: Real = 1e-9;
+    let hint = "check the path against the endpoints it was planned for with --start/--goal";
+    for (what, source, p, want) in
+        [("start", sources.0, stored.start, reference.start), ("goal", sources.1, stored.goal, reference.goal)]
+    {
+        let d = (p - want).length();
+        if !(d <= TOL) {
+            return Err(Error::invalid(
+                path,
+                what,
+                format!(
+                    "the file's {what} ({}, {}) is {d:.6} m from {source} ({}, {}); {hint}",
+                    p.x, p.y, want.x, want.y
+                ),
+            ));
+        }
+    }
+    for (what, source, h, want) in [
+        ("start_heading", sources.0, stored.start_heading, reference.headings.start),
+        ("goal_heading", sources.1, stored.goal_heading, reference.headings.goal),
+    ] {
+        match (h, want) {
+            (None, Some(w)) => {
+                return Err(Error::invalid(
+                    path,
+                    what,
+                    format!("the file's path has a free heading there, {source} fixes it at {w} rad; {hint}"),
+                ))
+            }
+            (Some(h), Some(w)) => {
+                let d = (h - w + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+                if !(d.abs() <= TOL) {
+                    return Err(Error::invalid(
+                        path,
+                        what,
+                        format!("the file's {h} rad differs from {source}'s {w} rad by {:.6} rad; {hint}", d.abs()),
+                    ));
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok(crate::cost::Endpoints {
+        start: stored.start,
+        goal: stored.goal,
+        headings: crate::geometry::curve::EndHeadings { start: stored.start_heading, goal: stored.goal_heading },
+    })
+}
+
+/// The polyline a list of samples describes, from exactly `endpoints.start` to exactly
+/// `endpoints.goal`: its first and last samples must be within 1 mm of them (a path written
+/// with rounded coordinates), and are replaced by them; exactly repeated points are dropped.
+///
+/// # Errors
+/// [`Error::Invalid`] naming the end that is too far, or when all points coincide.
+pub fn waypoints(path: &Path, samples: &[Point], endpoints: &crate::cost::Endpoints) -> Result<Vec<Point>> {
+    let tol = 1e-3;
+    let (first, last) = (samples[0], samples[samples.len() - 1]);
+    for (what, p, want) in [("start", first, endpoints.start), ("goal", last, endpoints.goal)] {
+        let d = (p - want).length();
+        if !(d <= tol) {
+            return Err(Error::invalid(
+                path,
+                what,
+                format!(
+                    "the path's {what} ({:.3}, {:.3}) is {d:.3} m from the map's {what} ({:.3}, {:.3})",
+                    p.x, p.y, want.x, want.y
+                ),
+            ));
+        }
+    }
+    let mut pts = samples.to_vec();
+    pts[0] = endpoints.start;
+    let n = pts.len();
+    pts[n - 1] = endpoints.goal;
+    pts.dedup();
+    if pts.len() < 2 {
+        return Err(Error::invalid(path, "path", "all points coincide"));
+    }
+    Ok(pts)
+}
+
+/// The positions of a `nav_msgs/Path` in YAML: every `position` under `poses`, in flow style
+/// (`position: {x: 1.0, y: 2.0, z: 0.0}`, as `plan --format nav-path` writes) or block style
+/// (`position:` then indented `x:` and `y:` lines, as `ros2 topic echo` prints).
+fn read_nav_path_yaml(path: &Path, text: &str) -> Result<Vec<Point>> {
+    let at = |line: usize, item: &str, message: String| Error::Invalid {
+        path: path.to_path_buf(),
+        location: Some(crate::error::Location { line, column: 1 }),
+        item: item.to_string(),
+        message,
+    };
+    let number = |line: usize, key: &str, v: &str| -> Result<Real> {
+        v.trim()
+            .parse::<Real>()
+            .map_err(|_| at(line, &format!("position.{key}"), format!("not a number: {:?}", v.trim())))
+    };
+    let mut pts = Vec::new();
+    let lines: Vec<&str> = text.lines().collect();
+    let mut i = 0;
+    while i < lines.len() {
+        let line = lines[i].split(" #").next().unwrap_or("");
+        let trimmed = line.trim_start();
+        if let Some(rest) = trimmed.strip_prefix("position:") {
+            let rest = rest.trim();
+            if let Some(inner) = rest.strip_prefix('{') {
+                let inner = inner
+                    .trim_end()
+                    .strip_suffix('}')
+                    .ok_or_else(|| at(i + 1, "position", "a flow mapping must end on its line with `}`".into()))?;
+                let (mut x, mut y) = (None, None);
+                for kv in inner.split(',') {
+                    let (k, v) = kv.split_once(':').unwrap_or((kv, ""));
+                    match k.trim() {
+                        "x" => x = Some(number(i + 1, "x", v)?),
+                        "y" => y = Some(number(i + 1, "y", v)?),
+                        _ => {}
+                    }
+                }
+                match (x, y) {
+                    (Some(x), Some(y)) => pts.push(Point::new(x, y)),
+                    _ => return Err(at(i + 1, "position", "needs both x and y".into())),
+                }
+            } else if rest.is_empty() {
+                let indent = line.len() - trimmed.len();
+                let (mut x, mut y) = (None, None);
+                let mut j = i + 1;
+                while j < lines.len() {
+                    let l = lines[j].split(" #").next().unwrap_or("");
+                    let t = l.trim_start();
+                    if t.is_empty() {
+                        j += 1;
+                        continue;
+                    }
+                    if l.len() - t.len() <= indent {
+                        break;
+                    }
+                    if let Some((k, v)) = t.split_once(':') {
+                        match k.trim() {
+                            "x" => x = Some(number(j + 1, "x", v)?),
+                            "y" => y = Some(number(j + 1, "y", v)?),
+                            _ => {}
+                        }
+                    }
+                    j += 1;
+                }
+                match (x, y) {
+                    (Some(x), Some(y)) => pts.push(Point::new(x, y)),
+                    _ => return Err(at(i + 1, "position", "needs both x and y".into())),
+                }
+                i = j;
+                continue;
+            } else {
+                return Err(at(i + 1, "position", format!("expected a mapping with x and y, got {rest:?}")));
+            }
+        }
+        i += 1;
+    }
+    Ok(pts)
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -681,7 +681,10 @@ fn finish(ctx: &Context<'_, '_>, method: String, runs: Vec<RunResult>, started: 
             }
         }
     }
-    let (_, _, chosen, config, certificate, curve) = best.expect("every run yields at least one candidate");
+    let (_, _, chosen, config, _, curve) = best.expect("every run yields at least one candidate");
+    // Once more with the clearance bound refined, for the report (the verdict is the same: the
+    // refinement only adds clearance queries between proven-clear steps).
+    let certificate = certify(&curve, ctx.world, ctx.robot, &ctx.config.certify.reporting());
     let objective = Objective { config, ..ctx.objective(config.interpolation) };
     let breakdown = objective.evaluate(&chosen.x, &mut Scratch::default());
     Plan {

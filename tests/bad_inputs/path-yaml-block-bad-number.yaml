@@ -1,0 +1,11 @@
+header:
+  frame_id: map
+poses:
+  - pose:
+      position:
+        x: -8.0
+        y: 0.0
+  - pose:
+      position:
+        x: 8.0
+        y: nope

@@ -1,0 +1,5 @@
+header:
+  frame_id: map
+poses:
+  - pose:
+      position: {x: -8.0, z: 0.0}

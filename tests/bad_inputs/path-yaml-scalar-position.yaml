@@ -1,0 +1,5 @@
+header:
+  frame_id: map
+poses:
+  - pose:
+      position: 3

@@ -1,0 +1,6 @@
+header:
+  frame_id: map
+poses:
+  - pose:
+      position: {x: -8.0, y: 0.0,
+        z: 0.0}
