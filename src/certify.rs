@@ -456,8 +456,22 @@ fn advance(
             bound = 0.0;
             break;
         }
-        heap.push(ByLower(Pair { u1: um, c1: c.distance, ..pair }));
-        heap.push(ByLower(Pair { u0: um, c0: c.distance, ..pair }));
+        // On a half the speed bound of its own sub-interval holds, often much tighter than the
+        // one the advancement used over a whole eighth of the segment.
+        let local = |a: Real, b: Real| match &pieces[pair.seg] {
+            Piece::Curve(_, p) => {
+                let k = if radius > 0.0 { p.curvature_bound(a, b) } else { 0.0 };
+                let r = p.speed_bound(a, b) * (1.0 + radius * k);
+                if r.is_finite() {
+                    r.max(1e-12).min(pair.rate)
+                } else {
+                    pair.rate
+                }
+            }
+            Piece::Turn { .. } => pair.rate,
+        };
+        heap.push(ByLower(Pair { u1: um, c1: c.distance, rate: local(pair.u0, um), ..pair }));
+        heap.push(ByLower(Pair { u0: um, c0: c.distance, rate: local(um, pair.u1), ..pair }));
     }
     cert.min_clearance = bound.min(cert.min_clearance_sampled);
 }

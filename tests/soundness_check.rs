@@ -344,3 +344,50 @@ fn bound_says_none_found_when_only_the_corridor_search_gave_up() {
     assert_eq!(json(&o)["result"], "none_exists");
     assert!(stderr(&o).contains("no collision-free path exists"), "{}", stderr(&o));
 }
+
+/// Not a test: prints what the refined clearance bound costs and how tight it is, for the
+/// record (`cargo test --release --test soundness_check -- --ignored --nocapture`).
+#[test]
+#[ignore]
+fn clearance_bound_cost_and_tightness() {
+    use slimepath::certify::{certify, CertifyConfig};
+    for (m, r, pad) in [
+        ("warehouse", "rect-diffdrive", 0.2),
+        ("paper-scenario-1", "point", 0.0),
+        ("u-trap", "disc-agv", 0.0),
+        ("warehouse", "ackermann-car", 0.1),
+    ] {
+        let map = slimepath::io::map::load_map(&root(&format!("maps/{m}.ron"))).unwrap();
+        let robot = slimepath::io::urdf::load_robot(&root(&format!("robots/{r}.urdf"))).unwrap();
+        let mut padded = robot.clone();
+        padded.footprint = robot.footprint.padded(pad).unwrap();
+        let config = slimepath::planner::PlannerConfig { seed: 1, ..Default::default() };
+        let plan = slimepath::planner::plan(&map, &padded, &config).unwrap();
+        let t = std::time::Instant::now();
+        let plain = certify(&plan.curve, &map.world, &padded, &CertifyConfig::default());
+        let t_plain = t.elapsed();
+        let t = std::time::Instant::now();
+        let tight = certify(&plan.curve, &map.world, &padded, &CertifyConfig::default().reporting());
+        let t_tight = t.elapsed();
+        let n = 400_000;
+        let (mut real, mut grown) = (Real::INFINITY, Real::INFINITY);
+        for i in 0..=n {
+            let smp = plan.curve.sample(i as Real / n as Real);
+            let pose = Pose::new(smp.position, smp.heading);
+            real = real.min(map.world.clearance(&robot.footprint, &pose, 2.0).distance);
+            grown = grown.min(map.world.clearance(&padded.footprint, &pose, 2.0).distance);
+        }
+        println!(
+            "{m} / {r} / padding {pad}: dense minimum {grown:.9} m; sampled (the old min_clearance) {:.9} \
+             (real − it − padding = {:.2e} m); unrefined bound {:.9}; refined bound {:.9} ({:.2} % below); \
+             certify {:.2} ms unrefined, {:.2} ms refined",
+            plain.min_clearance_sampled,
+            real - plain.min_clearance_sampled - pad,
+            plain.min_clearance,
+            tight.min_clearance,
+            100.0 * (1.0 - tight.min_clearance / grown),
+            t_plain.as_secs_f64() * 1e3,
+            t_tight.as_secs_f64() * 1e3,
+        );
+    }
+}
