@@ -391,3 +391,40 @@ fn clearance_bound_cost_and_tightness() {
         );
     }
 }
+
+#[test]
+fn an_unconstrained_robot_is_certified_on_the_polyline_turns_in_place_included() {
+    let d = tmpdir("polyline");
+    // A 2 m × 0.1 m bar with no curvature limit (no <planner>, no steering joints).
+    let robot = write(
+        &d,
+        "bar.urdf",
+        r#"<robot name="bar"><link name="base_link"><collision><geometry><box size="2.0 0.1 0.1"/></geometry></collision></link></robot>"#,
+    );
+    let map = write(
+        &d,
+        "corner.ron",
+        "(name: \"corner\", bounds: (min: (-10.0, -10.0), max: (10.0, 10.0)), start: (-8.0, 0.0), goal: (0.0, 8.0),
+          obstacles: [Circle(center: (0.6, 0.6), radius: 0.1)])",
+    );
+    // Along x, then up: the bar turning in place at (0, 0) sweeps through the circle at 45°,
+    // which neither straight piece touches.
+    let corner = write(&d, "corner.csv", "x,y\n-8,0\n0,0\n0,8\n");
+    let o = run(&["check", "--map", s(&map), "--robot", s(&robot), "--path", s(&corner)]);
+    assert_eq!(o.status.code(), Some(5), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["certified"], "polyline");
+    assert_eq!(v["collision_free"], false);
+    assert_eq!(v["polyline"]["corners"], 1);
+    assert!(stderr(&o).contains("obstacle 0 (Circle) at (0.000, 0.000)"), "{}", stderr(&o));
+    // Turning 1 m earlier, at (-1, 0), the bar clears the circle.
+    let early = write(&d, "early.csv", "x,y\n-8,0\n-1,0\n-1,8\n0,8\n");
+    let o = run(&["check", "--map", s(&map), "--robot", s(&robot), "--path", s(&early)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["certified"], "polyline");
+    assert_eq!(v["feasible"], true);
+    assert_eq!(v["length"], 16.0);
+    assert_eq!(v["max_curvature"], Value::Null, "a corner's curvature is infinite");
+    assert!(v["min_clearance"].as_f64().unwrap() > 0.0);
+}
