@@ -74,6 +74,14 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("path-bom-bad-number.csv", 3, &["FILE:3:", "column x", "\"abc,0\""]),
     ("path-double-bom.csv", 3, &["FILE:1:1", "header", "\\u{feff}x,y"]),
     ("path-zero-width-header.csv", 3, &["FILE:1:1", "header", "\\u{200b}x,y"]),
+    ("path-samples-missing-y.json", 3, &["FILE:1:46", "missing field `y`"]),
+    ("path-nodes-three-numbers.json", 3, &["FILE:1:23"]),
+    ("path-knots-unknown.json", 3, &["FILE:1:17", "unknown variant `cubic`", "chord_length"]),
+    ("path-heading-not-a-number.json", 3, &["FILE:1:67", "invalid type: string \"north\""]),
+    ("path-geojson-short-position.geojson", 3, &["FILE", "geometry.coordinates[0]", "needs x and y, got 1"]),
+    ("path-missing-value.csv", 3, &["FILE:3:", "column y", "\"5\""]),
+    ("path-no-x-column.csv", 3, &["FILE:1:1", "header", "needs `x` and `y` columns, found \"y\""]),
+    ("path-json-unquoted-key.json", 3, &["FILE:1:2", "key must be a string"]),
 ];
 
 fn run_case(file: &str, out: &Path) -> std::process::Output {

@@ -199,7 +199,13 @@ fn sparse_waypoints_whose_chord_crosses_an_obstacle_are_not_feasible() {
         "sparse.yaml",
         "header:\n  frame_id: map\nposes:\n  - pose:\n      position: {x: -8.0, y: 0.0, z: 0.0}\n  - pose:\n      position:\n        x: 0.0\n        y: 2.0\n        z: 0.0\n  - pose:\n      position: {x: 8.0, y: 0.0, z: 0.0}\n",
     );
-    for p in [&samples, &geo, &yaml] {
+    // GeoJSON positions may carry an altitude.
+    let geo3 = write(
+        &d,
+        "sparse3.geojson",
+        r#"{"type": "Feature", "geometry": {"type": "LineString", "coordinates": [[-8, 0, 5], [0, 2, 5], [8, 0, 5]]}}"#,
+    );
+    for p in [&samples, &geo, &geo3, &yaml] {
         let o = run(&["check", "--map", s(&map), "--robot", s(&robot), "--path", s(p)]);
         assert_eq!(o.status.code(), Some(5), "{}: {}", p.display(), stderr(&o));
         assert_eq!(json(&o)["polyline"]["corners"], 1, "{}", p.display());

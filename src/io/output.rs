@@ -422,7 +422,8 @@ pub fn read_path(path: &Path) -> Result<PathFile> {
         }
         #[derive(Deserialize)]
         struct Geometry {
-            coordinates: Vec<[Real; 2]>,
+            // GeoJSON positions may carry an altitude (and more): x and y are the first two.
+            coordinates: Vec<Vec<Real>>,
         }
         #[derive(Deserialize, Default)]
         struct Properties {
@@ -507,7 +508,16 @@ pub fn read_path(path: &Path) -> Result<PathFile> {
                 PathInput::Nodes(n.iter().map(|p| Point::new(p[0], p[1])).collect(), doc.knots, doc.interpolation)
             }
             (None, Some(s), _) => PathInput::Samples(s.iter().map(|p| Point::new(p.x, p.y)).collect()),
-            (None, None, Some(g)) => PathInput::Samples(g.coordinates.iter().map(|p| Point::new(p[0], p[1])).collect()),
+            (None, None, Some(g)) => {
+                if let Some(i) = g.coordinates.iter().position(|p| p.len() < 2) {
+                    return Err(Error::invalid(
+                        path,
+                        format!("geometry.coordinates[{i}]"),
+                        format!("a position needs x and y, got {} number(s)", g.coordinates[i].len()),
+                    ));
+                }
+                PathInput::Samples(g.coordinates.iter().map(|p| Point::new(p[0], p[1])).collect())
+            }
             (None, None, None) => {
                 return Err(Error::invalid(
                     path,
