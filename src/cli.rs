@@ -32,6 +32,20 @@ const EXIT_CODES: &str = "Exit codes:
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Leave this URDF link (and everything below it) out of the robot's footprint; repeatable.
+    /// For links whose outline would move (a prismatic joint, an arm) or that have a mesh.
+    #[arg(long = "ignore-link", value_name = "LINK", global = true)]
+    ignore_link: Vec<String>,
+}
+
+/// Loads the robot with `--ignore-link`, printing the loader's warnings on stderr.
+fn load_robot_report(path: &std::path::Path, ignore_links: &[String]) -> Result<urdf::RobotReport, Error> {
+    let options = urdf::UrdfOptions { ignore_links: ignore_links.to_vec(), ..Default::default() };
+    let report = urdf::load_robot_report(path, &options)?;
+    for w in &report.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(report)
 }
 
 /// Parses `x,y` or `x,y,yaw` (m, m, rad) from a command-line flag.
@@ -414,6 +428,8 @@ pub fn main() -> ExitCode {
 }
 
 fn run(cli: Cli) -> Result<u8, Failure> {
+    let ignore_links = cli.ignore_link;
+    let load_robot = |path: &std::path::Path| load_robot_report(path, &ignore_links).map(|r| r.robot);
     match cli.command {
         Command::Plan {
             map,
@@ -485,7 +501,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             if let Some(text) = &goal {
                 (m.goal, m.goal_heading) = parse_pose("--goal", text)?;
             }
-            let mut r = urdf::load_robot(&robot)?;
+            let mut r = load_robot(&robot)?;
             if let Some(k) = max_curvature {
                 if !(k.is_finite() && k > 0.0) {
                     return Err(Error::config("--max-curvature", format!("must be positive, got {k}")).into());
@@ -602,7 +618,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
         }
         Command::Eval { map, robot, nodes, knots, samples, collision } => {
             let m = map::load_map(&map)?;
-            let r = urdf::load_robot(&robot)?;
+            let r = load_robot(&robot)?;
             let x = parse_nodes(&nodes)?;
             if samples < 2 {
                 return Err(Error::config("--samples", "must be at least 2").into());
@@ -636,7 +652,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
         }
         Command::Check { map, robot, path, knots, padding } => {
             let m = map::load_map(&map)?;
-            let mut r = urdf::load_robot(&robot)?;
+            let mut r = load_robot(&robot)?;
             apply_padding(&mut r, padding)?;
             let endpoints = planner::endpoints_of(&m);
             let input = output::read_path(&path)?;
@@ -847,7 +863,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 (None, None) => 0.0,
                 (None, Some(r)) if r.is_finite() && r >= 0.0 => r,
                 (None, Some(r)) => return Err(Error::config("--radius", format!("must be ≥ 0, got {r}")).into()),
-                (Some(p), None) => urdf::load_robot(&p)?.footprint.half_width(),
+                (Some(p), None) => load_robot(&p)?.footprint.half_width(),
             };
             let started = std::time::Instant::now();
             let path = slimepath::bound::seed_path(&m.world, m.start, m.goal, r);
@@ -889,7 +905,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
         Command::Batch { map, robot, method, seeds } => {
             let method = Method::from_name(&method)?;
             let m = map::load_map(&map)?;
-            let r = urdf::load_robot(&robot)?;
+            let r = load_robot(&robot)?;
             let mut lengths = Vec::new();
             let mut times = Vec::new();
             let mut certified = 0;
@@ -948,8 +964,8 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 );
             }
             if let Some(p) = robot {
-                let r = urdf::load_robot(&p)?;
-                println!("robot {}", urdf::describe(&r));
+                let report = load_robot_report(&p, &ignore_links)?;
+                print!("{}", urdf::describe_report(&report));
             }
             Ok(0)
         }

@@ -39,13 +39,38 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("robot-empty.urdf", 3, &["FILE", "empty"]),
     ("robot-garbage.urdf", 3, &["FILE:1:", "UTF-8"]),
     ("robot-no-links.urdf", 3, &["FILE:2:1", "no <link>"]),
-    ("robot-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "unsupported geometry", "package 'demo_car'"]),
+    ("robot-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "unsupported geometry", "does not read meshes"]),
     ("robot-steering-no-limit.urdf", 3, &["FILE:12:3", "joint 'steering_joint'", "no <limit>"]),
     ("robot-steering-zero-limit.urdf", 3, &["FILE:17:5", "joint 'steering_joint'", "zero steering limit"]),
     ("robot-steering-limit-too-large.urdf", 3, &["FILE:17:5", "joint 'steering_joint'", "π/2"]),
     ("robot-negative-curvature.urdf", 3, &["FILE:8:5", "planner/max_curvature", "-0.5"]),
     ("robot-nan-curvature.urdf", 3, &["FILE:8:5", "planner/max_curvature", "not a number"]),
     ("robot-car.urdf.xacro", 3, &["FILE", "xacro", "expanded first"]),
+    // Robots: issue 13 and 14 (footprint of the whole robot, planner element, ranges).
+    ("robot-turning-radius-huge.urdf", 3, &["FILE:6:5", "planner/min_turning_radius", "1e200", "[1e-6, 1e6] m"]),
+    ("robot-max-curvature-huge.urdf", 3, &["FILE:6:5", "planner/max_curvature", "1e9", "[1e-6, 1e6] 1/m"]),
+    ("robot-joint-offset-huge.urdf", 3, &["FILE:6:3", "joint 'far_joint' <origin>", "link 'sensor' 1e308 m"]),
+    ("robot-planner-in-link.urdf", 3, &["FILE:6:5", "must be a child of <robot>", "link 'base_link'"]),
+    ("robot-no-geometry.urdf", 3, &["FILE:3:1", "no <collision> or <visual> geometry", "<planner><point/>"]),
+    ("robot-prismatic.urdf", 3, &["FILE:6:3", "joint 'lift_joint'", "prismatic", "--ignore-link fork"]),
+    ("robot-wheel-off-axle.urdf", 3, &["FILE:6:3", "joint 'paddle_joint'", "would change as it turns"]),
+    ("robot-tilted-joint.urdf", 3, &["FILE:6:3", "joint 'arm_joint'", "--ignore-link arm"]),
+    ("robot-pan-no-limit.urdf", 3, &["FILE:6:3", "joint 'pan_joint' <limit>", "swept outline"]),
+    ("robot-ignore-unknown-link.urdf", 3, &["FILE:7:5", "planner/ignore_link", "no link named 'top_plate'"]),
+    ("robot-ignore-root.urdf", 3, &["FILE:4:3", "link 'base_link'", "root link cannot be left out"]),
+    ("robot-ignore-no-name.urdf", 3, &["FILE:6:5", "planner/ignore_link", "missing name"]),
+    ("robot-visual-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "visual mesh", "does not read meshes"]),
+    (
+        "robot-steering-beside-wheels.urdf",
+        3,
+        &["FILE:12:3", "steering joint 'steering_joint'", "in front of or behind"],
+    ),
+    (
+        "robot-steering-curvature-tiny.urdf",
+        3,
+        &["FILE:12:3", "steering joint 'steering_joint'", "out of the supported range"],
+    ),
+    ("robot-late-declaration-bad.urdf", 3, &["FILE:2:3", "unexpected XML declaration"]),
     // Paths: `check --map tests/bad_inputs/ok-map.ron --robot robots/point.urdf --path CASE`.
     ("path-empty.csv", 3, &["FILE", "at least 2 points, got 0"]),
     ("path-one-point.csv", 3, &["FILE", "at least 2 points, got 1"]),
@@ -102,21 +127,62 @@ fn every_bad_input_gives_its_exit_code_and_message() {
 /// contain). `BAD` stands for `tests/bad_inputs`, `ROOT` for the repository root and `OUT` for a
 /// fresh output path in a temporary folder (which must not exist afterwards: nothing is written
 /// for a refused command).
-const ARG_CASES: &[(&[&str], i32, &[&str])] = &[(
-    &[
-        "plan",
-        "--map",
-        "ROOT/maps/paper-scenario-1.ron",
-        "--robot",
-        "ROOT/robots/point.urdf",
-        "--seed",
-        "x",
-        "--out",
-        "OUT",
-    ],
-    2,
-    &["--seed"],
-)];
+const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "x",
+            "--out",
+            "OUT",
+        ],
+        2,
+        &["--seed"],
+    ),
+    (
+        // Issue 13: /dev/zero reports size 0 and used to be read until the OOM killer came.
+        &["info", "--robot", "/dev/zero"],
+        3,
+        &["/dev/zero", "larger than 16 MiB"],
+    ),
+    (
+        &["plan", "--map", "ROOT/maps/paper-scenario-1.ron", "--robot", "/dev/zero", "--out", "OUT"],
+        3,
+        &["/dev/zero", "larger than 16 MiB"],
+    ),
+    (
+        &["info", "--robot", "ROOT/tests/data/real/husky.urdf", "--ignore-link", "top_plate"],
+        2,
+        &["--ignore-link", "no link named 'top_plate'"],
+    ),
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/tests/data/real/husky.urdf",
+            "--out",
+            "OUT",
+        ],
+        3,
+        &["link 'top_plate_link'", "top_plate.stl", "--ignore-link top_plate_link"],
+    ),
+    (
+        &["info", "--robot", "ROOT/tests/data/real/turtlebot3_burger.urdf"],
+        3,
+        &["turtlebot3_burger.urdf:6:3", "<xacro:arg>", "expanded first"],
+    ),
+    (
+        &["info", "--robot", "ROOT/tests/data/real/jackal.urdf", "--ignore-link", "base_link"],
+        3,
+        &["link 'base_link'", "root link cannot be left out (--ignore-link)"],
+    ),
+];
 
 fn expand(arg: &str, out: &Path) -> String {
     let root = env!("CARGO_MANIFEST_DIR");

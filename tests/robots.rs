@@ -2,7 +2,10 @@
 //! through the public API, and checks the exact footprint and curvature limit of each.
 
 use slimepath::error::Location;
-use slimepath::io::urdf::{describe, load_robot, load_robot_with, UrdfOptions};
+use slimepath::io::urdf::{
+    describe, describe_report, extents, load_robot, load_robot_report, load_robot_with, parse_robot,
+    parse_robot_report, RobotReport, UrdfOptions,
+};
 use slimepath::robot::{CurvatureSource, FootprintShape, Robot};
 use slimepath::Error;
 use std::path::{Path, PathBuf};
@@ -77,9 +80,11 @@ fn disc_agv() {
 fn rect_diffdrive() {
     let r = load("robots/rect-diffdrive.urdf");
     let p = r.footprint.pieces();
-    assert_eq!(p.len(), 2, "chassis and caster; the wheels are on continuous joints: {p:?}");
+    assert_eq!(p.len(), 4, "chassis, two wheels on continuous joints and the caster: {p:?}");
     assert_rectangle(&p[0], [0.0, 0.0], [0.6, 0.4]);
-    assert_disc(&p[1], [-0.24, 0.0], 0.04);
+    assert_disc(&p[3], [-0.24, 0.0], 0.04);
+    // The wheels and the caster lie inside the chassis: only the chassis is checked for collisions.
+    assert_eq!(r.footprint.parts().len(), 1);
     assert!(close(r.footprint.circumradius(), 0.3f64.hypot(0.2), 1e-12));
     assert_eq!(r.max_curvature, Some(1.0));
     assert_eq!(r.curvature_source, CurvatureSource::Explicit);
@@ -90,9 +95,18 @@ fn ackermann_car_limit_is_derived_from_steering() {
     let r = load("robots/ackermann-car.urdf");
     assert_eq!(r.name, "ackermann_car");
     let p = r.footprint.pieces();
-    assert_eq!(p.len(), 2, "{p:?}");
-    assert_rectangle(&p[0], [0.45, 0.0], [1.2, 0.6]);
-    assert_disc(&p[1], [0.8, 0.0], 0.05);
+    assert_eq!(p.len(), 6, "two swept front wheels, chassis, lidar, two rear wheels: {p:?}");
+    assert_rectangle(&p[2], [0.45, 0.0], [1.2, 0.6]);
+    assert_disc(&p[3], [0.8, 0.0], 0.05);
+    // The front wheels (0.3 x 0.08 m about the knuckles at (0.9, ±0.22)) swept through their
+    // steering ranges stick out of the 0.6 m chassis: left to -0.55 rad, right to ±0.5 rad.
+    let [ex, ey] = slimepath::io::urdf::extents(&r.footprint).unwrap();
+    let reach = |d: f64| 0.22 + 0.15 * d.sin() + 0.04 * d.cos();
+    assert!(close(ey[1], reach(0.55), 1e-9) && close(ey[0], -reach(0.5), 1e-9), "{ey:?}");
+    // Ahead, a wheel corner swings out to 0.9 + |(0.15, 0.04)| on its arc; the covering polygon
+    // circumscribes that arc, so it may reach a little (under 1 mm) further, never less far.
+    let front = 0.9 + 0.15f64.hypot(0.04);
+    assert!(close(ex[0], -0.15, 1e-9) && ex[1] >= front && ex[1] <= front + 1e-3, "{ex:?}");
     let CurvatureSource::Ackermann { wheelbase, max_steering_angle } = r.curvature_source else {
         panic!("{:?}", r.curvature_source)
     };
@@ -133,12 +147,9 @@ fn mesh_only_collision() {
     let Error::UnsupportedGeometry { link, kind, .. } = &err else { panic!("{err:?}") };
     assert_eq!(link, "base_link");
     assert!(kind.contains("package://demo_car/meshes/body.stl"), "{kind}");
-    assert!(kind.contains("package 'demo_car' has no configured path"), "{kind}");
-    // With the package configured the message points at the file instead.
-    let options = UrdfOptions { package_paths: vec![("demo_car".into(), PathBuf::from("/srv/demo_car"))] };
-    let err = load_robot_with(&manifest("tests/data/urdf/mesh-only.urdf"), &options).unwrap_err();
-    let Error::UnsupportedGeometry { kind, .. } = &err else { panic!("{err:?}") };
-    assert!(kind.contains("/srv/demo_car/meshes/body.stl"), "{kind}");
+    assert!(kind.contains("does not read meshes"), "{kind}");
+    // The old hint named a --package-path flag that does not exist.
+    assert!(!kind.contains("--package-path"), "{kind}");
 }
 
 #[test]
@@ -164,4 +175,148 @@ fn missing_file() {
     let err = load_robot(&manifest("robots/no-such-robot.urdf")).unwrap_err();
     assert!(matches!(err, Error::Read { .. }), "{err:?}");
     assert!(err.to_string().contains("no-such-robot.urdf"), "{err}");
+}
+
+// ------------------------------------------------------------------------------------------------
+// Robot descriptions as their repositories publish them (tests/data/real, see tests/data/SOURCES.md).
+
+fn real(name: &str, ignore: &[&str]) -> RobotReport {
+    let path = manifest(&format!("tests/data/real/{name}"));
+    let options = UrdfOptions { ignore_links: ignore.iter().map(|s| s.to_string()).collect(), ..Default::default() };
+    load_robot_report(&path, &options).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// Asserts the footprint's extents within 1 mm of the independently computed ones.
+fn assert_extents(name: &str, robot: &Robot, x: [f64; 2], y: [f64; 2]) {
+    let [ex, ey] = extents(&robot.footprint).unwrap_or_else(|| panic!("{name}: a point"));
+    for (got, want) in [(ex, x), (ey, y)] {
+        assert!(close(got[0], want[0], 1e-3) && close(got[1], want[1], 1e-3), "{name}: {ex:?} x {ey:?}");
+    }
+}
+
+fn link_names(report: &RobotReport) -> Vec<&str> {
+    report.links.iter().map(|(n, _)| n.as_str()).collect()
+}
+
+#[test]
+fn turtlebot3_expanded_by_xacro_loads_with_its_wheels() {
+    // xacro keeps comments such as `<!-- <xacro:include ...> -->`: they used to be taken for
+    // unexpanded xacro, so no TurtleBot3 loaded.
+    let burger = real("turtlebot3_burger_expanded.urdf", &[]);
+    assert_eq!(burger.robot.name, "turtlebot3_burger");
+    assert_extents("burger", &burger.robot, [-0.102, 0.038], [-0.089, 0.089]);
+    assert!(link_names(&burger).contains(&"wheel_left_link"), "{:?}", burger.links);
+    assert_eq!(burger.robot.curvature_source, CurvatureSource::Unconstrained);
+    assert!(burger.warnings.is_empty(), "{:?}", burger.warnings);
+    let waffle = real("turtlebot3_waffle_expanded.urdf", &[]);
+    assert_extents("waffle", &waffle.robot, [-0.197, 0.073], [-0.153, 0.153]);
+    // Without the wheels y would be ±0.133.
+    let no_wheels = real("turtlebot3_waffle_expanded.urdf", &["wheel_left_link", "wheel_right_link"]);
+    assert_extents("waffle without wheels", &no_wheels.robot, [-0.197, 0.073], [-0.133, 0.133]);
+    assert_eq!(no_wheels.excluded.len(), 2);
+}
+
+#[test]
+fn unexpanded_turtlebot3_is_refused_as_xacro_with_its_location() {
+    let path = manifest("tests/data/real/turtlebot3_burger.urdf");
+    let err = load_robot(&path).unwrap_err();
+    let Error::Invalid { item, location: Some(Location { line, .. }), message, .. } = &err else { panic!("{err:?}") };
+    assert_eq!(item, "xacro");
+    assert_eq!(*line, 6, "the first <xacro:arg>, not a comment: {err}");
+    assert!(message.contains("<xacro:arg>") && message.contains("run `xacro"), "{err}");
+}
+
+#[test]
+fn jackal_wheels_are_part_of_the_footprint() {
+    let jackal = real("jackal.urdf", &[]);
+    assert_extents("jackal", &jackal.robot, [-0.229, 0.229], [-0.208, 0.208]);
+    let wheels = jackal.links.iter().filter(|(_, how)| how.starts_with("spins on joint")).count();
+    assert_eq!(wheels, 4, "{:?}", jackal.links);
+    // The wheels stick out of the chassis (x ±0.210, y ±0.155 without them).
+    let wheels = ["front_left_wheel_link", "front_right_wheel_link", "rear_left_wheel_link", "rear_right_wheel_link"];
+    assert_extents("jackal without wheels", &real("jackal.urdf", &wheels).robot, [-0.210, 0.210], [-0.155, 0.155]);
+}
+
+#[test]
+fn husky_top_plate_mesh_is_refused_unless_ignored() {
+    let path = manifest("tests/data/real/husky.urdf");
+    let err = load_robot(&path).unwrap_err();
+    let Error::UnsupportedGeometry { link, kind, .. } = &err else { panic!("{err:?}") };
+    assert_eq!(link, "top_plate_link");
+    assert!(kind.contains("package://husky_description/meshes/top_plate.stl"), "{kind}");
+    assert!(kind.contains("--ignore-link top_plate_link") && !kind.contains("--package-path"), "{kind}");
+    let husky = real("husky.urdf", &["top_plate_link"]);
+    assert_extents("husky", &husky.robot, [-0.494, 0.494], [-0.343, 0.343]);
+    assert_eq!(husky.excluded, [("top_plate_link".to_string(), "--ignore-link".to_string())]);
+    // The same through the file's own <planner> element.
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("</robot>", "<planner><ignore_link name=\"top_plate_link\"/></planner></robot>");
+    let r = parse_robot(&text, &path, &UrdfOptions::default()).unwrap();
+    assert_eq!(extents(&r.footprint), extents(&husky.robot.footprint));
+    // A name that is no link is a usage error.
+    let options = UrdfOptions { ignore_links: vec!["top_plate".into()], ..Default::default() };
+    let err = load_robot_with(&path, &options).unwrap_err();
+    assert!(matches!(err, Error::InvalidConfig { .. }) && err.to_string().contains("'top_plate'"), "{err}");
+}
+
+#[test]
+fn carlikebot_steering_without_wheel_joints_gives_its_limit_and_swept_wheels() {
+    let car = real("ros2_control_carlikebot.urdf", &[]);
+    let CurvatureSource::Ackermann { wheelbase, max_steering_angle } = car.robot.curvature_source else {
+        panic!("{:?}", car.robot.curvature_source)
+    };
+    assert!(close(wheelbase, 0.325, 1e-12), "{wheelbase}");
+    assert_eq!(max_steering_angle, 0.4);
+    assert!(close(car.robot.max_curvature.unwrap(), 0.4f64.tan() / 0.325, 1e-12));
+    // The steered wheels (0.1 x 0.045 m about their centres at y = ±0.13) are swept through
+    // ±0.4 rad: y reaches 0.13 + 0.05 sin 0.4 + 0.0225 cos 0.4.
+    let y = 0.13 + 0.05 * 0.4f64.sin() + 0.0225 * 0.4f64.cos();
+    let [ex, ey] = extents(&car.robot.footprint).unwrap();
+    assert!(close(ey[1], y, 1e-9) && close(ey[0], -y, 1e-9), "{ey:?} vs {y}");
+    assert!(close(ex[0], -0.2625, 1e-9) && close(ex[1], 0.2625, 1e-9), "{ex:?}");
+    let swept = car.links.iter().filter(|(_, how)| how.contains("swept through joint")).count();
+    assert_eq!(swept, 2, "{:?}", car.links);
+    // At zero steering the footprint is the independently computed one.
+    let path = manifest("tests/data/real/ros2_control_carlikebot.urdf");
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("lower=\"-0.4\" upper=\"0.4\"", "lower=\"0\" upper=\"0\"")
+        .replace("</robot>", "<planner><max_curvature value=\"1\"/></planner></robot>");
+    let rest = parse_robot(&text, &path, &UrdfOptions::default()).unwrap();
+    assert_extents("carlikebot at zero steering", &rest, [-0.263, 0.263], [-0.153, 0.153]);
+}
+
+#[test]
+fn info_prints_extents_nav2_footprint_links_and_exclusions() {
+    let husky = real("husky.urdf", &["top_plate_link"]);
+    let text = describe_report(&husky);
+    assert!(text.contains("extents: x [-0.4937, 0.4937] m, y [-0.3426, 0.3426] m"), "{text}");
+    assert!(text.contains("nav2 footprint: \"[[-0.494, -0.286], [-0.422, -0.343], [0.422, -0.343]"), "{text}");
+    assert!(text.contains("link front_left_wheel: spins on joint 'front_left_wheel_joint'"), "{text}");
+    assert!(text.contains("excluded top_plate_link: --ignore-link"), "{text}");
+}
+
+#[test]
+fn declaration_after_a_comment_and_materials_in_visual_geometry_are_accepted() {
+    let text = "<!-- licence header -->\n<?xml version=\"1.0\"?>\n<robot name=\"r\">\n\
+                <link name=\"base_link\"><visual><geometry><box size=\"1 1 1\"/><material name=\"m\"/>\
+                </geometry></visual><collision><geometry><sphere radius=\"0.5\"/></geometry></collision>\
+                </link></robot>\n";
+    let r = parse_robot(text, Path::new("late.urdf"), &UrdfOptions::default()).unwrap();
+    assert_eq!(r.footprint.pieces(), [FootprintShape::Disc { center: [0.0, 0.0], radius: 0.5 }]);
+    // Not a declaration first, and not after a comment: still an error, with a location.
+    let err =
+        parse_robot("<robot name=\"r\"><?xml version=\"1.0\"?></robot>", Path::new("x.urdf"), &UrdfOptions::default())
+            .unwrap_err();
+    assert!(matches!(err, Error::Syntax { location: Some(_), .. }), "{err:?}");
+}
+
+#[test]
+fn robot_with_only_visual_geometry_uses_it_with_a_warning() {
+    let text = "<robot name=\"r2\"><link name=\"base_link\"><visual><geometry><cylinder radius=\"0.2\" \
+                length=\"0.6\"/></geometry></visual></link></robot>";
+    let report = parse_robot_report(text, Path::new("r2.urdf"), &UrdfOptions::default()).unwrap();
+    assert_eq!(report.robot.footprint.pieces(), [FootprintShape::Disc { center: [0.0, 0.0], radius: 0.2 }]);
+    assert!(report.from_visual && report.warnings[0].contains("<visual> geometry"), "{:?}", report.warnings);
 }

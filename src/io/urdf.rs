@@ -2,16 +2,31 @@
 //!
 //! # Footprint
 //!
-//! The footprint is built from the `<collision>` geometry of the **root link** (the one link that
-//! is no joint's child, `base_link` by convention) and of every link attached to it through
-//! `fixed` joints, transitively. Links behind any other joint (wheels on `continuous` joints,
-//! steering knuckles, arms) are left out: they move, and a wheel normally sits inside the chassis
-//! outline anyway. Visual geometry is ignored.
+//! The footprint is the **whole robot at rest**, built from the `<collision>` geometry of every
+//! link, composed through the joint origins at zero joint positions and projected along the root
+//! link's z axis onto its x-y plane. The root link is the one link that is no joint's child
+//! (`base_link` by convention, or `base_footprint`). How a link counts depends on the joints
+//! between it and the root:
+//!
+//! - `fixed`: as it is.
+//! - `revolute` / `continuous` about an axis that is not vertical (a wheel on its axle): the
+//!   link's shapes are replaced by the cylinder coaxial with the joint that contains them at every
+//!   angle. That is exact for a wheel whose cylinder (or sphere) turns about its own axis; a shape
+//!   whose outline would change as it turns (a box on an arm joint, a wheel off its axle by more
+//!   than [`SPIN_TOLERANCE`]) is an error.
+//! - `revolute` about a vertical axis (steering knuckles, a lidar pan): the outline swept through
+//!   the joint's `<limit>` range, as a covering convex polygon; `continuous`, or a range of a full
+//!   turn (casters): the disc about the joint that the outline sweeps.
+//! - `prismatic`, `floating`, `planar`, `spherical`, and tilted axes: an error, because the
+//!   outline would move.
+//!
+//! A link can be left out, with everything below it, by name: `--ignore-link NAME` on the
+//! command line ([`UrdfOptions::ignore_links`]) or `<planner><ignore_link name="NAME"/></planner>`
+//! in the file. Links without geometry never matter, whatever their joint.
 //!
 //! Each collision shape is placed by composing the joint origins and the collision `<origin>`
-//! (xyz, then rpy as fixed-axis roll about X, pitch about Y, yaw about Z) and is projected along
-//! the root link's z axis onto its x-y plane. The footprint is the **union** of the projected
-//! pieces (not their convex hull), in the root link's frame:
+//! (xyz, then rpy as fixed-axis roll about X, pitch about Y, yaw about Z). The footprint is the
+//! **union** of the projected pieces (not their convex hull), in the root link's frame:
 //!
 //! | geometry | projection |
 //! |---|---|
@@ -22,67 +37,71 @@
 //! | horizontal cylinder (a wheel) | `Rectangle`, 2r across the axis × length along it |
 //! | tilted cylinder | `ConvexPolygon`: hull of the two end circles, each as a 32-gon *circumscribing* the circle (covering) |
 //! | capsule | vertical: `Disc`; otherwise `Rectangle` + two end `Disc`s (an exact stadium) |
-//! | mesh | [`Error::UnsupportedGeometry`] |
+//! | mesh | an error naming the link and the file: meshes are not read |
 //!
 //! "Vertical" and "horizontal" allow an axis tilt of up to 0.01 rad (about 0.57°), because real
 //! files write `rpy="1.5708 0 0"` or even `1.57`. Snapped shapes are still *covering*: a snapped
 //! rectangle is the exact bounding rectangle of the tilted shape's projection in that frame, and
 //! a snapped disc grows by the tilt's horizontal offset. A planner can under-estimate clearance
-//! by a hair that way, but never over-estimate it. With exact axes (`rpy="1.5707963267948966 0 0"`)
-//! every row of the table above except the tilted cylinder is exact.
+//! by a hair that way, but never over-estimate it.
 //!
-//! A robot with no collision geometry in those links is a point robot ([`Footprint::point`]).
+//! A robot with no collision geometry at all uses its `<visual>` geometry instead, with a
+//! warning. A robot with neither is an error, unless it declares itself a point robot with
+//! `<planner><point/></planner>` ([`Footprint::point`]).
 //!
 //! # Curvature limit
 //!
 //! In this order:
 //!
-//! 1. **Explicit**: a robot-level extension element, which urdf-rs drops and which is therefore
-//!    read in a second pass over the XML:
+//! 1. **Explicit**: a robot-level extension element, which is read from the XML:
 //!    ```xml
 //!    <planner><max_curvature value="1.0"/></planner>          <!-- 1/m -->
 //!    <planner><min_turning_radius value="1.0"/></planner>     <!-- m, κ = 1/R -->
 //!    ```
-//! 2. **Ackermann**: κ_max = tan(δ_max) / L (bicycle model, reference point on the rear axle).
+//!    κ must lie in [[`MIN_CURVATURE`], [`MAX_CURVATURE`]] /m: a turning radius of a thousand
+//!    kilometres is "unconstrained" (leave the limit out), and smaller values overflow the
+//!    certifier's bounds.
+//! 2. **Ackermann**: κ_max = tan(δ_max) / L (bicycle model, reference point on the fixed axle).
 //!    - A *wheel joint* is a `continuous` joint whose axis, composed with every origin from the
 //!      root at zero joint positions, is horizontal (|z| ≤ 0.1, tolerating camber), or a
-//!      `revolute` joint with such an axis and a range of at least a full turn (a wheel written
-//!      as a revolute joint with huge limits).
+//!      `revolute` joint with such an axis and a range of at least a full turn.
 //!    - A *steering joint* is a `revolute` joint whose composed axis is vertical (|z| > 0.99)
-//!      **and that carries at least one wheel joint below it**. The second condition keeps a
-//!      lidar pan joint or a turret from being taken for steering. The `axis` attribute alone is
-//!      not enough: the gz_ros2_control demo writes `rpy="1.57 0 0"` with `axis="0 1 0"`.
-//!    - The *rear wheels* are the wheel joints with no vertical-axis `revolute` or `continuous`
+//!      **and that carries a wheel**: a wheel joint below it, or a link below it (its own child
+//!      included) with a horizontal cylinder, collision or visual (the ros2_control car-like
+//!      robot steers its wheel links directly). A lidar pan joint or a turret carries no wheel;
+//!      when such joints leave a robot without a limit, [`RobotReport::warnings`] says so.
+//!    - The *fixed wheels* are the wheel joints with no vertical-axis `revolute` or `continuous`
 //!      joint above them, i.e. neither steered wheels nor casters.
-//!    - L = mean x of the steering joint origins − mean x of the rear wheel joint origins, in the
-//!      root frame; it must be positive (rear-wheel steering is not supported).
+//!    - L = |mean x of the steering joint origins − mean x of the fixed wheel joint origins|, in
+//!      the root frame: steering may be in front of or behind the fixed axle.
 //!    - δ_max = min(|lower|, |upper|) of each steering joint's `<limit>`, then the minimum over the
-//!      steering joints. The `<limit>` must be present with both bounds (urdf-rs silently reads a
-//!      missing one as 0/0), with lower < 0 < upper, and δ_max below π/2 − 0.01 rad: the common
-//!      placeholder `±1.57` would otherwise give tan δ ≈ 1256, a turning radius of millimetres.
+//!      steering joints. The `<limit>` must be present with both bounds, with lower < 0 < upper,
+//!      and δ_max below π/2 − 0.01 rad: the common placeholder `±1.57` would otherwise give
+//!      tan δ ≈ 1256, a turning radius of millimetres.
 //!
-//!    When the URDF limit is the inner wheel's of a true Ackermann linkage, the centre-line limit
-//!    is slightly lower, 1/(L/tan δ + W/2); slimepath follows the bicycle model, as Nav2 and
-//!    ros2_controllers do. The bicycle model also assumes the root link sits on the rear axle
-//!    (Nav2's convention for car-like robots); put it there.
+//!    slimepath follows the bicycle model, as Nav2 and ros2_controllers do, which assumes the
+//!    root link sits on the fixed axle (Nav2's convention for car-like robots); put it there.
 //! 3. Otherwise **unconstrained** (`max_curvature: None`), which [`describe`] says.
 //!
 //! # Errors
 //!
-//! Loading never panics. The XML is parsed with roxmltree first, so syntax errors carry a line
-//! and column; numbers, names and required elements are then checked in that tree, so content
-//! errors name the link, joint or attribute and where it is; only then is the text handed to
-//! urdf-rs, whose own errors ("invalid float literal") carry no context. xacro input is refused
-//! with the command that expands it; urdf-rs's `read_urdf_or_xacro` and `expand_package_path`
-//! are never called, because they shell out to ROS tools or panic without ROS.
+//! Loading never panics. Files over [`MAX_URDF_BYTES`] are refused before they are read. The XML
+//! is parsed with roxmltree, so syntax errors carry a line and column; comments and processing
+//! instructions are ignored wherever they are, and an XML declaration after a leading comment is
+//! accepted. Numbers, names and required elements are checked in that tree, so content errors
+//! name the link, joint or attribute and where it is. Nothing in a `<visual>` is checked unless
+//! the visual geometry is used. xacro input (a `.xacro` name, `xacro:` elements, `${…}` in
+//! attributes) is refused with the command that expands it; `package://` is never resolved
+//! through ROS.
 
 use crate::error::{Error, Location, Result};
 use crate::geometry::Real;
 use crate::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use roxmltree::Node;
 use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::io::Read as _;
 use std::path::{Path, PathBuf};
 
 /// Largest horizontal (resp. vertical) component of a unit axis that still counts as vertical
@@ -101,12 +120,53 @@ const MAX_STEERING: Real = FRAC_PI_2 - 0.01;
 /// Points per end circle when projecting a tilted cylinder.
 const CIRCLE_SAMPLES: usize = 32;
 
+/// A joint axis whose horizontal component is at most this is swept as a rotation in the plane
+/// (the tilt is covered by growing the swept outline); above it and not spinning-symmetric, the
+/// link's outline would move.
+const VERTICAL_SWEEP_TILT: Real = 1e-3;
+
+/// How much, in m, the cylinder that contains a spinning link at every angle may exceed the
+/// link's own round shape: wheels written with `rpy="1.5708 0 0"` or an axle offset by
+/// rounding pass; a box, or a wheel visibly off its axle, does not.
+pub const SPIN_TOLERANCE: Real = 1e-3;
+
+/// No link may be placed further than this from the root, m (a 1e308 offset overflows).
+const MAX_ROBOT_EXTENT: Real = 1e6;
+
+/// Smallest accepted curvature limit, 1/m (a turning radius of 1,000 km).
+pub const MIN_CURVATURE: Real = 1e-6;
+
+/// Largest accepted curvature limit, 1/m (a turning radius of 1 µm).
+pub const MAX_CURVATURE: Real = 1e6;
+
+/// URDF files larger than this are refused before reading, bytes (16 MiB, as maps).
+pub const MAX_URDF_BYTES: u64 = 16 << 20;
+
 /// Options for URDF loading.
 #[derive(Debug, Clone, Default)]
 pub struct UrdfOptions {
-    /// `package://NAME/...` resolution: (NAME, directory). Meshes are not supported, so this only
+    /// `package://NAME/...` resolution: (NAME, directory). Meshes are not read, so this only
     /// makes the mesh error message point at the right file.
     pub package_paths: Vec<(String, PathBuf)>,
+    /// Links left out of the footprint with everything below them (`--ignore-link`). Each must
+    /// name a link of the robot.
+    pub ignore_links: Vec<String>,
+}
+
+/// A loaded robot and what its footprint was made from.
+#[derive(Debug, Clone)]
+pub struct RobotReport {
+    /// The robot.
+    pub robot: Robot,
+    /// Links whose geometry makes up the footprint, each with how it counts (`fixed`, `spins on
+    /// joint 'j'`, `swept by joint 'j'`), root first.
+    pub links: Vec<(String, String)>,
+    /// Links left out, each with why (`--ignore-link`, `<planner><ignore_link>`).
+    pub excluded: Vec<(String, String)>,
+    /// Whether the footprint comes from `<visual>` geometry (the robot has no collision geometry).
+    pub from_visual: bool,
+    /// Things the user should know (visual geometry used, steering-like joints ignored).
+    pub warnings: Vec<String>,
 }
 
 /// Loads a robot from a URDF file with default options.
@@ -118,7 +178,28 @@ pub fn load_robot(path: &Path) -> Result<Robot> {
 ///
 /// A file that is not UTF-8 (e.g. binary garbage) is a syntax error at the first bad byte.
 pub fn load_robot_with(path: &Path, options: &UrdfOptions) -> Result<Robot> {
-    let bytes = std::fs::read(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+    load_robot_report(path, options).map(|r| r.robot)
+}
+
+/// Loads a robot from a URDF file, with what its footprint was made from and any warnings.
+pub fn load_robot_report(path: &Path, options: &UrdfOptions) -> Result<RobotReport> {
+    let read_error = |source| Error::Read { path: path.to_path_buf(), source };
+    let too_big = || Error::Invalid {
+        path: path.to_path_buf(),
+        location: None,
+        item: "file".into(),
+        message: format!("larger than {} MiB: not a robot description", MAX_URDF_BYTES >> 20),
+    };
+    let file = std::fs::File::open(path).map_err(read_error)?;
+    // Devices such as /dev/zero report size 0, so the read itself is limited too.
+    if file.metadata().map_err(read_error)?.len() > MAX_URDF_BYTES {
+        return Err(too_big());
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_URDF_BYTES + 1).read_to_end(&mut bytes).map_err(read_error)?;
+    if bytes.len() as u64 > MAX_URDF_BYTES {
+        return Err(too_big());
+    }
     let text = match String::from_utf8(bytes) {
         Ok(text) => text,
         Err(e) => {
@@ -132,14 +213,51 @@ pub fn load_robot_with(path: &Path, options: &UrdfOptions) -> Result<Robot> {
             });
         }
     };
-    parse_robot(&text, path, options)
+    parse_robot_report(&text, path, options)
 }
 
 /// Parses a robot from URDF text; `path` is used only in messages.
 pub fn parse_robot(text: &str, path: &Path, options: &UrdfOptions) -> Result<Robot> {
+    parse_robot_report(text, path, options).map(|r| r.robot)
+}
+
+/// An XML declaration that follows a leading comment, blanked out (same length, so every
+/// location stays right): XML allows it only first, but editors and generators put a licence
+/// comment before it and ROS parsers accept that.
+fn blank_late_declaration(text: &str) -> Option<String> {
+    let mut rest = text;
+    let mut offset = 0;
+    loop {
+        let trimmed = rest.trim_start();
+        offset += rest.len() - trimmed.len();
+        rest = trimmed;
+        if let Some(after) = rest.strip_prefix("<!--") {
+            let end = after.find("-->")? + 4 + 3;
+            offset += end;
+            rest = &rest[end..];
+        } else if rest.starts_with("<?xml") && offset > 0 {
+            let end = rest.find("?>")? + 2;
+            let mut out = text.to_string();
+            out.replace_range(offset..offset + end, &" ".repeat(end));
+            return Some(out);
+        } else {
+            return None;
+        }
+    }
+}
+
+/// [`parse_robot`] with the report.
+pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Result<RobotReport> {
     // Editors on Windows write a byte-order mark; it is not part of the XML.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    reject_xacro(text, path)?;
+    if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("xacro")) {
+        return Err(Error::Invalid {
+            path: path.to_path_buf(),
+            location: None,
+            item: "xacro".into(),
+            message: xacro_message(path),
+        });
+    }
     if text.trim().is_empty() {
         return Err(Error::Syntax {
             path: path.to_path_buf(),
@@ -147,7 +265,18 @@ pub fn parse_robot(text: &str, path: &Path, options: &UrdfOptions) -> Result<Rob
             message: "empty file: expected a URDF <robot> element".into(),
         });
     }
-    let doc = roxmltree::Document::parse(text).map_err(|e| syntax_error(text, path, &e))?;
+    let blanked = blank_late_declaration(text);
+    let text = blanked.as_deref().unwrap_or(text);
+    let doc = roxmltree::Document::parse(text).map_err(|e| match e {
+        // `<xacro:macro>` without the namespace declaration.
+        roxmltree::Error::UnknownNamespace(ref prefix, pos) if prefix == "xacro" => Error::Invalid {
+            path: path.to_path_buf(),
+            location: Some(Location { line: pos.row as usize, column: pos.col as usize }),
+            item: "xacro".into(),
+            message: xacro_message(path),
+        },
+        e => syntax_error(text, path, &e),
+    })?;
     let ctx = Ctx { path, doc: &doc };
     let root = doc.root_element();
     if root.tag_name().name() != "robot" {
@@ -157,28 +286,47 @@ pub fn parse_robot(text: &str, path: &Path, options: &UrdfOptions) -> Result<Rob
             format!("the root element is <{}>, expected <robot>", root.tag_name().name()),
         ));
     }
+    reject_xacro(&ctx, root)?;
     validate(&ctx, root)?;
-    // The tree is known to be well-formed and its numbers valid, so what urdf-rs still rejects is
-    // structural and rare; its message has no context, so add ours.
-    let urdf = urdf_rs::read_from_string(text)
-        .map_err(|e| ctx.invalid(root, "robot", format!("urdf-rs could not read the robot description: {e}")))?;
-    let tree = Tree::new(&ctx, &urdf)?;
-    let footprint = footprint(&ctx, &urdf, &tree, options)?;
-    let (max_curvature, curvature_source) = match planner_limit(&ctx, root)? {
+    let planner = planner_element(&ctx, root)?;
+    let model = Model::new(&ctx, root)?;
+    let tree = Tree::new(&ctx, &model)?;
+    let mut ignore: Vec<(usize, String)> = Vec::new();
+    for name in &options.ignore_links {
+        let Some(&l) = tree.index.get(name.as_str()) else {
+            return Err(Error::config(
+                "--ignore-link",
+                format!("{}: the robot has no link named '{name}'", path.display()),
+            ));
+        };
+        ignore.push((l, "--ignore-link".into()));
+    }
+    for (node, name) in &planner.ignore_links {
+        let Some(&l) = tree.index.get(name.as_str()) else {
+            return Err(ctx.invalid(*node, "planner/ignore_link", format!("the robot has no link named '{name}'")));
+        };
+        ignore.push((l, "<planner><ignore_link>".into()));
+    }
+    // The curvature limit first: its errors are about the joints, whatever the geometry.
+    let mut warnings = Vec::new();
+    let (max_curvature, curvature_source) = match planner.limit {
         Some(k) => (Some(k), CurvatureSource::Explicit),
-        None => match ackermann(&ctx, &urdf, &tree)? {
+        None => match ackermann(&ctx, &model, &tree, &mut warnings)? {
             Some((k, wheelbase, max_steering_angle)) => {
                 (Some(k), CurvatureSource::Ackermann { wheelbase, max_steering_angle })
             }
             None => (None, CurvatureSource::Unconstrained),
         },
     };
-    let name = if urdf.name.is_empty() {
-        path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
-    } else {
-        urdf.name.clone()
+    let mut report = footprint(&ctx, &model, &tree, &ignore, planner.point)?;
+    report.warnings.extend(warnings);
+    report.robot.max_curvature = max_curvature;
+    report.robot.curvature_source = curvature_source;
+    report.robot.name = match root.attribute("name") {
+        Some(n) if !n.trim().is_empty() => n.to_string(),
+        _ => path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
     };
-    Ok(Robot { name, footprint, max_curvature, curvature_source })
+    Ok(report)
 }
 
 /// A one-line human summary of a robot: its footprint and its curvature limit with the source.
@@ -228,22 +376,111 @@ pub fn describe(robot: &Robot) -> String {
     format!("{}: {footprint}; {curvature}", robot.name)
 }
 
+/// The footprint's extents in `base_link`, `[[x_min, x_max], [y_min, y_max]]` in m (exact for
+/// discs and rectangles); `None` for a point.
+pub fn extents(footprint: &Footprint) -> Option<[[Real; 2]; 2]> {
+    let mut e = [[Real::INFINITY, Real::NEG_INFINITY]; 2];
+    for piece in footprint.pieces() {
+        let points = match piece {
+            FootprintShape::Disc { center, radius } => {
+                vec![[center[0] - radius, center[1] - radius], [center[0] + radius, center[1] + radius]]
+            }
+            other => other.outline(),
+        };
+        for p in points {
+            for k in 0..2 {
+                e[k][0] = e[k][0].min(p[k]);
+                e[k][1] = e[k][1].max(p[k]);
+            }
+        }
+    }
+    (!footprint.is_point()).then_some(e)
+}
+
+/// The footprint's convex outline, counter-clockwise in `base_link` (m): the hull of every piece,
+/// discs as the 16-gons circumscribing them, so it contains the footprint (Nav2's `footprint`
+/// parameter is one polygon). Empty for a point.
+pub fn convex_outline(footprint: &Footprint) -> Vec<[Real; 2]> {
+    let mut points = Vec::new();
+    for piece in footprint.pieces() {
+        match piece {
+            FootprintShape::Disc { center, radius } => {
+                let rho = radius / (PI / 16.0).cos();
+                points.extend((0..16).map(|i| {
+                    let a = i as Real * TAU / 16.0;
+                    [center[0] + rho * a.cos(), center[1] + rho * a.sin()]
+                }));
+            }
+            other => points.extend(other.outline()),
+        }
+    }
+    convex_hull(&points)
+}
+
+/// The `info` text for a robot report: the one-line summary, the extents, the convex outline as
+/// a Nav2 `footprint` parameter (rounded outwards to the millimetre), the links that make it up
+/// and those excluded.
+pub fn describe_report(report: &RobotReport) -> String {
+    let robot = &report.robot;
+    let mut out = format!("robot {}\n", describe(robot));
+    match extents(&robot.footprint) {
+        None => out.push_str("  footprint: a point\n"),
+        Some([x, y]) => {
+            out.push_str(&format!(
+                "  extents: x [{:.4}, {:.4}] m, y [{:.4}, {:.4}] m{}\n",
+                x[0],
+                x[1],
+                y[0],
+                y[1],
+                if report.from_visual { " (from <visual> geometry)" } else { "" }
+            ));
+            let outward = |v: Real| if v >= 0.0 { (v * 1000.0).ceil() / 1000.0 } else { (v * 1000.0).floor() / 1000.0 };
+            let poly: Vec<String> = convex_outline(&robot.footprint)
+                .iter()
+                .map(|p| format!("[{}, {}]", outward(p[0]), outward(p[1])))
+                .collect();
+            out.push_str(&format!("  nav2 footprint: \"[{}]\"\n", poly.join(", ")));
+        }
+    }
+    for (name, how) in &report.links {
+        out.push_str(&format!("  link {name}: {how}\n"));
+    }
+    for (name, why) in &report.excluded {
+        out.push_str(&format!("  excluded {name}: {why}\n"));
+    }
+    out
+}
 // ------------------------------------------------------------------------------------------------
 // Input checks before any parsing.
 
-/// Refuses xacro input. Expanded URDFs often keep a stray `xmlns:xacro` declaration, so only the
-/// extension, xacro elements (`<xacro:`) and, later, `${…}` substitutions count; a bare namespace
-/// declaration does not.
-fn reject_xacro(text: &str, path: &Path) -> Result<()> {
-    let by_name = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("xacro"));
-    let element = text.find("<xacro:");
-    if by_name || element.is_some() {
-        return Err(Error::Invalid {
-            path: path.to_path_buf(),
-            location: element.map(|at| location_at(text, at)),
-            item: "xacro".into(),
-            message: xacro_message(path),
-        });
+/// Refuses unexpanded xacro: elements in the xacro namespace (or with a `xacro:` prefix) and
+/// `${…}` substitutions in attributes. Comments and text are not looked at: xacro keeps comments,
+/// and expanded files often mention `<xacro:…>` in them, or keep a bare `xmlns:xacro`.
+fn reject_xacro(ctx: &Ctx, root: Node) -> Result<()> {
+    for node in root.descendants().filter(Node::is_element) {
+        let ns = node.tag_name().namespace().unwrap_or_default();
+        if ns.contains("ros.org/wiki/xacro") || ns.ends_with("/xacro") {
+            let name = node.tag_name().name();
+            return Err(ctx.invalid(
+                node,
+                "xacro",
+                format!("<xacro:{name}> is a xacro element; {}", xacro_message(ctx.path)),
+            ));
+        }
+        for attr in node.attributes() {
+            if attr.value().contains("${") || attr.value().contains("$(") {
+                return Err(ctx.invalid(
+                    node,
+                    "xacro",
+                    format!(
+                        "attribute {}=\"{}\" is a xacro substitution; {}",
+                        attr.name(),
+                        attr.value(),
+                        xacro_message(ctx.path)
+                    ),
+                ));
+            }
+        }
     }
     Ok(())
 }
@@ -296,19 +533,11 @@ impl<'a, 'i> Ctx<'a, 'i> {
             message: message.into(),
         }
     }
-
-    /// The `<link>` or `<joint>` element child of `<robot>` with this name.
-    fn named(&self, tag: &str, name: &str) -> Option<Node<'a, 'i>> {
-        self.doc
-            .root_element()
-            .children()
-            .find(|n| n.is_element() && n.tag_name().name() == tag && n.attribute("name") == Some(name))
-    }
 }
 
 // ------------------------------------------------------------------------------------------------
-// Validation of the XML tree, so urdf-rs never sees what it would reject without context (or,
-// worse, accept: its vectors skip unparsable tokens, so `xyz="1 x 2 3"` reads as 1 2 3).
+// Validation of the XML tree, so the model below reads only checked numbers and names (a number
+// list such as `xyz="1 x 2 3"` is an error here, not 1 2 3).
 
 const JOINT_TYPES: [&str; 7] = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar", "spherical"];
 
@@ -324,21 +553,23 @@ enum Num {
 }
 
 fn validate(ctx: &Ctx, root: Node) -> Result<()> {
-    for node in root.descendants().filter(Node::is_element) {
-        for attr in node.attributes() {
-            if attr.value().contains("${") {
-                return Err(ctx.invalid(
-                    node,
-                    "xacro",
-                    format!(
-                        "attribute {}=\"{}\" is a xacro substitution; {}",
-                        attr.name(),
-                        attr.value(),
-                        xacro_message(ctx.path)
-                    ),
-                ));
+    // A <planner> anywhere but directly in <robot> would be silently ignored.
+    if let Some(p) = root.descendants().filter(|n| n.has_tag_name("planner")).find(|n| n.parent() != Some(root)) {
+        let parent = p.parent_element().map(|e| {
+            let tag = e.tag_name().name();
+            match e.attribute("name") {
+                Some(n) => format!("{tag} '{n}'"),
+                None => format!("<{tag}>"),
             }
-        }
+        });
+        return Err(ctx.invalid(
+            p,
+            "planner",
+            format!(
+                "<planner> must be a child of <robot>, not of {}: it would be ignored there",
+                parent.unwrap_or_default()
+            ),
+        ));
     }
     let version = root
         .attribute("version")
@@ -424,63 +655,8 @@ fn validate_link(ctx: &Ctx, link: Node) -> Result<()> {
     for part in element_children(link) {
         let tag = part.tag_name().name();
         match tag {
-            "visual" | "collision" => {
-                // Collision sizes must be positive: they become the footprint. Visual sizes are
-                // only checked to be numbers, because urdf-rs parses them too.
-                let kind = if tag == "collision" { Num::Positive } else { Num::Finite };
-                let mut geometry = None;
-                for c in element_children(part) {
-                    match c.tag_name().name() {
-                        "origin" => check_origin(ctx, c, &owner)?,
-                        "geometry" => geometry = Some(c),
-                        _ => {}
-                    }
-                }
-                let Some(geometry) = geometry else {
-                    return Err(ctx.invalid(part, format!("{owner} <{tag}>"), "missing <geometry>"));
-                };
-                let shapes: Vec<Node> = element_children(geometry).collect();
-                let [shape] = shapes[..] else {
-                    return Err(ctx.invalid(
-                        geometry,
-                        format!("{owner} <{tag}> <geometry>"),
-                        format!("expected exactly one shape element, found {}", shapes.len()),
-                    ));
-                };
-                match shape.tag_name().name() {
-                    "box" => check_numbers(ctx, shape, &owner, "size", 3, kind, true)?,
-                    "sphere" => check_numbers(ctx, shape, &owner, "radius", 1, kind, true)?,
-                    "cylinder" | "capsule" => {
-                        check_numbers(ctx, shape, &owner, "radius", 1, kind, true)?;
-                        check_numbers(ctx, shape, &owner, "length", 1, kind, true)?;
-                    }
-                    "mesh" => {
-                        if shape.attribute("filename").is_none() {
-                            return Err(ctx.invalid(
-                                shape,
-                                format!("{owner} <mesh> filename"),
-                                "missing required attribute filename",
-                            ));
-                        }
-                        check_numbers(ctx, shape, &owner, "scale", 3, Num::Finite, false)?;
-                    }
-                    other => {
-                        return Err(ctx.invalid(
-                            shape,
-                            format!("{owner} <{tag}> <geometry>"),
-                            format!(
-                                "unknown shape <{other}> (expected box, cylinder, sphere, \
-                                 capsule or mesh)"
-                            ),
-                        ))
-                    }
-                }
-                if tag == "visual" {
-                    for color in part.descendants().filter(|n| n.has_tag_name("color")) {
-                        check_numbers(ctx, color, &owner, "rgba", 4, Num::Finite, true)?;
-                    }
-                }
-            }
+            // Visuals are checked only if they are used (a robot without collision geometry).
+            "collision" => validate_geometry(ctx, part, &owner)?,
             "inertial" => {
                 let mut found = (false, false);
                 for c in element_children(part) {
@@ -580,19 +756,234 @@ fn validate_joint(ctx: &Ctx, joint: Node, version: (u32, u32)) -> Result<()> {
     Ok(())
 }
 
+/// Checks a `<collision>` (or a `<visual>` that will be used): its origin, exactly one shape with
+/// positive finite sizes. Other elements (a `<material>` in a visual's `<geometry>`) are ignored.
+fn validate_geometry(ctx: &Ctx, part: Node, owner: &str) -> Result<()> {
+    let tag = part.tag_name().name();
+    let mut geometry = None;
+    for c in element_children(part) {
+        match c.tag_name().name() {
+            "origin" => check_origin(ctx, c, owner)?,
+            "geometry" => geometry = Some(c),
+            _ => {}
+        }
+    }
+    let Some(geometry) = geometry else {
+        return Err(ctx.invalid(part, format!("{owner} <{tag}>"), "missing <geometry>"));
+    };
+    let known = |n: &Node| matches!(n.tag_name().name(), "box" | "sphere" | "cylinder" | "capsule" | "mesh");
+    let shapes: Vec<Node> = element_children(geometry).filter(known).collect();
+    if tag == "collision" {
+        if let Some(other) = element_children(geometry).find(|n| !known(n)) {
+            return Err(ctx.invalid(
+                other,
+                format!("{owner} <{tag}> <geometry>"),
+                format!(
+                    "unknown shape <{}> (expected box, cylinder, sphere, capsule or mesh)",
+                    other.tag_name().name()
+                ),
+            ));
+        }
+    }
+    let [shape] = shapes[..] else {
+        return Err(ctx.invalid(
+            geometry,
+            format!("{owner} <{tag}> <geometry>"),
+            format!("expected exactly one shape element, found {}", shapes.len()),
+        ));
+    };
+    let kind = Num::Positive;
+    match shape.tag_name().name() {
+        "box" => check_numbers(ctx, shape, owner, "size", 3, kind, true),
+        "sphere" => check_numbers(ctx, shape, owner, "radius", 1, kind, true),
+        "cylinder" | "capsule" => {
+            check_numbers(ctx, shape, owner, "radius", 1, kind, true)?;
+            check_numbers(ctx, shape, owner, "length", 1, kind, true)
+        }
+        _ => {
+            if shape.attribute("filename").is_none() {
+                return Err(ctx.invalid(
+                    shape,
+                    format!("{owner} <mesh> filename"),
+                    "missing required attribute filename",
+                ));
+            }
+            check_numbers(ctx, shape, owner, "scale", 3, Num::Finite, false)
+        }
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// The robot model, read from the validated XML tree.
+
+/// A shape in its own frame (URDF conventions: boxes centred, cylinders and capsules along z).
+#[derive(Debug, Clone, PartialEq)]
+enum Shape {
+    Box([Real; 3]),
+    Sphere(Real),
+    Cylinder { radius: Real, length: Real },
+    Capsule { radius: Real, length: Real },
+    Mesh(String),
+}
+
+/// One `<collision>` or `<visual>`: its origin in the link frame and its shape.
+struct Geom {
+    origin: Isometry3<Real>,
+    shape: Shape,
+}
+
+struct LinkM<'a, 'i> {
+    name: &'a str,
+    node: Node<'a, 'i>,
+    collisions: Vec<Geom>,
+    /// Visual geometry that parses (only used, and then validated, without any collision).
+    visuals: Vec<Geom>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum JointKind {
+    Revolute,
+    Continuous,
+    Prismatic,
+    Fixed,
+    Floating,
+    Planar,
+    Spherical,
+}
+
+struct JointM<'a, 'i> {
+    name: &'a str,
+    node: Node<'a, 'i>,
+    kind: JointKind,
+    parent: &'a str,
+    child: &'a str,
+    origin: Isometry3<Real>,
+    /// The axis in the joint frame, not normalised (`1 0 0` when absent, as URDF says).
+    axis: Vector3<Real>,
+    /// `<limit>` lower and upper as written (URDF reads a missing bound as 0).
+    lower: Option<Real>,
+    upper: Option<Real>,
+}
+
+fn numbers(node: Node, attr: &str) -> Option<Vec<Real>> {
+    node.attribute(attr).map(|v| v.split_whitespace().map(|t| t.parse::<Real>().unwrap_or(Real::NAN)).collect())
+}
+
+fn vec3(node: Node, attr: &str, default: [Real; 3]) -> [Real; 3] {
+    match numbers(node, attr).as_deref() {
+        Some(&[a, b, c]) => [a, b, c],
+        _ => default,
+    }
+}
+
+/// An `<origin>` (xyz, then rpy as fixed-axis roll, pitch, yaw; or `quat_xyzw`).
+fn origin_of(parent: Node) -> Isometry3<Real> {
+    let Some(o) = element_children(parent).find(|c| c.has_tag_name("origin")) else {
+        return Isometry3::identity();
+    };
+    let [x, y, z] = vec3(o, "xyz", [0.0; 3]);
+    let rotation = match numbers(o, "quat_xyzw").as_deref() {
+        Some(&[qx, qy, qz, qw]) if (qx * qx + qy * qy + qz * qz + qw * qw) > 0.0 => {
+            UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz))
+        }
+        _ => {
+            let [roll, pitch, yaw] = vec3(o, "rpy", [0.0; 3]);
+            // nalgebra applies roll about X, then pitch about Y, then yaw about Z, all about
+            // fixed axes: R = Rz(yaw)·Ry(pitch)·Rx(roll), exactly URDF's rpy.
+            UnitQuaternion::from_euler_angles(roll, pitch, yaw)
+        }
+    };
+    Isometry3::from_parts(Translation3::new(x, y, z), rotation)
+}
+
+/// The shape of a `<collision>` or `<visual>`, if it has exactly one known shape element.
+fn geom_of(part: Node) -> Option<Geom> {
+    let geometry = element_children(part).find(|c| c.has_tag_name("geometry"))?;
+    let shapes: Vec<Node> = element_children(geometry)
+        .filter(|n| matches!(n.tag_name().name(), "box" | "sphere" | "cylinder" | "capsule" | "mesh"))
+        .collect();
+    let [s] = shapes[..] else { return None };
+    let one = |attr: &str| numbers(s, attr).and_then(|v| (v.len() == 1).then(|| v[0]));
+    let shape = match s.tag_name().name() {
+        "box" => Shape::Box(vec3(s, "size", [Real::NAN; 3])),
+        "sphere" => Shape::Sphere(one("radius")?),
+        "cylinder" => Shape::Cylinder { radius: one("radius")?, length: one("length")? },
+        "capsule" => Shape::Capsule { radius: one("radius")?, length: one("length")? },
+        _ => Shape::Mesh(s.attribute("filename")?.to_string()),
+    };
+    Some(Geom { origin: origin_of(part), shape })
+}
+
+struct Model<'a, 'i> {
+    links: Vec<LinkM<'a, 'i>>,
+    joints: Vec<JointM<'a, 'i>>,
+}
+
+impl<'a, 'i> Model<'a, 'i> {
+    /// Reads links and joints from a tree that [`validate`] accepted.
+    fn new(_ctx: &Ctx, root: Node<'a, 'i>) -> Result<Self> {
+        let mut links = Vec::new();
+        let mut joints = Vec::new();
+        for node in element_children(root) {
+            match node.tag_name().name() {
+                "link" => {
+                    let parts = |tag: &str| {
+                        element_children(node).filter(|c| c.has_tag_name(tag)).filter_map(geom_of).collect::<Vec<_>>()
+                    };
+                    links.push(LinkM {
+                        name: node.attribute("name").unwrap_or_default(),
+                        node,
+                        collisions: parts("collision"),
+                        visuals: parts("visual"),
+                    });
+                }
+                "joint" => {
+                    let kind = match node.attribute("type").unwrap_or_default() {
+                        "revolute" => JointKind::Revolute,
+                        "continuous" => JointKind::Continuous,
+                        "prismatic" => JointKind::Prismatic,
+                        "fixed" => JointKind::Fixed,
+                        "floating" => JointKind::Floating,
+                        "planar" => JointKind::Planar,
+                        _ => JointKind::Spherical,
+                    };
+                    let end = |tag: &str| {
+                        element_children(node)
+                            .find(|c| c.has_tag_name(tag))
+                            .and_then(|c| c.attribute("link"))
+                            .unwrap_or_default()
+                    };
+                    let axis = element_children(node)
+                        .find(|c| c.has_tag_name("axis"))
+                        .map_or([1.0, 0.0, 0.0], |a| vec3(a, "xyz", [1.0, 0.0, 0.0]));
+                    let limit = element_children(node).find(|c| c.has_tag_name("limit"));
+                    let bound = |attr: &str| limit.and_then(|l| numbers(l, attr)).and_then(|v| v.first().copied());
+                    joints.push(JointM {
+                        name: node.attribute("name").unwrap_or_default(),
+                        node,
+                        kind,
+                        parent: end("parent"),
+                        child: end("child"),
+                        origin: origin_of(node),
+                        axis: Vector3::from(axis),
+                        lower: bound("lower"),
+                        upper: bound("upper"),
+                    });
+                }
+                _ => {}
+            }
+        }
+        Ok(Model { links, joints })
+    }
+}
+
 // ------------------------------------------------------------------------------------------------
 // The kinematic tree at zero joint positions.
 
-fn isometry(pose: &urdf_rs::Pose) -> Isometry3<Real> {
-    let [x, y, z] = *pose.xyz;
-    let [roll, pitch, yaw] = *pose.rpy;
-    // nalgebra applies roll about X, then pitch about Y, then yaw about Z, all about fixed axes:
-    // R = Rz(yaw)·Ry(pitch)·Rx(roll), exactly URDF's rpy.
-    Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(roll, pitch, yaw))
-}
-
-struct Tree {
-    /// Index of the root link in `urdf.links`.
+struct Tree<'a> {
+    /// Link index by name.
+    index: HashMap<&'a str, usize>,
+    /// Index of the root link.
     root: usize,
     /// Each link's frame in the root frame.
     link_frame: Vec<Isometry3<Real>>,
@@ -608,49 +999,40 @@ struct Tree {
     joint_child: Vec<usize>,
 }
 
-impl Tree {
-    fn new(ctx: &Ctx, urdf: &urdf_rs::Robot) -> Result<Tree> {
-        let link_node = |name: &str| ctx.named("link", name).unwrap_or(ctx.doc.root_element());
-        let joint_node = |name: &str| ctx.named("joint", name).unwrap_or(ctx.doc.root_element());
+impl<'a> Tree<'a> {
+    fn new(ctx: &Ctx, model: &Model<'a, '_>) -> Result<Tree<'a>> {
         let mut index = HashMap::new();
-        for (i, link) in urdf.links.iter().enumerate() {
-            if index.insert(link.name.as_str(), i).is_some() {
-                let node = ctx
-                    .doc
-                    .root_element()
-                    .children()
-                    .filter(|n| n.has_tag_name("link") && n.attribute("name") == Some(&link.name))
-                    .nth(1)
-                    .unwrap_or(ctx.doc.root_element());
-                return Err(ctx.invalid(node, format!("link '{}'", link.name), "duplicate link name"));
+        for (i, link) in model.links.iter().enumerate() {
+            if index.insert(link.name, i).is_some() {
+                return Err(ctx.invalid(link.node, format!("link '{}'", link.name), "duplicate link name"));
             }
         }
-        let n = urdf.links.len();
+        let n = model.links.len();
         let mut parent_joint = vec![None; n];
         let mut child_joints = vec![Vec::new(); n];
-        let mut joint_parent = Vec::with_capacity(urdf.joints.len());
-        let mut joint_child = Vec::with_capacity(urdf.joints.len());
+        let mut joint_parent = Vec::with_capacity(model.joints.len());
+        let mut joint_child = Vec::with_capacity(model.joints.len());
         let mut joint_names = HashMap::new();
-        for (j, joint) in urdf.joints.iter().enumerate() {
+        for (j, joint) in model.joints.iter().enumerate() {
             let item = format!("joint '{}'", joint.name);
-            if joint_names.insert(joint.name.as_str(), j).is_some() {
-                return Err(ctx.invalid(joint_node(&joint.name), item, "duplicate joint name"));
+            if joint_names.insert(joint.name, j).is_some() {
+                return Err(ctx.invalid(joint.node, item, "duplicate joint name"));
             }
             let lookup = |end: &str, name: &str| {
                 index.get(name).copied().ok_or_else(|| {
-                    ctx.invalid(joint_node(&joint.name), format!("{item} <{end}>"), format!("no link named '{name}'"))
+                    ctx.invalid(joint.node, format!("{item} <{end}>"), format!("no link named '{name}'"))
                 })
             };
-            let parent = lookup("parent", &joint.parent.link)?;
-            let child = lookup("child", &joint.child.link)?;
+            let parent = lookup("parent", joint.parent)?;
+            let child = lookup("child", joint.child)?;
             if let Some(other) = parent_joint[child] {
-                let other: &urdf_rs::Joint = &urdf.joints[other];
+                let other: &JointM = &model.joints[other];
                 return Err(ctx.invalid(
-                    joint_node(&joint.name),
+                    joint.node,
                     item,
                     format!(
                         "link '{}' is already the child of joint '{}'; a link has one parent",
-                        joint.child.link, other.name
+                        joint.child, other.name
                     ),
                 ));
             }
@@ -670,16 +1052,16 @@ impl Tree {
                 ))
             }
             _ => {
-                let names: Vec<String> = roots.iter().map(|&i| format!("'{}'", urdf.links[i].name)).collect();
+                let names: Vec<String> = roots.iter().map(|&i| format!("'{}'", model.links[i].name)).collect();
                 return Err(ctx.invalid(
-                    link_node(&urdf.links[roots[1]].name),
+                    model.links[roots[1]].node,
                     "robot",
                     format!("several root links ({}): every link but one must be a joint's child", names.join(", ")),
                 ));
             }
         };
         let mut link_frame = vec![Isometry3::identity(); n];
-        let mut joint_frame = vec![Isometry3::identity(); urdf.joints.len()];
+        let mut joint_frame = vec![Isometry3::identity(); model.joints.len()];
         let mut reached = vec![false; n];
         reached[root] = true;
         let mut stack = vec![root];
@@ -687,65 +1069,495 @@ impl Tree {
             for &j in &child_joints[link] {
                 let child = joint_child[j];
                 // A link has at most one parent, so a link is reached at most once.
-                joint_frame[j] = link_frame[link] * isometry(&urdf.joints[j].origin);
+                joint_frame[j] = link_frame[link] * model.joints[j].origin;
+                let far = joint_frame[j].translation.vector.amax();
+                if !(far <= MAX_ROBOT_EXTENT) {
+                    let joint = &model.joints[j];
+                    return Err(ctx.invalid(
+                        joint.node,
+                        format!("joint '{}' <origin>", joint.name),
+                        format!(
+                            "places link '{}' {:e} m from the root link: no part of a robot may be more \
+                             than {MAX_ROBOT_EXTENT:e} m away",
+                            joint.child, far
+                        ),
+                    ));
+                }
                 link_frame[child] = joint_frame[j];
                 reached[child] = true;
                 stack.push(child);
             }
         }
         if let Some(lost) = (0..n).find(|&i| !reached[i]) {
-            let name = &urdf.links[lost].name;
+            let link = &model.links[lost];
             return Err(ctx.invalid(
-                link_node(name),
-                format!("link '{name}'"),
-                format!("not connected to the root link '{}': its joints form a cycle", urdf.links[root].name),
+                link.node,
+                format!("link '{}'", link.name),
+                format!("not connected to the root link '{}': its joints form a cycle", model.links[root].name),
             ));
         }
-        Ok(Tree { root, link_frame, joint_frame, parent_joint, child_joints, joint_parent, joint_child })
+        Ok(Tree { index, root, link_frame, joint_frame, parent_joint, child_joints, joint_parent, joint_child })
     }
 
     /// The joints above joint `j`, nearest first.
     fn ancestors(&self, j: usize) -> impl Iterator<Item = usize> + '_ {
         std::iter::successors(self.parent_joint[self.joint_parent[j]], |&a| self.parent_joint[self.joint_parent[a]])
     }
+
+    /// Links in the subtree of `link`, itself included.
+    fn subtree(&self, link: usize) -> Vec<usize> {
+        let mut out = vec![link];
+        let mut i = 0;
+        while i < out.len() {
+            out.extend(self.child_joints[out[i]].iter().map(|&j| self.joint_child[j]));
+            i += 1;
+        }
+        out
+    }
 }
 
 // ------------------------------------------------------------------------------------------------
 // Footprint.
 
-fn footprint(ctx: &Ctx, urdf: &urdf_rs::Robot, tree: &Tree, options: &UrdfOptions) -> Result<Footprint> {
-    // The root and everything welded to it through fixed joints.
-    let mut rigid = vec![tree.root];
-    let mut i = 0;
-    while i < rigid.len() {
-        for &j in &tree.child_joints[rigid[i]] {
-            if urdf.joints[j].joint_type == urdf_rs::JointType::Fixed {
-                rigid.push(tree.joint_child[j]);
-            }
-        }
-        i += 1;
-    }
-    let mut pieces = Vec::new();
-    for &l in &rigid {
-        let link = &urdf.links[l];
-        for collision in &link.collision {
-            let frame = tree.link_frame[l] * isometry(&collision.origin);
-            project(ctx.path, &link.name, &frame, &collision.geometry, options, &mut pieces)?;
-        }
-    }
-    if pieces.is_empty() {
-        return Ok(Footprint::point());
-    }
-    let root = &urdf.links[tree.root].name;
-    Footprint::from_pieces(pieces).ok_or_else(|| {
-        ctx.invalid(
-            ctx.named("link", root).unwrap_or(ctx.doc.root_element()),
-            format!("link '{root}' footprint"),
-            "a projected collision shape is degenerate",
-        )
-    })
+/// A shape placed in the root frame at rest, with the link it came from.
+#[derive(Clone)]
+struct Solid {
+    frame: Isometry3<Real>,
+    shape: Shape,
+    link: usize,
 }
 
+/// What a subtree contributes: shapes still in 3D, and outlines already swept in the plane.
+#[derive(Default)]
+struct Collected {
+    solids: Vec<Solid>,
+    flat: Vec<(FootprintShape, usize)>,
+}
+
+struct Builder<'m, 'a, 'i, 'c, 'p> {
+    ctx: &'c Ctx<'p, 'i>,
+    model: &'m Model<'a, 'i>,
+    tree: &'m Tree<'a>,
+    ignore: &'m [(usize, String)],
+    visual: bool,
+    /// How each link with geometry counts, by link index.
+    how: Vec<Option<String>>,
+    excluded: Vec<(String, String)>,
+}
+
+impl Builder<'_, '_, '_, '_, '_> {
+    fn geoms(&self, l: usize) -> &[Geom] {
+        let link = &self.model.links[l];
+        if self.visual {
+            &link.visuals
+        } else {
+            &link.collisions
+        }
+    }
+
+    fn collect(&mut self, l: usize) -> Result<Collected> {
+        let mut out = Collected::default();
+        for g in self.geoms(l) {
+            if let Shape::Mesh(filename) = &g.shape {
+                return Err(mesh_error(
+                    self.ctx.path,
+                    self.model.links[l].name,
+                    filename,
+                    self.visual,
+                    l != self.tree.root,
+                ));
+            }
+            out.solids.push(Solid { frame: self.tree.link_frame[l] * g.origin, shape: g.shape.clone(), link: l });
+        }
+        if !out.solids.is_empty() && self.how[l].is_none() {
+            self.how[l] = Some("fixed".into());
+        }
+        for &j in &self.tree.child_joints[l].clone() {
+            let c = self.tree.joint_child[j];
+            if let Some((_, why)) = self.ignore.iter().find(|(i, _)| *i == c) {
+                self.excluded.push((self.model.links[c].name.to_string(), why.clone()));
+                continue;
+            }
+            let sub = self.collect(c)?;
+            if sub.solids.is_empty() && sub.flat.is_empty() {
+                continue;
+            }
+            let model = self.model;
+            let joint = &model.joints[j];
+            match joint.kind {
+                JointKind::Fixed => {
+                    out.solids.extend(sub.solids);
+                    out.flat.extend(sub.flat);
+                }
+                JointKind::Revolute | JointKind::Continuous => {
+                    let sub = self.rotate(j, sub)?;
+                    out.solids.extend(sub.solids);
+                    out.flat.extend(sub.flat);
+                }
+                other => return Err(self.moves(j, &format!("{other:?}").to_lowercase(), "")),
+            }
+        }
+        Ok(out)
+    }
+
+    /// The error for a link whose outline would move with joint `j`.
+    fn moves(&self, j: usize, kind: &str, why: &str) -> Error {
+        let joint = &self.model.joints[j];
+        let child = joint.child;
+        self.ctx.invalid(
+            joint.node,
+            format!("joint '{}'", joint.name),
+            format!(
+                "the {kind} joint moves link '{child}'{why}, so the robot's outline is not fixed; \
+                 leave the link out of the footprint with --ignore-link {child} \
+                 (or <planner><ignore_link name=\"{child}\"/></planner>), or make the joint fixed"
+            ),
+        )
+    }
+
+    /// What the subtree below revolute or continuous joint `j` covers as the joint turns.
+    fn rotate(&mut self, j: usize, sub: Collected) -> Result<Collected> {
+        let model = self.model;
+        let joint = &model.joints[j];
+        let norm = joint.axis.norm();
+        if !(norm > 1e-12) {
+            return Err(self.ctx.invalid(joint.node, format!("joint '{}' <axis>", joint.name), "zero axis"));
+        }
+        let frame = self.tree.joint_frame[j];
+        let a = frame.rotation * (joint.axis / norm);
+        let o = frame.translation.vector;
+        let full_turn = joint.kind == JointKind::Continuous
+            || matches!((joint.lower, joint.upper), (Some(lo), Some(hi)) if hi - lo >= TAU);
+        let tilt = a.x.hypot(a.y);
+        let mut links: Vec<usize> = sub.solids.iter().map(|s| s.link).chain(sub.flat.iter().map(|f| f.1)).collect();
+        links.sort_unstable();
+        links.dedup();
+        if tilt <= VERTICAL_SWEEP_TILT {
+            // A turn about a (nearly) vertical axis: the outline rotates in the plane about the
+            // joint. A tilt moves each point by at most 2·|height|·tilt off that rotation.
+            let mut grow: Real = 0.0;
+            let mut pieces: Vec<(FootprintShape, usize)> = sub.flat;
+            for s in &sub.solids {
+                let reach = (s.frame.translation.vector - o).norm() + bounding_radius(&s.shape);
+                grow = grow.max(2.0 * reach * tilt);
+                let mut projected = Vec::new();
+                project_shape(self.ctx.path, self.model.links[s.link].name, &s.frame, &s.shape, &mut projected)?;
+                pieces.extend(projected.into_iter().map(|p| (p, s.link)));
+            }
+            if tilt > 0.0 && grow == 0.0 && !pieces.is_empty() {
+                // Outlines swept already carry no height; only an exact axis rotates them.
+                return Err(self.moves(j, "tilted", " together with outlines swept by joints below it"));
+            }
+            let pivot = [o.x, o.y];
+            let how = if full_turn {
+                format!("swept through a full turn of joint '{}'", joint.name)
+            } else {
+                let (Some(lo), Some(hi)) = (joint.lower, joint.upper) else {
+                    return Err(self.ctx.invalid(
+                        joint.node,
+                        format!("joint '{}' <limit>", joint.name),
+                        "a revolute joint that turns geometry needs <limit lower=\"..\" upper=\"..\"/>: its \
+                         swept outline is part of the footprint",
+                    ));
+                };
+                if !(lo <= hi) {
+                    return Err(self.ctx.invalid(
+                        joint.node,
+                        format!("joint '{}' <limit>", joint.name),
+                        format!("lower {lo} is above upper {hi}"),
+                    ));
+                }
+                format!("swept through joint '{}' [{lo}, {hi}] rad", joint.name)
+            };
+            let out = pieces
+                .into_iter()
+                .map(|(p, l)| {
+                    let swept = match (full_turn, joint.lower, joint.upper) {
+                        // A turn by θ about a downward axis is a turn by −θ in the plane.
+                        (false, Some(lo), Some(hi)) if a.z < 0.0 => sweep(&p, pivot, -hi, -lo, grow),
+                        (false, Some(lo), Some(hi)) => sweep(&p, pivot, lo, hi, grow),
+                        _ => {
+                            let reach = match &p {
+                                FootprintShape::Disc { center, radius } => {
+                                    (center[0] - pivot[0]).hypot(center[1] - pivot[1]) + radius
+                                }
+                                other => other
+                                    .outline()
+                                    .iter()
+                                    .map(|v| (v[0] - pivot[0]).hypot(v[1] - pivot[1]))
+                                    .fold(0.0, Real::max),
+                            };
+                            FootprintShape::Disc { center: pivot, radius: reach + grow }
+                        }
+                    };
+                    (swept, l)
+                })
+                .collect();
+            for l in links {
+                self.how[l] = Some(how.clone());
+            }
+            return Ok(Collected { solids: Vec::new(), flat: out });
+        }
+        // Any other axis: every shape must be round about it (a wheel on its axle).
+        if let Some((_, l)) = sub.flat.first() {
+            return Err(self.moves(
+                j,
+                "revolute",
+                &format!(" (and link '{}', swept by a joint below it, would tilt)", self.model.links[*l].name),
+            ));
+        }
+        let mut solids = Vec::new();
+        for s in &sub.solids {
+            let (radius, lo, hi) = spin_envelope(s, o, a);
+            let own = match s.shape {
+                Shape::Sphere(r) | Shape::Cylinder { radius: r, .. } | Shape::Capsule { radius: r, .. } => Some(r),
+                _ => None,
+            };
+            if !own.is_some_and(|r| radius - r <= SPIN_TOLERANCE) {
+                let name = self.model.links[s.link].name;
+                return Err(self.moves(
+                    j,
+                    &format!("{:?}", joint.kind).to_lowercase(),
+                    &format!(
+                        " and the outline of link '{name}' would change as it turns (it is not a cylinder \
+                         or sphere centred on the joint axis, within {SPIN_TOLERANCE} m)"
+                    ),
+                ));
+            }
+            let rotation = UnitQuaternion::rotation_between(&Vector3::z(), &a)
+                .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vector3::x_axis(), PI));
+            let center = o + a * ((lo + hi) / 2.0);
+            solids.push(Solid {
+                frame: Isometry3::from_parts(Translation3::from(center), rotation),
+                shape: Shape::Cylinder { radius, length: hi - lo },
+                link: s.link,
+            });
+        }
+        for l in links {
+            if self.how[l].as_deref().is_none_or(|h| h == "fixed") {
+                self.how[l] = Some(format!("spins on joint '{}' (same outline at every angle)", joint.name));
+            }
+        }
+        Ok(Collected { solids, flat: Vec::new() })
+    }
+}
+
+/// Radius of a sphere about the shape's origin that contains it, m.
+fn bounding_radius(shape: &Shape) -> Real {
+    match *shape {
+        Shape::Box(s) => (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt() / 2.0,
+        Shape::Sphere(r) => r,
+        Shape::Cylinder { radius, length } => radius.hypot(length / 2.0),
+        Shape::Capsule { radius, length } => radius + length / 2.0,
+        Shape::Mesh(_) => Real::INFINITY,
+    }
+}
+
+/// The cylinder coaxial with the line through `o` along unit `a` that contains the solid at every
+/// angle about that line: (radius, lowest and highest axial coordinate from `o`). Exact for a box
+/// (its corners), and for a cylinder, capsule or sphere centred on the line and aligned with it;
+/// a bound by the triangle inequality otherwise.
+fn spin_envelope(s: &Solid, o: Vector3<Real>, a: Vector3<Real>) -> (Real, Real, Real) {
+    let c = s.frame.translation.vector - o;
+    let perp = |v: Vector3<Real>| v - a * v.dot(&a);
+    let d = perp(c).norm();
+    let t = c.dot(&a);
+    let u = s.frame.rotation * Vector3::z();
+    let (ua, pu) = (u.dot(&a).abs(), perp(u).norm());
+    match s.shape {
+        Shape::Box(size) => {
+            let (mut r, mut lo, mut hi): (Real, Real, Real) = (0.0, Real::INFINITY, Real::NEG_INFINITY);
+            for sx in [-0.5, 0.5] {
+                for sy in [-0.5, 0.5] {
+                    for sz in [-0.5, 0.5] {
+                        let p = s.frame * Point3::new(sx * size[0], sy * size[1], sz * size[2]) - Point3::from(o);
+                        r = r.max(perp(p).norm());
+                        lo = lo.min(p.dot(&a));
+                        hi = hi.max(p.dot(&a));
+                    }
+                }
+            }
+            (r, lo, hi)
+        }
+        Shape::Sphere(r) => (d + r, t - r, t + r),
+        Shape::Cylinder { radius, length } => {
+            let half = length / 2.0 * ua + radius * pu;
+            (d + length / 2.0 * pu + radius, t - half, t + half)
+        }
+        Shape::Capsule { radius, length } => {
+            let half = length / 2.0 * ua + radius;
+            (d + length / 2.0 * pu + radius, t - half, t + half)
+        }
+        Shape::Mesh(_) => (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY),
+    }
+}
+
+/// A convex polygon containing every position of `piece` rotated about `pivot` by angles in
+/// [lo, hi] (rad), grown by `grow` m. Each vertex's arc is covered by its end points and the
+/// corners of the tangent lines at steps of at most π/16 (at radius ρ / cos(step/2)); discs are
+/// first replaced by the 32-gon circumscribing them.
+fn sweep(piece: &FootprintShape, pivot: [Real; 2], lo: Real, hi: Real, grow: Real) -> FootprintShape {
+    let vertices = match piece {
+        FootprintShape::Disc { center, radius } => {
+            let rho = radius / (PI / 32.0).cos();
+            (0..32)
+                .map(|i| {
+                    let t = i as Real * TAU / 32.0;
+                    [center[0] + rho * t.cos(), center[1] + rho * t.sin()]
+                })
+                .collect()
+        }
+        other => other.outline(),
+    };
+    let steps = ((hi - lo) / (PI / 16.0)).ceil().max(1.0) as usize;
+    let h = (hi - lo) / steps as Real;
+    let scale = 1.0 / (h / 2.0).cos();
+    let rot = |v: [Real; 2], angle: Real, k: Real| {
+        let (s, c) = angle.sin_cos();
+        let (x, y) = (v[0] - pivot[0], v[1] - pivot[1]);
+        [pivot[0] + k * (c * x - s * y), pivot[1] + k * (s * x + c * y)]
+    };
+    let mut points = Vec::new();
+    for &v in &vertices {
+        points.push(rot(v, lo, 1.0));
+        points.push(rot(v, hi, 1.0));
+        for i in 0..steps {
+            points.push(rot(v, lo + (i as Real + 0.5) * h, scale));
+        }
+    }
+    if grow > 0.0 {
+        // Each point becomes the octagon circumscribing a disc of radius `grow` about it.
+        let rho = grow / (PI / 8.0).cos();
+        points = points
+            .iter()
+            .flat_map(|p| {
+                (0..8).map(move |i| {
+                    let t = i as Real * PI / 4.0;
+                    [p[0] + rho * t.cos(), p[1] + rho * t.sin()]
+                })
+            })
+            .collect();
+    }
+    FootprintShape::ConvexPolygon { vertices: convex_hull(&points) }
+}
+
+/// The footprint of the whole robot at rest (see the module docs), as a report without the
+/// curvature limit and name.
+fn footprint(ctx: &Ctx, model: &Model, tree: &Tree, ignore: &[(usize, String)], point: bool) -> Result<RobotReport> {
+    let any_collision = model.links.iter().any(|l| !l.collisions.is_empty());
+    let any_visual = model.links.iter().any(|l| l.node.children().any(|c| c.has_tag_name("visual")));
+    let mut warnings = Vec::new();
+    let visual = !any_collision && any_visual && !point;
+    if visual {
+        for link in &model.links {
+            let owner = format!("link '{}'", link.name);
+            for part in element_children(link.node).filter(|c| c.has_tag_name("visual")) {
+                validate_geometry(ctx, part, &owner)?;
+            }
+        }
+        warnings.push(format!(
+            "{}: no link has <collision> geometry, so the footprint is made from the <visual> geometry",
+            ctx.path.display()
+        ));
+    }
+    let empty = |robot_footprint| RobotReport {
+        robot: Robot {
+            name: String::new(),
+            footprint: robot_footprint,
+            max_curvature: None,
+            curvature_source: CurvatureSource::Unconstrained,
+        },
+        links: Vec::new(),
+        excluded: Vec::new(),
+        from_visual: false,
+        warnings: Vec::new(),
+    };
+    if point || (!any_collision && !any_visual) {
+        if !point {
+            return Err(ctx.invalid(
+                ctx.doc.root_element(),
+                "robot",
+                "no <collision> or <visual> geometry in any link, so the footprint is unknown; \
+                 add collision geometry, or declare a point robot with <planner><point/></planner>",
+            ));
+        }
+        let mut report = empty(Footprint::point());
+        if any_collision || any_visual {
+            report.warnings.push(format!(
+                "{}: <planner><point/> makes this a point robot; its link geometry is not used",
+                ctx.path.display()
+            ));
+        }
+        return Ok(report);
+    }
+    let mut b = Builder { ctx, model, tree, ignore, visual, how: vec![None; model.links.len()], excluded: Vec::new() };
+    if let Some((_, why)) = ignore.iter().find(|(l, _)| *l == tree.root) {
+        return Err(ctx.invalid(
+            model.links[tree.root].node,
+            format!("link '{}'", model.links[tree.root].name),
+            format!("the root link cannot be left out ({why}): the footprint is in its frame"),
+        ));
+    }
+    let collected = b.collect(tree.root)?;
+    let mut pieces: Vec<(FootprintShape, usize)> = collected.flat;
+    for s in &collected.solids {
+        let mut projected = Vec::new();
+        project_shape(ctx.path, model.links[s.link].name, &s.frame, &s.shape, &mut projected)?;
+        pieces.extend(projected.into_iter().map(|p| (p, s.link)));
+    }
+    if pieces.is_empty() {
+        return Err(ctx.invalid(
+            ctx.doc.root_element(),
+            "robot",
+            "every link with geometry is excluded, so nothing is left of the footprint; \
+             declare a point robot with <planner><point/></planner> if that is meant",
+        ));
+    }
+    // Name the link (and the joint above it) of a piece parry cannot use.
+    for (p, l) in &pieces {
+        if Footprint::from_pieces(vec![p.clone()]).is_none() {
+            let link = &model.links[*l];
+            let above = tree.parent_joint[*l].map(|j| format!(" below joint '{}'", model.joints[j].name));
+            return Err(ctx.invalid(
+                link.node,
+                format!("link '{}'{} footprint", link.name, above.unwrap_or_default()),
+                format!("its projected geometry is degenerate: {p:?}"),
+            ));
+        }
+    }
+    let shapes: Vec<FootprintShape> = pieces.iter().map(|(p, _)| p.clone()).collect();
+    let footprint = Footprint::from_pieces(shapes).ok_or_else(|| {
+        ctx.invalid(ctx.doc.root_element(), "robot footprint", "the projected collision geometry is degenerate")
+    })?;
+    let mut report = empty(footprint);
+    report.links = tree
+        .subtree(tree.root)
+        .into_iter()
+        .filter_map(|l| b.how[l].clone().map(|h| (model.links[l].name.to_string(), h)))
+        .collect();
+    report.excluded = b.excluded;
+    report.from_visual = visual;
+    report.warnings = warnings;
+    Ok(report)
+}
+
+/// The error for a mesh on `link`; `can_ignore` is false for the root link, which cannot be left out.
+fn mesh_error(path: &Path, link: &str, filename: &str, visual: bool, can_ignore: bool) -> Error {
+    let what = if visual { "visual" } else { "collision" };
+    let or_ignore = if can_ignore {
+        format!(", or leave it out of the footprint with --ignore-link {link} (or <planner><ignore_link name=\"{link}\"/></planner>)")
+    } else {
+        String::new()
+    };
+    Error::UnsupportedGeometry {
+        path: path.to_path_buf(),
+        link: link.to_string(),
+        kind: format!(
+            "{what} mesh '{filename}': slimepath does not read meshes; give the link box, cylinder, sphere \
+             or capsule {what} geometry{or_ignore}"
+        ),
+    }
+}
 fn xy(p: &Point3<Real>) -> [Real; 2] {
     [p.x, p.y]
 }
@@ -776,12 +1588,11 @@ fn bounding_rectangle(points: &[[Real; 2]], u: [Real; 2]) -> FootprintShape {
 }
 
 /// Appends the ground projection of one collision shape placed at `frame` (see the module docs).
-fn project(
+fn project_shape(
     path: &Path,
     link: &str,
     frame: &Isometry3<Real>,
-    geometry: &urdf_rs::Geometry,
-    options: &UrdfOptions,
+    geometry: &Shape,
     out: &mut Vec<FootprintShape>,
 ) -> Result<()> {
     let invalid = |what: &str| {
@@ -793,7 +1604,7 @@ fn project(
     let axis = frame.rotation * Vector3::z();
     let axis_xy = axis.x.hypot(axis.y);
     match geometry {
-        urdf_rs::Geometry::Box { size } => {
+        Shape::Box(size) => {
             if !size.iter().all(|&s| positive(s)) {
                 return Err(invalid("box"));
             }
@@ -818,13 +1629,13 @@ fn project(
                 None => out.push(FootprintShape::ConvexPolygon { vertices: convex_hull(&corners) }),
             }
         }
-        urdf_rs::Geometry::Sphere { radius } => {
+        Shape::Sphere(radius) => {
             if !positive(*radius) {
                 return Err(invalid("sphere"));
             }
             out.push(FootprintShape::Disc { center, radius: *radius });
         }
-        urdf_rs::Geometry::Cylinder { radius, length } => {
+        Shape::Cylinder { radius, length } => {
             let (r, len) = (*radius, *length);
             if !positive(r) || !positive(len) {
                 return Err(invalid("cylinder"));
@@ -861,7 +1672,7 @@ fn project(
                 out.push(FootprintShape::ConvexPolygon { vertices: convex_hull(&points) });
             }
         }
-        urdf_rs::Geometry::Capsule { radius, length } => {
+        Shape::Capsule { radius, length } => {
             let (r, len) = (*radius, *length);
             if !positive(r) || !positive(len) {
                 return Err(invalid("capsule"));
@@ -886,33 +1697,9 @@ fn project(
                 }
             }
         }
-        urdf_rs::Geometry::Mesh { filename, .. } => {
-            return Err(Error::UnsupportedGeometry {
-                path: path.to_path_buf(),
-                link: link.to_string(),
-                kind: mesh_message(filename, options),
-            });
-        }
+        Shape::Mesh(filename) => return Err(mesh_error(path, link, filename, false, false)),
     }
     Ok(())
-}
-
-fn mesh_message(filename: &str, options: &UrdfOptions) -> String {
-    let advice = "mesh collision geometry is not supported; give this link box, cylinder, \
-                  sphere or capsule collision primitives";
-    let Some(rest) = filename.strip_prefix("package://") else {
-        return format!("mesh '{filename}': {advice}");
-    };
-    let (package, file) = rest.split_once('/').unwrap_or((rest, ""));
-    match options.package_paths.iter().find(|(name, _)| name == package) {
-        Some((_, dir)) => {
-            format!("mesh '{filename}' (= {}): {advice}", dir.join(file).display())
-        }
-        None => format!(
-            "mesh '{filename}': {advice} (and package '{package}' has no configured path: \
-             set UrdfOptions::package_paths, e.g. --package-path {package}=DIR)"
-        ),
-    }
 }
 
 /// Convex hull, counter-clockwise, without collinear points (Andrew's monotone chain).
@@ -945,27 +1732,57 @@ fn convex_hull(points: &[[Real; 2]]) -> Vec<[Real; 2]> {
 // ------------------------------------------------------------------------------------------------
 // Curvature limit.
 
-/// `<planner><max_curvature value=".."/></planner>` (or `min_turning_radius`), κ in 1/m.
-fn planner_limit(ctx: &Ctx, root: Node) -> Result<Option<Real>> {
+/// What the robot-level `<planner>` element says.
+#[derive(Default)]
+struct Planner<'a, 'i> {
+    /// κ, 1/m, from `max_curvature` or `min_turning_radius`.
+    limit: Option<Real>,
+    /// `<ignore_link name=".."/>` elements.
+    ignore_links: Vec<(Node<'a, 'i>, String)>,
+    /// `<point/>`: a point robot.
+    point: bool,
+}
+
+/// Reads `<planner>`: `<max_curvature value=".."/>` (1/m) or `<min_turning_radius value=".."/>`
+/// (m), `<ignore_link name=".."/>` (repeatable) and `<point/>`.
+fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<Planner<'a, 'i>> {
     let planners: Vec<Node> = element_children(root).filter(|n| n.has_tag_name("planner")).collect();
+    let mut out = Planner::default();
     let Some(&planner) = planners.first() else {
-        return Ok(None);
+        return Ok(out);
     };
     if let Some(&second) = planners.get(1) {
         return Err(ctx.invalid(second, "planner", "more than one <planner> element"));
     }
-    let mut found: Option<(Real, &str)> = None;
+    let mut found: Option<&str> = None;
     for c in element_children(planner) {
         let name = c.tag_name().name();
         let item = format!("planner/{name}");
-        if !matches!(name, "max_curvature" | "min_turning_radius") {
-            return Err(ctx.invalid(
-                c,
-                "planner",
-                format!("unknown element <{name}> (expected max_curvature or min_turning_radius)"),
-            ));
+        match name {
+            "max_curvature" | "min_turning_radius" => {}
+            "ignore_link" => {
+                match c.attribute("name") {
+                    Some(n) if !n.trim().is_empty() => out.ignore_links.push((c, n.to_string())),
+                    _ => return Err(ctx.invalid(c, item, "missing name attribute (the link to leave out)")),
+                }
+                continue;
+            }
+            "point" => {
+                out.point = true;
+                continue;
+            }
+            _ => {
+                return Err(ctx.invalid(
+                    c,
+                    "planner",
+                    format!(
+                        "unknown element <{name}> (expected max_curvature, min_turning_radius, \
+                         ignore_link or point)"
+                    ),
+                ))
+            }
         }
-        if let Some((_, first)) = found {
+        if let Some(first) = found {
             return Err(ctx.invalid(c, item, format!("planner/{first} is already given; give one curvature limit")));
         }
         let Some(text) = c.attribute("value") else {
@@ -980,92 +1797,135 @@ fn planner_limit(ctx: &Ctx, root: Node) -> Result<Option<Real>> {
             return Err(ctx.invalid(c, item, format!("value {text} must be a positive finite number ({unit})")));
         }
         let kappa = if name == "max_curvature" { value } else { 1.0 / value };
-        if !kappa.is_finite() {
-            return Err(ctx.invalid(c, item, format!("value {text} gives an infinite curvature")));
+        if !(MIN_CURVATURE..=MAX_CURVATURE).contains(&kappa) {
+            let range = if name == "max_curvature" {
+                format!("[{MIN_CURVATURE:e}, {MAX_CURVATURE:e}] 1/m")
+            } else {
+                format!("[{:e}, {:e}] m", 1.0 / MAX_CURVATURE, 1.0 / MIN_CURVATURE)
+            };
+            return Err(ctx.invalid(
+                c,
+                item,
+                format!(
+                    "value {text} is out of the supported range {range}; leave the limit out for a robot \
+                     that is not curvature-limited"
+                ),
+            ));
         }
-        found = Some((kappa, name));
+        found = Some(name);
+        out.limit = Some(kappa);
     }
-    match found {
-        Some((kappa, _)) => Ok(Some(kappa)),
-        None => Err(ctx.invalid(
+    if element_children(planner).next().is_none() {
+        return Err(ctx.invalid(
             planner,
             "planner",
-            "<planner> has neither <max_curvature value=\"..\"/> nor <min_turning_radius value=\"..\"/>",
-        )),
+            "<planner> is empty: expected <max_curvature value=\"..\"/>, <min_turning_radius value=\"..\"/>, \
+             <ignore_link name=\"..\"/> or <point/>",
+        ));
     }
+    Ok(out)
 }
 
 /// Ackermann limit (κ, L, δ_max), or `None` without steering joints (see the module docs).
-fn ackermann(ctx: &Ctx, urdf: &urdf_rs::Robot, tree: &Tree) -> Result<Option<(Real, Real, Real)>> {
-    use urdf_rs::JointType::{Continuous, Revolute};
-    let joints = &urdf.joints;
+/// Vertical revolute joints that carry no wheel are reported in `warnings` when no limit results.
+fn ackermann(ctx: &Ctx, model: &Model, tree: &Tree, warnings: &mut Vec<String>) -> Result<Option<(Real, Real, Real)>> {
+    use JointKind::{Continuous, Revolute};
+    let joints = &model.joints;
     let mut axes = Vec::with_capacity(joints.len());
     for (j, joint) in joints.iter().enumerate() {
-        let a = Vector3::from(*joint.axis.xyz);
-        let moving = matches!(joint.joint_type, Revolute | Continuous);
+        let a = joint.axis;
+        let moving = matches!(joint.kind, Revolute | Continuous);
         let norm = a.norm();
         if moving && (norm.is_nan() || norm <= 1e-12) {
-            let node = ctx.named("joint", &joint.name).unwrap_or(ctx.doc.root_element());
-            return Err(ctx.invalid(node, format!("joint '{}' <axis>", joint.name), "zero axis"));
+            return Err(ctx.invalid(joint.node, format!("joint '{}' <axis>", joint.name), "zero axis"));
         }
         // The axis is given in the joint frame, which is the child link's frame at zero position.
         axes.push(if moving { tree.joint_frame[j].rotation * (a / norm) } else { Vector3::zeros() });
     }
-    let rotates = |j: usize| matches!(joints[j].joint_type, Revolute | Continuous);
+    let rotates = |j: usize| matches!(joints[j].kind, Revolute | Continuous);
     let vertical = |j: usize| rotates(j) && axes[j].z.abs() > STEERING_AXIS_MIN_Z;
-    let wheel = |j: usize| {
-        let limit = &joints[j].limit;
-        let turns = joints[j].joint_type == Continuous
-            || (joints[j].joint_type == Revolute && limit.upper - limit.lower >= TAU);
-        rotates(j) && turns && axes[j].z.abs() <= WHEEL_AXIS_MAX_Z
+    let full_turn = |j: usize| {
+        joints[j].kind == Continuous
+            || matches!((joints[j].lower, joints[j].upper), (Some(lo), Some(hi)) if hi - lo >= TAU)
     };
-    let steering: Vec<usize> = (0..joints.len())
-        .filter(|&s| {
-            joints[s].joint_type == Revolute
-                && vertical(s)
-                && (0..joints.len()).any(|w| wheel(w) && tree.ancestors(w).any(|a| a == s))
+    let wheel = |j: usize| rotates(j) && full_turn(j) && axes[j].z.abs() <= WHEEL_AXIS_MAX_Z;
+    // A link with a cylinder lying on its side (collision or visual): a wheel's shape.
+    let wheel_shape = |l: usize| {
+        let link = &model.links[l];
+        link.collisions.iter().chain(&link.visuals).any(|g| {
+            matches!(g.shape, Shape::Cylinder { .. })
+                && (tree.link_frame[l] * g.origin).rotation.transform_vector(&Vector3::z()).z.abs() <= WHEEL_AXIS_MAX_Z
         })
-        .collect();
+    };
+    let candidates: Vec<usize> = (0..joints.len()).filter(|&s| joints[s].kind == Revolute && vertical(s)).collect();
+    let carries_wheel = |s: usize| {
+        (0..joints.len()).any(|w| wheel(w) && tree.ancestors(w).any(|a| a == s))
+            || tree.subtree(tree.joint_child[s]).into_iter().any(wheel_shape)
+    };
+    let steering: Vec<usize> = candidates.iter().copied().filter(|&s| carries_wheel(s)).collect();
     if steering.is_empty() {
+        if !candidates.is_empty() {
+            let names: Vec<String> = candidates.iter().map(|&s| format!("'{}'", joints[s].name)).collect();
+            warnings.push(format!(
+                "{}: joint{} {} turn{} about a vertical axis without carrying a wheel, so {} not taken for \
+                 steering and the curvature is unconstrained; if the robot steers, give the limit with \
+                 <planner><max_curvature value=\"..\"/></planner> (or --max-curvature)",
+                ctx.path.display(),
+                if names.len() == 1 { "" } else { "s" },
+                names.join(", "),
+                if names.len() == 1 { "s" } else { "" },
+                if names.len() == 1 { "it is" } else { "they are" },
+            ));
+        }
         return Ok(None);
     }
     let mut delta_max = Real::INFINITY;
     for &s in &steering {
-        delta_max = delta_max.min(steering_limit(ctx, &joints[s].name)?);
+        delta_max = delta_max.min(steering_limit(ctx, joints[s].node, joints[s].name)?);
     }
     let rear: Vec<usize> = (0..joints.len()).filter(|&w| wheel(w) && !tree.ancestors(w).any(vertical)).collect();
     let names: Vec<String> = steering.iter().map(|&s| format!("'{}'", joints[s].name)).collect();
     let item = format!("steering joint{} {}", if names.len() == 1 { "" } else { "s" }, names.join(", "));
-    let first = ctx.named("joint", &joints[steering[0]].name).unwrap_or(ctx.doc.root_element());
+    let first = joints[steering[0]].node;
     if rear.is_empty() {
         return Err(ctx.invalid(
             first,
             item,
-            "no rear wheel joints (continuous joints with a horizontal axis that are not below a \
+            "no fixed wheel joints (continuous joints with a horizontal axis that are not below a \
              steering or caster joint), so the wheelbase is unknown; set the limit with \
              <planner><max_curvature value=\"..\"/></planner>",
         ));
     }
     let mean_x = |js: &[usize]| js.iter().map(|&j| tree.joint_frame[j].translation.x).sum::<Real>() / js.len() as Real;
-    let wheelbase = mean_x(&steering) - mean_x(&rear);
-    if wheelbase.is_nan() || wheelbase <= 1e-9 {
+    let wheelbase = (mean_x(&steering) - mean_x(&rear)).abs();
+    if wheelbase.is_nan() || wheelbase <= 1e-6 {
         return Err(ctx.invalid(
             first,
             item,
             format!(
-                "wheelbase {wheelbase:.6} m is not positive: the steering joints must be ahead \
-                 (+x) of the rear wheels in the root frame (rear-wheel steering is not supported)"
+                "wheelbase {wheelbase:.6} m: the steering joints must be in front of or behind the fixed \
+                 wheels (along x in the root frame); set the limit with <planner><max_curvature value=\"..\"/></planner>"
             ),
         ));
     }
-    Ok(Some((delta_max.tan() / wheelbase, wheelbase, delta_max)))
+    let kappa = delta_max.tan() / wheelbase;
+    if !(MIN_CURVATURE..=MAX_CURVATURE).contains(&kappa) {
+        return Err(ctx.invalid(
+            first,
+            item,
+            format!(
+                "tan({delta_max}) / {wheelbase} m = {kappa:e} 1/m is out of the supported range \
+                 [{MIN_CURVATURE:e}, {MAX_CURVATURE:e}] 1/m"
+            ),
+        ));
+    }
+    Ok(Some((kappa, wheelbase, delta_max)))
 }
 
 /// δ_max = min(|lower|, |upper|) of a steering joint, read from the XML because urdf-rs cannot
 /// tell a missing `<limit>` from `lower="0" upper="0"`.
-fn steering_limit(ctx: &Ctx, name: &str) -> Result<Real> {
+fn steering_limit(ctx: &Ctx, joint: Node, name: &str) -> Result<Real> {
     let item = format!("joint '{name}'");
-    let joint = ctx.named("joint", name).unwrap_or(ctx.doc.root_element());
     let set_explicitly = "or set the curvature limit with <planner><max_curvature value=\"..\"/></planner>";
     let Some(limit) = element_children(joint).find(|c| c.has_tag_name("limit")) else {
         return Err(ctx.invalid(
@@ -1208,25 +2068,42 @@ mod tests {
     #[test]
     fn rpy_is_fixed_axis_roll_pitch_yaw() {
         let (r, p, y) = (0.3, -0.7, 1.1);
-        let pose = urdf_rs::Pose { xyz: urdf_rs::Vec3([1.0, 2.0, 3.0]), rpy: urdf_rs::Vec3([r, p, y]) };
+        let xml = format!("<joint><origin xyz=\"1 2 3\" rpy=\"{r} {p} {y}\"/></joint>");
+        let doc = roxmltree::Document::parse(&xml).unwrap();
+        let pose = origin_of(doc.root_element());
         let rx = nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), r);
         let ry = nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), p);
         let rz = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), y);
         let want = rz * ry * rx;
-        let got = isometry(&pose).rotation.to_rotation_matrix();
+        let got = pose.rotation.to_rotation_matrix();
         assert!((got.matrix() - want.matrix()).abs().max() < 1e-15);
-        assert_eq!(isometry(&pose).translation.vector, Vector3::new(1.0, 2.0, 3.0));
+        assert_eq!(pose.translation.vector, Vector3::new(1.0, 2.0, 3.0));
     }
 
     // --- footprint -------------------------------------------------------------------------------
 
     #[test]
-    fn point_robot_without_collision_geometry() {
-        let r = parse(&robot(
-            "<link name=\"base_link\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual>\
-             </link><planner><max_curvature value=\"1.0\"/></planner>",
-        ))
-        .unwrap();
+    fn visual_geometry_is_used_without_collision_geometry_and_a_point_must_say_so() {
+        let visual = robot(
+            "<link name=\"base_link\"><visual><geometry><box size=\"1 0.5 1\"/>\
+             <material name=\"m\"/></geometry></visual></link>",
+        );
+        let report = parse_robot_report(&visual, Path::new(FILE), &UrdfOptions::default()).unwrap();
+        assert_eq!(
+            report.robot.footprint.pieces(),
+            [FootprintShape::Rectangle { center: [0.0, 0.0], size: [1.0, 0.5], yaw: 0.0 }]
+        );
+        assert!(report.from_visual);
+        assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
+        assert!(report.warnings[0].contains("<visual> geometry"), "{:?}", report.warnings);
+        // A used visual is validated like a collision.
+        let bad = visual.replace("1 0.5 1", "1 0 1");
+        assert_invalid(parse(&bad), "link 'base_link' <box> size");
+        // Neither collision nor visual geometry: an error unless <planner><point/>.
+        let err = assert_invalid(parse(&robot("<link name=\"base_link\"/>")), "robot");
+        assert!(err.to_string().contains("<planner><point/></planner>"), "{err}");
+        let r = parse(&robot("<link name=\"base_link\"/><planner><point/><max_curvature value=\"1.0\"/></planner>"))
+            .unwrap();
         assert!(r.footprint.is_point());
         assert!(r.footprint.pieces().is_empty());
         assert_eq!(r.max_curvature, Some(1.0));
@@ -1394,8 +2271,9 @@ mod tests {
     }
 
     #[test]
-    fn footprint_is_the_union_of_root_and_fixed_links_only() {
-        let r = parse(&robot(
+    fn a_wheel_off_its_axle_is_refused_unless_ignored() {
+        // The cylinder's axis is z, the joint's y: its outline changes as it turns.
+        let text = robot(
             "<link name=\"base_link\"><collision><geometry><box size=\"1 0.5 0.2\"/></geometry>\
              </collision><collision><origin xyz=\"0.6 0 0\"/><geometry>\
              <sphere radius=\"0.1\"/></geometry></collision></link>\
@@ -1403,10 +2281,15 @@ mod tests {
              </geometry></collision></link>\
              <joint name=\"wheel_joint\" type=\"continuous\"><parent link=\"base_link\"/>\
              <child link=\"wheel\"/><axis xyz=\"0 1 0\"/></joint>",
-        ))
-        .unwrap();
+        );
+        let err = assert_invalid(parse(&text), "joint 'wheel_joint'");
+        assert!(err.to_string().contains("--ignore-link wheel"), "{err}");
+        let options = UrdfOptions { ignore_links: vec!["wheel".into()], ..Default::default() };
+        let report = parse_robot_report(&text, Path::new(FILE), &options).unwrap();
+        assert_eq!(report.excluded, [("wheel".to_string(), "--ignore-link".to_string())]);
+        let r = report.robot;
         let p = r.footprint.pieces();
-        assert_eq!(p.len(), 2, "the wheel on a continuous joint is not part of it: {p:?}");
+        assert_eq!(p.len(), 2, "the ignored wheel is not part of it: {p:?}");
         assert!(matches!(p[0], FootprintShape::Rectangle { .. }));
         assert_eq!(p[1], FootprintShape::Disc { center: [0.6, 0.0], radius: 0.1 });
         assert!(close(r.footprint.circumradius(), 0.7, 1e-12));
@@ -1426,7 +2309,8 @@ mod tests {
     #[test]
     fn explicit_min_turning_radius() {
         let r =
-            parse(&robot("<link name=\"base_link\"/><planner><min_turning_radius value=\"2.5\"/></planner>")).unwrap();
+            parse(&robot("<link name=\"base_link\"/><planner><point/><min_turning_radius value=\"2.5\"/></planner>"))
+                .unwrap();
         assert_eq!(r.max_curvature, Some(0.4));
         assert_eq!(r.curvature_source, CurvatureSource::Explicit);
     }
@@ -1506,20 +2390,32 @@ mod tests {
     #[test]
     fn vertical_joint_without_wheels_is_not_steering() {
         // A diff drive with a lidar pan joint: unconstrained, not a bogus Ackermann limit.
-        let r = parse(&robot(
-            "<link name=\"base_link\"/><link name=\"lw\"/><link name=\"rw\"/><link name=\"pan\"/>\
+        let report = parse_robot_report(
+            &robot(
+                "<link name=\"base_link\"/><link name=\"lw\"/><link name=\"rw\"/><link name=\"pan\"/>\
              <joint name=\"lw_joint\" type=\"continuous\"><parent link=\"base_link\"/>\
              <child link=\"lw\"/><origin xyz=\"0 0.2 0\"/><axis xyz=\"0 1 0\"/></joint>\
              <joint name=\"rw_joint\" type=\"continuous\"><parent link=\"base_link\"/>\
              <child link=\"rw\"/><origin xyz=\"0 -0.2 0\"/><axis xyz=\"0 1 0\"/></joint>\
              <joint name=\"pan_joint\" type=\"revolute\"><parent link=\"base_link\"/>\
              <child link=\"pan\"/><origin xyz=\"0.3 0 0.4\"/><axis xyz=\"0 0 1\"/>\
-             <limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>",
-        ))
+             <limit lower=\"-3\" upper=\"3\" effort=\"1\" velocity=\"1\"/></joint>\
+             <planner><point/></planner>",
+            ),
+            Path::new(FILE),
+            &UrdfOptions::default(),
+        )
         .unwrap();
+        let r = &report.robot;
         assert_eq!(r.curvature_source, CurvatureSource::Unconstrained);
+        assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
+        assert!(
+            report.warnings[0].contains("joint 'pan_joint' turns about a vertical axis without carrying a wheel"),
+            "{:?}",
+            report.warnings
+        );
         assert_eq!(
-            describe(&r),
+            describe(r),
             "r: point footprint; curvature unconstrained: no <planner> limit and no steering joints"
         );
     }
@@ -1550,16 +2446,20 @@ mod tests {
     }
 
     #[test]
-    fn steering_without_rear_wheels_or_with_rear_steering_is_invalid() {
+    fn steering_without_fixed_wheels_or_beside_them_is_invalid() {
         // Rear wheels removed: only the steered wheels are left.
         let text = gz_demo(LIMIT, "")
             .replace("type=\"continuous\"><parent link=\"chassis\"/>", "type=\"fixed\"><parent link=\"chassis\"/>");
         let err = assert_invalid(parse(&text), "steering joints 'left_steering_joint', 'right_steering_joint'");
-        assert!(err.to_string().contains("no rear wheel joints"), "{err}");
-        // Steering behind the rear wheels.
+        assert!(err.to_string().contains("no fixed wheel joints"), "{err}");
+        // Steering behind the fixed wheels: x = 0.8 - 1.9 against 0.8 - 0.8, L = 1.1 m.
         let text = gz_demo(LIMIT, "").replace("xyz=\"0.9 ", "xyz=\"-1.9 ");
+        let CurvatureSource::Ackermann { wheelbase, .. } = parse(&text).unwrap().curvature_source else { panic!() };
+        assert!(close(wheelbase, 1.1, 1e-12), "{wheelbase}");
+        // Steering beside the fixed wheels: no wheelbase.
+        let text = gz_demo(LIMIT, "").replace("xyz=\"0.9 ", "xyz=\"-0.8 ");
         let err = assert_invalid(parse(&text), "steering joints");
-        assert!(err.to_string().contains("not positive"), "{err}");
+        assert!(err.to_string().contains("in front of or behind"), "{err}");
     }
 
     #[test]
@@ -1714,24 +2614,25 @@ mod tests {
         let Error::UnsupportedGeometry { link, kind, .. } = &err else { panic!("{err:?}") };
         assert_eq!(link, "base_link");
         assert!(kind.contains("package://car/meshes/body.stl"), "{kind}");
-        assert!(kind.contains("package 'car' has no configured path"), "{kind}");
+        // The root link cannot be left out, so the hint is only to replace the mesh.
+        assert!(kind.contains("does not read meshes") && !kind.contains("--ignore-link"), "{kind}");
+        assert!(!kind.contains("--package-path"), "no such flag: {kind}");
         assert!(err.to_string().contains(FILE), "{err}");
-        let options = UrdfOptions { package_paths: vec![("car".into(), PathBuf::from("/opt/car"))] };
-        let err = parse_robot(&text, Path::new(FILE), &options).unwrap_err();
-        let Error::UnsupportedGeometry { kind, .. } = &err else { panic!("{err:?}") };
-        assert!(kind.contains("/opt/car/meshes/body.stl") && !kind.contains("no configured"), "{kind}");
-        let plain = one_collision("", "<mesh filename=\"meshes/body.dae\"/>");
-        let err = parse(&plain).unwrap_err();
-        assert!(matches!(err, Error::UnsupportedGeometry { .. }), "{err:?}");
-        // A mesh on a moving link (a wheel) or in a visual is not part of the footprint: fine.
-        let ok = robot(
+        // A mesh on a wheel's collision is refused too; in a visual it is ignored.
+        let wheel = robot(
             "<link name=\"base_link\"><visual><geometry><mesh filename=\"package://car/a.stl\"/>\
-             </geometry></visual></link><link name=\"w\"><collision><geometry>\
+             </geometry></visual><collision><geometry><box size=\"1 1 1\"/></geometry></collision></link>\
+             <link name=\"w\"><collision><geometry>\
              <mesh filename=\"package://car/w.stl\"/></geometry></collision></link>\
              <joint name=\"wj\" type=\"continuous\"><parent link=\"base_link\"/>\
              <child link=\"w\"/><axis xyz=\"0 1 0\"/></joint>",
         );
-        assert!(parse(&ok).unwrap().footprint.is_point());
+        let err = parse(&wheel).unwrap_err();
+        assert!(matches!(&err, Error::UnsupportedGeometry { link, .. } if link == "w"), "{err:?}");
+        assert!(err.to_string().contains("--ignore-link w "), "{err}");
+        let options = UrdfOptions { ignore_links: vec!["w".into()], ..Default::default() };
+        let r = parse_robot(&wheel, Path::new(FILE), &options).unwrap();
+        assert_eq!(r.footprint.pieces().len(), 1);
     }
 
     #[test]
@@ -1750,8 +2651,13 @@ mod tests {
         assert!(err.to_string().contains("xacro files must be expanded first"), "{err}");
         // An expanded file that kept the namespace declaration is fine.
         let expanded = "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\
-                        <link name=\"a\"/></robot>";
+                        <!-- <xacro:include filename=\"x\"/> is kept by xacro in comments -->\
+                        <link name=\"a\"/><planner><point/></planner></robot>";
         assert!(parse(expanded).unwrap().footprint.is_point());
+        // Without the namespace declaration the xacro element is still named as xacro.
+        let undeclared = "<robot name=\"r\">\n<xacro:macro name=\"m\"/><link name=\"a\"/></robot>";
+        let err = parse(undeclared).unwrap_err();
+        assert_eq!(invalid_item(&err), "xacro", "{err:?}");
     }
 
     #[test]

@@ -1,0 +1,4 @@
+<robot name="late">
+  <?xml version="1.0"?>
+  <link name="base_link"><collision><geometry><box size="0.6 0.4 0.2"/></geometry></collision></link>
+</robot>
