@@ -370,6 +370,14 @@ enum Command {
         #[arg(long, default_value_t = 20)]
         seeds: u64,
     },
+    /// Print the Nav2 parameters for a robot as YAML: `footprint` (its convex outline) or
+    /// `robot_radius` for a round robot, and Smac's `minimum_turning_radius`.
+    #[command(name = "export-nav2")]
+    ExportNav2 {
+        /// Robot file (URDF).
+        #[arg(long)]
+        robot: PathBuf,
+    },
     /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
     Info {
         /// Map file (RON).
@@ -939,6 +947,11 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 eprintln!();
             }
             println!("{doc}");
+            Ok(0)
+        }
+        Command::ExportNav2 { robot } => {
+            let report = load_robot_report(&robot, &ignore_links)?;
+            print!("{}", urdf::nav2_parameters(&report));
             Ok(0)
         }
         Command::Info { map, robot } => {

@@ -320,3 +320,57 @@ fn robot_with_only_visual_geometry_uses_it_with_a_warning() {
     assert_eq!(report.robot.footprint.pieces(), [FootprintShape::Disc { center: [0.0, 0.0], radius: 0.2 }]);
     assert!(report.from_visual && report.warnings[0].contains("<visual> geometry"), "{:?}", report.warnings);
 }
+
+fn slimepath(args: &[&str]) -> (i32, String, String) {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_slimepath")).args(args).output().unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into(),
+        String::from_utf8_lossy(&o.stderr).into(),
+    )
+}
+
+#[test]
+fn cli_info_and_export_nav2_on_published_robots() {
+    let car = manifest("tests/data/real/ros2_control_carlikebot.urdf");
+    let (code, out, err) = slimepath(&["info", "--robot", car.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("from Ackermann steering (wheelbase 0.325 m, δ_max 0.400 rad)"), "{out}");
+    assert!(
+        out.contains("link front_left_wheel: swept through joint 'front_left_wheel_joint' [-0.4, 0.4] rad"),
+        "{out}"
+    );
+    let (code, out, _) = slimepath(&["export-nav2", "--robot", car.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    let r = 0.325 / 0.4f64.tan();
+    assert!(out.contains(&format!("minimum_turning_radius: {r}\n")), "{out}");
+    assert!(out.contains("footprint: \"[[-0.263, -0.13], "), "{out}");
+    let husky = manifest("tests/data/real/husky.urdf");
+    let (code, out, _) =
+        slimepath(&["export-nav2", "--robot", husky.to_str().unwrap(), "--ignore-link", "top_plate_link"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("# minimum_turning_radius: not set"), "{out}");
+    let disc = manifest("robots/disc-agv.urdf");
+    let (_, out, _) = slimepath(&["export-nav2", "--robot", disc.to_str().unwrap()]);
+    assert!(out.contains("robot_radius: 0.3\n") && out.contains("minimum_turning_radius: 0.5\n"), "{out}");
+}
+
+#[test]
+fn cli_warns_on_stderr_when_steering_like_joints_give_no_limit() {
+    let dir = std::env::temp_dir().join(format!("slimepath-robots-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("pan.urdf");
+    std::fs::write(
+        &file,
+        "<robot name=\"pan\"><link name=\"base_link\"><collision><geometry><box size=\"0.6 0.4 0.2\"/>\
+         </geometry></collision></link><link name=\"turret\"/><joint name=\"turret_joint\" type=\"revolute\">\
+         <parent link=\"base_link\"/><child link=\"turret\"/><axis xyz=\"0 0 1\"/>\
+         <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>",
+    )
+    .unwrap();
+    let (code, out, err) = slimepath(&["info", "--robot", file.to_str().unwrap()]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("curvature unconstrained"), "{out}");
+    assert!(err.contains("warning:") && err.contains("joint 'turret_joint' turns about a vertical axis"), "{err}");
+}

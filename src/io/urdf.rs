@@ -318,7 +318,7 @@ pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Res
             None => (None, CurvatureSource::Unconstrained),
         },
     };
-    let mut report = footprint(&ctx, &model, &tree, &ignore, planner.point)?;
+    let mut report = footprint(&ctx, &model, &tree, &ignore, &options.package_paths, planner.point)?;
     report.warnings.extend(warnings);
     report.robot.max_curvature = max_curvature;
     report.robot.curvature_source = curvature_source;
@@ -417,6 +417,35 @@ pub fn convex_outline(footprint: &Footprint) -> Vec<[Real; 2]> {
     convex_hull(&points)
 }
 
+/// Coordinates rounded away from zero to the millimetre, as `[[x, y], ...]` (Nav2's string form).
+fn nav2_polygon(footprint: &Footprint) -> String {
+    let outward = |v: Real| if v >= 0.0 { (v * 1000.0).ceil() / 1000.0 } else { (v * 1000.0).floor() / 1000.0 };
+    let poly: Vec<String> =
+        convex_outline(footprint).iter().map(|p| format!("[{}, {}]", outward(p[0]), outward(p[1]))).collect();
+    format!("[{}]", poly.join(", "))
+}
+
+/// The Nav2 parameters a user would otherwise type by hand, as YAML: `robot_radius` for a disc
+/// centred on `base_link` (or a point), else `footprint` (the convex outline, see
+/// [`convex_outline`]); and Smac's `minimum_turning_radius` (m) when the robot has a curvature
+/// limit.
+pub fn nav2_parameters(report: &RobotReport) -> String {
+    let robot = &report.robot;
+    let mut out = format!("# Nav2 parameters for robot '{}' (slimepath export-nav2)\n", robot.name);
+    out.push_str("# costmaps (local_costmap and global_costmap ros__parameters):\n");
+    match (robot.footprint.is_point(), robot.footprint.centered_disc_radius()) {
+        (true, _) => out.push_str("robot_radius: 0.0\n"),
+        (false, Some(r)) => out.push_str(&format!("robot_radius: {r}\n")),
+        (false, None) => out.push_str(&format!("footprint: \"{}\"\n", nav2_polygon(&robot.footprint))),
+    }
+    out.push_str("# planner_server, Smac Hybrid-A* or State Lattice (m):\n");
+    match robot.min_turning_radius() {
+        Some(r) => out.push_str(&format!("minimum_turning_radius: {r}\n")),
+        None => out.push_str("# minimum_turning_radius: not set, the robot has no curvature limit\n"),
+    }
+    out
+}
+
 /// The `info` text for a robot report: the one-line summary, the extents, the convex outline as
 /// a Nav2 `footprint` parameter (rounded outwards to the millimetre), the links that make it up
 /// and those excluded.
@@ -434,12 +463,7 @@ pub fn describe_report(report: &RobotReport) -> String {
                 y[1],
                 if report.from_visual { " (from <visual> geometry)" } else { "" }
             ));
-            let outward = |v: Real| if v >= 0.0 { (v * 1000.0).ceil() / 1000.0 } else { (v * 1000.0).floor() / 1000.0 };
-            let poly: Vec<String> = convex_outline(&robot.footprint)
-                .iter()
-                .map(|p| format!("[{}, {}]", outward(p[0]), outward(p[1])))
-                .collect();
-            out.push_str(&format!("  nav2 footprint: \"[{}]\"\n", poly.join(", ")));
+            out.push_str(&format!("  nav2 footprint: \"{}\"\n", nav2_polygon(&robot.footprint)));
         }
     }
     for (name, how) in &report.links {
@@ -1139,6 +1163,7 @@ struct Builder<'m, 'a, 'i, 'c, 'p> {
     model: &'m Model<'a, 'i>,
     tree: &'m Tree<'a>,
     ignore: &'m [(usize, String)],
+    packages: &'m [(String, PathBuf)],
     visual: bool,
     /// How each link with geometry counts, by link index.
     how: Vec<Option<String>>,
@@ -1159,13 +1184,9 @@ impl Builder<'_, '_, '_, '_, '_> {
         let mut out = Collected::default();
         for g in self.geoms(l) {
             if let Shape::Mesh(filename) = &g.shape {
-                return Err(mesh_error(
-                    self.ctx.path,
-                    self.model.links[l].name,
-                    filename,
-                    self.visual,
-                    l != self.tree.root,
-                ));
+                let resolved = resolve_package(filename, self.packages);
+                let link = self.model.links[l].name;
+                return Err(mesh_error(self.ctx.path, link, filename, resolved, self.visual, l != self.tree.root));
             }
             out.solids.push(Solid { frame: self.tree.link_frame[l] * g.origin, shape: g.shape.clone(), link: l });
         }
@@ -1443,7 +1464,14 @@ fn sweep(piece: &FootprintShape, pivot: [Real; 2], lo: Real, hi: Real, grow: Rea
 
 /// The footprint of the whole robot at rest (see the module docs), as a report without the
 /// curvature limit and name.
-fn footprint(ctx: &Ctx, model: &Model, tree: &Tree, ignore: &[(usize, String)], point: bool) -> Result<RobotReport> {
+fn footprint(
+    ctx: &Ctx,
+    model: &Model,
+    tree: &Tree,
+    ignore: &[(usize, String)],
+    packages: &[(String, PathBuf)],
+    point: bool,
+) -> Result<RobotReport> {
     let any_collision = model.links.iter().any(|l| !l.collisions.is_empty());
     let any_visual = model.links.iter().any(|l| l.node.children().any(|c| c.has_tag_name("visual")));
     let mut warnings = Vec::new();
@@ -1490,7 +1518,16 @@ fn footprint(ctx: &Ctx, model: &Model, tree: &Tree, ignore: &[(usize, String)], 
         }
         return Ok(report);
     }
-    let mut b = Builder { ctx, model, tree, ignore, visual, how: vec![None; model.links.len()], excluded: Vec::new() };
+    let mut b = Builder {
+        ctx,
+        model,
+        tree,
+        ignore,
+        packages,
+        visual,
+        how: vec![None; model.links.len()],
+        excluded: Vec::new(),
+    };
     if let Some((_, why)) = ignore.iter().find(|(l, _)| *l == tree.root) {
         return Err(ctx.invalid(
             model.links[tree.root].node,
@@ -1541,9 +1578,23 @@ fn footprint(ctx: &Ctx, model: &Model, tree: &Tree, ignore: &[(usize, String)], 
     Ok(report)
 }
 
+/// `package://NAME/rest` as a path, when NAME is in `packages`.
+fn resolve_package(filename: &str, packages: &[(String, PathBuf)]) -> Option<PathBuf> {
+    let (package, file) = filename.strip_prefix("package://")?.split_once('/')?;
+    packages.iter().find(|(name, _)| name == package).map(|(_, dir)| dir.join(file))
+}
+
 /// The error for a mesh on `link`; `can_ignore` is false for the root link, which cannot be left out.
-fn mesh_error(path: &Path, link: &str, filename: &str, visual: bool, can_ignore: bool) -> Error {
+fn mesh_error(
+    path: &Path,
+    link: &str,
+    filename: &str,
+    resolved: Option<PathBuf>,
+    visual: bool,
+    can_ignore: bool,
+) -> Error {
     let what = if visual { "visual" } else { "collision" };
+    let resolved = resolved.map(|p| format!(" (= {})", p.display())).unwrap_or_default();
     let or_ignore = if can_ignore {
         format!(", or leave it out of the footprint with --ignore-link {link} (or <planner><ignore_link name=\"{link}\"/></planner>)")
     } else {
@@ -1553,7 +1604,7 @@ fn mesh_error(path: &Path, link: &str, filename: &str, visual: bool, can_ignore:
         path: path.to_path_buf(),
         link: link.to_string(),
         kind: format!(
-            "{what} mesh '{filename}': slimepath does not read meshes; give the link box, cylinder, sphere \
+            "{what} mesh '{filename}'{resolved}: slimepath does not read meshes; give the link box, cylinder, sphere \
              or capsule {what} geometry{or_ignore}"
         ),
     }
@@ -1697,7 +1748,7 @@ fn project_shape(
                 }
             }
         }
-        Shape::Mesh(filename) => return Err(mesh_error(path, link, filename, false, false)),
+        Shape::Mesh(filename) => return Err(mesh_error(path, link, filename, None, false, false)),
     }
     Ok(())
 }
@@ -2299,6 +2350,83 @@ mod tests {
     }
 
     #[test]
+    fn swept_outline_covers_every_angle_of_the_range_and_is_tight_at_its_ends() {
+        let rect = FootprintShape::Rectangle { center: [0.9, 0.22], size: [0.3, 0.08], yaw: 0.1 };
+        let disc = FootprintShape::Disc { center: [0.5, -0.3], radius: 0.07 };
+        let tri = FootprintShape::ConvexPolygon { vertices: vec![[0.0, 0.0], [0.2, 0.05], [0.05, 0.3]] };
+        for piece in [rect, disc, tri] {
+            for (pivot, lo, hi, grow) in
+                [([0.9, 0.22], -0.55, 0.5, 0.0), ([0.0, 0.0], -0.1, 1.3, 0.0), ([0.3, -0.1], -2.9, 3.0, 0.01)]
+            {
+                let FootprintShape::ConvexPolygon { vertices } = sweep(&piece, pivot, lo, hi, grow) else { panic!() };
+                // The piece's boundary (discs as 256 points) at 2,001 angles across the range.
+                let boundary: Vec<[Real; 2]> = match &piece {
+                    FootprintShape::Disc { center, radius } => (0..256)
+                        .map(|i| {
+                            let t = i as Real * TAU / 256.0;
+                            [center[0] + radius * t.cos(), center[1] + radius * t.sin()]
+                        })
+                        .collect(),
+                    other => other.outline(),
+                };
+                for k in 0..=2000 {
+                    let angle = lo + (hi - lo) * k as Real / 2000.0;
+                    let (s, c) = angle.sin_cos();
+                    for v in &boundary {
+                        let (x, y) = (v[0] - pivot[0], v[1] - pivot[1]);
+                        let q = [pivot[0] + c * x - s * y, pivot[1] + s * x + c * y];
+                        assert!(inside(&vertices, q, 1e-12), "{piece:?} at {angle}: {q:?} not covered");
+                        if grow > 0.0 {
+                            // Grown: a disc of radius `grow` about every point is covered too.
+                            for d in [[grow, 0.0], [0.0, grow], [-grow, 0.0], [0.0, -grow]] {
+                                assert!(inside(&vertices, [q[0] + d[0], q[1] + d[1]], 1e-12));
+                            }
+                        }
+                    }
+                }
+                // Not much more: every hull vertex is within 1 % of the largest reach from the
+                // pivot (tangent corners at steps of π/16 overshoot by 1/cos(π/32) - 1 < 0.5 %).
+                let reach = boundary.iter().map(|v| (v[0] - pivot[0]).hypot(v[1] - pivot[1])).fold(0.0, Real::max);
+                for v in &vertices {
+                    assert!((v[0] - pivot[0]).hypot(v[1] - pivot[1]) <= reach * 1.01 + 1.1 * grow + 1e-12);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn casters_are_discs_about_the_swivel_and_downward_axes_sweep_the_mirrored_range() {
+        let caster = |joint: &str| {
+            robot(&format!(
+                "<link name=\"base_link\"><collision><geometry><box size=\"0.6 0.4 0.2\"/></geometry>\
+                 </collision></link><link name=\"fork\"><collision><origin xyz=\"-0.05 0 0\"/><geometry>\
+                 <box size=\"0.1 0.02 0.1\"/></geometry></collision></link>{joint}\
+                 <planner><max_curvature value=\"1\"/></planner>"
+            ))
+        };
+        let swivel = "<joint name=\"swivel\" type=\"continuous\"><parent link=\"base_link\"/>\
+                      <child link=\"fork\"/><origin xyz=\"-0.3 0 -0.1\"/><axis xyz=\"0 0 1\"/></joint>";
+        let p = pieces(&caster(swivel));
+        // The fork's far corner is 0.1 m behind and 0.01 m beside the swivel.
+        // Swept outlines come first, then the rest.
+        let FootprintShape::Disc { center, radius } = p[0] else { panic!("{p:?}") };
+        assert_eq!(center, [-0.3, 0.0]);
+        assert!(close(radius, 0.1f64.hypot(0.01), 1e-15), "{radius}");
+        // A revolute joint about -z from 0 to 1 rad turns the fork clockwise: towards -y only.
+        let down = "<joint name=\"swivel\" type=\"revolute\"><parent link=\"base_link\"/>\
+                    <child link=\"fork\"/><origin xyz=\"-0.3 0 -0.1\"/><axis xyz=\"0 0 -1\"/>\
+                    <limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+        let p = pieces(&caster(down));
+        let FootprintShape::ConvexPolygon { vertices } = &p[0] else { panic!("{p:?}") };
+        let max_y = vertices.iter().map(|v| v[1]).fold(Real::NEG_INFINITY, Real::max);
+        let min_y = vertices.iter().map(|v| v[1]).fold(Real::INFINITY, Real::min);
+        // Turning (x, y) by -θ gives y' = -x sin θ + y cos θ: the far corner (-0.1, 0.01) reaches
+        // 0.1 sin 1 + 0.01 cos 1 at θ = 1, and nothing goes below the corner at rest, y = -0.01.
+        assert!(close(max_y, 0.1 * 1f64.sin() + 0.01 * 1f64.cos(), 1e-9), "{max_y}");
+        assert!(close(min_y, -0.01, 1e-9), "{min_y}");
+    }
+
+    #[test]
     fn hull_is_ccw_without_collinear_points() {
         let h = convex_hull(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 2.0], [1.0, 1.0], [0.0, 2.0]]);
         assert_eq!(h, vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]);
@@ -2617,6 +2745,11 @@ mod tests {
         // The root link cannot be left out, so the hint is only to replace the mesh.
         assert!(kind.contains("does not read meshes") && !kind.contains("--ignore-link"), "{kind}");
         assert!(!kind.contains("--package-path"), "no such flag: {kind}");
+        // A configured package shows where the file would be.
+        let options =
+            UrdfOptions { package_paths: vec![("car".into(), PathBuf::from("/opt/car"))], ..Default::default() };
+        let err = parse_robot(&text, Path::new(FILE), &options).unwrap_err();
+        assert!(err.to_string().contains("(= /opt/car/meshes/body.stl)"), "{err}");
         assert!(err.to_string().contains(FILE), "{err}");
         // A mesh on a wheel's collision is refused too; in a visual it is ignored.
         let wheel = robot(
