@@ -71,6 +71,7 @@ const CASES: &[(&str, i32, &[&str])] = &[
         &["FILE:12:3", "steering joint 'steering_joint'", "out of the supported range"],
     ),
     ("robot-late-declaration-bad.urdf", 3, &["FILE:2:3", "unexpected XML declaration"]),
+    ("robot-collision-offset-huge.urdf", 3, &["FILE:4:3", "link 'base_link' collision <origin>", "1e300 m"]),
     // Paths: `check --map tests/bad_inputs/ok-map.ron --robot robots/point.urdf --path CASE`.
     ("path-empty.csv", 3, &["FILE", "at least 2 points, got 0"]),
     ("path-one-point.csv", 3, &["FILE", "at least 2 points, got 1"]),

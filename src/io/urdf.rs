@@ -331,8 +331,8 @@ pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Res
 
 /// A one-line human summary of a robot: its footprint and its curvature limit with the source.
 ///
-/// For `robots/ackermann-car.urdf`: `ackermann_car: footprint 2 pieces (1 rectangle, 1 disc),
-/// circumradius 1.092 m; κ_max 0.607 /m (R_min 1.647 m) from Ackermann steering (wheelbase
+/// For `robots/ackermann-car.urdf`: `ackermann_car: footprint 6 pieces (3 rectangles, 1 disc,
+/// 2 polygons), circumradius 1.092 m; κ_max 0.607 /m (R_min 1.647 m) from Ackermann steering (wheelbase
 /// 0.900 m, δ_max 0.500 rad)`. Without a limit the second half reads `curvature unconstrained:
 /// no <planner> limit and no steering joints`.
 pub fn describe(robot: &Robot) -> String {
@@ -419,9 +419,22 @@ pub fn convex_outline(footprint: &Footprint) -> Vec<[Real; 2]> {
 
 /// Coordinates rounded away from zero to the millimetre, as `[[x, y], ...]` (Nav2's string form).
 fn nav2_polygon(footprint: &Footprint) -> String {
-    let outward = |v: Real| if v >= 0.0 { (v * 1000.0).ceil() / 1000.0 } else { (v * 1000.0).floor() / 1000.0 };
-    let poly: Vec<String> =
-        convex_outline(footprint).iter().map(|p| format!("[{}, {}]", outward(p[0]), outward(p[1]))).collect();
+    // Away from zero, except for values within rounding noise of a millimetre (so 1e-17 stays 0).
+    let outward = |v: Real| {
+        let q = v * 1000.0;
+        let q = if (q - q.round()).abs() < 1e-6 {
+            q.round()
+        } else if q > 0.0 {
+            q.ceil()
+        } else {
+            q.floor()
+        };
+        q / 1000.0 + 0.0
+    };
+    let rounded: Vec<[Real; 2]> = convex_outline(footprint).iter().map(|p| [outward(p[0]), outward(p[1])]).collect();
+    // Rounding can make points coincide or collinear; the hull drops them again.
+    let points = convex_hull(&rounded);
+    let poly: Vec<String> = points.iter().map(|p| format!("[{}, {}]", p[0], p[1])).collect();
     format!("[{}]", poly.join(", "))
 }
 
@@ -1188,7 +1201,20 @@ impl Builder<'_, '_, '_, '_, '_> {
                 let link = self.model.links[l].name;
                 return Err(mesh_error(self.ctx.path, link, filename, resolved, self.visual, l != self.tree.root));
             }
-            out.solids.push(Solid { frame: self.tree.link_frame[l] * g.origin, shape: g.shape.clone(), link: l });
+            let frame = self.tree.link_frame[l] * g.origin;
+            let far = frame.translation.vector.amax();
+            if !(far <= MAX_ROBOT_EXTENT) {
+                let link = &self.model.links[l];
+                return Err(self.ctx.invalid(
+                    link.node,
+                    format!("link '{}' collision <origin>", link.name),
+                    format!(
+                        "places geometry {far:e} m from the root link: no part of a robot may be more than \
+                         {MAX_ROBOT_EXTENT:e} m away"
+                    ),
+                ));
+            }
+            out.solids.push(Solid { frame, shape: g.shape.clone(), link: l });
         }
         if !out.solids.is_empty() && self.how[l].is_none() {
             self.how[l] = Some("fixed".into());
@@ -1255,19 +1281,21 @@ impl Builder<'_, '_, '_, '_, '_> {
         links.dedup();
         if tilt <= VERTICAL_SWEEP_TILT {
             // A turn about a (nearly) vertical axis: the outline rotates in the plane about the
-            // joint. A tilt moves each point by at most 2·|height|·tilt off that rotation.
+            // joint. An axis tilted by α = asin(tilt) from the vertical turns each point p at most
+            // 2·sin(α/2)·2·|p − o| ≤ 2α·|p − o| away from where the vertical turn puts it.
+            if tilt > 0.0 && !sub.flat.is_empty() {
+                // Outlines swept already carry no height, so only an exact axis can turn them.
+                return Err(self.moves(j, "tilted", " together with outlines swept by joints below it"));
+            }
             let mut grow: Real = 0.0;
             let mut pieces: Vec<(FootprintShape, usize)> = sub.flat;
             for s in &sub.solids {
                 let reach = (s.frame.translation.vector - o).norm() + bounding_radius(&s.shape);
-                grow = grow.max(2.0 * reach * tilt);
+                // asin(t) ≤ 1.0001·t for t ≤ 1e-3.
+                grow = grow.max(2.0 * reach * 1.0001 * tilt);
                 let mut projected = Vec::new();
                 project_shape(self.ctx.path, self.model.links[s.link].name, &s.frame, &s.shape, &mut projected)?;
                 pieces.extend(projected.into_iter().map(|p| (p, s.link)));
-            }
-            if tilt > 0.0 && grow == 0.0 && !pieces.is_empty() {
-                // Outlines swept already carry no height; only an exact axis rotates them.
-                return Err(self.moves(j, "tilted", " together with outlines swept by joints below it"));
             }
             let pivot = [o.x, o.y];
             let how = if full_turn {
@@ -1360,6 +1388,19 @@ impl Builder<'_, '_, '_, '_, '_> {
             }
         }
         Ok(Collected { solids, flat: Vec::new() })
+    }
+}
+
+/// Half the vertical extent of a shape placed at `frame`, m (exact for boxes, cylinders,
+/// capsules and spheres).
+fn z_half_extent(frame: &Isometry3<Real>, shape: &Shape) -> Real {
+    let col = |k: usize| (frame.rotation * Vector3::ith(k, 1.0)).z.abs();
+    match *shape {
+        Shape::Box(s) => (0..3).map(|k| col(k) * s[k] / 2.0).sum(),
+        Shape::Sphere(r) => r,
+        Shape::Cylinder { radius, length } => col(2) * length / 2.0 + radius * (1.0 - col(2) * col(2)).max(0.0).sqrt(),
+        Shape::Capsule { radius, length } => col(2) * length / 2.0 + radius,
+        Shape::Mesh(_) => 0.0,
     }
 }
 
@@ -1901,11 +1942,20 @@ fn ackermann(ctx: &Ctx, model: &Model, tree: &Tree, warnings: &mut Vec<String>) 
     };
     let wheel = |j: usize| rotates(j) && full_turn(j) && axes[j].z.abs() <= WHEEL_AXIS_MAX_Z;
     // A link with a cylinder lying on its side (collision or visual): a wheel's shape.
+    // A link with a cylinder lying on its side that reaches down to the robot's lowest point
+    // (collision or visual): a wheel's shape, and not, say, a camera on a pan joint.
+    let geoms = |l: usize| model.links[l].collisions.iter().chain(&model.links[l].visuals);
+    let bottom = |l: usize, g: &Geom| {
+        let frame = tree.link_frame[l] * g.origin;
+        frame.translation.z - z_half_extent(&frame, &g.shape)
+    };
+    let lowest =
+        (0..model.links.len()).flat_map(|l| geoms(l).map(move |g| bottom(l, g))).fold(Real::INFINITY, Real::min);
     let wheel_shape = |l: usize| {
-        let link = &model.links[l];
-        link.collisions.iter().chain(&link.visuals).any(|g| {
-            matches!(g.shape, Shape::Cylinder { .. })
-                && (tree.link_frame[l] * g.origin).rotation.transform_vector(&Vector3::z()).z.abs() <= WHEEL_AXIS_MAX_Z
+        geoms(l).any(|g| {
+            let Shape::Cylinder { radius, .. } = g.shape else { return false };
+            let axis = (tree.link_frame[l] * g.origin).rotation * Vector3::z();
+            axis.z.abs() <= WHEEL_AXIS_MAX_Z && bottom(l, g) <= lowest + 0.1 * radius
         })
     };
     let candidates: Vec<usize> = (0..joints.len()).filter(|&s| joints[s].kind == Revolute && vertical(s)).collect();
@@ -2546,6 +2596,29 @@ mod tests {
             describe(r),
             "r: point footprint; curvature unconstrained: no <planner> limit and no steering joints"
         );
+    }
+
+    #[test]
+    fn a_horizontal_cylinder_high_on_a_pan_joint_is_not_a_steered_wheel() {
+        // A camera barrel (a horizontal cylinder) on a vertical pan joint 0.5 m up: no steering.
+        let text = robot(
+            "<link name=\"base_link\"><collision><geometry><box size=\"0.6 0.4 0.2\"/></geometry></collision>\
+             </link><link name=\"rear\"/><joint name=\"rear_joint\" type=\"continuous\">\
+             <parent link=\"base_link\"/><child link=\"rear\"/><axis xyz=\"0 1 0\"/></joint>\
+             <link name=\"camera\"><collision><origin rpy=\"0 1.5707963267948966 0\"/><geometry>\
+             <cylinder radius=\"0.03\" length=\"0.1\"/></geometry></collision></link>\
+             <joint name=\"pan_joint\" type=\"revolute\"><parent link=\"base_link\"/><child link=\"camera\"/>\
+             <origin xyz=\"0.2 0 0.5\"/><axis xyz=\"0 0 1\"/>\
+             <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>",
+        );
+        let report = parse_robot_report(&text, Path::new(FILE), &UrdfOptions::default()).unwrap();
+        assert_eq!(report.robot.curvature_source, CurvatureSource::Unconstrained);
+        assert!(report.warnings.iter().any(|w| w.contains("'pan_joint'")), "{:?}", report.warnings);
+        // The same cylinder at wheel height is a steered wheel.
+        let low = text.replace("xyz=\"0.2 0 0.5\"", "xyz=\"0.2 0 -0.07\"");
+        let r = parse(&low).unwrap();
+        let CurvatureSource::Ackermann { wheelbase, max_steering_angle } = r.curvature_source else { panic!() };
+        assert!(close(wheelbase, 0.2, 1e-12) && max_steering_angle == 1.0, "{wheelbase}");
     }
 
     #[test]
