@@ -148,12 +148,12 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
         // Issue 13: /dev/zero reports size 0 and used to be read until the OOM killer came.
         &["info", "--robot", "/dev/zero"],
         3,
-        &["/dev/zero", "larger than 16 MiB"],
+        &["/dev/zero:1:1", "NUL byte at byte 0"],
     ),
     (
         &["plan", "--map", "ROOT/maps/paper-scenario-1.ron", "--robot", "/dev/zero", "--out", "OUT"],
         3,
-        &["/dev/zero", "larger than 16 MiB"],
+        &["/dev/zero", "NUL byte"],
     ),
     (
         &["info", "--robot", "ROOT/tests/data/real/husky.urdf", "--ignore-link", "top_plate"],

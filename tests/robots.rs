@@ -374,3 +374,18 @@ fn cli_warns_on_stderr_when_steering_like_joints_give_no_limit() {
     assert!(out.contains("curvature unconstrained"), "{out}");
     assert!(err.contains("warning:") && err.contains("joint 'turret_joint' turns about a vertical axis"), "{err}");
 }
+
+#[test]
+fn files_over_16_mib_are_refused() {
+    let dir = std::env::temp_dir().join(format!("slimepath-big-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("big.urdf");
+    // Valid XML that is just too big: a comment of 16 MiB.
+    let mut text = String::from("<robot name=\"big\"><link name=\"base_link\"/><!--");
+    text.push_str(&" ".repeat(16 << 20));
+    text.push_str("--></robot>");
+    std::fs::write(&file, &text).unwrap();
+    let err = load_robot(&file).unwrap_err();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(matches!(err, Error::Invalid { .. }) && err.to_string().contains("larger than 16 MiB"), "{err}");
+}

@@ -195,10 +195,36 @@ pub fn load_robot_report(path: &Path, options: &UrdfOptions) -> Result<RobotRepo
     if file.metadata().map_err(read_error)?.len() > MAX_URDF_BYTES {
         return Err(too_big());
     }
+    // Read in chunks, stopping at the cap or at a NUL byte (never in XML text): binary input
+    // such as /dev/zero is refused after its first chunk.
     let mut bytes = Vec::new();
-    file.take(MAX_URDF_BYTES + 1).read_to_end(&mut bytes).map_err(read_error)?;
-    if bytes.len() as u64 > MAX_URDF_BYTES {
-        return Err(too_big());
+    let mut reader = file.take(MAX_URDF_BYTES + 1);
+    let mut chunk = vec![0u8; 64 << 10];
+    loop {
+        let n = match reader.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(read_error(e)),
+        };
+        if let Some(i) = chunk[..n].iter().position(|&b| b == 0) {
+            let at = bytes.len() + i;
+            bytes.extend_from_slice(&chunk[..i]);
+            // Invalid UTF-8 before the NUL is reported as such, below.
+            if let Ok(prefix) = std::str::from_utf8(&bytes) {
+                return Err(Error::Syntax {
+                    path: path.to_path_buf(),
+                    location: Some(location_at(prefix, prefix.len())),
+                    message: format!("not a text file: a NUL byte at byte {at} (a URDF is UTF-8 XML)"),
+                });
+            }
+            bytes.push(0);
+            break;
+        }
+        bytes.extend_from_slice(&chunk[..n]);
+        if bytes.len() as u64 > MAX_URDF_BYTES {
+            return Err(too_big());
+        }
     }
     let text = match String::from_utf8(bytes) {
         Ok(text) => text,
