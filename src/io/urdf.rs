@@ -315,7 +315,7 @@ pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Res
     reject_xacro(&ctx, root)?;
     validate(&ctx, root)?;
     let planner = planner_element(&ctx, root)?;
-    let model = Model::new(&ctx, root)?;
+    let model = Model::new(root)?;
     let tree = Tree::new(&ctx, &model)?;
     let mut ignore: Vec<(usize, String)> = Vec::new();
     for name in &options.ignore_links {
@@ -786,7 +786,7 @@ fn validate_joint(ctx: &Ctx, joint: Node, version: (u32, u32)) -> Result<()> {
                 for a in ["lower", "upper", "effort", "acceleration", "deceleration", "jerk"] {
                     check_numbers(ctx, c, &owner, a, 1, Num::NotNan, false)?;
                 }
-                // urdf-rs requires `velocity` before URDF 1.2 and defaults it to ∞ after.
+                // URDF requires `velocity` before version 1.2 and defaults it to ∞ after.
                 check_numbers(ctx, c, &owner, "velocity", 1, Num::NotNan, version < (1, 2))?;
             }
             "dynamics" => {
@@ -984,7 +984,7 @@ struct Model<'a, 'i> {
 
 impl<'a, 'i> Model<'a, 'i> {
     /// Reads links and joints from a tree that [`validate`] accepted.
-    fn new(_ctx: &Ctx, root: Node<'a, 'i>) -> Result<Self> {
+    fn new(root: Node<'a, 'i>) -> Result<Self> {
         let mut links = Vec::new();
         let mut joints = Vec::new();
         for node in element_children(root) {
@@ -2049,7 +2049,7 @@ fn ackermann(ctx: &Ctx, model: &Model, tree: &Tree, warnings: &mut Vec<String>) 
     Ok(Some((kappa, wheelbase, delta_max)))
 }
 
-/// δ_max = min(|lower|, |upper|) of a steering joint, read from the XML because urdf-rs cannot
+/// δ_max = min(|lower|, |upper|) of a steering joint, read from the XML because URDF parsers cannot
 /// tell a missing `<limit>` from `lower="0" upper="0"`.
 fn steering_limit(ctx: &Ctx, joint: Node, name: &str) -> Result<Real> {
     let item = format!("joint '{name}'");
@@ -2059,7 +2059,7 @@ fn steering_limit(ctx: &Ctx, joint: Node, name: &str) -> Result<Real> {
             joint,
             item,
             format!(
-                "steering joint has no <limit>, so its steering angle is unknown (urdf-rs would \
+                "steering joint has no <limit>, so its steering angle is unknown (URDF parsers \
                  read 0/0); add <limit lower=\"..\" upper=\"..\" effort=\"..\" velocity=\"..\"/>, \
                  {set_explicitly}"
             ),
