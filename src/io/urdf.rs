@@ -2471,6 +2471,48 @@ mod tests {
     }
 
     #[test]
+    fn a_spinning_wheel_written_with_rpy_1_57_is_covered_at_every_angle() {
+        // A wheel on a continuous joint about y at (0.3, 0.2, 0.1), its cylinder tilted 0.0008 rad
+        // off the axle (rpy="1.57 0 0") and 0.4 mm off centre: within SPIN_TOLERANCE.
+        let (r, len, roll): (Real, Real, Real) = (0.1, 0.05, 1.57);
+        let off = [0.0004, 0.0, 0.0];
+        let text = robot(&format!(
+            "<link name=\"base_link\"/><link name=\"wheel\"><collision><origin xyz=\"{} {} {}\" \
+             rpy=\"{roll} 0 0\"/><geometry><cylinder radius=\"{r}\" length=\"{len}\"/></geometry></collision>\
+             </link><joint name=\"w\" type=\"continuous\"><parent link=\"base_link\"/><child link=\"wheel\"/>\
+             <origin xyz=\"0.3 0.2 0.1\"/><axis xyz=\"0 1 0\"/></joint>",
+            off[0], off[1], off[2]
+        ));
+        let p = pieces(&text);
+        let [shape] = &p[..] else { panic!("{p:?}") };
+        let outline = shape.outline();
+        let ccw = if polygon_area(&outline) < 0.0 { outline.iter().rev().copied().collect() } else { outline };
+        // Sample the cylinder's surface and turn it about the joint axis.
+        let origin = Isometry3::from_parts(
+            Translation3::new(off[0], off[1], off[2]),
+            UnitQuaternion::from_euler_angles(roll, 0.0, 0.0),
+        );
+        let pivot = Vector3::new(0.3, 0.2, 0.1);
+        for k in 0..180 {
+            let spin = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), k as Real * TAU / 180.0);
+            for i in 0..64 {
+                let t = i as Real * TAU / 64.0;
+                for z in [-len / 2.0, 0.0, len / 2.0] {
+                    let q = origin * Point3::new(r * t.cos(), r * t.sin(), z);
+                    let world = pivot + spin * q.coords;
+                    assert!(inside(&ccw, [world.x, world.y], 1e-12), "{world:?} outside {shape:?}");
+                }
+            }
+        }
+        // And tight: the rectangle is 2r (+ the offset) by len (+ the tilt) across.
+        let FootprintShape::Rectangle { size, .. } = shape else { panic!("{shape:?}") };
+        assert!(size[0] <= 2.0 * (r + 0.0004) + 1e-4 && size[1] <= len + 2e-4, "{size:?}");
+        // 2 mm off centre is not a wheel on its axle any more.
+        let err = assert_invalid(parse(&text.replace("xyz=\"0.0004 0 0\"", "xyz=\"0.002 0 0\"")), "joint 'w'");
+        assert!(err.to_string().contains("would change as it turns"), "{err}");
+    }
+
+    #[test]
     fn casters_are_discs_about_the_swivel_and_downward_axes_sweep_the_mirrored_range() {
         let caster = |joint: &str| {
             robot(&format!(
