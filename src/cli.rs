@@ -32,6 +32,20 @@ const EXIT_CODES: &str = "Exit codes:
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Leave this URDF link (and everything below it) out of the robot's footprint; repeatable.
+    /// For links whose outline would move (a prismatic joint, an arm) or that have a mesh.
+    #[arg(long = "ignore-link", value_name = "LINK", global = true)]
+    ignore_link: Vec<String>,
+}
+
+/// Loads the robot with `--ignore-link`, printing the loader's warnings on stderr.
+fn load_robot_report(path: &std::path::Path, ignore_links: &[String]) -> Result<urdf::RobotReport, Error> {
+    let options = urdf::UrdfOptions { ignore_links: ignore_links.to_vec(), ..Default::default() };
+    let report = urdf::load_robot_report(path, &options)?;
+    for w in &report.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(report)
 }
 
 /// Ranges of the numeric flags: what the code handles in bounded time and memory. Values
@@ -468,6 +482,14 @@ enum Command {
         #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
         seeds: u64,
     },
+    /// Print the Nav2 parameters for a robot as YAML: `footprint` (its convex outline) or
+    /// `robot_radius` for a round robot, and Smac's `minimum_turning_radius`.
+    #[command(name = "export-nav2")]
+    ExportNav2 {
+        /// Robot file (URDF).
+        #[arg(long)]
+        robot: PathBuf,
+    },
     /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
     Info {
         /// Map file (RON).
@@ -526,6 +548,8 @@ pub fn main() -> ExitCode {
 }
 
 fn run(cli: Cli) -> Result<u8, Failure> {
+    let ignore_links = cli.ignore_link;
+    let load_robot = |path: &std::path::Path| load_robot_report(path, &ignore_links).map(|r| r.robot);
     match cli.command {
         Command::Plan {
             map,
@@ -632,7 +656,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             if let Some(pose) = goal_pose {
                 (m.goal, m.goal_heading) = pose;
             }
-            let mut r = urdf::load_robot(&robot)?;
+            let mut r = load_robot(&robot)?;
             if let Some(k) = max_curvature {
                 r.max_curvature = Some(k);
                 r.curvature_source = slimepath::robot::CurvatureSource::Override;
@@ -749,7 +773,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             parse_nodes(&nodes)?;
             in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
             let m = map::load_map(&map)?;
-            let r = urdf::load_robot(&robot)?;
+            let r = load_robot(&robot)?;
             let x = parse_nodes(&nodes)?;
             in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
             let objective = Objective {
@@ -783,7 +807,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             let given_start = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
             let given_goal = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
             let m = map::load_map(&map)?;
-            let mut r = urdf::load_robot(&robot)?;
+            let mut r = load_robot(&robot)?;
             let file = output::read_path(&path)?;
             // The padding the file was certified with, unless the command line asks for another.
             let padding = apply_padding(&mut r, padding.or(file.padding))?;
@@ -1021,7 +1045,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 (None, None) => 0.0,
                 (None, Some(r)) if r.is_finite() && r >= 0.0 => r,
                 (None, Some(r)) => return Err(Error::config("--radius", format!("must be ≥ 0, got {r}")).into()),
-                (Some(p), None) => slimepath::bound::base_link_disc_radius(&urdf::load_robot(&p)?.footprint),
+                (Some(p), None) => slimepath::bound::base_link_disc_radius(&load_robot(&p)?.footprint),
             };
             let started = std::time::Instant::now();
             let path = slimepath::bound::search(&m.world, m.start, m.goal, r);
@@ -1076,7 +1100,7 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             let method = method_flag(&method)?;
             in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
             let m = map::load_map(&map)?;
-            let r = urdf::load_robot(&robot)?;
+            let r = load_robot(&robot)?;
             let mut lengths = Vec::new();
             let mut times = Vec::new();
             let mut certified = 0;
@@ -1112,6 +1136,11 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             println!("{doc}");
             Ok(0)
         }
+        Command::ExportNav2 { robot } => {
+            let report = load_robot_report(&robot, &ignore_links)?;
+            print!("{}", urdf::nav2_parameters(&report));
+            Ok(0)
+        }
         Command::Info { map, robot } => {
             if map.is_none() && robot.is_none() {
                 return Err(Error::config("info", "give --map, --robot or both").into());
@@ -1135,8 +1164,8 @@ fn run(cli: Cli) -> Result<u8, Failure> {
                 );
             }
             if let Some(p) = robot {
-                let r = urdf::load_robot(&p)?;
-                println!("robot {}", urdf::describe(&r));
+                let report = load_robot_report(&p, &ignore_links)?;
+                print!("{}", urdf::describe_report(&report));
             }
             Ok(0)
         }

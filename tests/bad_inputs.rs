@@ -39,19 +39,44 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("robot-empty.urdf", 3, &["FILE", "empty"]),
     ("robot-garbage.urdf", 3, &["FILE:1:", "UTF-8"]),
     ("robot-no-links.urdf", 3, &["FILE:2:1", "no <link>"]),
-    ("robot-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "unsupported geometry", "package 'demo_car'"]),
+    ("robot-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "unsupported geometry", "does not read meshes"]),
     ("robot-steering-no-limit.urdf", 3, &["FILE:12:3", "joint 'steering_joint'", "no <limit>"]),
     ("robot-steering-zero-limit.urdf", 3, &["FILE:17:5", "joint 'steering_joint'", "zero steering limit"]),
     ("robot-steering-limit-too-large.urdf", 3, &["FILE:17:5", "joint 'steering_joint'", "π/2"]),
     ("robot-negative-curvature.urdf", 3, &["FILE:8:5", "planner/max_curvature", "-0.5"]),
     ("robot-nan-curvature.urdf", 3, &["FILE:8:5", "planner/max_curvature", "not a number"]),
     ("robot-car.urdf.xacro", 3, &["FILE", "xacro", "expanded first"]),
+    // Robots: issue 13 and 14 (footprint of the whole robot, planner element, ranges).
+    ("robot-turning-radius-huge.urdf", 3, &["FILE:6:5", "planner/min_turning_radius", "1e200", "[1e-6, 1e6] m"]),
+    ("robot-max-curvature-huge.urdf", 3, &["FILE:6:5", "planner/max_curvature", "1e9", "[1e-6, 1e6] 1/m"]),
+    ("robot-joint-offset-huge.urdf", 3, &["FILE:6:3", "joint 'far_joint' <origin>", "link 'sensor' 1e308 m"]),
+    ("robot-planner-in-link.urdf", 3, &["FILE:6:5", "must be a child of <robot>", "link 'base_link'"]),
+    ("robot-no-geometry.urdf", 3, &["FILE:3:1", "no <collision> or <visual> geometry", "<planner><point/>"]),
+    ("robot-prismatic.urdf", 3, &["FILE:6:3", "joint 'lift_joint'", "prismatic", "--ignore-link fork"]),
+    ("robot-wheel-off-axle.urdf", 3, &["FILE:6:3", "joint 'paddle_joint'", "would change as it turns"]),
+    ("robot-tilted-joint.urdf", 3, &["FILE:6:3", "joint 'arm_joint'", "--ignore-link arm"]),
+    ("robot-pan-no-limit.urdf", 3, &["FILE:6:3", "joint 'pan_joint' <limit>", "swept outline"]),
+    ("robot-ignore-unknown-link.urdf", 3, &["FILE:7:5", "planner/ignore_link", "no link named 'top_plate'"]),
+    ("robot-ignore-root.urdf", 3, &["FILE:4:3", "link 'base_link'", "root link cannot be left out"]),
+    ("robot-ignore-no-name.urdf", 3, &["FILE:6:5", "planner/ignore_link", "missing name"]),
+    ("robot-visual-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "visual mesh", "does not read meshes"]),
+    (
+        "robot-steering-beside-wheels.urdf",
+        3,
+        &["FILE:12:3", "steering joint 'steering_joint'", "in front of or behind"],
+    ),
+    (
+        "robot-steering-curvature-tiny.urdf",
+        3,
+        &["FILE:12:3", "steering joint 'steering_joint'", "out of the supported range"],
+    ),
+    ("robot-late-declaration-bad.urdf", 3, &["FILE:2:3", "unexpected XML declaration"]),
+    ("robot-collision-offset-huge.urdf", 3, &["FILE:4:3", "link 'base_link' collision <origin>", "1e300 m"]),
     // Paths: `check --map tests/bad_inputs/ok-map.ron --robot robots/point.urdf --path CASE`.
     ("path-empty.csv", 3, &["FILE", "at least 2 points, got 0"]),
     ("path-one-point.csv", 3, &["FILE", "at least 2 points, got 1"]),
     ("path-nan.json", 3, &["FILE:1:26"]),
     ("path-wrong-start.csv", 3, &["FILE", "start", "1.118 m from the map's start"]),
-    // Plan files record the endpoints their curve was built for; `check` refuses disagreement.
     ("path-start-disagrees.json", 3, &["FILE", "start", "0.500000 m from the map's start", "--start/--goal"]),
     ("path-goal-disagrees.json", 3, &["FILE", "goal", "2.000000 m from the map's goal", "--start/--goal"]),
     ("path-geojson-start-disagrees.geojson", 3, &["FILE", "start", "1.000000 m from the map's start"]),
@@ -60,7 +85,6 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("path-start-not-a-point.json", 3, &["FILE:1:18", "invalid type", "array of length 2"]),
     ("path-negative-padding.json", 3, &["FILE", "padding", "got -0.1"]),
     ("path-wrong-goal.csv", 3, &["FILE", "goal", "1.000 m from the map's goal"]),
-    // nav_msgs/Path YAML and GeoJSON path files.
     ("path-yaml-missing-y.yaml", 3, &["FILE:5:", "position", "needs both x and y"]),
     ("path-yaml-bad-number.yaml", 3, &["FILE:7:", "position.x", "not a number: \"one\""]),
     ("path-yaml-block-bad-number.yaml", 3, &["FILE:11:", "position.y", "not a number: \"nope\""]),
@@ -70,7 +94,6 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("path-geojson-no-geometry.geojson", 3, &["FILE", "neither `nodes` nor `samples`", "geometry.coordinates"]),
     ("path-geojson-one-point.geojson", 3, &["FILE", "at least 2 points, got 1"]),
     ("path-geojson-out-of-range.geojson", 3, &["FILE:1:90", "number out of range"]),
-    // A byte-order mark is skipped; other invisible characters are shown escaped.
     ("path-bom-bad-number.csv", 3, &["FILE:3:", "column x", "\"abc,0\""]),
     ("path-double-bom.csv", 3, &["FILE:1:1", "header", "\\u{feff}x,y"]),
     ("path-zero-width-header.csv", 3, &["FILE:1:1", "header", "\\u{200b}x,y"]),
@@ -1405,6 +1428,47 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
         &["robot-empty.urdf:1:1", "empty"],
     ),
     // --- check: end ---
+    // --- urdf: begin ---
+    (
+        // Issue 13: /dev/zero reports size 0 and used to be read until the OOM killer came.
+        &["info", "--robot", "/dev/zero"],
+        3,
+        &["/dev/zero:1:1", "NUL byte at byte 0"],
+    ),
+    (
+        &["plan", "--map", "ROOT/maps/paper-scenario-1.ron", "--robot", "/dev/zero", "--out", "OUT"],
+        3,
+        &["/dev/zero", "NUL byte"],
+    ),
+    (
+        &["info", "--robot", "ROOT/tests/data/real/husky.urdf", "--ignore-link", "top_plate"],
+        2,
+        &["--ignore-link", "no link named 'top_plate'"],
+    ),
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/tests/data/real/husky.urdf",
+            "--out",
+            "OUT",
+        ],
+        3,
+        &["link 'top_plate_link'", "top_plate.stl", "--ignore-link top_plate_link"],
+    ),
+    (
+        &["info", "--robot", "ROOT/tests/data/real/turtlebot3_burger.urdf"],
+        3,
+        &["turtlebot3_burger.urdf:6:3", "<xacro:arg>", "expanded first"],
+    ),
+    (
+        &["info", "--robot", "ROOT/tests/data/real/jackal.urdf", "--ignore-link", "base_link"],
+        3,
+        &["link 'base_link'", "root link cannot be left out (--ignore-link)"],
+    ),
+    // --- urdf: end ---
 ];
 
 fn expand(arg: &str, out: &Path) -> String {

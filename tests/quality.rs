@@ -52,8 +52,10 @@ fn a_car_in_two_metre_aisles_and_a_rectangle_in_clutter_are_certified() {
     // and the rectangle among 100 polygons: both needed the C2-spline refinement (PCHIP's
     // curvature jumps at the nodes broke the car's limit). Car: 26.05 m against the 25.07 m of
     // the 0.15 m disc about its rear axle (the largest inside the chassis; `bound --robot`);
-    // rectangle: 23.79 m against the 0.2 m disc's 23.01 m.
-    check("warehouse.ron", "ackermann-car.urdf", 2, 0.15, 1.04);
+    // rectangle: 23.79 m against the 0.2 m disc's 23.01 m. Since the footprint includes the
+    // front wheels swept through their steering range (0.33 m out from the centre line, wider
+    // than the 0.6 m chassis), the car's paths are about 0.5 % longer (26.19 m on seed 1).
+    check("warehouse.ron", "ackermann-car.urdf", 2, 0.15, 1.05);
     check("clutter-100.ron", "rect-diffdrive.urdf", 2, 0.2, 1.05);
 }
 
