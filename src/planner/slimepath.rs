@@ -141,8 +141,10 @@ const SEARCH_SEED_EXPANSIONS: usize = 150_000;
 /// arc at exactly κ_max overshoots it between the points, and the refinement needs the slack.
 const SEARCH_SEED_CURVATURE: Real = 0.85;
 
-/// Node spacing of the search seed, in turning radii.
-const SEARCH_SEED_NODE_SPACING: Real = 0.8;
+/// Node spacings of the search seeds, in turning radii: one start for refinement each. Dense
+/// nodes follow the route's arcs; sparse ones leave the C2 spline room to keep its curvature
+/// within the limit (on the car's warehouse entry the 0.8 R start certified nowhere).
+const SEARCH_SEED_NODE_SPACING: [Real; 2] = [0.8, 1.6];
 
 /// A seed from the Hybrid-A* search over position and heading ([`crate::search`]), for a
 /// curvature-limited robot when an end heading is fixed (where the route depends on the
@@ -158,15 +160,15 @@ fn search_seed(
     deadline: Option<Instant>,
     no_disc_seed: bool,
     long_seeds: bool,
-) -> Option<Vec<Point>> {
+) -> Vec<Vec<Point>> {
     use crate::search::{hybrid_astar, Pose2, SearchConfig};
-    let kappa = robot.max_curvature?;
+    let Some(kappa) = robot.max_curvature else { return Vec::new() };
     let headings = endpoints.headings;
     // A footprint that turns with the heading (not a point or a centred disc) sweeps more than
     // the disc seeds assume, so it gets a search seed as well.
     let heading_free_sweep = robot.footprint.is_point() || robot.footprint.centered_disc_radius().is_some();
     if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed && (heading_free_sweep || long_seeds) {
-        return None;
+        return Vec::new();
     }
     let (start, goal) = (endpoints.start, endpoints.goal);
     let chord = (goal.y - start.y).atan2(goal.x - start.x);
@@ -184,11 +186,15 @@ fn search_seed(
         Pose2::new(goal.x, goal.y, headings.goal.unwrap_or(0.0)),
         &config,
     );
-    let route = out.path?;
-    let m = ((route.length() * kappa / SEARCH_SEED_NODE_SPACING).ceil() as usize).max(3);
-    let poses = route.sample(route.length() / (8 * (m + 1)) as Real);
-    let poly: Vec<Point> = poses.iter().map(|p| Point::new(p.x, p.y)).collect();
-    Some(resample_polyline(&poly, m).chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect())
+    let Some(route) = out.path else { return Vec::new() };
+    let poly: Vec<Point> = route.sample(0.05).iter().map(|p| Point::new(p.x, p.y)).collect();
+    SEARCH_SEED_NODE_SPACING
+        .iter()
+        .map(|spacing| {
+            let m = ((route.length() * kappa / spacing).ceil() as usize).max(3);
+            resample_polyline(&poly, m).chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect()
+        })
+        .collect()
 }
 
 /// Points where a shortest path turns: along each arc, nodes at most 0.6 rad apart (both ends
@@ -355,8 +361,8 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     }));
     // The search's route is one more start, for refinement only: the population, and so
     // every other candidate, stays what it is without it (the final selection can only gain).
-    if let Some(route) = route {
-        starts.push(route.iter().flat_map(|p| [p.x, p.y]).collect());
+    for nodes in route {
+        starts.push(nodes.iter().flat_map(|p| [p.x, p.y]).collect());
     }
     // Each start is refined twice: with the search's PCHIP curve and with the C2 cubic spline
     // through the same nodes. PCHIP is only C1, so its curvature jumps at every node; near a

@@ -234,16 +234,25 @@ pub fn hybrid_astar(
     // One query proves a whole primitive clear when the clearance covers its sweep; a larger
     // radius only makes each query slower (more BVH candidates).
     let search_radius = step * (1.0 + footprint.circumradius() * kappa_max) * 1.01 + config.margin;
-    let cover = sweep::cover_discs(footprint);
-    let cover_radius = cover.iter().map(|c| c.1).fold(0.0, Real::max);
     let r_in = inscribed_radius(footprint);
-    let field_cap = (cover_radius + search_radius + cell).max(r_in + 1.5 * cell);
     let deadline = config.time_limit.map(|t| began + t);
-    let Some(field) = grid::ClearanceField::new(world, cell, field_cap, deadline) else {
+    let b = world.bounds();
+    let area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+    // The sweeps' field is finer than the search cells (its half diagonal is slack in every
+    // bound), and the footprint's cover discs are small where the robot is small.
+    let fine = cell.min(0.075).max((area / 4e6).sqrt());
+    let cover = sweep::cover_discs(footprint, (0.5 * footprint.half_width()).clamp(0.05, 0.15));
+    let cover_radius = cover.iter().map(|c| c.1).fold(0.0, Real::max);
+    let Some(sweep_field) = grid::ClearanceField::new(world, fine, cover_radius + search_radius + fine, deadline)
+    else {
         out.stop = SearchStop::TimeLimit;
         return out;
     };
-    let sweeper = Sweeper::new(world, footprint, config.margin, search_radius).with_field(&field);
+    let Some(field) = grid::ClearanceField::new(world, cell, r_in + 1.5 * cell, deadline) else {
+        out.stop = SearchStop::TimeLimit;
+        return out;
+    };
+    let sweeper = Sweeper::new(world, footprint, config.margin, search_radius).with_field(&sweep_field, cover);
     if !sweeper.pose_is_free(start) {
         out.stop = SearchStop::StartBlocked;
         return out;
@@ -271,73 +280,84 @@ pub fn hybrid_astar(
         let th = ((wrap(p.theta) / TAU * bins as Real).round() as u64) % bins as u64;
         (cy * (1 << 24) + cx) * bins as u64 + th
     };
-    let mut nodes = vec![Node { pose: start, g: 0.0, parent: u32::MAX, arc: Arc { kappa: 0.0, length: 0.0 } }];
-    // Best node per bin; a bin is expanded at most once.
-    let mut best: HashMap<u64, u32> = HashMap::new();
-    let mut closed: std::collections::HashSet<u64> = std::collections::HashSet::new();
-    best.insert(bin_of(start), 0);
-    let mut open = BinaryHeap::new();
-    // Ties broken by insertion order, which keeps the search deterministic.
-    open.push(Reverse((Ordered(h0), 0u32)));
-    let mut since_analytic = usize::MAX / 2;
-    while let Some(Reverse((_, idx))) = open.pop() {
-        let (pose, g) = (nodes[idx as usize].pose, nodes[idx as usize].g);
-        if !closed.insert(bin_of(pose)) {
-            continue;
-        }
-        out.expansions += 1;
-        if out.expansions > config.max_expansions {
-            out.stop = SearchStop::ExpansionLimit;
-            return out;
-        }
-        if out.expansions % 256 == 0 && config.time_limit.is_some_and(|t| began.elapsed() > t) {
-            out.stop = SearchStop::TimeLimit;
-            return out;
-        }
-        let h = heuristic(pose);
-        let interval = ((h / (config.analytic_expansion_ratio * step)) as usize).max(1);
-        since_analytic += 1;
-        if since_analytic >= interval {
-            since_analytic = 0;
-            out.analytic_attempts += 1;
-            if let Some(tail) = analytic_expansion(&sweeper, pose, goal, goal_heading, kappa_max) {
-                let mut pieces = tail;
-                let mut at = idx;
-                while at != 0 {
-                    let n = &nodes[at as usize];
-                    pieces.insert(0, n.arc);
-                    at = n.parent;
-                }
-                let _ = g;
-                out.path = Some(ArcPath { start, pieces: merge_pieces(pieces) });
-                out.stop = SearchStop::Found;
+    // Two passes: primitives proven clear by the clearance field alone (fast, but blind within
+    // its slack of about 0.15 m from walls), then, if that finds nothing, with exact parry
+    // queries where the field cannot decide (complete at the lattice's resolution).
+    for exact in [false, true] {
+        sweeper.exact.set(exact);
+        out.stop = SearchStop::Exhausted;
+        let spent = out.expansions;
+        let mut nodes = vec![Node { pose: start, g: 0.0, parent: u32::MAX, arc: Arc { kappa: 0.0, length: 0.0 } }];
+        // Best node per bin; a bin is expanded at most once.
+        let mut best: HashMap<u64, u32> = HashMap::new();
+        let mut closed: std::collections::HashSet<u64> = std::collections::HashSet::new();
+        best.insert(bin_of(start), 0);
+        let mut open = BinaryHeap::new();
+        // Ties broken by insertion order, which keeps the search deterministic.
+        open.push(Reverse((Ordered(h0), 0u32)));
+        let mut since_analytic = usize::MAX / 2;
+        while let Some(Reverse((_, idx))) = open.pop() {
+            let (pose, g) = (nodes[idx as usize].pose, nodes[idx as usize].g);
+            if !closed.insert(bin_of(pose)) {
+                continue;
+            }
+            out.expansions += 1;
+            if out.expansions - spent > config.max_expansions {
+                out.stop = SearchStop::ExpansionLimit;
+                break;
+            }
+            if out.expansions % 256 == 0 && config.time_limit.is_some_and(|t| began.elapsed() > t) {
+                out.stop = SearchStop::TimeLimit;
                 return out;
             }
+            let h = heuristic(pose);
+            let interval = ((h / (config.analytic_expansion_ratio * step)) as usize).max(1);
+            since_analytic += 1;
+            if since_analytic >= interval {
+                since_analytic = 0;
+                out.analytic_attempts += 1;
+                if let Some(tail) = analytic_expansion(&sweeper, pose, goal, goal_heading, kappa_max) {
+                    let mut pieces = tail;
+                    let mut at = idx;
+                    while at != 0 {
+                        let n = &nodes[at as usize];
+                        pieces.insert(0, n.arc);
+                        at = n.parent;
+                    }
+                    let _ = g;
+                    out.path = Some(ArcPath { start, pieces: merge_pieces(pieces) });
+                    out.stop = SearchStop::Found;
+                    return out;
+                }
+            }
+            let parent_kappa = nodes[idx as usize].arc.kappa;
+            for &kappa in &curvatures {
+                let arc = Arc { kappa, length: step };
+                let next = arc.advance(pose, step);
+                let key = bin_of(next);
+                if closed.contains(&key) {
+                    continue;
+                }
+                let mut cost = step * if kappa != 0.0 { config.non_straight_penalty } else { 1.0 };
+                if kappa * parent_kappa < 0.0 {
+                    cost += config.change_penalty * step;
+                }
+                let ng = g + cost;
+                if best.get(&key).is_some_and(|&b| nodes[b as usize].g <= ng) {
+                    continue;
+                }
+                let h = heuristic(next);
+                if !h.is_finite() || sweeper.arc_is_free(pose, &arc).is_none() {
+                    continue;
+                }
+                let id = nodes.len() as u32;
+                nodes.push(Node { pose: next, g: ng, parent: idx, arc });
+                best.insert(key, id);
+                open.push(Reverse((Ordered(ng + h), id)));
+            }
         }
-        let parent_kappa = nodes[idx as usize].arc.kappa;
-        for &kappa in &curvatures {
-            let arc = Arc { kappa, length: step };
-            let next = arc.advance(pose, step);
-            let key = bin_of(next);
-            if closed.contains(&key) {
-                continue;
-            }
-            let mut cost = step * if kappa != 0.0 { config.non_straight_penalty } else { 1.0 };
-            if kappa * parent_kappa < 0.0 {
-                cost += config.change_penalty * step;
-            }
-            let ng = g + cost;
-            if best.get(&key).is_some_and(|&b| nodes[b as usize].g <= ng) {
-                continue;
-            }
-            let h = heuristic(next);
-            if !h.is_finite() || sweeper.arc_is_free(pose, &arc).is_none() {
-                continue;
-            }
-            let id = nodes.len() as u32;
-            nodes.push(Node { pose: next, g: ng, parent: idx, arc });
-            best.insert(key, id);
-            open.push(Reverse((Ordered(ng + h), id)));
+        if out.stop == SearchStop::TimeLimit {
+            break;
         }
     }
     out

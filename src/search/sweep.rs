@@ -30,11 +30,16 @@ pub(crate) struct Sweeper<'a> {
     /// field: together a cheap lower bound on the clearance that spares most parry queries.
     cover: Vec<([Real; 2], Real)>,
     field: Option<&'a ClearanceField>,
+    /// Whether an exact parry query decides where the field's bound cannot (else such a pose
+    /// counts as blocked).
+    pub exact: std::cell::Cell<bool>,
 }
 
-/// Discs covering the footprint: its centred disc, or its bounding box in `base_link` cut
-/// along the long side into near-squares, each in the disc through its corners.
-pub(crate) fn cover_discs(footprint: &Footprint) -> Vec<([Real; 2], Real)> {
+/// Discs covering the footprint: its centred disc; or the squares of side `side` m tiling its
+/// bounding box in `base_link`, each in the disc through its corners, kept where that disc
+/// meets the footprint. Every footprint point lies in some square, whose disc then meets the
+/// footprint, so the kept discs cover it; they overshoot its outline by at most `side/√2`.
+pub(crate) fn cover_discs(footprint: &Footprint, side: Real) -> Vec<([Real; 2], Real)> {
     use parry2d_f64::bounding_volume::BoundingVolume;
     if let Some(r) = footprint.centered_disc_radius() {
         return vec![([0.0, 0.0], r)];
@@ -44,22 +49,22 @@ pub(crate) fn cover_discs(footprint: &Footprint) -> Vec<([Real; 2], Real)> {
         return vec![([0.0, 0.0], 0.0)];
     };
     let (w, h) = (aabb.maxs.x - aabb.mins.x, aabb.maxs.y - aabb.mins.y);
-    let along_x = w >= h;
-    let (long, short) = if along_x { (w, h) } else { (h, w) };
-    let k = (long / short.max(1e-9)).ceil().clamp(1.0, 16.0);
-    let piece = long / k;
-    let radius = 0.5 * piece.hypot(short);
-    (0..k as usize)
-        .map(|i| {
-            let t = (i as Real + 0.5) * piece;
-            let c = if along_x {
-                [aabb.mins.x + t, 0.5 * (aabb.mins.y + aabb.maxs.y)]
-            } else {
-                [0.5 * (aabb.mins.x + aabb.maxs.x), aabb.mins.y + t]
-            };
-            (c, radius)
-        })
-        .collect()
+    // At most 64 squares along a side: a bound on the lookups per pose.
+    let side = side.max(w / 64.0).max(h / 64.0).max(1e-6);
+    let (nx, ny) = ((w / side).ceil().max(1.0) as usize, (h / side).ceil().max(1.0) as usize);
+    let (sx, sy) = (w / nx as Real, h / ny as Real);
+    let radius = 0.5 * sx.hypot(sy);
+    let mut out = Vec::new();
+    for j in 0..ny {
+        for i in 0..nx {
+            let c = Vector::new(aabb.mins.x + (i as Real + 0.5) * sx, aabb.mins.y + (j as Real + 0.5) * sy);
+            let meets = footprint.parts().iter().any(|(pose, shape)| shape.distance_to_point(pose, c, true) <= radius);
+            if meets {
+                out.push(([c.x, c.y], radius));
+            }
+        }
+    }
+    out
 }
 
 impl<'a> Sweeper<'a> {
@@ -72,14 +77,17 @@ impl<'a> Sweeper<'a> {
             max_steps: 2_000,
             circumradius: footprint.circumradius(),
             search_radius,
-            cover: cover_discs(footprint),
+            cover: Vec::new(),
             field: None,
+            exact: std::cell::Cell::new(true),
         }
     }
 
-    /// Uses `field` for cheap lower bounds before any exact query.
-    pub fn with_field(mut self, field: &'a ClearanceField) -> Self {
+    /// Uses `field` and discs covering the footprint (see [`cover_discs`]) for cheap lower
+    /// bounds before any exact query.
+    pub fn with_field(mut self, field: &'a ClearanceField, cover: Vec<([Real; 2], Real)>) -> Self {
         self.field = Some(field);
+        self.cover = cover;
         self
     }
 
@@ -103,6 +111,19 @@ impl<'a> Sweeper<'a> {
         (c, self.world.bounds().inner_margin(&aabb))
     }
 
+    /// The footprint's signed margin to the map's edge, m: from the circumscribed disc when
+    /// that is far inside, else from the footprint's bounding box.
+    fn bounds_margin(&self, pose: Pose2) -> Real {
+        let b = self.world.bounds();
+        let disc =
+            (pose.x - b.min.x).min(b.max.x - pose.x).min(pose.y - b.min.y).min(b.max.y - pose.y) - self.circumradius;
+        if disc > 0.25 {
+            return disc;
+        }
+        let p = Pose::new(Vector::new(pose.x, pose.y), pose.theta);
+        b.inner_margin(&World::footprint_aabb(self.footprint, &p))
+    }
+
     /// Whether the footprint at `pose` is clear of obstacles and inside the bounds.
     pub fn pose_is_free(&self, pose: Pose2) -> bool {
         let (c, b) = self.clearance(pose);
@@ -120,11 +141,12 @@ impl<'a> Sweeper<'a> {
             // The field's bound is a true lower bound, so advancing by it is as sound as by
             // the exact clearance; the exact query is needed only where the bound is small.
             let quick = self.field_bound(pose);
-            let (c, b) = if quick > self.margin + 0.02 {
-                let p = Pose::new(Vector::new(pose.x, pose.y), pose.theta);
-                (quick, self.world.bounds().inner_margin(&World::footprint_aabb(self.footprint, &p)))
-            } else {
+            let (c, b) = if quick > self.margin + 0.005 {
+                (quick, self.bounds_margin(pose))
+            } else if self.exact.get() {
                 self.clearance(pose)
+            } else {
+                return None;
             };
             if c <= self.margin || b < -self.bounds_tolerance {
                 return None;
