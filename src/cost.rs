@@ -21,7 +21,7 @@
 //!   certificate ([`crate::certify`]) remains the judge. The swept term is summed over samples,
 //!   not averaged, so that it acts as a near-hard constraint.
 
-use crate::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
+use crate::geometry::curve::{Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Pose, Real};
 use crate::robot::Robot;
 use crate::world::World;
@@ -166,16 +166,8 @@ fn frame(p: Point, tangent: Point) -> Pose {
     Pose::from_parts(p, Rot2::from_cos_sin_unchecked(tangent.x, tangent.y))
 }
 
-/// Start, goal and fixed headings: what is not optimised.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Endpoints {
-    /// Start position, m.
-    pub start: Point,
-    /// Goal position, m.
-    pub goal: Point,
-    /// Fixed end headings.
-    pub headings: EndHeadings,
-}
+/// The endpoints the objective keeps fixed (defined in [`crate::task`]).
+pub use crate::task::Endpoints;
 
 /// Evaluates decision vectors (interleaved node coordinates) against a world and robot.
 #[derive(Debug, Clone, Copy)]
@@ -353,6 +345,7 @@ impl<'a> Objective<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::curve::EndHeadings;
     use crate::geometry::Vector;
     use crate::world::{Bounds, ObstacleShape};
 

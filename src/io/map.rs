@@ -34,31 +34,15 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use serde::Deserialize;
 use std::fmt::Write as _;
 use std::io::Read as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Largest map file accepted, bytes. Far above any hand-written or generated map (10,000
 /// obstacles take about 1 MiB); it stops a wrong path (a log, a disk image) from being read
 /// into memory whole.
 pub const MAX_FILE_BYTES: u64 = 16 * 1024 * 1024;
 
-/// A loaded, validated map: a world plus the planning task on it.
-#[derive(Debug)]
-pub struct Map {
-    /// Display name (the file stem when the file has none).
-    pub name: String,
-    /// The file it came from.
-    pub path: PathBuf,
-    /// Bounds and obstacles.
-    pub world: World,
-    /// Start position, m.
-    pub start: Point,
-    /// Goal position, m.
-    pub goal: Point,
-    /// Fixed start heading, rad.
-    pub start_heading: Option<Real>,
-    /// Fixed goal heading, rad.
-    pub goal_heading: Option<Real>,
-}
+/// The validated map that parsing produces (defined in [`crate::task`]).
+pub use crate::task::Map;
 
 impl Map {
     /// The map as RON text in the schema [`parse_map`] reads (see [`to_ron_string`]).

@@ -9,14 +9,14 @@
 
 use crate::certify::{certify, Certificate, CertifyConfig};
 use crate::cost::{Breakdown, CollisionTerm, Endpoints, Form, Objective, ObjectiveConfig, Scratch};
-use crate::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
+use crate::geometry::curve::{Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Pose, Real};
-use crate::io::map::Map;
 use crate::optimizer::{
     rng_from_seed, AdaptiveConfig, AdaptiveLrsma, ConvergenceHistory, Driver, Eval, Individual, Lrsma, LrsmaConfig,
     Observer, Optimizer, Problem, Rng, Sma, SmaConfig, State, Termination,
 };
 use crate::robot::Robot;
+use crate::task::Map;
 use crate::world::World;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -398,13 +398,9 @@ pub fn check_endpoints(world: &World, robot: &Robot, endpoints: &Endpoints) -> R
     Ok(())
 }
 
-/// The endpoints of a map.
+/// The endpoints of a map ([`Map::endpoints`]).
 pub fn endpoints_of(map: &Map) -> Endpoints {
-    Endpoints {
-        start: map.start,
-        goal: map.goal,
-        headings: EndHeadings { start: map.start_heading, goal: map.goal_heading },
-    }
+    map.endpoints()
 }
 
 struct RunResult {
