@@ -355,3 +355,131 @@ fn empty_binary_and_huge_files_fail_cleanly() {
         other => panic!("{other:?}"),
     }
 }
+
+// ---- the world model is exact: no vertex, part or area is lost --------------------------------
+
+use slimepath::certify::{certify, CertifyConfig};
+use slimepath::geometry::curve::{EndHeadings, PathCurve};
+use slimepath::geometry::Vector;
+use slimepath::robot::Robot;
+use slimepath::world::{Bounds, World};
+
+fn robot(name: &str) -> Robot {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(name);
+    slimepath::io::urdf::load_robot(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Certifies the straight segment from `a` to `b` (three collinear nodes) and returns whether
+/// it was called collision-free, with the world's parts checked first.
+fn line_is_certified_clear(world: &World, robot: &Robot, a: (Real, Real), b: (Real, Real)) -> bool {
+    world.verify_parts().unwrap();
+    let pts = [Point::new(a.0, a.1), Point::new((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0), Point::new(b.0, b.1)];
+    let curve = PathCurve::new(&pts, Default::default(), Default::default(), EndHeadings::default()).unwrap();
+    certify(&curve, world, robot, &CertifyConfig::default()).collision_free
+}
+
+fn wide_world(shapes: Vec<ObstacleShape>) -> World {
+    let bounds = Bounds { min: Vector::new(-600.0, -600.0), max: Vector::new(600.0, 600.0) };
+    World::new(bounds, shapes).unwrap()
+}
+
+#[test]
+fn a_kilometre_wall_keeps_the_4_cm_rise_of_its_top() {
+    // The top rises 4 cm over 500 m (a turn of 1.6e-4 rad at the peak): parry's
+    // `from_convex_polyline` dropped the peak and a line 2 cm inside the wall was certified.
+    let wall = ObstacleShape::Polygon {
+        vertices: vec![[-500.0, 0.0], [500.0, 0.0], [500.0, 1.0], [0.0, 1.04], [-500.0, 1.0]],
+    };
+    let world = wide_world(vec![wall]);
+    assert!(!line_is_certified_clear(&world, &Robot::paper_point(), (-10.0, 1.02), (10.0, 1.02)));
+    // Above the peak it is clear: the test can pass.
+    assert!(line_is_certified_clear(&world, &Robot::paper_point(), (-10.0, 1.05), (10.0, 1.05)));
+}
+
+/// A convex cap under an arc of radius 1 km with vertices 10 cm apart, apex at (0, 0):
+/// the turn at each vertex is 1e-4 rad, below parry's 1.7e-4 rad collinearity threshold.
+fn kilometre_arc() -> ObstacleShape {
+    let r = 1000.0;
+    let n = 400; // 2·400 steps of 0.1 m: from x ≈ −40 m to 40 m, sagitta 0.8 m.
+    let step = 0.1 / r;
+    let mut vertices: Vec<[Real; 2]> =
+        (-n..=n).rev().map(|k| k as Real * step).map(|a| [-r * a.sin(), r * a.cos() - r]).collect();
+    vertices.reverse();
+    let (x0, x1) = (vertices[0][0], vertices[vertices.len() - 1][0]);
+    // Counter-clockwise: the arc runs from right to left after the bottom edge.
+    let mut ring = vec![[x0, -5.0], [x1, -5.0]];
+    ring.extend(vertices.iter().rev());
+    ObstacleShape::Polygon { vertices: ring }
+}
+
+#[test]
+fn an_arc_of_radius_one_kilometre_is_not_replaced_by_its_chord() {
+    // At |x| ≤ 20 m the arc is above y = −0.2; its chord is at y = −0.8. A point 0.3 m below
+    // the apex and a 0.3 m disc at the apex's height were certified 0.5 m clear of the chord.
+    let world = wide_world(vec![kilometre_arc()]);
+    let point = Robot::paper_point();
+    assert!(!line_is_certified_clear(&world, &point, (-20.0, -0.3), (20.0, -0.3)));
+    assert!(line_is_certified_clear(&world, &point, (-20.0, 0.05), (20.0, 0.05)));
+}
+
+#[test]
+fn an_arc_of_radius_one_kilometre_is_not_replaced_by_its_chord_for_disc_agv() {
+    let world = wide_world(vec![kilometre_arc()]);
+    let disc = robot("disc-agv.urdf");
+    assert!(!line_is_certified_clear(&world, &disc, (-20.0, 0.0), (20.0, 0.0)));
+    assert!(line_is_certified_clear(&world, &disc, (-20.0, 0.35), (20.0, 0.35)));
+}
+
+#[test]
+fn a_thin_rotated_rectangle_keeps_every_grid_part() {
+    // 30 m × 1e-12 m at 1.2 rad: its grid cells have areas under 1e-12 m², 4 of its 18 parts
+    // were dropped, and a line across it, where no path exists, was certified.
+    let sliver = ObstacleShape::Rectangle { center: [0.0, 0.0], size: [30.0, 1e-12], angle: 1.2 };
+    let world = wide_world(vec![sliver]);
+    // Along the sliver's direction, crossings every 2 m: each must be refused.
+    let (s, c) = 1.2f64.sin_cos();
+    for k in -7..=7 {
+        let t = k as Real * 2.0 + 0.37;
+        let (x, y) = (c * t, s * t);
+        assert!(
+            !line_is_certified_clear(&world, &Robot::paper_point(), (x - 1.0, y), (x + 1.0, y)),
+            "a line across the sliver at t = {t} m was certified"
+        );
+    }
+    // Beyond its end, clear.
+    assert!(line_is_certified_clear(
+        &world,
+        &Robot::paper_point(),
+        (c * 15.5 - 1.0, s * 15.5),
+        (c * 15.5 + 1.0, s * 15.5)
+    ));
+}
+
+#[test]
+fn every_shipped_and_generated_map_is_decomposed_exactly() {
+    for (name, _, _) in MAPS {
+        let m = load(name);
+        m.world.verify_parts().unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    for (n, seed) in [(1, 1), (100, 1), (1000, 7), (5000, 3)] {
+        let (bounds, _, _, shapes) = generate_polygon_map(n, seed);
+        let world = World::new(bounds, shapes).unwrap();
+        world.verify_parts().unwrap_or_else(|e| panic!("generated {n}/{seed}: {e}"));
+    }
+}
+
+#[test]
+fn the_peak_parry_drops_is_a_vertex_of_a_part() {
+    // parry's own constructor drops the wall's peak (checked, so that this test notices if parry
+    // changes); the world keeps it as a vertex of one of its parts.
+    let peak = vec![[-500.0, 0.0], [500.0, 0.0], [500.0, 1.0], [0.0, 1.04], [-500.0, 1.0]];
+    let parry =
+        parry2d_f64::shape::ConvexPolygon::from_convex_polyline(peak.iter().map(|v| Vector::new(v[0], v[1])).collect())
+            .unwrap();
+    assert_eq!(parry.points().len(), 4);
+    let world = wide_world(vec![ObstacleShape::Polygon { vertices: peak }]);
+    assert!(world
+        .parts()
+        .iter()
+        .any(|p| p.shape.as_convex_polygon().is_some_and(|c| c.points().contains(&Vector::new(0.0, 1.04)))));
+}

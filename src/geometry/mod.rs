@@ -2,6 +2,7 @@
 
 pub mod curve;
 pub mod poly;
+pub mod polygon;
 
 pub use parry2d_f64::math::{Pose, Real, Vector};
 

@@ -7,6 +7,7 @@
 
 pub mod generate;
 
+use crate::geometry::polygon::{clean_ring, exact_convex_polygon, is_strictly_convex_ccw, ring_area_about};
 use crate::geometry::{Point, Pose, Real, Vector};
 use crate::robot::Footprint;
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
@@ -196,30 +197,15 @@ impl World {
                         ball_radius: None,
                     }),
                 ObstacleShape::Rectangle { center, size, angle } => {
-                    let (sn, cs) = angle.sin_cos();
-                    let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
-                    let corners: Vec<Vector> = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-                        .iter()
-                        .map(|&(x, y)| Vector::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y))
-                        .collect();
-                    for piece in split_into_cells(&corners) {
-                        parts.push(Part {
-                            obstacle: index,
-                            pose: Pose::IDENTITY,
-                            shape: SharedShape::new(piece),
-                            ball_radius: None,
-                        });
+                    let corners = rectangle_corners(*center, *size, *angle);
+                    for cell in split_into_cells(&corners).map_err(err)? {
+                        parts.push(cell.into_part(index));
                     }
                 }
                 ObstacleShape::Polygon { vertices } => {
                     for piece in convex_decomposition(vertices).map_err(err)? {
-                        for cell in split_into_cells(piece.points()) {
-                            parts.push(Part {
-                                obstacle: index,
-                                pose: Pose::IDENTITY,
-                                shape: SharedShape::new(cell),
-                                ball_radius: None,
-                            });
+                        for cell in split_into_cells(&piece).map_err(err)? {
+                            parts.push(cell.into_part(index));
                         }
                     }
                 }
@@ -239,7 +225,90 @@ impl World {
         }
         let aabbs: Vec<Aabb> = parts.iter().map(|p| p.shape.compute_aabb(&p.pose)).collect();
         let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
-        Ok(World { bounds, obstacles, parts, bvh })
+        let world = World { bounds, obstacles, parts, bvh };
+        #[cfg(debug_assertions)]
+        if let Err(e) = world.verify_parts() {
+            panic!("World::new broke an invariant: {e}");
+        }
+        Ok(world)
+    }
+
+    /// Checks that the convex parts are exactly the obstacles, as [`World::new`] does in debug
+    /// builds: for every obstacle, the parts' total area equals the obstacle's area, and every
+    /// vertex of the obstacle (a rectangle's corners, a polygon's vertices) lies on a part, both
+    /// to floating-point rounding (a few ulps of the obstacle's coordinates, times its perimeter
+    /// for the area). Together they catch a dropped vertex (a chord cut across a curved wall)
+    /// and a dropped or duplicated part.
+    ///
+    /// # Errors
+    /// A description of the first obstacle that breaks an invariant, and by how much.
+    pub fn verify_parts(&self) -> Result<(), String> {
+        let n = self.obstacles.len();
+        let mut area = vec![0.0; n];
+        let origin = |i: usize| self.obstacles[i].aabb.center();
+        for part in &self.parts {
+            let o = origin(part.obstacle);
+            area[part.obstacle] += if let Some(r) = part.ball_radius {
+                std::f64::consts::PI * r * r
+            } else if let Some(p) = part.shape.as_convex_polygon() {
+                let ring: Vec<Vector> = p.points().iter().map(|q| part.pose.transform_point(*q)).collect();
+                let a = ring_area_about(&ring, o);
+                if a < 0.0 {
+                    return Err(format!("obstacle {}: a part is clockwise (area {a} m²)", part.obstacle));
+                }
+                a
+            } else if let Some(c) = part.shape.as_cuboid() {
+                4.0 * c.half_extents.x * c.half_extents.y
+            } else if part.shape.as_segment().is_some() {
+                0.0
+            } else {
+                return Err(format!("obstacle {}: a part of an unexpected shape", part.obstacle));
+            };
+        }
+        for (i, obstacle) in self.obstacles.iter().enumerate() {
+            let o = origin(i);
+            let (outline, expected): (Vec<Vector>, Real) = match &obstacle.shape {
+                ObstacleShape::Circle { radius, .. } => (Vec::new(), std::f64::consts::PI * radius * radius),
+                ObstacleShape::Rectangle { center, size, angle } => {
+                    (rectangle_corners(*center, *size, *angle), size[0] * size[1])
+                }
+                ObstacleShape::Polygon { vertices } => {
+                    let ring: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
+                    let a = ring_area_about(&ring, o).abs();
+                    (ring, a)
+                }
+            };
+            let reach = obstacle.aabb.mins.abs().max(obstacle.aabb.maxs.abs()).max_element();
+            let ulps = 64.0 * Real::EPSILON * reach;
+            let perimeter: Real =
+                (0..outline.len()).map(|k| (outline[(k + 1) % outline.len()] - outline[k]).length()).sum();
+            let tol = 1e-12 * expected + ulps * perimeter;
+            if (area[i] - expected).abs() > tol {
+                return Err(format!(
+                    "obstacle {i} ({}): its parts cover {} m², the obstacle has {expected} m² (tolerance {tol:e})",
+                    obstacle.shape.kind(),
+                    area[i]
+                ));
+            }
+            for v in &outline {
+                let mut best = Real::INFINITY;
+                self.for_each_candidate(&Aabb::new(*v, *v).loosened(ulps), |part| {
+                    if part.obstacle == i {
+                        best = best.min(exact_distance(part, *v));
+                    }
+                });
+                if !(best <= ulps) {
+                    // Only parts within the tolerance are searched, so "how far" is not known.
+                    return Err(format!(
+                        "obstacle {i} ({}): vertex ({}, {}) lies on none of its parts (tolerance {ulps:e} m)",
+                        obstacle.shape.kind(),
+                        v.x,
+                        v.y
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Map bounds.
@@ -442,17 +511,114 @@ pub const MAX_COORDINATE: Real = 1e7;
 /// of the wall. Splitting along a 2 m grid keeps the union exact and every AABB tight.
 pub const BROAD_PHASE_CELL: Real = 2.0;
 
+/// Distance from `p` to a part, m (0 inside), computed from its vertices and edges rather than
+/// with parry's GJK, whose answer on a sliver 1e-12 m thick is off by about its thickness.
+fn exact_distance(part: &Part, p: Point) -> Real {
+    let seg = |a: Vector, b: Vector| {
+        let ab = b - a;
+        let l2 = ab.length_squared();
+        let t = if l2 > 0.0 { ((p - a).dot(ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
+        (a + ab * t - p).length()
+    };
+    let ring = |pts: Vec<Vector>| {
+        let n = pts.len();
+        let inside = (0..n).all(|k| turn_at(pts[k], pts[(k + 1) % n], p) >= 0.0);
+        if inside {
+            0.0
+        } else {
+            (0..n).map(|k| seg(pts[k], pts[(k + 1) % n])).fold(Real::INFINITY, Real::min)
+        }
+    };
+    if let Some(r) = part.ball_radius {
+        ((p - part.pose.translation).length() - r).max(0.0)
+    } else if let Some(c) = part.shape.as_convex_polygon() {
+        ring(c.points().iter().map(|q| part.pose.transform_point(*q)).collect())
+    } else if let Some(c) = part.shape.as_cuboid() {
+        let h = c.half_extents;
+        let local = [Vector::new(-h.x, -h.y), Vector::new(h.x, -h.y), h, Vector::new(-h.x, h.y)];
+        ring(local.iter().map(|q| part.pose.transform_point(*q)).collect())
+    } else if let Some(s) = part.shape.as_segment() {
+        seg(part.pose.transform_point(s.a), part.pose.transform_point(s.b))
+    } else {
+        Real::INFINITY
+    }
+}
+
+/// z component of `(b − a) × (p − a)`: non-negative when `p` is left of or on `a → b`.
+fn turn_at(a: Vector, b: Vector, p: Vector) -> Real {
+    (b - a).perp_dot(p - a)
+}
+
+/// Largest vertex count of a concave polygon. Ear clipping and Hertel–Mehlhorn merging are
+/// quadratic or worse in it (a 10,000-vertex comb took 17 s); convex polygons skip both and are
+/// limited only by the map's file size.
+pub const MAX_CONCAVE_VERTICES: usize = 2_000;
+
+/// The corners of a rectangle, counter-clockwise, m.
+fn rectangle_corners(center: [Real; 2], size: [Real; 2], angle: Real) -> Vec<Vector> {
+    let (sn, cs) = angle.sin_cos();
+    let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
+    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+        .iter()
+        .map(|&(x, y)| Vector::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y))
+        .collect()
+}
+
+/// A convex piece of an obstacle before it becomes a [`Part`].
+enum PieceShape {
+    /// At least three vertices, kept exactly.
+    Polygon(ConvexPolygon),
+    /// A piece thinner than `f64` resolves: its vertices collapsed onto a segment, which is kept
+    /// as an exact zero-width shape rather than dropped.
+    Segment(Vector, Vector),
+    /// A piece that collapsed onto one point (kept as a ball of radius 0).
+    Point(Vector),
+}
+
+impl PieceShape {
+    fn into_part(self, obstacle: usize) -> Part {
+        let (pose, shape, ball_radius) = match self {
+            PieceShape::Polygon(p) => (Pose::IDENTITY, SharedShape::new(p), None),
+            PieceShape::Segment(a, b) => (Pose::IDENTITY, SharedShape::new(Segment::new(a, b)), None),
+            PieceShape::Point(p) => (Pose::new(p, 0.0), SharedShape::new(Ball::new(0.0)), Some(0.0)),
+        };
+        Part { obstacle, pose, shape, ball_radius }
+    }
+}
+
+/// A convex counter-clockwise ring as a piece that keeps every vertex (after [`clean_ring`]).
+fn exact_piece(ring: &[Vector]) -> Result<PieceShape, String> {
+    let ring = clean_ring(ring);
+    match ring.len() {
+        0 => Err("a convex piece of the obstacle is empty".into()),
+        1 => Ok(PieceShape::Point(ring[0])),
+        2 => Ok(PieceShape::Segment(ring[0], ring[1])),
+        _ => {
+            let first = ring[0];
+            exact_convex_polygon(ring).map(PieceShape::Polygon).ok_or_else(|| {
+                format!(
+                    "a convex piece near ({}, {}) has an edge too short for f64 to give its normal \
+                     (under about 1e-150 m); scale the obstacle or remove the vertex",
+                    first.x, first.y
+                )
+            })
+        }
+    }
+}
+
 /// Splits a convex polygon (counter-clockwise) into the convex pieces it has in each cell of a
-/// [`BROAD_PHASE_CELL`] grid; the union is the polygon itself.
-fn split_into_cells(points: &[Vector]) -> Vec<ConvexPolygon> {
+/// [`BROAD_PHASE_CELL`] grid; the union is the polygon itself. Every piece keeps its vertices
+/// exactly (the clipped points are the exact crossings up to rounding); a piece that collapses
+/// to a segment or a point is kept as one unless it lies on the cell's own edge, where the
+/// neighbouring cell, clipped against the same line, holds it.
+fn split_into_cells(points: &[Vector]) -> Result<Vec<PieceShape>, String> {
     let (mut lo, mut hi) = (points[0], points[0]);
     for p in points {
         lo = lo.min(*p);
         hi = hi.max(*p);
     }
-    let whole = || ConvexPolygon::from_convex_polyline(points.to_vec()).into_iter().collect::<Vec<_>>();
     if (hi - lo).max_element() <= BROAD_PHASE_CELL {
-        return whole();
+        return Ok(vec![exact_piece(points)?]);
     }
     // At most 64 cells a side: a 10 km wall gets 156 m cells rather than millions of 2 m ones.
     let cells = |a: Real, b: Real| ((b - a) / BROAD_PHASE_CELL).ceil().clamp(1.0, 64.0) as usize;
@@ -464,25 +630,31 @@ fn split_into_cells(points: &[Vector]) -> Vec<ConvexPolygon> {
         let x0 = if i == 0 { Real::NEG_INFINITY } else { lo.x + wx * i as Real };
         let x1 = if i + 1 == nx { Real::INFINITY } else { lo.x + wx * (i + 1) as Real };
         let column = clip(clip(points.to_vec(), 0, x0, true), 0, x1, false);
-        if column.len() < 3 {
+        if column.is_empty() {
             continue;
         }
         for j in 0..ny {
             let y0 = if j == 0 { Real::NEG_INFINITY } else { lo.y + wy * j as Real };
             let y1 = if j + 1 == ny { Real::INFINITY } else { lo.y + wy * (j + 1) as Real };
-            let cell = clip(clip(column.clone(), 1, y0, true), 1, y1, false);
-            let area = signed_area(&cell.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>());
-            if cell.len() >= 3 && area > 1e-12 {
-                if let Some(c) = ConvexPolygon::from_convex_polyline(cell) {
-                    out.push(c);
+            let cell = clean_ring(&clip(clip(column.clone(), 1, y0, true), 1, y1, false));
+            if cell.is_empty() {
+                continue;
+            }
+            if cell.len() <= 2 {
+                // A segment or point on one of this cell's clipping lines is also in the
+                // neighbour across that line (both keep the closed half-plane).
+                let on = |axis: usize, at: Real| cell.iter().all(|p| p[axis] == at);
+                if on(0, x0) || on(0, x1) || on(1, y0) || on(1, y1) {
+                    continue;
                 }
             }
+            out.push(exact_piece(&cell)?);
         }
     }
     if out.is_empty() {
-        return whole();
+        return Ok(vec![exact_piece(points)?]);
     }
-    out
+    Ok(out)
 }
 
 /// Sutherland–Hodgman: keeps the part of a convex polygon with coordinate `axis` ≥ `at`
@@ -506,47 +678,43 @@ fn clip(poly: Vec<Vector>, axis: usize, at: Real, keep_above: bool) -> Vec<Vecto
             out.push(q);
         }
     }
-    // Drop repeated points that clipping through a vertex can create.
-    out.dedup_by(|a, b| (*a - *b).length() < 1e-12);
-    if out.len() > 1 && (out[0] - out[out.len() - 1]).length() < 1e-12 {
+    // Only exact repeats (clipping through a vertex) are dropped: a tolerance here would merge
+    // the two sides of a thin sliver and lose it.
+    out.dedup();
+    if out.len() > 1 && out[0] == out[out.len() - 1] {
         out.pop();
     }
     out
 }
 
-/// Splits a simple polygon (either winding) into convex pieces: exact, not approximate.
-fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<ConvexPolygon>, String> {
+/// Splits a simple polygon (either winding) into convex counter-clockwise rings: exact, not
+/// approximate (ear clipping, then Hertel–Mehlhorn merging, both on the input vertices).
+fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<Vec<Vector>>, String> {
     let mut pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
     if signed_area(vertices) < 0.0 {
         pts.reverse();
     }
-    if let Some(p) = ConvexPolygon::from_convex_polyline(pts.clone()) {
-        if is_convex_ccw(&pts) {
-            return Ok(vec![p]);
-        }
+    let pts = clean_ring(&pts);
+    if pts.len() < 3 {
+        return Err("the polygon has no area: its vertices are collinear or repeated".into());
+    }
+    if is_strictly_convex_ccw(&pts) {
+        return Ok(vec![pts]);
+    }
+    if pts.len() > MAX_CONCAVE_VERTICES {
+        return Err(format!(
+            "a concave polygon may have at most {MAX_CONCAVE_VERTICES} vertices (its convex decomposition is \
+             super-linear), this one has {}; split it into several polygons",
+            pts.len()
+        ));
     }
     let mesh = TriMesh::from_polygon(pts)
         .ok_or_else(|| "the polygon could not be triangulated (is it simple?)".to_string())?;
     let pieces = parry2d_f64::transformation::hertel_mehlhorn(mesh.vertices(), mesh.indices());
-    let mut out = Vec::with_capacity(pieces.len());
-    for piece in pieces {
-        out.push(
-            ConvexPolygon::from_convex_polyline(piece)
-                .ok_or_else(|| "the polygon has a degenerate convex piece".to_string())?,
-        );
-    }
-    if out.is_empty() {
+    if pieces.is_empty() {
         return Err("the polygon has no area".into());
     }
-    Ok(out)
-}
-
-fn is_convex_ccw(p: &[Vector]) -> bool {
-    let n = p.len();
-    (0..n).all(|i| {
-        let (a, b, c) = (p[i], p[(i + 1) % n], p[(i + 2) % n]);
-        (b - a).perp_dot(c - b) >= 0.0
-    })
+    Ok(pieces)
 }
 
 #[cfg(test)]
@@ -621,6 +789,41 @@ mod tests {
                 assert_eq!(w.intersects(&fp, &Pose::new(p, 0.0)), truth, "at {p:?}");
             }
         }
+    }
+
+    #[test]
+    fn the_invariant_check_catches_a_lost_vertex_and_a_lost_part() {
+        let peak = vec![[-500.0, 0.0], [500.0, 0.0], [500.0, 1.0], [0.0, 1.04], [-500.0, 1.0]];
+        let b = Bounds { min: Vector::new(-600.0, -600.0), max: Vector::new(600.0, 600.0) };
+        let good = World::new(b, vec![ObstacleShape::Polygon { vertices: peak.clone() }]).unwrap();
+        assert_eq!(good.verify_parts(), Ok(()));
+        // The same obstacle with the parts parry's `from_convex_polyline` makes (peak dropped).
+        let pts: Vec<Vector> = peak.iter().map(|v| Vector::new(v[0], v[1])).collect();
+        let chord: Vec<Part> = split_into_cells(ConvexPolygon::from_convex_polyline(pts).unwrap().points())
+            .unwrap()
+            .into_iter()
+            .map(|c| c.into_part(0))
+            .collect();
+        let rebuilt = |parts: Vec<Part>| {
+            let aabbs: Vec<Aabb> = parts.iter().map(|p| p.shape.compute_aabb(&p.pose)).collect();
+            let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
+            World { bounds: b, obstacles: good.obstacles.clone(), parts, bvh }
+        };
+        let e = rebuilt(chord).verify_parts().unwrap_err();
+        assert!(e.contains("obstacle 0 (Polygon): its parts cover 1000 m², the obstacle has 1020"), "{e}");
+        // All vertices kept but one grid part missing.
+        let mut parts = good.parts.clone();
+        parts.remove(parts.len() / 2);
+        let e = rebuilt(parts).verify_parts().unwrap_err();
+        assert!(e.contains("obstacle 0 (Polygon): its parts cover"), "{e}");
+        // A vertex off the parts while the area matches: a rectangle's part moved by 1 mm.
+        let r = ObstacleShape::Rectangle { center: [0.0, 0.0], size: [1.0, 1.0], angle: 0.0 };
+        let w = World::new(b, vec![r]).unwrap();
+        let mut parts = w.parts.clone();
+        parts[0].pose = Pose::new(Vector::new(1e-3, 0.0), 0.0);
+        let moved = World { obstacles: w.obstacles.clone(), ..rebuilt(parts) };
+        let e = moved.verify_parts().unwrap_err();
+        assert!(e.contains("vertex (-0.5, -0.5) lies on none of its parts"), "{e}");
     }
 
     #[test]
