@@ -330,7 +330,7 @@ enum Command {
     /// Write a seeded random map of small convex polygons at constant density (the benchmark
     /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners).
     Generate {
-        /// Number of polygons.
+        /// Number of polygons, 1 to 100,000 (the largest map a map file may hold).
         #[arg(long, default_value_t = 100)]
         obstacles: usize,
         /// Seed of the map (the benchmarks use 1).
@@ -817,21 +817,32 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             Ok(0)
         }
         Command::Generate { obstacles, seed, out } => {
-            // The generator places by rejection at ~35 % coverage; beyond this it only costs
-            // memory and time without making a different kind of map.
-            const MAX_OBSTACLES: usize = 1_000_000;
+            use slimepath::world::generate::MAX_OBSTACLES;
             if obstacles == 0 || obstacles > MAX_OBSTACLES {
-                return Err(
-                    Error::config("--obstacles", format!("must be 1 to {MAX_OBSTACLES}, got {obstacles}")).into()
-                );
+                return Err(Error::config(
+                    "--obstacles",
+                    format!(
+                        "must be 1 to {MAX_OBSTACLES}, got {obstacles} (a larger map would exceed the {} MiB \
+                         a map file may have, and no command could read it)",
+                        map::MAX_FILE_BYTES >> 20
+                    ),
+                )
+                .into());
             }
             output::check_writable(&out)?;
             let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(obstacles, seed);
             let name = format!("generated, {obstacles} polygons, seed {seed}");
-            output::write_atomic(
-                &out,
-                map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes).as_bytes(),
-            )?;
+            let text = map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes);
+            // The limit above keeps this far below the loader's cap (10.7 MB at 100,000); never
+            // write a map that `load_map` would refuse.
+            if text.len() as u64 > map::MAX_FILE_BYTES {
+                return Err(Error::config(
+                    "--obstacles",
+                    format!("{obstacles} polygons make a {} byte map, more than a map file may have", text.len()),
+                )
+                .into());
+            }
+            output::write_atomic(&out, text.as_bytes())?;
             eprintln!("wrote {} ({obstacles} polygons, {:.0} m square)", out.display(), bounds.max.x - bounds.min.x);
             Ok(0)
         }

@@ -51,6 +51,14 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("path-one-point.csv", 3, &["FILE", "at least 2 points, got 1"]),
     ("path-nan.json", 3, &["FILE:1:26"]),
     ("path-wrong-start.csv", 3, &["FILE", "start", "1.118 m from the map's start"]),
+    // The exact world model (issue 13): a concave polygon over the decomposition's cap, and a
+    // convex part whose edge is too short for f64 to give its normal (never silently skipped).
+    (
+        "map-concave-polygon-too-many-vertices.ron",
+        3,
+        &["FILE:7:", "obstacle 0 (Polygon)", "at most 2000 vertices", "this one has 2002"],
+    ),
+    ("map-polygon-edge-too-short.ron", 3, &["FILE:8:", "obstacle 1 (Polygon)", "edge too short"]),
 ];
 
 fn run_case(file: &str, out: &Path) -> std::process::Output {
@@ -102,21 +110,28 @@ fn every_bad_input_gives_its_exit_code_and_message() {
 /// contain). `BAD` stands for `tests/bad_inputs`, `ROOT` for the repository root and `OUT` for a
 /// fresh output path in a temporary folder (which must not exist afterwards: nothing is written
 /// for a refused command).
-const ARG_CASES: &[(&[&str], i32, &[&str])] = &[(
-    &[
-        "plan",
-        "--map",
-        "ROOT/maps/paper-scenario-1.ron",
-        "--robot",
-        "ROOT/robots/point.urdf",
-        "--seed",
-        "x",
-        "--out",
-        "OUT",
-    ],
-    2,
-    &["--seed"],
-)];
+const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
+    (
+        &[
+            "plan",
+            "--map",
+            "ROOT/maps/paper-scenario-1.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--seed",
+            "x",
+            "--out",
+            "OUT",
+        ],
+        2,
+        &["--seed"],
+    ),
+    // `generate` refuses what the map loader would refuse (issue 13): more polygons than a
+    // 16 MiB map file holds, and none at all.
+    (&["generate", "--obstacles", "100001", "--out", "OUT"], 2, &["--obstacles", "must be 1 to 100000", "16 MiB"]),
+    (&["generate", "--obstacles", "1000000", "--out", "OUT"], 2, &["--obstacles", "got 1000000"]),
+    (&["generate", "--obstacles", "0", "--out", "OUT"], 2, &["--obstacles", "must be 1 to 100000, got 0"]),
+];
 
 fn expand(arg: &str, out: &Path) -> String {
     let root = env!("CARGO_MANIFEST_DIR");

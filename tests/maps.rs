@@ -483,3 +483,14 @@ fn the_peak_parry_drops_is_a_vertex_of_a_part() {
         .iter()
         .any(|p| p.shape.as_convex_polygon().is_some_and(|c| c.points().contains(&Vector::new(0.0, 1.04)))));
 }
+
+#[test]
+fn the_largest_map_generate_writes_is_one_the_loader_reads() {
+    // `generate --obstacles 1000000` used to write a map no command could read (over 16 MiB).
+    use slimepath::world::generate::MAX_OBSTACLES;
+    let (bounds, start, goal, shapes) = generate_polygon_map(MAX_OBSTACLES, 1);
+    let text = to_ron_string("largest", &bounds, start, goal, (None, None), &shapes);
+    assert!(text.len() as u64 <= slimepath::io::map::MAX_FILE_BYTES, "{} bytes", text.len());
+    let m = parse_map(&text, Path::new("largest.ron")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.world.obstacles().len(), MAX_OBSTACLES);
+}

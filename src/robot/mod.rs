@@ -5,8 +5,9 @@
 //! is the centre of the rear axle). A robot is normally loaded from URDF with
 //! [`crate::io::urdf::load_robot`].
 
+use crate::geometry::polygon::{convex_hull, exact_convex_polygon};
 use crate::geometry::{Pose, Real, Vector};
-use parry2d_f64::shape::{Ball, ConvexPolygon, Cuboid, SharedShape};
+use parry2d_f64::shape::{Ball, Cuboid, SharedShape};
 
 /// One convex piece of a footprint, in the `base_link` frame (m, rad).
 #[derive(Debug, Clone, PartialEq)]
@@ -67,8 +68,10 @@ impl FootprintShape {
                 SharedShape::new(Cuboid::new(Vector::new(size[0] / 2.0, size[1] / 2.0))),
             )),
             FootprintShape::ConvexPolygon { vertices } => {
+                // The exact hull, built unmodified: parry's `from_convex_hull` drops vertices that
+                // turn by less than about 1.7e-4 rad, which shrinks the footprint (unsafe).
                 let pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
-                ConvexPolygon::from_convex_hull(&pts).map(|p| (Pose::IDENTITY, SharedShape::new(p)))
+                exact_convex_polygon(convex_hull(&pts)).map(|p| (Pose::IDENTITY, SharedShape::new(p)))
             }
         }
     }
@@ -180,7 +183,10 @@ impl Footprint {
                     yaw: *yaw,
                 },
                 FootprintShape::ConvexPolygon { vertices } => {
-                    FootprintShape::ConvexPolygon { vertices: mitred_offset(vertices, padding) }
+                    // The mitre assumes a convex counter-clockwise ring: offset the exact hull.
+                    let pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
+                    let hull: Vec<[Real; 2]> = convex_hull(&pts).iter().map(|p| [p.x, p.y]).collect();
+                    FootprintShape::ConvexPolygon { vertices: mitred_offset(&hull, padding) }
                 }
             })
             .collect();
@@ -316,6 +322,7 @@ fn mitred_offset(vertices: &[[Real; 2]], d: Real) -> Vec<[Real; 2]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use parry2d_f64::shape::ConvexPolygon;
 
     #[test]
     fn a_caster_inside_the_chassis_is_dropped_from_the_collision_parts_only() {
@@ -329,6 +336,26 @@ mod tests {
         // Two identical pieces keep exactly one.
         let f = Footprint::from_pieces(vec![chassis.clone(), chassis]).unwrap();
         assert_eq!(f.parts().len(), 1);
+    }
+
+    #[test]
+    fn a_polygon_footprint_keeps_its_nearly_straight_vertices() {
+        // The front edge bulges 15 µm at its middle (a turn of 1.2e-4 rad): parry's hull dropped
+        // the tip, so points inside the real footprint were outside its collision part.
+        let vertices = vec![[-0.3, -0.25], [0.3, -0.25], [0.3 + 1.5e-5, 0.0], [0.3, 0.25], [-0.3, 0.25]];
+        let parry_hull =
+            ConvexPolygon::from_convex_hull(&vertices.iter().map(|v| Vector::new(v[0], v[1])).collect::<Vec<_>>())
+                .unwrap();
+        assert!(parry_hull.points().len() < 5, "parry now keeps the bulge: {:?}", parry_hull.points());
+        let f = Footprint::from_pieces(vec![FootprintShape::ConvexPolygon { vertices }]).unwrap();
+        let (pose, shape) = &f.parts()[0];
+        assert_eq!(shape.as_convex_polygon().unwrap().points().len(), 5);
+        assert!(shape.contains_point(pose, Vector::new(0.3 + 1e-5, 0.0)), "a point inside the bulge is outside");
+        assert!(!shape.contains_point(pose, Vector::new(0.3 + 2e-5, 0.0)), "the part reaches beyond the bulge");
+        // Padding offsets the exact hull too: the padded part reaches 1 cm beyond the bulge.
+        let g = f.padded(0.01).unwrap();
+        let (gp, gs) = &g.parts()[0];
+        assert!(gs.contains_point(gp, Vector::new(0.3 + 1.5e-5 + 0.01 - 1e-6, 0.0)));
     }
 
     #[test]

@@ -18,6 +18,10 @@ pub const CORNER_OFFSET: Real = 2.0;
 pub const RADIUS: std::ops::Range<Real> = 0.3..0.8;
 /// Least distance between the circumcircles of two obstacles, m: obstacles never overlap.
 pub const GAP: Real = 0.2;
+/// Most obstacles `slimepath generate` writes: its map file (about 107 bytes an obstacle,
+/// 10.7 MB at this count) must stay under the loader's
+/// [`MAX_FILE_BYTES`](crate::io::map::MAX_FILE_BYTES) of 16 MiB, or no command could read it.
+pub const MAX_OBSTACLES: usize = 100_000;
 
 /// A square map of side `max(20·sqrt(n/100), 10)` m with its lower-left corner at the origin,
 /// holding `n_obstacles` random convex polygons (triangles, quadrilaterals and pentagons, randomly
