@@ -1,7 +1,25 @@
 //! Property tests (proptest): on random maps, start/goal pairs and robots, `plan` never panics;
 //! it returns a plan or a clear endpoint error, and any plan it calls collision-free passes an
 //! independent dense check written here from scratch (no parry, no certification code): the
-//! footprint is posed every millimetre of arc length and tested exactly against every obstacle.
+//! footprint is posed every millimetre of arc length and tested exactly against every obstacle
+//! (and, for a point robot, every millimetre chord against every obstacle edge, so that a path
+//! across a wall thinner than the sampling is caught too).
+//!
+//! The obstacle generator includes the shapes that once broke the world model: finely digitised
+//! arcs (convex caps and concave crescents whose vertices turn by less than parry's 1.7e-4 rad
+//! collinearity threshold), near-collinear polygons (edges subdivided with dents of 1e-12 to
+//! 1e-5 m), and thin rotated rectangles (2–16 m by 1e-12 to 1e-3 m). A second property checks
+//! the world itself: its parts cover exactly the obstacles (`World::verify_parts`) and agree with
+//! an exact point-in-obstacle test at random points.
+//!
+//! The default run is short (40 cases per property). The documented long run, 10,000 cases per
+//! property:
+//!
+//! ```sh
+//! SLIMEPATH_PROPTEST_CASES=10000 cargo test --release --test properties
+//! ```
+//!
+//! (`PROPTEST_CASES` is read too, for compatibility.)
 
 use proptest::prelude::*;
 use slimepath::cost::Endpoints;
@@ -13,14 +31,97 @@ use slimepath::world::{Bounds, ObstacleShape, World};
 
 type P = (f64, f64);
 
+/// Rotates `pts` (given about the origin) by `angle` and moves them to `c`.
+fn placed(pts: Vec<P>, c: P, angle: f64) -> ObstacleShape {
+    let (s, co) = angle.sin_cos();
+    ObstacleShape::Polygon {
+        vertices: pts.iter().map(|&(x, y)| [c.0 + co * x - s * y, c.1 + s * x + co * y]).collect(),
+    }
+}
+
+/// A finely digitised arc of radius 50–400 m whose vertices turn by 3e-5 to 1.6e-4 rad (below
+/// parry's collinearity threshold): a convex cap closed by a chord below it, or a concave
+/// crescent (the arc and a copy shifted down by its thickness).
+fn dense_arc() -> impl Strategy<Value = ObstacleShape> {
+    (
+        (-7.0..7.0f64, -7.0..7.0f64),
+        50.0..400.0f64,
+        3e-5..1.6e-4f64,
+        20usize..300,
+        -3.2..3.2f64,
+        0.02..1.0f64,
+        any::<bool>(),
+    )
+        .prop_map(|(c, r, turn, n, angle, thick, crescent)| {
+            // At most 12 m of arc.
+            let n = n.min((12.0 / (r * turn)) as usize).max(3);
+            let arc: Vec<P> = (0..=n)
+                .map(|k| {
+                    let a = (k as f64 - n as f64 / 2.0) * turn;
+                    (r * a.sin(), r * a.cos() - r)
+                })
+                .collect();
+            let mut pts = arc.clone();
+            if crescent {
+                pts.extend(arc.iter().rev().map(|&(x, y)| (x, y - thick)));
+            } else {
+                let bottom = arc[0].1 - thick;
+                pts.push((arc[n].0, bottom));
+                pts.push((arc[0].0, bottom));
+            }
+            placed(pts, c, angle)
+        })
+}
+
+/// A rectangle whose edges are subdivided into 2–40 pieces with dents of ±1e-12 to ±1e-5 m:
+/// nearly collinear vertices, some reflex by a hair.
+fn near_collinear() -> impl Strategy<Value = ObstacleShape> {
+    (
+        (-8.0..8.0f64, -8.0..8.0f64),
+        (0.5..5.0f64, 0.5..5.0f64),
+        -3.2..3.2f64,
+        2usize..40,
+        5.0..12.0f64,
+        prop::collection::vec(-1.0..1.0f64, 160),
+    )
+        .prop_map(|(c, (w, h), angle, k, exponent, dents)| {
+            let delta = 10f64.powf(-exponent);
+            let corners = [(-w / 2.0, -h / 2.0), (w / 2.0, -h / 2.0), (w / 2.0, h / 2.0), (-w / 2.0, h / 2.0)];
+            let mut pts = Vec::new();
+            for e in 0..4 {
+                let (a, b) = (corners[e], corners[(e + 1) % 4]);
+                let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+                let len = (dx * dx + dy * dy).sqrt();
+                let (nx, ny) = (dy / len, -dx / len);
+                pts.push(a);
+                for i in 1..k {
+                    let t = i as f64 / k as f64;
+                    let d = delta * dents[(e * 40 + i) % dents.len()];
+                    pts.push((a.0 + t * dx + d * nx, a.1 + t * dy + d * ny));
+                }
+            }
+            placed(pts, c, angle)
+        })
+}
+
+/// A rectangle 2–16 m long and 1e-12 to 1e-3 m thick at any angle.
+fn thin_rectangle() -> impl Strategy<Value = ObstacleShape> {
+    ((-8.0..8.0f64, -8.0..8.0f64), 2.0..16.0f64, 3.0..12.0f64, -3.2..3.2f64).prop_map(|(c, l, exponent, a)| {
+        ObstacleShape::Rectangle { center: [c.0, c.1], size: [l, 10f64.powf(-exponent)], angle: a }
+    })
+}
+
 fn obstacle() -> impl Strategy<Value = ObstacleShape> {
     prop_oneof![
-        ((-9.0..9.0f64, -9.0..9.0f64), 0.2..2.5f64)
+        2 => dense_arc(),
+        2 => near_collinear(),
+        2 => thin_rectangle(),
+        3 => ((-9.0..9.0f64, -9.0..9.0f64), 0.2..2.5f64)
             .prop_map(|(c, r)| ObstacleShape::Circle { center: [c.0, c.1], radius: r }),
-        ((-9.0..9.0f64, -9.0..9.0f64), (0.2..4.0f64, 0.2..4.0f64), -3.2..3.2f64)
+        3 => ((-9.0..9.0f64, -9.0..9.0f64), (0.2..4.0f64, 0.2..4.0f64), -3.2..3.2f64)
             .prop_map(|(c, s, a)| ObstacleShape::Rectangle { center: [c.0, c.1], size: [s.0, s.1], angle: a }),
         // Star-shaped polygons with sorted angles are simple, and often concave.
-        ((-8.0..8.0f64, -8.0..8.0f64), prop::collection::vec((0.0..1.0f64, 0.4..2.5f64), 3..9)).prop_map(
+        3 => ((-8.0..8.0f64, -8.0..8.0f64), prop::collection::vec((0.0..1.0f64, 0.4..2.5f64), 3..9)).prop_map(
             |(c, mut pts)| {
                 pts.sort_by(|a, b| a.0.total_cmp(&b.0));
                 let n = pts.len() as f64;
@@ -153,10 +254,23 @@ fn footprint_regions(robot: &Robot, x: f64, y: f64, th: f64) -> Vec<Region> {
         .collect()
 }
 
+/// Whether the segment `a`–`b` crosses an edge of a polygonal obstacle (a point robot's chord
+/// between samples: catches walls thinner than the sampling).
+fn chord_crosses(a: P, b: P, o: &ObstacleShape) -> bool {
+    obstacle_polygon(o).is_some_and(|poly| (0..poly.len()).any(|i| seg_seg(a, b, poly[i], poly[(i + 1) % poly.len()])))
+}
+
 fn dense_check_collides(plan: &planner::Plan, robot: &Robot, obstacles: &[ObstacleShape]) -> Option<(f64, usize)> {
-    for s in plan.curve.sample_by_arc_length(0.001) {
+    let samples = plan.curve.sample_by_arc_length(0.001);
+    for (k, s) in samples.iter().enumerate() {
         for region in footprint_regions(robot, s.x, s.y, s.theta) {
             if let Some(i) = obstacles.iter().position(|o| overlaps(&region, o)) {
+                return Some((s.s, i));
+            }
+        }
+        if robot.footprint.is_point() && k > 0 {
+            let p = &samples[k - 1];
+            if let Some(i) = obstacles.iter().position(|o| chord_crosses((p.x, p.y), (s.x, s.y), o)) {
                 return Some((s.s, i));
             }
         }
@@ -164,9 +278,40 @@ fn dense_check_collides(plan: &planner::Plan, robot: &Robot, obstacles: &[Obstac
     None
 }
 
+/// Distance from `p` to the boundary of an obstacle, m (exact, no parry).
+fn boundary_distance(p: P, o: &ObstacleShape) -> f64 {
+    match o {
+        ObstacleShape::Circle { center, radius } => {
+            (((p.0 - center[0]).powi(2) + (p.1 - center[1]).powi(2)).sqrt() - radius).abs()
+        }
+        _ => {
+            let poly = obstacle_polygon(o).unwrap();
+            (0..poly.len())
+                .map(|i| dist_point_segment(p, poly[i], poly[(i + 1) % poly.len()]))
+                .fold(f64::INFINITY, f64::min)
+        }
+    }
+}
+
+fn inside_obstacle(p: P, o: &ObstacleShape) -> bool {
+    match o {
+        ObstacleShape::Circle { center, radius } => {
+            ((p.0 - center[0]).powi(2) + (p.1 - center[1]).powi(2)).sqrt() <= *radius
+        }
+        _ => point_in_polygon(p, &obstacle_polygon(o).unwrap()),
+    }
+}
+
+fn cases() -> u32 {
+    ["SLIMEPATH_PROPTEST_CASES", "PROPTEST_CASES"]
+        .iter()
+        .find_map(|k| std::env::var(k).ok().and_then(|v| v.parse().ok()))
+        .unwrap_or(40)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(40),
+        cases: cases(),
         failure_persistence: None,
         ..ProptestConfig::default()
     })]
@@ -187,7 +332,7 @@ proptest! {
             None => goal,
         };
         let bounds = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
-        let world = World::new(bounds, obstacles.clone()).unwrap();
+        let world = World::new(bounds, obstacles.clone()).unwrap_or_else(|e| panic!("{e:?}: {obstacles:?}"));
         let endpoints = Endpoints { start: Point::new(start.0, start.1), goal: Point::new(goal.0, goal.1), headings: EndHeadings::default() };
         let method = if slimepath_method { Method::Slimepath } else { Method::Paper };
         let config = PlannerConfig { method, seed, iterations: Some(6), form2_iterations: 6, ..Default::default() };
@@ -203,6 +348,42 @@ proptest! {
                     prop_assert!(plan.certificate.in_bounds);
                 }
             }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn the_world_is_exactly_its_obstacles(
+        obstacles in prop::collection::vec(obstacle(), 1..5),
+        points in prop::collection::vec((-10.0..10.0f64, -10.0..10.0f64), 300),
+    ) {
+        let bounds = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
+        let world = World::new(bounds, obstacles.clone()).unwrap_or_else(|e| panic!("{e:?}: {obstacles:?}"));
+        prop_assert_eq!(world.verify_parts(), Ok(()));
+        // Random points, plus points just inside every polygon vertex's neighbourhood: on the
+        // obstacle exactly when the world says so, except within 1e-9 m of a boundary.
+        let point = Footprint::point();
+        let mut probes = points.clone();
+        for o in &obstacles {
+            if let ObstacleShape::Polygon { vertices } = o {
+                let n = vertices.len();
+                for i in (0..n).step_by((n / 20).max(1)) {
+                    // The midpoint between a vertex and the centroid of its neighbours, nudged.
+                    let (a, b, c) = (vertices[(i + n - 1) % n], vertices[i], vertices[(i + 1) % n]);
+                    probes.push(((a[0] + 2.0 * b[0] + c[0]) / 4.0, (a[1] + 2.0 * b[1] + c[1]) / 4.0));
+                }
+            }
+        }
+        for p in probes {
+            if obstacles.iter().any(|o| boundary_distance(p, o) < 1e-9) {
+                continue;
+            }
+            let truth = obstacles.iter().any(|o| inside_obstacle(p, o));
+            let world_says = world.intersects(&point, &slimepath::geometry::Pose::new(Vector::new(p.0, p.1), 0.0));
+            prop_assert_eq!(world_says, truth, "at {:?}", p);
         }
     }
 }
@@ -227,4 +408,13 @@ fn the_independent_check_itself_catches_a_collision() {
     )
     .unwrap();
     assert!(dense_check_collides(&plan, &robot, &obstacles).is_some());
+}
+
+#[test]
+fn the_chord_check_catches_a_crossing_of_a_wall_thinner_than_the_sampling() {
+    // A 1e-9 m wall: no millimetre sample lands inside it, but the chord between two does cross.
+    let wall = ObstacleShape::Rectangle { center: [0.0, 0.0], size: [1e-9, 4.0], angle: 0.3 };
+    assert!(!inside_obstacle((0.0005, 0.0), &wall) && !inside_obstacle((-0.0005, 0.0), &wall));
+    assert!(chord_crosses((-0.0005, 0.0), (0.0005, 0.0), &wall));
+    assert!(!chord_crosses((0.001, 0.0), (0.002, 0.0), &wall));
 }

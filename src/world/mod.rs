@@ -253,7 +253,12 @@ impl World {
             } else if let Some(p) = part.shape.as_convex_polygon() {
                 let ring: Vec<Vector> = p.points().iter().map(|q| part.pose.transform_point(*q)).collect();
                 let a = ring_area_about(&ring, o);
-                if a < 0.0 {
+                // A clockwise part would be inside out for parry; a sliver's area may round to
+                // a few ulps below zero.
+                let aabb = &self.obstacles[part.obstacle].aabb;
+                let reach = aabb.mins.abs().max(aabb.maxs.abs()).max_element();
+                let perimeter: Real = (0..ring.len()).map(|k| (ring[(k + 1) % ring.len()] - ring[k]).length()).sum();
+                if a < -64.0 * Real::EPSILON * reach * perimeter {
                     return Err(format!("obstacle {}: a part is clockwise (area {a} m²)", part.obstacle));
                 }
                 a
