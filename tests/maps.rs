@@ -494,3 +494,27 @@ fn the_largest_map_generate_writes_is_one_the_loader_reads() {
     let m = parse_map(&text, Path::new("largest.ron")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(m.world.obstacles().len(), MAX_OBSTACLES);
 }
+
+#[test]
+fn check_refuses_a_straight_path_through_the_kilometre_arc() {
+    // The command-line form: `check` called a line 0.5 m inside the arc feasible.
+    let dir = std::env::temp_dir().join(format!("slimepath-arc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bounds = Bounds { min: Vector::new(-45.0, -10.0), max: Vector::new(45.0, 10.0) };
+    let (start, goal) = (Point::new(-20.0, -0.3), Point::new(20.0, -0.3));
+    let map = dir.join("arc.ron");
+    std::fs::write(&map, to_ron_string("arc", &bounds, start, goal, (None, None), &[kilometre_arc()])).unwrap();
+    let path = dir.join("line.csv");
+    std::fs::write(&path, "x,y\n-20.0,-0.3\n0.0,-0.3\n20.0,-0.3\n").unwrap();
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_slimepath"))
+        .args(["check", "--map"])
+        .arg(&map)
+        .args(["--robot", concat!(env!("CARGO_MANIFEST_DIR"), "/robots/point.urdf"), "--path"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let (out, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert_eq!(o.status.code(), Some(5), "{out}\n{err}");
+    assert!(out.contains("obstacle 0") || err.contains("obstacle 0"), "{out}\n{err}");
+}

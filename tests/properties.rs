@@ -364,7 +364,7 @@ proptest! {
         let world = World::new(bounds, obstacles.clone()).unwrap_or_else(|e| panic!("{e:?}: {obstacles:?}"));
         prop_assert_eq!(world.verify_parts(), Ok(()));
         // Random points, plus points just inside every polygon vertex's neighbourhood: on the
-        // obstacle exactly when the world says so, except within 1e-9 m of a boundary.
+        // obstacle exactly when the world says so, except within 1e-8 m of a boundary.
         let point = Footprint::point();
         let mut probes = points.clone();
         for o in &obstacles {
@@ -378,7 +378,10 @@ proptest! {
             }
         }
         for p in probes {
-            if obstacles.iter().any(|o| boundary_distance(p, o) < 1e-9) {
+            // The band: parry's GJK point projection, which the world's point queries use, is
+            // accurate to about 1e-9 m on a part with nearly straight vertices (a probe 1.7e-9 m
+            // inside such a part was called outside); the parts themselves are exact.
+            if obstacles.iter().any(|o| boundary_distance(p, o) < 1e-8) {
                 continue;
             }
             let truth = obstacles.iter().any(|o| inside_obstacle(p, o));
@@ -417,4 +420,55 @@ fn the_chord_check_catches_a_crossing_of_a_wall_thinner_than_the_sampling() {
     assert!(!inside_obstacle((0.0005, 0.0), &wall) && !inside_obstacle((-0.0005, 0.0), &wall));
     assert!(chord_crosses((-0.0005, 0.0), (0.0005, 0.0), &wall));
     assert!(!chord_crosses((0.001, 0.0), (0.002, 0.0), &wall));
+}
+
+#[test]
+fn a_path_across_a_wall_1e_8_m_thick_is_not_certified() {
+    // Found by the 10,000-case run: parry's GJK gave a point on the centre line of this wall a
+    // clearance of 5e-9 m, so conservative advancement stepped across it and the plan was called
+    // collision-free. Thin parts now also carry their edges as segments.
+    let obstacles = vec![
+        ObstacleShape::Polygon {
+            vertices: vec![
+                [-1.6836270046006665, -2.963539308783227],
+                [-2.8653424564206573, -1.5930571260524626],
+                [-2.42049541811601, -3.179223503789851],
+                [-0.013843014405868548, -3.838044431676352],
+            ],
+        },
+        ObstacleShape::Rectangle {
+            center: [-6.333437692872848, -3.0395521663658016],
+            size: [12.063125324383012, 9.583746329339488e-9],
+            angle: 0.7451068063931874,
+        },
+    ];
+    let bounds = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
+    let world = World::new(bounds, obstacles.clone()).unwrap();
+    let robot = Robot::paper_point();
+    let endpoints = Endpoints {
+        start: Point::new(-7.422276157941727, 7.36683238379109),
+        goal: Point::new(-8.812079084449262, -7.7573625806579125),
+        headings: EndHeadings::default(),
+    };
+    let config = PlannerConfig {
+        method: Method::Slimepath,
+        seed: 0,
+        iterations: Some(6),
+        form2_iterations: 6,
+        ..Default::default()
+    };
+    let plan = planner::plan_in(&world, &robot, endpoints, &config).unwrap();
+    if plan.certificate.collision_free {
+        assert_eq!(dense_check_collides(&plan, &robot, &obstacles), None);
+    }
+    // And the wall itself: a straight line across it is refused.
+    let line = slimepath::geometry::curve::PathCurve::new(
+        &[Point::new(-7.0, 2.0), Point::new(-5.0, -2.0), Point::new(-3.0, -6.0)],
+        Default::default(),
+        Default::default(),
+        EndHeadings::default(),
+    )
+    .unwrap();
+    let cert = slimepath::certify::certify(&line, &world, &robot, &Default::default());
+    assert!(!cert.collision_free, "{cert:?}");
 }

@@ -210,6 +210,23 @@ impl World {
                     }
                 }
             }
+            // parry's GJK misjudges points inside a part thinner than about 1e-8 m (a probe on
+            // the centre line of a 1e-8 m wall was given a clearance of 5e-9 m, so conservative
+            // advancement crossed the wall). Such a part also gets its edges as segments, whose
+            // distances parry computes exactly: a path into the part must cross one of them.
+            let thin: Vec<Part> = parts[first_part..]
+                .iter()
+                .filter_map(|p| p.shape.as_convex_polygon().map(|c| (p.obstacle, c.points().to_vec())))
+                // A crumb (all of it within 1e-9 m, as grid clipping can leave) is not long
+                // enough for GJK's error to matter.
+                .filter(|(_, ring)| convex_width(ring) < THIN_PART && convex_diameter(ring) > 1e-9)
+                .flat_map(|(obstacle, ring)| {
+                    (0..ring.len())
+                        .map(|k| PieceShape::Segment(ring[k], ring[(k + 1) % ring.len()]).into_part(obstacle))
+                        .collect::<Vec<_>>()
+                })
+                .collect();
+            parts.extend(thin);
             let Some(aabb) =
                 parts[first_part..].iter().map(|p| p.shape.compute_aabb(&p.pose)).reduce(|a, b| a.merged(&b))
             else {
@@ -247,12 +264,13 @@ impl World {
         let mut area = vec![0.0; n];
         let origin = |i: usize| self.obstacles[i].aabb.center();
         for part in &self.parts {
-            let o = origin(part.obstacle);
             area[part.obstacle] += if let Some(r) = part.ball_radius {
                 std::f64::consts::PI * r * r
             } else if let Some(p) = part.shape.as_convex_polygon() {
                 let ring: Vec<Vector> = p.points().iter().map(|q| part.pose.transform_point(*q)).collect();
-                let a = ring_area_about(&ring, o);
+                // About the part's own first vertex: shoelace products about a far point would
+                // round to more than a sliver's whole area.
+                let a = ring_area_about(&ring, ring[0]);
                 // A clockwise part would be inside out for parry; a sliver's area may round to
                 // a few ulps below zero.
                 let aabb = &self.obstacles[part.obstacle].aabb;
@@ -552,6 +570,31 @@ fn exact_distance(part: &Part, p: Point) -> Real {
 /// z component of `(b − a) × (p − a)`: non-negative when `p` is left of or on `a → b`.
 fn turn_at(a: Vector, b: Vector, p: Vector) -> Real {
     (b - a).perp_dot(p - a)
+}
+
+/// Width below which a convex part also gets its edges as segment parts, m (see
+/// [`World::new`]); parry's distances are exact to about 1e-15 m on parts 1e-6 m thick and
+/// off by their whole thickness at 1e-8 m.
+pub const THIN_PART: Real = 1e-6;
+
+/// Width of a convex ring, m: the least, over its edges, of the farthest vertex from that
+/// edge's line.
+fn convex_width(ring: &[Vector]) -> Real {
+    let n = ring.len();
+    (0..n)
+        .map(|k| {
+            let (a, b) = (ring[k], ring[(k + 1) % n]);
+            let e = b - a;
+            let l = e.length();
+            ring.iter().map(|p| e.perp_dot(*p - a).abs() / l).fold(0.0, Real::max)
+        })
+        .fold(Real::INFINITY, Real::min)
+}
+
+/// Largest extent of a ring along either axis, m.
+fn convex_diameter(ring: &[Vector]) -> Real {
+    let (lo, hi) = ring.iter().fold((ring[0], ring[0]), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+    (hi - lo).max_element()
 }
 
 /// Largest vertex count of a concave polygon. Ear clipping and Hertel–Mehlhorn merging are
