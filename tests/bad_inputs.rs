@@ -105,6 +105,14 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("path-missing-value.csv", 3, &["FILE:3:", "column y", "\"5\""]),
     ("path-no-x-column.csv", 3, &["FILE:1:1", "header", "needs `x` and `y` columns, found \"y\""]),
     ("path-json-unquoted-key.json", 3, &["FILE:1:2", "key must be a string"]),
+    // The exact world model (issue 13): a concave polygon over the decomposition's cap, and a
+    // convex part whose edge is too short for f64 to give its normal (never silently skipped).
+    (
+        "map-concave-polygon-too-many-vertices.ron",
+        3,
+        &["FILE:7:", "obstacle 0 (Polygon)", "at most 2000 vertices", "this one has 2002"],
+    ),
+    ("map-polygon-edge-too-short.ron", 3, &["FILE:8:", "obstacle 1 (Polygon)", "edge too short"]),
 ];
 
 fn run_case(file: &str, out: &Path) -> std::process::Output {
@@ -1469,6 +1477,11 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
         &["link 'base_link'", "root link cannot be left out (--ignore-link)"],
     ),
     // --- urdf: end ---
+    // `generate` refuses what the map loader would refuse (issue 13): more polygons than a
+    // 16 MiB map file holds, and none at all.
+    (&["generate", "--obstacles", "100001", "--out", "OUT"], 2, &["--obstacles", "must be 1 to 100000", "16 MiB"]),
+    (&["generate", "--obstacles", "1000000", "--out", "OUT"], 2, &["--obstacles", "got 1000000"]),
+    (&["generate", "--obstacles", "0", "--out", "OUT"], 2, &["--obstacles", "must be 1 to 100000, got 0"]),
 ];
 
 fn expand(arg: &str, out: &Path) -> String {
