@@ -5,7 +5,7 @@
 //! or path file, 4 start or goal in collision or out of bounds, 5 no feasible path.
 
 use anyhow::Context as _;
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use slimepath::certify::certify;
 use slimepath::cost::{CollisionTerm, Objective, ObjectiveConfig, Scratch};
 use slimepath::geometry::curve::{Knots, PathCurve};
@@ -246,107 +246,9 @@ enum ScenarioArg {
 enum Command {
     /// Plan a certified path on a map for a robot.
     #[command(after_help = EXIT_CODES)]
-    Plan {
-        /// Map file (RON).
-        #[arg(long)]
-        map: PathBuf,
-        /// Robot file (URDF).
-        #[arg(long)]
-        robot: PathBuf,
-        /// Planning procedure (see `--help` for names).
-        #[arg(long, default_value = "slimepath", long_help = format!("Planning procedure: {}", Method::NAMES.join(", ")))]
-        method: String,
-        /// Seed; without it one is picked and reported, so any run can be repeated.
-        #[arg(long, allow_hyphen_values = true)]
-        seed: Option<u64>,
-        /// Iterations T of every optimizer run (default: the paper's per procedure).
-        #[arg(long, allow_hyphen_values = true)]
-        iterations: Option<usize>,
-        /// Population size N.
-        #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
-        population: usize,
-        /// Wall-clock budget, s; the best result so far is returned.
-        #[arg(long, allow_hyphen_values = true)]
-        time_limit: Option<f64>,
-        /// Objective samples n_s.
-        #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
-        samples: usize,
-        /// Knot spacing.
-        #[arg(long, value_enum, default_value = "uniform")]
-        knots: KnotsArg,
-        /// Collision term the optimizer sees (certification is always continuous).
-        #[arg(long, value_enum, default_value = "swept")]
-        collision: CollisionArg,
-        /// Largest node count for adaptive insertion.
-        #[arg(long, default_value_t = 4, allow_hyphen_values = true)]
-        max_nodes: usize,
-        /// Evaluate populations on all cores (same result as serial).
-        #[arg(long)]
-        parallel: bool,
-        /// Threads for parallel evaluation (implies --parallel when above 1; the result does not
-        /// depend on it).
-        #[arg(long, allow_hyphen_values = true)]
-        threads: Option<usize>,
-        /// Override the robot's curvature limit, 1/m.
-        #[arg(long, allow_hyphen_values = true)]
-        max_curvature: Option<f64>,
-        /// Start "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (its heading is then free
-        /// unless given).
-        #[arg(long, allow_hyphen_values = true)]
-        start: Option<String>,
-        /// Goal "x,y" or "x,y,yaw" (m, m, rad), instead of the map's.
-        #[arg(long, allow_hyphen_values = true)]
-        goal: Option<String>,
-        /// Keep the footprint at least this far from every obstacle and the map edge, m: the
-        /// footprint is grown by it before planning and certification (Nav2's
-        /// footprint_padding). The certificate is then for the padded footprint.
-        #[arg(long, allow_hyphen_values = true)]
-        padding: Option<f64>,
-        /// Write the plan to FILE; the format follows --format, else the extension: .json (the
-        /// full report), .csv (samples s,x,y,theta,kappa), .yaml/.yml (nav_msgs/Path),
-        /// .geojson (a LineString feature).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Format of --out (default: from its extension).
-        #[arg(long, value_enum)]
-        format: Option<OutFormat>,
-        /// frame_id of a nav-path output.
-        #[arg(long, default_value = "map")]
-        frame_id: String,
-        /// Draw the map, path and footprint to FILE.svg.
-        #[arg(long)]
-        svg: Option<PathBuf>,
-        /// Draw the convergence history to FILE.svg.
-        #[arg(long)]
-        history: Option<PathBuf>,
-        /// Draw curvature and clearance along the path to FILE.svg.
-        #[arg(long)]
-        profile: Option<PathBuf>,
-        /// No progress bar.
-        #[arg(long, short)]
-        quiet: bool,
-    },
+    Plan(PlanArgs),
     /// Score given Hermite nodes with the paper's objective; prints one JSON object.
-    Eval {
-        /// Map file (RON).
-        #[arg(long)]
-        map: PathBuf,
-        /// Robot file (URDF).
-        #[arg(long)]
-        robot: PathBuf,
-        /// Nodes between start and goal: "x1,y1;x2,y2;…".
-        #[arg(long, allow_hyphen_values = true)]
-        nodes: String,
-        /// Knot spacing.
-        #[arg(long, value_enum, default_value = "uniform")]
-        knots: KnotsArg,
-        /// Samples n_s.
-        #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
-        samples: usize,
-        /// Collision term for f2 (default: the paper's, which the test vectors use).
-        #[arg(long, value_enum, default_value = "paper")]
-        collision: CollisionArg,
-    },
+    Eval(EvalArgs),
     /// Certify a path from any planner (plan JSON with `nodes` or `samples`, CSV with x,y columns,
     /// nav_msgs/Path YAML, GeoJSON LineString).
     ///
@@ -357,148 +259,286 @@ enum Command {
     /// footprint grown by the proven distance between the two (`deviation_bound`). The output
     /// says which (`certified`).
     #[command(after_help = EXIT_CODES)]
-    Check {
-        /// Map file (RON).
-        #[arg(long)]
-        map: PathBuf,
-        /// Robot file (URDF).
-        #[arg(long)]
-        robot: PathBuf,
-        /// Path file.
-        #[arg(long)]
-        path: PathBuf,
-        /// Knot spacing of a node list (default: what the file says, else uniform).
-        #[arg(long, value_enum)]
-        knots: Option<KnotsArg>,
-        /// Certify the footprint grown by this much, m (as `plan --padding`; default: the padding
-        /// the plan file records, else 0).
-        #[arg(long, allow_hyphen_values = true)]
-        padding: Option<f64>,
-        /// Start "x,y" or "x,y,yaw" (m, m, rad) the path was planned from, instead of the map's
-        /// (as `plan --start`).
-        #[arg(long, allow_hyphen_values = true)]
-        start: Option<String>,
-        /// Goal "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (as `plan --goal`).
-        #[arg(long, allow_hyphen_values = true)]
-        goal: Option<String>,
-    },
+    Check(CheckArgs),
     /// Regenerate the paper's Tables 2–5 and Figures 3–5, side by side with the paper's numbers.
     ///
     /// Writes DIR/report.md and DIR/figures/*.svg (DIR and DIR/figures are created if missing)
     /// and prints the report to stdout; progress goes to stderr.
     #[command(after_help = EXIT_CODES)]
-    Reproduce {
-        /// Independent runs R per method and scenario.
-        #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
-        runs: usize,
-        /// Scenario: 1, 2 or all.
-        #[arg(long, value_enum, default_value = "all")]
-        scenario: ScenarioArg,
-        /// Output directory.
-        #[arg(long, default_value = "reproduction")]
-        out: PathBuf,
-        /// Worker threads (default: one per core); the report does not depend on it, timings aside.
-        #[arg(long, allow_hyphen_values = true)]
-        threads: Option<usize>,
-        /// Base seed of every run's seed.
-        #[arg(long, default_value_t = 2024, allow_hyphen_values = true)]
-        seed: u64,
-        /// Collision term the optimizer sees: the paper's (as written) or the swept one.
-        #[arg(long, value_enum, default_value = "paper")]
-        collision: CollisionArg,
-        /// Directory with paper-scenario-1.ron and paper-scenario-2.ron.
-        #[arg(long, default_value = "maps")]
-        maps: PathBuf,
-        /// The robot (the paper's point robot with κ ≤ 1 /m).
-        #[arg(long, default_value = "robots/point.urdf")]
-        robot: PathBuf,
-        /// No progress output.
-        #[arg(long, short)]
-        quiet: bool,
-    },
+    Reproduce(ReproduceArgs),
     /// Exact shortest collision-free path for a point or disc robot (ignoring curvature): a
     /// lower bound on the length any planner can reach. Prints JSON; on a map too large for the
     /// exact search, a corridor path instead, with "exact": false (collision-free, not a bound).
-    Bound {
-        /// Map file (RON).
-        #[arg(long)]
-        map: PathBuf,
-        /// Robot file (URDF): the largest disc centred at `base_link` inside the footprint (a
-        /// point robot is a disc of radius 0), which goes wherever the footprint can.
-        #[arg(long)]
-        robot: Option<PathBuf>,
-        /// Disc radius, m (instead of --robot).
-        #[arg(long)]
-        radius: Option<f64>,
-        /// Write the bound path's waypoints as CSV `x,y`.
-        #[arg(long)]
-        out: Option<PathBuf>,
-    },
+    Bound(BoundArgs),
     /// Convert a ROS map_server map (YAML + PGM) to a slimepath map: occupied cells (and unknown
     /// ones, unless --unknown-free) become exact axis-aligned rectangles.
-    ImportRos {
-        /// The map_server YAML file.
-        #[arg(long)]
-        yaml: PathBuf,
-        /// Start "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
-        #[arg(long, allow_hyphen_values = true)]
-        start: String,
-        /// Goal "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
-        #[arg(long, allow_hyphen_values = true)]
-        goal: String,
-        /// Treat unknown cells as free (default: occupied, as Nav2's Smac planner does).
-        #[arg(long)]
-        unknown_free: bool,
-        /// Output map file (RON).
-        #[arg(long)]
-        out: PathBuf,
-    },
+    ImportRos(ImportRosArgs),
     /// Write a seeded random map of small convex polygons at constant density (the benchmark
     /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners).
-    Generate {
-        /// Number of polygons, 1 to 100,000 (the largest map a map file may hold).
-        #[arg(long, default_value_t = 100)]
-        obstacles: usize,
-        /// Seed of the map (the benchmarks use 1).
-        #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
-        seed: u64,
-        /// Output map file (RON).
-        #[arg(long)]
-        out: PathBuf,
-    },
+    Generate(GenerateArgs),
     /// Plan many seeds and print statistics (median, worst, best length, certified count, time):
     /// how `docs/quality.md` was measured. Prints one JSON object.
-    Batch {
-        /// Map file (RON).
-        #[arg(long)]
-        map: PathBuf,
-        /// Robot file (URDF).
-        #[arg(long)]
-        robot: PathBuf,
-        /// Planning procedure.
-        #[arg(long, default_value = "slimepath")]
-        method: String,
-        /// Seeds 0..N.
-        #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
-        seeds: u64,
-    },
+    Batch(BatchArgs),
     /// Print the Nav2 parameters for a robot as YAML: `footprint` (its convex outline) or
     /// `robot_radius` for a round robot, and Smac's `minimum_turning_radius`.
     #[command(name = "export-nav2")]
-    ExportNav2 {
-        /// Robot file (URDF).
-        #[arg(long)]
-        robot: PathBuf,
-    },
+    ExportNav2(ExportNav2Args),
     /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
-    Info {
-        /// Map file (RON).
-        #[arg(long)]
-        map: Option<PathBuf>,
-        /// Robot file (URDF).
-        #[arg(long)]
-        robot: Option<PathBuf>,
-    },
+    Info(InfoArgs),
+}
+
+/// The arguments of `slimepath plan`.
+#[derive(Args)]
+struct PlanArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: PathBuf,
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: PathBuf,
+    /// Planning procedure (see `--help` for names).
+    #[arg(long, default_value = "slimepath", long_help = format!("Planning procedure: {}", Method::NAMES.join(", ")))]
+    method: String,
+    /// Seed; without it one is picked and reported, so any run can be repeated.
+    #[arg(long, allow_hyphen_values = true)]
+    seed: Option<u64>,
+    /// Iterations T of every optimizer run (default: the paper's per procedure).
+    #[arg(long, allow_hyphen_values = true)]
+    iterations: Option<usize>,
+    /// Population size N.
+    #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
+    population: usize,
+    /// Wall-clock budget, s; the best result so far is returned.
+    #[arg(long, allow_hyphen_values = true)]
+    time_limit: Option<f64>,
+    /// Objective samples n_s.
+    #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
+    samples: usize,
+    /// Knot spacing.
+    #[arg(long, value_enum, default_value = "uniform")]
+    knots: KnotsArg,
+    /// Collision term the optimizer sees (certification is always continuous).
+    #[arg(long, value_enum, default_value = "swept")]
+    collision: CollisionArg,
+    /// Largest node count for adaptive insertion.
+    #[arg(long, default_value_t = 4, allow_hyphen_values = true)]
+    max_nodes: usize,
+    /// Evaluate populations on all cores (same result as serial).
+    #[arg(long)]
+    parallel: bool,
+    /// Threads for parallel evaluation (implies --parallel when above 1; the result does not
+    /// depend on it).
+    #[arg(long, allow_hyphen_values = true)]
+    threads: Option<usize>,
+    /// Override the robot's curvature limit, 1/m.
+    #[arg(long, allow_hyphen_values = true)]
+    max_curvature: Option<f64>,
+    /// Start "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (its heading is then free
+    /// unless given).
+    #[arg(long, allow_hyphen_values = true)]
+    start: Option<String>,
+    /// Goal "x,y" or "x,y,yaw" (m, m, rad), instead of the map's.
+    #[arg(long, allow_hyphen_values = true)]
+    goal: Option<String>,
+    /// Keep the footprint at least this far from every obstacle and the map edge, m: the
+    /// footprint is grown by it before planning and certification (Nav2's
+    /// footprint_padding). The certificate is then for the padded footprint.
+    #[arg(long, allow_hyphen_values = true)]
+    padding: Option<f64>,
+    /// Write the plan to FILE; the format follows --format, else the extension: .json (the
+    /// full report), .csv (samples s,x,y,theta,kappa), .yaml/.yml (nav_msgs/Path),
+    /// .geojson (a LineString feature).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Format of --out (default: from its extension).
+    #[arg(long, value_enum)]
+    format: Option<OutFormat>,
+    /// frame_id of a nav-path output.
+    #[arg(long, default_value = "map")]
+    frame_id: String,
+    /// Draw the map, path and footprint to FILE.svg.
+    #[arg(long)]
+    svg: Option<PathBuf>,
+    /// Draw the convergence history to FILE.svg.
+    #[arg(long)]
+    history: Option<PathBuf>,
+    /// Draw curvature and clearance along the path to FILE.svg.
+    #[arg(long)]
+    profile: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// The arguments of `slimepath eval`.
+#[derive(Args)]
+struct EvalArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: PathBuf,
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: PathBuf,
+    /// Nodes between start and goal: "x1,y1;x2,y2;…".
+    #[arg(long, allow_hyphen_values = true)]
+    nodes: String,
+    /// Knot spacing.
+    #[arg(long, value_enum, default_value = "uniform")]
+    knots: KnotsArg,
+    /// Samples n_s.
+    #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
+    samples: usize,
+    /// Collision term for f2 (default: the paper's, which the test vectors use).
+    #[arg(long, value_enum, default_value = "paper")]
+    collision: CollisionArg,
+}
+
+/// The arguments of `slimepath check`.
+#[derive(Args)]
+struct CheckArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: PathBuf,
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: PathBuf,
+    /// Path file.
+    #[arg(long)]
+    path: PathBuf,
+    /// Knot spacing of a node list (default: what the file says, else uniform).
+    #[arg(long, value_enum)]
+    knots: Option<KnotsArg>,
+    /// Certify the footprint grown by this much, m (as `plan --padding`; default: the padding
+    /// the plan file records, else 0).
+    #[arg(long, allow_hyphen_values = true)]
+    padding: Option<f64>,
+    /// Start "x,y" or "x,y,yaw" (m, m, rad) the path was planned from, instead of the map's
+    /// (as `plan --start`).
+    #[arg(long, allow_hyphen_values = true)]
+    start: Option<String>,
+    /// Goal "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (as `plan --goal`).
+    #[arg(long, allow_hyphen_values = true)]
+    goal: Option<String>,
+}
+
+/// The arguments of `slimepath reproduce`.
+#[derive(Args)]
+struct ReproduceArgs {
+    /// Independent runs R per method and scenario.
+    #[arg(long, default_value_t = 100, allow_hyphen_values = true)]
+    runs: usize,
+    /// Scenario: 1, 2 or all.
+    #[arg(long, value_enum, default_value = "all")]
+    scenario: ScenarioArg,
+    /// Output directory.
+    #[arg(long, default_value = "reproduction")]
+    out: PathBuf,
+    /// Worker threads (default: one per core); the report does not depend on it, timings aside.
+    #[arg(long, allow_hyphen_values = true)]
+    threads: Option<usize>,
+    /// Base seed of every run's seed.
+    #[arg(long, default_value_t = 2024, allow_hyphen_values = true)]
+    seed: u64,
+    /// Collision term the optimizer sees: the paper's (as written) or the swept one.
+    #[arg(long, value_enum, default_value = "paper")]
+    collision: CollisionArg,
+    /// Directory with paper-scenario-1.ron and paper-scenario-2.ron.
+    #[arg(long, default_value = "maps")]
+    maps: PathBuf,
+    /// The robot (the paper's point robot with κ ≤ 1 /m).
+    #[arg(long, default_value = "robots/point.urdf")]
+    robot: PathBuf,
+    /// No progress output.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// The arguments of `slimepath bound`.
+#[derive(Args)]
+struct BoundArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: PathBuf,
+    /// Robot file (URDF): the largest disc centred at `base_link` inside the footprint (a
+    /// point robot is a disc of radius 0), which goes wherever the footprint can.
+    #[arg(long)]
+    robot: Option<PathBuf>,
+    /// Disc radius, m (instead of --robot).
+    #[arg(long)]
+    radius: Option<f64>,
+    /// Write the bound path's waypoints as CSV `x,y`.
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+/// The arguments of `slimepath import-ros`.
+#[derive(Args)]
+struct ImportRosArgs {
+    /// The map_server YAML file.
+    #[arg(long)]
+    yaml: PathBuf,
+    /// Start "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
+    #[arg(long, allow_hyphen_values = true)]
+    start: String,
+    /// Goal "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
+    #[arg(long, allow_hyphen_values = true)]
+    goal: String,
+    /// Treat unknown cells as free (default: occupied, as Nav2's Smac planner does).
+    #[arg(long)]
+    unknown_free: bool,
+    /// Output map file (RON).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// The arguments of `slimepath generate`.
+#[derive(Args)]
+struct GenerateArgs {
+    /// Number of polygons, 1 to 100,000 (the largest map a map file may hold).
+    #[arg(long, default_value_t = 100)]
+    obstacles: usize,
+    /// Seed of the map (the benchmarks use 1).
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
+    seed: u64,
+    /// Output map file (RON).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// The arguments of `slimepath batch`.
+#[derive(Args)]
+struct BatchArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: PathBuf,
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: PathBuf,
+    /// Planning procedure.
+    #[arg(long, default_value = "slimepath")]
+    method: String,
+    /// Seeds 0..N.
+    #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
+    seeds: u64,
+}
+
+/// The arguments of `slimepath export-nav2`.
+#[derive(Args)]
+struct ExportNav2Args {
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: PathBuf,
+}
+
+/// The arguments of `slimepath info`.
+#[derive(Args)]
+struct InfoArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: Option<PathBuf>,
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: Option<PathBuf>,
 }
 
 /// An error with the exit code it maps to.
@@ -549,638 +589,664 @@ pub fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<u8, Failure> {
     let ignore_links = cli.ignore_link;
-    let load_robot = |path: &std::path::Path| load_robot_report(path, &ignore_links).map(|r| r.robot);
     match cli.command {
-        Command::Plan {
-            map,
-            robot,
-            method,
-            seed,
-            iterations,
-            population,
-            time_limit,
+        Command::Plan(args) => plan_cmd(args, &ignore_links),
+        Command::Eval(args) => eval_cmd(args, &ignore_links),
+        Command::Check(args) => check_cmd(args, &ignore_links),
+        Command::Reproduce(args) => reproduce_cmd(args),
+        Command::ImportRos(args) => import_ros_cmd(args),
+        Command::Generate(args) => generate_cmd(args),
+        Command::Bound(args) => bound_cmd(args, &ignore_links),
+        Command::Batch(args) => batch_cmd(args, &ignore_links),
+        Command::ExportNav2(args) => export_nav2_cmd(args, &ignore_links),
+        Command::Info(args) => info_cmd(args, &ignore_links),
+    }
+}
+
+/// `slimepath plan`.
+fn plan_cmd(
+    PlanArgs {
+        map,
+        robot,
+        method,
+        seed,
+        iterations,
+        population,
+        time_limit,
+        samples,
+        knots,
+        collision,
+        max_nodes,
+        parallel,
+        threads,
+        max_curvature,
+        start,
+        goal,
+        padding,
+        out,
+        format,
+        frame_id,
+        svg,
+        history,
+        profile,
+        quiet,
+    }: PlanArgs,
+    ignore_links: &[String],
+) -> Result<u8, Failure> {
+    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    let method = method_flag(&method)?;
+    if let Some(t) = iterations {
+        in_range("--iterations", t, 1, limits::MAX_ITERATIONS, "")?;
+    }
+    in_range("--population", population, 2, limits::MAX_POPULATION, "")?;
+    let max_samples =
+        if matches!(method, Method::Slimepath) { limits::MAX_SAMPLES_SLIMEPATH } else { limits::MAX_SAMPLES };
+    in_range("--samples", samples, 2, max_samples, &format!(" with --method {}", method.name()))?;
+    in_range("--max-nodes", max_nodes, limits::MIN_NODES, limits::MAX_NODES, "")?;
+    if let Some(k) = max_curvature {
+        float_in_range("--max-curvature", k, limits::MIN_CURVATURE, limits::MAX_CURVATURE, " 1/m")?;
+    }
+    if let Some(p) = padding {
+        float_in_range("--padding", p, 0.0, limits::MAX_PADDING, " m")?;
+    }
+    if !is_ros_frame_id(&frame_id) {
+        return Err(Error::config(
+            "--frame-id",
+            format!("{frame_id:?} is not a ROS frame id: use letters, digits, '_' and '/', not starting with a digit"),
+        )
+        .into());
+    }
+    let time_limit = match time_limit {
+        Some(t) if !(t.is_finite() && t > 0.0 && t <= limits::MAX_TIME_LIMIT) => {
+            return Err(Error::config(
+                "--time-limit",
+                format!(
+                    "{} is out of range: allowed a positive number of seconds up to {}",
+                    num(t),
+                    num(limits::MAX_TIME_LIMIT)
+                ),
+            )
+            .into())
+        }
+        t => t.map(Duration::from_secs_f64),
+    };
+    let start_pose = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
+    let goal_pose = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
+    let parallel = match threads {
+        Some(n) => {
+            let n = thread_count(n)?;
+            rayon::ThreadPoolBuilder::new().num_threads(n).build_global().context("starting the thread pool")?;
+            n > 1
+        }
+        None => parallel,
+    };
+    // Output paths are checked before any work, so a typo costs nothing.
+    let outputs: Vec<(&str, &std::path::Path)> =
+        [("--out", &out), ("--svg", &svg), ("--history", &history), ("--profile", &profile)]
+            .into_iter()
+            .filter_map(|(f, p)| p.as_deref().map(|p| (f, p)))
+            .collect();
+    output::check_distinct(&[("--map", &map), ("--robot", &robot)], &outputs)?;
+    for (_, p) in &outputs {
+        output::check_writable(p)?;
+    }
+    let out_format = match (&out, format) {
+        (_, Some(f)) => f,
+        (Some(o), None) => OutFormat::from_extension(o).ok_or_else(|| {
+            Error::config(
+                "--out",
+                format!(
+                    "cannot tell the format from {}: end it in .json, .csv, .yaml or .geojson, or give --format",
+                    o.display()
+                ),
+            )
+        })?,
+        (None, None) => OutFormat::Json,
+    };
+    let mut m = map::load_map(&map)?;
+    if let Some(pose) = start_pose {
+        (m.start, m.start_heading) = pose;
+    }
+    if let Some(pose) = goal_pose {
+        (m.goal, m.goal_heading) = pose;
+    }
+    let mut r = load_robot(&robot)?;
+    if let Some(k) = max_curvature {
+        r.max_curvature = Some(k);
+        r.curvature_source = slimepath::robot::CurvatureSource::Override;
+    }
+    let padding = apply_padding(&mut r, padding)?;
+    let seed = seed.unwrap_or_else(|| {
+        let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+        (nanos as u64) ^ u64::from(std::process::id())
+    });
+    let config = PlannerConfig {
+        method,
+        seed,
+        population,
+        iterations,
+        max_nodes,
+        time_limit,
+        parallel,
+        objective: ObjectiveConfig { samples, knots: knots.into(), collision: collision.into(), ..Default::default() },
+        ..Default::default()
+    };
+    if !quiet {
+        eprintln!("map {}: {} obstacles; robot {}", m.name, m.world.obstacles().len(), urdf::describe(&r));
+        eprintln!("method {}, seed {seed}", method.name());
+    }
+    let bar = !quiet && std::io::stderr().is_terminal();
+    let mut progress = |run: &str, s: &slimepath::optimizer::State| {
+        let width = 30;
+        let done = (s.iteration * width / s.max_iterations.max(1)).min(width);
+        eprint!(
+            "\r{run:>10} [{}{}] {:>4}/{:<4} best {:>10.3}  nodes {}   ",
+            "#".repeat(done),
+            "-".repeat(width - done),
+            s.iteration,
+            s.max_iterations,
+            s.best.eval.cost,
+            s.dim() / 2
+        );
+    };
+    let progress_fn: Option<planner::ProgressFn<'_>> = if bar { Some(&mut progress) } else { None };
+    let endpoints = planner::endpoints_of(&m);
+    let plan = planner::plan_observed(&m.world, &r, endpoints, &config, progress_fn).map_err(|e| {
+        let code = code_of(&e);
+        // Start/goal problems are about the map file; configuration errors are not.
+        let error = if matches!(e, Error::Endpoint { .. }) {
+            let padded = if padding > 0.0 { format!(" (footprint padded by {padding} m)") } else { String::new() };
+            let given = match (&start, &goal) {
+                (None, None) => "",
+                _ => " with --start/--goal",
+            };
+            anyhow::Error::from(e).context(format!("{}{given}{padded}", map.display()))
+        } else {
+            e.into()
+        };
+        Failure { code, error }
+    })?;
+    if bar {
+        eprintln!();
+    }
+    let mut report = PlanReport::new(&plan, &map, &robot);
+    report.padding = padding;
+    if let Some(o) = &out {
+        let bytes = match out_format {
+            OutFormat::Json => serde_json::to_vec_pretty(&report).context("serialising the report")?,
+            OutFormat::Csv => output::samples_csv(&report.samples).into_bytes(),
+            OutFormat::NavPath => output::nav_path_yaml(&report, &frame_id).into_bytes(),
+            OutFormat::Geojson => serde_json::to_vec(&output::geojson(&report)).context("serialising the path")?,
+        };
+        output::write_atomic(o, &bytes)?;
+    }
+    if let Some(p) = &svg {
+        output::write_atomic(p, output::plan_svg(&m.world, &r, &plan, &m.name).as_bytes())?;
+    }
+    if let Some(p) = &profile {
+        let title = format!("{} — {} (seed {}): curvature and clearance along the path", m.name, plan.method, seed);
+        output::write_atomic(p, output::profile_svg(&m.world, &r, &report, &title).as_bytes())?;
+    }
+    if let Some(p) = &history {
+        let title = format!("{} — {} convergence", m.name, plan.method);
+        output::write_atomic(p, output::history_svg(&plan.history, &title).as_bytes())?;
+    }
+    let c = &plan.certificate;
+    println!(
+            "{}: length {:.3} m, max curvature {:.4} 1/m (limit {}), min clearance {:.4} m, {} evaluations, {:.1} ms, seed {seed}",
+            if plan.feasible() { "feasible" } else { "NOT feasible" },
+            c.length,
+            c.max_curvature,
+            r.max_curvature.map_or("none".into(), |k| format!("{k:.4}")),
+            c.min_clearance,
+            plan.evaluations,
+            plan.planning_time.as_secs_f64() * 1e3
+        );
+    if plan.feasible() {
+        Ok(0)
+    } else {
+        eprintln!(
+                "error: no feasible path found within the budget: {}. The best attempt was written with \"feasible\": false.",
+                output::failure_message(c, r.max_curvature, &m.world)
+            );
+        Ok(5)
+    }
+}
+
+/// `slimepath eval`.
+fn eval_cmd(
+    EvalArgs { map, robot, nodes, knots, samples, collision }: EvalArgs,
+    ignore_links: &[String],
+) -> Result<u8, Failure> {
+    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    // Flags first: a bad flag costs nothing, whatever the files.
+    parse_nodes(&nodes)?;
+    in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
+    let m = map::load_map(&map)?;
+    let r = load_robot(&robot)?;
+    let x = parse_nodes(&nodes)?;
+    in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
+    let objective = Objective {
+        world: &m.world,
+        robot: &r,
+        endpoints: planner::endpoints_of(&m),
+        config: ObjectiveConfig {
             samples,
-            knots,
-            collision,
-            max_nodes,
-            parallel,
-            threads,
-            max_curvature,
-            start,
-            goal,
-            padding,
-            out,
-            format,
-            frame_id,
-            svg,
-            history,
-            profile,
-            quiet,
-        } => {
-            let method = method_flag(&method)?;
-            if let Some(t) = iterations {
-                in_range("--iterations", t, 1, limits::MAX_ITERATIONS, "")?;
-            }
-            in_range("--population", population, 2, limits::MAX_POPULATION, "")?;
-            let max_samples =
-                if matches!(method, Method::Slimepath) { limits::MAX_SAMPLES_SLIMEPATH } else { limits::MAX_SAMPLES };
-            in_range("--samples", samples, 2, max_samples, &format!(" with --method {}", method.name()))?;
-            in_range("--max-nodes", max_nodes, limits::MIN_NODES, limits::MAX_NODES, "")?;
-            if let Some(k) = max_curvature {
-                float_in_range("--max-curvature", k, limits::MIN_CURVATURE, limits::MAX_CURVATURE, " 1/m")?;
-            }
-            if let Some(p) = padding {
-                float_in_range("--padding", p, 0.0, limits::MAX_PADDING, " m")?;
-            }
-            if !is_ros_frame_id(&frame_id) {
-                return Err(Error::config(
-                    "--frame-id",
-                    format!("{frame_id:?} is not a ROS frame id: use letters, digits, '_' and '/', not starting with a digit"),
-                )
-                .into());
-            }
-            let time_limit = match time_limit {
-                Some(t) if !(t.is_finite() && t > 0.0 && t <= limits::MAX_TIME_LIMIT) => {
-                    return Err(Error::config(
-                        "--time-limit",
-                        format!(
-                            "{} is out of range: allowed a positive number of seconds up to {}",
-                            num(t),
-                            num(limits::MAX_TIME_LIMIT)
-                        ),
-                    )
-                    .into())
-                }
-                t => t.map(Duration::from_secs_f64),
-            };
-            let start_pose = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
-            let goal_pose = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
-            let parallel = match threads {
-                Some(n) => {
-                    let n = thread_count(n)?;
-                    rayon::ThreadPoolBuilder::new()
-                        .num_threads(n)
-                        .build_global()
-                        .context("starting the thread pool")?;
-                    n > 1
-                }
-                None => parallel,
-            };
-            // Output paths are checked before any work, so a typo costs nothing.
-            let outputs: Vec<(&str, &std::path::Path)> =
-                [("--out", &out), ("--svg", &svg), ("--history", &history), ("--profile", &profile)]
-                    .into_iter()
-                    .filter_map(|(f, p)| p.as_deref().map(|p| (f, p)))
-                    .collect();
-            output::check_distinct(&[("--map", &map), ("--robot", &robot)], &outputs)?;
-            for (_, p) in &outputs {
-                output::check_writable(p)?;
-            }
-            let out_format = match (&out, format) {
-                (_, Some(f)) => f,
-                (Some(o), None) => OutFormat::from_extension(o).ok_or_else(|| {
-                    Error::config(
-                        "--out",
-                        format!(
-                            "cannot tell the format from {}: end it in .json, .csv, .yaml or .geojson, or give --format",
-                            o.display()
-                        ),
-                    )
-                })?,
-                (None, None) => OutFormat::Json,
-            };
-            let mut m = map::load_map(&map)?;
-            if let Some(pose) = start_pose {
-                (m.start, m.start_heading) = pose;
-            }
-            if let Some(pose) = goal_pose {
-                (m.goal, m.goal_heading) = pose;
-            }
-            let mut r = load_robot(&robot)?;
-            if let Some(k) = max_curvature {
-                r.max_curvature = Some(k);
-                r.curvature_source = slimepath::robot::CurvatureSource::Override;
-            }
-            let padding = apply_padding(&mut r, padding)?;
-            let seed = seed.unwrap_or_else(|| {
-                let nanos =
-                    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
-                (nanos as u64) ^ u64::from(std::process::id())
-            });
-            let config = PlannerConfig {
-                method,
-                seed,
-                population,
-                iterations,
-                max_nodes,
-                time_limit,
-                parallel,
-                objective: ObjectiveConfig {
-                    samples,
-                    knots: knots.into(),
-                    collision: collision.into(),
-                    ..Default::default()
+            knots: knots.into(),
+            collision: collision.into(),
+            curvature_at_knots: false,
+            ..ObjectiveConfig::paper()
+        },
+    };
+    let mut scratch = Scratch::default();
+    let b = objective.evaluate(&x, &mut scratch);
+    let curve = objective.curve(&x, &mut scratch).cloned().context("building the curve")?;
+    let cert = certify(&curve, &m.world, &r, &Default::default());
+    let doc = serde_json::json!({
+        "f1": b.f1, "f2": b.f2, "f3": b.f3, "max_curvature": b.max_curvature,
+        "form1": b.form1, "form2": b.form2,
+        "collision_free": cert.collision_free,
+        "certified_max_curvature": cert.max_curvature,
+        "in_bounds": cert.in_bounds,
+        "length": cert.length,
+    });
+    println!("{doc}");
+    Ok(0)
+}
+
+/// `slimepath check`.
+fn check_cmd(
+    CheckArgs { map, robot, path, knots, padding, start, goal }: CheckArgs,
+    ignore_links: &[String],
+) -> Result<u8, Failure> {
+    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    let given_start = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
+    let given_goal = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
+    let m = map::load_map(&map)?;
+    let mut r = load_robot(&robot)?;
+    let file = output::read_path(&path)?;
+    // The padding the file was certified with, unless the command line asks for another.
+    let padding = apply_padding(&mut r, padding.or(file.padding))?;
+    let mut reference = planner::endpoints_of(&m);
+    if let Some((p, h)) = given_start {
+        (reference.start, reference.headings.start) = (p, h);
+    }
+    if let Some((p, h)) = given_goal {
+        (reference.goal, reference.headings.goal) = (p, h);
+    }
+    let source = |given: bool, what: &str| {
+        if given {
+            format!("--{what}")
+        } else {
+            format!("the map's {what}")
+        }
+    };
+    let sources = (source(given_start.is_some(), "start"), source(given_goal.is_some(), "goal"));
+    let endpoints = match file.endpoints {
+        Some(stored) => output::agree(&path, &stored, &reference, (&sources.0, &sources.1))?,
+        None => reference,
+    };
+    let cfg = slimepath::certify::CertifyConfig::default().reporting();
+    let (certified, cert, extra) = match &file.input {
+        PathInput::Nodes(nodes, file_knots, file_interpolation) => {
+            let mut pts = vec![endpoints.start];
+            pts.extend(nodes.iter().copied());
+            pts.push(endpoints.goal);
+            let k = knots.map(Knots::from).or(*file_knots).unwrap_or_default();
+            let interpolation = file_interpolation.unwrap_or_default();
+            let curve = PathCurve::new(&pts, k, interpolation, endpoints.headings)
+                .map_err(|e| Error::invalid(&path, "nodes", e.to_string()))?;
+            ("hermite-nodes", certify(&curve, &m.world, &r, &cfg), serde_json::Value::Null)
+        }
+        PathInput::Samples(samples) => {
+            let pts = output::waypoints(&path, samples, &endpoints)?;
+            let s = slimepath::certify::certify_samples(&pts, endpoints.headings, &m.world, &r, &cfg);
+            let p = &s.polyline;
+            let extra = serde_json::json!({
+                "deviation_bound": s.deviation_bound,
+                "polyline": {
+                    "collision_free": p.certificate.collision_free,
+                    "in_bounds": p.certificate.in_bounds,
+                    "length": p.certificate.length,
+                    "min_clearance": p.certificate.min_clearance,
+                    "corners": p.corners,
+                    "max_turn": p.max_turn,
                 },
-                ..Default::default()
-            };
-            if !quiet {
-                eprintln!("map {}: {} obstacles; robot {}", m.name, m.world.obstacles().len(), urdf::describe(&r));
-                eprintln!("method {}, seed {seed}", method.name());
-            }
-            let bar = !quiet && std::io::stderr().is_terminal();
-            let mut progress = |run: &str, s: &slimepath::optimizer::State| {
-                let width = 30;
-                let done = (s.iteration * width / s.max_iterations.max(1)).min(width);
-                eprint!(
-                    "\r{run:>10} [{}{}] {:>4}/{:<4} best {:>10.3}  nodes {}   ",
-                    "#".repeat(done),
-                    "-".repeat(width - done),
-                    s.iteration,
-                    s.max_iterations,
-                    s.best.eval.cost,
-                    s.dim() / 2
-                );
-            };
-            let progress_fn: Option<planner::ProgressFn<'_>> = if bar { Some(&mut progress) } else { None };
-            let endpoints = planner::endpoints_of(&m);
-            let plan = planner::plan_observed(&m.world, &r, endpoints, &config, progress_fn).map_err(|e| {
-                let code = code_of(&e);
-                // Start/goal problems are about the map file; configuration errors are not.
-                let error = if matches!(e, Error::Endpoint { .. }) {
-                    let padded =
-                        if padding > 0.0 { format!(" (footprint padded by {padding} m)") } else { String::new() };
-                    let given = match (&start, &goal) {
-                        (None, None) => "",
-                        _ => " with --start/--goal",
-                    };
-                    anyhow::Error::from(e).context(format!("{}{given}{padded}", map.display()))
-                } else {
-                    e.into()
-                };
-                Failure { code, error }
-            })?;
-            if bar {
+            });
+            (s.certified, s.certificate, extra)
+        }
+    };
+    let mut doc = serde_json::json!({
+        "certified": certified,
+        "feasible": cert.feasible(),
+        "collision_free": cert.collision_free,
+        "in_bounds": cert.in_bounds,
+        "length": cert.length,
+        "max_curvature": cert.max_curvature,
+        "max_curvature_bound": cert.max_curvature_bound,
+        "curvature_limit": r.max_curvature,
+        "min_clearance": cert.min_clearance,
+        "min_clearance_sampled": cert.min_clearance_sampled,
+        "padding": padding,
+        "start": [endpoints.start.x, endpoints.start.y],
+        "goal": [endpoints.goal.x, endpoints.goal.y],
+        "start_heading": endpoints.headings.start,
+        "goal_heading": endpoints.headings.goal,
+        "failure": output::failure_kind(&cert),
+    });
+    if let (Some(d), serde_json::Value::Object(e)) = (doc.as_object_mut(), extra) {
+        d.extend(e);
+    }
+    println!("{doc}");
+    if cert.feasible() {
+        Ok(0)
+    } else {
+        eprintln!("not feasible: {}", output::failure_message(&cert, r.max_curvature, &m.world));
+        Ok(5)
+    }
+}
+
+/// `slimepath reproduce`.
+fn reproduce_cmd(
+    ReproduceArgs { runs, scenario, out, threads, seed, collision, maps, robot, quiet }: ReproduceArgs,
+) -> Result<u8, Failure> {
+    let scenarios = match scenario {
+        ScenarioArg::One => vec![1],
+        ScenarioArg::Two => vec![2],
+        ScenarioArg::All => vec![1, 2],
+    };
+    in_range("--runs", runs as u64, 1, limits::MAX_RUNS, "")?;
+    let threads = threads.map(thread_count).transpose()?;
+    let config = slimepath::reproduce::ReproduceConfig {
+        runs,
+        scenarios,
+        base_seed: seed,
+        threads,
+        collision: collision.into(),
+        maps_dir: maps,
+        robot,
+    };
+    // Inputs are read before anything is created: a typo in --maps leaves no empty folder.
+    config.check_inputs()?;
+    if out.exists() && !out.is_dir() {
+        return Err(Error::Write { path: out.clone(), message: "exists and is not a directory".into() }.into());
+    }
+    // Unlike `plan --out`, the output directory is created: it is a directory of results.
+    let figures = out.join("figures");
+    std::fs::create_dir_all(&figures).map_err(|e| Error::Write { path: figures.clone(), message: e.to_string() })?;
+    output::check_writable(&out.join("report.md"))?;
+    let bar = std::io::stderr().is_terminal();
+    let progress = |done: usize, total: usize| {
+        if quiet {
+            return;
+        }
+        if bar {
+            let width = 40;
+            let filled = done * width / total.max(1);
+            eprint!("\r[{}{}] {done}/{total}", "#".repeat(filled), "-".repeat(width - filled));
+            if done == total {
                 eprintln!();
             }
-            let mut report = PlanReport::new(&plan, &map, &robot);
-            report.padding = padding;
+        } else if done * 10 / total.max(1) > (done - 1) * 10 / total.max(1) {
+            eprintln!("reproduce: {done}/{total} runs");
+        }
+    };
+    let report = slimepath::reproduce::reproduce(&config, &progress)?;
+    let argv: Vec<String> = std::iter::once("slimepath".to_string()).chain(std::env::args().skip(1)).collect();
+    let markdown = report.to_markdown(&shell_join(&argv));
+    output::write_atomic(&out.join("report.md"), markdown.as_bytes())?;
+    for f in &report.figures {
+        output::write_atomic(&figures.join(&f.file), f.svg.as_bytes())?;
+    }
+    print!("{markdown}");
+    if !quiet {
+        eprintln!(
+            "wrote {} and {} figures in {} ({:.1} s)",
+            out.join("report.md").display(),
+            report.figures.len(),
+            figures.display(),
+            report.wall_time.as_secs_f64()
+        );
+    }
+    Ok(0)
+}
+
+/// `slimepath import-ros`.
+fn import_ros_cmd(ImportRosArgs { yaml, start, goal, unknown_free, out }: ImportRosArgs) -> Result<u8, Failure> {
+    let ((start, start_heading), (goal, goal_heading)) = (parse_pose("--start", &start)?, parse_pose("--goal", &goal)?);
+    output::check_distinct(&[("--yaml", &yaml)], &[("--out", &out)])?;
+    output::check_writable(&out)?;
+    let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
+    output::check_distinct(&[("the image of --yaml", &grid.meta.image)], &[("--out", &out)])?;
+    let max_rectangles = slimepath::io::ros_map::MAX_RECTANGLES;
+    let Some(obstacles) = grid.obstacles_at_most(unknown_free, max_rectangles) else {
+        return Err(Error::invalid(
+            &grid.meta.image,
+            "map",
+            format!(
+                "the blocking cells make more than {max_rectangles} rectangles, more than a {} MiB map \
+                     holds; clean up isolated cells or downsample the image",
+                map::MAX_FILE_BYTES >> 20
+            ),
+        )
+        .into());
+    };
+    let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
+    let text = map::to_ron_string(&name, &grid.bounds(), start, goal, (start_heading, goal_heading), &obstacles);
+    if text.len() as u64 > map::MAX_FILE_BYTES {
+        return Err(Error::invalid(
+            &yaml,
+            "map",
+            format!(
+                "{} rectangles make a {} MiB map, more than the {} MiB a map may have; \
+                     clean up isolated cells or downsample the image",
+                obstacles.len(),
+                text.len() >> 20,
+                map::MAX_FILE_BYTES >> 20
+            ),
+        )
+        .into());
+    }
+    // Validate before writing: the map as `plan` reads it, and start and goal in free
+    // space (for a point; the robot's footprint is checked when it plans).
+    // Errors name the YAML file, the input, not --out, which is never written; a line and
+    // column in the generated text would mean nothing there, so they are dropped.
+    let parsed = map::parse_map(&text, &yaml).map_err(|e| match e {
+        Error::Invalid { item, message, .. } => Error::invalid(&yaml, item, message),
+        Error::Syntax { message, .. } => Error::invalid(&yaml, "map", message),
+        e => e,
+    })?;
+    let robot = slimepath::robot::Robot::paper_point();
+    planner::check_endpoints(&parsed.world, &robot, &planner::endpoints_of(&parsed)).map_err(|e| Failure {
+        code: code_of(&e),
+        error: anyhow::Error::from(e).context(format!("{} with --start/--goal", yaml.display())),
+    })?;
+    output::write_atomic(&out, text.as_bytes())?;
+    eprintln!(
+        "wrote {}: {} × {} cells at {} m, {} rectangles",
+        out.display(),
+        grid.width,
+        grid.height,
+        grid.meta.resolution,
+        obstacles.len()
+    );
+    Ok(0)
+}
+
+/// `slimepath generate`.
+fn generate_cmd(GenerateArgs { obstacles, seed, out }: GenerateArgs) -> Result<u8, Failure> {
+    use slimepath::world::generate::MAX_OBSTACLES;
+    if obstacles == 0 || obstacles > MAX_OBSTACLES {
+        return Err(Error::config(
+            "--obstacles",
+            format!(
+                "must be 1 to {MAX_OBSTACLES}, got {obstacles} (a larger map would exceed the {} MiB \
+                     a map file may have, and no command could read it)",
+                map::MAX_FILE_BYTES >> 20
+            ),
+        )
+        .into());
+    }
+    output::check_writable(&out)?;
+    let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(obstacles, seed);
+    let name = format!("generated, {obstacles} polygons, seed {seed}");
+    let text = map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes);
+    // The limit above keeps this far below the loader's cap (10.7 MB at 100,000); never
+    // write a map that `load_map` would refuse.
+    if text.len() as u64 > map::MAX_FILE_BYTES {
+        return Err(Error::config(
+            "--obstacles",
+            format!("{obstacles} polygons make a {} byte map, more than a map file may have", text.len()),
+        )
+        .into());
+    }
+    output::write_atomic(&out, text.as_bytes())?;
+    eprintln!("wrote {} ({obstacles} polygons, {:.0} m square)", out.display(), bounds.max.x - bounds.min.x);
+    Ok(0)
+}
+
+/// `slimepath bound`.
+fn bound_cmd(BoundArgs { map, robot, radius, out }: BoundArgs, ignore_links: &[String]) -> Result<u8, Failure> {
+    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    if let Some(o) = &out {
+        output::check_distinct(&[("--map", &map)], &[("--out", o)])?;
+        output::check_writable(o)?;
+    }
+    let m = map::load_map(&map)?;
+    let r = match (robot, radius) {
+        (Some(_), Some(_)) => return Err(Error::config("--radius", "give --robot or --radius, not both").into()),
+        (None, None) => 0.0,
+        (None, Some(r)) if r.is_finite() && r >= 0.0 => r,
+        (None, Some(r)) => return Err(Error::config("--radius", format!("must be ≥ 0, got {r}")).into()),
+        (Some(p), None) => slimepath::bound::base_link_disc_radius(&load_robot(&p)?.footprint),
+    };
+    let started = std::time::Instant::now();
+    let path = slimepath::bound::search(&m.world, m.start, m.goal, r);
+    let time = started.elapsed().as_secs_f64();
+    match path {
+        slimepath::bound::Search::Found(p, kind) => {
             if let Some(o) = &out {
-                let bytes = match out_format {
-                    OutFormat::Json => serde_json::to_vec_pretty(&report).context("serialising the report")?,
-                    OutFormat::Csv => output::samples_csv(&report.samples).into_bytes(),
-                    OutFormat::NavPath => output::nav_path_yaml(&report, &frame_id).into_bytes(),
-                    OutFormat::Geojson => {
-                        serde_json::to_vec(&output::geojson(&report)).context("serialising the path")?
-                    }
-                };
-                output::write_atomic(o, &bytes)?;
+                let mut csv = String::from("x,y\n");
+                for w in &p.waypoints {
+                    csv.push_str(&format!("{},{}\n", w.x, w.y));
+                }
+                output::write_atomic(o, csv.as_bytes())?;
             }
-            if let Some(p) = &svg {
-                output::write_atomic(p, output::plan_svg(&m.world, &r, &plan, &m.name).as_bytes())?;
+            let exact = kind == slimepath::bound::PathKind::Exact;
+            if !exact {
+                eprintln!(
+                    "more than {} tangent circles in reach: this is the shortest path in a corridor along \
+                         the start-goal line, collision-free for the disc but NOT a lower bound",
+                    slimepath::bound::MAX_CIRCLES
+                );
             }
-            if let Some(p) = &profile {
-                let title =
-                    format!("{} — {} (seed {}): curvature and clearance along the path", m.name, plan.method, seed);
-                output::write_atomic(p, output::profile_svg(&m.world, &r, &report, &title).as_bytes())?;
-            }
-            if let Some(p) = &history {
-                let title = format!("{} — {} convergence", m.name, plan.method);
-                output::write_atomic(p, output::history_svg(&plan.history, &title).as_bytes())?;
-            }
-            let c = &plan.certificate;
             println!(
-                "{}: length {:.3} m, max curvature {:.4} 1/m (limit {}), min clearance {:.4} m, {} evaluations, {:.1} ms, seed {seed}",
-                if plan.feasible() { "feasible" } else { "NOT feasible" },
-                c.length,
-                c.max_curvature,
-                r.max_curvature.map_or("none".into(), |k| format!("{k:.4}")),
-                c.min_clearance,
-                plan.evaluations,
-                plan.planning_time.as_secs_f64() * 1e3
+                "{}",
+                serde_json::json!({"length": p.length, "exact": exact, "radius": r, "pieces": p.pieces.len(), "time_s": time})
             );
-            if plan.feasible() {
-                Ok(0)
-            } else {
-                eprintln!(
-                    "error: no feasible path found within the budget: {}. The best attempt was written with \"feasible\": false.",
-                    output::failure_message(c, r.max_curvature, &m.world)
-                );
-                Ok(5)
-            }
-        }
-        Command::Eval { map, robot, nodes, knots, samples, collision } => {
-            // Flags first: a bad flag costs nothing, whatever the files.
-            parse_nodes(&nodes)?;
-            in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
-            let m = map::load_map(&map)?;
-            let r = load_robot(&robot)?;
-            let x = parse_nodes(&nodes)?;
-            in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
-            let objective = Objective {
-                world: &m.world,
-                robot: &r,
-                endpoints: planner::endpoints_of(&m),
-                config: ObjectiveConfig {
-                    samples,
-                    knots: knots.into(),
-                    collision: collision.into(),
-                    curvature_at_knots: false,
-                    ..ObjectiveConfig::paper()
-                },
-            };
-            let mut scratch = Scratch::default();
-            let b = objective.evaluate(&x, &mut scratch);
-            let curve = objective.curve(&x, &mut scratch).cloned().context("building the curve")?;
-            let cert = certify(&curve, &m.world, &r, &Default::default());
-            let doc = serde_json::json!({
-                "f1": b.f1, "f2": b.f2, "f3": b.f3, "max_curvature": b.max_curvature,
-                "form1": b.form1, "form2": b.form2,
-                "collision_free": cert.collision_free,
-                "certified_max_curvature": cert.max_curvature,
-                "in_bounds": cert.in_bounds,
-                "length": cert.length,
-            });
-            println!("{doc}");
             Ok(0)
         }
-        Command::Check { map, robot, path, knots, padding, start, goal } => {
-            let given_start = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
-            let given_goal = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
-            let m = map::load_map(&map)?;
-            let mut r = load_robot(&robot)?;
-            let file = output::read_path(&path)?;
-            // The padding the file was certified with, unless the command line asks for another.
-            let padding = apply_padding(&mut r, padding.or(file.padding))?;
-            let mut reference = planner::endpoints_of(&m);
-            if let Some((p, h)) = given_start {
-                (reference.start, reference.headings.start) = (p, h);
-            }
-            if let Some((p, h)) = given_goal {
-                (reference.goal, reference.headings.goal) = (p, h);
-            }
-            let source = |given: bool, what: &str| {
-                if given {
-                    format!("--{what}")
-                } else {
-                    format!("the map's {what}")
-                }
-            };
-            let sources = (source(given_start.is_some(), "start"), source(given_goal.is_some(), "goal"));
-            let endpoints = match file.endpoints {
-                Some(stored) => output::agree(&path, &stored, &reference, (&sources.0, &sources.1))?,
-                None => reference,
-            };
-            let cfg = slimepath::certify::CertifyConfig::default().reporting();
-            let (certified, cert, extra) = match &file.input {
-                PathInput::Nodes(nodes, file_knots, file_interpolation) => {
-                    let mut pts = vec![endpoints.start];
-                    pts.extend(nodes.iter().copied());
-                    pts.push(endpoints.goal);
-                    let k = knots.map(Knots::from).or(*file_knots).unwrap_or_default();
-                    let interpolation = file_interpolation.unwrap_or_default();
-                    let curve = PathCurve::new(&pts, k, interpolation, endpoints.headings)
-                        .map_err(|e| Error::invalid(&path, "nodes", e.to_string()))?;
-                    ("hermite-nodes", certify(&curve, &m.world, &r, &cfg), serde_json::Value::Null)
-                }
-                PathInput::Samples(samples) => {
-                    let pts = output::waypoints(&path, samples, &endpoints)?;
-                    let s = slimepath::certify::certify_samples(&pts, endpoints.headings, &m.world, &r, &cfg);
-                    let p = &s.polyline;
-                    let extra = serde_json::json!({
-                        "deviation_bound": s.deviation_bound,
-                        "polyline": {
-                            "collision_free": p.certificate.collision_free,
-                            "in_bounds": p.certificate.in_bounds,
-                            "length": p.certificate.length,
-                            "min_clearance": p.certificate.min_clearance,
-                            "corners": p.corners,
-                            "max_turn": p.max_turn,
-                        },
-                    });
-                    (s.certified, s.certificate, extra)
-                }
-            };
-            let mut doc = serde_json::json!({
-                "certified": certified,
-                "feasible": cert.feasible(),
-                "collision_free": cert.collision_free,
-                "in_bounds": cert.in_bounds,
-                "length": cert.length,
-                "max_curvature": cert.max_curvature,
-                "max_curvature_bound": cert.max_curvature_bound,
-                "curvature_limit": r.max_curvature,
-                "min_clearance": cert.min_clearance,
-                "min_clearance_sampled": cert.min_clearance_sampled,
-                "padding": padding,
-                "start": [endpoints.start.x, endpoints.start.y],
-                "goal": [endpoints.goal.x, endpoints.goal.y],
-                "start_heading": endpoints.headings.start,
-                "goal_heading": endpoints.headings.goal,
-                "failure": output::failure_kind(&cert),
-            });
-            if let (Some(d), serde_json::Value::Object(e)) = (doc.as_object_mut(), extra) {
-                d.extend(e);
-            }
-            println!("{doc}");
-            if cert.feasible() {
-                Ok(0)
-            } else {
-                eprintln!("not feasible: {}", output::failure_message(&cert, r.max_curvature, &m.world));
-                Ok(5)
-            }
+        slimepath::bound::Search::NoneExists => {
+            println!(
+                "{}",
+                serde_json::json!({"length": null, "exact": true, "result": "none_exists", "radius": r, "time_s": time})
+            );
+            eprintln!("no collision-free path exists for a disc of radius {r} m (the search was exhaustive)");
+            Ok(5)
         }
-        Command::Reproduce { runs, scenario, out, threads, seed, collision, maps, robot, quiet } => {
-            let scenarios = match scenario {
-                ScenarioArg::One => vec![1],
-                ScenarioArg::Two => vec![2],
-                ScenarioArg::All => vec![1, 2],
-            };
-            in_range("--runs", runs as u64, 1, limits::MAX_RUNS, "")?;
-            let threads = threads.map(thread_count).transpose()?;
-            let config = slimepath::reproduce::ReproduceConfig {
-                runs,
-                scenarios,
-                base_seed: seed,
-                threads,
-                collision: collision.into(),
-                maps_dir: maps,
-                robot,
-            };
-            // Inputs are read before anything is created: a typo in --maps leaves no empty folder.
-            config.check_inputs()?;
-            if out.exists() && !out.is_dir() {
-                return Err(Error::Write { path: out.clone(), message: "exists and is not a directory".into() }.into());
-            }
-            // Unlike `plan --out`, the output directory is created: it is a directory of results.
-            let figures = out.join("figures");
-            std::fs::create_dir_all(&figures)
-                .map_err(|e| Error::Write { path: figures.clone(), message: e.to_string() })?;
-            output::check_writable(&out.join("report.md"))?;
-            let bar = std::io::stderr().is_terminal();
-            let progress = |done: usize, total: usize| {
-                if quiet {
-                    return;
-                }
-                if bar {
-                    let width = 40;
-                    let filled = done * width / total.max(1);
-                    eprint!("\r[{}{}] {done}/{total}", "#".repeat(filled), "-".repeat(width - filled));
-                    if done == total {
-                        eprintln!();
-                    }
-                } else if done * 10 / total.max(1) > (done - 1) * 10 / total.max(1) {
-                    eprintln!("reproduce: {done}/{total} runs");
-                }
-            };
-            let report = slimepath::reproduce::reproduce(&config, &progress)?;
-            let argv: Vec<String> = std::iter::once("slimepath".to_string()).chain(std::env::args().skip(1)).collect();
-            let markdown = report.to_markdown(&shell_join(&argv));
-            output::write_atomic(&out.join("report.md"), markdown.as_bytes())?;
-            for f in &report.figures {
-                output::write_atomic(&figures.join(&f.file), f.svg.as_bytes())?;
-            }
-            print!("{markdown}");
-            if !quiet {
-                eprintln!(
-                    "wrote {} and {} figures in {} ({:.1} s)",
-                    out.join("report.md").display(),
-                    report.figures.len(),
-                    figures.display(),
-                    report.wall_time.as_secs_f64()
-                );
-            }
-            Ok(0)
-        }
-        Command::ImportRos { yaml, start, goal, unknown_free, out } => {
-            let ((start, start_heading), (goal, goal_heading)) =
-                (parse_pose("--start", &start)?, parse_pose("--goal", &goal)?);
-            output::check_distinct(&[("--yaml", &yaml)], &[("--out", &out)])?;
-            output::check_writable(&out)?;
-            let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
-            output::check_distinct(&[("the image of --yaml", &grid.meta.image)], &[("--out", &out)])?;
-            let max_rectangles = slimepath::io::ros_map::MAX_RECTANGLES;
-            let Some(obstacles) = grid.obstacles_at_most(unknown_free, max_rectangles) else {
-                return Err(Error::invalid(
-                    &grid.meta.image,
-                    "map",
-                    format!(
-                        "the blocking cells make more than {max_rectangles} rectangles, more than a {} MiB map \
-                         holds; clean up isolated cells or downsample the image",
-                        map::MAX_FILE_BYTES >> 20
-                    ),
-                )
-                .into());
-            };
-            let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
-            let text =
-                map::to_ron_string(&name, &grid.bounds(), start, goal, (start_heading, goal_heading), &obstacles);
-            if text.len() as u64 > map::MAX_FILE_BYTES {
-                return Err(Error::invalid(
-                    &yaml,
-                    "map",
-                    format!(
-                        "{} rectangles make a {} MiB map, more than the {} MiB a map may have; \
-                         clean up isolated cells or downsample the image",
-                        obstacles.len(),
-                        text.len() >> 20,
-                        map::MAX_FILE_BYTES >> 20
-                    ),
-                )
-                .into());
-            }
-            // Validate before writing: the map as `plan` reads it, and start and goal in free
-            // space (for a point; the robot's footprint is checked when it plans).
-            // Errors name the YAML file, the input, not --out, which is never written; a line and
-            // column in the generated text would mean nothing there, so they are dropped.
-            let parsed = map::parse_map(&text, &yaml).map_err(|e| match e {
-                Error::Invalid { item, message, .. } => Error::invalid(&yaml, item, message),
-                Error::Syntax { message, .. } => Error::invalid(&yaml, "map", message),
-                e => e,
-            })?;
-            let robot = slimepath::robot::Robot::paper_point();
-            planner::check_endpoints(&parsed.world, &robot, &planner::endpoints_of(&parsed)).map_err(|e| Failure {
-                code: code_of(&e),
-                error: anyhow::Error::from(e).context(format!("{} with --start/--goal", yaml.display())),
-            })?;
-            output::write_atomic(&out, text.as_bytes())?;
+        slimepath::bound::Search::NoneFound => {
+            println!(
+                "{}",
+                serde_json::json!({"length": null, "exact": false, "result": "none_found", "radius": r, "time_s": time})
+            );
             eprintln!(
-                "wrote {}: {} × {} cells at {} m, {} rectangles",
-                out.display(),
-                grid.width,
-                grid.height,
-                grid.meta.resolution,
-                obstacles.len()
+                "none found: no collision-free path for a disc of radius {r} m in the widest corridor of at \
+                     most {} tangent circles; the map is too large for the exhaustive search, so a path may \
+                     still exist",
+                slimepath::bound::MAX_CORRIDOR_CIRCLES
             );
-            Ok(0)
-        }
-        Command::Generate { obstacles, seed, out } => {
-            use slimepath::world::generate::MAX_OBSTACLES;
-            if obstacles == 0 || obstacles > MAX_OBSTACLES {
-                return Err(Error::config(
-                    "--obstacles",
-                    format!(
-                        "must be 1 to {MAX_OBSTACLES}, got {obstacles} (a larger map would exceed the {} MiB \
-                         a map file may have, and no command could read it)",
-                        map::MAX_FILE_BYTES >> 20
-                    ),
-                )
-                .into());
-            }
-            output::check_writable(&out)?;
-            let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(obstacles, seed);
-            let name = format!("generated, {obstacles} polygons, seed {seed}");
-            let text = map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes);
-            // The limit above keeps this far below the loader's cap (10.7 MB at 100,000); never
-            // write a map that `load_map` would refuse.
-            if text.len() as u64 > map::MAX_FILE_BYTES {
-                return Err(Error::config(
-                    "--obstacles",
-                    format!("{obstacles} polygons make a {} byte map, more than a map file may have", text.len()),
-                )
-                .into());
-            }
-            output::write_atomic(&out, text.as_bytes())?;
-            eprintln!("wrote {} ({obstacles} polygons, {:.0} m square)", out.display(), bounds.max.x - bounds.min.x);
-            Ok(0)
-        }
-        Command::Bound { map, robot, radius, out } => {
-            if let Some(o) = &out {
-                output::check_distinct(&[("--map", &map)], &[("--out", o)])?;
-                output::check_writable(o)?;
-            }
-            let m = map::load_map(&map)?;
-            let r = match (robot, radius) {
-                (Some(_), Some(_)) => {
-                    return Err(Error::config("--radius", "give --robot or --radius, not both").into())
-                }
-                (None, None) => 0.0,
-                (None, Some(r)) if r.is_finite() && r >= 0.0 => r,
-                (None, Some(r)) => return Err(Error::config("--radius", format!("must be ≥ 0, got {r}")).into()),
-                (Some(p), None) => slimepath::bound::base_link_disc_radius(&load_robot(&p)?.footprint),
-            };
-            let started = std::time::Instant::now();
-            let path = slimepath::bound::search(&m.world, m.start, m.goal, r);
-            let time = started.elapsed().as_secs_f64();
-            match path {
-                slimepath::bound::Search::Found(p, kind) => {
-                    if let Some(o) = &out {
-                        let mut csv = String::from("x,y\n");
-                        for w in &p.waypoints {
-                            csv.push_str(&format!("{},{}\n", w.x, w.y));
-                        }
-                        output::write_atomic(o, csv.as_bytes())?;
-                    }
-                    let exact = kind == slimepath::bound::PathKind::Exact;
-                    if !exact {
-                        eprintln!(
-                            "more than {} tangent circles in reach: this is the shortest path in a corridor along \
-                             the start-goal line, collision-free for the disc but NOT a lower bound",
-                            slimepath::bound::MAX_CIRCLES
-                        );
-                    }
-                    println!(
-                        "{}",
-                        serde_json::json!({"length": p.length, "exact": exact, "radius": r, "pieces": p.pieces.len(), "time_s": time})
-                    );
-                    Ok(0)
-                }
-                slimepath::bound::Search::NoneExists => {
-                    println!(
-                        "{}",
-                        serde_json::json!({"length": null, "exact": true, "result": "none_exists", "radius": r, "time_s": time})
-                    );
-                    eprintln!("no collision-free path exists for a disc of radius {r} m (the search was exhaustive)");
-                    Ok(5)
-                }
-                slimepath::bound::Search::NoneFound => {
-                    println!(
-                        "{}",
-                        serde_json::json!({"length": null, "exact": false, "result": "none_found", "radius": r, "time_s": time})
-                    );
-                    eprintln!(
-                        "none found: no collision-free path for a disc of radius {r} m in the widest corridor of at \
-                         most {} tangent circles; the map is too large for the exhaustive search, so a path may \
-                         still exist",
-                        slimepath::bound::MAX_CORRIDOR_CIRCLES
-                    );
-                    Ok(5)
-                }
-            }
-        }
-        Command::Batch { map, robot, method, seeds } => {
-            let method = method_flag(&method)?;
-            in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
-            let m = map::load_map(&map)?;
-            let r = load_robot(&robot)?;
-            let mut lengths = Vec::new();
-            let mut times = Vec::new();
-            let mut certified = 0;
-            for seed in 0..seeds {
-                let config = PlannerConfig { method, seed, ..Default::default() };
-                let plan = planner::plan(&m, &r, &config)?;
-                times.push(plan.planning_time.as_secs_f64());
-                if plan.feasible() {
-                    certified += 1;
-                    lengths.push(plan.certificate.length);
-                }
-                if std::io::stderr().is_terminal() {
-                    eprint!("\r{}/{seeds}", seed + 1);
-                }
-            }
-            // Nearest-rank quantiles of the sorted values (the median is the upper one for an
-            // even count), `None` when there are none.
-            lengths.sort_by(f64::total_cmp);
-            times.sort_by(f64::total_cmp);
-            let quantile =
-                |v: &[f64], q: f64| (!v.is_empty()).then(|| v[((v.len() as f64 * q) as usize).min(v.len() - 1)]);
-            let doc = serde_json::json!({
-                "map": map.display().to_string(), "robot": robot.display().to_string(), "method": method.name(),
-                "seeds": seeds, "certified": certified,
-                "success_rate": if seeds > 0 { certified as f64 / seeds as f64 } else { 0.0 },
-                "median_length": quantile(&lengths, 0.5), "best_length": lengths.first(), "worst_length": lengths.last(),
-                "q1_length": quantile(&lengths, 0.25), "q3_length": quantile(&lengths, 0.75),
-                "median_time_s": quantile(&times, 0.5), "max_time_s": times.last(),
-            });
-            if std::io::stderr().is_terminal() {
-                eprintln!();
-            }
-            println!("{doc}");
-            Ok(0)
-        }
-        Command::ExportNav2 { robot } => {
-            let report = load_robot_report(&robot, &ignore_links)?;
-            print!("{}", urdf::nav2_parameters(&report));
-            Ok(0)
-        }
-        Command::Info { map, robot } => {
-            if map.is_none() && robot.is_none() {
-                return Err(Error::config("info", "give --map, --robot or both").into());
-            }
-            if let Some(p) = map {
-                let m = map::load_map(&p)?;
-                let b = m.world.bounds();
-                println!(
-                    "map {}: bounds [{}, {}] x [{}, {}], {} obstacles ({} convex parts), start ({}, {}), goal ({}, {})",
-                    m.name,
-                    b.min.x,
-                    b.max.x,
-                    b.min.y,
-                    b.max.y,
-                    m.world.obstacles().len(),
-                    m.world.parts().len(),
-                    m.start.x,
-                    m.start.y,
-                    m.goal.x,
-                    m.goal.y
-                );
-            }
-            if let Some(p) = robot {
-                let report = load_robot_report(&p, &ignore_links)?;
-                print!("{}", urdf::describe_report(&report));
-            }
-            Ok(0)
+            Ok(5)
         }
     }
+}
+
+/// `slimepath batch`.
+fn batch_cmd(BatchArgs { map, robot, method, seeds }: BatchArgs, ignore_links: &[String]) -> Result<u8, Failure> {
+    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    let method = method_flag(&method)?;
+    in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
+    let m = map::load_map(&map)?;
+    let r = load_robot(&robot)?;
+    let mut lengths = Vec::new();
+    let mut times = Vec::new();
+    let mut certified = 0;
+    for seed in 0..seeds {
+        let config = PlannerConfig { method, seed, ..Default::default() };
+        let plan = planner::plan(&m, &r, &config)?;
+        times.push(plan.planning_time.as_secs_f64());
+        if plan.feasible() {
+            certified += 1;
+            lengths.push(plan.certificate.length);
+        }
+        if std::io::stderr().is_terminal() {
+            eprint!("\r{}/{seeds}", seed + 1);
+        }
+    }
+    // Nearest-rank quantiles of the sorted values (the median is the upper one for an
+    // even count), `None` when there are none.
+    lengths.sort_by(f64::total_cmp);
+    times.sort_by(f64::total_cmp);
+    let quantile = |v: &[f64], q: f64| (!v.is_empty()).then(|| v[((v.len() as f64 * q) as usize).min(v.len() - 1)]);
+    let doc = serde_json::json!({
+        "map": map.display().to_string(), "robot": robot.display().to_string(), "method": method.name(),
+        "seeds": seeds, "certified": certified,
+        "success_rate": if seeds > 0 { certified as f64 / seeds as f64 } else { 0.0 },
+        "median_length": quantile(&lengths, 0.5), "best_length": lengths.first(), "worst_length": lengths.last(),
+        "q1_length": quantile(&lengths, 0.25), "q3_length": quantile(&lengths, 0.75),
+        "median_time_s": quantile(&times, 0.5), "max_time_s": times.last(),
+    });
+    if std::io::stderr().is_terminal() {
+        eprintln!();
+    }
+    println!("{doc}");
+    Ok(0)
+}
+
+/// `slimepath export-nav2`.
+fn export_nav2_cmd(ExportNav2Args { robot }: ExportNav2Args, ignore_links: &[String]) -> Result<u8, Failure> {
+    let report = load_robot_report(&robot, ignore_links)?;
+    print!("{}", urdf::nav2_parameters(&report));
+    Ok(0)
+}
+
+/// `slimepath info`.
+fn info_cmd(InfoArgs { map, robot }: InfoArgs, ignore_links: &[String]) -> Result<u8, Failure> {
+    if map.is_none() && robot.is_none() {
+        return Err(Error::config("info", "give --map, --robot or both").into());
+    }
+    if let Some(p) = map {
+        let m = map::load_map(&p)?;
+        let b = m.world.bounds();
+        println!(
+            "map {}: bounds [{}, {}] x [{}, {}], {} obstacles ({} convex parts), start ({}, {}), goal ({}, {})",
+            m.name,
+            b.min.x,
+            b.max.x,
+            b.min.y,
+            b.max.y,
+            m.world.obstacles().len(),
+            m.world.parts().len(),
+            m.start.x,
+            m.start.y,
+            m.goal.x,
+            m.goal.y
+        );
+    }
+    if let Some(p) = robot {
+        let report = load_robot_report(&p, ignore_links)?;
+        print!("{}", urdf::describe_report(&report));
+    }
+    Ok(0)
 }
 
 /// Joins arguments into a command line a POSIX shell reads back the same way.
