@@ -621,9 +621,16 @@ pub fn plan_observed(
     }
     check_endpoints(world, robot, &endpoints)?;
     let started = Instant::now();
+    // A footprint of many pieces (a car with swept front wheels has six) costs several times
+    // more per evaluation than one convex polygon. Where its convex cover is barely larger, the
+    // default method searches and refines with the cover, which is conservative; the final
+    // selection (`finish`) still certifies every candidate with the footprint itself.
+    let cover = if config.method == Method::Slimepath { planning_cover(robot) } else { None };
+    // The cover may not fit where the footprint starts or ends; then plan with the footprint.
+    let cover = cover.filter(|c| check_endpoints(world, c, &endpoints).is_ok());
     let mut ctx = Context {
         world,
-        robot,
+        robot: cover.as_ref().unwrap_or(robot),
         endpoints,
         config,
         rng: rng_from_seed(config.seed),
@@ -654,19 +661,38 @@ pub fn plan_observed(
         ],
         Method::Slimepath => slimepath::run(&mut ctx)?,
     };
-    Ok(finish(&ctx, config.method.name(), runs, started))
+    Ok(finish(&ctx, robot, config.method.name(), runs, started))
+}
+
+/// The robot with its footprint's convex cover ([`Footprint::convex_cover`]), when the footprint
+/// has more than two pieces and the cover adds at most 20 % to the pieces' summed area.
+///
+/// [`Footprint::convex_cover`]: crate::robot::Footprint::convex_cover
+fn planning_cover(robot: &Robot) -> Option<Robot> {
+    let fp = &robot.footprint;
+    if fp.parts().len() <= 2 {
+        return None;
+    }
+    let cover = fp.convex_cover()?;
+    let area = |p: &crate::robot::FootprintShape| match p {
+        crate::robot::FootprintShape::Disc { radius, .. } => std::f64::consts::PI * radius * radius,
+        other => crate::world::signed_area(&other.outline()).abs(),
+    };
+    let pieces: Real = fp.pieces().iter().map(area).sum();
+    let hull: Real = cover.pieces().iter().map(area).sum();
+    (hull <= 1.2 * pieces).then(|| Robot { footprint: cover, ..robot.clone() })
 }
 
 /// Final selection (paper-spec §9.4): among the runs' certified-feasible answers keep the
 /// shortest; with none feasible, the best attempt (fewest violations, then shortest).
-fn finish(ctx: &Context<'_, '_>, method: String, runs: Vec<RunResult>, started: Instant) -> Plan {
+fn finish(ctx: &Context<'_, '_>, robot: &Robot, method: String, runs: Vec<RunResult>, started: Instant) -> Plan {
     let mut best: Option<(bool, Real, Individual, ObjectiveConfig, Certificate, PathCurve)> = None;
     for run in &runs {
         for (cand, config) in &run.candidates {
             let objective = Objective { config: *config, ..ctx.objective(config.interpolation) };
             let mut scratch = Scratch::default();
             let Some(curve) = objective.curve(&cand.x, &mut scratch).cloned() else { continue };
-            let cert = certify(&curve, ctx.world, ctx.robot, &ctx.config.certify);
+            let cert = certify(&curve, ctx.world, robot, &ctx.config.certify);
             let feasible = cert.feasible();
             let better = match &best {
                 None => true,
@@ -680,7 +706,7 @@ fn finish(ctx: &Context<'_, '_>, method: String, runs: Vec<RunResult>, started: 
     let (_, _, chosen, config, _, curve) = best.expect("every run yields at least one candidate");
     // Once more with the clearance bound refined, for the report (the verdict is the same: the
     // refinement only adds clearance queries between proven-clear steps).
-    let certificate = certify(&curve, ctx.world, ctx.robot, &ctx.config.certify.reporting());
+    let certificate = certify(&curve, ctx.world, robot, &ctx.config.certify.reporting());
     let objective = Objective { config, ..ctx.objective(config.interpolation) };
     let breakdown = objective.evaluate(&chosen.x, &mut Scratch::default());
     Plan {

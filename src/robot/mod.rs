@@ -207,6 +207,34 @@ impl Footprint {
         }
     }
 
+    /// One convex polygon containing the whole footprint: the convex hull of its pieces, each
+    /// disc replaced by the regular 16-gon around it. Planning against it is conservative
+    /// (clear for the hull means clear for the footprint) and cheaper for footprints of many
+    /// pieces; `None` for a point or a centred disc, which need no hull.
+    pub fn convex_cover(&self) -> Option<Footprint> {
+        if self.is_point() || self.centered_disc_radius().is_some() {
+            return None;
+        }
+        let mut points = Vec::new();
+        for piece in &self.pieces {
+            match piece {
+                FootprintShape::Disc { center, radius } => {
+                    // The 16-gon's edges touch the circle: its vertices lie at r / cos(π/16).
+                    let rho = radius / (std::f64::consts::PI / 16.0).cos();
+                    points.extend((0..16).map(|i| {
+                        let a = i as Real * std::f64::consts::TAU / 16.0;
+                        Vector::new(center[0] + rho * a.cos(), center[1] + rho * a.sin())
+                    }));
+                }
+                other => points.extend(other.outline().iter().map(|v| Vector::new(v[0], v[1]))),
+            }
+        }
+        let hull = crate::geometry::polygon::convex_hull(&points);
+        Footprint::from_pieces(vec![FootprintShape::ConvexPolygon {
+            vertices: hull.iter().map(|v| [v.x, v.y]).collect(),
+        }])
+    }
+
     /// True for the point robot.
     pub fn is_point(&self) -> bool {
         self.pieces.is_empty()
@@ -388,5 +416,36 @@ mod tests {
         }
         assert_eq!(Footprint::point().padded(0.2).unwrap().centered_disc_radius(), Some(0.2));
         assert!(Footprint::point().padded(-0.1).is_none() && Footprint::point().padded(Real::NAN).is_none());
+    }
+
+    #[test]
+    fn the_convex_cover_contains_every_piece() {
+        use parry2d_f64::query::PointQuery;
+        // A chassis, a disc sticking out at the back and a wheel sticking out at the side.
+        let fp = Footprint::from_pieces(vec![
+            FootprintShape::Rectangle { center: [0.5, 0.0], size: [1.2, 0.6], yaw: 0.0 },
+            FootprintShape::Disc { center: [-0.1, 0.0], radius: 0.2 },
+            FootprintShape::Rectangle { center: [0.9, 0.3], size: [0.3, 0.1], yaw: 0.3 },
+        ])
+        .unwrap();
+        let cover = fp.convex_cover().unwrap();
+        assert_eq!(cover.parts().len(), 1);
+        let (pose, shape) = &cover.parts()[0];
+        // Points on every piece's boundary (the disc's densely) lie in the cover.
+        let mut points: Vec<Vector> = Vec::new();
+        for piece in fp.pieces() {
+            match piece {
+                FootprintShape::Disc { center, radius } => points.extend((0..720).map(|i| {
+                    let a = i as Real * std::f64::consts::TAU / 720.0;
+                    Vector::new(center[0] + radius * a.cos(), center[1] + radius * a.sin())
+                })),
+                other => points.extend(other.outline().iter().map(|v| Vector::new(v[0], v[1]))),
+            }
+        }
+        for p in points {
+            assert!(shape.distance_to_point(pose, p, true) <= 1e-12, "{p:?} outside the cover");
+        }
+        assert!(Footprint::point().convex_cover().is_none());
+        assert!(Footprint::disc(0.3).unwrap().convex_cover().is_none());
     }
 }
