@@ -141,6 +141,10 @@ const SEARCH_SEED_EXPANSIONS: usize = 150_000;
 /// arc at exactly κ_max overshoots it between the points, and the refinement needs the slack.
 const SEARCH_SEED_CURVATURE: Real = 0.85;
 
+/// Circumradius × κ_max from which a footprint counts as swinging out in turns, so that it gets
+/// a search seed even with free headings.
+const SWEEPING_FOOTPRINT: Real = 0.5;
+
 /// Node spacings of the search seeds, in turning radii: one start for refinement each. Dense
 /// nodes follow the route's arcs; sparse ones leave the C2 spline room to keep its curvature
 /// within the limit (on the car's warehouse entry the 0.8 R start certified nowhere).
@@ -164,9 +168,13 @@ fn search_seed(
     use crate::search::{hybrid_astar, Pose2, SearchConfig};
     let Some(kappa) = robot.max_curvature else { return Vec::new() };
     let headings = endpoints.headings;
-    // A footprint that turns with the heading (not a point or a centred disc) sweeps more than
-    // the disc seeds assume, so it gets a search seed as well.
-    let heading_free_sweep = robot.footprint.is_point() || robot.footprint.centered_disc_radius().is_some();
+    // A footprint whose front swings far out in a turn (circumradius × κ_max ≥ 0.5: the car's
+    // is 0.66) sweeps more than the disc seeds assume, so it gets a search seed even with free
+    // headings. The 0.6 × 0.4 m diff-drive (0.36) does not: its disc seeds certify 20/20, and
+    // the route would shorten its paths by 0.1-0.9 % at twice the time.
+    let heading_free_sweep = robot.footprint.is_point()
+        || robot.footprint.centered_disc_radius().is_some()
+        || robot.footprint.circumradius() * kappa < SWEEPING_FOOTPRINT;
     if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed && (heading_free_sweep || long_seeds) {
         return Vec::new();
     }
@@ -361,6 +369,13 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     }));
     // The search's route is one more start, for refinement only: the population, and so
     // every other candidate, stays what it is without it (the final selection can only gain).
+    // With a route, the disc seeds' own refinements are dropped (the population search's best
+    // is kept): on the car's problems they never certified shorter than the route (same
+    // lengths on warehouse, mine-drift, u-trap and clutter-100, 5 seeds each) and cost half the
+    // time.
+    if !route.is_empty() {
+        starts.truncate(usize::from(search.is_some()));
+    }
     for nodes in route {
         starts.push(nodes.iter().flat_map(|p| [p.x, p.y]).collect());
     }
