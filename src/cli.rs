@@ -434,8 +434,8 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Convert a ROS map_server map (YAML + PGM) to a slimepath map: occupied cells (and unknown
-    /// ones, unless --unknown-free) become exact axis-aligned rectangles.
+    /// Convert a ROS map_server map (YAML + PGM or PNG) to a slimepath map: occupied cells (and
+    /// unknown ones, unless --unknown-free) become exact rectangles, turned with the origin's yaw.
     ImportRos {
         /// The map_server YAML file.
         #[arg(long)]
@@ -957,6 +957,9 @@ fn run(cli: Cli) -> Result<u8, Failure> {
             output::check_distinct(&[("--yaml", &yaml)], &[("--out", &out)])?;
             output::check_writable(&out)?;
             let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
+            for w in &grid.warnings {
+                eprintln!("warning: {w}");
+            }
             output::check_distinct(&[("the image of --yaml", &grid.meta.image)], &[("--out", &out)])?;
             let max_rectangles = slimepath::io::ros_map::MAX_RECTANGLES;
             let Some(obstacles) = grid.obstacles_at_most(unknown_free, max_rectangles) else {
