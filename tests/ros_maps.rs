@@ -372,3 +372,75 @@ fn a_missing_image_is_one_message_naming_the_resolved_path() {
     assert!(!out.exists());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// CRC-32 (ISO-HDLC) for PNG chunks, bit by bit.
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in bytes {
+        c ^= b as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 { 0xedb8_8320 ^ (c >> 1) } else { c >> 1 };
+        }
+    }
+    !c
+}
+
+/// An Adam7-interlaced 8-bit grey PNG of 2 × 2 pixels (the encoder writes no interlaced images):
+/// pass 1 holds pixel (0, 0), pass 6 pixel (1, 0), pass 7 the bottom row; each pass line starts
+/// with filter byte 0, in one stored (uncompressed) deflate block.
+fn interlaced_png(px: [u8; 4]) -> Vec<u8> {
+    let raw = [0, px[0], 0, px[1], 0, px[2], px[3]];
+    let mut z = vec![0x78, 0x01, 0x01, raw.len() as u8, 0, !(raw.len() as u8), 0xff];
+    z.extend_from_slice(&raw);
+    let (mut a, mut b) = (1u32, 0u32);
+    for &x in &raw {
+        a = (a + x as u32) % 65521;
+        b = (b + a) % 65521;
+    }
+    z.extend_from_slice(&((b << 16) | a).to_be_bytes());
+    let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
+    let mut chunk = |kind: &[u8], data: &[u8]| {
+        out.extend_from_slice(&(data.len() as u32).to_be_bytes());
+        let mut body = kind.to_vec();
+        body.extend_from_slice(data);
+        out.extend_from_slice(&body);
+        out.extend_from_slice(&crc32(&body).to_be_bytes());
+    };
+    chunk(b"IHDR", &[0, 0, 0, 2, 0, 0, 0, 2, 8, 0, 0, 0, 1]);
+    chunk(b"IDAT", &z);
+    chunk(b"IEND", &[]);
+    out
+}
+
+#[test]
+fn an_interlaced_png_reads_like_the_plain_one() {
+    let yaml = "image: m.png\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    let px = [0, 255, 205, 255];
+    let plain = png_bytes((2, 2), png::ColorType::Grayscale, png::BitDepth::Eight, &px, None);
+    let a = ros_map::parse_ros_map(yaml, Path::new("m.yaml"), &plain).unwrap();
+    let b = ros_map::parse_ros_map(yaml, Path::new("m.yaml"), &interlaced_png(px)).unwrap();
+    assert_eq!(b.cells, vec![Cell::Unknown, Cell::Free, Cell::Occupied, Cell::Free]);
+    assert_eq!(a.cells, b.cells);
+}
+
+#[test]
+fn cut_or_corrupted_pngs_are_refused_without_a_panic() {
+    let yaml = std::fs::read_to_string(data("nav2_testmap.yaml")).unwrap();
+    let png = std::fs::read(data("testmap.png")).unwrap();
+    let parse = |b: &[u8]| ros_map::parse_ros_map(&yaml, &data("nav2_testmap.yaml"), b);
+    assert!(parse(&png).is_ok());
+    // Every prefix short of the IEND chunk is refused (the last 12 bytes are IEND).
+    for n in 0..png.len() - 12 {
+        assert!(parse(&png[..n]).is_err(), "{n} bytes");
+    }
+    // Every byte changed, with the chunk checksums left as they are: refused or read, never a panic.
+    for i in 0..png.len() {
+        for x in [0x01u8, 0x80, 0xff] {
+            let mut b = png.clone();
+            b[i] ^= x;
+            if let Ok(g) = parse(&b) {
+                assert_eq!(g.cells.len(), g.width * g.height);
+            }
+        }
+    }
+}
