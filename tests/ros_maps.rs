@@ -123,6 +123,19 @@ fn nav2_testmap_png_with_a_rotated_origin_imports() {
     assert_eq!(&obstacles[..4], &walls[..]);
     let cells = &obstacles[4..];
     assert!(cells.iter().all(|o| matches!(o, ObstacleShape::Rectangle { angle, .. } if *angle == 1.0)));
+    // Turned, each rectangle is grown by 1 µm a side: sizes are whole cells plus 2 µm, and
+    // together the cell rectangles cover the occupied cells (29 of the 100).
+    let mut area = 0.0;
+    for o in cells {
+        let ObstacleShape::Rectangle { size, .. } = o else { unreachable!() };
+        for s in size {
+            let k = ((s - 2e-6) / 0.1).round();
+            assert!((s - 2e-6 - k * 0.1).abs() < 1e-12, "{size:?}");
+        }
+        area += ((size[0] - 2e-6) / 0.1).round() * ((size[1] - 2e-6) / 0.1).round();
+    }
+    assert_eq!(area as usize, g.cells.iter().filter(|&&c| c == Cell::Occupied).count());
+    assert_eq!(area as usize, TESTMAP.iter().map(|r| r.matches('1').count()).sum::<usize>());
     let to_map = |u: f64, v: f64| [2.0 + c * u - s * v, 3.0 + s * u + c * v];
     // Every cell centre is in a cell rectangle exactly when it is occupied, and in no wall.
     for row in 0..10 {
@@ -443,4 +456,25 @@ fn cut_or_corrupted_pngs_are_refused_without_a_panic() {
             }
         }
     }
+}
+
+#[test]
+fn the_command_line_prints_the_warning_about_ignored_keys() {
+    let d = tmpdir("warn");
+    std::fs::copy(data("nav2_depot.pgm"), d.join("nav2_depot.pgm")).unwrap();
+    let yaml = d.join("depot.yaml");
+    std::fs::write(&yaml, format!("{DEPOT}occupied_threshold: 0.7\n")).unwrap();
+    let out = d.join("depot.ron");
+    let o = Command::new(env!("CARGO_BIN_EXE_slimepath"))
+        .args(["import-ros", "--yaml"])
+        .arg(&yaml)
+        .args(["--start", "5,5", "--goal", "6,6", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("warning: ") && err.contains("ignored key `occupied_threshold`"), "{err}");
+    assert!(out.exists());
+    let _ = std::fs::remove_dir_all(&d);
 }

@@ -22,8 +22,9 @@
 //! Occupied cells (and unknown ones, unless asked otherwise: a planner should not drive into
 //! space nobody has seen, as Nav2's Smac planner defaults to) become rectangles: runs of cells
 //! along each row, merged with identical runs in the rows below, turned by the origin's yaw.
-//! The union of the rectangles is exactly the occupied cells, with no simplification, and the
-//! world's BVH keeps many rectangles cheap.
+//! The union of the rectangles is exactly the occupied cells, with no simplification (turned,
+//! each grows by [`TURN_MARGIN`] so that rounding in the turn leaves no gap between neighbours),
+//! and the world's BVH keeps many rectangles cheap.
 //!
 //! Images: PGM (P2 ASCII and P5 binary, 8 or 16 bit), read by hand, and PNG (every colour type
 //! and bit depth: grey, grey + alpha, RGB, RGBA, palette with or without transparency, 1 to 16
@@ -39,6 +40,11 @@ use std::path::{Path, PathBuf};
 /// byte a pixel; the pixels themselves are classified as they are read, never stored (except
 /// an interlaced PNG's, decoded whole).
 pub const MAX_PIXELS: usize = 25_000_000;
+
+/// How much a turned rectangle grows on every side, m: sin and cos put neighbours' shared edges
+/// apart by rounding (about 1e-16 of the coordinates, at most 1e-9 m within ±1e7 m), and a gap,
+/// however thin, is not an obstacle. Growing makes the obstacles larger, never smaller.
+pub const TURN_MARGIN: Real = 1e-6;
 
 /// Largest map_server YAML file, bytes (a handful of `key: value` lines).
 pub const MAX_YAML_BYTES: u64 = 1 << 20;
@@ -667,7 +673,11 @@ impl Grid {
             .iter()
             .map(|&((u, v), (sw, sh))| {
                 let c = self.to_map(u, v);
-                ObstacleShape::Rectangle { center: [c.x, c.y], size: [sw, sh], angle: yaw }
+                ObstacleShape::Rectangle {
+                    center: [c.x, c.y],
+                    size: [sw + 2.0 * TURN_MARGIN, sh + 2.0 * TURN_MARGIN],
+                    angle: yaw,
+                }
             })
             .collect()
     }
@@ -698,7 +708,8 @@ impl Grid {
                 let c = self.to_map(c0 as Real * r + w / 2.0, r0 as Real * r + h / 2.0);
                 [c.x, c.y]
             };
-            out.push(ObstacleShape::Rectangle { center, size: [w, h], angle: yaw });
+            let grow = if yaw == 0.0 { 0.0 } else { 2.0 * TURN_MARGIN };
+            out.push(ObstacleShape::Rectangle { center, size: [w + grow, h + grow], angle: yaw });
         };
         for row in 0..=self.height {
             let mut runs = Vec::new();
