@@ -478,3 +478,64 @@ fn the_command_line_prints_the_warning_about_ignored_keys() {
     assert!(out.exists());
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn a_turned_origin_turns_every_rectangle_and_the_map_still_plans() {
+    // TurtleBot3's world with origin yaw 0.5 instead of 0: the same rectangles, turned about
+    // the origin (-10, -10) and grown by 1 µm a side, after the four outside walls.
+    let text = std::fs::read_to_string(data("nav2_turtlebot3_world.yaml")).unwrap();
+    let image = std::fs::read(data("nav2_turtlebot3_world.pgm")).unwrap();
+    let turned = text.replace("0.000000]", "0.5]");
+    assert_ne!(turned, text);
+    let yaml = data("nav2_turtlebot3_world.yaml");
+    let flat = ros_map::parse_ros_map(&text, &yaml, &image).unwrap().obstacles(false);
+    let grid = ros_map::parse_ros_map(&turned, &yaml, &image).unwrap();
+    let rotated = grid.obstacles(false);
+    assert_eq!(rotated.len(), flat.len() + 4);
+    let (s, c) = 0.5f64.sin_cos();
+    for (a, b) in flat.iter().zip(&rotated[4..]) {
+        let (
+            ObstacleShape::Rectangle { center: ca, size: sa, .. },
+            ObstacleShape::Rectangle { center: cb, size: sb, angle },
+        ) = (a, b)
+        else {
+            panic!("{a:?} {b:?}")
+        };
+        let (dx, dy) = (ca[0] + 10.0, ca[1] + 10.0);
+        let want = [-10.0 + c * dx - s * dy, -10.0 + s * dx + c * dy];
+        assert!((cb[0] - want[0]).abs() < 1e-9 && (cb[1] - want[1]).abs() < 1e-9, "{cb:?} vs {want:?}");
+        assert!((sb[0] - sa[0] - 2e-6).abs() < 1e-12 && (sb[1] - sa[1] - 2e-6).abs() < 1e-12);
+        assert_eq!(*angle, 0.5);
+    }
+    // Imported and planned: the point robot's certified path between two free points of the
+    // turned world (image points (8.2, 9.5) and (11.8, 10.5) m from the origin).
+    let d = tmpdir("turned");
+    std::fs::copy(data("nav2_turtlebot3_world.pgm"), d.join("nav2_turtlebot3_world.pgm")).unwrap();
+    std::fs::write(d.join("turned.yaml"), &turned).unwrap();
+    let to_map = |u: f64, v: f64| [-10.0 + c * u - s * v, -10.0 + s * u + c * v];
+    let (ron, plan) = (d.join("turned.ron"), d.join("plan.json"));
+    let bin = || Command::new(env!("CARGO_BIN_EXE_slimepath"));
+    let o = bin()
+        .args(["import-ros", "--yaml"])
+        .arg(d.join("turned.yaml"))
+        .args([&format!("--start={}", pose(to_map(8.2, 9.5))), &format!("--goal={}", pose(to_map(11.8, 10.5)))])
+        .arg("--out")
+        .arg(&ron)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let robot = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/point.urdf");
+    let o = bin()
+        .args(["plan", "--seed", "1", "--map"])
+        .arg(&ron)
+        .arg("--robot")
+        .arg(&robot)
+        .arg("--out")
+        .arg(&plan)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&plan).unwrap()).unwrap();
+    assert_eq!(report["feasible"], true);
+    let _ = std::fs::remove_dir_all(&d);
+}
