@@ -682,9 +682,11 @@ impl Grid {
             .collect()
     }
 
-    /// The cells that block (occupied, and unknown unless `unknown_is_free`) as axis-aligned
-    /// rectangles whose union is exactly those cells: runs along each row, merged downwards
-    /// with identical runs in the next rows.
+    /// The cells that block (occupied, and unknown unless `unknown_is_free`) as rectangles whose
+    /// union is exactly those cells: runs along each row, merged downwards with identical runs in
+    /// the next rows. With a turned origin they turn with the image (each grown by
+    /// [`TURN_MARGIN`]) and come after the [`Grid::outside_walls`]; unturned they are
+    /// axis-aligned and there are no walls.
     pub fn obstacles(&self, unknown_is_free: bool) -> Vec<ObstacleShape> {
         self.obstacles_at_most(unknown_is_free, usize::MAX).unwrap_or_default()
     }
