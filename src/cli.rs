@@ -270,8 +270,8 @@ enum Command {
     /// lower bound on the length any planner can reach. Prints JSON; on a map too large for the
     /// exact search, a corridor path instead, with "exact": false (collision-free, not a bound).
     Bound(BoundArgs),
-    /// Convert a ROS map_server map (YAML + PGM) to a slimepath map: occupied cells (and unknown
-    /// ones, unless --unknown-free) become exact axis-aligned rectangles.
+    /// Convert a ROS map_server map (YAML + PGM or PNG) to a slimepath map: occupied cells (and
+    /// unknown ones, unless --unknown-free) become exact rectangles, turned with the origin's yaw.
     ImportRos(ImportRosArgs),
     /// Write a seeded random map of small convex polygons at constant density (the benchmark
     /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners).
@@ -1017,6 +1017,9 @@ fn import_ros_cmd(ImportRosArgs { yaml, start, goal, unknown_free, out }: Import
     output::check_distinct(&[("--yaml", &yaml)], &[("--out", &out)])?;
     output::check_writable(&out)?;
     let grid = slimepath::io::ros_map::load_ros_map(&yaml)?;
+    for w in &grid.warnings {
+        eprintln!("warning: {w}");
+    }
     output::check_distinct(&[("the image of --yaml", &grid.meta.image)], &[("--out", &out)])?;
     let max_rectangles = slimepath::io::ros_map::MAX_RECTANGLES;
     let Some(obstacles) = grid.obstacles_at_most(unknown_free, max_rectangles) else {

@@ -420,7 +420,6 @@ mod tests {
 
     #[test]
     fn the_convex_cover_contains_every_piece() {
-        use parry2d_f64::query::PointQuery;
         // A chassis, a disc sticking out at the back and a wheel sticking out at the side.
         let fp = Footprint::from_pieces(vec![
             FootprintShape::Rectangle { center: [0.5, 0.0], size: [1.2, 0.6], yaw: 0.0 },
