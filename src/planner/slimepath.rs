@@ -49,7 +49,10 @@ const SEED_CLEARANCE: Real = 0.05;
 /// with nodes where it turns, for the footprint's inscribed half-width and for a roomier disc
 /// (see below), and the straight line as a fallback. Each seed is a list of points (start and
 /// goal excluded).
-pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
+pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> (Vec<Vec<Point>>, bool) {
+    // Whether a seed came from a corridor or the grid rather than the exact tangent graph (a
+    // large map): such a disc path may go where a long footprint cannot follow.
+    let mut inexact = false;
     let fp = &ctx.robot.footprint;
     let mut radii = vec![];
     if fp.is_point() {
@@ -88,11 +91,16 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
             continue;
         }
         used.push(radius);
-        let path = crate::bound::seed_path(ctx.world, start, goal, radius).map(|(p, _)| p);
+        let found = crate::bound::seed_path(ctx.world, start, goal, radius);
+        if found.as_ref().is_some_and(|(_, kind)| *kind == crate::bound::PathKind::Corridor) {
+            inexact = true;
+        }
+        let path = found.map(|(p, _)| p);
         if path.is_none() {
             // No tangent-graph path (a map too large for it, and the corridor along the
             // start–goal line holds none: a long detour). The grid route finds every route
             // that exists at its resolution; its nodes are spaced about a metre apart.
+            inexact = true;
             if let Some(route) = grid_route(ctx, radius + SEED_CLEARANCE).or_else(|| grid_route(ctx, radius)) {
                 let length = polyline_length(&route);
                 let m = ((length / GRID_ROUTE_NODE_SPACING).ceil() as usize).max(3);
@@ -115,7 +123,7 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> Vec<Vec<Point>> {
         }
     }
     seeds.push(Vec::new());
-    seeds
+    (seeds, inexact)
 }
 
 /// Node spacing of a grid-route seed, m.
@@ -163,19 +171,27 @@ fn search_seed(
     endpoints: &crate::cost::Endpoints,
     deadline: Option<Instant>,
     no_disc_seed: bool,
+    inexact_seeds: bool,
     long_seeds: bool,
 ) -> Vec<Vec<Point>> {
     use crate::search::{hybrid_astar, Pose2, SearchConfig};
     let Some(kappa) = robot.max_curvature else { return Vec::new() };
     let headings = endpoints.headings;
     // A footprint whose front swings far out in a turn (circumradius × κ_max ≥ 0.5: the car's
-    // is 0.66) sweeps more than the disc seeds assume, so it gets a search seed even with free
-    // headings. The 0.6 × 0.4 m diff-drive (0.36) does not: its disc seeds certify 20/20, and
+    // is 0.66) sweeps more than the disc seeds assume, and so may a long footprint on a disc
+    // path from a corridor or the grid (a large map). Those get a search seed even with free
+    // headings.
+    // The 0.6 × 0.4 m diff-drive (0.36) on exact disc seeds does not: they certify 20/20, and
     // the route would shorten its paths by 0.1-0.9 % at twice the time.
-    let heading_free_sweep = robot.footprint.is_point()
-        || robot.footprint.centered_disc_radius().is_some()
-        || robot.footprint.circumradius() * kappa < SWEEPING_FOOTPRINT;
-    if headings.start.is_none() && headings.goal.is_none() && !no_disc_seed && (heading_free_sweep || long_seeds) {
+    let round = robot.footprint.is_point() || robot.footprint.centered_disc_radius().is_some();
+    let swings = robot.footprint.circumradius() * kappa >= SWEEPING_FOOTPRINT;
+    let headings_fixed = headings.start.is_some() || headings.goal.is_some();
+    // Long disc seeds on a map larger than 100 m × 100 m (the 10,000-polygon crossing) are left
+    // to the windowed refinement: the search's grids there cost seconds.
+    let b = world.bounds();
+    let vast = (b.max.x - b.min.x) * (b.max.y - b.min.y) > 1e4;
+    let long_and_vast = long_seeds && vast;
+    if !(headings_fixed || no_disc_seed || (!round && !long_and_vast && (swings || inexact_seeds))) {
         return Vec::new();
     }
     let (start, goal) = (endpoints.start, endpoints.goal);
@@ -271,7 +287,7 @@ fn polyline_length(poly: &[Point]) -> Real {
 pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let config = ctx.config;
     let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
-    let seeds = seed_node_sets(ctx);
+    let (seeds, inexact_seeds) = seed_node_sets(ctx);
     let poly = |nodes: &Vec<Point>| {
         let mut v = vec![start];
         v.extend(nodes.iter().copied());
@@ -340,7 +356,8 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let no_disc_seed = seeds.iter().all(|s| s.is_empty());
     let (world, robot, endpoints, deadline) = (ctx.world, ctx.robot, ctx.endpoints, ctx.deadline);
     let (route, search) = std::thread::scope(|scope| -> Result<_> {
-        let route = scope.spawn(move || search_seed(world, robot, &endpoints, deadline, no_disc_seed, long_seeds));
+        let route = scope
+            .spawn(move || search_seed(world, robot, &endpoints, deadline, no_disc_seed, inexact_seeds, long_seeds));
         let search = if long_seeds {
             None
         } else {
