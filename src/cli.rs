@@ -809,6 +809,17 @@ fn plan_cmd(
                 "error: no feasible path found within the budget: {}. The best attempt was written with \"feasible\": false.",
                 output::failure_message(c, r.max_curvature, &m.world)
             );
+        if let Some(rs) = plan.route_search.as_ref().filter(|rs| rs.stop != slimepath::search::SearchStop::Found) {
+            let why = match rs.stop {
+                slimepath::search::SearchStop::GoalUnreachable => "the goal is unreachable at the grid's resolution",
+                slimepath::search::SearchStop::Exhausted => "every reachable pose was expanded",
+                slimepath::search::SearchStop::ExpansionLimit => "it reached its expansion limit",
+                slimepath::search::SearchStop::TimeLimit => "it ran out of time",
+                slimepath::search::SearchStop::StartBlocked => "the start pose is blocked",
+                slimepath::search::SearchStop::Found => unreachable!("filtered out above"),
+            };
+            eprintln!("note: the route search found no route ({why}, {} expansions)", rs.expansions);
+        }
         Ok(5)
     }
 }

@@ -46,3 +46,21 @@ fn the_car_crosses_clutter_100_on_several_seeds() {
         assert!(plan.feasible(), "seed {seed}: {:?}", plan.certificate);
     }
 }
+
+/// A walled-off goal: no feasible path, and the report says the route search found the goal
+/// unreachable (it stops before expanding anything).
+#[test]
+fn a_walled_off_goal_is_not_feasible_and_the_report_says_why() {
+    let map = load_map(&root().join("maps/walled-off.ron")).unwrap();
+    let robot = load_robot(&root().join("robots/point.urdf")).unwrap();
+    let config = PlannerConfig { seed: 1, iterations: Some(5), ..Default::default() };
+    let plan = plan_in(&map.world, &robot, map.endpoints(), &config).unwrap();
+    assert!(!plan.feasible());
+    let search = plan.route_search.clone().expect("the route search runs when no disc seed exists");
+    assert_eq!(search.stop, slimepath::search::SearchStop::GoalUnreachable);
+    assert_eq!(search.expansions, 0);
+    assert!(search.length.is_none());
+    let report = slimepath::io::output::PlanReport::new(&plan, Path::new("walled-off.ron"), Path::new("point.urdf"));
+    let json = serde_json::to_value(&report).unwrap();
+    assert_eq!(json["route_search"]["stop"], "goal-unreachable");
+}

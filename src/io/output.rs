@@ -154,6 +154,11 @@ pub struct PlanReport {
     /// The runs behind the plan.
     #[serde(default)]
     pub runs: Vec<RunSummary>,
+    /// What the Hybrid-A* route search did, when the default method ran it: `stop` (`found`,
+    /// `exhausted`, `expansion-limit`, `time-limit`, `start-blocked`, `goal-unreachable`),
+    /// `expansions`, the route's `length` (m) and `time_s`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub route_search: Option<crate::search::SearchSummary>,
     /// The optimised Hermite nodes (start and goal excluded), m.
     pub nodes: Vec<[Real; 2]>,
     /// Knot spacing of the curve through start, nodes and goal (`uniform` or `chord_length`).
@@ -254,6 +259,7 @@ impl PlanReport {
             goal_heading: plan.endpoints.headings.goal,
             metrics: metrics(&samples, c, time),
             runs: plan.runs.clone(),
+            route_search: plan.route_search.clone(),
             nodes: plan.nodes.iter().map(|p| [p.x, p.y]).collect(),
             knots: plan.knots,
             interpolation: plan.interpolation,

@@ -327,6 +327,9 @@ pub struct Plan {
     pub knots: Knots,
     /// Slope rule of `curve`.
     pub interpolation: Interpolation,
+    /// What the Hybrid-A* route search did (default method, when it ran): its stop reason,
+    /// expansions and route length.
+    pub route_search: Option<crate::search::SearchSummary>,
 }
 
 impl Plan {
@@ -421,6 +424,8 @@ struct Context<'a, 'p> {
     rng: Rng,
     deadline: Option<Instant>,
     progress: Option<ProgressFn<'p>>,
+    /// What the default method's route search did, if it ran.
+    route_search: Option<crate::search::SearchSummary>,
 }
 
 struct ProgressObserver<'n, 'q, 'p> {
@@ -638,6 +643,7 @@ pub fn plan_observed(
         // optimizers stop, so the whole call stays within the limit.
         deadline: config.time_limit.map(|l| started + l.mul_f64(0.95)),
         progress,
+        route_search: None,
     };
     let lrsma = || Lrsma::new(config.lrsma);
     let sma = Sma::new(SmaConfig { z: config.lrsma.z });
@@ -725,5 +731,6 @@ fn finish(ctx: &Context<'_, '_>, robot: &Robot, method: String, runs: Vec<RunRes
         curvature_limit: ctx.robot.max_curvature,
         knots: config.knots,
         interpolation: config.interpolation,
+        route_search: ctx.route_search.clone(),
     }
 }

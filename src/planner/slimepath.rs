@@ -173,9 +173,9 @@ fn search_seed(
     no_disc_seed: bool,
     inexact_seeds: bool,
     long_seeds: bool,
-) -> Vec<Vec<Point>> {
+) -> (Vec<Vec<Point>>, Option<crate::search::SearchSummary>) {
     use crate::search::{hybrid_astar, Pose2, SearchConfig};
-    let Some(kappa) = robot.max_curvature else { return Vec::new() };
+    let Some(kappa) = robot.max_curvature else { return (Vec::new(), None) };
     let headings = endpoints.headings;
     // A footprint whose front swings far out in a turn (circumradius × κ_max ≥ 0.5: the car's
     // is 0.66) sweeps more than the disc seeds assume, and so may a long footprint on a disc
@@ -192,8 +192,9 @@ fn search_seed(
     let vast = (b.max.x - b.min.x) * (b.max.y - b.min.y) > 1e4;
     let long_and_vast = long_seeds && vast;
     if !(headings_fixed || no_disc_seed || (!round && !long_and_vast && (swings || inexact_seeds))) {
-        return Vec::new();
+        return (Vec::new(), None);
     }
+    let began = Instant::now();
     let (start, goal) = (endpoints.start, endpoints.goal);
     let chord = (goal.y - start.y).atan2(goal.x - start.x);
     let config = SearchConfig {
@@ -210,15 +211,17 @@ fn search_seed(
         Pose2::new(goal.x, goal.y, headings.goal.unwrap_or(0.0)),
         &config,
     );
-    let Some(route) = out.path else { return Vec::new() };
+    let summary = out.summary(began.elapsed().as_secs_f64());
+    let Some(route) = out.path else { return (Vec::new(), Some(summary)) };
     let poly: Vec<Point> = route.sample(0.05).iter().map(|p| Point::new(p.x, p.y)).collect();
-    SEARCH_SEED_NODE_SPACING
+    let starts = SEARCH_SEED_NODE_SPACING
         .iter()
         .map(|spacing| {
             let m = ((route.length() * kappa / spacing).ceil() as usize).max(3);
             resample_polyline(&poly, m).chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect()
         })
-        .collect()
+        .collect();
+    (starts, Some(summary))
 }
 
 /// Points where a shortest path turns: along each arc, nodes at most 0.6 rad apart (both ends
@@ -368,6 +371,8 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         let route = route.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
         Ok((route, search))
     })?;
+    let (route, route_search) = route;
+    ctx.route_search = route_search;
 
     // Refinement with denser samples, then certification with repair. It starts from the
     // search's best; if that cannot be made feasible (it may sit in a wrong homotopy, e.g.

@@ -98,7 +98,7 @@ impl Default for SearchConfig {
 }
 
 /// Why [`hybrid_astar`] stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum SearchStop {
     /// A path to the goal was found.
@@ -130,6 +130,31 @@ pub struct SearchOutcome {
     pub cell_size: Real,
     /// Primitive length used, m.
     pub primitive_length: Real,
+}
+
+/// What a search did, for plan reports: why it stopped, its effort and its route's length.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SearchSummary {
+    /// Why the search stopped.
+    pub stop: SearchStop,
+    /// Nodes expanded.
+    pub expansions: usize,
+    /// Length of the route found, m.
+    pub length: Option<Real>,
+    /// Wall time, s.
+    pub time_s: Real,
+}
+
+impl SearchOutcome {
+    /// The summary of this outcome, given the search's wall time (s).
+    pub fn summary(&self, time_s: Real) -> SearchSummary {
+        SearchSummary {
+            stop: self.stop,
+            expansions: self.expansions,
+            length: self.path.as_ref().map(ArcPath::length),
+            time_s,
+        }
+    }
 }
 
 struct Node {
