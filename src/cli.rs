@@ -33,15 +33,38 @@ struct Cli {
     #[command(subcommand)]
     command: Command,
     /// Leave this URDF link (and everything below it) out of the robot's footprint; repeatable.
-    /// For links whose outline would move (a prismatic joint, an arm) or that have a mesh.
+    /// For links whose outline would move (a prismatic joint, an arm) or whose mesh is not at hand.
     #[arg(long = "ignore-link", value_name = "LINK", global = true)]
     ignore_link: Vec<String>,
+    /// Where `package://NAME/...` mesh filenames of a URDF point: NAME=DIR, so
+    /// `package://NAME/rest` is DIR/rest; repeatable, tried before ROS_PACKAGE_PATH and
+    /// AMENT_PREFIX_PATH.
+    #[arg(long = "package-path", value_name = "NAME=DIR", global = true, value_parser = parse_package_path)]
+    package_path: Vec<(String, PathBuf)>,
 }
 
-/// Loads the robot with `--ignore-link`, printing the loader's warnings on stderr.
-fn load_robot_report(path: &std::path::Path, ignore_links: &[String]) -> Result<urdf::RobotReport, Error> {
-    let options = urdf::UrdfOptions { ignore_links: ignore_links.to_vec(), ..Default::default() };
-    let report = urdf::load_robot_report(path, &options)?;
+/// `--package-path NAME=DIR`: a package name (no `/`, as in `package://NAME/...`) and an
+/// existing directory.
+fn parse_package_path(value: &str) -> Result<(String, PathBuf), String> {
+    let Some((name, dir)) = value.split_once('=') else {
+        return Err(format!("'{value}' is not NAME=DIR (e.g. husky_description=/opt/ros/share/husky_description)"));
+    };
+    if name.is_empty() || name.contains('/') || name.trim() != name {
+        return Err(format!("'{name}' is not a package name: it must be non-empty, without '/' or surrounding spaces"));
+    }
+    if dir.is_empty() {
+        return Err(format!("no directory given for package '{name}'"));
+    }
+    if !std::path::Path::new(dir).is_dir() {
+        return Err(format!("'{dir}' (package '{name}') is not a directory"));
+    }
+    Ok((name.to_string(), PathBuf::from(dir)))
+}
+
+/// Loads the robot with `--ignore-link` and `--package-path`, printing the loader's warnings on
+/// stderr.
+fn load_robot_report(path: &std::path::Path, options: &urdf::UrdfOptions) -> Result<urdf::RobotReport, Error> {
+    let report = urdf::load_robot_report(path, options)?;
     for w in &report.warnings {
         eprintln!("warning: {w}");
     }
@@ -588,18 +611,20 @@ pub fn main() -> ExitCode {
 }
 
 fn run(cli: Cli) -> Result<u8, Failure> {
-    let ignore_links = cli.ignore_link;
+    let robot_options =
+        urdf::UrdfOptions { ignore_links: cli.ignore_link, package_paths: cli.package_path, ..Default::default() }
+            .with_ros_environment();
     match cli.command {
-        Command::Plan(args) => plan_cmd(args, &ignore_links),
-        Command::Eval(args) => eval_cmd(args, &ignore_links),
-        Command::Check(args) => check_cmd(args, &ignore_links),
+        Command::Plan(args) => plan_cmd(args, &robot_options),
+        Command::Eval(args) => eval_cmd(args, &robot_options),
+        Command::Check(args) => check_cmd(args, &robot_options),
         Command::Reproduce(args) => reproduce_cmd(args),
         Command::ImportRos(args) => import_ros_cmd(args),
         Command::Generate(args) => generate_cmd(args),
-        Command::Bound(args) => bound_cmd(args, &ignore_links),
-        Command::Batch(args) => batch_cmd(args, &ignore_links),
-        Command::ExportNav2(args) => export_nav2_cmd(args, &ignore_links),
-        Command::Info(args) => info_cmd(args, &ignore_links),
+        Command::Bound(args) => bound_cmd(args, &robot_options),
+        Command::Batch(args) => batch_cmd(args, &robot_options),
+        Command::ExportNav2(args) => export_nav2_cmd(args, &robot_options),
+        Command::Info(args) => info_cmd(args, &robot_options),
     }
 }
 
@@ -631,9 +656,9 @@ fn plan_cmd(
         profile,
         quiet,
     }: PlanArgs,
-    ignore_links: &[String],
+    robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
-    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    let load_robot = |path: &std::path::Path| load_robot_report(path, robot_options).map(|r| r.robot);
     let method = method_flag(&method)?;
     if let Some(t) = iterations {
         in_range("--iterations", t, 1, limits::MAX_ITERATIONS, "")?;
@@ -816,9 +841,9 @@ fn plan_cmd(
 /// `slimepath eval`.
 fn eval_cmd(
     EvalArgs { map, robot, nodes, knots, samples, collision }: EvalArgs,
-    ignore_links: &[String],
+    robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
-    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    let load_robot = |path: &std::path::Path| load_robot_report(path, robot_options).map(|r| r.robot);
     // Flags first: a bad flag costs nothing, whatever the files.
     parse_nodes(&nodes)?;
     in_range("--samples", samples, 2, limits::MAX_SAMPLES, "")?;
@@ -857,9 +882,9 @@ fn eval_cmd(
 /// `slimepath check`.
 fn check_cmd(
     CheckArgs { map, robot, path, knots, padding, start, goal }: CheckArgs,
-    ignore_links: &[String],
+    robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
-    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+    let load_robot = |path: &std::path::Path| load_robot_report(path, robot_options).map(|r| r.robot);
     let given_start = start.as_deref().map(|t| parse_pose("--start", t)).transpose()?;
     let given_goal = goal.as_deref().map(|t| parse_pose("--goal", t)).transpose()?;
     let m = map::load_map(&map)?;
@@ -1106,8 +1131,11 @@ fn generate_cmd(GenerateArgs { obstacles, seed, out }: GenerateArgs) -> Result<u
 }
 
 /// `slimepath bound`.
-fn bound_cmd(BoundArgs { map, robot, radius, out }: BoundArgs, ignore_links: &[String]) -> Result<u8, Failure> {
-    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+fn bound_cmd(
+    BoundArgs { map, robot, radius, out }: BoundArgs,
+    robot_options: &urdf::UrdfOptions,
+) -> Result<u8, Failure> {
+    let load_robot = |path: &std::path::Path| load_robot_report(path, robot_options).map(|r| r.robot);
     if let Some(o) = &out {
         output::check_distinct(&[("--map", &map)], &[("--out", o)])?;
         output::check_writable(o)?;
@@ -1171,8 +1199,11 @@ fn bound_cmd(BoundArgs { map, robot, radius, out }: BoundArgs, ignore_links: &[S
 }
 
 /// `slimepath batch`.
-fn batch_cmd(BatchArgs { map, robot, method, seeds }: BatchArgs, ignore_links: &[String]) -> Result<u8, Failure> {
-    let load_robot = |path: &std::path::Path| load_robot_report(path, ignore_links).map(|r| r.robot);
+fn batch_cmd(
+    BatchArgs { map, robot, method, seeds }: BatchArgs,
+    robot_options: &urdf::UrdfOptions,
+) -> Result<u8, Failure> {
+    let load_robot = |path: &std::path::Path| load_robot_report(path, robot_options).map(|r| r.robot);
     let method = method_flag(&method)?;
     in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
     let m = map::load_map(&map)?;
@@ -1213,14 +1244,14 @@ fn batch_cmd(BatchArgs { map, robot, method, seeds }: BatchArgs, ignore_links: &
 }
 
 /// `slimepath export-nav2`.
-fn export_nav2_cmd(ExportNav2Args { robot }: ExportNav2Args, ignore_links: &[String]) -> Result<u8, Failure> {
-    let report = load_robot_report(&robot, ignore_links)?;
+fn export_nav2_cmd(ExportNav2Args { robot }: ExportNav2Args, robot_options: &urdf::UrdfOptions) -> Result<u8, Failure> {
+    let report = load_robot_report(&robot, robot_options)?;
     print!("{}", urdf::nav2_parameters(&report));
     Ok(0)
 }
 
 /// `slimepath info`.
-fn info_cmd(InfoArgs { map, robot }: InfoArgs, ignore_links: &[String]) -> Result<u8, Failure> {
+fn info_cmd(InfoArgs { map, robot }: InfoArgs, robot_options: &urdf::UrdfOptions) -> Result<u8, Failure> {
     if map.is_none() && robot.is_none() {
         return Err(Error::config("info", "give --map, --robot or both").into());
     }
@@ -1243,7 +1274,7 @@ fn info_cmd(InfoArgs { map, robot }: InfoArgs, ignore_links: &[String]) -> Resul
         );
     }
     if let Some(p) = robot {
-        let report = load_robot_report(&p, ignore_links)?;
+        let report = load_robot_report(&p, robot_options)?;
         print!("{}", urdf::describe_report(&report));
     }
     Ok(0)

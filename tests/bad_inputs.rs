@@ -39,7 +39,16 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("robot-empty.urdf", 3, &["FILE", "empty"]),
     ("robot-garbage.urdf", 3, &["FILE:1:", "UTF-8"]),
     ("robot-no-links.urdf", 3, &["FILE:2:1", "no <link>"]),
-    ("robot-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "unsupported geometry", "does not read meshes"]),
+    (
+        "robot-mesh-only.urdf",
+        3,
+        &[
+            "FILE:7:9",
+            "link 'base_link' collision mesh 'package://demo_car/meshes/body.stl'",
+            "package 'demo_car' is not on --package-path, ROS_PACKAGE_PATH or AMENT_PREFIX_PATH",
+            "--package-path demo_car=DIR",
+        ],
+    ),
     ("robot-steering-no-limit.urdf", 3, &["FILE:12:3", "joint 'steering_joint'", "no <limit>"]),
     ("robot-steering-zero-limit.urdf", 3, &["FILE:17:5", "joint 'steering_joint'", "zero steering limit"]),
     ("robot-steering-limit-too-large.urdf", 3, &["FILE:17:5", "joint 'steering_joint'", "π/2"]),
@@ -59,7 +68,55 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("robot-ignore-unknown-link.urdf", 3, &["FILE:7:5", "planner/ignore_link", "no link named 'top_plate'"]),
     ("robot-ignore-root.urdf", 3, &["FILE:4:3", "link 'base_link'", "root link cannot be left out"]),
     ("robot-ignore-no-name.urdf", 3, &["FILE:6:5", "planner/ignore_link", "missing name"]),
-    ("robot-visual-mesh-only.urdf", 3, &["FILE", "link 'base_link'", "visual mesh", "does not read meshes"]),
+    (
+        "robot-visual-mesh-only.urdf",
+        3,
+        &[
+            "FILE:5:23",
+            "link 'base_link' visual mesh 'package://racecar/meshes/body.stl'",
+            "--package-path racecar=DIR",
+        ],
+    ),
+    // Meshes (issue 14, item 4): files that cannot be found or read, and meshes that cannot be
+    // footprints. The meshes these refer to are in tests/data/meshes/.
+    (
+        "robot-mesh-missing-file.urdf",
+        3,
+        &[
+            "FILE:6:26",
+            "link 'wheel' collision mesh 'meshes/no-such-wheel.stl'",
+            "no such file; tried ",
+            "tests/bad_inputs/meshes/no-such-wheel.stl",
+            "--ignore-link wheel",
+        ],
+    ),
+    (
+        "robot-mesh-garbage.urdf",
+        3,
+        &["FILE:5:26", "link 'base_link' collision mesh", "garbage.stl cannot be read as an STL, OBJ or COLLADA mesh"],
+    ),
+    ("robot-mesh-unknown-format.urdf", 3, &["FILE:5:26", "SOURCES.md is not an STL, OBJ or COLLADA file"]),
+    ("robot-mesh-http.urdf", 3, &["FILE:5:26", "the http:// scheme is not supported"]),
+    (
+        "robot-mesh-package-without-path.urdf",
+        3,
+        &["FILE:5:26", "'package://demo_car'", "needs a package name and a path"],
+    ),
+    ("robot-mesh-empty-filename.urdf", 3, &["FILE:5:26", "collision mesh ''", "the filename is empty"]),
+    ("robot-mesh-file-url-empty.urdf", 3, &["FILE:5:26", "'file://'", "a file:// filename needs a path"]),
+    ("robot-mesh-zero-scale.urdf", 3, &["FILE:4:3", "link 'base_link' footprint", "degenerate"]),
+    ("robot-mesh-scale-bad.urdf", 3, &["FILE:5:26", "<mesh> scale", "is not 3 numbers"]),
+    (
+        "robot-mesh-wheel-not-round.urdf",
+        3,
+        &[
+            "FILE:12:3",
+            "joint 'wheel_joint'",
+            "link 'wheel' would change as it turns",
+            "round mesh",
+            "--ignore-link wheel",
+        ],
+    ),
     (
         "robot-steering-beside-wheels.urdf",
         3,
@@ -1482,6 +1539,61 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
     (&["generate", "--obstacles", "100001", "--out", "OUT"], 2, &["--obstacles", "must be 1 to 100000", "16 MiB"]),
     (&["generate", "--obstacles", "1000000", "--out", "OUT"], 2, &["--obstacles", "got 1000000"]),
     (&["generate", "--obstacles", "0", "--out", "OUT"], 2, &["--obstacles", "must be 1 to 100000, got 0"]),
+    // --package-path NAME=DIR (issue 14, item 4), refused before any file is read.
+    (
+        &["info", "--robot", "ROOT/robots/point.urdf", "--package-path", "car"],
+        2,
+        &["--package-path", "is not NAME=DIR"],
+    ),
+    (
+        &["info", "--robot", "ROOT/robots/point.urdf", "--package-path", "=ROOT/tests"],
+        2,
+        &["--package-path", "'' is not a package name"],
+    ),
+    (
+        &["info", "--robot", "ROOT/robots/point.urdf", "--package-path", "a/b=ROOT/tests"],
+        2,
+        &["--package-path", "'a/b' is not a package name"],
+    ),
+    (
+        &["info", "--robot", "ROOT/robots/point.urdf", "--package-path", "car="],
+        2,
+        &["no directory given for package 'car'"],
+    ),
+    (
+        &["info", "--robot", "ROOT/robots/point.urdf", "--package-path", "car=ROOT/no-such-dir"],
+        2,
+        &["no-such-dir' (package 'car') is not a directory"],
+    ),
+    (
+        &[
+            "plan",
+            "--map",
+            "BAD/ok-map.ron",
+            "--robot",
+            "ROOT/robots/point.urdf",
+            "--package-path",
+            "car=ROOT/README.md",
+        ],
+        2,
+        &["README.md' (package 'car') is not a directory"],
+    ),
+    // A package directory that does not hold the file: every place tried is named.
+    (
+        &[
+            "info",
+            "--robot",
+            "ROOT/tests/data/real/husky.urdf",
+            "--package-path",
+            "husky_description=ROOT/tests/data/meshes",
+        ],
+        3,
+        &[
+            "link 'top_plate_link' collision mesh 'package://husky_description/meshes/top_plate.stl'",
+            "no such file; tried ROOT/tests/data/meshes/meshes/top_plate.stl",
+            "--ignore-link top_plate_link",
+        ],
+    ),
 ];
 
 fn expand(arg: &str, out: &Path) -> String {

@@ -144,12 +144,10 @@ fn empty_file_and_binary_garbage() {
 #[test]
 fn mesh_only_collision() {
     let (_, err) = bad("mesh-only.urdf");
-    let Error::UnsupportedGeometry { link, kind, .. } = &err else { panic!("{err:?}") };
-    assert_eq!(link, "base_link");
-    assert!(kind.contains("package://demo_car/meshes/body.stl"), "{kind}");
-    assert!(kind.contains("does not read meshes"), "{kind}");
-    // The old hint named a --package-path flag that does not exist.
-    assert!(!kind.contains("--package-path"), "{kind}");
+    let Error::Invalid { item, message, .. } = &err else { panic!("{err:?}") };
+    assert_eq!(item, "link 'base_link' collision mesh 'package://demo_car/meshes/body.stl'");
+    assert!(message.contains("package 'demo_car' is not on --package-path"), "{message}");
+    assert!(message.contains("--package-path demo_car=DIR"), "{message}");
 }
 
 #[test]
@@ -238,13 +236,13 @@ fn jackal_wheels_are_part_of_the_footprint() {
 }
 
 #[test]
-fn husky_top_plate_mesh_is_refused_unless_ignored() {
+fn husky_top_plate_mesh_must_be_found_or_ignored() {
     let path = manifest("tests/data/real/husky.urdf");
     let err = load_robot(&path).unwrap_err();
-    let Error::UnsupportedGeometry { link, kind, .. } = &err else { panic!("{err:?}") };
-    assert_eq!(link, "top_plate_link");
-    assert!(kind.contains("package://husky_description/meshes/top_plate.stl"), "{kind}");
-    assert!(kind.contains("--ignore-link top_plate_link") && !kind.contains("--package-path"), "{kind}");
+    let Error::Invalid { item, message, .. } = &err else { panic!("{err:?}") };
+    assert_eq!(item, "link 'top_plate_link' collision mesh 'package://husky_description/meshes/top_plate.stl'");
+    assert!(message.contains("--package-path husky_description=DIR"), "{message}");
+    assert!(message.contains("--ignore-link top_plate_link"), "{message}");
     let husky = real("husky.urdf", &["top_plate_link"]);
     assert_extents("husky", &husky.robot, [-0.494, 0.494], [-0.343, 0.343]);
     assert_eq!(husky.excluded, [("top_plate_link".to_string(), "--ignore-link".to_string())]);

@@ -37,7 +37,7 @@
 //! | horizontal cylinder (a wheel) | `Rectangle`, 2r across the axis × length along it |
 //! | tilted cylinder | `ConvexPolygon`: hull of the two end circles, each as a 32-gon *circumscribing* the circle (covering) |
 //! | capsule | vertical: `Disc`; otherwise `Rectangle` + two end `Disc`s (an exact stadium) |
-//! | mesh | an error naming the link and the file: meshes are not read |
+//! | mesh (STL, OBJ, COLLADA) | `ConvexPolygon`: hull of the projected vertices, after `scale` (exact for the outline) |
 //!
 //! "Vertical" and "horizontal" allow an axis tilt of up to 0.01 rad (about 0.57°), because real
 //! files write `rpy="1.5708 0 0"` or even `1.57`. Snapped shapes are still *covering*: a snapped
@@ -91,8 +91,27 @@
 //! accepted. Numbers, names and required elements are checked in that tree, so content errors
 //! name the link, joint or attribute and where it is. Nothing in a `<visual>` is checked unless
 //! the visual geometry is used. xacro input (a `.xacro` name, `xacro:` elements, `${…}` in
-//! attributes) is refused with the command that expands it; `package://` is never resolved
-//! through ROS.
+//! attributes) is refused with the command that expands it.
+//!
+//! # Meshes
+//!
+//! A `<mesh filename="…" scale="sx sy sz">` is read with `mesh-loader` (binary and ASCII STL,
+//! OBJ, COLLADA `.dae`; the format from the extension, else from the first bytes; COLLADA's
+//! `<unit>` and node transforms are applied, OBJ material libraries are not read). The piece is the
+//! convex hull of its vertices, scaled, placed by the link frame and the `<origin>`, and projected:
+//! exact for the planar outline, since the hull of the projected vertices is the projection of the
+//! mesh's hull. Vertices are the f32 numbers the formats store (binary STL is f32 by definition),
+//! taken exactly. On a spinning joint a mesh must be round about the axle like any shape: the
+//! cylinder it sweeps may exceed the largest disc about the axle inside its projection along the
+//! axle by at most [`SPIN_TOLERANCE`]; on a steering joint its hull is swept.
+//!
+//! The file is found from `filename` ([`UrdfOptions`]): `package://NAME/rest` in each
+//! `--package-path NAME=DIR`, then `F/NAME/rest` for each folder F of `ROS_PACKAGE_PATH`, then
+//! `P/share/NAME/rest` for each prefix P of `AMENT_PREFIX_PATH` (the environment is read only
+//! through [`UrdfOptions::with_ros_environment`], as the CLI does); `file:///abs/path`; a plain
+//! path relative to the URDF's folder. A mesh that is not found (the message lists every place
+//! tried), cannot be read, is larger than [`MAX_MESH_BYTES`], has more than
+//! [`MAX_MESH_VERTICES`] vertices or a non-finite one is an error naming the link and the file.
 
 use crate::error::{Error, Location, Result};
 use crate::geometry::Real;
@@ -145,13 +164,45 @@ pub const MAX_URDF_BYTES: u64 = 16 << 20;
 /// Options for URDF loading.
 #[derive(Debug, Clone, Default)]
 pub struct UrdfOptions {
-    /// `package://NAME/...` resolution: (NAME, directory). Meshes are not read, so this only
-    /// makes the mesh error message point at the right file.
+    /// `package://NAME/rest` resolution, tried first and in order: (NAME, directory), the file
+    /// being `directory/rest` (`--package-path NAME=DIR`).
     pub package_paths: Vec<(String, PathBuf)>,
+    /// Folders that each hold package folders, tried next: `package://NAME/rest` is
+    /// `folder/NAME/rest` (ROS 1's `ROS_PACKAGE_PATH`). Empty unless set, e.g. by
+    /// [`UrdfOptions::with_ros_environment`]: the library never reads the environment itself.
+    pub ros_package_path: Vec<PathBuf>,
+    /// Install prefixes, tried last: `package://NAME/rest` is `prefix/share/NAME/rest` (ROS 2's
+    /// `AMENT_PREFIX_PATH`).
+    pub ament_prefix_path: Vec<PathBuf>,
     /// Links left out of the footprint with everything below them (`--ignore-link`). Each must
     /// name a link of the robot.
     pub ignore_links: Vec<String>,
 }
+
+impl UrdfOptions {
+    /// These options with [`UrdfOptions::ros_package_path`] and
+    /// [`UrdfOptions::ament_prefix_path`] read from the `ROS_PACKAGE_PATH` and
+    /// `AMENT_PREFIX_PATH` environment variables (colon-separated; empty entries skipped), as the
+    /// command line does.
+    pub fn with_ros_environment(mut self) -> Self {
+        let split = |var: &str| -> Vec<PathBuf> {
+            std::env::var_os(var)
+                .map(|v| std::env::split_paths(&v).filter(|p| !p.as_os_str().is_empty()).collect())
+                .unwrap_or_default()
+        };
+        self.ros_package_path = split("ROS_PACKAGE_PATH");
+        self.ament_prefix_path = split("AMENT_PREFIX_PATH");
+        self
+    }
+}
+
+/// Mesh files larger than this are refused before they are read, bytes (64 MiB: a binary STL of
+/// 1.4 million triangles).
+pub const MAX_MESH_BYTES: u64 = 64 << 20;
+
+/// Meshes with more vertices than this (as the file lists them, repeats included) are refused:
+/// their hull costs memory and time out of proportion to a robot's outline.
+pub const MAX_MESH_VERTICES: usize = 2_000_000;
 
 /// A loaded robot and what its footprint was made from.
 #[derive(Debug, Clone)]
@@ -344,7 +395,7 @@ pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Res
             None => (None, CurvatureSource::Unconstrained),
         },
     };
-    let mut report = footprint(&ctx, &model, &tree, &ignore, &options.package_paths, planner.point)?;
+    let mut report = footprint(&ctx, &model, &tree, &ignore, options, planner.point)?;
     report.warnings.extend(warnings);
     report.robot.max_curvature = max_curvature;
     report.robot.curvature_source = curvature_source;
@@ -884,9 +935,24 @@ fn validate_geometry(ctx: &Ctx, part: Node, owner: &str) -> Result<()> {
 enum Shape {
     Box([Real; 3]),
     Sphere(Real),
-    Cylinder { radius: Real, length: Real },
-    Capsule { radius: Real, length: Real },
-    Mesh(String),
+    Cylinder {
+        radius: Real,
+        length: Real,
+    },
+    Capsule {
+        radius: Real,
+        length: Real,
+    },
+    /// A `<mesh>` as written, not yet read: its `filename`, its `scale`, and the byte offset of
+    /// the element in the URDF (for error locations).
+    Mesh {
+        filename: String,
+        scale: [Real; 3],
+        at: usize,
+    },
+    /// A mesh once read: its vertices, scaled, in the geometry's frame. Its convex hull stands for
+    /// it, which is exact for the planar outline (the hull of the projected vertices).
+    Hull(std::sync::Arc<Vec<Point3<Real>>>),
 }
 
 /// One `<collision>` or `<visual>`: its origin in the link frame and its shape.
@@ -972,7 +1038,11 @@ fn geom_of(part: Node) -> Option<Geom> {
         "sphere" => Shape::Sphere(one("radius")?),
         "cylinder" => Shape::Cylinder { radius: one("radius")?, length: one("length")? },
         "capsule" => Shape::Capsule { radius: one("radius")?, length: one("length")? },
-        _ => Shape::Mesh(s.attribute("filename")?.to_string()),
+        _ => Shape::Mesh {
+            filename: s.attribute("filename")?.to_string(),
+            scale: vec3(s, "scale", [1.0; 3]),
+            at: s.range().start,
+        },
     };
     Some(Geom { origin: origin_of(part), shape })
 }
@@ -1202,7 +1272,7 @@ struct Builder<'m, 'a, 'i, 'c, 'p> {
     model: &'m Model<'a, 'i>,
     tree: &'m Tree<'a>,
     ignore: &'m [(usize, String)],
-    packages: &'m [(String, PathBuf)],
+    options: &'m UrdfOptions,
     visual: bool,
     /// How each link with geometry counts, by link index.
     how: Vec<Option<String>>,
@@ -1222,11 +1292,10 @@ impl Builder<'_, '_, '_, '_, '_> {
     fn collect(&mut self, l: usize) -> Result<Collected> {
         let mut out = Collected::default();
         for g in self.geoms(l) {
-            if let Shape::Mesh(filename) = &g.shape {
-                let resolved = resolve_package(filename, self.packages);
-                let link = self.model.links[l].name;
-                return Err(mesh_error(self.ctx.path, link, filename, resolved, self.visual, l != self.tree.root));
-            }
+            let shape = match &g.shape {
+                Shape::Mesh { filename, scale, at } => self.read_mesh(l, filename, *scale, *at)?,
+                other => other.clone(),
+            };
             let frame = self.tree.link_frame[l] * g.origin;
             let far = frame.translation.vector.amax();
             if !(far <= MAX_ROBOT_EXTENT) {
@@ -1240,7 +1309,7 @@ impl Builder<'_, '_, '_, '_, '_> {
                     ),
                 ));
             }
-            out.solids.push(Solid { frame, shape: g.shape.clone(), link: l });
+            out.solids.push(Solid { frame, shape, link: l });
         }
         if !out.solids.is_empty() && self.how[l].is_none() {
             self.how[l] = Some("fixed".into());
@@ -1271,6 +1340,83 @@ impl Builder<'_, '_, '_, '_, '_> {
             }
         }
         Ok(out)
+    }
+
+    /// Reads the mesh `filename` of link `l` (see [`mesh_candidates`]) as its vertices times
+    /// `scale`. `at` is the byte offset of the `<mesh>` element, for the error location.
+    fn read_mesh(&self, l: usize, filename: &str, scale: [Real; 3], at: usize) -> Result<Shape> {
+        let link = self.model.links[l].name;
+        let what = if self.visual { "visual" } else { "collision" };
+        let pos = self.ctx.doc.text_pos_at(at);
+        let error = |message: String| Error::Invalid {
+            path: self.ctx.path.to_path_buf(),
+            location: Some(Location { line: pos.row as usize, column: pos.col as usize }),
+            item: format!("link '{link}' {what} mesh '{filename}'"),
+            message,
+        };
+        let hint = |package: Option<&str>| {
+            let package = package.map(|p| format!("--package-path {p}=DIR, ")).unwrap_or_default();
+            let ignore = if l != self.tree.root {
+                format!(", or leave the link out of the footprint with --ignore-link {link}")
+            } else {
+                String::new()
+            };
+            format!("point at the file with {package}a path relative to the URDF or file:///absolute/path{ignore}")
+        };
+        let (package, candidates) = mesh_candidates(filename, self.ctx.path, self.options).map_err(error)?;
+        let Some(file) = candidates.iter().find(|c| c.is_file()) else {
+            let tried = if candidates.is_empty() {
+                format!(
+                    "package '{}' is not on --package-path, ROS_PACKAGE_PATH or AMENT_PREFIX_PATH",
+                    package.unwrap_or_default()
+                )
+            } else {
+                let list: Vec<String> = candidates.iter().map(|c| c.display().to_string()).collect();
+                format!("no such file; tried {}", list.join(", "))
+            };
+            return Err(error(format!("{tried}; {}", hint(package))));
+        };
+        let shown = file.display();
+        let read_error = |e: std::io::Error| error(format!("cannot read {shown}: {e}"));
+        let handle = std::fs::File::open(file).map_err(read_error)?;
+        let too_big = || error(format!("{shown} is larger than {} MiB: refused", MAX_MESH_BYTES >> 20));
+        if handle.metadata().map_err(read_error)?.len() > MAX_MESH_BYTES {
+            return Err(too_big());
+        }
+        let mut bytes = Vec::new();
+        handle.take(MAX_MESH_BYTES + 1).read_to_end(&mut bytes).map_err(read_error)?;
+        if bytes.len() as u64 > MAX_MESH_BYTES {
+            return Err(too_big());
+        }
+        // An OBJ's material library is not needed for the outline, so nothing but the mesh is read.
+        let loader = mesh_loader::Loader::default()
+            .custom_reader(|_| Err(std::io::Error::new(std::io::ErrorKind::Unsupported, "materials are not read")));
+        let scene = loader.load_from_slice(&bytes, file).map_err(|e| {
+            if e.kind() == std::io::ErrorKind::Unsupported {
+                // mesh-loader's own message here lacks the file name.
+                error(format!("{shown} is not an STL, OBJ or COLLADA file (by its extension or its first bytes)"))
+            } else {
+                error(format!("{shown} cannot be read as an STL, OBJ or COLLADA mesh: {e}"))
+            }
+        })?;
+        let count: usize = scene.meshes.iter().map(|m| m.vertices.len()).sum();
+        if count > MAX_MESH_VERTICES {
+            return Err(error(format!(
+                "{shown} has {count} vertices, more than the {MAX_MESH_VERTICES} a mesh may have"
+            )));
+        }
+        if count == 0 {
+            return Err(error(format!("{shown} has no vertices")));
+        }
+        let mut points = Vec::with_capacity(count);
+        for v in scene.meshes.iter().flat_map(|m| &m.vertices) {
+            if !v.iter().all(|c| c.is_finite()) {
+                return Err(error(format!("{shown} has a vertex that is not finite: {v:?}")));
+            }
+            // f32 to f64 is exact: the hull is of the vertices exactly as the file stores them.
+            points.push(Point3::new(scale[0] * v[0] as Real, scale[1] * v[1] as Real, scale[2] * v[2] as Real));
+        }
+        Ok(Shape::Hull(std::sync::Arc::new(points)))
     }
 
     /// The error for a link whose outline would move with joint `j`.
@@ -1384,8 +1530,9 @@ impl Builder<'_, '_, '_, '_, '_> {
         let mut solids = Vec::new();
         for s in &sub.solids {
             let (radius, lo, hi) = spin_envelope(s, o, a);
-            let own = match s.shape {
-                Shape::Sphere(r) | Shape::Cylinder { radius: r, .. } | Shape::Capsule { radius: r, .. } => Some(r),
+            let own = match &s.shape {
+                Shape::Sphere(r) | Shape::Cylinder { radius: r, .. } | Shape::Capsule { radius: r, .. } => Some(*r),
+                Shape::Hull(points) => Some(hull_inradius(s, points, o, a)),
                 _ => None,
             };
             if !own.is_some_and(|r| radius - r <= SPIN_TOLERANCE) {
@@ -1394,8 +1541,8 @@ impl Builder<'_, '_, '_, '_, '_> {
                     j,
                     &format!("{:?}", joint.kind).to_lowercase(),
                     &format!(
-                        " and the outline of link '{name}' would change as it turns (it is not a cylinder \
-                         or sphere centred on the joint axis, within {SPIN_TOLERANCE} m)"
+                        " and the outline of link '{name}' would change as it turns (it is not a cylinder, \
+                         sphere or round mesh centred on the joint axis, within {SPIN_TOLERANCE} m)"
                     ),
                 ));
             }
@@ -1426,7 +1573,9 @@ fn z_half_extent(frame: &Isometry3<Real>, shape: &Shape) -> Real {
         Shape::Sphere(r) => r,
         Shape::Cylinder { radius, length } => col(2) * length / 2.0 + radius * (1.0 - col(2) * col(2)).max(0.0).sqrt(),
         Shape::Capsule { radius, length } => col(2) * length / 2.0 + radius,
-        Shape::Mesh(_) => 0.0,
+        // Unread meshes are only asked for by the steering search, which looks for cylinders.
+        Shape::Mesh { .. } => 0.0,
+        Shape::Hull(ref points) => points.iter().map(|p| (frame.rotation * p.coords).z.abs()).fold(0.0, Real::max),
     }
 }
 
@@ -1437,7 +1586,8 @@ fn bounding_radius(shape: &Shape) -> Real {
         Shape::Sphere(r) => r,
         Shape::Cylinder { radius, length } => radius.hypot(length / 2.0),
         Shape::Capsule { radius, length } => radius + length / 2.0,
-        Shape::Mesh(_) => Real::INFINITY,
+        Shape::Mesh { .. } => Real::INFINITY,
+        Shape::Hull(ref points) => points.iter().map(|p| p.coords.norm()).fold(0.0, Real::max),
     }
 }
 
@@ -1476,8 +1626,48 @@ fn spin_envelope(s: &Solid, o: Vector3<Real>, a: Vector3<Real>) -> (Real, Real, 
             let half = length / 2.0 * ua + radius;
             (d + length / 2.0 * pu + radius, t - half, t + half)
         }
-        Shape::Mesh(_) => (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY),
+        Shape::Mesh { .. } => (Real::INFINITY, Real::NEG_INFINITY, Real::INFINITY),
+        Shape::Hull(ref points) => {
+            let (mut r, mut lo, mut hi): (Real, Real, Real) = (0.0, Real::INFINITY, Real::NEG_INFINITY);
+            for p in points.iter() {
+                let p = s.frame * p - Point3::from(o);
+                r = r.max(perp(p).norm());
+                lo = lo.min(p.dot(&a));
+                hi = hi.max(p.dot(&a));
+            }
+            (r, lo, hi)
+        }
     }
+}
+
+/// How round a mesh is about the line through `o` along unit `a`: the radius of the largest disc
+/// about the line inside the hull of the mesh projected along the line, m (0 or negative when the
+/// line misses the hull). A wheel mesh is accepted when the spin envelope exceeds this by at most
+/// [`SPIN_TOLERANCE`]: a 32-sided wheel of radius 0.1 m passes (0.48 mm), a 16-sided one of
+/// radius 0.165 m does not (3.2 mm).
+fn hull_inradius(s: &Solid, points: &[Point3<Real>], o: Vector3<Real>, a: Vector3<Real>) -> Real {
+    let e1 = a.cross(&if a.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() }).normalize();
+    let e2 = a.cross(&e1);
+    let q: Vec<[Real; 2]> = points
+        .iter()
+        .map(|p| {
+            let w = s.frame * p - Point3::from(o);
+            [w.dot(&e1), w.dot(&e2)]
+        })
+        .collect();
+    let hull = convex_hull(&q);
+    if hull.len() < 3 {
+        return Real::NEG_INFINITY;
+    }
+    // The hull is counter-clockwise, so the origin's distance inside edge (u, v) is
+    // cross(v − u, −u) / |v − u|.
+    (0..hull.len())
+        .map(|i| {
+            let (u, v) = (hull[i], hull[(i + 1) % hull.len()]);
+            let d = [v[0] - u[0], v[1] - u[1]];
+            (d[0] * -u[1] - d[1] * -u[0]) / d[0].hypot(d[1])
+        })
+        .fold(Real::INFINITY, Real::min)
 }
 
 /// A convex polygon containing every position of `piece` rotated about `pivot` by angles in
@@ -1536,7 +1726,7 @@ fn footprint(
     model: &Model,
     tree: &Tree,
     ignore: &[(usize, String)],
-    packages: &[(String, PathBuf)],
+    options: &UrdfOptions,
     point: bool,
 ) -> Result<RobotReport> {
     let any_collision = model.links.iter().any(|l| !l.collisions.is_empty());
@@ -1585,16 +1775,8 @@ fn footprint(
         }
         return Ok(report);
     }
-    let mut b = Builder {
-        ctx,
-        model,
-        tree,
-        ignore,
-        packages,
-        visual,
-        how: vec![None; model.links.len()],
-        excluded: Vec::new(),
-    };
+    let mut b =
+        Builder { ctx, model, tree, ignore, options, visual, how: vec![None; model.links.len()], excluded: Vec::new() };
     if let Some((_, why)) = ignore.iter().find(|(l, _)| *l == tree.root) {
         return Err(ctx.invalid(
             model.links[tree.root].node,
@@ -1645,37 +1827,49 @@ fn footprint(
     Ok(report)
 }
 
-/// `package://NAME/rest` as a path, when NAME is in `packages`.
-fn resolve_package(filename: &str, packages: &[(String, PathBuf)]) -> Option<PathBuf> {
-    let (package, file) = filename.strip_prefix("package://")?.split_once('/')?;
-    packages.iter().find(|(name, _)| name == package).map(|(_, dir)| dir.join(file))
+/// Where the file of a `<mesh filename>` may be, in the order tried, and the package it names:
+///
+/// - `package://NAME/rest`: `DIR/rest` for each `--package-path NAME=DIR`
+///   ([`UrdfOptions::package_paths`]), then `F/NAME/rest` for each folder F of
+///   [`UrdfOptions::ros_package_path`], then `P/share/NAME/rest` for each prefix P of
+///   [`UrdfOptions::ament_prefix_path`];
+/// - `file:///abs/path`: that path;
+/// - anything else without a scheme: the path itself, relative to the URDF's folder.
+///
+/// Other schemes (`http://`, `model://`) and a `package://` without a name or a path are errors.
+fn mesh_candidates<'f>(
+    filename: &'f str,
+    urdf: &Path,
+    options: &UrdfOptions,
+) -> std::result::Result<(Option<&'f str>, Vec<PathBuf>), String> {
+    if let Some(rest) = filename.strip_prefix("package://") {
+        let Some((package, file)) = rest.split_once('/').filter(|(p, f)| !p.is_empty() && !f.is_empty()) else {
+            return Err("a package:// filename needs a package name and a path: package://NAME/path".into());
+        };
+        let mut candidates: Vec<PathBuf> =
+            options.package_paths.iter().filter(|(name, _)| name == package).map(|(_, dir)| dir.join(file)).collect();
+        candidates.extend(options.ros_package_path.iter().map(|dir| dir.join(package).join(file)));
+        candidates.extend(options.ament_prefix_path.iter().map(|p| p.join("share").join(package).join(file)));
+        return Ok((Some(package), candidates));
+    }
+    let relative_to_urdf = |p: &str| urdf.parent().unwrap_or(Path::new("")).join(p);
+    if let Some(rest) = filename.strip_prefix("file://") {
+        if rest.is_empty() {
+            return Err("a file:// filename needs a path: file:///absolute/path".into());
+        }
+        return Ok((None, vec![relative_to_urdf(rest)]));
+    }
+    if let Some((scheme, _)) = filename.split_once("://") {
+        return Err(format!(
+            "the {scheme}:// scheme is not supported (use package://, file:// or a path relative to the URDF)"
+        ));
+    }
+    if filename.is_empty() {
+        return Err("the filename is empty".into());
+    }
+    Ok((None, vec![relative_to_urdf(filename)]))
 }
 
-/// The error for a mesh on `link`; `can_ignore` is false for the root link, which cannot be left out.
-fn mesh_error(
-    path: &Path,
-    link: &str,
-    filename: &str,
-    resolved: Option<PathBuf>,
-    visual: bool,
-    can_ignore: bool,
-) -> Error {
-    let what = if visual { "visual" } else { "collision" };
-    let resolved = resolved.map(|p| format!(" (= {})", p.display())).unwrap_or_default();
-    let or_ignore = if can_ignore {
-        format!(", or leave it out of the footprint with --ignore-link {link} (or <planner><ignore_link name=\"{link}\"/></planner>)")
-    } else {
-        String::new()
-    };
-    Error::UnsupportedGeometry {
-        path: path.to_path_buf(),
-        link: link.to_string(),
-        kind: format!(
-            "{what} mesh '{filename}'{resolved}: slimepath does not read meshes; give the link box, cylinder, sphere \
-             or capsule {what} geometry{or_ignore}"
-        ),
-    }
-}
 fn xy(p: &Point3<Real>) -> [Real; 2] {
     [p.x, p.y]
 }
@@ -1815,7 +2009,14 @@ fn project_shape(
                 }
             }
         }
-        Shape::Mesh(filename) => return Err(mesh_error(path, link, filename, None, false, false)),
+        Shape::Mesh { filename, .. } => {
+            // Meshes are read before they are projected; this is a bug if reached.
+            return Err(Error::invalid(path, format!("link '{link}' mesh '{filename}'"), "internal: mesh not read"));
+        }
+        Shape::Hull(points) => {
+            let projected: Vec<[Real; 2]> = points.iter().map(|p| xy(&(frame * p))).collect();
+            out.push(FootprintShape::ConvexPolygon { vertices: convex_hull(&projected) });
+        }
     }
     Ok(())
 }
@@ -2877,22 +3078,32 @@ mod tests {
     }
 
     #[test]
-    fn meshes_are_unsupported_and_name_the_link_and_file() {
+    fn unresolved_meshes_name_the_link_the_file_every_place_tried_and_the_fix() {
         let text = one_collision("", "<mesh filename=\"package://car/meshes/body.stl\"/>");
         let err = parse(&text).unwrap_err();
-        let Error::UnsupportedGeometry { link, kind, .. } = &err else { panic!("{err:?}") };
-        assert_eq!(link, "base_link");
-        assert!(kind.contains("package://car/meshes/body.stl"), "{kind}");
-        // The root link cannot be left out, so the hint is only to replace the mesh.
-        assert!(kind.contains("does not read meshes") && !kind.contains("--ignore-link"), "{kind}");
-        assert!(!kind.contains("--package-path"), "no such flag: {kind}");
-        // A configured package shows where the file would be.
-        let options =
-            UrdfOptions { package_paths: vec![("car".into(), PathBuf::from("/opt/car"))], ..Default::default() };
+        let Error::Invalid { item, message, location: Some(_), .. } = &err else { panic!("{err:?}") };
+        assert_eq!(item, "link 'base_link' collision mesh 'package://car/meshes/body.stl'");
+        assert!(message.contains("package 'car' is not on --package-path, ROS_PACKAGE_PATH or AMENT_PREFIX_PATH"));
+        // The root link cannot be left out, so the hint is only where to find the file.
+        assert!(message.contains("--package-path car=DIR") && !message.contains("--ignore-link"), "{message}");
+        // Every configured place is listed, in the order tried.
+        let options = UrdfOptions {
+            package_paths: vec![("car".into(), PathBuf::from("/opt/car")), ("other".into(), PathBuf::from("/x"))],
+            ros_package_path: vec![PathBuf::from("/ros/a"), PathBuf::from("/ros/b")],
+            ament_prefix_path: vec![PathBuf::from("/ament")],
+            ..Default::default()
+        };
         let err = parse_robot(&text, Path::new(FILE), &options).unwrap_err();
-        assert!(err.to_string().contains("(= /opt/car/meshes/body.stl)"), "{err}");
+        assert!(
+            err.to_string().contains(
+                "no such file; tried /opt/car/meshes/body.stl, /ros/a/car/meshes/body.stl, \
+                 /ros/b/car/meshes/body.stl, /ament/share/car/meshes/body.stl"
+            ),
+            "{err}"
+        );
         assert!(err.to_string().contains(FILE), "{err}");
-        // A mesh on a wheel's collision is refused too; in a visual it is ignored.
+        // A mesh on a wheel's collision must be found too (the hint offers --ignore-link); in a
+        // visual beside collision geometry it is not read.
         let wheel = robot(
             "<link name=\"base_link\"><visual><geometry><mesh filename=\"package://car/a.stl\"/>\
              </geometry></visual><collision><geometry><box size=\"1 1 1\"/></geometry></collision></link>\
@@ -2902,11 +3113,22 @@ mod tests {
              <child link=\"w\"/><axis xyz=\"0 1 0\"/></joint>",
         );
         let err = parse(&wheel).unwrap_err();
-        assert!(matches!(&err, Error::UnsupportedGeometry { link, .. } if link == "w"), "{err:?}");
-        assert!(err.to_string().contains("--ignore-link w "), "{err}");
+        assert!(matches!(&err, Error::Invalid { item, .. } if item.starts_with("link 'w' ")), "{err:?}");
+        assert!(err.to_string().contains("--ignore-link w"), "{err}");
         let options = UrdfOptions { ignore_links: vec!["w".into()], ..Default::default() };
         let r = parse_robot(&wheel, Path::new(FILE), &options).unwrap();
         assert_eq!(r.footprint.pieces().len(), 1);
+        // Schemes other than package:// and file://, and malformed package URLs, are refused.
+        for (filename, why) in [
+            ("http://example.com/a.stl", "the http:// scheme is not supported"),
+            ("package://car", "needs a package name and a path"),
+            ("package:///a.stl", "needs a package name and a path"),
+            ("file://", "needs a path"),
+            ("", "the filename is empty"),
+        ] {
+            let err = parse(&one_collision("", &format!("<mesh filename=\"{filename}\"/>"))).unwrap_err();
+            assert!(err.to_string().contains(why), "{filename}: {err}");
+        }
     }
 
     #[test]
