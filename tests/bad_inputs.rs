@@ -95,6 +95,7 @@ const CASES: &[(&str, i32, &[&str])] = &[
         3,
         &["FILE:5:26", "link 'base_link' collision mesh", "garbage.stl cannot be read as an STL, OBJ or COLLADA mesh"],
     ),
+    ("robot-mesh-nan.urdf", 3, &["FILE:5:26", "nan.stl has a vertex that is not finite: [NaN, 1.0, 0.0]"]),
     ("robot-mesh-unknown-format.urdf", 3, &["FILE:5:26", "SOURCES.md is not an STL, OBJ or COLLADA file"]),
     ("robot-mesh-http.urdf", 3, &["FILE:5:26", "the http:// scheme is not supported"]),
     (
