@@ -74,6 +74,12 @@ fn binary_stl_box_with_scale_and_origin() {
          <mesh filename=\"box-binary.stl\"/></geometry></collision></link><joint name=\"j\" type=\"fixed\">\
          <parent link=\"base_link\"/><child link=\"plate\"/><origin xyz=\"3 0 0\"/></joint>");
     assert_extents(&r, [3.0, 4.0], [0.0, 0.5], 1e-9);
+    // One file used twice with different scales (it is read once): each keeps its own scale.
+    let r = ok("<link name=\"base_link\"><collision><geometry><mesh filename=\"box-binary.stl\"/></geometry>\
+         </collision><collision><origin xyz=\"0 -3 0\"/><geometry><mesh filename=\"box-binary.stl\" \
+         scale=\"4 2 1\"/></geometry></collision></link>");
+    assert_eq!(r.robot.footprint.pieces().len(), 2);
+    assert_extents(&r, [0.0, 4.0], [-3.0, 0.5], 1e-9);
     // A box tipped on its side (roll a quarter turn) shows its 0.25 m height across.
     let r = ok(&one_mesh("rpy=\"1.5707963267948966 0 0\"", "<mesh filename=\"box-binary.stl\"/>"));
     assert_extents(&r, [0.0, 1.0], [-0.25, 0.0], 1e-9);

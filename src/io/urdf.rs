@@ -1273,6 +1273,8 @@ struct Builder<'m, 'a, 'i, 'c, 'p> {
     tree: &'m Tree<'a>,
     ignore: &'m [(usize, String)],
     options: &'m UrdfOptions,
+    /// Meshes read so far, by file, unscaled: a wheel mesh used four times is read once.
+    meshes: std::cell::RefCell<HashMap<PathBuf, std::sync::Arc<Vec<Point3<Real>>>>>,
     visual: bool,
     /// How each link with geometry counts, by link index.
     how: Vec<Option<String>>,
@@ -1376,6 +1378,21 @@ impl Builder<'_, '_, '_, '_, '_> {
             };
             return Err(error(format!("{tried}; {}", hint(package))));
         };
+        let cached = self.meshes.borrow().get(file).cloned();
+        let vertices = match cached {
+            Some(v) => v,
+            None => {
+                let v = std::sync::Arc::new(self.read_vertices(file, &error)?);
+                self.meshes.borrow_mut().insert(file.clone(), v.clone());
+                v
+            }
+        };
+        let points = vertices.iter().map(|v| Point3::new(scale[0] * v.x, scale[1] * v.y, scale[2] * v.z)).collect();
+        Ok(Shape::Hull(std::sync::Arc::new(points)))
+    }
+
+    /// The vertices of mesh `file`, checked against the caps; `error` makes the message.
+    fn read_vertices(&self, file: &Path, error: &dyn Fn(String) -> Error) -> Result<Vec<Point3<Real>>> {
         let shown = file.display();
         let read_error = |e: std::io::Error| error(format!("cannot read {shown}: {e}"));
         let handle = std::fs::File::open(file).map_err(read_error)?;
@@ -1414,9 +1431,9 @@ impl Builder<'_, '_, '_, '_, '_> {
                 return Err(error(format!("{shown} has a vertex that is not finite: {v:?}")));
             }
             // f32 to f64 is exact: the hull is of the vertices exactly as the file stores them.
-            points.push(Point3::new(scale[0] * v[0] as Real, scale[1] * v[1] as Real, scale[2] * v[2] as Real));
+            points.push(Point3::new(v[0] as Real, v[1] as Real, v[2] as Real));
         }
-        Ok(Shape::Hull(std::sync::Arc::new(points)))
+        Ok(points)
     }
 
     /// The error for a link whose outline would move with joint `j`.
@@ -1775,8 +1792,17 @@ fn footprint(
         }
         return Ok(report);
     }
-    let mut b =
-        Builder { ctx, model, tree, ignore, options, visual, how: vec![None; model.links.len()], excluded: Vec::new() };
+    let mut b = Builder {
+        ctx,
+        model,
+        tree,
+        ignore,
+        options,
+        meshes: Default::default(),
+        visual,
+        how: vec![None; model.links.len()],
+        excluded: Vec::new(),
+    };
     if let Some((_, why)) = ignore.iter().find(|(l, _)| *l == tree.root) {
         return Err(ctx.invalid(
             model.links[tree.root].node,
