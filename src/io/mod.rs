@@ -1,5 +1,6 @@
-//! File formats: RON maps, ROS map_server maps (import), URDF robots, path output. The only module that knows about serde
-//! schemas, RON and urdf-rs types.
+//! File formats: RON maps, ROS map_server maps (YAML + PGM/PNG, import), URDF robots (with
+//! their meshes), path output. The only module that knows about serde schemas and file syntax;
+//! it parses into [`crate::task`] and the other domain types.
 
 pub mod map;
 pub mod output;
