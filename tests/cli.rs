@@ -332,16 +332,32 @@ fn interrupting_plan_never_leaves_a_truncated_output() {
 fn the_same_seed_gives_the_same_path_whatever_the_thread_count() {
     let d = tmpdir("threads");
     let map = root("maps/warehouse.ron");
-    let robot = root("robots/rect-diffdrive.urdf");
-    let mut outputs = Vec::new();
-    for threads in ["1", "2"] {
-        let out = d.join(format!("t{threads}.json"));
-        let o = plan(&map, &robot, &["--seed", "4", "--threads", threads, "--out", out.to_str().unwrap(), "-q"]);
-        no_panic(&o);
-        let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
-        outputs.push((v["nodes"].clone(), v["samples"].clone(), v["evaluations"].clone()));
+    // The rectangle (population search and refinements on rayon), and the car with both
+    // headings fixed (the Hybrid-A* route on its own thread beside them).
+    let cases: [(&str, &[&str]); 2] = [
+        ("robots/rect-diffdrive.urdf", &[]),
+        ("robots/ackermann-car.urdf", &["--start", "2,1,0", "--goal", "20,13.8,0"]),
+    ];
+    for (robot, extra) in cases {
+        let robot = root(robot);
+        let mut outputs = Vec::new();
+        for threads in ["1", "2"] {
+            let out = d.join(format!("t{threads}.json"));
+            let mut args = vec!["--seed", "4", "--threads", threads, "--out", out.to_str().unwrap(), "-q"];
+            args.extend_from_slice(extra);
+            let o = plan(&map, &robot, &args);
+            no_panic(&o);
+            let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+            outputs.push((
+                v["nodes"].clone(),
+                v["samples"].clone(),
+                v["evaluations"].clone(),
+                // The route search's summary, all but its wall time.
+                (v["route_search"]["stop"].clone(), v["route_search"]["expansions"].clone()),
+            ));
+        }
+        assert_eq!(outputs[0], outputs[1], "{robot:?}: bit-identical nodes, samples and evaluation counts");
     }
-    assert_eq!(outputs[0], outputs[1], "bit-identical nodes, samples and evaluation counts");
 }
 
 #[test]
