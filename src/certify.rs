@@ -874,7 +874,7 @@ mod tests {
         assert!(p.certificate.collision_free && p.certificate.in_bounds, "{p:?}");
         assert!(!p.certificate.curvature_ok);
         assert_eq!(p.corners, 2);
-        assert!((p.max_turn - (0.5 as Real).atan()).abs() < 1e-12);
+        assert!((p.max_turn - 0.5_f64.atan()).abs() < 1e-12);
         assert!((p.certificate.length - 2.0 * 20.0_f64.sqrt() - 2.0).abs() < 1e-12);
         point.max_curvature = None;
         let p = certify_polyline(&pts, EndHeadings::default(), &w, &point, &CertifyConfig::default().reporting());

@@ -605,6 +605,7 @@ fn profile_svg_plots_curvature_against_the_limit_and_clearance_along_the_path() 
 }
 
 #[test]
+#[allow(clippy::approx_constant)] // 1.5708 is the heading given on the command line, not π/2
 fn start_and_goal_on_the_command_line_replace_the_maps() {
     let d = tmpdir("endpoints");
     let (map, robot) = (root("maps/warehouse.ron"), root("robots/ackermann-car.urdf"));

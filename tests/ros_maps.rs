@@ -152,7 +152,7 @@ fn nav2_testmap_png_with_a_rotated_origin_imports() {
             let p = [want[0] + (want[2] - want[0]) * i as f64 / 50.0, want[1] + (want[3] - want[1]) * j as f64 / 50.0];
             let (dx, dy) = (p[0] - 2.0, p[1] - 3.0);
             let (u, v) = (c * dx + s * dy, -s * dx + c * dy);
-            if u < -1e-6 || u > 1.0 + 1e-6 || v < -1e-6 || v > 1.0 + 1e-6 {
+            if !(-1e-6..=1.0 + 1e-6).contains(&u) || !(-1e-6..=1.0 + 1e-6).contains(&v) {
                 assert!(walls.iter().any(|w| in_rect(p, w)), "{p:?} outside the image is not blocked");
             }
         }

@@ -97,7 +97,7 @@ pub(crate) fn sma_move(problem: &dyn Problem, state: &mut State, z: Real, rng: &
     for (rank, &i) in order.iter().enumerate() {
         let ratio = (best_f - state.population[i].eval.cost) / (best_f - worst_f + Real::MIN_POSITIVE);
         let l = (ratio + 1.0).log10();
-        let sign = if rank + 1 <= n / 2 { 1.0 } else { -1.0 };
+        let sign = if rank < n / 2 { 1.0 } else { -1.0 };
         for j in 0..dim {
             weights[i * dim + j] = 1.0 + sign * rng.random::<Real>() * l;
         }

@@ -61,7 +61,7 @@ impl Problem for PathProblem<'_> {
 
     fn bounds(&self, i: usize) -> (Real, Real) {
         let b = self.objective.world.bounds();
-        if i % 2 == 0 {
+        if i.is_multiple_of(2) {
             (b.min.x, b.max.x)
         } else {
             (b.min.y, b.max.y)

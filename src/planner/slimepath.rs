@@ -469,7 +469,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         candidates: rounds.into_iter().map(|(c, i)| (i, c)).collect(),
     };
     let mut results: Vec<RunResult> = search.into_iter().chain(std::iter::once(refine)).collect();
-    if !any_feasible && !ctx.deadline.is_some_and(|d| Instant::now() >= d) {
+    if !any_feasible && ctx.deadline.is_none_or(|d| Instant::now() < d) {
         // Nothing certified: fall back on the paper's full method (adaptive LRSMA and the
         // form-2 run) from random populations, so slimepath never does worse than it.
         results.push(ctx.adaptive_run("fallback-adaptive")?);

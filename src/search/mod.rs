@@ -331,7 +331,7 @@ pub fn hybrid_astar(
                 out.stop = SearchStop::ExpansionLimit;
                 break;
             }
-            if out.expansions % 256 == 0 && config.time_limit.is_some_and(|t| began.elapsed() > t) {
+            if out.expansions.is_multiple_of(256) && config.time_limit.is_some_and(|t| began.elapsed() > t) {
                 out.stop = SearchStop::TimeLimit;
                 return out;
             }
@@ -400,7 +400,7 @@ fn analytic_expansion(
     let chord = (goal.y - from.y).atan2(goal.x - from.x);
     let headings: Vec<Real> = match goal_heading {
         Some(th) => vec![th],
-        None => vec![chord, chord + 0.5236, chord - 0.5236],
+        None => vec![chord, chord + std::f64::consts::FRAC_PI_6, chord - std::f64::consts::FRAC_PI_6],
     };
     let mut candidates: Vec<(Real, Vec<Arc>)> = headings
         .into_iter()
