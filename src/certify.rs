@@ -223,18 +223,8 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
     }
 
     for (seg, p) in curve.segments().iter().zip(&polys) {
-        match bounds_check(seg, p, world, robot, config) {
-            BoundsOutcome::Inside => {}
-            BoundsOutcome::Outside(v) => {
-                cert.in_bounds = false;
-                cert.first_out_of_bounds = Some(v);
-                break;
-            }
-            BoundsOutcome::Inconclusive => {
-                cert.in_bounds = false;
-                cert.inconclusive = true;
-                break;
-            }
+        if cert.record_bounds(bounds_check(seg, p, world, robot, config)) {
+            break;
         }
     }
 
@@ -572,18 +562,8 @@ pub fn certify_polyline(
             Piece::Curve(seg, p) => bounds_check(seg, p, world, robot, config),
             Piece::Turn { at, from, turn, t } => bounds_turn(*at, *from, *turn, *t, world, robot, config),
         };
-        match outcome {
-            BoundsOutcome::Inside => {}
-            BoundsOutcome::Outside(v) => {
-                cert.in_bounds = false;
-                cert.first_out_of_bounds = Some(v);
-                break;
-            }
-            BoundsOutcome::Inconclusive => {
-                cert.in_bounds = false;
-                cert.inconclusive = true;
-                break;
-            }
+        if cert.record_bounds(outcome) {
+            break;
         }
     }
     advance(&pieces, world, fp, radius, config, &mut cert);
@@ -732,6 +712,26 @@ pub fn chord_deviation(seg: &Segment) -> (Real, Real) {
     // Round-off in the coefficients: a relative 1e-12 of the segment's extent.
     let slack = 1e-12 * (seg.cx.iter().chain(&seg.cy).fold(0.0, |m: Real, c| m.max(c.abs())) + len);
     (dist + slack, angle + 1e-12)
+}
+
+impl Certificate {
+    /// Records one piece's bounds verdict; true when it ends the bounds check (outside, or
+    /// not provable).
+    fn record_bounds(&mut self, outcome: BoundsOutcome) -> bool {
+        match outcome {
+            BoundsOutcome::Inside => false,
+            BoundsOutcome::Outside(v) => {
+                self.in_bounds = false;
+                self.first_out_of_bounds = Some(v);
+                true
+            }
+            BoundsOutcome::Inconclusive => {
+                self.in_bounds = false;
+                self.inconclusive = true;
+                true
+            }
+        }
+    }
 }
 
 enum BoundsOutcome {

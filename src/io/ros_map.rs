@@ -251,15 +251,11 @@ impl<'de> Deserialize<'de> for Negate {
                     v.to_string(),
                 ))
             }
-            fn visit_u64<E>(self, v: u64) -> std::result::Result<Negate, E> {
-                Ok(Negate(
-                    match v {
-                        0 => Some(false),
-                        1 => Some(true),
-                        _ => None,
-                    },
-                    v.to_string(),
-                ))
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> std::result::Result<Negate, E> {
+                match i64::try_from(v) {
+                    Ok(i) => self.visit_i64(i),
+                    Err(_) => Ok(Negate(None, v.to_string())),
+                }
             }
             fn visit_f64<E>(self, v: f64) -> std::result::Result<Negate, E> {
                 Ok(Negate(None, v.to_string()))

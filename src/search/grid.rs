@@ -17,38 +17,26 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::time::Instant;
 
-/// Point clearance (m) at every cell centre of a grid over the map, capped at `cap`: a cheap,
-/// conservative lower bound on the clearance anywhere (`field(centre) − half diagonal`, since
-/// clearance is 1-Lipschitz), computed once with parry.
-#[derive(Debug, Clone)]
-pub struct ClearanceField {
+/// Square cells over the map's bounds, numbered row by row from the lower-left corner.
+#[derive(Debug, Clone, Copy)]
+struct Lattice {
     origin: Point,
     cell: Real,
     nx: usize,
     ny: usize,
-    cap: Real,
-    /// Negative inside an obstacle.
-    values: Vec<Real>,
 }
 
-impl ClearanceField {
-    /// Samples the world's point clearance at cell centres, capped at `cap` m; `None` when
-    /// `deadline` passes first (checked once per row of cells).
-    pub fn new(world: &World, cell: Real, cap: Real, deadline: Option<Instant>) -> Option<ClearanceField> {
+impl Lattice {
+    /// Cells of `cell` m covering the world's bounds.
+    fn over(world: &World, cell: Real) -> Lattice {
         let b = world.bounds();
         let nx = (((b.max.x - b.min.x) / cell).ceil() as usize).max(1);
         let ny = (((b.max.y - b.min.y) / cell).ceil() as usize).max(1);
-        let point = Footprint::point();
-        let mut f = ClearanceField { origin: b.min, cell, nx, ny, cap, values: Vec::with_capacity(nx * ny) };
-        for i in 0..nx * ny {
-            if i % nx == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
-                return None;
-            }
-            let pose = Pose::new(f.centre(i), 0.0);
-            let v = if world.intersects(&point, &pose) { -1.0 } else { world.clearance(&point, &pose, cap).distance };
-            f.values.push(v);
-        }
-        Some(f)
+        Lattice { origin: b.min, cell, nx, ny }
+    }
+
+    fn len(&self) -> usize {
+        self.nx * self.ny
     }
 
     fn centre(&self, i: usize) -> Point {
@@ -58,18 +46,75 @@ impl ClearanceField {
         )
     }
 
-    fn index_of(&self, p: Point) -> Option<usize> {
+    /// The cell containing `p`, `None` off the grid.
+    fn index_inside(&self, p: Point) -> Option<usize> {
         let fx = ((p.x - self.origin.x) / self.cell).floor();
         let fy = ((p.y - self.origin.y) / self.cell).floor();
         (fx >= 0.0 && fy >= 0.0 && fx < self.nx as Real && fy < self.ny as Real)
             .then(|| fy as usize * self.nx + fx as usize)
     }
 
+    /// The cell containing `p`, where the closed upper bound belongs to the last cell.
+    fn index_clamped(&self, p: Point) -> Option<usize> {
+        let fx = ((p.x - self.origin.x) / self.cell).floor();
+        let fy = ((p.y - self.origin.y) / self.cell).floor();
+        let x = (fx.max(0.0) as usize).min(self.nx - 1);
+        let y = (fy.max(0.0) as usize).min(self.ny - 1);
+        (fx > -1.0 && fy > -1.0 && fx <= self.nx as Real && fy <= self.ny as Real).then_some(y * self.nx + x)
+    }
+
+    /// Cell `i` and its up to eight neighbours, row by row from the lower left.
+    fn block(&self, i: usize) -> impl Iterator<Item = usize> + '_ {
+        let (cx, cy) = ((i % self.nx) as isize, (i / self.nx) as isize);
+        (-1..=1)
+            .flat_map(move |dy| (-1..=1).map(move |dx| (cx + dx, cy + dy)))
+            .filter(move |&(x, y)| x >= 0 && y >= 0 && x < self.nx as isize && y < self.ny as isize)
+            .map(move |(x, y)| y as usize * self.nx + x as usize)
+    }
+}
+
+/// Whether a disc of radius `r` m slides along the segment `a`–`b` without overlapping any
+/// obstacle.
+fn disc_slides(world: &World, a: Point, b: Point, r: Real) -> bool {
+    let mut hit = false;
+    world.for_each_segment_penetration(a, b, r, |_, depth| hit |= depth > 0.0);
+    !hit
+}
+
+/// Point clearance (m) at every cell centre of a grid over the map, capped at `cap`: a cheap,
+/// conservative lower bound on the clearance anywhere (`field(centre) − half diagonal`, since
+/// clearance is 1-Lipschitz), computed once with parry.
+#[derive(Debug, Clone)]
+pub struct ClearanceField {
+    lattice: Lattice,
+    cap: Real,
+    /// Negative inside an obstacle.
+    values: Vec<Real>,
+}
+
+impl ClearanceField {
+    /// Samples the world's point clearance at cell centres, capped at `cap` m; `None` when
+    /// `deadline` passes first (checked once per row of cells).
+    pub fn new(world: &World, cell: Real, cap: Real, deadline: Option<Instant>) -> Option<ClearanceField> {
+        let lattice = Lattice::over(world, cell);
+        let point = Footprint::point();
+        let mut f = ClearanceField { lattice, cap, values: Vec::with_capacity(lattice.len()) };
+        for i in 0..lattice.len() {
+            if i % lattice.nx == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
+                return None;
+            }
+            let pose = Pose::new(lattice.centre(i), 0.0);
+            let v = if world.intersects(&point, &pose) { -1.0 } else { world.clearance(&point, &pose, cap).distance };
+            f.values.push(v);
+        }
+        Some(f)
+    }
+
     /// A lower bound on the point clearance at `p`, m (−∞ off the grid or inside an obstacle).
     #[inline]
     pub fn lower_bound(&self, p: Point) -> Real {
-        match self.index_of(p) {
-            Some(i) if self.values[i] >= 0.0 => self.values[i] - self.cell * std::f64::consts::FRAC_1_SQRT_2,
+        match self.lattice.index_inside(p) {
+            Some(i) if self.values[i] >= 0.0 => self.values[i] - self.lattice.cell * std::f64::consts::FRAC_1_SQRT_2,
             _ => Real::NEG_INFINITY,
         }
     }
@@ -83,10 +128,7 @@ impl ClearanceField {
 /// Grid distances to the goal, m (`INFINITY` where the goal cannot be reached).
 #[derive(Debug, Clone)]
 pub struct DistanceGrid {
-    origin: Point,
-    cell: Real,
-    nx: usize,
-    ny: usize,
+    lattice: Lattice,
     distance: Vec<Real>,
     /// The next cell on the way to the goal (`u32::MAX`: straight to the goal point).
     toward: Vec<u32>,
@@ -118,10 +160,8 @@ impl DistanceGrid {
     /// obstacles" can be read off it; a smaller cap is raised to the field's own (a grid that
     /// tests more edges exactly, never a wrong one).
     pub fn new(world: &World, field: &ClearanceField, disc_radius: Real, goal: Point) -> DistanceGrid {
-        let cell = field.cell;
-        let diag = cell * std::f64::consts::SQRT_2;
-        let (nx, ny, b) = (field.nx, field.ny, world.bounds());
-        let centre = |i: usize| field.centre(i);
+        let lattice = field.lattice;
+        let diag = lattice.cell * std::f64::consts::SQRT_2;
         // Values are exact below the field's cap, so "at least r + diagonal" can be read off
         // only when the cap reaches that far.
         let cap = if field.cap >= disc_radius + diag { disc_radius + diag } else { Real::INFINITY };
@@ -133,42 +173,25 @@ impl DistanceGrid {
             if clearance[i] >= cap || clearance[j] >= cap {
                 return true;
             }
-            let mut hit = false;
-            world.for_each_segment_penetration(centre(i), centre(j), disc_radius, |_, depth| hit |= depth > 0.0);
-            !hit
+            disc_slides(world, lattice.centre(i), lattice.centre(j), disc_radius)
         };
         let mut grid = DistanceGrid {
-            origin: b.min,
-            cell,
-            nx,
-            ny,
-            distance: vec![Real::INFINITY; nx * ny],
-            toward: vec![u32::MAX; nx * ny],
+            lattice,
+            distance: vec![Real::INFINITY; lattice.len()],
+            toward: vec![u32::MAX; lattice.len()],
             disc_radius,
             goal,
         };
-        let Some(start) = grid.index_of(goal) else { return grid };
+        let Some(start) = lattice.index_clamped(goal) else { return grid };
         // Seeds: the goal's cell, and the centres around it that the disc reaches straight
         // from the goal (the goal may sit closer to a wall than its cell's centre can).
         let mut heap = BinaryHeap::new();
-        let (gx, gy) = ((start % nx) as isize, (start / nx) as isize);
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                let (x, y) = (gx + dx, gy + dy);
-                if x < 0 || y < 0 || x >= nx as isize || y >= ny as isize {
-                    continue;
-                }
-                let j = y as usize * nx + x as usize;
-                let c = centre(j);
-                let mut hit = clearance[j] < disc_radius;
-                if !hit {
-                    world.for_each_segment_penetration(goal, c, disc_radius, |_, depth| hit |= depth > 0.0);
-                }
-                if !hit {
-                    let d = (c - goal).length();
-                    grid.distance[j] = d;
-                    heap.push(Reverse((Ordered(d), j)));
-                }
+        for j in lattice.block(start) {
+            let c = lattice.centre(j);
+            if clearance[j] >= disc_radius && disc_slides(world, goal, c, disc_radius) {
+                let d = (c - goal).length();
+                grid.distance[j] = d;
+                heap.push(Reverse((Ordered(d), j)));
             }
         }
         grid.distance[start] = 0.0;
@@ -176,14 +199,10 @@ impl DistanceGrid {
             if d > grid.distance[i] {
                 continue;
             }
-            let (cx, cy) = ((i % nx) as isize, (i / nx) as isize);
-            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
-                let (x, y) = (cx + dx, cy + dy);
-                if x < 0 || y < 0 || x >= nx as isize || y >= ny as isize {
-                    continue;
-                }
-                let j = y as usize * nx + x as usize;
-                let nd = d + if dx != 0 && dy != 0 { diag } else { cell };
+            for j in lattice.block(i).filter(|&j| j != i) {
+                // Diagonal neighbours differ in both row and column.
+                let diagonal = j % lattice.nx != i % lattice.nx && j / lattice.nx != i / lattice.nx;
+                let nd = d + if diagonal { diag } else { lattice.cell };
                 if nd < grid.distance[j] && joined(i, j) {
                     grid.distance[j] = nd;
                     grid.toward[j] = i as u32;
@@ -194,75 +213,40 @@ impl DistanceGrid {
         grid
     }
 
-    fn index_of(&self, p: Point) -> Option<usize> {
-        let fx = ((p.x - self.origin.x) / self.cell).floor();
-        let fy = ((p.y - self.origin.y) / self.cell).floor();
-        // The closed upper bound belongs to the last cell.
-        let x = (fx.max(0.0) as usize).min(self.nx - 1);
-        let y = (fy.max(0.0) as usize).min(self.ny - 1);
-        (fx > -1.0 && fy > -1.0 && fx <= self.nx as Real && fy <= self.ny as Real).then_some(y * self.nx + x)
-    }
-
     /// Grid distance from `p`'s cell to the goal, m (`INFINITY`: unreachable, or off the grid).
     /// A cell whose centre is too close to a wall takes its best neighbour's distance plus a
     /// diagonal, so a robot squeezing past a wall is not cut off by the grid's resolution.
     pub fn distance(&self, p: Point) -> Real {
-        let Some(i) = self.index_of(p) else { return Real::INFINITY };
+        let Some(i) = self.lattice.index_clamped(p) else { return Real::INFINITY };
         let d = self.distance[i];
         if d.is_finite() {
             return d;
         }
-        let (cx, cy) = ((i % self.nx) as isize, (i / self.nx) as isize);
-        let mut best = Real::INFINITY;
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                let (x, y) = (cx + dx, cy + dy);
-                if x >= 0 && y >= 0 && x < self.nx as isize && y < self.ny as isize {
-                    best = best.min(self.distance[y as usize * self.nx + x as usize]);
-                }
-            }
-        }
-        best + self.cell * std::f64::consts::SQRT_2
+        let best = self.lattice.block(i).map(|j| self.distance[j]).fold(Real::INFINITY, Real::min);
+        best + self.lattice.cell * std::f64::consts::SQRT_2
     }
 
     /// A collision-free polyline for the disc from `start` to the goal, following the grid's
     /// descent and then shortened where straight segments are clear, or `None` when the grid
     /// does not reach `start`. Every segment is checked exactly against the world.
     pub fn route(&self, world: &World, start: Point) -> Option<Vec<Point>> {
-        let clear = |a: Point, b: Point| {
-            let mut hit = false;
-            world.for_each_segment_penetration(a, b, self.disc_radius, |_, depth| hit |= depth > 0.0);
-            !hit
-        };
-        let centre = |i: usize| {
-            Vector::new(
-                self.origin.x + (i % self.nx) as Real * self.cell + 0.5 * self.cell,
-                self.origin.y + (i / self.nx) as Real * self.cell + 0.5 * self.cell,
-            )
-        };
+        let clear = |a: Point, b: Point| disc_slides(world, a, b, self.disc_radius);
+        let centre = |i: usize| self.lattice.centre(i);
         if clear(start, self.goal) {
             return Some(vec![start, self.goal]);
         }
         // Enter the grid at the reachable centre around the start that is nearest the goal.
-        let s = self.index_of(start)?;
-        let (sx, sy) = ((s % self.nx) as isize, (s / self.nx) as isize);
+        let s = self.lattice.index_clamped(start)?;
         let mut entry: Option<(Real, usize)> = None;
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                let (x, y) = (sx + dx, sy + dy);
-                if x < 0 || y < 0 || x >= self.nx as isize || y >= self.ny as isize {
-                    continue;
-                }
-                let j = y as usize * self.nx + x as usize;
-                let total = (centre(j) - start).length() + self.distance[j];
-                if total.is_finite() && entry.is_none_or(|(t, _)| total < t) && clear(start, centre(j)) {
-                    entry = Some((total, j));
-                }
+        for j in self.lattice.block(s) {
+            let total = (centre(j) - start).length() + self.distance[j];
+            if total.is_finite() && entry.is_none_or(|(t, _)| total < t) && clear(start, centre(j)) {
+                entry = Some((total, j));
             }
         }
         let (_, mut at) = entry?;
         let mut raw = vec![start];
-        let mut guard = self.nx * self.ny;
+        let mut guard = self.lattice.len();
         loop {
             raw.push(centre(at));
             let next = self.toward[at];
@@ -306,11 +290,11 @@ impl DistanceGrid {
 
     /// Cell size, m.
     pub fn cell(&self) -> Real {
-        self.cell
+        self.lattice.cell
     }
 
     /// Cells along x and y.
     pub fn dims(&self) -> (usize, usize) {
-        (self.nx, self.ny)
+        (self.lattice.nx, self.lattice.ny)
     }
 }
