@@ -3,13 +3,19 @@
 //!   `maps/warehouse.ron` from (2, 1, 0) to (20, 13.8) heading east (0) and west (π);
 //! - `plan/warehouse-car/{east,west}`: `slimepath plan` on the same problems (search seed,
 //!   refinement, certification);
-//! - `plan/clutter-100-car`: the car on `maps/clutter-100.ron`, free headings.
+//! - `plan/clutter-100-car`: the car on `maps/clutter-100.ron`, free headings;
+//! - `bound/shortest-path/{paper-scenario-1,paper-scenario-2,clutter-100}/r0` and
+//!   `bound/shortest-path/clutter-100/r0.3`: the exact shortest path (`bound::shortest_path`,
+//!   the seeds' search and `slimepath bound`) of a point and of a 0.3 m disc;
+//!   `bound/seed-path/generated-10000/r0.2`: the corridor search (`bound::seed_path`) across the
+//!   generated 10,000-polygon map (seed 1), where the exact search gives up.
 //!
 //! `cargo bench --bench search -- --warm-up-time 1 --measurement-time 5`
 
 mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use slimepath::bound::{seed_path, shortest_path};
 use slimepath::cost::Endpoints;
 use slimepath::geometry::curve::EndHeadings;
 use slimepath::geometry::Point;
@@ -68,5 +74,23 @@ fn bench_plans(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_search, bench_plans);
+fn bench_bound(c: &mut Criterion) {
+    let mut g = c.benchmark_group("bound");
+    g.sample_size(20);
+    for (name, r) in [("paper-scenario-1", 0.0), ("paper-scenario-2", 0.0), ("clutter-100", 0.0), ("clutter-100", 0.3)]
+    {
+        let map = common::map(&format!("{name}.ron"));
+        let run = || shortest_path(&map.world, map.start, map.goal, r).expect("a path");
+        eprintln!("bound/shortest-path/{name}/r{r}: {:.4} m", run().length);
+        g.bench_function(format!("shortest-path/{name}/r{r}"), |b| b.iter(run));
+    }
+    let (world, ends) = common::generated(10_000);
+    let run = || seed_path(&world, ends.start, ends.goal, 0.2).expect("a corridor path");
+    let (path, kind) = run();
+    eprintln!("bound/seed-path/generated-10000/r0.2: {:.3} m, {kind:?}", path.length);
+    g.bench_function("seed-path/generated-10000/r0.2", |b| b.iter(run));
+    g.finish();
+}
+
+criterion_group!(benches, bench_search, bench_plans, bench_bound);
 criterion_main!(benches);

@@ -2,7 +2,8 @@
 //! the paper scenarios' lengths, paths on the polygon maps checked independently with parry's
 //! own queries, no path where there is none, and monotonicity in the robot radius.
 //!
-//! `cargo test --release --test bound -- --nocapture` prints the lengths and timings.
+//! `cargo test --release --test bound -- --nocapture` prints the lengths; the timings are
+//! benchmarks, `cargo bench --bench search -- bound/`.
 
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::query;
@@ -13,7 +14,6 @@ use slimepath::io::map::{load_map, Map};
 use slimepath::robot::Footprint;
 use slimepath::world::{ObstacleShape, World};
 use std::path::Path;
-use std::time::Instant;
 
 const MAPS: &[&str] = &[
     "paper-scenario-1.ron",
@@ -31,14 +31,10 @@ fn load(name: &str) -> Map {
 }
 
 fn solve(map: &Map, r: Real) -> Option<ShortestPath> {
-    let t = Instant::now();
     let path = shortest_path(&map.world, map.start, map.goal, r);
-    let ms = t.elapsed().as_secs_f64() * 1e3;
     match &path {
-        Some(p) => {
-            println!("{:<22} r = {r:.1}: length {:.4} m, {} pieces, {ms:.1} ms", map.name, p.length, p.pieces.len())
-        }
-        None => println!("{:<22} r = {r:.1}: no path, {ms:.1} ms", map.name),
+        Some(p) => println!("{:<22} r = {r:.1}: length {:.4} m, {} pieces", map.name, p.length, p.pieces.len()),
+        None => println!("{:<22} r = {r:.1}: no path", map.name),
     }
     path
 }
@@ -379,28 +375,6 @@ fn disc_robot_among_polygons_matches_a_sampled_visibility_graph() {
 }
 
 #[test]
-fn timings() {
-    // Not a benchmark: best of a few runs, printed with `--nocapture`.
-    for (name, r) in [
-        ("paper-scenario-1.ron", 0.0),
-        ("paper-scenario-2.ron", 0.0),
-        ("clutter-100.ron", 0.0),
-        ("clutter-100.ron", 0.3),
-    ] {
-        let map = load(name);
-        let best = (0..5)
-            .map(|_| {
-                let t = Instant::now();
-                let path = shortest_path(&map.world, map.start, map.goal, r);
-                assert!(path.is_some());
-                t.elapsed().as_secs_f64()
-            })
-            .fold(Real::INFINITY, Real::min);
-        println!("timing {:<22} r = {r}: {:.2} ms", map.name, best * 1e3);
-    }
-}
-
-#[test]
 fn a_corridor_seed_path_crosses_the_10000_polygon_map() {
     // Too many tangent circles for the exact search (it gives up), but `seed_path` searches a
     // corridor along the start–goal line and must return a path that is really clear.
@@ -417,15 +391,9 @@ fn a_corridor_seed_path_crosses_the_10000_polygon_map() {
     };
     let r = 0.2;
     assert!(shortest_path(&map.world, start, goal, r).is_none(), "the exact search should give up here");
-    let t = Instant::now();
     let (path, kind) = slimepath::bound::seed_path(&map.world, start, goal, r).expect("a corridor path");
     assert_eq!(kind, slimepath::bound::PathKind::Corridor);
-    println!(
-        "corridor path: {:.3} m, {} pieces, {:.1} ms",
-        path.length,
-        path.pieces.len(),
-        t.elapsed().as_secs_f64() * 1e3
-    );
+    println!("corridor path: {:.3} m, {} pieces", path.length, path.pieces.len());
     assert!(path.length >= (goal - start).length());
     assert_consistent(&map, &path);
     assert_clear(&map, &path, r);

@@ -1,32 +1,50 @@
-//! Budgets on a large map: the time limit holds on a generated 10,000-obstacle map.
+//! Budgets on a large map: on the generated 10,000-obstacle map (`slimepath generate --obstacles
+//! 10000`), the 0.6 × 0.4 m rectangle's crossing is certified without a budget, and a time limit
+//! far below what that takes stops the work early and still reports the result honestly.
+//!
+//! How long a plan runs past its budget is a timing, so it is measured by a benchmark, not
+//! asserted here (a shared CI machine makes any such bound either loose or flaky):
+//! `cargo bench --bench limits` prints the overrun before timing each case.
 
-use slimepath::cost::Endpoints;
-use slimepath::planner::{self, PlannerConfig};
-use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
-use slimepath::world::{generate::generate_polygon_map, World};
+mod common;
+
+use slimepath::certify::{certify, CertifyConfig};
+use slimepath::planner::{plan_in, PlannerConfig};
 use std::time::Duration;
 
 #[test]
-fn the_time_limit_holds_on_a_10000_obstacle_map() {
-    let (bounds, start, goal, shapes) = generate_polygon_map(10_000, 1);
-    let world = World::new(bounds, shapes).unwrap();
-    let robot = Robot {
-        name: "rect".into(),
-        footprint: Footprint::from_pieces(vec![FootprintShape::Rectangle {
-            center: [0.0, 0.0],
-            size: [0.6, 0.4],
-            yaw: 0.0,
-        }])
-        .unwrap(),
-        max_curvature: Some(1.0),
-        curvature_source: CurvatureSource::Explicit,
+fn the_time_limit_cuts_the_10000_obstacle_crossing_short_and_the_verdict_stays_honest() {
+    let (world, endpoints) = common::generated(10_000);
+    let robot = common::load_robot("rect-diffdrive.urdf");
+
+    // Without a budget. 200 m square, 10,000 random polygons: too many tangent circles for the
+    // exact seed, so the seed is a corridor path, refined window by window with node insertion
+    // where the curvature limit breaks (287.13 m in docs/quality.md; it takes about 2.2 s on the
+    // 2-core CI machine, five times the budget below).
+    let full = plan_in(&world, &robot, endpoints, &PlannerConfig { seed: 0, ..Default::default() }).unwrap();
+    assert!(full.feasible(), "{:?}", full.certificate);
+    let direct = (endpoints.goal - endpoints.start).length();
+    let length = full.certificate.length;
+    assert!(length >= direct && length <= 1.05 * direct, "{length} m against the {direct} m diagonal");
+
+    // With 400 ms and an iteration budget that cannot bind: the deadline is what stops it, so
+    // fewer objective evaluations are done than without it (a slower machine only does fewer).
+    let config = PlannerConfig {
+        seed: 0,
+        time_limit: Some(Duration::from_millis(400)),
+        iterations: Some(1_000_000),
+        ..Default::default()
     };
-    let limit = Duration::from_millis(400);
-    let config = PlannerConfig { time_limit: Some(limit), iterations: Some(1_000_000), ..Default::default() };
-    let endpoints = Endpoints { start, goal, headings: Default::default() };
-    let plan = planner::plan_in(&world, &robot, endpoints, &config).unwrap();
-    // The budget covers search and refinement; certifying the final candidates comes after it.
-    // The bound here is loose because CI machines are shared; the measured overrun is in the
-    // closing note of issue 8 and docs/performance.md.
-    assert!(plan.planning_time < limit * 2, "{:?}", plan.planning_time);
+    let cut = plan_in(&world, &robot, endpoints, &config).unwrap();
+    assert!(
+        cut.evaluations < full.evaluations,
+        "{} evaluations with the limit, {} without",
+        cut.evaluations,
+        full.evaluations
+    );
+    assert!(cut.iterations < 1_000_000);
+    // A plan cut short is still a plan, and its verdict is what the certifier says about its
+    // curve, re-certified here from scratch.
+    let again = certify(&cut.curve, &world, &robot, &CertifyConfig::default());
+    assert_eq!(cut.feasible(), again.feasible(), "{:?} vs {again:?}", cut.certificate);
 }

@@ -1,17 +1,11 @@
 //! The planner on the shipped maps and robots: certified results, determinism across seeds and
-//! thread counts, and the paper's procedures by name.
+//! thread counts, the paper's procedures by name, and what a time limit does to a run.
 
-use slimepath::io::{map, urdf};
+mod common;
+
+use common::load;
+use slimepath::optimizer::Termination;
 use slimepath::planner::{self, Method, PlannerConfig};
-use std::path::Path;
-
-fn load(map_name: &str, robot: &str) -> (map::Map, slimepath::robot::Robot) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    (
-        map::load_map(&root.join("maps").join(map_name)).unwrap(),
-        urdf::load_robot(&root.join("robots").join(robot)).unwrap(),
-    )
-}
 
 #[test]
 fn same_seed_same_plan_different_seed_different_plan_any_thread_count() {
@@ -74,17 +68,26 @@ fn the_paper_full_method_is_certified_on_both_scenarios_over_20_seeds() {
     }
 }
 
+/// The budget is checked between iterations, so a time limit far below what the iteration budget
+/// would take ends every run early, by the deadline. How far past the limit the plan runs
+/// (certification and selection come after it) is a timing: `cargo bench --bench limits`.
 #[test]
-fn the_time_limit_is_honoured() {
+fn a_time_limit_ends_the_runs_before_their_iteration_budget() {
     let (m, r) = load("paper-scenario-1.ron", "point.urdf");
+    let iterations = 100_000;
     let cfg = PlannerConfig {
         method: Method::Paper,
-        iterations: Some(100_000),
+        iterations: Some(iterations),
         time_limit: Some(std::time::Duration::from_millis(200)),
         ..Default::default()
     };
     let p = planner::plan(&m, &r, &cfg).unwrap();
-    // The budget is checked between iterations; certification and selection come after it.
-    assert!(p.planning_time.as_secs_f64() < 0.2 * 1.5 + 0.05, "{:?}", p.planning_time);
-    assert!(p.runs.iter().any(|r| r.termination == slimepath::optimizer::Termination::TimeLimit));
+    // 100,000 iterations of the adaptive run alone would take about 7 s (70 µs each:
+    // `optimizer_step/adaptive/s1` in docs/performance.md), 35 times the limit.
+    assert!(p.runs.iter().any(|r| r.termination == Termination::TimeLimit), "{:?}", p.runs);
+    for run in &p.runs {
+        assert!(run.iterations < iterations, "{}: {} iterations", run.name, run.iterations);
+        assert_ne!(run.termination, Termination::MaxIterations, "{}", run.name);
+    }
+    assert!(p.iterations < iterations, "{}", p.iterations);
 }

@@ -66,18 +66,5 @@ fn a_disc_in_clutter_is_not_trapped_by_a_gap_exactly_its_width() {
     check("clutter-100.ron", "disc-agv.urdf", 3, 0.3, 1.035);
 }
 
-#[test]
-fn a_rectangle_crosses_the_10000_polygon_map_certified() {
-    // 200 m square, 10,000 random polygons: too many tangent circles for the exact seed, so the
-    // seed is a corridor path, refined window by window with node insertion where the
-    // curvature limit breaks. Before that, no method here certified this crossing.
-    let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(10_000, 1);
-    let world = slimepath::world::World::new(bounds, shapes).unwrap();
-    let robot = urdf::load_robot(&Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/rect-diffdrive.urdf")).unwrap();
-    let ends = slimepath::cost::Endpoints { start, goal, headings: Default::default() };
-    let plan = planner::plan_in(&world, &robot, ends, &PlannerConfig { seed: 0, ..Default::default() }).unwrap();
-    let c = &plan.certificate;
-    assert!(plan.feasible(), "{c:?}");
-    let direct = (goal - start).length();
-    assert!(c.length >= direct && c.length <= 1.05 * direct, "{} against the 277.2 m diagonal", c.length);
-}
+// The rectangle's certified crossing of the generated 10,000-polygon map is asserted in
+// `tests/limits.rs`, beside the same crossing under a time limit.

@@ -110,7 +110,8 @@ fn a_start_in_collision_is_refused() {
 
 /// The warehouse problems of the global-search issue, for the Ackermann car: entering the goal
 /// aisle heading east, and heading west (around the row ends). OMPL's BIT* on Dubins curves
-/// found 28.1 m and 40.7 m.
+/// found 28.1 m and 40.7 m. (The search's time is `cargo bench --bench search`,
+/// `search/warehouse-car/{east,west}`.)
 #[test]
 fn the_car_finds_both_warehouse_routes() {
     let map = load_map(&root().join("maps/warehouse.ron")).unwrap();
@@ -119,14 +120,12 @@ fn the_car_finds_both_warehouse_routes() {
     let start = Pose2::new(2.0, 1.0, 0.0);
     for (heading, at_most) in [(0.0, 28.1 * 1.15), (PI, 40.7 * 1.15)] {
         let goal = Pose2::new(20.0, 13.8, heading);
-        let t = std::time::Instant::now();
         let out =
             hybrid_astar(&map.world, &robot.footprint, kappa, start, Some(heading), goal, &SearchConfig::default());
-        let elapsed = t.elapsed();
         let path = out.path.unwrap_or_else(|| panic!("heading {heading}: {:?}", out.stop));
         assert!(close(path.end(), goal));
         assert!(dense_clear(&map.world, &robot.footprint, &path), "heading {heading}");
         assert!(path.length() <= at_most, "heading {heading}: {} m", path.length());
-        eprintln!("warehouse heading {heading}: {:.2} m, {} expansions, {elapsed:?}", path.length(), out.expansions);
+        eprintln!("warehouse heading {heading}: {:.2} m, {} expansions", path.length(), out.expansions);
     }
 }
