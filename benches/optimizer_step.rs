@@ -2,8 +2,8 @@
 //! paper scenario 1 `PathProblem` (point robot, default objective = swept term, form 1, N = 20,
 //! m = 3, serial evaluation).
 //!
-//! The state is prepared once per optimizer: a uniform population (seed 0), `init`, then
-//! `WARM` iterations so the step measured is a mid-run one (iteration 11 of T = 30, or of
+//! The state is prepared once per optimizer: a uniform population (seed 0), `Driver::start`,
+//! then `WARM` iterations of `Driver::step` so the step measured is a mid-run one (iteration 11 of T = 30, or of
 //! T = 40 for adaptive, as in the planner). Each measured iteration starts from a clone of that
 //! state, generator and optimizer (`iter_batched`), so every sample does the same work.
 //!
@@ -14,8 +14,8 @@ mod common;
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use slimepath::cost::{Form, Objective, ObjectiveConfig};
 use slimepath::optimizer::{
-    rng_from_seed, uniform_population, AdaptiveConfig, AdaptiveLrsma, Lrsma, LrsmaConfig, Optimizer, Problem, Sma,
-    SmaConfig,
+    rng_from_seed, uniform_population, AdaptiveConfig, AdaptiveLrsma, CountingProblem, Driver, Lrsma, LrsmaConfig,
+    Optimizer, Problem, Sma, SmaConfig,
 };
 use slimepath::planner::{endpoints_of, PathProblem};
 use std::time::Duration;
@@ -25,18 +25,21 @@ const NODES: usize = 3;
 const WARM: usize = 10;
 
 fn bench_step<O: Optimizer + Clone>(c: &mut Criterion, id: &str, problem: &PathProblem<'_>, mut opt: O, t: usize) {
+    // The driver's own one-iteration step, so the measured work is what `Driver::run` does
+    // per iteration (observers aside): the solver's move plus the driver's bookkeeping.
+    let driver = Driver::new(t);
+    let counted = CountingProblem::new(problem, false);
     let mut rng = rng_from_seed(0);
     let initial = uniform_population(problem, problem.initial_dim(), POPULATION, &mut rng);
-    let mut state = opt.init(problem, initial, t, false);
+    let mut state = driver.start(&mut opt, &counted, initial).expect("a valid population");
     for _ in 0..WARM {
-        state.events.clear();
-        opt.next_iter(problem, &mut state, &mut rng);
+        driver.step(&mut opt, &counted, &mut state, &mut rng).expect("within the budget");
     }
     c.bench_function(id, |b| {
         b.iter_batched(
             || (opt.clone(), state.clone(), rng.clone()),
             |(mut opt, mut state, mut rng)| {
-                opt.next_iter(problem, &mut state, &mut rng);
+                driver.step(&mut opt, &counted, &mut state, &mut rng).expect("within the budget");
                 state
             },
             BatchSize::SmallInput,

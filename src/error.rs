@@ -109,6 +109,16 @@ pub enum Error {
         /// Why.
         reason: String,
     },
+    /// An optimizer was asked to run an iteration past its budget. Its schedules (SMA's
+    /// `atanh(1 − t/T)`) are defined only for t ≤ T, so this is refused rather than guessed at;
+    /// [`crate::optimizer::Driver`] never asks.
+    #[error("optimizer iteration {iteration} is past the budget of {max_iterations} iterations")]
+    PastBudget {
+        /// The 1-based iteration that was asked for.
+        iteration: usize,
+        /// The budget T.
+        max_iterations: usize,
+    },
     /// An output file could not be written.
     #[error("{}: cannot write: {message}", path.display())]
     Write {

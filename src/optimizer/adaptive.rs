@@ -10,8 +10,9 @@
 
 use super::lrsma::{LrsmaConfig, Operators, StagnationDetector};
 use super::sma::sma_move;
-use super::{evaluate_all, initial_state, Event, Individual, Optimizer, Problem, Rng, State};
+use super::{CountingProblem, Event, Individual, Optimizer, Rng, State};
 use crate::geometry::Real;
+use crate::Result;
 use serde::{Deserialize, Serialize};
 
 /// Adaptive LRSMA settings.
@@ -78,7 +79,7 @@ impl AdaptiveLrsma {
     }
 
     /// Grows every individual, personal best and the leader, and re-evaluates them.
-    fn grow(&mut self, problem: &dyn Problem, state: &mut State) -> bool {
+    fn grow(&mut self, problem: &CountingProblem<'_>, state: &mut State) -> bool {
         let grow_all =
             |inds: &[Individual]| -> Option<Vec<Vec<Real>>> { inds.iter().map(|i| problem.grow(&i.x)).collect() };
         let (Some(pop), Some(pb), Some(leader)) =
@@ -90,8 +91,7 @@ impl AdaptiveLrsma {
         let mut all = pop;
         all.extend(pb);
         all.push(leader);
-        let evals = evaluate_all(problem, &all, state.parallel);
-        state.evaluations += all.len();
+        let evals = problem.evaluate_all(&all);
         let mut inds: Vec<Individual> = all.into_iter().zip(evals).map(|(x, eval)| Individual { x, eval }).collect();
         let leader = inds.pop().expect("leader");
         let pbest = inds.split_off(n);
@@ -121,26 +121,23 @@ impl Optimizer for AdaptiveLrsma {
         "adaptive-lrsma"
     }
 
-    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State {
+    fn init(&mut self, problem: &CountingProblem<'_>, initial: Vec<Vec<Real>>) -> Result<State> {
         self.ops.stagnation = StagnationDetector::default();
-        initial_state(problem, initial, max_iterations, parallel)
+        State::new(problem, initial)
     }
 
-    fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
-        // Past T the schedules are undefined (an empty random range): a documented no-op.
-        if state.iteration >= state.max_iterations {
-            return;
-        }
-        sma_move(problem, state, self.ops.config.z, rng);
+    fn next_iter(&mut self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Result<()> {
+        sma_move(problem, state, self.ops.config.z, rng)?;
         self.ops.after_move(problem, state, rng);
+        // The leader's evaluation already says whether it wants growth: no second evaluation.
         if state.dim() + 2 <= self.config.max_dim
-            && problem.wants_growth(&state.leader.x)
+            && state.leader.eval.wants_growth
             && hamming_closeness(&state.population, &state.personal_best) / self.config.rho > 1.0
             && self.grow(problem, state)
         {
             state.events.push(Event::Insertion { dim: state.dim() });
         }
-        state.iteration += 1;
+        Ok(())
     }
 }
 
@@ -150,7 +147,7 @@ mod tests {
     use super::*;
 
     fn ind(x: Vec<Real>) -> Individual {
-        Individual { x, eval: Eval { cost: 0.0, feasible: true } }
+        Individual { x, eval: Eval { cost: 0.0, feasible: true, wants_growth: false } }
     }
 
     #[test]

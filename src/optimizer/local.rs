@@ -7,7 +7,7 @@
 //! successful sweep is followed by a pattern move along the last displacement. It stops when every step is below `min_step` (relative to each coordinate's range), the
 //! evaluation budget is spent, or the deadline passes.
 
-use super::{clamp, evaluate, Individual, Problem};
+use super::{CountingProblem, Individual, Problem};
 use crate::geometry::Real;
 use std::time::Instant;
 
@@ -36,6 +36,8 @@ pub fn pattern_search(
     config: &PatternSearchConfig,
     deadline: Option<Instant>,
 ) -> (Individual, usize) {
+    // Counting through the wrapper, like the driver does, rather than by hand at each probe.
+    let problem = CountingProblem::new(problem, false);
     let dim = start.x.len();
     let ranges: Vec<Real> = (0..dim).map(|i| problem.bounds(i).1 - problem.bounds(i).0).collect();
     // One step per coordinate: it doubles after a success and halves after a failure, so
@@ -43,10 +45,10 @@ pub fn pattern_search(
     let mut step = vec![config.initial_step; dim];
     let max_step = 4.0 * config.initial_step;
     let mut best = start.clone();
-    let mut evals = 0;
-    let out_of_time = |evals: usize| evals >= config.max_evaluations || deadline.is_some_and(|d| Instant::now() >= d);
+    let out_of_time =
+        || problem.evaluations() >= config.max_evaluations || deadline.is_some_and(|d| Instant::now() >= d);
     let mut probe = best.x.clone();
-    while step.iter().any(|&s| s >= config.min_step) && !out_of_time(evals) {
+    while step.iter().any(|&s| s >= config.min_step) && !out_of_time() {
         let base = best.x.clone();
         // Exploratory sweep around the current best.
         for i in 0..dim {
@@ -55,17 +57,16 @@ pub fn pattern_search(
             }
             let mut improved = false;
             for dir in [1.0, -1.0] {
-                if out_of_time(evals) {
+                if out_of_time() {
                     break;
                 }
                 probe.copy_from_slice(&best.x);
                 probe[i] += dir * step[i] * ranges[i];
-                clamp(problem, &mut probe);
+                problem.clamp(&mut probe);
                 if probe[i] == best.x[i] {
                     continue;
                 }
-                let e = evaluate(problem, &probe);
-                evals += 1;
+                let e = problem.evaluate(&probe);
                 if e.cost < best.eval.cost {
                     best = Individual { x: probe.clone(), eval: e };
                     improved = true;
@@ -74,21 +75,20 @@ pub fn pattern_search(
             }
             step[i] = if improved { (step[i] * 2.0).min(max_step) } else { step[i] * 0.5 };
         }
-        if best.x == base || out_of_time(evals) {
+        if best.x == base || out_of_time() {
             continue;
         }
         // Pattern move: one step further along the displacement that just worked.
         for i in 0..dim {
             probe[i] = 2.0 * best.x[i] - base[i];
         }
-        clamp(problem, &mut probe);
-        let e = evaluate(problem, &probe);
-        evals += 1;
+        problem.clamp(&mut probe);
+        let e = problem.evaluate(&probe);
         if e.cost < best.eval.cost {
             best = Individual { x: probe.clone(), eval: e };
         }
     }
-    (best, evals)
+    (best, problem.evaluations())
 }
 
 #[cfg(test)]

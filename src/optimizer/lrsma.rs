@@ -12,8 +12,9 @@
 //!    worse.
 
 use super::sma::sma_move;
-use super::{clamp, evaluate, evaluate_all, initial_state, Event, Individual, Optimizer, Problem, Rng, State};
+use super::{best_of, CountingProblem, Event, Individual, Optimizer, Rng, State};
 use crate::geometry::Real;
+use crate::Result;
 use rand::RngExt;
 use rand_distr::{Distribution, Normal, StandardNormal};
 use serde::{Deserialize, Serialize};
@@ -191,7 +192,7 @@ impl Operators {
 
     /// The elite variable-neighbourhood Lévy step (paper-spec §6.1). Returns the index that
     /// improved, if any. The leader never gets worse here.
-    pub fn levy_step(&self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) -> Option<usize> {
+    pub fn levy_step(&self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Option<usize> {
         let dim = state.dim();
         for index in 0..3 {
             let r_l = rng.random_range(0.0..0.5);
@@ -203,9 +204,8 @@ impl Operators {
                     alpha * (state.leader.x[j] + self.config.step_fraction * (hi - lo) * l)
                 })
                 .collect();
-            clamp(problem, &mut y);
-            let eval = evaluate(problem, &y);
-            state.evaluations += 1;
+            problem.clamp(&mut y);
+            let eval = problem.evaluate(&y);
             let cand = Individual { x: y, eval };
             state.archive(&cand);
             if eval.cost < state.leader.eval.cost {
@@ -217,7 +217,7 @@ impl Operators {
     }
 
     /// Rotation of the best N·pr individuals, greedy (paper-spec §6.3); returns how many improved.
-    pub fn rotate(&self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) -> usize {
+    pub fn rotate(&self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> usize {
         let n = state.population.len();
         let k = ((n as Real * self.config.rotation_fraction).round() as usize).min(n);
         let mut order: Vec<usize> = (0..n).collect();
@@ -233,12 +233,11 @@ impl Operators {
                 continue;
             }
             let mut y: Vec<Real> = x.iter().map(|&v| v + omega * rng.random_range(-1.0..=1.0) * v / norm).collect();
-            clamp(problem, &mut y);
+            problem.clamp(&mut y);
             candidates.push(y);
             slots.push(i);
         }
-        let evals = evaluate_all(problem, &candidates, state.parallel);
-        state.evaluations += candidates.len();
+        let evals = problem.evaluate_all(&candidates);
         let mut improved = 0;
         for ((x, eval), i) in candidates.into_iter().zip(evals).zip(slots) {
             let cand = Individual { x, eval };
@@ -257,12 +256,7 @@ impl Operators {
     /// Metropolis acceptance of the population's best as leader (paper-spec §6.4); true when a
     /// worse leader was accepted.
     pub fn metropolis(&self, state: &mut State, rng: &mut Rng) -> bool {
-        let best = state
-            .population
-            .iter()
-            .min_by(|a, b| a.eval.cost.total_cmp(&b.eval.cost))
-            .cloned()
-            .expect("non-empty population");
+        let best = best_of(&state.population).clone();
         let df = state.leader.eval.cost;
         if best.eval.cost < df {
             state.leader = best;
@@ -279,7 +273,7 @@ impl Operators {
 
     /// Lévy step, stagnation test, rotation and Metropolis: everything LRSMA adds after the SMA
     /// move (paper-spec §8).
-    pub fn after_move(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
+    pub fn after_move(&mut self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) {
         if let Some(index) = self.levy_step(problem, state, rng) {
             state.events.push(Event::LevyImproved { index });
         }
@@ -318,26 +312,22 @@ impl Optimizer for Lrsma {
         "lrsma"
     }
 
-    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State {
+    fn init(&mut self, problem: &CountingProblem<'_>, initial: Vec<Vec<Real>>) -> Result<State> {
         self.ops.stagnation = StagnationDetector::default();
-        initial_state(problem, initial, max_iterations, parallel)
+        State::new(problem, initial)
     }
 
-    fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
-        // Past T the schedules are undefined (an empty random range): a documented no-op.
-        if state.iteration >= state.max_iterations {
-            return;
-        }
-        sma_move(problem, state, self.ops.config.z, rng);
+    fn next_iter(&mut self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Result<()> {
+        sma_move(problem, state, self.ops.config.z, rng)?;
         self.ops.after_move(problem, state, rng);
-        state.iteration += 1;
+        Ok(())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::testfns::TestFn;
-    use super::super::{rng_from_seed, Driver};
+    use super::super::{rng_from_seed, Driver, Problem};
     use super::*;
 
     #[test]
@@ -375,12 +365,13 @@ mod tests {
         let f = TestFn { dim: 4, rastrigin: false, shift: 1.0 };
         let mut rng = rng_from_seed(3);
         let ops = Operators::new(LrsmaConfig::default());
+        let problem = CountingProblem::new(&f, false);
         let init = super::super::uniform_population(&f, 4, 10, &mut rng);
-        let mut state = initial_state(&f, init, 10, false);
+        let mut state = State::new(&problem, init).unwrap();
         let mut improved_once = false;
         for _ in 0..200 {
             let before = state.leader.eval.cost;
-            let out = ops.levy_step(&f, &mut state, &mut rng);
+            let out = ops.levy_step(&problem, &mut state, &mut rng);
             assert!(state.leader.eval.cost <= before);
             assert_eq!(out.is_some(), state.leader.eval.cost < before);
             assert_eq!(f.evaluate(&state.leader.x).cost, state.leader.eval.cost);
@@ -394,12 +385,13 @@ mod tests {
         let f = TestFn { dim: 4, rastrigin: true, shift: 0.3 };
         let mut rng = rng_from_seed(5);
         let ops = Operators::new(LrsmaConfig::default());
+        let problem = CountingProblem::new(&f, false);
         let init = super::super::uniform_population(&f, 4, 20, &mut rng);
-        let mut state = initial_state(&f, init, 10, false);
+        let mut state = State::new(&problem, init).unwrap();
         let before: Vec<Real> = state.population.iter().map(|i| i.eval.cost).collect();
-        let evals = state.evaluations;
-        ops.rotate(&f, &mut state, &mut rng);
-        assert_eq!(state.evaluations, evals + 10);
+        let evals = problem.evaluations();
+        ops.rotate(&problem, &mut state, &mut rng);
+        assert_eq!(problem.evaluations(), evals + 10);
         for (i, ind) in state.population.iter().enumerate() {
             assert!(ind.eval.cost <= before[i]);
         }
@@ -412,9 +404,9 @@ mod tests {
         for seed in 0..5 {
             let mut rng = rng_from_seed(seed);
             let cfg = LrsmaConfig { z: 0.03, ..Default::default() };
-            let out = Driver::new(300).run(&mut Lrsma::new(cfg).unwrap(), &sphere, 30, &mut rng, &mut []);
+            let out = Driver::new(300).run(&mut Lrsma::new(cfg).unwrap(), &sphere, 30, &mut rng, &mut []).unwrap();
             assert!(out.state.best.eval.cost < 1e-3, "sphere seed {seed}: {}", out.state.best.eval.cost);
-            let out = Driver::new(500).run(&mut Lrsma::new(cfg).unwrap(), &rastrigin, 40, &mut rng, &mut []);
+            let out = Driver::new(500).run(&mut Lrsma::new(cfg).unwrap(), &rastrigin, 40, &mut rng, &mut []).unwrap();
             assert!(out.state.best.eval.cost < 1e-3, "rastrigin seed {seed}: {}", out.state.best.eval.cost);
         }
     }

@@ -7,8 +7,9 @@
 //! uniformly with probability z, otherwise each component either moves around the leader,
 //! `X_b + vb (W X_A − X_B)` (with probability p = tanh|S_i − DF|), or contracts, `vc X`.
 
-use super::{clamp, evaluate_all, initial_state, uniform_in, Individual, Optimizer, Problem, Rng, State};
+use super::{uniform_in, CountingProblem, Individual, Optimizer, Rng, State};
 use crate::geometry::Real;
+use crate::Result;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
@@ -64,27 +65,25 @@ impl Optimizer for Sma {
         "sma"
     }
 
-    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State {
-        initial_state(problem, initial, max_iterations, parallel)
+    fn init(&mut self, problem: &CountingProblem<'_>, initial: Vec<Vec<Real>>) -> Result<State> {
+        State::new(problem, initial)
     }
 
-    fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
-        // Past T the schedules are undefined (an empty random range): a documented no-op.
-        if state.iteration >= state.max_iterations {
-            return;
-        }
-        sma_move(problem, state, self.config.z, rng);
-        state.iteration += 1;
+    fn next_iter(&mut self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Result<()> {
+        sma_move(problem, state, self.config.z, rng)
     }
 }
 
 /// One SMA move of the whole population, its evaluation, and the leader/pbest/archive updates
 /// (paper-spec §8, Steps 4–5 and 2–3). Shared by SMA, LRSMA and adaptive LRSMA.
-pub(crate) fn sma_move(problem: &dyn Problem, state: &mut State, z: Real, rng: &mut Rng) {
+///
+/// # Errors
+/// [`crate::Error::PastBudget`] past T, before any draw.
+pub(crate) fn sma_move(problem: &CountingProblem<'_>, state: &mut State, z: Real, rng: &mut Rng) -> Result<()> {
+    // t/T of this iteration; past the budget this is the error, and nothing has been drawn.
+    let fraction = state.fraction()?;
     let n = state.population.len();
     let dim = state.dim();
-    let t = (state.iteration + 1) as Real;
-    let tmax = state.max_iterations.max(1) as Real;
 
     // Step 1: SmellIndex (ascending fitness).
     let mut order: Vec<usize> = (0..n).collect();
@@ -106,8 +105,8 @@ pub(crate) fn sma_move(problem: &dyn Problem, state: &mut State, z: Real, rng: &
     // Step 3: schedules; atanh(1 - t/T) is 0 at t = T. For T beyond about 2^52, 1 - 1/T rounds
     // to 1 and atanh to infinity, an unusable range: keep the argument below 1 (a no-op for
     // every T the CLI accepts, so results do not change).
-    let a = (1.0 - t / tmax).min(1.0 - Real::EPSILON).atanh();
-    let b = 1.0 - t / tmax;
+    let a = (1.0 - fraction).min(1.0 - Real::EPSILON).atanh();
+    let b = 1.0 - fraction;
 
     // Step 4: move. Partners X_A, X_B come from the pre-update population (as mealpy does).
     let old: Vec<Vec<Real>> = state.population.iter().map(|i| i.x.clone()).collect();
@@ -132,17 +131,17 @@ pub(crate) fn sma_move(problem: &dyn Problem, state: &mut State, z: Real, rng: &
                     if r < p { leader[j] + vb * (weights[i * dim + j] * old[ia][j] - old[ib][j]) } else { vc * x[j] };
             }
         }
-        clamp(problem, &mut x);
+        problem.clamp(&mut x);
         next.push(x);
     }
 
     // Evaluate (possibly in parallel), then update in slot order.
-    let evals = evaluate_all(problem, &next, state.parallel);
-    state.evaluations += n;
+    let evals = problem.evaluate_all(&next);
     for (i, (x, eval)) in next.into_iter().zip(evals).enumerate() {
         let ind = Individual { x, eval };
         accept_into_slot(state, i, ind);
     }
+    Ok(())
 }
 
 /// Puts `ind` in slot `i` and updates that slot's personal best, the leader and the archive.
@@ -168,7 +167,7 @@ mod tests {
         let f = TestFn { dim: 6, rastrigin: false, shift: 1.3 };
         for seed in 0..5 {
             let mut rng = rng_from_seed(seed);
-            let out = Driver::new(300).run(&mut Sma::new(SmaConfig::original()), &f, 30, &mut rng, &mut []);
+            let out = Driver::new(300).run(&mut Sma::new(SmaConfig::original()), &f, 30, &mut rng, &mut []).unwrap();
             assert!(out.state.best.eval.cost < 1e-3, "seed {seed}: {}", out.state.best.eval.cost);
         }
     }
@@ -181,7 +180,7 @@ mod tests {
         let mut solved = 0;
         for seed in 0..5 {
             let mut rng = rng_from_seed(seed);
-            let out = Driver::new(500).run(&mut Sma::new(SmaConfig::original()), &f, 40, &mut rng, &mut []);
+            let out = Driver::new(500).run(&mut Sma::new(SmaConfig::original()), &f, 40, &mut rng, &mut []).unwrap();
             if out.state.best.eval.cost < 1e-3 {
                 solved += 1;
             }

@@ -68,14 +68,16 @@ impl Problem for PathProblem<'_> {
         }
     }
 
+    /// The configured form as fitness; feasible when the samples see neither a collision nor
+    /// a curvature excess; growth wanted when the curvature limit breaks (one more node gives
+    /// the curve room to turn more gently, paper-spec §7.2).
     fn evaluate(&self, x: &[Real]) -> Eval {
         let b = self.breakdown(x);
-        Eval { cost: b.fitness(self.form), feasible: b.f2 == 0.0 && b.f3 == 0.0 }
-    }
-
-    fn wants_growth(&self, x: &[Real]) -> bool {
-        let b = self.breakdown(x);
-        self.objective.robot.max_curvature.is_some_and(|k| b.max_curvature > k)
+        Eval {
+            cost: b.fitness(self.form),
+            feasible: b.f2 == 0.0 && b.f3 == 0.0,
+            wants_growth: self.objective.robot.max_curvature.is_some_and(|k| b.max_curvature > k),
+        }
     }
 
     /// Resamples the current curve at one more node (paper-spec §7.2): uniform parameters
@@ -460,7 +462,7 @@ impl<'a> Context<'a, '_> {
         interpolation: Interpolation,
         iterations: usize,
         pick: Pick,
-    ) -> RunResult {
+    ) -> Result<RunResult> {
         let objective = self.objective(interpolation);
         self.run_with(name, optimizer, objective, m, form, iterations, pick, None)
     }
@@ -470,14 +472,14 @@ impl<'a> Context<'a, '_> {
         let c = self.config;
         let adaptive = AdaptiveConfig { lrsma: c.lrsma, rho: c.rho, max_dim: 2 * c.max_nodes.max(3) };
         let mut optimizer = AdaptiveLrsma::new(adaptive)?;
-        Ok(self.run(name, &mut optimizer, 3, Form::One, Interpolation::Pchip, 40, Pick::BestFeasibleElseFinalDim))
+        self.run(name, &mut optimizer, 3, Form::One, Interpolation::Pchip, 40, Pick::BestFeasibleElseFinalDim)
     }
 
     /// The paper's curvature-constrained run: LRSMA, m = 3, form 2 (paper-spec §9.3).
     fn form2_run(&mut self, name: &str) -> Result<RunResult> {
         let c = self.config;
         let mut optimizer = Lrsma::new(c.lrsma)?;
-        Ok(self.run(name, &mut optimizer, 3, Form::Two, Interpolation::Pchip, c.form2_iterations, Pick::Best))
+        self.run(name, &mut optimizer, 3, Form::Two, Interpolation::Pchip, c.form2_iterations, Pick::Best)
     }
 
     /// Runs `optimizer` on `objective`, from `initial` or a uniform random population.
@@ -492,12 +494,13 @@ impl<'a> Context<'a, '_> {
         iterations: usize,
         pick: Pick,
         initial: Option<Vec<Vec<Real>>>,
-    ) -> RunResult {
+    ) -> Result<RunResult> {
         let started = Instant::now();
         let config = objective.config;
         let problem = PathProblem { objective, initial_nodes: m, form };
         let driver = Driver {
             max_iterations: self.config.iterations.unwrap_or(iterations),
+            max_evaluations: None,
             time_limit: self.deadline.map(|d| d.saturating_duration_since(Instant::now())),
             target_cost: None,
             parallel: self.config.parallel,
@@ -519,7 +522,7 @@ impl<'a> Context<'a, '_> {
                     None => driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers),
                 }
             }
-        };
+        }?;
         let candidates = pick.candidates(&out.state);
         let chosen = candidates.first().cloned().unwrap_or_else(|| out.state.best.clone());
         let summary = self.summary(
@@ -530,7 +533,7 @@ impl<'a> Context<'a, '_> {
             started,
             out.termination,
         );
-        RunResult { summary, history, candidates: candidates.into_iter().map(|c| (c, config)).collect() }
+        Ok(RunResult { summary, history, candidates: candidates.into_iter().map(|c| (c, config)).collect() })
     }
 
     /// Summarises a run's answer `x`, certifying it.
@@ -649,20 +652,20 @@ pub fn plan_observed(
     let sma = Sma::new(SmaConfig { z: config.lrsma.z });
     use Interpolation::{CubicSpline, Pchip};
     let runs: Vec<RunResult> = match config.method {
-        Method::LrsmaHermite { m } => vec![ctx.run("lrsma", &mut lrsma()?, m, Form::One, Pchip, 30, Pick::Best)],
-        Method::SmaHermite { m } => vec![ctx.run("sma", &mut sma.clone(), m, Form::One, Pchip, 30, Pick::Best)],
+        Method::LrsmaHermite { m } => vec![ctx.run("lrsma", &mut lrsma()?, m, Form::One, Pchip, 30, Pick::Best)?],
+        Method::SmaHermite { m } => vec![ctx.run("sma", &mut sma.clone(), m, Form::One, Pchip, 30, Pick::Best)?],
         Method::LrsmaSpline { m } => {
-            vec![ctx.run("lrsma-spline", &mut lrsma()?, m, Form::One, CubicSpline, 30, Pick::Best)]
+            vec![ctx.run("lrsma-spline", &mut lrsma()?, m, Form::One, CubicSpline, 30, Pick::Best)?]
         }
         Method::SmaSpline { m } => {
-            vec![ctx.run("sma-spline", &mut sma.clone(), m, Form::One, CubicSpline, 30, Pick::Best)]
+            vec![ctx.run("sma-spline", &mut sma.clone(), m, Form::One, CubicSpline, 30, Pick::Best)?]
         }
         Method::Adaptive => vec![ctx.adaptive_run("adaptive")?],
         Method::Form2 => vec![ctx.form2_run("form2")?],
         Method::Paper => vec![ctx.adaptive_run("adaptive")?, ctx.form2_run("form2")?],
         Method::PaperBaseline => vec![
-            ctx.run("lrsma-m3", &mut lrsma()?, 3, Form::One, Pchip, 30, Pick::Best),
-            ctx.run("lrsma-m4", &mut lrsma()?, 4, Form::One, Pchip, 30, Pick::Best),
+            ctx.run("lrsma-m3", &mut lrsma()?, 3, Form::One, Pchip, 30, Pick::Best)?,
+            ctx.run("lrsma-m4", &mut lrsma()?, 4, Form::One, Pchip, 30, Pick::Best)?,
             ctx.form2_run("form2")?,
         ],
         Method::Slimepath => slimepath::run(&mut ctx)?,

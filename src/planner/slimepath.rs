@@ -366,7 +366,16 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         } else {
             let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * (m0 + 4) };
             let mut optimizer = AdaptiveLrsma::new(adaptive)?;
-            Some(ctx.run_with("search", &mut optimizer, search_objective, m0, Form::Two, 60, Pick::Best, Some(initial)))
+            Some(ctx.run_with(
+                "search",
+                &mut optimizer,
+                search_objective,
+                m0,
+                Form::Two,
+                60,
+                Pick::Best,
+                Some(initial),
+            )?)
         };
         let route = route.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
         Ok((route, search))

@@ -63,7 +63,7 @@ impl Problem for WindowProblem<'_, '_> {
             nodes.extend_from_slice(self.full);
             nodes[2 * self.first..2 * self.first + x.len()].copy_from_slice(x);
             let b = self.objective.evaluate_segments(nodes, scratch, self.segments.clone(), self.samples);
-            Eval { cost: b.form2, feasible: b.f2 == 0.0 && b.f3 == 0.0 }
+            Eval { cost: b.form2, feasible: b.f2 == 0.0 && b.f3 == 0.0, wants_growth: false }
         })
     }
 }
