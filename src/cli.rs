@@ -881,9 +881,9 @@ fn eval_cmd(
     let doc = serde_json::json!({
         "f1": b.f1, "f2": b.f2, "f3": b.f3, "max_curvature": b.max_curvature,
         "form1": b.form1, "form2": b.form2,
-        "collision_free": cert.collision_free,
+        "collision_free": cert.collision_free(),
         "certified_max_curvature": cert.max_curvature,
-        "in_bounds": cert.in_bounds,
+        "in_bounds": cert.in_bounds(),
         "length": cert.length,
     });
     println!("{doc}");
@@ -941,22 +941,22 @@ fn check_cmd(
             let extra = serde_json::json!({
                 "deviation_bound": s.deviation_bound,
                 "polyline": {
-                    "collision_free": p.certificate.collision_free,
-                    "in_bounds": p.certificate.in_bounds,
+                    "collision_free": p.certificate.collision_free(),
+                    "in_bounds": p.certificate.in_bounds(),
                     "length": p.certificate.length,
                     "min_clearance": p.certificate.min_clearance,
                     "corners": p.corners,
                     "max_turn": p.max_turn,
                 },
             });
-            (s.certified, s.certificate, extra)
+            (s.certified.name(), s.certificate, extra)
         }
     };
     let mut doc = serde_json::json!({
         "certified": certified,
         "feasible": cert.feasible(),
-        "collision_free": cert.collision_free,
-        "in_bounds": cert.in_bounds,
+        "collision_free": cert.collision_free(),
+        "in_bounds": cert.in_bounds(),
         "length": cert.length,
         "max_curvature": cert.max_curvature,
         "max_curvature_bound": cert.max_curvature_bound,

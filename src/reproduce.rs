@@ -414,9 +414,9 @@ fn outcome_of(plan: &Plan, map: &Map, robot: &Robot, method: &Method, run: usize
         f1: plan.breakdown.f1,
         max_curvature: c.max_curvature,
         sampled_curvature: sampled.max_curvature,
-        curvature_ok: c.curvature_ok,
-        collision_free: c.collision_free,
-        in_bounds: c.in_bounds,
+        curvature_ok: c.curvature_ok(),
+        collision_free: c.collision_free(),
+        in_bounds: c.in_bounds(),
         sample_collision_free: sampled.f2 == 0.0,
         nodes: plan.nodes.len(),
         inserted: plan

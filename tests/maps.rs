@@ -375,7 +375,7 @@ fn line_is_certified_clear(world: &World, robot: &Robot, a: (Real, Real), b: (Re
     world.verify_parts().unwrap();
     let pts = [Point::new(a.0, a.1), Point::new((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0), Point::new(b.0, b.1)];
     let curve = PathCurve::new(&pts, Default::default(), Default::default(), EndHeadings::default()).unwrap();
-    certify(&curve, world, robot, &CertifyConfig::default()).collision_free
+    certify(&curve, world, robot, &CertifyConfig::default()).collision_free()
 }
 
 fn wide_world(shapes: Vec<ObstacleShape>) -> World {

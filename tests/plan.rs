@@ -46,7 +46,7 @@ fn every_paper_procedure_runs_by_name_and_reports_honestly() {
         let p = planner::plan(&m, &r, &PlannerConfig { method, seed: 1, ..Default::default() }).unwrap();
         // A plan is feasible exactly when its continuous certificate says so.
         let c = &p.certificate;
-        assert_eq!(p.feasible(), c.collision_free && c.in_bounds && c.max_curvature_bound <= 1.0 + 1e-9, "{name}");
+        assert_eq!(p.feasible(), c.collision_free() && c.in_bounds() && c.max_curvature_bound <= 1.0 + 1e-9, "{name}");
         assert!(!p.runs.is_empty() && p.evaluations > 0 && p.iterations > 0, "{name}");
         assert_eq!(p.evaluations, p.runs.iter().map(|r| r.evaluations).sum::<usize>());
     }

@@ -340,12 +340,12 @@ proptest! {
             Err(slimepath::Error::Endpoint { .. }) => {}
             Err(e) => prop_assert!(false, "unexpected error: {e}"),
             Ok(plan) => {
-                if plan.certificate.collision_free {
+                if plan.certificate.collision_free() {
                     prop_assert_eq!(dense_check_collides(&plan, &robot, &obstacles), None);
                 }
                 if plan.feasible() {
                     prop_assert!(plan.certificate.max_curvature <= robot.max_curvature.unwrap_or(f64::INFINITY));
-                    prop_assert!(plan.certificate.in_bounds);
+                    prop_assert!(plan.certificate.in_bounds());
                 }
             }
         }
@@ -459,7 +459,7 @@ fn a_path_across_a_wall_1e_8_m_thick_is_not_certified() {
         ..Default::default()
     };
     let plan = planner::plan_in(&world, &robot, endpoints, &config).unwrap();
-    if plan.certificate.collision_free {
+    if plan.certificate.collision_free() {
         assert_eq!(dense_check_collides(&plan, &robot, &obstacles), None);
     }
     // And the wall itself: a straight line across it is refused.
@@ -471,5 +471,5 @@ fn a_path_across_a_wall_1e_8_m_thick_is_not_certified() {
     )
     .unwrap();
     let cert = slimepath::certify::certify(&line, &world, &robot, &Default::default());
-    assert!(!cert.collision_free, "{cert:?}");
+    assert!(!cert.collision_free(), "{cert:?}");
 }

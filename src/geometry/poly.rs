@@ -46,6 +46,9 @@ pub fn restrict(c: &Poly4, a: Real, b: Real) -> Poly4 {
 }
 
 /// Lower and upper bounds of p over [a, b] (Bernstein coefficients, treated as degree 4).
+///
+/// `(NaN, NaN)` when a coefficient is NaN (overflowing inputs): `f64::min`/`max` would drop it
+/// and return a range that was never shown.
 pub fn range_bounds(c: &Poly4, a: Real, b: Real) -> (Real, Real) {
     const BINOM: [[Real; 5]; 5] = [
         [1.0, 0.0, 0.0, 0.0, 0.0],
@@ -59,6 +62,9 @@ pub fn range_bounds(c: &Poly4, a: Real, b: Real) -> (Real, Real) {
     for i in 0..5 {
         // b_i = Σ_{k≤i} C(i,k)/C(4,k) q_k
         let bi: Real = (0..=i).map(|k| BINOM[i][k] / BINOM[4][k] * q[k]).sum();
+        if bi.is_nan() {
+            return (Real::NAN, Real::NAN);
+        }
         lo = lo.min(bi);
         hi = hi.max(bi);
     }

@@ -30,9 +30,9 @@ pub const MAX_PATH_BYTES: u64 = 16 << 20;
 
 /// Why a path is not feasible, in one word for machines.
 pub fn failure_kind(cert: &Certificate) -> Option<&'static str> {
-    match (cert.collision_free, cert.curvature_ok, cert.in_bounds) {
+    match (cert.collision_free(), cert.curvature_ok(), cert.in_bounds()) {
         (true, true, true) => None,
-        _ if cert.inconclusive => Some("inconclusive"),
+        _ if cert.inconclusive() => Some("inconclusive"),
         (false, false, _) => Some("collision_and_curvature"),
         (false, true, _) => Some("collision"),
         (true, false, _) => Some("curvature"),
@@ -49,19 +49,19 @@ pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -
             format!("obstacle {o} ({})", world.obstacles().get(o).map_or("?", |x| x.shape.kind()))
         });
         parts.push(format!("the footprint hits {o} at ({:.3}, {:.3}), {:.3} m deep", v.x, v.y, v.depth));
-    } else if !cert.collision_free {
+    } else if !cert.collision_free() {
         parts.push(
             "collision-freedom could not be proven (the certifier's step budget ran out, or the curve has a cusp \
              where the heading jumps)"
                 .to_string(),
         );
     }
-    if !cert.curvature_ok && cert.max_curvature.is_infinite() {
+    if !cert.curvature_ok() && cert.max_curvature.is_infinite() {
         parts.push(format!(
             "the path has corners (the heading jumps: infinite curvature), above the limit {:.4} 1/m",
             limit.unwrap_or(Real::INFINITY)
         ));
-    } else if !cert.curvature_ok {
+    } else if !cert.curvature_ok() {
         let limit = limit.unwrap_or(Real::INFINITY);
         if cert.max_curvature > limit {
             parts.push(format!(
@@ -79,7 +79,7 @@ pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -
     }
     if let Some(v) = cert.first_out_of_bounds {
         parts.push(format!("the footprint leaves the map bounds at ({:.3}, {:.3}) by {:.3} m", v.x, v.y, v.depth));
-    } else if !cert.in_bounds {
+    } else if !cert.in_bounds() {
         parts.push(
             "staying inside the map bounds could not be proven (the bounds check ran out of subdivisions)".into(),
         );
@@ -216,7 +216,7 @@ fn metrics(samples: &[ArcSample], cert: &Certificate, time: Real) -> Metrics {
     }
     Metrics {
         path_found: true,
-        path_collides: !cert.collision_free,
+        path_collides: !cert.collision_free(),
         planning_time: time,
         path_length: cert.length,
         max_curvature: cert.max_curvature,
@@ -236,8 +236,8 @@ impl PlanReport {
         let time = plan.planning_time.as_secs_f64();
         PlanReport {
             feasible: c.feasible(),
-            collision_free: c.collision_free,
-            in_bounds: c.in_bounds,
+            collision_free: c.collision_free(),
+            in_bounds: c.in_bounds(),
             length: c.length,
             max_curvature: c.max_curvature,
             curvature_limit: plan.curvature_limit,
@@ -1340,12 +1340,15 @@ mod tests {
         let (world, robot, cert) = straight();
         let limit = robot.max_curvature;
         assert_eq!(failure_message(&cert, limit, &world), "");
-        let bounds = Certificate { in_bounds: false, inconclusive: true, ..cert.clone() };
+        use crate::certify::{Verdict, Why};
+        let bounds =
+            Certificate { bounds: Verdict::Unproven { why: Why::SubdivisionBudget { s: 0.0 } }, ..cert.clone() };
         assert!(failure_message(&bounds, limit, &world).contains("map bounds could not be proven"));
-        let collision = Certificate { collision_free: false, inconclusive: true, ..cert.clone() };
+        let collision =
+            Certificate { collision: Verdict::Unproven { why: Why::StepBudget { s: 0.0 } }, ..cert.clone() };
         assert!(failure_message(&collision, limit, &world).contains("collision-freedom could not be proven"));
-        let bound_only =
-            Certificate { curvature_ok: false, max_curvature: 0.5, max_curvature_bound: 1.2, ..cert.clone() };
+        let curvature = Verdict::Unproven { why: Why::LooseBound { bound: 1.2 } };
+        let bound_only = Certificate { curvature, max_curvature: 0.5, max_curvature_bound: 1.2, ..cert.clone() };
         let m = failure_message(&bound_only, Some(1.0), &world);
         assert!(m.contains("proven upper bound 1.2000 1/m is above the limit 1.0000"), "{m}");
     }

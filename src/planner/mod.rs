@@ -561,7 +561,7 @@ impl<'a> Context<'a, '_> {
             f1: b.f1,
             feasible: cert.as_ref().is_some_and(|c| c.feasible()),
             sample_collision_free: sample_clear,
-            collision_free: cert.as_ref().is_some_and(|c| c.collision_free),
+            collision_free: cert.as_ref().is_some_and(|c| c.collision_free()),
             max_curvature: cert.as_ref().map_or(Real::INFINITY, |c| c.max_curvature),
             length: cert.as_ref().map_or(Real::INFINITY, |c| c.length),
         }

@@ -569,10 +569,10 @@ fn refine_and_repair(
         let mut cfg = objective.config;
         if let Some(v) = cert.first_collision {
             cfg.clearance_margin += v.depth + 0.01;
-        } else if !cert.collision_free {
+        } else if !cert.collision_free() {
             cfg.clearance_margin += 0.02;
         }
-        if !cert.curvature_ok {
+        if !cert.curvature_ok() {
             if long {
                 // The paper's remedy for a curvature violation, applied locally: a node at the
                 // middle of each segment where |κ| breaks the limit, on the current curve (so the

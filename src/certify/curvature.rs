@@ -1,0 +1,197 @@
+//! The curvature proof: the largest |κ| on each cubic segment, attained and bounded.
+//!
+//! On a segment with local parameter u ∈ [0, 1], the signed curvature is
+//!
+//! ```text
+//! κ(u) = (x'y'' − y'x'') / (x'² + y'²)^{3/2}
+//! ```
+//!
+//! Its numerator is a polynomial of degree ≤ 2 and its squared speed one of degree ≤ 4, so on
+//! any sub-interval [a, b] both have Bernstein range bounds (the hull of the Bernstein
+//! coefficients contains the range). `max|num| / min(speed²)^{3/2}` is then a proven upper
+//! bound of |κ| on [a, b]. Branch and bound splits the interval wherever that bound is above
+//! the best value attained so far, so the result is a pair: the largest |κ| actually found
+//! (to [`super::CertifyConfig::curvature_rel_tol`]) and a proven bound on every |κ|. The path is
+//! curvature-compliant only when the *bound* is within the limit.
+//!
+//! The same polynomials give the speed bound the collision sweep needs
+//! ([`SegmentPolys::speed_bound`]): how fast the root link can move per unit u.
+
+use super::verdict::{max_or_nan, At, Verdict, Why};
+use crate::geometry::curve::Segment;
+use crate::geometry::poly::{self, Poly4};
+use crate::geometry::Real;
+
+/// Derivative polynomials of one segment, in its local parameter u.
+pub(super) struct SegmentPolys {
+    /// x'y'' − y'x'' (degree ≤ 2).
+    cross: Poly4,
+    /// x'² + y'² (degree ≤ 4).
+    speed2: Poly4,
+}
+
+impl SegmentPolys {
+    /// The polynomials of `s`, from its power-basis coefficients.
+    pub(super) fn new(s: &Segment) -> Self {
+        let d = |c: &[Real; 4]| -> Poly4 { [c[1], 2.0 * c[2], 3.0 * c[3], 0.0, 0.0] };
+        let dd = |c: &[Real; 4]| -> Poly4 { [2.0 * c[2], 6.0 * c[3], 0.0, 0.0, 0.0] };
+        let (xd, yd, xdd, ydd) = (d(&s.cx), d(&s.cy), dd(&s.cx), dd(&s.cy));
+        let a = poly::mul(&xd, &ydd);
+        let b = poly::mul(&yd, &xdd);
+        let cross = std::array::from_fn(|i| a[i] - b[i]);
+        let sx = poly::mul(&xd, &xd);
+        let sy = poly::mul(&yd, &yd);
+        let speed2 = std::array::from_fn(|i| sx[i] + sy[i]);
+        SegmentPolys { cross, speed2 }
+    }
+
+    /// Proven upper bound of |κ| on [a, b]: infinite when the speed may vanish there, NaN when
+    /// the coefficients overflow.
+    pub(super) fn curvature_bound(&self, a: Real, b: Real) -> Real {
+        let (clo, chi) = poly::range_bounds(&self.cross, a, b);
+        let (slo, _) = poly::range_bounds(&self.speed2, a, b);
+        if slo <= 0.0 {
+            return Real::INFINITY;
+        }
+        max_or_nan(clo.abs(), chi.abs()) / (slo * slo.sqrt())
+    }
+
+    /// Proven upper bound of |p'(u)| on [a, b], m per unit u (NaN when it overflows: a
+    /// speed bound that dropped the NaN would let the sweep step past obstacles).
+    pub(super) fn speed_bound(&self, a: Real, b: Real) -> Real {
+        let hi = poly::range_bounds(&self.speed2, a, b).1;
+        if hi.is_nan() {
+            return Real::NAN;
+        }
+        hi.max(0.0).sqrt()
+    }
+
+    /// |κ(u)|, 1/m: infinite where the speed vanishes (a cusp or a corner, where the curvature is
+    /// undefined and rightly infeasible).
+    fn curvature(&self, u: Real) -> Real {
+        let s2 = poly::eval(&self.speed2, u);
+        if s2 <= 1e-24 {
+            return Real::INFINITY;
+        }
+        poly::eval(&self.cross, u).abs() / (s2 * s2.sqrt())
+    }
+}
+
+/// The largest |κ| on one segment.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct SegmentMax {
+    /// Largest |κ| found, 1/m (NaN when a value was NaN).
+    pub attained: Real,
+    /// Local parameter where it was found.
+    pub u: Real,
+    /// Proven upper bound on |κ| over the segment, 1/m (NaN when a bound was NaN).
+    pub bound: Real,
+}
+
+/// Branch and bound for the largest |κ| on a segment, to `rel_tol` (see the module docs).
+/// Stops splitting an interval once its bound is within `rel_tol` of the best value, once it is
+/// shorter than 1e-9, or after 20,000 bounds; the bound is then looser, never wrong.
+pub(super) fn segment_max_curvature(p: &SegmentPolys, rel_tol: Real) -> SegmentMax {
+    let (mut best, mut best_u) = (p.curvature(0.0), 0.0);
+    let mut nan = best.is_nan();
+    let mut consider = |u: Real, best: &mut Real, best_u: &mut Real| {
+        let k = p.curvature(u);
+        nan |= k.is_nan();
+        if k > *best {
+            (*best, *best_u) = (k, u);
+        }
+    };
+    consider(1.0, &mut best, &mut best_u);
+    consider(0.5, &mut best, &mut best_u);
+    let mut upper: Real = 0.0;
+    let mut stack = vec![(0.0, 1.0)];
+    let mut budget: u32 = 20_000;
+    while let Some((a, b)) = stack.pop() {
+        let ub = p.curvature_bound(a, b);
+        budget = budget.saturating_sub(1);
+        if ub.is_nan() {
+            // Splitting cannot help arithmetic that overflows; the verdict will say so.
+            upper = Real::NAN;
+            continue;
+        }
+        if ub <= best * (1.0 + rel_tol) + 1e-12 || b - a < 1e-9 || budget == 0 {
+            upper = max_or_nan(upper, ub);
+            continue;
+        }
+        let m = 0.5 * (a + b);
+        consider(m, &mut best, &mut best_u);
+        stack.push((a, m));
+        stack.push((m, b));
+    }
+    let attained = if nan { Real::NAN } else { best };
+    SegmentMax { attained, u: best_u, bound: max_or_nan(upper, attained) }
+}
+
+/// The curvature verdict for a path whose largest |κ| found is `attained` (at `at`) and whose
+/// proven bound is `bound`, against an optional `limit` (1/m) with relative slack `rel_slack`.
+///
+/// - No limit: proven (any curvature is allowed).
+/// - NaN in either value: unproven, [`Why::NotANumber`].
+/// - `bound ≤ limit (1 + slack)`: proven.
+/// - `attained > limit (1 + slack)`: violated at `at`, by `attained − limit`.
+/// - Otherwise the bound could not be brought under the limit: unproven, [`Why::LooseBound`].
+pub(super) fn curvature_verdict(attained: Real, at: At, bound: Real, limit: Option<Real>, rel_slack: Real) -> Verdict {
+    let Some(limit) = limit else { return Verdict::Proven };
+    let allowed = limit * (1.0 + rel_slack);
+    if attained.is_nan() || bound.is_nan() {
+        Verdict::Unproven { why: Why::NotANumber }
+    } else if bound <= allowed {
+        Verdict::Proven
+    } else if attained > allowed {
+        Verdict::Violated { at, by: attained - limit }
+    } else {
+        Verdict::Unproven { why: Why::LooseBound { bound } }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn segment(cx: [Real; 4], cy: [Real; 4]) -> Segment {
+        Segment { cx, cy, t0: 0.0, h: 1.0 }
+    }
+
+    #[test]
+    fn the_bound_holds_on_a_dense_sample_and_the_attained_value_is_tight() {
+        let s = segment([0.0, 3.0, -4.0, 2.0], [0.0, 0.5, 6.0, -5.0]);
+        let p = SegmentPolys::new(&s);
+        let m = segment_max_curvature(&p, 1e-6);
+        let dense = (0..=100_000).map(|i| s.curvature(i as Real / 1e5).abs()).fold(0.0, Real::max);
+        assert!(dense <= m.bound * (1.0 + 1e-12), "{dense} > {}", m.bound);
+        assert!(m.attained >= dense * (1.0 - 1e-6), "{} vs {dense}", m.attained);
+        assert!((s.curvature(m.u).abs() - m.attained).abs() <= 1e-12 * m.attained);
+    }
+
+    #[test]
+    fn overflowing_coefficients_give_nan_not_a_small_bound() {
+        // Coordinates of 1e160 square to infinity: the quotient is NaN, which `f64::max` used
+        // to drop, leaving a bound of 0.
+        let s = segment([0.0, 1e160, 0.0, -3e159], [0.0, 0.0, 2e160, -1e160]);
+        let m = segment_max_curvature(&SegmentPolys::new(&s), 1e-6);
+        assert!(m.bound.is_nan(), "{m:?}");
+        let v = curvature_verdict(m.attained, At::Arc { s: 0.0 }, m.bound, Some(1.0), 1e-9);
+        assert_eq!(v, Verdict::Unproven { why: Why::NotANumber });
+        // The speed bound too: it used to come out as 0, a standstill the sweep would skip past.
+        assert!(SegmentPolys::new(&s).speed_bound(0.0, 1.0).is_nan());
+    }
+
+    #[test]
+    fn the_verdict_tells_a_violation_from_a_loose_bound() {
+        let at = At::Arc { s: 2.0 };
+        assert_eq!(curvature_verdict(5.0, at, 9.0, None, 1e-9), Verdict::Proven);
+        assert_eq!(curvature_verdict(0.9, at, 0.95, Some(1.0), 1e-9), Verdict::Proven);
+        // Within the relative slack: compliant.
+        assert_eq!(curvature_verdict(1.0, at, 1.0 + 1e-10, Some(1.0), 1e-9), Verdict::Proven);
+        assert_eq!(curvature_verdict(1.5, at, 1.5, Some(1.0), 1e-9), Verdict::Violated { at, by: 0.5 });
+        assert_eq!(
+            curvature_verdict(0.99, at, 1.2, Some(1.0), 1e-9),
+            Verdict::Unproven { why: Why::LooseBound { bound: 1.2 } }
+        );
+    }
+}
