@@ -297,10 +297,12 @@ enum Command {
     /// unknown ones, unless --unknown-free) become exact rectangles, turned with the origin's yaw.
     ImportRos(ImportRosArgs),
     /// Write a seeded random map of small convex polygons at constant density (the benchmark
-    /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners).
+    /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners), or with
+    /// --kind a heading-constrained map (parking, racks, clutter, blocks, corridor, track).
     Generate(GenerateArgs),
     /// Plan many seeds and print statistics (median, worst, best length, certified count, time):
-    /// how `docs/quality.md` was measured. Prints one JSON object.
+    /// how `docs/quality.md` was measured. Prints one JSON object; with --suite, a markdown
+    /// table with a row per problem of a suite manifest.
     Batch(BatchArgs),
     /// Print the Nav2 parameters for a robot as YAML: `footprint` (its convex outline) or
     /// `robot_radius` for a round robot, and Smac's `minimum_turning_radius`.
@@ -517,9 +519,21 @@ struct ImportRosArgs {
 /// The arguments of `slimepath generate`.
 #[derive(Args)]
 struct GenerateArgs {
-    /// Number of polygons, 1 to 100,000 (the largest map a map file may hold).
-    #[arg(long, default_value_t = 100)]
-    obstacles: usize,
+    /// Map kind: polygons (default), parking, racks, clutter, blocks, corridor, track (see
+    /// `slimepath::world::generate::MapKind`).
+    #[arg(long, default_value = "polygons")]
+    kind: String,
+    /// Number of obstacles: polygons 1 to 100,000 (the largest map a map file may hold; default
+    /// 100), clutter 1 to 10,000 (default 40).
+    #[arg(long)]
+    obstacles: Option<usize>,
+    /// Lane width, m (aisle, street or corridor; every dimension of the map scales with it);
+    /// not for polygons.
+    #[arg(long, allow_hyphen_values = true)]
+    lane: Option<f64>,
+    /// Leave the goal heading free; not for polygons.
+    #[arg(long)]
+    free_goal_heading: bool,
     /// Seed of the map (the benchmarks use 1).
     #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     seed: u64,
@@ -532,17 +546,21 @@ struct GenerateArgs {
 #[derive(Args)]
 struct BatchArgs {
     /// Map file (RON).
-    #[arg(long)]
-    map: PathBuf,
+    #[arg(long, required_unless_present = "suite", conflicts_with = "suite")]
+    map: Option<PathBuf>,
     /// Robot file (URDF).
-    #[arg(long)]
-    robot: PathBuf,
+    #[arg(long, required_unless_present = "suite", conflicts_with = "suite")]
+    robot: Option<PathBuf>,
     /// Planning procedure.
     #[arg(long, default_value = "slimepath")]
     method: String,
-    /// Seeds 0..N.
-    #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
-    seeds: u64,
+    /// Seeds 0..N (default 20; 3 with --suite).
+    #[arg(long, allow_hyphen_values = true)]
+    seeds: Option<u64>,
+    /// A suite manifest (e.g. maps/suite/suite.ron): plan each of its problems with the default
+    /// method and print a markdown table.
+    #[arg(long)]
+    suite: Option<PathBuf>,
 }
 
 /// The arguments of `slimepath export-nav2`.
@@ -1113,8 +1131,19 @@ fn import_ros_cmd(ImportRosArgs { yaml, start, goal, unknown_free, out }: Import
 }
 
 /// `slimepath generate`.
-fn generate_cmd(GenerateArgs { obstacles, seed, out }: GenerateArgs) -> Result<u8, Failure> {
-    use slimepath::world::generate::MAX_OBSTACLES;
+fn generate_cmd(
+    GenerateArgs { kind, obstacles, lane, free_goal_heading, seed, out }: GenerateArgs,
+) -> Result<u8, Failure> {
+    use slimepath::world::generate::{MapKind, MapSpec, MAX_OBSTACLES};
+    let kind = MapKind::from_name(&kind)?;
+    if kind != MapKind::Polygons || lane.is_some() || free_goal_heading {
+        output::check_writable(&out)?;
+        let text = slimepath::suite::map_text(&MapSpec { kind, seed, obstacles, lane, free_goal_heading })?;
+        output::write_atomic(&out, text.as_bytes())?;
+        eprintln!("wrote {} ({kind} map)", out.display());
+        return Ok(0);
+    }
+    let obstacles = obstacles.unwrap_or(slimepath::world::generate::DEFAULT_POLYGONS);
     if obstacles == 0 || obstacles > MAX_OBSTACLES {
         return Err(Error::config(
             "--obstacles",
@@ -1214,12 +1243,27 @@ fn bound_cmd(
 
 /// `slimepath batch`.
 fn batch_cmd(
-    BatchArgs { map, robot, method, seeds }: BatchArgs,
+    BatchArgs { map, robot, method, seeds, suite }: BatchArgs,
     robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
     let load_robot = |path: &std::path::Path| load_robot_report(path, robot_options).map(|r| r.robot);
     let method = method_flag(&method)?;
-    in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
+    let seeds = in_range("--seeds", seeds.unwrap_or(if suite.is_some() { 3 } else { 20 }), 1, limits::MAX_RUNS, "")?;
+    if let Some(path) = suite {
+        if method != Method::Slimepath {
+            return Err(Error::config("--method", "a suite is planned with the default method only").into());
+        }
+        let mut progress = |p: &slimepath::suite::ProblemReport| {
+            if std::io::stderr().is_terminal() {
+                eprintln!("{}: {}/{} certified", p.name, p.certified(), p.runs.len());
+            }
+        };
+        print!("{}", slimepath::suite::run_suite_table(&path, seeds, robot_options, &mut progress)?);
+        return Ok(0);
+    }
+    let (Some(map), Some(robot)) = (map, robot) else {
+        return Err(Error::config("--map", "give --map and --robot, or --suite").into());
+    };
     let m = map::load_map(&map)?;
     let r = load_robot(&robot)?;
     let mut lengths = Vec::new();

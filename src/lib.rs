@@ -39,6 +39,7 @@ pub mod planner;
 pub mod reproduce;
 pub mod robot;
 pub mod search;
+pub mod suite;
 pub mod task;
 pub mod world;
 

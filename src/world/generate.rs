@@ -1,10 +1,23 @@
-//! Seeded random maps for tests and benchmarks: small convex polygons scattered at a constant
-//! density, so that 100, 1,000 and 10,000 obstacles differ in size, not in difficulty.
+//! Seeded maps for tests and benchmarks.
+//!
+//! - [`generate_polygon_map`]: small convex polygons scattered at a constant density, so that
+//!   100, 1,000 and 10,000 obstacles differ in size, not in difficulty (`slimepath generate`'s
+//!   default kind, with free headings).
+//! - [`generate`]: that map or one of the heading-constrained kinds of [`MapKind`] (parking
+//!   lots, rack aisles, clutter, city blocks, a serpentine corridor, a race-track loop), each
+//!   with a start pose and, unless asked otherwise, a goal pose. Their dimensions are multiples
+//!   of one length, the *lane* (the aisle, street or corridor width, m), so one layout serves
+//!   robots of any size; the suite in `maps/suite/` (see [`crate::suite`]) sizes it to each robot.
+//!
+//! The same [`MapSpec`] gives the same map, bit for bit, on every platform: one PCG64 stream per
+//! map, and every coordinate rounded to the millimetre before it is used.
 
 use super::{Bounds, ObstacleShape};
+use crate::error::{Error, Result};
 use crate::geometry::{Point, Real};
 use rand::{RngExt, SeedableRng};
-use std::f64::consts::TAU;
+use rand_pcg::Pcg64;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Side of the square map for 100 obstacles, m; it grows with `sqrt(n)` to keep the density.
 pub const SIDE_PER_100: Real = 20.0;
@@ -78,6 +91,11 @@ pub fn generate_polygon_map(n_obstacles: usize, seed: u64) -> (Bounds, Point, Po
 /// A random convex polygon inside the circle of radius `r` about `c`, counter-clockwise.
 fn convex_polygon(rng: &mut impl RngExt, c: Point, r: Real) -> Vec<[Real; 2]> {
     let k = rng.random_range(3..=5usize);
+    convex_polygon_of(rng, c, r, k)
+}
+
+/// A random convex `k`-gon inside the circle of radius `r` about `c`, counter-clockwise.
+fn convex_polygon_of(rng: &mut impl RngExt, c: Point, r: Real, k: usize) -> Vec<[Real; 2]> {
     let step = TAU / k as Real;
     // Points in increasing angular order on a circle are in convex position; jitter of at most
     // a quarter step keeps the order and keeps neighbours far enough apart that millimetre
@@ -94,6 +112,597 @@ fn convex_polygon(rng: &mut impl RngExt, c: Point, r: Real) -> Vec<[Real; 2]> {
             [mm(c.x + cos * x - sin * y), mm(c.y + sin * x + cos * y)]
         })
         .collect()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Heading-constrained kinds (`slimepath generate --kind`).
+
+/// Lane widths [`generate`] accepts, m: a tenth of a millimetre-grid robot up to maps of tens
+/// of kilometres, all far inside the map loader's coordinate range.
+pub const LANE_RANGE: std::ops::RangeInclusive<Real> = 0.1..=1000.0;
+/// Most obstacles of a [`MapKind::Clutter`] map (its side grows with the square root).
+pub const MAX_CLUTTER: usize = 10_000;
+/// Obstacles of a [`MapKind::Clutter`] map when none are asked for.
+pub const DEFAULT_CLUTTER: usize = 40;
+/// Obstacles of a [`MapKind::Polygons`] map when none are asked for.
+pub const DEFAULT_POLYGONS: usize = 100;
+
+/// The kinds of map [`generate`] writes (`slimepath generate --kind NAME`).
+///
+/// Every kind but `Polygons` fixes the start heading and, unless
+/// [`MapSpec::free_goal_heading`], the goal heading, and sizes everything in lanes `l`
+/// ([`MapSpec::lane`]). The defaults ([`MapKind::default_lane`]) suit `robots/ackermann-car.urdf`
+/// (1.2 × 0.66 m with its swept front wheels, R_min 1.65 m); scale the lane with the robot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MapKind {
+    /// [`generate_polygon_map`]: random convex polygons at constant density, free headings.
+    Polygons,
+    /// A parking lot: one or two double rows of 6–9 stalls (0.55 l × 0.8 l, a curb between the
+    /// halves), a quarter of them empty, the rest holding a parked car (0.7 × 0.8 of the stall,
+    /// slightly askew); aisles of width l all round. Start in the bottom-left corner heading
+    /// east; goal: `base_link` at the centre of an empty stall, heading into it (nose first).
+    Parking,
+    /// Rack aisles: 4–6 racks (0.5 l deep, 7–10 l long) with aisles of width l between them,
+    /// cross aisles 1.5 l wide at both ends and, in half the maps, one through the middle.
+    /// Start in the bottom aisle heading east; goal in one of the upper aisles, heading east or
+    /// west (west usually means entering from the far end).
+    Racks,
+    /// Clutter: random boxes and triangles (circumradius 0.3–0.8 l), their circumcircles at
+    /// least l apart, none within 1.5 l of the start (lower left) or goal (upper right); both
+    /// headings drawn from [0, π/2].
+    Clutter,
+    /// City blocks: 3–5 × 3–4 blocks (1.5–3 l a side) with streets of width l between and around
+    /// them; up to three street segments barred, never disconnecting the streets. Start and goal
+    /// at the middle of two far-apart segments, each heading along its street either way.
+    Blocks,
+    /// A serpentine corridor: 3–4 lanes of width l and 5–8 l long joined by U-bends around
+    /// walls 0.2 l thick (1.3 l of room past each wall's end), a chicane box (0.6 × 0.3 l) in
+    /// most lanes. Start at the open end of the first lane, goal at the closed end of the last,
+    /// both heading along the lane.
+    Corridor,
+    /// A race-track loop: an 8–11 l × 4–5.5 l ring of width l round a chamfered island, corners
+    /// chamfered, a chicane box on some straights. Too narrow for any of the suite's robots to
+    /// turn round in, so the way is fixed. Start on the bottom straight heading east; goal
+    /// either 1.5 l behind it, heading east (the whole loop), or on the top straight heading
+    /// west (half of it).
+    Track,
+}
+
+impl MapKind {
+    /// Every kind, in the order `--help` lists them.
+    pub const ALL: [MapKind; 7] = [
+        MapKind::Polygons,
+        MapKind::Parking,
+        MapKind::Racks,
+        MapKind::Clutter,
+        MapKind::Blocks,
+        MapKind::Corridor,
+        MapKind::Track,
+    ];
+
+    /// The name `--kind` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            MapKind::Polygons => "polygons",
+            MapKind::Parking => "parking",
+            MapKind::Racks => "racks",
+            MapKind::Clutter => "clutter",
+            MapKind::Blocks => "blocks",
+            MapKind::Corridor => "corridor",
+            MapKind::Track => "track",
+        }
+    }
+
+    /// The kind named `name`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidConfig`] on `--kind`, listing the names, for any other string.
+    pub fn from_name(name: &str) -> Result<MapKind> {
+        MapKind::ALL.into_iter().find(|k| k.name() == name).ok_or_else(|| {
+            let names: Vec<&str> = MapKind::ALL.iter().map(|k| k.name()).collect();
+            Error::config("--kind", format!("unknown kind '{name}': expected one of {}", names.join(", ")))
+        })
+    }
+
+    /// The lane width used when none is given, m (`None` for `Polygons`, which has no lanes):
+    /// sized for `robots/ackermann-car.urdf`.
+    pub fn default_lane(self) -> Option<Real> {
+        match self {
+            MapKind::Polygons => None,
+            MapKind::Parking => Some(4.0),
+            MapKind::Racks => Some(3.0),
+            MapKind::Clutter => Some(1.5),
+            MapKind::Blocks => Some(3.5),
+            MapKind::Corridor => Some(3.0),
+            MapKind::Track => Some(2.6),
+        }
+    }
+}
+
+impl std::fmt::Display for MapKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// What [`generate`] makes: `slimepath generate`'s flags, one field each.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapSpec {
+    /// `--kind`.
+    pub kind: MapKind,
+    /// `--seed`: the same spec and seed give the same map.
+    pub seed: u64,
+    /// `--obstacles`: for `Polygons` (default [`DEFAULT_POLYGONS`], at most [`MAX_OBSTACLES`])
+    /// and `Clutter` (default [`DEFAULT_CLUTTER`], at most [`MAX_CLUTTER`]) only.
+    pub obstacles: Option<usize>,
+    /// `--lane`, m: the width every other dimension is a multiple of (default
+    /// [`MapKind::default_lane`]; within [`LANE_RANGE`]); not for `Polygons`.
+    pub lane: Option<Real>,
+    /// `--free-goal-heading`: write no goal heading (any will do); not for `Polygons`, whose
+    /// headings are free anyway.
+    pub free_goal_heading: bool,
+}
+
+impl MapSpec {
+    /// `kind` with `seed` and every other setting at its default.
+    pub fn new(kind: MapKind, seed: u64) -> MapSpec {
+        MapSpec { kind, seed, obstacles: None, lane: None, free_goal_heading: false }
+    }
+}
+
+/// A generated map: what a map file holds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeneratedMap {
+    /// The map's name: the kind and the settings that regenerate it.
+    pub name: String,
+    /// The map's box, lower-left corner at the origin.
+    pub bounds: Bounds,
+    /// Start position (`base_link`), m.
+    pub start: Point,
+    /// Goal position (`base_link`), m.
+    pub goal: Point,
+    /// Start heading, rad (`None` only for `Polygons`).
+    pub start_heading: Option<Real>,
+    /// Goal heading, rad (`None` for `Polygons` and with [`MapSpec::free_goal_heading`]).
+    pub goal_heading: Option<Real>,
+    /// The obstacles.
+    pub obstacles: Vec<ObstacleShape>,
+}
+
+/// The map `spec` describes. `Polygons` is exactly [`generate_polygon_map`] (named
+/// `generated, N polygons, seed S`, as `slimepath generate` has always written it).
+///
+/// # Errors
+/// [`Error::InvalidConfig`], naming the flag, for a lane outside [`LANE_RANGE`], an obstacle
+/// count out of range, and a setting the kind does not take (`--obstacles` for a kind without
+/// a count, `--lane` or `--free-goal-heading` for `Polygons`); also when a `Clutter` map cannot
+/// place its obstacles (not expected: its circumcircles, grown by half the gap, fill about 45 % of the area).
+pub fn generate(spec: &MapSpec) -> Result<GeneratedMap> {
+    let kind = spec.kind;
+    let count = |default: usize, max: usize| -> Result<usize> {
+        let n = spec.obstacles.unwrap_or(default);
+        if (1..=max).contains(&n) {
+            Ok(n)
+        } else {
+            Err(Error::config("--obstacles", format!("must be 1 to {max} for --kind {kind}, got {n}")))
+        }
+    };
+    let Some(default_lane) = kind.default_lane() else {
+        if spec.lane.is_some() {
+            return Err(Error::config("--lane", "applies to the heading-constrained kinds, not to --kind polygons"));
+        }
+        if spec.free_goal_heading {
+            return Err(Error::config("--free-goal-heading", "--kind polygons has free headings already"));
+        }
+        let n = count(DEFAULT_POLYGONS, MAX_OBSTACLES)?;
+        let (bounds, start, goal, obstacles) = generate_polygon_map(n, spec.seed);
+        return Ok(GeneratedMap {
+            name: format!("generated, {n} polygons, seed {}", spec.seed),
+            bounds,
+            start,
+            goal,
+            start_heading: None,
+            goal_heading: None,
+            obstacles,
+        });
+    };
+    let l = spec.lane.unwrap_or(default_lane);
+    if !(l.is_finite() && LANE_RANGE.contains(&l)) {
+        return Err(Error::config(
+            "--lane",
+            format!("{l} m is out of range: allowed {} to {} m", LANE_RANGE.start(), LANE_RANGE.end()),
+        ));
+    }
+    if kind != MapKind::Clutter && spec.obstacles.is_some() {
+        return Err(Error::config("--obstacles", format!("applies to --kind polygons and clutter, not to {kind}")));
+    }
+    // One stream per map; the kind's draws are the only ones, so a layout never depends on
+    // another kind's code.
+    let mut rng = Pcg64::seed_from_u64(spec.seed);
+    let mut layout = match kind {
+        MapKind::Polygons => unreachable!("handled above: polygons have no lane"),
+        MapKind::Parking => parking(&mut rng, l),
+        MapKind::Racks => racks(&mut rng, l),
+        MapKind::Clutter => clutter(&mut rng, l, count(DEFAULT_CLUTTER, MAX_CLUTTER)?)?,
+        MapKind::Blocks => blocks(&mut rng, l),
+        MapKind::Corridor => corridor(&mut rng, l),
+        MapKind::Track => track(&mut rng, l),
+    };
+    if spec.free_goal_heading {
+        layout.goal.2 = None;
+    }
+    let mut name = format!("{kind}, seed {}, lane {l} m", spec.seed);
+    if kind == MapKind::Clutter {
+        name.push_str(&format!(", {} obstacles", layout.obstacles.len()));
+    }
+    if spec.free_goal_heading {
+        name.push_str(", free goal heading");
+    }
+    Ok(GeneratedMap {
+        name,
+        bounds: Bounds { min: Point::new(0.0, 0.0), max: Point::new(layout.size.0, layout.size.1) },
+        start: Point::new(layout.start.0, layout.start.1),
+        goal: Point::new(layout.goal.0, layout.goal.1),
+        start_heading: Some(layout.start.2),
+        goal_heading: layout.goal.2,
+        obstacles: layout.obstacles,
+    })
+}
+
+/// What each kind's generator returns: the map's width and height (m), start pose (x, y, θ),
+/// goal pose (θ optional) and obstacles.
+struct Layout {
+    size: (Real, Real),
+    start: (Real, Real, Real),
+    goal: (Real, Real, Option<Real>),
+    obstacles: Vec<ObstacleShape>,
+}
+
+/// `v` rounded to the millimetre: map files stay short and readable, and the layout is exactly
+/// what the file says.
+fn mm(v: Real) -> Real {
+    (v * 1000.0).round() / 1000.0
+}
+
+/// The axis-aligned rectangle [x0, x1] × [y0, y1], centre and size rounded to the millimetre.
+fn rect(x0: Real, y0: Real, x1: Real, y1: Real) -> ObstacleShape {
+    ObstacleShape::Rectangle {
+        center: [mm((x0 + x1) / 2.0), mm((y0 + y1) / 2.0)],
+        size: [mm(x1 - x0), mm(y1 - y0)],
+        angle: 0.0,
+    }
+}
+
+/// A uniform draw from `lo..hi` lanes, rounded to the millimetre.
+fn lanes(rng: &mut Pcg64, l: Real, lo: Real, hi: Real) -> Real {
+    mm(l * rng.random_range(lo..hi))
+}
+
+fn parking(rng: &mut Pcg64, l: Real) -> Layout {
+    let (sw, sd) = (mm(0.55 * l), mm(0.8 * l));
+    let n = rng.random_range(6..=9usize);
+    let double_rows = rng.random_range(1..=2usize);
+    let (w, h) = (mm(2.0 * l + n as Real * sw), mm(l + double_rows as Real * (2.0 * sd + l)));
+    let rows = 2 * double_rows;
+    let goal_stall = rng.random_range(0..rows * n);
+    let mut obstacles = Vec::new();
+    let mut goal = (0.0, 0.0, None);
+    for row in 0..rows {
+        // Row 2k is the lower half of double row k, opening down onto the aisle below it;
+        // row 2k + 1 the upper half, opening up.
+        let upper = row % 2 == 1;
+        let y0 = l + (row / 2) as Real * (2.0 * sd + l) + if upper { sd } else { 0.0 };
+        for j in 0..n {
+            let (cx, cy) = (l + (j as Real + 0.5) * sw, y0 + sd / 2.0);
+            // Every stall draws the same numbers, empty or not, so the goal stall does not
+            // shift the other cars.
+            let empty = rng.random_bool(0.25);
+            let (dx, dy, a) =
+                (rng.random_range(-0.03..0.03) * sw, rng.random_range(-0.02..0.02) * sd, rng.random_range(-0.03..0.03));
+            if row * n + j == goal_stall {
+                goal = (mm(cx), mm(cy), Some(if upper { -FRAC_PI_2 } else { FRAC_PI_2 }));
+            } else if !empty {
+                obstacles.push(ObstacleShape::Rectangle {
+                    center: [mm(cx + dx), mm(cy + dy)],
+                    size: [mm(0.7 * sw), mm(0.8 * sd)],
+                    angle: mm(a),
+                });
+            }
+        }
+    }
+    // A curb along the middle of each double row, so an empty pair of stalls is no shortcut.
+    for k in 0..double_rows {
+        let y = l + k as Real * (2.0 * sd + l) + sd;
+        obstacles.push(rect(l, y - 0.05 * l, l + n as Real * sw, y + 0.05 * l));
+    }
+    Layout { size: (w, h), start: (mm(0.5 * l), mm(0.5 * l), 0.0), goal, obstacles }
+}
+
+fn racks(rng: &mut Pcg64, l: Real) -> Layout {
+    let (depth, cross) = (mm(0.5 * l), mm(1.5 * l));
+    let rows = rng.random_range(4..=6usize);
+    let len = lanes(rng, l, 7.0, 10.0);
+    let (w, h) = (mm(2.0 * cross + len), mm((rows + 1) as Real * l + rows as Real * depth));
+    // The middle cross aisle, when there is one: its centre, m.
+    let middle = rng.random_bool(0.5).then(|| mm(cross + len * rng.random_range(0.35..0.65)));
+    let mut obstacles = Vec::new();
+    for r in 0..rows {
+        let y0 = l + r as Real * (l + depth);
+        match middle {
+            Some(xm) => {
+                obstacles.push(rect(cross, y0, xm - cross / 2.0, y0 + depth));
+                obstacles.push(rect(xm + cross / 2.0, y0, cross + len, y0 + depth));
+            }
+            None => obstacles.push(rect(cross, y0, cross + len, y0 + depth)),
+        }
+    }
+    let aisle = rng.random_range(1..=rows);
+    let y = aisle as Real * (l + depth) + l / 2.0;
+    // A goal along the racks, at least a lane from their ends and from the middle cross aisle.
+    let x = loop {
+        let x = mm(rng.random_range(cross + l..cross + len - l));
+        if middle.is_none_or(|xm| (x - xm).abs() > cross / 2.0 + l) {
+            break x;
+        }
+    };
+    let heading = if rng.random_bool(0.5) { 0.0 } else { PI };
+    Layout { size: (w, h), start: (mm(0.5 * cross), mm(0.5 * l), 0.0), goal: (x, mm(y), Some(heading)), obstacles }
+}
+
+fn clutter(rng: &mut Pcg64, l: Real, n: usize) -> Result<Layout> {
+    let (r_lo, r_hi, gap, clear) = (0.3 * l, 0.8 * l, l, 1.5 * l);
+    // Circumcircles inflated by half the gap cover about 45 % of the square, below the ~55 %
+    // at which random sequential placement jams.
+    let inflated = (r_lo + r_hi) / 2.0 + gap / 2.0;
+    let side = mm((n as Real * PI * inflated * inflated / 0.45).sqrt().max(8.0 * l));
+    let (start, goal) = (Point::new(mm(1.5 * l), mm(1.5 * l)), Point::new(mm(side - 1.5 * l), mm(side - 1.5 * l)));
+    let heading = |rng: &mut Pcg64| (rng.random_range(0.0..FRAC_PI_2) * 1000.0).round() / 1000.0;
+    let (start_heading, goal_heading) = (heading(rng), heading(rng));
+    let cell = 2.0 * r_hi + gap;
+    let cells = ((side / cell).ceil() as usize).max(1);
+    let mut grid: Vec<Vec<(Point, Real)>> = vec![Vec::new(); cells * cells];
+    let cell_of = |v: Real| ((v / cell) as usize).min(cells - 1);
+    let mut obstacles = Vec::with_capacity(n);
+    let budget = 1000 * (n + 1);
+    for _ in 0..budget {
+        if obstacles.len() == n {
+            break;
+        }
+        let r = rng.random_range(r_lo..r_hi);
+        let c = Point::new(rng.random_range(r..side - r), rng.random_range(r..side - r));
+        // The slack covers the millimetre rounding.
+        if (c - start).length() < clear + r + 0.01 || (c - goal).length() < clear + r + 0.01 {
+            continue;
+        }
+        let (cx, cy) = (cell_of(c.x), cell_of(c.y));
+        let crowded = (cx.saturating_sub(1)..=(cx + 1).min(cells - 1)).any(|i| {
+            (cy.saturating_sub(1)..=(cy + 1).min(cells - 1))
+                .any(|j| grid[j * cells + i].iter().any(|&(q, rq)| (c - q).length() < r + rq + gap + 0.01))
+        });
+        if crowded {
+            continue;
+        }
+        grid[cy * cells + cx].push((c, r));
+        obstacles.push(if rng.random_bool(0.5) {
+            // A box inscribed in the circle: half-diagonal r, aspect tan(φ) in [0.36, 1].
+            let phi = rng.random_range(0.35..std::f64::consts::FRAC_PI_4);
+            ObstacleShape::Rectangle {
+                center: [mm(c.x), mm(c.y)],
+                size: [mm(2.0 * r * phi.cos()), mm(2.0 * r * phi.sin())],
+                angle: mm(rng.random_range(0.0..PI)),
+            }
+        } else {
+            ObstacleShape::Polygon { vertices: convex_polygon_of(rng, c, r, 3) }
+        });
+    }
+    if obstacles.len() < n {
+        return Err(Error::config("--obstacles", format!("could not place {n} obstacles at least {l} m apart")));
+    }
+    Ok(Layout {
+        size: (side, side),
+        start: (start.x, start.y, start_heading),
+        goal: (goal.x, goal.y, Some(goal_heading)),
+        obstacles,
+    })
+}
+
+fn blocks(rng: &mut Pcg64, l: Real) -> Layout {
+    let (nx, ny) = (rng.random_range(3..=5usize), rng.random_range(3..=4usize));
+    // Street i runs along [xs[i], xs[i] + l]; block column i spans [xs[i] + l, xs[i + 1]].
+    let mut edges = |n: usize| {
+        let mut v = vec![0.0];
+        for _ in 0..n {
+            let last = *v.last().expect("starts non-empty");
+            v.push(mm(last + l + lanes(rng, l, 1.5, 3.0)));
+        }
+        v
+    };
+    let (xs, ys) = (edges(nx), edges(ny));
+    let (w, h) = (mm(xs[nx] + l), mm(ys[ny] + l));
+    let mut obstacles = Vec::new();
+    for i in 0..nx {
+        for j in 0..ny {
+            obstacles.push(rect(xs[i] + l, ys[j] + l, xs[i + 1], ys[j + 1]));
+        }
+    }
+    // Street segments between intersections (i, j): horizontal (i, j)–(i + 1, j), then
+    // vertical (i, j)–(i, j + 1).
+    let horizontal = nx * (ny + 1);
+    let segments = horizontal + (nx + 1) * ny;
+    let ends = |s: usize| -> ((usize, usize), (usize, usize)) {
+        if s < horizontal {
+            let (i, j) = (s % nx, s / nx);
+            ((i, j), (i + 1, j))
+        } else {
+            let (i, j) = ((s - horizontal) % (nx + 1), (s - horizontal) / (nx + 1));
+            ((i, j), (i, j + 1))
+        }
+    };
+    // The middle of a segment on its centre line, and its direction (0 along x, π/2 along y).
+    let middle = |s: usize| -> (Real, Real, Real) {
+        let ((i, j), (i2, j2)) = ends(s);
+        if j == j2 {
+            (mm((xs[i] + l + xs[i2]) / 2.0), mm(ys[j] + l / 2.0), 0.0)
+        } else {
+            (mm(xs[i] + l / 2.0), mm((ys[j] + l + ys[j2]) / 2.0), FRAC_PI_2)
+        }
+    };
+    let start = rng.random_range(0..segments);
+    let s = middle(start);
+    // The goal segment: the first draw at least half the smaller side away, else the farthest
+    // of 100 draws.
+    let mut goal = start;
+    let mut best = -1.0;
+    for _ in 0..100 {
+        let g = rng.random_range(0..segments);
+        let m = middle(g);
+        let d = (m.0 - s.0).hypot(m.1 - s.1);
+        if d > best {
+            (goal, best) = (g, d);
+        }
+        if d >= 0.5 * w.min(h) {
+            break;
+        }
+    }
+    let along = |rng: &mut Pcg64, t: Real| if rng.random_bool(0.5) { t } else { t + PI };
+    let start_heading = along(rng, s.2);
+    let g = middle(goal);
+    let goal_heading = along(rng, g.2);
+    // Bar up to three segments, each only if every intersection stays reachable.
+    let mut barred = vec![false; segments];
+    for _ in 0..rng.random_range(1..=3usize) {
+        let b = rng.random_range(0..segments);
+        if b == start || b == goal || barred[b] {
+            continue;
+        }
+        barred[b] = true;
+        if !streets_connected(nx, ny, segments, &ends, &barred) {
+            barred[b] = false;
+            continue;
+        }
+        let ((i, j), (_, j2)) = ends(b);
+        let (mx, my, _) = middle(b);
+        obstacles.push(if j == j2 {
+            rect(mx - 0.15 * l, ys[j], mx + 0.15 * l, ys[j] + l)
+        } else {
+            rect(xs[i], my - 0.15 * l, xs[i] + l, my + 0.15 * l)
+        });
+    }
+    Layout { size: (w, h), start: (s.0, s.1, start_heading), goal: (g.0, g.1, Some(goal_heading)), obstacles }
+}
+
+/// Whether every intersection of an (nx + 1) × (ny + 1) street grid is reachable from every
+/// other along the segments not `barred`.
+fn streets_connected(
+    nx: usize,
+    ny: usize,
+    segments: usize,
+    ends: &dyn Fn(usize) -> ((usize, usize), (usize, usize)),
+    barred: &[bool],
+) -> bool {
+    let id = |(i, j): (usize, usize)| j * (nx + 1) + i;
+    let nodes = (nx + 1) * (ny + 1);
+    let mut adjacent = vec![Vec::new(); nodes];
+    for s in (0..segments).filter(|&s| !barred[s]) {
+        let (a, b) = ends(s);
+        adjacent[id(a)].push(id(b));
+        adjacent[id(b)].push(id(a));
+    }
+    let mut seen = vec![false; nodes];
+    let mut stack = vec![0];
+    seen[0] = true;
+    while let Some(v) = stack.pop() {
+        for &u in &adjacent[v] {
+            if !seen[u] {
+                seen[u] = true;
+                stack.push(u);
+            }
+        }
+    }
+    seen.iter().all(|&s| s)
+}
+
+fn corridor(rng: &mut Pcg64, l: Real) -> Layout {
+    let lanes_n = rng.random_range(3..=4usize);
+    let (t, g) = (mm(0.2 * l), mm(1.3 * l));
+    let len = lanes(rng, l, 5.0, 8.0);
+    let (w, h) = (mm(len + g), mm(lanes_n as Real * l + (lanes_n - 1) as Real * t));
+    let mut obstacles = Vec::new();
+    // Wall k separates lane k from lane k + 1; even walls leave the bend on the right, odd
+    // ones on the left, so the lanes are driven east, west, east, ...
+    for k in 0..lanes_n - 1 {
+        let y0 = k as Real * (l + t) + l;
+        obstacles.push(if k % 2 == 0 { rect(0.0, y0, len, y0 + t) } else { rect(g, y0, w, y0 + t) });
+    }
+    for k in 0..lanes_n {
+        if rng.random_bool(0.75) {
+            let x = rng.random_range(g + 1.5 * l..len - 1.5 * l);
+            let y0 = k as Real * (l + t);
+            obstacles.push(if rng.random_bool(0.5) {
+                rect(x - 0.3 * l, y0, x + 0.3 * l, y0 + 0.3 * l)
+            } else {
+                rect(x - 0.3 * l, y0 + 0.7 * l, x + 0.3 * l, y0 + l)
+            });
+        }
+    }
+    let last = lanes_n - 1;
+    let y = mm(last as Real * (l + t) + l / 2.0);
+    let goal = if last % 2 == 0 { (mm(w - 0.8 * l), y, Some(0.0)) } else { (mm(0.8 * l), y, Some(PI)) };
+    Layout { size: (w, h), start: (mm(0.6 * l), mm(0.5 * l), 0.0), goal, obstacles }
+}
+
+fn track(rng: &mut Pcg64, l: Real) -> Layout {
+    let (w, h) = (lanes(rng, l, 8.0, 11.0), lanes(rng, l, 4.0, 5.5));
+    let c = mm(0.8 * l);
+    let (x0, y0, x1, y1) = (l, l, w - l, h - l);
+    let mut obstacles = vec![ObstacleShape::Polygon {
+        vertices: [
+            (x0 + c, y0),
+            (x1 - c, y0),
+            (x1, y0 + c),
+            (x1, y1 - c),
+            (x1 - c, y1),
+            (x0 + c, y1),
+            (x0, y1 - c),
+            (x0, y0 + c),
+        ]
+        .map(|(x, y)| [mm(x), mm(y)])
+        .to_vec(),
+    }];
+    // The outer corners, cut at 45° like the island's, so the track keeps its width round
+    // the bends.
+    for (cx, cy, sx, sy) in [(0.0, 0.0, 1.0, 1.0), (w, 0.0, -1.0, 1.0), (w, h, -1.0, -1.0), (0.0, h, 1.0, -1.0)] {
+        let mut v = [[cx, cy], [mm(cx + sx * c), cy], [cx, mm(cy + sy * c)]];
+        if sx * sy < 0.0 {
+            v.swap(1, 2); // counter-clockwise
+        }
+        obstacles.push(ObstacleShape::Polygon { vertices: v.to_vec() });
+    }
+    let start = (mm(0.5 * w), mm(0.5 * l), 0.0);
+    let full_loop = rng.random_bool(0.5);
+    let goal =
+        if full_loop { (mm(0.5 * w - 1.5 * l), start.1, Some(0.0)) } else { (start.0, mm(h - 0.5 * l), Some(PI)) };
+    // A chicane box on the bottom straight ahead of the start, and on the top straight away
+    // from the half-loop goal, each against the outer wall or the island.
+    let chicane = |rng: &mut Pcg64, x: Real, bottom: bool| {
+        let inner = rng.random_bool(0.5);
+        let (ya, yb) = match (bottom, inner) {
+            (true, false) => (0.0, 0.3 * l),
+            (true, true) => (0.7 * l, l),
+            (false, false) => (h - 0.3 * l, h),
+            (false, true) => (h - l, h - 0.7 * l),
+        };
+        rect(x - 0.4 * l, ya, x + 0.4 * l, yb)
+    };
+    if rng.random_bool(0.7) {
+        let x = rng.random_range(0.5 * w + 1.5 * l..w - 2.0 * l);
+        obstacles.push(chicane(rng, x, true));
+    }
+    if rng.random_bool(0.7) {
+        let x = rng.random_range(2.0 * l..0.5 * w - 1.5 * l);
+        obstacles.push(chicane(rng, x, false));
+    }
+    Layout { size: (w, h), start, goal, obstacles }
 }
 
 #[cfg(test)]

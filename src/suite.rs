@@ -1,0 +1,641 @@
+//! The heading-constrained benchmark suite (issue 11): a manifest of problems, each a map
+//! written by `slimepath generate` and a robot, planned over seeds and tabulated.
+//!
+//! The manifest (`maps/suite/suite.ron`) is RON; paths are relative to its folder:
+//!
+//! ```ron
+//! (
+//!     name: "heading-constrained suite",
+//!     // optional: the reference planner's results, `benches/reference/ompl_reference.py --suite`
+//!     reference: Some("../../benches/reference/suite.csv"),
+//!     problems: [
+//!         (
+//!             name: "parking-1-car",
+//!             map: "parking-1-car.ron",
+//!             robot: "../../robots/ackermann-car.urdf",
+//!             // the `slimepath generate` flags that wrote the map (kind, seed, lane, ...)
+//!             generate: (kind: "parking", seed: 1, lane: Some(4.0)),
+//!         ),
+//!     ],
+//! )
+//! ```
+//!
+//! [`run_suite`] plans every problem with the default method for seeds `0..N`, as
+//! `slimepath batch` does for one map, and [`SuiteReport::to_markdown`] gives the table that
+//! `slimepath batch --suite` prints and `docs/quality.md` and `docs/performance.md` quote.
+//! A problem's map and its `generate` entry must agree: [`map_text`] of the entry is the map
+//! file, byte for byte (the suite's tests check every one), so the manifest alone regenerates
+//! the suite (`maps/suite/generate.sh`).
+
+use crate::error::{Error, Result};
+use crate::geometry::Real;
+use crate::io::{map, urdf};
+use crate::planner::{self, PlannerConfig};
+use crate::search::{SearchStop, SearchSummary};
+use crate::world::generate::{self, MapKind, MapSpec};
+use serde::Deserialize;
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Largest manifest accepted, bytes (a wrong path should not be read whole).
+pub const MAX_MANIFEST_BYTES: u64 = 1024 * 1024;
+
+/// The text `slimepath generate` writes for `spec`: a comment with the command that
+/// regenerates it, then the map in the schema of [`crate::io::map`].
+///
+/// # Errors
+/// As [`generate::generate`].
+pub fn map_text(spec: &MapSpec) -> Result<String> {
+    let g = generate::generate(spec)?;
+    let body = map::to_ron_string(&g.name, &g.bounds, g.start, g.goal, (g.start_heading, g.goal_heading), &g.obstacles);
+    Ok(format!("// Written by `slimepath generate {}`.\n{body}", generate_flags(spec)))
+}
+
+/// `spec` as `slimepath generate` flags (without `--out`), defaults left out.
+pub fn generate_flags(spec: &MapSpec) -> String {
+    let mut s = format!("--kind {} --seed {}", spec.kind, spec.seed);
+    if let Some(l) = spec.lane {
+        let _ = write!(s, " --lane {l}");
+    }
+    if let Some(n) = spec.obstacles {
+        let _ = write!(s, " --obstacles {n}");
+    }
+    if spec.free_goal_heading {
+        s.push_str(" --free-goal-heading");
+    }
+    s
+}
+
+// ---------------------------------------------------------------------------------------------
+// The manifest.
+
+#[derive(Deserialize)]
+#[serde(rename = "Suite", deny_unknown_fields)]
+struct ManifestFile {
+    name: String,
+    #[serde(default)]
+    reference: Option<String>,
+    problems: Vec<ProblemFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(rename = "Problem", deny_unknown_fields)]
+struct ProblemFile {
+    name: String,
+    map: String,
+    robot: String,
+    generate: GenerateFile,
+}
+
+#[derive(Deserialize)]
+#[serde(rename = "Generate", deny_unknown_fields)]
+struct GenerateFile {
+    kind: String,
+    seed: u64,
+    #[serde(default)]
+    lane: Option<Real>,
+    #[serde(default)]
+    obstacles: Option<usize>,
+    #[serde(default)]
+    free_goal_heading: bool,
+}
+
+/// A loaded manifest.
+#[derive(Debug, Clone)]
+pub struct Suite {
+    /// The suite's name.
+    pub name: String,
+    /// The manifest file.
+    pub path: PathBuf,
+    /// The reference planner's results (a CSV, see [`load_reference`]), when the manifest
+    /// names one.
+    pub reference: Option<PathBuf>,
+    /// The problems, in the manifest's order.
+    pub problems: Vec<Problem>,
+}
+
+/// One problem of a suite: a generated map and a robot.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    /// Unique name (`KIND-SEED-ROBOT`).
+    pub name: String,
+    /// The map file.
+    pub map: PathBuf,
+    /// The robot file.
+    pub robot: PathBuf,
+    /// The `slimepath generate` settings that wrote the map.
+    pub spec: MapSpec,
+}
+
+/// Reads a suite manifest; the maps and robots it names are read only when planned.
+///
+/// # Errors
+/// [`Error::Read`] when the file cannot be read, [`Error::Syntax`] for RON it cannot parse,
+/// and [`Error::Invalid`] for a file over [`MAX_MANIFEST_BYTES`], a repeated or empty problem
+/// name, an unknown kind or a generate entry that [`generate::generate`] refuses.
+pub fn load_suite(path: &Path) -> Result<Suite> {
+    let read_error = |source| Error::Read { path: path.to_path_buf(), source };
+    let size = std::fs::metadata(path).map_err(read_error)?.len();
+    let invalid =
+        |item: String, message: String| Error::Invalid { path: path.to_path_buf(), location: None, item, message };
+    if size > MAX_MANIFEST_BYTES {
+        return Err(invalid(
+            "file".into(),
+            format!("{size} bytes, more than the {MAX_MANIFEST_BYTES} a manifest may have"),
+        ));
+    }
+    let text = std::fs::read_to_string(path).map_err(read_error)?;
+    let file: ManifestFile = ron::from_str(&text).map_err(|e| Error::Syntax {
+        path: path.to_path_buf(),
+        location: Some(crate::error::Location { line: e.span.start.line, column: e.span.start.col }),
+        message: e.code.to_string(),
+    })?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let mut seen = std::collections::HashSet::new();
+    let mut problems = Vec::with_capacity(file.problems.len());
+    for (i, p) in file.problems.into_iter().enumerate() {
+        let item = format!("problem {i} ({:?})", p.name);
+        if p.name.is_empty() || !seen.insert(p.name.clone()) {
+            return Err(invalid(item, "names must be unique and non-empty".into()));
+        }
+        let g = p.generate;
+        let kind = MapKind::from_name(&g.kind).map_err(|e| invalid(item.clone(), e.to_string()))?;
+        let spec = MapSpec {
+            kind,
+            seed: g.seed,
+            obstacles: g.obstacles,
+            lane: g.lane,
+            free_goal_heading: g.free_goal_heading,
+        };
+        // Refuse an entry `generate` would refuse now, not when the suite is regenerated.
+        generate::generate(&MapSpec { obstacles: spec.obstacles.map(|_| 1), ..spec.clone() })
+            .map_err(|e| invalid(item.clone(), format!("generate: {e}")))?;
+        problems.push(Problem { name: p.name, map: dir.join(p.map), robot: dir.join(p.robot), spec });
+    }
+    Ok(Suite { name: file.name, path: path.to_path_buf(), reference: file.reference.map(|r| dir.join(r)), problems })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Planning.
+
+/// One plan of a problem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// The planner's seed.
+    pub seed: u64,
+    /// Certified feasible on the continuous curve.
+    pub feasible: bool,
+    /// Arc length of the returned path, m (certified only when `feasible`).
+    pub length: Real,
+    /// Wall time of the plan, s.
+    pub time_s: Real,
+    /// What the Hybrid-A* route search did, when it ran.
+    pub route_search: Option<SearchSummary>,
+}
+
+/// Every run of one problem.
+#[derive(Debug, Clone)]
+pub struct ProblemReport {
+    /// The problem's name.
+    pub name: String,
+    /// Its map's kind.
+    pub kind: MapKind,
+    /// The robot file's stem (`ackermann-car`).
+    pub robot: String,
+    /// One run per seed, in seed order.
+    pub runs: Vec<Run>,
+}
+
+/// The `q` quantile of sorted `v` by nearest rank, as `slimepath batch` reports it (the median
+/// of an even count is the upper middle value); `None` when `v` is empty.
+fn quantile(v: &[Real], q: Real) -> Option<Real> {
+    (!v.is_empty()).then(|| v[((v.len() as Real * q) as usize).min(v.len() - 1)])
+}
+
+fn sorted(mut v: Vec<Real>) -> Vec<Real> {
+    v.sort_by(Real::total_cmp);
+    v
+}
+
+impl ProblemReport {
+    /// Runs certified feasible.
+    pub fn certified(&self) -> usize {
+        self.runs.iter().filter(|r| r.feasible).count()
+    }
+
+    /// Median length of the certified runs, m.
+    pub fn median_length(&self) -> Option<Real> {
+        quantile(&sorted(self.runs.iter().filter(|r| r.feasible).map(|r| r.length).collect()), 0.5)
+    }
+
+    /// Median plan time over all runs, s.
+    pub fn median_time(&self) -> Option<Real> {
+        quantile(&sorted(self.runs.iter().map(|r| r.time_s).collect()), 0.5)
+    }
+
+    /// Longest plan time, s.
+    pub fn max_time(&self) -> Option<Real> {
+        sorted(self.runs.iter().map(|r| r.time_s).collect()).last().copied()
+    }
+
+    /// The route search in a few words: its stop reason, expansions and route length (of the
+    /// first run; the search does not depend on the seed), or every stop reason seen when the
+    /// runs disagree (a time limit can make them).
+    pub fn route_summary(&self) -> String {
+        let searches: Vec<&SearchSummary> = self.runs.iter().filter_map(|r| r.route_search.as_ref()).collect();
+        let Some(first) = searches.first() else {
+            return "did not run".into();
+        };
+        let name = |s: SearchStop| serde_json::to_value(s).ok().and_then(|v| v.as_str().map(String::from));
+        let mut stops: Vec<String> = Vec::new();
+        for s in &searches {
+            let n = name(s.stop).unwrap_or_else(|| format!("{:?}", s.stop));
+            if !stops.contains(&n) {
+                stops.push(n);
+            }
+        }
+        let times = sorted(searches.iter().map(|s| s.time_s).collect());
+        let mut out = format!("{}, {} expansions", stops.join(" / "), first.expansions);
+        if let Some(l) = first.length {
+            let _ = write!(out, ", route {l:.2} m");
+        }
+        if let Some(t) = quantile(&times, 0.5) {
+            let _ = write!(out, ", {t:.2} s");
+        }
+        out
+    }
+}
+
+/// Plans `problem` for seeds `0..seeds` with the default method (what `slimepath plan` does).
+///
+/// # Errors
+/// Errors loading the map or robot, and [`Error::Endpoint`] when the robot does not fit at the
+/// start or goal, each with the problem's name in the message.
+pub fn run_problem(problem: &Problem, seeds: u64, options: &urdf::UrdfOptions) -> Result<ProblemReport> {
+    let m = map::load_map(&problem.map)?;
+    let robot = urdf::load_robot_with(&problem.robot, options)?;
+    let mut runs = Vec::with_capacity(seeds as usize);
+    for seed in 0..seeds {
+        let config = PlannerConfig { seed, ..Default::default() };
+        let plan = planner::plan(&m, &robot, &config).map_err(|e| match e {
+            Error::Endpoint { which, x, y, message } => {
+                Error::Endpoint { which, x, y, message: format!("{message} (suite problem {})", problem.name) }
+            }
+            e => e,
+        })?;
+        runs.push(Run {
+            seed,
+            feasible: plan.feasible(),
+            length: plan.certificate.length,
+            time_s: plan.planning_time.as_secs_f64(),
+            route_search: plan.route_search.clone(),
+        });
+    }
+    let robot = problem.robot.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    Ok(ProblemReport { name: problem.name.clone(), kind: problem.spec.kind, robot, runs })
+}
+
+/// Every problem of a suite, planned with [`run_problem`].
+#[derive(Debug, Clone)]
+pub struct SuiteReport {
+    /// The suite's name.
+    pub name: String,
+    /// Seeds per problem.
+    pub seeds: u64,
+    /// One report per problem, in the manifest's order.
+    pub problems: Vec<ProblemReport>,
+}
+
+/// Plans every problem of `suite` (see [`run_problem`]), calling `progress` after each.
+///
+/// # Errors
+/// As [`run_problem`].
+pub fn run_suite(
+    suite: &Suite,
+    seeds: u64,
+    options: &urdf::UrdfOptions,
+    progress: &mut dyn FnMut(&ProblemReport),
+) -> Result<SuiteReport> {
+    let mut problems = Vec::with_capacity(suite.problems.len());
+    for p in &suite.problems {
+        let report = run_problem(p, seeds, options)?;
+        progress(&report);
+        problems.push(report);
+    }
+    Ok(SuiteReport { name: suite.name.clone(), seeds, problems })
+}
+
+/// `slimepath batch --suite`: loads the manifest at `path`, plans every problem for seeds
+/// `0..seeds` ([`run_suite`]) and returns [`SuiteReport::to_markdown`], against the manifest's
+/// reference when its file exists (it is written separately, by the reference script).
+///
+/// # Errors
+/// As [`load_suite`], [`run_suite`] and [`load_reference`].
+pub fn run_suite_table(
+    path: &Path,
+    seeds: u64,
+    options: &urdf::UrdfOptions,
+    progress: &mut dyn FnMut(&ProblemReport),
+) -> Result<String> {
+    let suite = load_suite(path)?;
+    let reference = match &suite.reference {
+        Some(r) if r.exists() => Some(load_reference(r)?),
+        _ => None,
+    };
+    let report = run_suite(&suite, seeds, options, progress)?;
+    Ok(report.to_markdown(reference.as_ref()))
+}
+
+// ---------------------------------------------------------------------------------------------
+// The reference and the table.
+
+/// The reference planner's result on one problem (a row of `ompl_reference.py --suite`'s CSV).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReferenceRow {
+    /// Runs that found an exact solution.
+    pub solved: usize,
+    /// Runs made.
+    pub runs: usize,
+    /// Median length of the solved runs, m.
+    pub median_length: Option<Real>,
+}
+
+/// Reads the reference CSV: a header naming at least `problem`, `solved`, `runs` and
+/// `median_length_m` (empty when nothing was solved), then one row per problem.
+///
+/// # Errors
+/// [`Error::Read`] when the file cannot be read, [`Error::Invalid`] for a missing column or a
+/// field that is not a number.
+pub fn load_reference(path: &Path) -> Result<HashMap<String, ReferenceRow>> {
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+    let invalid = |line: usize, message: String| Error::Invalid {
+        path: path.to_path_buf(),
+        location: Some(crate::error::Location { line, column: 1 }),
+        item: "reference CSV".into(),
+        message,
+    };
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or("").split(',').map(str::trim).collect();
+    let column =
+        |name: &str| header.iter().position(|h| *h == name).ok_or_else(|| invalid(1, format!("no column '{name}'")));
+    let (c_name, c_solved, c_runs, c_length) =
+        (column("problem")?, column("solved")?, column("runs")?, column("median_length_m")?);
+    let mut rows = HashMap::new();
+    for (i, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+        let f: Vec<&str> = line.split(',').map(str::trim).collect();
+        let field = |c: usize| f.get(c).copied().unwrap_or("");
+        let count =
+            |c: usize| field(c).parse::<usize>().map_err(|_| invalid(i + 2, format!("'{}' is not a count", field(c))));
+        let median_length = match field(c_length) {
+            "" => None,
+            s => Some(s.parse::<Real>().map_err(|_| invalid(i + 2, format!("'{s}' is not a length")))?),
+        };
+        rows.insert(
+            field(c_name).to_string(),
+            ReferenceRow { solved: count(c_solved)?, runs: count(c_runs)?, median_length },
+        );
+    }
+    Ok(rows)
+}
+
+impl SuiteReport {
+    /// Problems with at least one certified run.
+    pub fn certified_problems(&self) -> usize {
+        self.problems.iter().filter(|p| p.certified() > 0).count()
+    }
+
+    /// Median over the problems of their median plan times, s.
+    pub fn median_time(&self) -> Option<Real> {
+        quantile(&sorted(self.problems.iter().filter_map(ProblemReport::median_time).collect()), 0.5)
+    }
+
+    /// The markdown table `slimepath batch --suite` prints: per problem the certified count,
+    /// the median certified length against the reference's median, the median and longest plan
+    /// time and the route search; then a summary line.
+    pub fn to_markdown(&self, reference: Option<&HashMap<String, ReferenceRow>>) -> String {
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "| problem | robot | certified | median length (m) | reference median (m), solved | vs reference | median time (s) | max time (s) | route search |"
+        );
+        let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
+        let mut within = (0, 0);
+        for p in &self.problems {
+            let length = p.median_length();
+            let r = reference.and_then(|r| r.get(&p.name));
+            let reference_cell = match r {
+                None => "–".to_string(),
+                Some(r) => match r.median_length {
+                    Some(l) => format!("{l:.2}, {}/{}", r.solved, r.runs),
+                    None => format!("none, {}/{}", r.solved, r.runs),
+                },
+            };
+            let versus = match (length, r.and_then(|r| r.median_length)) {
+                (Some(l), Some(rl)) => {
+                    within.1 += 1;
+                    if l <= rl {
+                        within.0 += 1;
+                    }
+                    format!("{:+.1} %", 100.0 * (l / rl - 1.0))
+                }
+                _ => "–".to_string(),
+            };
+            let opt = |v: Option<Real>, digits: usize| v.map_or_else(|| "–".to_string(), |v| format!("{v:.digits$}"));
+            let _ = writeln!(
+                out,
+                "| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} |",
+                p.name,
+                p.robot,
+                p.certified(),
+                p.runs.len(),
+                opt(length, 2),
+                reference_cell,
+                versus,
+                opt(p.median_time(), 2),
+                opt(p.max_time(), 2),
+                p.route_summary()
+            );
+        }
+        let _ = writeln!(out);
+        let _ = write!(
+            out,
+            "{} of {} problems certified in at least one of {} seeds; median plan time {} s",
+            self.certified_problems(),
+            self.problems.len(),
+            self.seeds,
+            self.median_time().map_or_else(|| "–".into(), |t| format!("{t:.2}"))
+        );
+        if reference.is_some() {
+            let _ = write!(out, "; median length at most the reference's on {} of {} compared", within.0, within.1);
+        }
+        out.push('\n');
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).to_path_buf()
+    }
+
+    fn shipped() -> Suite {
+        load_suite(&root().join("maps/suite/suite.ron")).expect("the shipped manifest loads")
+    }
+
+    #[test]
+    fn the_shipped_suite_is_what_generate_writes() {
+        let suite = shipped();
+        assert!(suite.problems.len() >= 30, "{} problems", suite.problems.len());
+        for p in &suite.problems {
+            let file = std::fs::read_to_string(&p.map).unwrap_or_else(|e| panic!("{}: {e}", p.map.display()));
+            assert!(
+                file == map_text(&p.spec).unwrap(),
+                "{} is not what `generate {}` writes",
+                p.name,
+                generate_flags(&p.spec)
+            );
+        }
+        // generate.sh runs exactly the manifest's entries, in its order.
+        let script = std::fs::read_to_string(root().join("maps/suite/generate.sh")).unwrap();
+        let lines: Vec<&str> = script.lines().filter(|l| l.starts_with("\"$BIN\" generate")).collect();
+        let expected: Vec<String> = suite
+            .problems
+            .iter()
+            .map(|p| {
+                let file = p.map.file_name().unwrap().to_string_lossy();
+                format!("\"$BIN\" generate {} --out maps/suite/{file}", generate_flags(&p.spec))
+            })
+            .collect();
+        assert_eq!(lines, expected);
+    }
+
+    #[test]
+    fn the_shipped_suite_covers_every_kind_and_robot_with_fixed_headings() {
+        let suite = shipped();
+        let mut kinds = std::collections::HashSet::new();
+        let mut robots = std::collections::HashSet::new();
+        let mut free_goals = 0;
+        for p in &suite.problems {
+            let m = map::load_map(&p.map).unwrap();
+            let robot = urdf::load_robot(&p.robot).unwrap();
+            // The robot fits at both ends, or `plan` would refuse the problem (exit 4).
+            planner::check_endpoints(&m.world, &robot, &m.endpoints()).unwrap_or_else(|e| panic!("{}: {e}", p.name));
+            assert!(m.start_heading.is_some(), "{}", p.name);
+            assert_eq!(m.goal_heading.is_none(), p.spec.free_goal_heading, "{}", p.name);
+            free_goals += usize::from(p.spec.free_goal_heading);
+            kinds.insert(p.spec.kind);
+            robots.insert(p.robot.file_name().unwrap().to_string_lossy().into_owned());
+            assert!(p.name.starts_with(&format!("{}-{}-", p.spec.kind, p.spec.seed)), "{}", p.name);
+        }
+        assert_eq!(kinds.len(), MapKind::ALL.len() - 1, "{kinds:?}");
+        assert!(!kinds.contains(&MapKind::Polygons));
+        let want = ["ackermann-car.urdf", "large-car.urdf", "forklift.urdf", "rect-diffdrive.urdf"];
+        assert_eq!(robots, want.iter().map(|s| s.to_string()).collect(), "{robots:?}");
+        assert!(free_goals >= 1 && free_goals * 4 < suite.problems.len(), "{free_goals}");
+    }
+
+    fn tmp(name: &str, text: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("slimepath-suite-{}-{name}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    #[test]
+    fn bad_manifests_are_refused_with_the_problem_named() {
+        let entry = |name: &str, generate: &str| {
+            format!("(name: \"{name}\", map: \"m.ron\", robot: \"r.urdf\", generate: ({generate}))")
+        };
+        let manifest = |problems: &[String]| format!("(name: \"t\", problems: [{}])", problems.join(", "));
+        let ok = entry("a", "kind: \"track\", seed: 1");
+        let s = load_suite(&tmp("ok.ron", &manifest(std::slice::from_ref(&ok)))).unwrap();
+        assert_eq!(s.problems[0].spec, MapSpec::new(MapKind::Track, 1));
+        assert_eq!(s.problems[0].map, s.path.parent().unwrap().join("m.ron"));
+        assert!(s.reference.is_none());
+        let cases: [(&str, String, &str); 4] = [
+            ("dup.ron", manifest(&[ok.clone(), ok.clone()]), "problem 1 (\"a\"): names must be unique"),
+            ("kind.ron", manifest(&[entry("b", "kind: \"maze\", seed: 1")]), "unknown kind 'maze'"),
+            (
+                "lane.ron",
+                manifest(&[entry("c", "kind: \"racks\", seed: 1, lane: Some(0.0)")]),
+                "--lane: 0 m is out of range",
+            ),
+            ("field.ron", "(name: \"t\", problems: [], extra: 1)".into(), "extra"),
+        ];
+        for (file, text, needle) in cases {
+            let e = load_suite(&tmp(file, &text)).unwrap_err();
+            assert!(e.to_string().contains(needle), "{file}: {e}");
+        }
+        assert!(matches!(load_suite(Path::new("/nonexistent/suite.ron")), Err(Error::Read { .. })));
+    }
+
+    fn run(seed: u64, feasible: bool, length: Real, time_s: Real, stop: SearchStop) -> Run {
+        let route_search = Some(SearchSummary { stop, expansions: 120, length: Some(30.0), time_s: time_s / 2.0 });
+        Run { seed, feasible, length, time_s, route_search }
+    }
+
+    #[test]
+    fn the_table_gives_counts_medians_and_the_reference() {
+        let a = ProblemReport {
+            name: "track-1-car".into(),
+            kind: MapKind::Track,
+            robot: "ackermann-car".into(),
+            runs: vec![
+                run(0, true, 31.0, 0.4, SearchStop::Found),
+                run(1, false, 29.0, 0.9, SearchStop::Found),
+                run(2, true, 30.0, 0.2, SearchStop::Found),
+            ],
+        };
+        let b = ProblemReport {
+            name: "racks-1-rect".into(),
+            kind: MapKind::Racks,
+            robot: "rect-diffdrive".into(),
+            runs: vec![
+                run(0, false, 40.0, 2.5, SearchStop::TimeLimit),
+                run(1, false, 41.0, 3.0, SearchStop::Exhausted),
+            ],
+        };
+        // The median of an even count is the upper middle value; lengths only of certified runs.
+        assert_eq!(
+            (a.certified(), a.median_length(), a.median_time(), a.max_time()),
+            (2, Some(31.0), Some(0.4), Some(0.9))
+        );
+        assert_eq!((b.certified(), b.median_length()), (0, None));
+        assert_eq!(a.route_summary(), "found, 120 expansions, route 30.00 m, 0.20 s");
+        assert_eq!(b.route_summary(), "time-limit / exhausted, 120 expansions, route 30.00 m, 1.50 s");
+        let report = SuiteReport { name: "t".into(), seeds: 3, problems: vec![a, b] };
+        let reference = load_reference(&tmp(
+            "ref.csv",
+            "problem,solved,runs,median_length_m,best_length_m\ntrack-1-car,3,3,32.0,31.5\nracks-1-rect,0,3,,\n",
+        ))
+        .unwrap();
+        let table = report.to_markdown(Some(&reference));
+        let rows: Vec<&str> = table.lines().collect();
+        assert_eq!(
+            rows[2],
+            "| track-1-car | ackermann-car | 2/3 | 31.00 | 32.00, 3/3 | -3.1 % | 0.40 | 0.90 | found, 120 expansions, route 30.00 m, 0.20 s |"
+        );
+        assert_eq!(
+            rows[3],
+            "| racks-1-rect | rect-diffdrive | 0/2 | – | none, 0/3 | – | 3.00 | 3.00 | time-limit / exhausted, 120 expansions, route 30.00 m, 1.50 s |"
+        );
+        assert_eq!(
+            rows[5],
+            "1 of 2 problems certified in at least one of 3 seeds; median plan time 3.00 s; median length at most the reference's on 1 of 1 compared"
+        );
+        assert!(!report.to_markdown(None).contains("reference's on"));
+    }
+
+    #[test]
+    fn a_bad_reference_is_refused_with_the_line() {
+        let e = load_reference(&tmp("bad.csv", "problem,solved,runs,median_length_m\nx,3,3,long\n")).unwrap_err();
+        assert!(e.to_string().contains(":2:1") && e.to_string().contains("'long' is not a length"), "{e}");
+        let e = load_reference(&tmp("cols.csv", "problem,solved\n")).unwrap_err();
+        assert!(e.to_string().contains("no column 'runs'"), "{e}");
+    }
+}
