@@ -45,13 +45,29 @@ fn every_shipped_robot_is_tested() {
     names.sort();
     assert_eq!(
         names,
-        ["ackermann-car.urdf", "disc-agv.urdf", "point.urdf", "rect-diffdrive.urdf"],
+        ["ackermann-car.urdf", "disc-agv.urdf", "forklift.urdf", "large-car.urdf", "point.urdf", "rect-diffdrive.urdf"],
         "a new robot file needs its own test below"
     );
     for name in &names {
         let robot = load(&format!("robots/{name}"));
         assert!(robot.max_curvature.is_some_and(|k| k > 0.0), "{name}: {}", describe(&robot));
     }
+}
+
+#[test]
+fn large_car_is_one_2_by_1_m_rectangle_with_a_2_5_m_turning_radius() {
+    let r = load("robots/large-car.urdf");
+    assert_eq!(r.footprint.pieces().len(), 1, "{}", describe(&r));
+    assert_rectangle(&r.footprint.pieces()[0], [0.7, 0.0], [2.0, 1.0]);
+    assert!(close(r.max_curvature.unwrap(), 0.4, 1e-12));
+}
+
+#[test]
+fn forklift_is_one_1_4_by_0_8_m_rectangle_with_kappa_0_5() {
+    let r = load("robots/forklift.urdf");
+    assert_eq!(r.footprint.pieces().len(), 1, "{}", describe(&r));
+    assert_rectangle(&r.footprint.pieces()[0], [-0.3, 0.0], [1.4, 0.8]);
+    assert!(close(r.max_curvature.unwrap(), 0.5, 1e-12));
 }
 
 #[test]
