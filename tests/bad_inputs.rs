@@ -2,11 +2,14 @@
 //! error text it must give. No case may panic (exit 101) or print a backtrace, and none may
 //! write an output file.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
+use common::{bin, robot_path, root, tmpdir};
+use std::path::{Path, PathBuf};
+
+/// `tests/bad_inputs/`, the catalogue.
 fn dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_inputs")
+    root("tests/bad_inputs")
 }
 
 /// (file, exit code, texts the message must contain). `FILE` stands for the case's file name.
@@ -176,8 +179,8 @@ const CASES: &[(&str, i32, &[&str])] = &[
 fn run_case(file: &str, out: &Path) -> std::process::Output {
     let case = dir().join(file);
     let ok_map = dir().join("ok-map.ron");
-    let point = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/point.urdf");
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_slimepath"));
+    let point = robot_path("point.urdf");
+    let mut cmd = bin();
     if file.starts_with("map-") {
         cmd.args(["plan", "--map"]).arg(&case).arg("--robot").arg(&point).arg("--out").arg(out);
     } else if file.starts_with("robot-") {
@@ -191,8 +194,7 @@ fn run_case(file: &str, out: &Path) -> std::process::Output {
 
 #[test]
 fn every_bad_input_gives_its_exit_code_and_message() {
-    let out_dir = std::env::temp_dir().join(format!("slimepath-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&out_dir).unwrap();
+    let out_dir = tmpdir("cases");
     let mut failures = Vec::new();
     for (file, code, texts) in CASES {
         let out = out_dir.join(format!("{file}.json"));
@@ -1914,13 +1916,12 @@ fn expand(arg: &str, out: &Path) -> String {
 fn every_bad_command_line_gives_its_exit_code_and_message() {
     // Issue 13: the catalogue only grows (80 command lines when the flag ranges were added).
     assert!(ARG_CASES.len() >= 80, "{} ARG_CASES", ARG_CASES.len());
-    let out_dir = std::env::temp_dir().join(format!("slimepath-bad-args-{}", std::process::id()));
-    std::fs::create_dir_all(&out_dir).unwrap();
+    let out_dir = tmpdir("args");
     let mut failures = Vec::new();
     for (i, (args, code, texts)) in ARG_CASES.iter().enumerate() {
         let out = out_dir.join(format!("case-{i}.json"));
         let argv: Vec<String> = args.iter().map(|a| expand(a, &out)).collect();
-        let o = Command::new(env!("CARGO_BIN_EXE_slimepath")).args(&argv).output().expect("the binary runs");
+        let o = bin().args(&argv).output().expect("the binary runs");
         let err = String::from_utf8_lossy(&o.stderr);
         let name = argv.join(" ");
         if o.status.code() != Some(*code) {
@@ -1939,7 +1940,6 @@ fn every_bad_command_line_gives_its_exit_code_and_message() {
             failures.push(format!("`{name}`: an output file was written for a refused command"));
         }
     }
-    let _ = std::fs::remove_dir_all(&out_dir);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
@@ -1957,7 +1957,8 @@ fn every_file_in_the_catalogue_is_a_case() {
 
 #[test]
 fn a_50_megabyte_map_is_refused_before_it_is_read() {
-    let p = std::env::temp_dir().join(format!("slimepath-huge-{}.ron", std::process::id()));
+    let d = tmpdir("huge");
+    let p = d.join("huge.ron");
     {
         use std::io::Write;
         let mut f = std::io::BufWriter::new(std::fs::File::create(&p).unwrap());
@@ -1971,15 +1972,9 @@ fn a_50_megabyte_map_is_refused_before_it_is_read() {
         }
         f.write_all(b"])\n").unwrap();
     }
-    let point = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/point.urdf");
-    let o = Command::new(env!("CARGO_BIN_EXE_slimepath"))
-        .args(["info", "--map"])
-        .arg(&p)
-        .arg("--robot")
-        .arg(point)
-        .output()
-        .unwrap();
-    let _ = std::fs::remove_file(&p);
+    let point = robot_path("point.urdf");
+    let o = bin().args(["info", "--map"]).arg(&p).arg("--robot").arg(point).output().unwrap();
+    drop(d);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(3), "{err}");
     assert!(err.contains("too large"), "{err}");

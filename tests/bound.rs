@@ -5,15 +5,17 @@
 //! `cargo test --release --test bound -- --nocapture` prints the lengths; the timings are
 //! benchmarks, `cargo bench --bench search -- bound/`.
 
+mod common;
+
+use common::load_map as load;
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::query;
 use parry2d_f64::shape::Segment;
 use slimepath::bound::{shortest_path, PathPiece, ShortestPath};
 use slimepath::geometry::{Pose, Real, Vector};
-use slimepath::io::map::{load_map, Map};
+use slimepath::io::map::Map;
 use slimepath::robot::Footprint;
 use slimepath::world::{ObstacleShape, World};
-use std::path::Path;
 
 const MAPS: &[&str] = &[
     "paper-scenario-1.ron",
@@ -24,11 +26,6 @@ const MAPS: &[&str] = &[
     "clutter-100.ron",
     "walled-off.ron",
 ];
-
-fn load(name: &str) -> Map {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps").join(name);
-    load_map(&path).unwrap_or_else(|e| panic!("{e}"))
-}
 
 fn solve(map: &Map, r: Real) -> Option<ShortestPath> {
     let path = shortest_path(&map.world, map.start, map.goal, r);

@@ -7,6 +7,8 @@
 //! --test fuzz`. Crashing inputs found so far are kept in `tests/fuzz_regressions/` and replayed
 //! by `regressions_do_not_panic`.
 
+mod common;
+
 use proptest::prelude::*;
 use slimepath::io::{map, ros_map, urdf};
 use std::path::Path;
@@ -16,7 +18,7 @@ fn cases() -> u32 {
 }
 
 fn corpus(dir: &str, ext: &str) -> Vec<String> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+    let root = common::root(dir);
     let mut v: Vec<_> = std::fs::read_dir(root)
         .unwrap()
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -117,7 +119,7 @@ proptest! {
 
     #[test]
     fn mutated_ros_maps_never_panic(yaml_muts in prop::collection::vec(mutation(), 0..4), pgm_muts in prop::collection::vec(mutation(), 0..4)) {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/ros");
+        let root = common::root("maps/ros");
         let yaml = apply(&std::fs::read_to_string(root.join("office.yaml")).unwrap(), &yaml_muts);
         // The PGM is bytes; mutating its Latin-1 reading keeps every byte value reachable.
         let pgm: String = std::fs::read(root.join("office.pgm")).unwrap().iter().map(|&b| b as char).collect();
@@ -154,7 +156,7 @@ proptest! {
 
 #[test]
 fn regressions_do_not_panic() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz_regressions");
+    let dir = common::root("tests/fuzz_regressions");
     let Ok(entries) = std::fs::read_dir(&dir) else { return };
     for e in entries {
         let p = e.unwrap().path();

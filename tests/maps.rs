@@ -4,6 +4,9 @@
 //! `SLIMEPATH_BLESS_MAPS=1 cargo test --test maps` rewrites `maps/clutter-100.ron` from the
 //! generator.
 
+mod common;
+
+use common::load_map as load;
 use slimepath::error::{Endpoint, Location};
 use slimepath::geometry::{Point, Pose, Real};
 use slimepath::io::map::{load_map, parse_map, to_ron_string, Map};
@@ -15,12 +18,7 @@ use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 
 fn maps_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("maps")
-}
-
-fn load(name: &str) -> Map {
-    let path = maps_dir().join(name);
-    load_map(&path).unwrap_or_else(|e| panic!("{e}"))
+    common::root("maps")
 }
 
 fn shapes(m: &Map) -> Vec<ObstacleShape> {
@@ -364,11 +362,6 @@ use slimepath::geometry::Vector;
 use slimepath::robot::Robot;
 use slimepath::world::{Bounds, World};
 
-fn robot(name: &str) -> Robot {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots").join(name);
-    slimepath::io::urdf::load_robot(&path).unwrap_or_else(|e| panic!("{e}"))
-}
-
 /// Certifies the straight segment from `a` to `b` (three collinear nodes) and returns whether
 /// it was called collision-free, with the world's parts checked first.
 fn line_is_certified_clear(world: &World, robot: &Robot, a: (Real, Real), b: (Real, Real)) -> bool {
@@ -425,7 +418,7 @@ fn an_arc_of_radius_one_kilometre_is_not_replaced_by_its_chord() {
 #[test]
 fn an_arc_of_radius_one_kilometre_is_not_replaced_by_its_chord_for_disc_agv() {
     let world = wide_world(vec![kilometre_arc()]);
-    let disc = robot("disc-agv.urdf");
+    let disc = common::load_robot("disc-agv.urdf");
     assert!(!line_is_certified_clear(&world, &disc, (-20.0, 0.0), (20.0, 0.0)));
     assert!(line_is_certified_clear(&world, &disc, (-20.0, 0.35), (20.0, 0.35)));
 }
@@ -498,22 +491,12 @@ fn the_largest_map_generate_writes_is_one_the_loader_reads() {
 #[test]
 fn check_refuses_a_straight_path_through_the_kilometre_arc() {
     // The command-line form: `check` called a line 0.5 m inside the arc feasible.
-    let dir = std::env::temp_dir().join(format!("slimepath-arc-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::tmpdir("arc");
     let bounds = Bounds { min: Vector::new(-45.0, -10.0), max: Vector::new(45.0, 10.0) };
     let (start, goal) = (Point::new(-20.0, -0.3), Point::new(20.0, -0.3));
-    let map = dir.join("arc.ron");
-    std::fs::write(&map, to_ron_string("arc", &bounds, start, goal, (None, None), &[kilometre_arc()])).unwrap();
-    let path = dir.join("line.csv");
-    std::fs::write(&path, "x,y\n-20.0,-0.3\n0.0,-0.3\n20.0,-0.3\n").unwrap();
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_slimepath"))
-        .args(["check", "--map"])
-        .arg(&map)
-        .args(["--robot", concat!(env!("CARGO_MANIFEST_DIR"), "/robots/point.urdf"), "--path"])
-        .arg(&path)
-        .output()
-        .unwrap();
-    let _ = std::fs::remove_dir_all(&dir);
+    let map = dir.write("arc.ron", to_ron_string("arc", &bounds, start, goal, (None, None), &[kilometre_arc()]));
+    let path = dir.write("line.csv", "x,y\n-20.0,-0.3\n0.0,-0.3\n20.0,-0.3\n");
+    let o = common::check_cli(&map, &common::robot_path("point.urdf"), &path);
     let (out, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
     assert_eq!(o.status.code(), Some(5), "{out}\n{err}");
     assert!(out.contains("obstacle 0") || err.contains("obstacle 0"), "{out}\n{err}");

@@ -3,18 +3,17 @@
 //! `ROS_PACKAGE_PATH`, `AMENT_PREFIX_PATH`), and the refusals. The meshes are in
 //! `tests/data/meshes/` (see `tests/data/SOURCES.md`).
 
+mod common;
+
+use common::root;
 use slimepath::io::urdf::{extents, load_robot_report, parse_robot_report, RobotReport, UrdfOptions};
 use slimepath::robot::FootprintShape;
 use slimepath::Error;
 use std::path::{Path, PathBuf};
 
-fn manifest(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
-}
-
 /// A URDF that is taken to live in `tests/data/meshes/`, so relative mesh paths start there.
 fn urdf_path() -> PathBuf {
-    manifest("tests/data/meshes/robot.urdf")
+    root("tests/data/meshes/robot.urdf")
 }
 
 fn parse(body: &str, options: &UrdfOptions) -> Result<RobotReport, Error> {
@@ -106,7 +105,7 @@ fn collada_triangle_set_applies_its_unit() {
 
 #[test]
 fn file_urls_and_absolute_paths() {
-    let abs = manifest("tests/data/meshes/box-ascii.stl");
+    let abs = root("tests/data/meshes/box-ascii.stl");
     for filename in [format!("file://{}", abs.display()), abs.display().to_string()] {
         let r = ok(&one_mesh("", &format!("<mesh filename=\"{filename}\"/>")));
         assert_extents(&r, [-0.25, 0.25], [-0.125, 0.125], 1e-9);
@@ -116,68 +115,67 @@ fn file_urls_and_absolute_paths() {
 #[test]
 fn package_urls_resolve_by_option_then_ros_package_path_then_ament_prefix_path() {
     let body = one_mesh("", "<mesh filename=\"package://shapes/box-ascii.stl\"/>");
-    let meshes = manifest("tests/data/meshes");
+    let meshes = root("tests/data/meshes");
     let by_flag = UrdfOptions { package_paths: vec![("shapes".into(), meshes.clone())], ..Default::default() };
     assert_extents(&parse(&body, &by_flag).unwrap(), [-0.25, 0.25], [-0.125, 0.125], 1e-9);
     // ROS_PACKAGE_PATH: folders of package folders, so tests/data/packages holds husky_description.
     let husky = "<link name=\"base_link\"><collision><geometry>\
          <mesh filename=\"package://husky_description/meshes/top_plate.stl\"/></geometry></collision></link>";
-    let ros = UrdfOptions { ros_package_path: vec![manifest("tests/data/packages")], ..Default::default() };
+    let ros = UrdfOptions { ros_package_path: vec![root("tests/data/packages")], ..Default::default() };
     assert_extents(&parse(husky, &ros).unwrap(), [-0.4, 0.4], [-0.3, 0.3], 1e-7);
     // AMENT_PREFIX_PATH: prefixes holding share/NAME.
     let prefix = ament_prefix("lib");
-    let ament =
-        UrdfOptions { ament_prefix_path: vec![PathBuf::from("/nonexistent"), prefix.clone()], ..Default::default() };
+    let ament = UrdfOptions {
+        ament_prefix_path: vec![PathBuf::from("/nonexistent"), prefix.to_path_buf()],
+        ..Default::default()
+    };
     let found = parse(husky, &ament);
-    std::fs::remove_dir_all(&prefix).unwrap();
+    drop(prefix);
     assert_extents(&found.unwrap(), [-0.4, 0.4], [-0.3, 0.3], 1e-7);
     // The flag is tried first.
     let both = UrdfOptions {
-        package_paths: vec![("husky_description".into(), manifest("tests/data/packages/husky_description"))],
+        package_paths: vec![("husky_description".into(), root("tests/data/packages/husky_description"))],
         ament_prefix_path: vec![PathBuf::from("/nonexistent")],
         ..Default::default()
     };
     assert_extents(&parse(husky, &both).unwrap(), [-0.4, 0.4], [-0.3, 0.3], 1e-7);
 }
 
+/// `slimepath ARGS…` with `env` set and no ROS package variables inherited from the caller.
 fn slimepath(args: &[&str], env: &[(&str, &Path)]) -> (i32, String, String) {
-    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_slimepath"));
+    let mut cmd = common::bin();
     cmd.args(args).env_remove("ROS_PACKAGE_PATH").env_remove("AMENT_PREFIX_PATH");
     for (k, v) in env {
         cmd.env(k, v);
     }
-    let o = cmd.output().unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
+    common::outcome(&cmd.output().unwrap())
 }
 
-/// A temporary AMENT prefix holding share/husky_description/meshes/top_plate.stl.
-fn ament_prefix(tag: &str) -> PathBuf {
-    let prefix = std::env::temp_dir().join(format!("slimepath-ament-{tag}-{}", std::process::id()));
+/// A temporary AMENT prefix holding share/husky_description/meshes/top_plate.stl (removed when
+/// dropped).
+fn ament_prefix(tag: &str) -> common::TempDir {
+    let prefix = common::tmpdir(&format!("ament-{tag}"));
     let meshes = prefix.join("share/husky_description/meshes");
     std::fs::create_dir_all(&meshes).unwrap();
-    std::fs::copy(manifest("tests/data/packages/husky_description/meshes/top_plate.stl"), meshes.join("top_plate.stl"))
+    std::fs::copy(root("tests/data/packages/husky_description/meshes/top_plate.stl"), meshes.join("top_plate.stl"))
         .unwrap();
     prefix
 }
 
 #[test]
 fn husky_with_its_top_plate_mesh_through_the_cli_by_flag_ros_package_path_and_ament_prefix_path() {
-    let husky = manifest("tests/data/real/husky.urdf");
+    let husky = root("tests/data/real/husky.urdf");
     let husky = husky.to_str().unwrap();
-    let package = manifest("tests/data/packages/husky_description");
+    let package = root("tests/data/packages/husky_description");
     let flag = format!("husky_description={}", package.display());
     let prefix = ament_prefix("cli");
-    let packages = manifest("tests/data/packages");
+    let packages = root("tests/data/packages");
     let runs = [
         slimepath(&["info", "--robot", husky, "--package-path", &flag], &[]),
         slimepath(&["info", "--robot", husky], &[("ROS_PACKAGE_PATH", &packages)]),
-        slimepath(&["info", "--robot", husky], &[("AMENT_PREFIX_PATH", &prefix)]),
+        slimepath(&["info", "--robot", husky], &[("AMENT_PREFIX_PATH", prefix.path())]),
     ];
-    std::fs::remove_dir_all(&prefix).unwrap();
+    drop(prefix);
     for (code, out, err) in runs {
         assert_eq!(code, 0, "{err}");
         assert!(out.contains("link top_plate_link: fixed"), "{out}");
@@ -196,9 +194,9 @@ fn husky_with_its_top_plate_mesh_through_the_cli_by_flag_ros_package_path_and_am
 
 #[test]
 fn husky_top_plate_piece_is_the_box_at_its_joint() {
-    let path = manifest("tests/data/real/husky.urdf");
+    let path = root("tests/data/real/husky.urdf");
     let options = UrdfOptions {
-        package_paths: vec![("husky_description".into(), manifest("tests/data/packages/husky_description"))],
+        package_paths: vec![("husky_description".into(), root("tests/data/packages/husky_description"))],
         ..Default::default()
     };
     let with = load_robot_report(&path, &options).unwrap();
@@ -285,8 +283,7 @@ fn visual_meshes_are_used_without_collision_geometry() {
 
 #[test]
 fn oversized_meshes_and_too_many_vertices_are_refused() {
-    let dir = std::env::temp_dir().join(format!("slimepath-meshes-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = common::tmpdir("oversized");
     // A sparse file just over 64 MiB: refused from its size, before it is read.
     let big = dir.join("big.stl");
     std::fs::File::create(&big).unwrap().set_len((64 << 20) + 1).unwrap();
@@ -307,7 +304,6 @@ fn oversized_meshes_and_too_many_vertices_are_refused() {
         |p: &Path| parse(&one_mesh("", &format!("<mesh filename=\"{}\"/>", p.display())), &Default::default());
     let big_err = try_mesh(&big).unwrap_err().to_string();
     let many_err = try_mesh(&many).unwrap_err().to_string();
-    std::fs::remove_dir_all(&dir).unwrap();
     assert!(big_err.contains("larger than 64 MiB"), "{big_err}");
     assert!(many_err.contains("has 2000001 vertices, more than the 2000000"), "{many_err}");
 }

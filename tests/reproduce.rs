@@ -3,25 +3,19 @@
 
 use slimepath::cost::CollisionTerm;
 use slimepath::reproduce::{reproduce, ReproduceConfig, TableId, FINAL_ADAPTIVE, FINAL_BASELINE, METHODS};
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-fn root(p: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
-}
+use common::{bin, root, s, tmpdir, TempDir};
+use std::path::PathBuf;
 
-fn tmpdir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("slimepath-reproduce-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
-
-/// Runs `slimepath reproduce --runs 2` into a fresh (not yet existing) directory; returns the
-/// report and the directory.
-fn run_cli(name: &str, extra: &[&str]) -> (String, PathBuf) {
-    let out = tmpdir(name).join("nested");
-    let o = Command::new(env!("CARGO_BIN_EXE_slimepath"))
-        .args(["reproduce", "--runs", "2", "--out", out.to_str().unwrap()])
+/// Runs `slimepath reproduce --runs 2` into a fresh (not yet existing) directory, `nested/` in
+/// a temporary one; returns the report, the directory written and the temporary directory
+/// (removed when dropped).
+fn run_cli(name: &str, extra: &[&str]) -> (String, PathBuf, TempDir) {
+    let tmp = tmpdir(name);
+    let out = tmp.join("nested");
+    let o = bin()
+        .args(["reproduce", "--runs", "2", "--out", s(&out)])
         .args(["--maps", root("maps").to_str().unwrap(), "--robot", root("robots/point.urdf").to_str().unwrap()])
         .args(extra)
         .output()
@@ -31,7 +25,7 @@ fn run_cli(name: &str, extra: &[&str]) -> (String, PathBuf) {
     let report = std::fs::read_to_string(out.join("report.md")).expect("report.md is written");
     assert_eq!(String::from_utf8_lossy(&o.stdout), report, "the report is printed to stdout too");
     assert!(stderr.contains("/32"), "progress on stderr: {stderr}");
-    (report, out)
+    (report, out, tmp)
 }
 
 /// The table rows of a report (markdown lines of the tables), with every timing column blanked.
@@ -59,7 +53,7 @@ fn has_row(report: &str, scenario: u8, label: &str) -> bool {
 
 #[test]
 fn reproduce_writes_every_row_and_figure_and_ignores_the_thread_count() {
-    let (one, dir) = run_cli("t1", &["--threads", "1"]);
+    let (one, dir, _tmp) = run_cli("t1", &["--threads", "1"]);
     for table in ["Table 2", "Table 3", "Table 4", "Table 5", "B-spline"] {
         assert!(one.contains(table), "{table} missing");
     }
@@ -88,7 +82,7 @@ fn reproduce_writes_every_row_and_figure_and_ignores_the_thread_count() {
         assert!(one.contains(paper), "paper value {paper} missing");
     }
 
-    let (two, _) = run_cli("t2", &["--threads", "2"]);
+    let (two, _, _tmp2) = run_cli("t2", &["--threads", "2"]);
     let (a, b) = (rows_without_timing(&one), rows_without_timing(&two));
     assert!(a.len() > 30);
     assert_eq!(a, b, "the tables differ between 1 and 2 threads beyond timing");
@@ -96,9 +90,10 @@ fn reproduce_writes_every_row_and_figure_and_ignores_the_thread_count() {
 
 #[test]
 fn usage_errors_exit_2() {
+    let d = tmpdir("usage");
     for extra in [["--runs", "0"], ["--threads", "0"], ["--scenario", "3"], ["--collision", "exact"]] {
-        let o = Command::new(env!("CARGO_BIN_EXE_slimepath"))
-            .args(["reproduce", "--out", tmpdir("usage").to_str().unwrap()])
+        let o = bin()
+            .args(["reproduce", "--out", s(&d.join("out"))])
             .args(["--maps", root("maps").to_str().unwrap(), "--robot", root("robots/point.urdf").to_str().unwrap()])
             .args(extra)
             .output()

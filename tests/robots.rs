@@ -1,6 +1,9 @@
 //! Loads every robot shipped in `robots/` and every deliberately bad URDF in `tests/data/urdf/`
 //! through the public API, and checks the exact footprint and curvature limit of each.
 
+mod common;
+
+use common::{load_robot as load, root};
 use slimepath::error::Location;
 use slimepath::io::urdf::{
     describe, describe_report, extents, load_robot, load_robot_report, load_robot_with, parse_robot,
@@ -9,15 +12,6 @@ use slimepath::io::urdf::{
 use slimepath::robot::{CurvatureSource, FootprintShape, Robot};
 use slimepath::Error;
 use std::path::{Path, PathBuf};
-
-fn manifest(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
-}
-
-fn load(rel: &str) -> Robot {
-    let path = manifest(rel);
-    load_robot(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol
@@ -38,7 +32,7 @@ fn assert_disc(shape: &FootprintShape, c: [f64; 2], r: f64) {
 
 #[test]
 fn every_shipped_robot_is_tested() {
-    let mut names: Vec<String> = std::fs::read_dir(manifest("robots"))
+    let mut names: Vec<String> = std::fs::read_dir(root("robots"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
@@ -49,14 +43,14 @@ fn every_shipped_robot_is_tested() {
         "a new robot file needs its own test below"
     );
     for name in &names {
-        let robot = load(&format!("robots/{name}"));
+        let robot = load(name);
         assert!(robot.max_curvature.is_some_and(|k| k > 0.0), "{name}: {}", describe(&robot));
     }
 }
 
 #[test]
 fn point_robot() {
-    let r = load("robots/point.urdf");
+    let r = load("point.urdf");
     assert_eq!(r.name, "point");
     assert!(r.footprint.is_point());
     assert!(r.footprint.pieces().is_empty());
@@ -67,7 +61,7 @@ fn point_robot() {
 
 #[test]
 fn disc_agv() {
-    let r = load("robots/disc-agv.urdf");
+    let r = load("disc-agv.urdf");
     assert_eq!(r.name, "disc_agv");
     assert_eq!(r.footprint.pieces().len(), 1);
     assert_disc(&r.footprint.pieces()[0], [0.0, 0.0], 0.3);
@@ -78,7 +72,7 @@ fn disc_agv() {
 
 #[test]
 fn rect_diffdrive() {
-    let r = load("robots/rect-diffdrive.urdf");
+    let r = load("rect-diffdrive.urdf");
     let p = r.footprint.pieces();
     assert_eq!(p.len(), 4, "chassis, two wheels on continuous joints and the caster: {p:?}");
     assert_rectangle(&p[0], [0.0, 0.0], [0.6, 0.4]);
@@ -92,7 +86,7 @@ fn rect_diffdrive() {
 
 #[test]
 fn ackermann_car_limit_is_derived_from_steering() {
-    let r = load("robots/ackermann-car.urdf");
+    let r = load("ackermann-car.urdf");
     assert_eq!(r.name, "ackermann_car");
     let p = r.footprint.pieces();
     assert_eq!(p.len(), 6, "two swept front wheels, chassis, lidar, two rear wheels: {p:?}");
@@ -120,7 +114,7 @@ fn ackermann_car_limit_is_derived_from_steering() {
 }
 
 fn bad(name: &str) -> (PathBuf, Error) {
-    let path = manifest(&format!("tests/data/urdf/{name}"));
+    let path = root(&format!("tests/data/urdf/{name}"));
     let err = load_robot(&path).expect_err(name);
     assert!(err.to_string().contains(name), "the message names the file: {err}");
     (path, err)
@@ -170,7 +164,7 @@ fn xacro_source() {
 
 #[test]
 fn missing_file() {
-    let err = load_robot(&manifest("robots/no-such-robot.urdf")).unwrap_err();
+    let err = load_robot(&root("robots/no-such-robot.urdf")).unwrap_err();
     assert!(matches!(err, Error::Read { .. }), "{err:?}");
     assert!(err.to_string().contains("no-such-robot.urdf"), "{err}");
 }
@@ -179,7 +173,7 @@ fn missing_file() {
 // Robot descriptions as their repositories publish them (tests/data/real, see tests/data/SOURCES.md).
 
 fn real(name: &str, ignore: &[&str]) -> RobotReport {
-    let path = manifest(&format!("tests/data/real/{name}"));
+    let path = root(&format!("tests/data/real/{name}"));
     let options = UrdfOptions { ignore_links: ignore.iter().map(|s| s.to_string()).collect(), ..Default::default() };
     load_robot_report(&path, &options).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
@@ -216,7 +210,7 @@ fn turtlebot3_expanded_by_xacro_loads_with_its_wheels() {
 
 #[test]
 fn unexpanded_turtlebot3_is_refused_as_xacro_with_its_location() {
-    let path = manifest("tests/data/real/turtlebot3_burger.urdf");
+    let path = root("tests/data/real/turtlebot3_burger.urdf");
     let err = load_robot(&path).unwrap_err();
     let Error::Invalid { item, location: Some(Location { line, .. }), message, .. } = &err else { panic!("{err:?}") };
     assert_eq!(item, "xacro");
@@ -237,7 +231,7 @@ fn jackal_wheels_are_part_of_the_footprint() {
 
 #[test]
 fn husky_top_plate_mesh_must_be_found_or_ignored() {
-    let path = manifest("tests/data/real/husky.urdf");
+    let path = root("tests/data/real/husky.urdf");
     let err = load_robot(&path).unwrap_err();
     let Error::Invalid { item, message, .. } = &err else { panic!("{err:?}") };
     assert_eq!(item, "link 'top_plate_link' collision mesh 'package://husky_description/meshes/top_plate.stl'");
@@ -276,7 +270,7 @@ fn carlikebot_steering_without_wheel_joints_gives_its_limit_and_swept_wheels() {
     let swept = car.links.iter().filter(|(_, how)| how.contains("swept through joint")).count();
     assert_eq!(swept, 2, "{:?}", car.links);
     // At zero steering the footprint is the independently computed one.
-    let path = manifest("tests/data/real/ros2_control_carlikebot.urdf");
+    let path = root("tests/data/real/ros2_control_carlikebot.urdf");
     let text = std::fs::read_to_string(&path)
         .unwrap()
         .replace("lower=\"-0.4\" upper=\"0.4\"", "lower=\"0\" upper=\"0\"")
@@ -320,17 +314,12 @@ fn robot_with_only_visual_geometry_uses_it_with_a_warning() {
 }
 
 fn slimepath(args: &[&str]) -> (i32, String, String) {
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_slimepath")).args(args).output().unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into(),
-        String::from_utf8_lossy(&o.stderr).into(),
-    )
+    common::outcome(&common::run(args))
 }
 
 #[test]
 fn cli_info_and_export_nav2_on_published_robots() {
-    let car = manifest("tests/data/real/ros2_control_carlikebot.urdf");
+    let car = root("tests/data/real/ros2_control_carlikebot.urdf");
     let (code, out, err) = slimepath(&["info", "--robot", car.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("from Ackermann steering (wheelbase 0.325 m, δ_max 0.400 rad)"), "{out}");
@@ -343,12 +332,12 @@ fn cli_info_and_export_nav2_on_published_robots() {
     let r = 0.325 / 0.4f64.tan();
     assert!(out.contains(&format!("minimum_turning_radius: {r}\n")), "{out}");
     assert!(out.contains("footprint: \"[[-0.263, -0.13], "), "{out}");
-    let husky = manifest("tests/data/real/husky.urdf");
+    let husky = root("tests/data/real/husky.urdf");
     let (code, out, _) =
         slimepath(&["export-nav2", "--robot", husky.to_str().unwrap(), "--ignore-link", "top_plate_link"]);
     assert_eq!(code, 0);
     assert!(out.contains("# minimum_turning_radius: not set"), "{out}");
-    let disc = manifest("robots/disc-agv.urdf");
+    let disc = root("robots/disc-agv.urdf");
     let (_, out, _) = slimepath(&["export-nav2", "--robot", disc.to_str().unwrap()]);
     assert!(out.contains("robot_radius: 0.3\n") && out.contains("minimum_turning_radius: 0.5\n"), "{out}");
 }

@@ -2,27 +2,11 @@
 //! output sampling bounded on long paths, safe writes and clear messages. (Refusals with an
 //! exit code and a message are in the bad-input catalogue, `tests/bad_inputs.rs`.)
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{bin, plan_cli, robot_path, root, stderr, tmpdir};
+use std::path::Path;
 use std::process::{Command, Output};
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_slimepath"))
-}
-
-fn root(p: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
-}
-
-fn tmpdir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("slimepath-robust-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// `--threads 3000` used to start 3,000 threads (a minute); it is capped at the cores, saying so,
 /// and the path is the same as with one thread.
@@ -52,7 +36,6 @@ fn threads_beyond_the_cores_are_capped_with_a_note() {
         v["nodes"].clone()
     };
     assert_eq!(nodes(&d.join("many.json")), nodes(&d.join("one.json")));
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// A 12 km path used to be written as 240,000 samples 5 cm apart (a 2,000 km one as an 8 GB
@@ -85,7 +68,6 @@ fn output_samples_are_capped_on_a_long_path() {
     assert!(length > 11_999.0, "{length}");
     let spacing = length / (s.len() - 1) as f64;
     assert!(s.windows(2).all(|w| (w[1] - w[0] - spacing).abs() < 1e-6 * spacing));
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// An error in the map converted by `import-ros` used to name its `--out` file, which is never
@@ -110,7 +92,6 @@ fn import_ros_errors_name_the_yaml_not_the_output() {
     assert!(err.contains("edge.yaml: obstacle") && err.contains("not within ±1e7 m"), "{err}");
     assert!(!err.contains("never-written"), "{err}");
     assert!(!out.exists());
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// A PGM whose header claims 6,000 × 6,000 pixels is refused from its first bytes, for its pixel
@@ -140,19 +121,12 @@ fn a_huge_pgm_is_refused_from_its_header() {
     assert_eq!(o.status.code(), Some(3), "{err}");
     assert!(err.contains("big.pgm: PGM image: 6000 × 6000 pixels is more than the 25000000"), "{err}");
     assert!(!out.exists());
-    let _ = std::fs::remove_dir_all(&d);
 }
 
+/// `slimepath plan` of `map` for the point robot, seed 1, three iterations, quiet.
 fn plan_to(map: &Path, extra: &[&str]) -> Output {
-    bin()
-        .args(["plan", "--map"])
-        .arg(map)
-        .arg("--robot")
-        .arg(root("robots/point.urdf"))
-        .args(["--seed", "1", "--quiet", "--iterations", "3"])
-        .args(extra)
-        .output()
-        .unwrap()
+    let args: Vec<&str> = ["--seed", "1", "--quiet", "--iterations", "3"].iter().chain(extra).copied().collect();
+    plan_cli(map, &robot_path("point.urdf"), &args)
 }
 
 /// A map path with a newline and `: ` used to break the nav_msgs YAML's comment line, giving a
@@ -175,7 +149,6 @@ fn the_nav_path_yaml_survives_odd_file_names() {
         assert!(ok, "not a line of the document: {line:?}");
     }
     assert!(text.contains("we?ird: map # x.ron"), "{text:.300}");
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// Bounds of ±1e308 used to give an SVG with `width="NaN"`: it is drawn at 800 px, or the map
@@ -200,7 +173,6 @@ fn an_svg_of_huge_bounds_has_no_nan() {
         assert!(!text.contains("NaN") && !text.contains("inf"), "{text:.400}");
         assert!(text.starts_with(r#"<svg xmlns="http://www.w3.org/2000/svg" width="840" height="930""#), "{text:.200}");
     }
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// `--out` naming a FIFO used to be replaced by a regular file (the rename of the atomic write);
@@ -219,5 +191,4 @@ fn a_fifo_given_as_out_is_refused_and_left_alone() {
     assert!(err.contains("is a FIFO; slimepath only replaces regular files"), "{err}");
     use std::os::unix::fs::FileTypeExt as _;
     assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
-    let _ = std::fs::remove_dir_all(&d);
 }

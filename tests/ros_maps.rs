@@ -4,17 +4,14 @@
 
 use slimepath::io::ros_map::{self, Cell, Grid};
 use slimepath::world::ObstacleShape;
+mod common;
+
+use common::{bin, robot_path, root, tmpdir};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
+/// `tests/data/ros/NAME`.
 fn data(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/ros").join(name)
-}
-
-fn tmpdir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("slimepath-ros-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    root("tests/data/ros").join(name)
 }
 
 fn counts(g: &Grid) -> (usize, usize, usize) {
@@ -160,7 +157,7 @@ fn nav2_testmap_png_with_a_rotated_origin_imports() {
     // The command line imports it, and the map loads.
     let d = tmpdir("testmap");
     let out = d.join("testmap.ron");
-    let o = Command::new(env!("CARGO_BIN_EXE_slimepath"))
+    let o = bin()
         .args(["import-ros", "--yaml"])
         .arg(data("nav2_testmap.yaml"))
         // Free cells (col 2, row 5) and (col 4, row 3) in the map frame.
@@ -172,7 +169,6 @@ fn nav2_testmap_png_with_a_rotated_origin_imports() {
     let map = slimepath::io::map::load_map(&out).unwrap();
     let mb = map.world.bounds();
     assert_eq!([mb.min.x, mb.min.y, mb.max.x, mb.max.y], got);
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 fn pose(p: [f64; 2]) -> String {
@@ -366,7 +362,7 @@ fn a_missing_image_is_one_message_naming_the_resolved_path() {
     let yaml = d.join("map.yaml");
     std::fs::write(&yaml, DEPOT.replace("nav2_depot.pgm", "maps/nowhere.png")).unwrap();
     let out = d.join("out.ron");
-    let o = Command::new(env!("CARGO_BIN_EXE_slimepath"))
+    let o = bin()
         .args(["import-ros", "--yaml"])
         .arg(&yaml)
         .args(["--start", "1,1", "--goal", "2,2", "--out"])
@@ -383,7 +379,6 @@ fn a_missing_image_is_one_message_naming_the_resolved_path() {
     assert_eq!(err.matches("No such file").count(), 1, "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(!out.exists());
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 /// CRC-32 (ISO-HDLC) for PNG chunks, bit by bit.
@@ -465,7 +460,7 @@ fn the_command_line_prints_the_warning_about_ignored_keys() {
     let yaml = d.join("depot.yaml");
     std::fs::write(&yaml, format!("{DEPOT}occupied_threshold: 0.7\n")).unwrap();
     let out = d.join("depot.ron");
-    let o = Command::new(env!("CARGO_BIN_EXE_slimepath"))
+    let o = bin()
         .args(["import-ros", "--yaml"])
         .arg(&yaml)
         .args(["--start", "5,5", "--goal", "6,6", "--out"])
@@ -476,7 +471,6 @@ fn the_command_line_prints_the_warning_about_ignored_keys() {
     assert!(o.status.success(), "{err}");
     assert!(err.contains("warning: ") && err.contains("ignored key `occupied_threshold`"), "{err}");
     assert!(out.exists());
-    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
@@ -514,7 +508,6 @@ fn a_turned_origin_turns_every_rectangle_and_the_map_still_plans() {
     std::fs::write(d.join("turned.yaml"), &turned).unwrap();
     let to_map = |u: f64, v: f64| [-10.0 + c * u - s * v, -10.0 + s * u + c * v];
     let (ron, plan) = (d.join("turned.ron"), d.join("plan.json"));
-    let bin = || Command::new(env!("CARGO_BIN_EXE_slimepath"));
     let o = bin()
         .args(["import-ros", "--yaml"])
         .arg(d.join("turned.yaml"))
@@ -524,7 +517,7 @@ fn a_turned_origin_turns_every_rectangle_and_the_map_still_plans() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let robot = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/point.urdf");
+    let robot = robot_path("point.urdf");
     let o = bin()
         .args(["plan", "--seed", "1", "--map"])
         .arg(&ron)
@@ -537,5 +530,4 @@ fn a_turned_origin_turns_every_rectangle_and_the_map_still_plans() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&plan).unwrap()).unwrap();
     assert_eq!(report["feasible"], true);
-    let _ = std::fs::remove_dir_all(&d);
 }

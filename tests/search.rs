@@ -2,17 +2,14 @@
 //! swept footprint a dense independent oracle finds clear, and honest answers when no route
 //! exists.
 
+mod common;
+
+use common::{load_map, load_robot};
 use slimepath::geometry::{Pose, Vector};
-use slimepath::io::{map::load_map, urdf::load_robot};
 use slimepath::robot::{Footprint, FootprintShape};
 use slimepath::search::{hybrid_astar, ArcPath, Pose2, SearchConfig, SearchStop};
 use slimepath::world::{Bounds, ObstacleShape, World};
 use std::f64::consts::{FRAC_PI_2, PI};
-use std::path::Path;
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn car() -> Footprint {
     Footprint::from_pieces(vec![FootprintShape::Rectangle { center: [0.5, 0.0], size: [1.6, 0.8], yaw: 0.0 }]).unwrap()
@@ -84,7 +81,7 @@ fn the_search_is_deterministic() {
 
 #[test]
 fn a_walled_off_goal_is_reported_unreachable_without_a_search() {
-    let map = load_map(&root().join("maps/walled-off.ron")).unwrap();
+    let map = load_map("walled-off.ron");
     let start = Pose2::new(map.start.x, map.start.y, 0.0);
     let goal = Pose2::new(map.goal.x, map.goal.y, 0.0);
     let out = hybrid_astar(&map.world, &Footprint::point(), 1.0, start, None, goal, &SearchConfig::default());
@@ -114,8 +111,8 @@ fn a_start_in_collision_is_refused() {
 /// `search/warehouse-car/{east,west}`.)
 #[test]
 fn the_car_finds_both_warehouse_routes() {
-    let map = load_map(&root().join("maps/warehouse.ron")).unwrap();
-    let robot = load_robot(&root().join("robots/ackermann-car.urdf")).unwrap();
+    let map = load_map("warehouse.ron");
+    let robot = load_robot("ackermann-car.urdf");
     let kappa = robot.max_curvature.unwrap();
     let start = Pose2::new(2.0, 1.0, 0.0);
     for (heading, at_most) in [(0.0, 28.1 * 1.15), (PI, 40.7 * 1.15)] {

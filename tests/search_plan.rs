@@ -1,24 +1,22 @@
 //! The planner with the global search: problems the disc seeds alone could not solve are now
 //! certified on the continuous curve (never "feasible" on a sample check).
 
+mod common;
+
+use common::{load_map, load_robot};
 use slimepath::certify::{certify, CertifyConfig};
 use slimepath::cost::Endpoints;
 use slimepath::geometry::curve::EndHeadings;
 use slimepath::geometry::Point;
-use slimepath::io::{map::load_map, urdf::load_robot};
 use slimepath::planner::{plan_in, PlannerConfig};
 use std::path::Path;
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
 
 /// The Ackermann car from (2, 1) heading east into the aisle between rows 4 and 5, heading
 /// east: exit 5 before the search (the disc seeds ignore the turning radius and the headings).
 #[test]
 fn the_car_enters_the_warehouse_aisle_with_both_headings_fixed() {
-    let map = load_map(&root().join("maps/warehouse.ron")).unwrap();
-    let robot = load_robot(&root().join("robots/ackermann-car.urdf")).unwrap();
+    let map = load_map("warehouse.ron");
+    let robot = load_robot("ackermann-car.urdf");
     let endpoints = Endpoints {
         start: Point::new(2.0, 1.0),
         goal: Point::new(20.0, 13.8),
@@ -38,8 +36,8 @@ fn the_car_enters_the_warehouse_aisle_with_both_headings_fixed() {
 /// The car in `clutter-100` with free headings: 2 of 20 seeds certified before the search.
 #[test]
 fn the_car_crosses_clutter_100_on_several_seeds() {
-    let map = load_map(&root().join("maps/clutter-100.ron")).unwrap();
-    let robot = load_robot(&root().join("robots/ackermann-car.urdf")).unwrap();
+    let map = load_map("clutter-100.ron");
+    let robot = load_robot("ackermann-car.urdf");
     let endpoints = Endpoints { start: map.start, goal: map.goal, headings: EndHeadings::default() };
     for seed in [0, 1, 2] {
         let plan = plan_in(&map.world, &robot, endpoints, &PlannerConfig { seed, ..Default::default() }).unwrap();
@@ -51,8 +49,8 @@ fn the_car_crosses_clutter_100_on_several_seeds() {
 /// unreachable (it stops before expanding anything).
 #[test]
 fn a_walled_off_goal_is_not_feasible_and_the_report_says_why() {
-    let map = load_map(&root().join("maps/walled-off.ron")).unwrap();
-    let robot = load_robot(&root().join("robots/point.urdf")).unwrap();
+    let map = load_map("walled-off.ron");
+    let robot = load_robot("point.urdf");
     let config = PlannerConfig { seed: 1, iterations: Some(5), ..Default::default() };
     let plan = plan_in(&map.world, &robot, map.endpoints(), &config).unwrap();
     assert!(!plan.feasible());

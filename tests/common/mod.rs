@@ -6,6 +6,12 @@
 //! so each compiles its own copy; the `dead_code` allowance below is for the helpers a given
 //! file does not call). Every helper panics with the path or the command line in its message:
 //! in a test, a missing fixture is a failure to read, not an error to handle.
+//!
+//! The names and signatures are those of the helpers the test files used to define for
+//! themselves (`bin`, `root`, `tmpdir`, `run`, `code`, `stderr`, `no_panic`, `s`, `json`,
+//! `write`; `plan`/`check` are [`plan_cli`]/[`check_cli`]), so a file switches by deleting its
+//! copies and adding `mod common; use common::*;`. [`tmpdir`] now returns a [`TempDir`], which
+//! derefs to `&Path` and removes itself when dropped.
 #![allow(dead_code)]
 
 use slimepath::cost::Endpoints;
@@ -98,6 +104,12 @@ pub fn check_cli(map: &Path, robot: &Path, path: &Path) -> Output {
         .expect("the binary runs")
 }
 
+/// The exit code (-1 for a run ended by a signal), stdout and stderr, for tests that look at
+/// all three.
+pub fn outcome(o: &Output) -> (i32, String, String) {
+    (o.status.code().unwrap_or(-1), stdout(o), stderr(o))
+}
+
 /// The exit code; a run ended by a signal fails the test.
 pub fn code(o: &Output) -> i32 {
     o.status.code().expect("exited normally, not by a signal")
@@ -157,9 +169,7 @@ impl TempDir {
 
     /// Writes `text` to `NAME` in the directory and returns its path.
     pub fn write(&self, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
-        let p = self.0.join(name);
-        std::fs::write(&p, text).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
-        p
+        write(&self.0, name, text)
     }
 }
 
@@ -195,6 +205,13 @@ impl Drop for TempDir {
 /// [`TempDir::new`].
 pub fn tmpdir(name: &str) -> TempDir {
     TempDir::new(name)
+}
+
+/// Writes `text` to `dir/NAME` and returns its path.
+pub fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    p
 }
 
 // ---------------------------------------------------------------------------------------------
