@@ -25,7 +25,7 @@ use std::process::{Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-/// A JSON document of about `n` × 25 bytes, different for each `tag`.
+/// A JSON document of about `n` × 11 bytes, different for each `tag`.
 fn document(tag: u64, n: usize) -> Vec<u8> {
     let values: Vec<String> = (0..n).map(|i| format!("{:.6}", (i as f64 * 0.37 + tag as f64).sin())).collect();
     format!("{{\"tag\": {tag}, \"samples\": [{}]}}\n", values.join(", ")).into_bytes()
@@ -38,6 +38,15 @@ struct Reads {
     complete: usize,
     /// Lengths of the reads that were not.
     partial: Vec<usize>,
+}
+
+/// Sets its flag when dropped, unwinding included.
+struct StopOnDrop<'a>(&'a AtomicBool);
+
+impl Drop for StopOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Release);
+    }
 }
 
 /// Reads `path` in a loop, on another thread, for as long as `write` runs; every read is
@@ -58,8 +67,11 @@ fn read_while(path: &Path, expected: &[&[u8]], write: impl FnOnce()) -> Reads {
             }
             reads
         });
-        write();
-        done.store(true, Ordering::Release);
+        {
+            // Stops the reader also when `write` panics; the scope would wait for it forever.
+            let _stop = StopOnDrop(&done);
+            write();
+        }
         reader.join().expect("the reader does not panic")
     })
 }
@@ -197,24 +209,30 @@ fn wait_for_write_phase(child: &mut std::process::Child, target: &Path) -> bool 
     }
 }
 
-/// How long the write phase of `cmd` lasts: from its temporary file's appearance to its rename.
-fn write_phase(mut cmd: Command, target: &Path) -> Duration {
-    let mut child = cmd.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
-    assert!(wait_for_write_phase(&mut child, target), "no temporary file beside {} was seen", target.display());
-    let seen = Instant::now();
-    while !temporaries(target).is_empty() {
-        std::thread::sleep(Duration::from_micros(100));
+/// How long the write phase of `cmd()` lasts: from its temporary file's appearance to its
+/// rename. (A loaded machine may oversleep a whole write phase between two polls, so up to five
+/// runs are tried.)
+fn write_phase(cmd: &impl Fn() -> Command, target: &Path) -> Duration {
+    for _ in 0..5 {
+        let mut child = cmd().stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+        let seen = wait_for_write_phase(&mut child, target).then(Instant::now);
+        while !temporaries(target).is_empty() {
+            std::thread::sleep(Duration::from_micros(100));
+        }
+        let phase = seen.map(|t| t.elapsed());
+        assert!(child.wait().unwrap().success());
+        if let Some(phase) = phase {
+            return phase;
+        }
     }
-    let phase = seen.elapsed();
-    assert!(child.wait().unwrap().success());
-    phase
+    panic!("no temporary file beside {} was seen in five runs", target.display());
 }
 
 /// Kills `cmd` (which writes `new` over `target`) with SIGKILL at random moments of its write
 /// phase, `old` being in `target` before each run, until at least six kills landed while the
 /// temporary file was there (at most 60 runs), and checks the output after each.
 fn kill_during_writes(cmd: impl Fn() -> Command, target: &Path, old: &[u8], new: &[u8]) -> Kills {
-    let phase = write_phase(cmd(), target);
+    let phase = write_phase(&cmd, target);
     // Kill moments spread uniformly over the write phase measured now, from when the temporary
     // file is seen: most land in the write (and its fsync); as the phase varies from run to run,
     // some land after the rename.
