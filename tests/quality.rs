@@ -10,10 +10,10 @@
 //! - **CI** (runs with `cargo test --release`): the default method on both paper scenarios over
 //!   20 seeds against the issue's targets, and on the polygon maps with footprints over 8 seeds
 //!   (4 for the two slowest problems, about 0.5 s a plan).
-//! - **The table** (ignored: 1,440 plans, 9.4 CPU-minutes; 35 minutes on the 2-core machine
-//!   shared with four builds): every row of `docs/quality.md`'s "Every
-//!   map and robot" table, both methods, seeds 0–19, against the figures printed there, with the
-//!   rows printed in the table's format:
+//! - **The table** (ignored: 720 plans, 9.4 CPU-minutes; 35 minutes on the 2-core machine
+//!   shared with four builds): every row of `docs/quality.md`'s "Every map and robot" table,
+//!   both methods, seeds 0–19, against the figures printed there, with the rows printed in the
+//!   table's format:
 //!
 //!   ```sh
 //!   cargo test --release --test quality -- --ignored --nocapture
@@ -208,7 +208,7 @@ fn check_table(rows: &[Row]) {
 }
 
 #[test]
-#[ignore = "docs/quality.md's table, 1,440 plans: cargo test --release --test quality -- --ignored --nocapture"]
+#[ignore = "docs/quality.md's table, 720 plans: cargo test --release --test quality -- --ignored --nocapture"]
 fn table_paper_scenarios() {
     check_table(&[
         ("paper-scenario-1", "point", "slimepath", 20, Some(31.248), 0.0),
@@ -219,7 +219,7 @@ fn table_paper_scenarios() {
 }
 
 #[test]
-#[ignore = "docs/quality.md's table, 1,440 plans: cargo test --release --test quality -- --ignored --nocapture"]
+#[ignore = "docs/quality.md's table, 720 plans: cargo test --release --test quality -- --ignored --nocapture"]
 fn table_warehouse() {
     check_table(&[
         ("warehouse", "point", "slimepath", 20, Some(25.689), 0.0),
@@ -234,7 +234,7 @@ fn table_warehouse() {
 }
 
 #[test]
-#[ignore = "docs/quality.md's table, 1,440 plans: cargo test --release --test quality -- --ignored --nocapture"]
+#[ignore = "docs/quality.md's table, 720 plans: cargo test --release --test quality -- --ignored --nocapture"]
 fn table_mine_drift() {
     check_table(&[
         ("mine-drift", "point", "slimepath", 20, Some(36.799), 0.0),
@@ -249,7 +249,7 @@ fn table_mine_drift() {
 }
 
 #[test]
-#[ignore = "docs/quality.md's table, 1,440 plans: cargo test --release --test quality -- --ignored --nocapture"]
+#[ignore = "docs/quality.md's table, 720 plans: cargo test --release --test quality -- --ignored --nocapture"]
 fn table_u_trap() {
     check_table(&[
         ("u-trap", "point", "slimepath", 20, Some(18.907), 0.0),
@@ -264,7 +264,7 @@ fn table_u_trap() {
 }
 
 #[test]
-#[ignore = "docs/quality.md's table, 1,440 plans: cargo test --release --test quality -- --ignored --nocapture"]
+#[ignore = "docs/quality.md's table, 720 plans: cargo test --release --test quality -- --ignored --nocapture"]
 fn table_clutter_100() {
     check_table(&[
         ("clutter-100", "point", "slimepath", 20, Some(22.876), 0.0),
