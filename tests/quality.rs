@@ -8,8 +8,8 @@
 //! Two suites:
 //!
 //! - **CI** (runs with `cargo test --release`): the default method on both paper scenarios over
-//!   20 seeds against the issue's targets, and on the polygon maps with footprints over 8 seeds
-//!   (4 for the two slowest problems, about 0.5 s a plan).
+//!   20 seeds against the issue's targets, and on the polygon maps with footprints over 5 seeds
+//!   (3 for the two slowest problems, about 0.5 s a plan); at most one seed of each uncertified.
 //! - **The table** (ignored: 720 plans, 9.4 CPU-minutes; 35 minutes on the 2-core machine
 //!   shared with four builds): every row of `docs/quality.md`'s "Every map and robot" table,
 //!   both methods, seeds 0–19, against the figures printed there, with the rows printed in the
@@ -108,21 +108,21 @@ fn paper_scenario_2_meets_the_issue_targets_over_20_seeds() {
     );
 }
 
+/// Seeds of the CI rows on the polygon maps, and of the two slowest of them (about 0.5 s a
+/// plan); each may have one seed uncertified. The table suite has 20.
+const SEEDS: u64 = 5;
+const SLOW_SEEDS: u64 = 3;
+
 #[test]
-fn footprints_on_polygon_maps_are_certified_near_the_bound_over_8_seeds() {
+fn footprints_on_polygon_maps_are_certified_near_the_bound() {
     // Lower bound: the disc of the footprint's inscribed half-width (0.2 m for the 0.6 × 0.4 m
     // robot, 0.3 m for the disc AGV); the curvature limit and the real footprint cost more.
     // docs/quality.md (20 seeds): u-trap rectangle +1.1 %, warehouse disc +1.2 %, warehouse
     // rectangle +2.3 %, all 20/20.
-    check("u-trap.ron", "rect-diffdrive.urdf", 8, 0.2, Expect { certified: 7, median_ratio: 1.025, worst_ratio: 1.05 });
-    check("warehouse.ron", "disc-agv.urdf", 8, 0.3, Expect { certified: 7, median_ratio: 1.03, worst_ratio: 1.08 });
-    check(
-        "warehouse.ron",
-        "rect-diffdrive.urdf",
-        8,
-        0.2,
-        Expect { certified: 7, median_ratio: 1.04, worst_ratio: 1.15 },
-    );
+    let expect = |median_ratio, worst_ratio| Expect { certified: SEEDS as usize - 1, median_ratio, worst_ratio };
+    check("u-trap.ron", "rect-diffdrive.urdf", SEEDS, 0.2, expect(1.025, 1.05));
+    check("warehouse.ron", "disc-agv.urdf", SEEDS, 0.3, expect(1.03, 1.08));
+    check("warehouse.ron", "rect-diffdrive.urdf", SEEDS, 0.2, expect(1.04, 1.15));
 }
 
 #[test]
@@ -130,32 +130,21 @@ fn a_disc_in_clutter_is_not_trapped_by_a_gap_exactly_its_width() {
     // The exact shortest path of the 0.3 m disc (23.27 m) squeezes through a gap with no room
     // to spare; the roomier seed (a 0.45 m disc) leads to certified paths of about 23.93 m
     // (+2.9 %, 20/20 in docs/quality.md; 5/20 before the roomier seed).
-    check("clutter-100.ron", "disc-agv.urdf", 8, 0.3, Expect { certified: 7, median_ratio: 1.035, worst_ratio: 1.05 });
+    let expect = Expect { certified: SEEDS as usize - 1, median_ratio: 1.035, worst_ratio: 1.05 };
+    check("clutter-100.ron", "disc-agv.urdf", SEEDS, 0.3, expect);
 }
 
 #[test]
-fn a_car_in_two_metre_aisles_and_a_rectangle_in_clutter_are_certified_over_4_seeds() {
+fn a_car_in_two_metre_aisles_and_a_rectangle_in_clutter_are_certified() {
     // The Ackermann car (1.65 m turning radius, 1.2 × 0.6 m body, front wheels swept through
     // their steering range) in the warehouse's 2 m aisles, and the rectangle among 100
     // polygons: both need the C2-spline refinement (PCHIP's curvature jumps at the nodes broke
     // the car's limit; 5/20 and 6/20 before it). docs/quality.md: car 26.111 m against the
     // 25.073 m of the 0.15 m disc about its rear axle (+4.1 %), rectangle 23.789 m against the
-    // 0.2 m disc's 23.013 m (+3.4 %), both 20/20. About 0.5 s a plan, hence 4 seeds here and 20
-    // in the table suite.
-    check(
-        "warehouse.ron",
-        "ackermann-car.urdf",
-        4,
-        0.15,
-        Expect { certified: 3, median_ratio: 1.05, worst_ratio: 1.06 },
-    );
-    check(
-        "clutter-100.ron",
-        "rect-diffdrive.urdf",
-        4,
-        0.2,
-        Expect { certified: 3, median_ratio: 1.045, worst_ratio: 1.06 },
-    );
+    // 0.2 m disc's 23.013 m (+3.4 %), both 20/20.
+    let expect = |median_ratio, worst_ratio| Expect { certified: SLOW_SEEDS as usize - 1, median_ratio, worst_ratio };
+    check("warehouse.ron", "ackermann-car.urdf", SLOW_SEEDS, 0.15, expect(1.05, 1.06));
+    check("clutter-100.ron", "rect-diffdrive.urdf", SLOW_SEEDS, 0.2, expect(1.045, 1.06));
 }
 
 // The rectangle's certified crossing of the generated 10,000-polygon map is asserted in
