@@ -143,6 +143,13 @@ pub struct Breakdown {
 }
 
 impl Breakdown {
+    /// Every term infinite: the verdict on nodes that make no curve (non-finite, or
+    /// coincident where the curve needs distinct points).
+    fn unusable() -> Self {
+        let inf = Real::INFINITY;
+        Breakdown { f1: inf, f2: inf, f3: inf, max_curvature: inf, form1: inf, form2: inf }
+    }
+
     /// The value of the configured form.
     pub fn fitness(&self, form: Form) -> Real {
         match form {
@@ -157,7 +164,7 @@ impl Breakdown {
 pub struct Scratch {
     points: Vec<Point>,
     curve: PathCurve,
-    samples: Vec<(Point, Point, Real)>,
+    samples: Vec<Sample>,
 }
 
 /// The pose at `p` heading along the unit `tangent`, without trigonometry.
@@ -219,127 +226,182 @@ impl<'a> Objective<'a> {
         self.evaluate_impl(nodes, scratch, Some((segments, samples)))
     }
 
+    /// The whole evaluation, term by term: build the curve, sample it (all of it, or the
+    /// `window`'s segments), then f1, κ_max, f2, f3 and the forms, in that order.
     fn evaluate_impl(
         &self,
         nodes: &[Real],
         scratch: &mut Scratch,
         window: Option<(std::ops::Range<usize>, usize)>,
     ) -> Breakdown {
-        let bad = Breakdown {
-            f1: Real::INFINITY,
-            f2: Real::INFINITY,
-            f3: Real::INFINITY,
-            max_curvature: Real::INFINITY,
-            form1: Real::INFINITY,
-            form2: Real::INFINITY,
-        };
         if self.curve(nodes, scratch).is_none() {
-            return bad;
+            return Breakdown::unusable();
         }
-        let cfg = &self.config;
         let Scratch { curve, samples, .. } = scratch;
         let nseg = curve.segments().len();
         let (range, n) = match window {
             Some((r, n)) => (r.start.min(nseg)..r.end.min(nseg), n.max(2)),
-            None => (0..nseg, cfg.samples.max(2)),
+            None => (0..nseg, self.config.samples.max(2)),
         };
         samples.clear();
         curve.for_each_frame_in(range.clone(), n, |p, tangent, kappa| samples.push((p, tangent, kappa)));
+        let f1 = f1_length(samples);
+        let kmax = self.max_curvature(curve, range, samples);
+        let f2 = self.f2(samples, n);
+        let f3 = self.f3(samples, kmax);
+        let [e1, e2, e3] = self.config.weights;
+        let form1 = e1 * f1 + e2 * f2;
+        Breakdown { f1, f2, f3, max_curvature: kmax, form1, form2: form1 + e3 * f3 }
+    }
 
-        let mut f1 = 0.0;
+    /// The largest |κ| at the samples and, with [`ObjectiveConfig::curvature_at_knots`], on
+    /// both sides of every knot of the segments `range`, 1/m.
+    fn max_curvature(&self, curve: &PathCurve, range: std::ops::Range<usize>, samples: &[Sample]) -> Real {
         let mut kmax: Real = 0.0;
-        for w in samples.windows(2) {
-            f1 += (w[1].0 - w[0].0).length();
-        }
-        for s in samples.iter() {
+        for s in samples {
             kmax = kmax.max(s.2.abs());
         }
-        if cfg.curvature_at_knots {
+        if self.config.curvature_at_knots {
             // PCHIP's curvature jumps at knots, and a knot where both slopes vanish is a corner
-            // (zero speed, undefined curvature) that the paper's formula reads as κ = 0.
+            // (zero speed, undefined curvature) that the paper's formula reads as κ = 0; it
+            // counts as 10⁶ 1/m, which no limit allows.
             for s in &curve.segments()[range] {
                 for u in [0.0, 1.0] {
-                    let k = if s.du(u).length_squared() <= 1e-18 { 1e6 } else { s.curvature(u).abs() };
+                    let k = if s.du(u).length_squared() <= 1e-18 { CORNER_CURVATURE } else { s.curvature(u).abs() };
                     kmax = kmax.max(k);
                 }
             }
         }
+        kmax
+    }
+
+    /// f2 with the configured [`CollisionTerm`]: each obstacle part's penetration depth over
+    /// the obstacle's scale, summed (and for the paper's term averaged over the `n` samples
+    /// asked for).
+    fn f2(&self, samples: &[Sample], n: usize) -> Real {
         let fp = &self.robot.footprint;
+        match self.config.collision {
+            CollisionTerm::PaperSamples => self.f2_paper_samples(samples, n),
+            CollisionTerm::Chord if fp.is_point() || fp.centered_disc_radius().is_some() => self.f2_chord(samples),
+            // The chord term needs a round robot; any other footprint falls back on the swept
+            // term (see `CollisionTerm::Chord`).
+            CollisionTerm::Swept | CollisionTerm::Chord => self.f2_swept(samples),
+        }
+    }
+
+    /// The paper's f2: the footprint at each sample, with no margin, averaged over samples.
+    ///
+    /// The average is the paper's; the other terms sum. An average makes each sample's
+    /// penalty shrink as samples are added, so a path grazing through the zero-width gap
+    /// between touching circles costs almost nothing, and optimizers take it.
+    fn f2_paper_samples(&self, samples: &[Sample], n: usize) -> Real {
         let obstacles = self.world.obstacles();
         let mut f2 = 0.0;
-        match cfg.collision {
-            CollisionTerm::PaperSamples => {
-                for &(p, tangent, _) in samples.iter() {
-                    self.world.for_each_penetration(fp, &frame(p, tangent), 0.0, |part, depth| {
-                        f2 += depth / obstacles[part.obstacle].scale;
-                    });
-                }
-            }
-            CollisionTerm::Chord if fp.is_point() || fp.centered_disc_radius().is_some() => {
-                // A disc centred on base_link sweeps like a point inflated by its radius: its
-                // heading does not matter, so no rotation margin is needed.
-                let radius = fp.centered_disc_radius().unwrap_or(0.0);
-                // A point robot sweeps the curve itself: between two samples it stays within
-                // the chord's sagitta ℓ²κ/8 of the chord, so the chord inflated by that much
-                // must be clear. κ is the larger of the end values and the robot's limit (which
-                // a feasible path never exceeds between samples either), with 50 % slack and
-                // 1 mm more. Far tighter than half the sample spacing, which a footprint needs
-                // for its rotation.
-                let k_floor = self.robot.max_curvature.unwrap_or(0.0);
-                for w in samples.windows(2) {
-                    let ((a, _, ka), (b, _, kb)) = (w[0], w[1]);
-                    let l = (b - a).length();
-                    let k = ka.abs().max(kb.abs()).max(k_floor);
-                    let margin = radius + 1.5 * l * l * k / 8.0 + 1e-3 + cfg.clearance_margin;
-                    self.world.for_each_segment_penetration(a, b, margin, |part, depth| {
-                        f2 += depth / obstacles[part.obstacle].scale;
-                    });
-                }
-            }
-            CollisionTerm::Swept | CollisionTerm::Chord => {
-                let r = fp.circumradius();
-                for j in 0..samples.len() {
-                    let (p, tangent, kappa) = samples[j];
-                    let prev = if j > 0 { (p - samples[j - 1].0).length() } else { 0.0 };
-                    let next = if j + 1 < samples.len() { (samples[j + 1].0 - p).length() } else { 0.0 };
-                    let l = prev.max(next);
-                    let k = kappa.abs();
-                    let margin = 0.5 * l * (1.0 + r * k) + l * l * k / 8.0 + cfg.clearance_margin;
-                    self.world.for_each_penetration(fp, &frame(p, tangent), margin, |part, depth| {
-                        f2 += depth / obstacles[part.obstacle].scale;
-                    });
-                }
-            }
+        for &(p, tangent, _) in samples {
+            self.world.for_each_penetration(&self.robot.footprint, &frame(p, tangent), 0.0, |part, depth| {
+                f2 += depth / obstacles[part.obstacle].scale;
+            });
         }
-        // The paper averages over samples; the swept term sums. An average makes each sample's
-        // penalty shrink as samples are added, so a path grazing through the zero-width gap
-        // between touching circles costs almost nothing and optimizers take it.
-        if cfg.collision == CollisionTerm::PaperSamples {
-            f2 /= n as Real;
-        }
-        let f3 = match self.robot.max_curvature {
-            Some(limit) => {
-                let limit = limit * cfg.curvature_safety;
-                let mut f3 = (kmax - limit).max(0.0);
-                if cfg.curvature_penalty == CurvaturePenalty::Integral && f3 > 0.0 {
-                    for j in 0..samples.len() {
-                        let excess = samples[j].2.abs() - limit;
-                        if excess > 0.0 {
-                            let prev = if j > 0 { (samples[j].0 - samples[j - 1].0).length() } else { 0.0 };
-                            let next =
-                                if j + 1 < samples.len() { (samples[j + 1].0 - samples[j].0).length() } else { 0.0 };
-                            f3 += excess * 0.5 * (prev + next);
-                        }
-                    }
-                }
-                f3
-            }
-            None => 0.0,
-        };
-        let [e1, e2, e3] = cfg.weights;
-        let form1 = e1 * f1 + e2 * f2;
-        Breakdown { f1, f2, f3, max_curvature: kmax, form1, form2: form1 + e3 * f3 }
+        // `n`, not `samples.len()`: an empty window has no samples, and 0/n is 0.
+        f2 / n as Real
     }
+
+    /// The chord f2 of a point or a centred disc: every chord between consecutive samples,
+    /// inflated by the disc's radius and the chord's sagitta, must be clear.
+    ///
+    /// A disc centred on `base_link` sweeps like a point inflated by its radius: its heading
+    /// does not matter, so no rotation margin is needed. A point sweeps the curve itself, and
+    /// between two samples the curve stays within the sagitta ℓ²κ/8 of their chord. κ is the
+    /// larger of the end values and the robot's limit (which a feasible path never exceeds
+    /// between samples either), with 50 % slack and 1 mm more. That is far tighter than half
+    /// the sample spacing, which a footprint needs for its rotation.
+    fn f2_chord(&self, samples: &[Sample]) -> Real {
+        let obstacles = self.world.obstacles();
+        let radius = self.robot.footprint.centered_disc_radius().unwrap_or(0.0);
+        let k_floor = self.robot.max_curvature.unwrap_or(0.0);
+        let mut f2 = 0.0;
+        for w in samples.windows(2) {
+            let ((a, _, ka), (b, _, kb)) = (w[0], w[1]);
+            let l = (b - a).length();
+            let k = ka.abs().max(kb.abs()).max(k_floor);
+            let margin = radius + 1.5 * l * l * k / 8.0 + 1e-3 + self.config.clearance_margin;
+            self.world.for_each_segment_penetration(a, b, margin, |part, depth| {
+                f2 += depth / obstacles[part.obstacle].scale;
+            });
+        }
+        f2
+    }
+
+    /// The swept f2: the footprint at each sample inflated by half the motion to its farther
+    /// neighbour, `μ_j = ½ ℓ_j (1 + R|κ_j|) + ℓ_j² |κ_j| / 8` (see the module docs), summed.
+    fn f2_swept(&self, samples: &[Sample]) -> Real {
+        let fp = &self.robot.footprint;
+        let obstacles = self.world.obstacles();
+        let r = fp.circumradius();
+        let mut f2 = 0.0;
+        for j in 0..samples.len() {
+            let (p, tangent, kappa) = samples[j];
+            let (prev, next) = neighbour_gaps(samples, j);
+            let l = prev.max(next);
+            let k = kappa.abs();
+            let margin = 0.5 * l * (1.0 + r * k) + l * l * k / 8.0 + self.config.clearance_margin;
+            self.world.for_each_penetration(fp, &frame(p, tangent), margin, |part, depth| {
+                f2 += depth / obstacles[part.obstacle].scale;
+            });
+        }
+        f2
+    }
+
+    /// f3, 1/m: the excess of `kmax` over `curvature_safety × limit`, plus, with
+    /// [`CurvaturePenalty::Integral`], the excess integrated over the samples' arc length.
+    /// Zero for a robot without a limit.
+    fn f3(&self, samples: &[Sample], kmax: Real) -> Real {
+        let Some(limit) = self.robot.max_curvature else { return 0.0 };
+        let limit = limit * self.config.curvature_safety;
+        let f3 = (kmax - limit).max(0.0);
+        if self.config.curvature_penalty == CurvaturePenalty::Integral && f3 > 0.0 {
+            add_excess_integral(f3, samples, limit)
+        } else {
+            f3
+        }
+    }
+}
+
+/// One sample of the curve: position, unit tangent and signed curvature (1/m).
+type Sample = (Point, Point, Real);
+
+/// The curvature a corner (a knot where both slopes vanish) counts as, 1/m.
+const CORNER_CURVATURE: Real = 1e6;
+
+/// f1, m: the length of the polyline through the samples.
+fn f1_length(samples: &[Sample]) -> Real {
+    let mut f1 = 0.0;
+    for w in samples.windows(2) {
+        f1 += (w[1].0 - w[0].0).length();
+    }
+    f1
+}
+
+/// The distances from sample `j` to the previous and the next sample (0 at either end), m.
+fn neighbour_gaps(samples: &[Sample], j: usize) -> (Real, Real) {
+    let p = samples[j].0;
+    let prev = if j > 0 { (p - samples[j - 1].0).length() } else { 0.0 };
+    let next = if j + 1 < samples.len() { (samples[j + 1].0 - p).length() } else { 0.0 };
+    (prev, next)
+}
+
+/// `total` plus the curvature excess over `limit` integrated over arc length: each violating
+/// sample's excess times half its two gaps (the trapezoid rule's weight). Added to `total`
+/// one sample at a time, so the sum rounds exactly as it always has.
+fn add_excess_integral(mut total: Real, samples: &[Sample], limit: Real) -> Real {
+    for j in 0..samples.len() {
+        let excess = samples[j].2.abs() - limit;
+        if excess > 0.0 {
+            let (prev, next) = neighbour_gaps(samples, j);
+            total += excess * 0.5 * (prev + next);
+        }
+    }
+    total
 }
 
 #[cfg(test)]
@@ -486,5 +548,110 @@ mod tests {
         let exact: Real =
             curve.segments()[..2].iter().map(|s| crate::geometry::curve::segment_arc_length(s, 0.0, 1.0, 8)).sum();
         assert!(part.f1 < whole.f1 && (part.f1 - exact).abs() < 1e-3, "{} vs {exact}", part.f1);
+    }
+    /// Every term of the objective, bit for bit, for each collision term and curvature
+    /// penalty, on the paper's scenarios, a disc and a rectangle. The values are those of the
+    /// objective before it was split into one function per term (commit 6e43288): a
+    /// refactor that reorders a sum shows up here before it shifts any plan.
+    #[test]
+    fn every_term_is_pinned_bit_for_bit() {
+        use crate::robot::{Footprint, FootprintShape};
+        let point = Robot::paper_point();
+        let disc = Robot { footprint: Footprint::disc(0.3).unwrap(), ..Robot::paper_point() };
+        let rect = FootprintShape::Rectangle { center: [0.1, 0.0], size: [0.6, 0.4], yaw: 0.0 };
+        let rect = Robot { footprint: Footprint::from_pieces(vec![rect]).unwrap(), ..Robot::paper_point() };
+        let integral = ObjectiveConfig {
+            knots: Knots::ChordLength,
+            collision: CollisionTerm::Chord,
+            curvature_penalty: CurvaturePenalty::Integral,
+            clearance_margin: 0.02,
+            samples: 300,
+            ..Default::default()
+        };
+        let cases: [(&str, u8, &Robot, ObjectiveConfig, [Real; 6]); 7] = [
+            ("paper", 1, &point, ObjectiveConfig::paper(), [-6., 3., 0., -2., 5., -5.]),
+            ("swept", 1, &point, ObjectiveConfig::default(), [-6., 3., 0., -2., 5., -5.]),
+            ("swept", 2, &rect, ObjectiveConfig::default(), [-2., 8., 2., -8., 6., 6.]),
+            ("chord", 2, &point, integral, [-2., 8., 2., -8., 6., 6.]),
+            ("chord", 1, &disc, integral, [-6., 3., 0., -2., 5., -5.]),
+            ("chord-rect", 2, &rect, integral, [-2., 8., 2., -8., 6., 6.]),
+            (
+                "max",
+                2,
+                &point,
+                ObjectiveConfig { curvature_penalty: CurvaturePenalty::Max, ..integral },
+                [-2., 8., 2., -8., 6., 6.],
+            ),
+        ];
+        let expected: [[u64; 6]; 7] = [
+            [
+                0x403cdaecb5a4785b,
+                0x3fb32a5836b533af,
+                0x0000000000000000,
+                0x3fb6365b4af1878e,
+                0x4059ee1552d61290,
+                0x4059ee1552d61290,
+            ],
+            [
+                0x403cdaecb5a4785b,
+                0x4025a6d050164b56,
+                0x0000000000000000,
+                0x3fb6c7f15a0d8361,
+                0x40c53354e49097ce,
+                0x40c53354e49097ce,
+            ],
+            [
+                0x404c509035669d4d,
+                0x403bac4a7cf5cc70,
+                0x40123e02468acf13,
+                0x401638e38e38e38e,
+                0x40db14690622bcf4,
+                0x40df888c945ba082,
+            ],
+            [
+                0x404c5d2f69a71b6e,
+                0x404cfbf1ce54a178,
+                0x401bdb8822cec744,
+                0x4017d1514ca69f7d,
+                0x40ec55216f590f76,
+                0x40efbbadcd98cd49,
+            ],
+            [
+                0x403cdce5670f932b,
+                0x4048d3ffc9d35675,
+                0x0000000000000000,
+                0x3fbab5a77ea27cb9,
+                0x40e842a367c54460,
+                0x40e842a367c54460,
+            ],
+            [
+                0x404c5d2f69a71b6e,
+                0x4053bea82c36f433,
+                0x401bdb8822cec744,
+                0x4017d1514ca69f7d,
+                0x40f34bbbe11adf5d,
+                0x40f4ff02103abe46,
+            ],
+            [
+                0x404c5d2f69a71b6e,
+                0x404cfbf1ce54a178,
+                0x4013d67004f88b02,
+                0x4017d1514ca69f7d,
+                0x40ec55216f590f76,
+                0x40eec10e9bf4666e,
+            ],
+        ];
+        for (i, (name, s, robot, config, nodes)) in cases.into_iter().enumerate() {
+            let world = scenario(s);
+            let endpoints = Endpoints {
+                start: Point::new(-10.0, 10.0),
+                goal: Point::new(10.0, -10.0),
+                headings: Default::default(),
+            };
+            let objective = Objective { world: &world, robot, endpoints, config };
+            let b = objective.evaluate(&nodes, &mut Scratch::default());
+            let got = [b.f1, b.f2, b.f3, b.max_curvature, b.form1, b.form2].map(Real::to_bits);
+            assert_eq!(got, expected[i], "{name} on S{s}: {b:?}");
+        }
     }
 }
