@@ -6,13 +6,14 @@
 
 use anyhow::Context as _;
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use slimepath::certify::certify;
+use slimepath::certify::{certify, check_path, CertifyConfig, CheckedPath, PathShape, PathToCheck, TaskEnds};
 use slimepath::cost::{CollisionTerm, Objective, ObjectiveConfig, Scratch};
-use slimepath::geometry::curve::{Knots, PathCurve};
+use slimepath::geometry::curve::{EndHeadings, Knots};
 use slimepath::geometry::Point;
 use slimepath::io::output::{self, PathInput, PlanReport};
 use slimepath::io::{map, urdf};
 use slimepath::planner::{self, Method, PlannerConfig};
+use slimepath::task::Endpoints;
 use slimepath::Error;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -903,83 +904,89 @@ fn check_cmd(
     let file = output::read_path(&path)?;
     // The padding the file was certified with, unless the command line asks for another.
     let padding = apply_padding(&mut r, padding.or(file.padding))?;
-    let mut reference = planner::endpoints_of(&m);
-    if let Some((p, h)) = given_start {
-        (reference.start, reference.headings.start) = (p, h);
+    let task = task_ends(&m, given_start, given_goal);
+    let path = path_to_check(path, file, knots);
+    let checked = check_path(&path, &task, &m.world, &r, &CertifyConfig::default().reporting())?;
+    println!("{}", check_report(&checked, r.max_curvature, padding));
+    let cert = &checked.certificate;
+    if cert.feasible() {
+        Ok(0)
+    } else {
+        eprintln!("not feasible: {}", output::failure_message(cert, r.max_curvature, &m.world));
+        Ok(5)
     }
-    if let Some((p, h)) = given_goal {
-        (reference.goal, reference.headings.goal) = (p, h);
+}
+
+/// The map's endpoints with `--start`/`--goal` in their place, named after where each came from.
+fn task_ends(m: &map::Map, start: Option<(Point, Option<f64>)>, goal: Option<(Point, Option<f64>)>) -> TaskEnds {
+    let mut task = TaskEnds::new(m.endpoints());
+    let e = &mut task.endpoints;
+    if let Some((p, h)) = start {
+        (e.start, e.headings.start) = (p, h);
     }
-    let source = |given: bool, what: &str| {
-        if given {
-            format!("--{what}")
-        } else {
-            format!("the map's {what}")
+    if let Some((p, h)) = goal {
+        (e.goal, e.headings.goal) = (p, h);
+    }
+    let from = |given: bool, what: &str| if given { format!("--{what}") } else { format!("the map's {what}") };
+    task.start_from = from(start.is_some(), "start");
+    task.goal_from = from(goal.is_some(), "goal");
+    task.hint = "check the path against the endpoints it was planned for with --start/--goal".into();
+    task
+}
+
+/// The path file as the library's input, with `--knots` in place of the file's knot spacing.
+fn path_to_check(source: PathBuf, file: output::PathFile, knots: Option<KnotsArg>) -> PathToCheck {
+    let shape = match file.input {
+        PathInput::Nodes(nodes, file_knots, interpolation) => {
+            PathShape::Nodes { nodes, knots: knots.map(Knots::from).or(file_knots), interpolation }
         }
+        PathInput::Samples(samples) => PathShape::Samples(samples),
     };
-    let sources = (source(given_start.is_some(), "start"), source(given_goal.is_some(), "goal"));
-    let endpoints = match file.endpoints {
-        Some(stored) => output::agree(&path, &stored, &reference, (&sources.0, &sources.1))?,
-        None => reference,
-    };
-    let cfg = slimepath::certify::CertifyConfig::default().reporting();
-    let (certified, cert, extra) = match &file.input {
-        PathInput::Nodes(nodes, file_knots, file_interpolation) => {
-            let mut pts = vec![endpoints.start];
-            pts.extend(nodes.iter().copied());
-            pts.push(endpoints.goal);
-            let k = knots.map(Knots::from).or(*file_knots).unwrap_or_default();
-            let interpolation = file_interpolation.unwrap_or_default();
-            let curve = PathCurve::new(&pts, k, interpolation, endpoints.headings)
-                .map_err(|e| Error::invalid(&path, "nodes", e.to_string()))?;
-            ("hermite-nodes", certify(&curve, &m.world, &r, &cfg), serde_json::Value::Null)
-        }
-        PathInput::Samples(samples) => {
-            let pts = output::waypoints(&path, samples, &endpoints)?;
-            let s = slimepath::certify::certify_samples(&pts, endpoints.headings, &m.world, &r, &cfg);
-            let p = &s.polyline;
-            let extra = serde_json::json!({
-                "deviation_bound": s.deviation_bound,
-                "polyline": {
-                    "collision_free": p.certificate.collision_free(),
-                    "in_bounds": p.certificate.in_bounds(),
-                    "length": p.certificate.length,
-                    "min_clearance": p.certificate.min_clearance,
-                    "corners": p.corners,
-                    "max_turn": p.max_turn,
-                },
-            });
-            (s.certified.name(), s.certificate, extra)
-        }
-    };
+    let recorded = file.endpoints.map(|e| Endpoints {
+        start: e.start,
+        goal: e.goal,
+        headings: EndHeadings { start: e.start_heading, goal: e.goal_heading },
+    });
+    PathToCheck { source, shape, recorded }
+}
+
+/// The JSON `check` prints: the verdicts of what was certified, between which endpoints, and
+/// for samples the polyline's own verdict.
+fn check_report(checked: &CheckedPath, curvature_limit: Option<f64>, padding: f64) -> serde_json::Value {
+    let (cert, ends) = (&checked.certificate, &checked.endpoints);
     let mut doc = serde_json::json!({
-        "certified": certified,
+        "certified": checked.certified.name(),
         "feasible": cert.feasible(),
         "collision_free": cert.collision_free(),
         "in_bounds": cert.in_bounds(),
         "length": cert.length,
         "max_curvature": cert.max_curvature,
         "max_curvature_bound": cert.max_curvature_bound,
-        "curvature_limit": r.max_curvature,
+        "curvature_limit": curvature_limit,
         "min_clearance": cert.min_clearance,
         "min_clearance_sampled": cert.min_clearance_sampled,
         "padding": padding,
-        "start": [endpoints.start.x, endpoints.start.y],
-        "goal": [endpoints.goal.x, endpoints.goal.y],
-        "start_heading": endpoints.headings.start,
-        "goal_heading": endpoints.headings.goal,
-        "failure": output::failure_kind(&cert),
+        "start": [ends.start.x, ends.start.y],
+        "goal": [ends.goal.x, ends.goal.y],
+        "start_heading": ends.headings.start,
+        "goal_heading": ends.headings.goal,
+        "failure": output::failure_kind(cert),
+        "verdicts": {"collision": cert.collision, "bounds": cert.bounds, "curvature": cert.curvature},
     });
-    if let (Some(d), serde_json::Value::Object(e)) = (doc.as_object_mut(), extra) {
-        d.extend(e);
+    if let (Some(d), Some(p)) = (doc.as_object_mut(), &checked.polyline) {
+        let c = &p.certificate;
+        d.insert("deviation_bound".into(), serde_json::json!(checked.deviation_bound));
+        let polyline = serde_json::json!({
+            "collision_free": c.collision_free(),
+            "in_bounds": c.in_bounds(),
+            "length": c.length,
+            "min_clearance": c.min_clearance,
+            "corners": p.corners,
+            "max_turn": p.max_turn,
+        });
+        d.insert("polyline".into(), polyline);
     }
-    println!("{doc}");
-    if cert.feasible() {
-        Ok(0)
-    } else {
-        eprintln!("not feasible: {}", output::failure_message(&cert, r.max_curvature, &m.world));
-        Ok(5)
-    }
+    doc
 }
 
 /// `slimepath reproduce`.
@@ -1217,41 +1224,25 @@ fn batch_cmd(
     BatchArgs { map, robot, method, seeds }: BatchArgs,
     robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
-    let load_robot = |path: &std::path::Path| load_robot_report(path, robot_options).map(|r| r.robot);
     let method = method_flag(&method)?;
     in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
     let m = map::load_map(&map)?;
-    let r = load_robot(&robot)?;
-    let mut lengths = Vec::new();
-    let mut times = Vec::new();
-    let mut certified = 0;
-    for seed in 0..seeds {
-        let config = PlannerConfig { method, seed, ..Default::default() };
-        let plan = planner::plan(&m, &r, &config)?;
-        times.push(plan.planning_time.as_secs_f64());
-        if plan.feasible() {
-            certified += 1;
-            lengths.push(plan.certificate.length);
+    let r = load_robot_report(&robot, robot_options)?.robot;
+    let bar = std::io::stderr().is_terminal();
+    let config = PlannerConfig { method, ..Default::default() };
+    let stats = slimepath::batch::plan_seeds(&m, &r, &config, seeds, |done| {
+        if bar {
+            eprint!("\r{done}/{seeds}");
         }
-        if std::io::stderr().is_terminal() {
-            eprint!("\r{}/{seeds}", seed + 1);
-        }
-    }
-    // Nearest-rank quantiles of the sorted values (the median is the upper one for an
-    // even count), `None` when there are none.
-    lengths.sort_by(f64::total_cmp);
-    times.sort_by(f64::total_cmp);
-    let quantile = |v: &[f64], q: f64| (!v.is_empty()).then(|| v[((v.len() as f64 * q) as usize).min(v.len() - 1)]);
-    let doc = serde_json::json!({
-        "map": map.display().to_string(), "robot": robot.display().to_string(), "method": method.name(),
-        "seeds": seeds, "certified": certified,
-        "success_rate": if seeds > 0 { certified as f64 / seeds as f64 } else { 0.0 },
-        "median_length": quantile(&lengths, 0.5), "best_length": lengths.first(), "worst_length": lengths.last(),
-        "q1_length": quantile(&lengths, 0.25), "q3_length": quantile(&lengths, 0.75),
-        "median_time_s": quantile(&times, 0.5), "max_time_s": times.last(),
-    });
-    if std::io::stderr().is_terminal() {
+    })?;
+    if bar {
         eprintln!();
+    }
+    let mut doc = serde_json::to_value(&stats).context("serialising the statistics")?;
+    if let Some(d) = doc.as_object_mut() {
+        d.insert("map".into(), map.display().to_string().into());
+        d.insert("robot".into(), robot.display().to_string().into());
+        d.insert("method".into(), method.name().into());
     }
     println!("{doc}");
     Ok(0)

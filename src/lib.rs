@@ -28,6 +28,7 @@
 //! [`reproduce`] (the paper's tables), [`search`] (Hybrid-A* over position and heading).
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod bound;
 pub mod certify;
 pub mod cost;
