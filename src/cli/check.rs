@@ -1,0 +1,140 @@
+//! `slimepath check`: certify a path from a file against a map, for a robot.
+//!
+//! The file is read by [`output::read_path`] (plan JSON, CSV, nav_msgs/Path YAML, GeoJSON);
+//! what it means and what gets certified is [`check_path`]'s business. This module names the
+//! endpoints after where they came from (the map, or `--start`/`--goal`), applies the padding,
+//! and prints the verdicts as one JSON object.
+
+use super::args::{apply_padding, load_robot, optional_pose, KnotsArg, PoseFlag};
+use super::Failure;
+use clap::Args;
+use slimepath::certify::{check_path, CertifyConfig, CheckedPath, PathShape, PathToCheck, TaskEnds};
+use slimepath::geometry::curve::{EndHeadings, Knots};
+use slimepath::io::output::{self, PathInput};
+use slimepath::io::{map, urdf};
+use slimepath::task::{Endpoints, Map};
+use std::path::PathBuf;
+
+/// The arguments of `slimepath check`.
+#[derive(Args)]
+pub(super) struct CheckArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: PathBuf,
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: PathBuf,
+    /// Path file.
+    #[arg(long)]
+    path: PathBuf,
+    /// Knot spacing of a node list (default: what the file says, else uniform).
+    #[arg(long, value_enum)]
+    knots: Option<KnotsArg>,
+    /// Certify the footprint grown by this much, m (as `plan --padding`; default: the padding
+    /// the plan file records, else 0).
+    #[arg(long, allow_hyphen_values = true)]
+    padding: Option<f64>,
+    /// Start "x,y" or "x,y,yaw" (m, m, rad) the path was planned from, instead of the map's
+    /// (as `plan --start`).
+    #[arg(long, allow_hyphen_values = true)]
+    start: Option<String>,
+    /// Goal "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (as `plan --goal`).
+    #[arg(long, allow_hyphen_values = true)]
+    goal: Option<String>,
+}
+
+/// `slimepath check`: exit 0 when the path is certified feasible, 5 when it is not.
+pub(super) fn run(
+    CheckArgs { map, robot, path, knots, padding, start, goal }: CheckArgs,
+    robot_options: &urdf::UrdfOptions,
+) -> Result<u8, Failure> {
+    let (given_start, given_goal) = (optional_pose("--start", &start)?, optional_pose("--goal", &goal)?);
+    let m = map::load_map(&map)?;
+    let mut r = load_robot(&robot, robot_options)?;
+    let file = output::read_path(&path)?;
+    // The padding the file was certified with, unless the command line asks for another.
+    let padding = apply_padding(&mut r, padding.or(file.padding))?;
+    let task = task_ends(&m, given_start, given_goal);
+    let path = path_to_check(path, file, knots);
+    let checked = check_path(&path, &task, &m.world, &r, &CertifyConfig::default().reporting())?;
+    println!("{}", report(&checked, r.max_curvature, padding));
+    let cert = &checked.certificate;
+    if cert.feasible() {
+        Ok(0)
+    } else {
+        eprintln!("not feasible: {}", output::failure_message(cert, r.max_curvature, &m.world));
+        Ok(5)
+    }
+}
+
+/// The map's endpoints with `--start`/`--goal` in their place, named after where each came from.
+fn task_ends(m: &Map, start: Option<PoseFlag>, goal: Option<PoseFlag>) -> TaskEnds {
+    let mut task = TaskEnds::new(m.endpoints());
+    let e = &mut task.endpoints;
+    if let Some((p, h)) = start {
+        (e.start, e.headings.start) = (p, h);
+    }
+    if let Some((p, h)) = goal {
+        (e.goal, e.headings.goal) = (p, h);
+    }
+    let from = |given: bool, what: &str| if given { format!("--{what}") } else { format!("the map's {what}") };
+    task.start_from = from(start.is_some(), "start");
+    task.goal_from = from(goal.is_some(), "goal");
+    task.hint = "check the path against the endpoints it was planned for with --start/--goal".into();
+    task
+}
+
+/// The path file as the library's input, with `--knots` in place of the file's knot spacing.
+fn path_to_check(source: PathBuf, file: output::PathFile, knots: Option<KnotsArg>) -> PathToCheck {
+    let shape = match file.input {
+        PathInput::Nodes(nodes, file_knots, interpolation) => {
+            PathShape::Nodes { nodes, knots: knots.map(Knots::from).or(file_knots), interpolation }
+        }
+        PathInput::Samples(samples) => PathShape::Samples(samples),
+    };
+    let recorded = file.endpoints.map(|e| Endpoints {
+        start: e.start,
+        goal: e.goal,
+        headings: EndHeadings { start: e.start_heading, goal: e.goal_heading },
+    });
+    PathToCheck { source, shape, recorded }
+}
+
+/// The JSON `check` prints: the verdicts of what was certified, between which endpoints, and
+/// for samples the polyline's own verdict.
+fn report(checked: &CheckedPath, curvature_limit: Option<f64>, padding: f64) -> serde_json::Value {
+    let (cert, ends) = (&checked.certificate, &checked.endpoints);
+    let mut doc = serde_json::json!({
+        "certified": checked.certified.name(),
+        "feasible": cert.feasible(),
+        "collision_free": cert.collision_free(),
+        "in_bounds": cert.in_bounds(),
+        "length": cert.length,
+        "max_curvature": cert.max_curvature,
+        "max_curvature_bound": cert.max_curvature_bound,
+        "curvature_limit": curvature_limit,
+        "min_clearance": cert.min_clearance,
+        "min_clearance_sampled": cert.min_clearance_sampled,
+        "padding": padding,
+        "start": [ends.start.x, ends.start.y],
+        "goal": [ends.goal.x, ends.goal.y],
+        "start_heading": ends.headings.start,
+        "goal_heading": ends.headings.goal,
+        "failure": output::failure_kind(cert),
+        "verdicts": {"collision": cert.collision, "bounds": cert.bounds, "curvature": cert.curvature},
+    });
+    if let (Some(d), Some(p)) = (doc.as_object_mut(), &checked.polyline) {
+        let c = &p.certificate;
+        d.insert("deviation_bound".into(), serde_json::json!(checked.deviation_bound));
+        let polyline = serde_json::json!({
+            "collision_free": c.collision_free(),
+            "in_bounds": c.in_bounds(),
+            "length": c.length,
+            "min_clearance": c.min_clearance,
+            "corners": p.corners,
+            "max_turn": p.max_turn,
+        });
+        d.insert("polyline".into(), polyline);
+    }
+    doc
+}

@@ -1,0 +1,68 @@
+//! `slimepath export-nav2` and `slimepath info`: what slimepath makes of a robot and a map.
+
+use super::args::load_robot_report;
+use super::Failure;
+use clap::Args;
+use slimepath::io::{map, urdf};
+use slimepath::Error;
+use std::path::PathBuf;
+
+/// The arguments of `slimepath export-nav2`.
+#[derive(Args)]
+pub(super) struct ExportNav2Args {
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: PathBuf,
+}
+
+/// The arguments of `slimepath info`.
+#[derive(Args)]
+pub(super) struct InfoArgs {
+    /// Map file (RON).
+    #[arg(long)]
+    map: Option<PathBuf>,
+    /// Robot file (URDF).
+    #[arg(long)]
+    robot: Option<PathBuf>,
+}
+
+/// `slimepath export-nav2`: the robot's Nav2 parameters as YAML on stdout.
+pub(super) fn export_nav2(
+    ExportNav2Args { robot }: ExportNav2Args,
+    robot_options: &urdf::UrdfOptions,
+) -> Result<u8, Failure> {
+    let report = load_robot_report(&robot, robot_options)?;
+    print!("{}", urdf::nav2_parameters(&report));
+    Ok(0)
+}
+
+/// `slimepath info`: one line for the map, a description of the robot and where its
+/// footprint and curvature limit came from.
+pub(super) fn run(InfoArgs { map, robot }: InfoArgs, robot_options: &urdf::UrdfOptions) -> Result<u8, Failure> {
+    if map.is_none() && robot.is_none() {
+        return Err(Error::config("info", "give --map, --robot or both").into());
+    }
+    if let Some(p) = map {
+        let m = map::load_map(&p)?;
+        let b = m.world.bounds();
+        println!(
+            "map {}: bounds [{}, {}] x [{}, {}], {} obstacles ({} convex parts), start ({}, {}), goal ({}, {})",
+            m.name,
+            b.min.x,
+            b.max.x,
+            b.min.y,
+            b.max.y,
+            m.world.obstacles().len(),
+            m.world.parts().len(),
+            m.start.x,
+            m.start.y,
+            m.goal.x,
+            m.goal.y
+        );
+    }
+    if let Some(p) = robot {
+        let report = load_robot_report(&p, robot_options)?;
+        print!("{}", urdf::describe_report(&report));
+    }
+    Ok(0)
+}

@@ -1,0 +1,135 @@
+//! `slimepath import-ros` and `slimepath generate`: write map files.
+//!
+//! Both build a map's text with [`map::to_ron_string`] and write it only once it is known to
+//! load: within the file-size cap [`map::MAX_FILE_BYTES`], and for `import-ros` parsed back and
+//! its start and goal in free space, so no command writes a map another command would refuse.
+
+use super::args::parse_pose;
+use super::{code_of, Failure};
+use clap::Args;
+use slimepath::io::ros_map::{self, Grid};
+use slimepath::io::{map, output};
+use slimepath::planner;
+use slimepath::robot::Robot;
+use slimepath::world::ObstacleShape;
+use slimepath::Error;
+use std::path::{Path, PathBuf};
+
+/// The arguments of `slimepath import-ros`.
+#[derive(Args)]
+pub(super) struct ImportRosArgs {
+    /// The map_server YAML file.
+    #[arg(long)]
+    yaml: PathBuf,
+    /// Start "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
+    #[arg(long, allow_hyphen_values = true)]
+    start: String,
+    /// Goal "x,y" or "x,y,yaw" (m, m, rad) in the map frame.
+    #[arg(long, allow_hyphen_values = true)]
+    goal: String,
+    /// Treat unknown cells as free (default: occupied, as Nav2's Smac planner does).
+    #[arg(long)]
+    unknown_free: bool,
+    /// Output map file (RON).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// The arguments of `slimepath generate`.
+#[derive(Args)]
+pub(super) struct GenerateArgs {
+    /// Number of polygons, 1 to 100,000 (the largest map a map file may hold).
+    #[arg(long, default_value_t = 100)]
+    obstacles: usize,
+    /// Seed of the map (the benchmarks use 1).
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
+    seed: u64,
+    /// Output map file (RON).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// `slimepath import-ros`: the map_server map as a slimepath map with the given start and goal.
+pub(super) fn import_ros(ImportRosArgs { yaml, start, goal, unknown_free, out }: ImportRosArgs) -> Result<u8, Failure> {
+    let (start, goal) = (parse_pose("--start", &start)?, parse_pose("--goal", &goal)?);
+    output::check_distinct(&[("--yaml", &yaml)], &[("--out", &out)])?;
+    output::check_writable(&out)?;
+    let grid = ros_map::load_ros_map(&yaml)?;
+    for w in &grid.warnings {
+        eprintln!("warning: {w}");
+    }
+    output::check_distinct(&[("the image of --yaml", &grid.meta.image)], &[("--out", &out)])?;
+    let obstacles = rectangles(&grid, unknown_free)?;
+    let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
+    let text = map::to_ron_string(&name, &grid.bounds(), start.0, goal.0, (start.1, goal.1), &obstacles);
+    if text.len() as u64 > map::MAX_FILE_BYTES {
+        let message = format!(
+            "{} rectangles make a {} MiB map, more than the {} MiB a map may have; \
+             clean up isolated cells or downsample the image",
+            obstacles.len(),
+            text.len() >> 20,
+            map::MAX_FILE_BYTES >> 20
+        );
+        return Err(Error::invalid(&yaml, "map", message).into());
+    }
+    validate(&text, &yaml)?;
+    output::write_atomic(&out, text.as_bytes())?;
+    let (w, h, res, n) = (grid.width, grid.height, grid.meta.resolution, obstacles.len());
+    eprintln!("wrote {}: {w} × {h} cells at {res} m, {n} rectangles", out.display());
+    Ok(0)
+}
+
+/// The grid's blocking cells as rectangles, unless there are more than a map file may hold.
+fn rectangles(grid: &Grid, unknown_free: bool) -> Result<Vec<ObstacleShape>, Error> {
+    let max = ros_map::MAX_RECTANGLES;
+    grid.obstacles_at_most(unknown_free, max).ok_or_else(|| {
+        let message = format!(
+            "the blocking cells make more than {max} rectangles, more than a {} MiB map \
+             holds; clean up isolated cells or downsample the image",
+            map::MAX_FILE_BYTES >> 20
+        );
+        Error::invalid(&grid.meta.image, "map", message)
+    })
+}
+
+/// Parses the generated map as `plan` reads it, and checks start and goal are in free space
+/// (for a point; the robot's footprint is checked when it plans). Errors name the YAML file, the
+/// input, not `--out`, which is never written; a line and column in the generated text would
+/// mean nothing there, so they are dropped.
+fn validate(text: &str, yaml: &Path) -> Result<(), Failure> {
+    let parsed = map::parse_map(text, yaml).map_err(|e| match e {
+        Error::Invalid { item, message, .. } => Error::invalid(yaml, item, message),
+        Error::Syntax { message, .. } => Error::invalid(yaml, "map", message),
+        e => e,
+    })?;
+    planner::check_endpoints(&parsed.world, &Robot::paper_point(), &parsed.endpoints()).map_err(|e| Failure {
+        code: code_of(&e),
+        error: anyhow::Error::from(e).context(format!("{} with --start/--goal", yaml.display())),
+    })
+}
+
+/// `slimepath generate`: a seeded random benchmark map of convex polygons.
+pub(super) fn generate(GenerateArgs { obstacles, seed, out }: GenerateArgs) -> Result<u8, Failure> {
+    use slimepath::world::generate::MAX_OBSTACLES;
+    if obstacles == 0 || obstacles > MAX_OBSTACLES {
+        let message = format!(
+            "must be 1 to {MAX_OBSTACLES}, got {obstacles} (a larger map would exceed the {} MiB \
+             a map file may have, and no command could read it)",
+            map::MAX_FILE_BYTES >> 20
+        );
+        return Err(Error::config("--obstacles", message).into());
+    }
+    output::check_writable(&out)?;
+    let (bounds, start, goal, shapes) = slimepath::world::generate::generate_polygon_map(obstacles, seed);
+    let name = format!("generated, {obstacles} polygons, seed {seed}");
+    let text = map::to_ron_string(&name, &bounds, start, goal, (None, None), &shapes);
+    // The limit above keeps this far below the loader's cap (10.7 MB at 100,000); never
+    // write a map that `load_map` would refuse.
+    if text.len() as u64 > map::MAX_FILE_BYTES {
+        let message = format!("{obstacles} polygons make a {} byte map, more than a map file may have", text.len());
+        return Err(Error::config("--obstacles", message).into());
+    }
+    output::write_atomic(&out, text.as_bytes())?;
+    eprintln!("wrote {} ({obstacles} polygons, {:.0} m square)", out.display(), bounds.max.x - bounds.min.x);
+    Ok(0)
+}
