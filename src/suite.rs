@@ -339,11 +339,12 @@ pub fn run_suite_table(
     progress: &mut dyn FnMut(&ProblemReport),
 ) -> Result<String> {
     let suite = load_suite(path)?;
+    let report = run_suite(&suite, seeds, options, progress)?;
+    // Read after planning, so a reference run that finishes meanwhile is included.
     let reference = match &suite.reference {
         Some(r) if r.exists() => Some(load_reference(r)?),
         _ => None,
     };
-    let report = run_suite(&suite, seeds, options, progress)?;
     Ok(report.to_markdown(reference.as_ref()))
 }
 

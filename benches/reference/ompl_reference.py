@@ -34,6 +34,15 @@ Model
 Output: one JSON line per run (solved, exact, length_m, time_first_s, time_final_s, ...), then a
 summary JSON line with the quartiles over solved runs. `--csv PATH` writes the shortest exact
 path as `x,y,theta` every 5 cm (theta in rad).
+
+Suite mode: `--suite maps/suite/suite.ron` runs every problem of a slimepath suite manifest
+(`--runs` runs each, default 3, of `--time` s), taking each robot's footprint (its convex
+outline, `footprint:`) and turning radius (`minimum_turning_radius:`) from
+`slimepath export-nav2 --robot URDF` (`--slimepath BIN`, default target/release/slimepath),
+and writes `--out-csv` (default benches/reference/suite.csv: solved x/N and the median length
+per problem, the table `slimepath batch --suite` compares against), `--out-md` (the same as
+markdown) and `--out-runs` (every run's JSON line). Runs are sequential, one process at a time,
+each single-threaded: the whole suite uses one core.
 """
 import argparse
 import json
@@ -161,7 +170,7 @@ class Footprint:
         self.np, self.union = np, union
         (self.x0, self.y0), (self.x1, self.y1) = bounds["min"], bounds["max"]
         kind, _, args = spec.partition(":")
-        vals = [float(v) for v in args.split(",")] if args else []
+        vals = [float(v) for v in args.split(",")] if args and kind != "poly" else []
         self.kind = kind
         if kind == "rect" and len(vals) == 3:
             L, W, off = vals
@@ -170,6 +179,14 @@ class Footprint:
             self.r = max(math.hypot(*c) for c in self.body)
         elif kind == "disc" and len(vals) == 1:
             self.r = vals[0]
+        elif kind == "poly" and args:
+            # `poly:x1,y1;x2,y2;...` in base_link: a convex or simple polygon (e.g. Nav2's footprint).
+            pts = [tuple(float(v) for v in p.split(",")) for p in args.split(";")]
+            if len(pts) < 3 or any(len(p) != 2 for p in pts):
+                raise ValueError(f"bad --footprint {spec!r}: poly needs at least three x,y points")
+            self.kind = "rect"  # validity is the same code: a polygon moved to each pose
+            self.body = np.array(pts)
+            self.r = max(math.hypot(*c) for c in self.body)
         elif kind == "point" and not vals:
             self.r = 0.0
         else:
@@ -337,17 +354,119 @@ def plan_once(a):
 
 
 # ---------------------------------------------------------------- driver
+# ---------------------------------------------------------------- suite mode
+def robot_model(slimepath, urdf):
+    """(footprint spec, turning radius) of a URDF, from `slimepath export-nav2`."""
+    out = subprocess.run([slimepath, "export-nav2", "--robot", urdf], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise SystemExit(f"{slimepath} export-nav2 --robot {urdf}: {out.stderr.strip()}")
+    fields = {}
+    for line in out.stdout.splitlines():
+        key, sep, value = line.partition(":")
+        if sep and not line.startswith("#"):
+            fields[key.strip()] = value.strip()
+    radius = float(fields["minimum_turning_radius"])
+    if "footprint" in fields:
+        pts = json.loads(json.loads(fields["footprint"]))  # a quoted string holding [[x, y], ...]
+        return "poly:" + ";".join(f"{x},{y}" for x, y in pts), radius
+    return f"disc:{float(fields['robot_radius'])}", radius
+
+
+def run_suite(a):
+    manifest = parse_ron(open(a.suite, encoding="utf-8").read())
+    base = os.path.dirname(os.path.abspath(a.suite))
+    done = {}
+    if a.resume and os.path.exists(a.out_csv):
+        with open(a.out_csv, encoding="utf-8") as f:
+            rows = [line.rstrip("\n").split(",") for line in f][1:]
+        done = {r[0]: r for r in rows if r and r[0]}
+    models = {}
+    header = "problem,robot,footprint,turning_radius_m,runs,solved,median_length_m,best_length_m,median_time_first_s,recheck_valid\n"
+    if not done:
+        open(a.out_csv, "w", encoding="utf-8").write(header)
+        open(a.out_runs, "w", encoding="utf-8").close()
+    for prob in manifest["problems"]:
+        name = prob["name"]
+        if a.only and name not in a.only.split(","):
+            continue
+        if name in done:
+            print(f"{name}: already in {a.out_csv}", flush=True)
+            continue
+        urdf = os.path.relpath(os.path.join(base, prob["robot"]))
+        if urdf not in models:
+            models[urdf] = robot_model(a.slimepath, urdf)
+        footprint, radius = models[urdf]
+        map_path = os.path.relpath(os.path.join(base, prob["map"]))
+        runs = []
+        for i in range(a.runs):
+            argv = [sys.executable, os.path.abspath(__file__), "--child", map_path, "--footprint", footprint,
+                    "--turning-radius", repr(radius), "--space", "dubins", "--planner", a.planner,
+                    "--time", repr(a.time), "--seed", str(a.seed + i), "--runs", "1",
+                    "--resolution", repr(a.resolution), "--mem-gb", repr(a.mem_gb)]
+            out = subprocess.run(argv, capture_output=True, text=True, env=dict(os.environ, **ONE_THREAD))
+            line = out.stdout.strip().splitlines()[-1] if out.stdout.strip() else ""
+            try:
+                r = json.loads(line)
+            except ValueError:
+                r = {"seed": a.seed + i, "solved": False, "exact": False,
+                     "error": (out.stderr.strip().splitlines() or ["no output"])[-1]}
+            r.update(problem=name, run=i)
+            runs.append(r)
+            with open(a.out_runs, "a", encoding="utf-8") as f:
+                f.write(json.dumps(r) + "\n")
+        ok = [r for r in runs if r.get("exact")]
+        lengths = sorted(r["length_m"] for r in ok)
+        firsts = sorted(r["time_first_s"] for r in ok if r.get("time_first_s") is not None)
+        med = lambda v: "%.4f" % statistics.median(v) if v else ""
+        row = [name, os.path.basename(urdf), footprint.replace(",", " "), "%.4f" % radius, str(a.runs), str(len(ok)),
+               med(lengths), "%.4f" % lengths[0] if lengths else "", med(firsts),
+               str(sum(1 for r in ok if r.get("recheck_valid")))]
+        with open(a.out_csv, "a", encoding="utf-8") as f:
+            f.write(",".join(row) + "\n")
+        print(f"{name}: {len(ok)}/{a.runs} solved, median {row[6] or '-'} m", flush=True)
+    write_markdown(a.out_csv, a.out_md, a)
+
+
+def write_markdown(csv_path, md_path, a):
+    with open(csv_path, encoding="utf-8") as f:
+        rows = [line.rstrip("\n").split(",") for line in f]
+    head, rows = rows[0], [r for r in rows[1:] if r and r[0]]
+    c = {h: i for i, h in enumerate(head)}
+    out = [f"OMPL {a.planner} on Dubins curves, {a.time:g} s per run, {a.runs} runs (seeds {a.seed}..{a.seed + a.runs - 1}), "
+           f"motions checked every {a.resolution} m; written by `ompl_reference.py --suite`.", "",
+           "| problem | robot | R_min (m) | solved | median length (m) | best (m) | median time to first (s) | pass the 0.01 m re-check |",
+           "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r[c['problem']]} | {r[c['robot']]} | {float(r[c['turning_radius_m']]):.3f} | "
+                   f"{r[c['solved']]}/{r[c['runs']]} | {r[c['median_length_m']] or '–'} | {r[c['best_length_m']] or '–'} | "
+                   f"{r[c['median_time_first_s']] or '–'} | {r[c['recheck_valid']]}/{r[c['solved']]} |")
+    solved = sum(1 for r in rows if int(r[c["solved"]]) > 0)
+    out += ["", f"{solved} of {len(rows)} problems solved in at least one run."]
+    open(md_path, "w", encoding="utf-8").write("\n".join(out) + "\n")
+
+
+# Keeps numpy / GEOS / OMPL to one thread each.
+ONE_THREAD = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("map")
+    p.add_argument("map", nargs="?", help="map file (RON); not with --suite")
+    p.add_argument("--suite", help="a slimepath suite manifest: run every problem (see the docstring)")
+    p.add_argument("--slimepath", default="target/release/slimepath", help="slimepath binary (suite mode)")
+    p.add_argument("--out-csv", default="benches/reference/suite.csv", help="suite mode: per-problem CSV")
+    p.add_argument("--out-md", default="benches/reference/suite.md", help="suite mode: per-problem markdown")
+    p.add_argument("--out-runs", default="benches/reference/suite-runs.jsonl", help="suite mode: every run, JSON lines")
+    p.add_argument("--only", help="suite mode: comma-separated problem names")
+    p.add_argument("--resume", action="store_true", help="suite mode: skip problems already in --out-csv")
     p.add_argument("--start", help="x,y[,yaw] (replaces the map's start)")
     p.add_argument("--goal", help="x,y[,yaw] (replaces the map's goal)")
     p.add_argument("--footprint", default="point", help="rect:LENGTH,WIDTH,XOFFSET | disc:R | point")
-    p.add_argument("--turning-radius", type=float, required=True, help="minimum turning radius, m")
+    p.add_argument("--turning-radius", type=float, help="minimum turning radius, m (not with --suite)")
     p.add_argument("--space", choices=["dubins", "reeds-shepp"], default="dubins")
     p.add_argument("--planner", choices=["bitstar", "rrtstar"], default="bitstar")
     p.add_argument("--time", type=float, default=10.0, help="planning time per run, s")
-    p.add_argument("--runs", type=int, default=1)
+    p.add_argument("--runs", type=int, help="runs (default 1; 3 with --suite)")
     p.add_argument("--seed", type=int, default=1, help="run i uses seed + i")
     p.add_argument("--resolution", type=float, default=0.01, help="motion check step, m")
     p.add_argument("--goal-tolerance", type=float, default=0.01, help="free-heading goal region radius, m")
@@ -356,6 +475,15 @@ def main():
     p.add_argument("--mem-gb", type=float, default=4.0, help="address-space limit per run, GB")
     p.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     a = p.parse_args()
+    if a.runs is None:
+        a.runs = 3 if a.suite else 1
+    if a.suite:
+        if a.map or a.turning_radius is not None:
+            p.error("--suite takes the maps and robots from the manifest: give no MAP or --turning-radius")
+        run_suite(a)
+        return
+    if not a.map or a.turning_radius is None:
+        p.error("give MAP and --turning-radius (or --suite)")
 
     if a.child:  # one run, in this process
         resource.setrlimit(resource.RLIMIT_AS, (int(a.mem_gb * 2**30),) * 2)

@@ -769,6 +769,145 @@ mod tests {
         }
     }
 
+    fn spec(kind: MapKind, seed: u64) -> MapSpec {
+        MapSpec::new(kind, seed)
+    }
+
+    #[test]
+    fn the_polygons_kind_is_generate_polygon_map() {
+        let g = generate(&MapSpec { obstacles: Some(150), ..spec(MapKind::Polygons, 7) }).unwrap();
+        let (bounds, start, goal, obstacles) = generate_polygon_map(150, 7);
+        assert_eq!((g.bounds, g.start, g.goal, g.obstacles), (bounds, start, goal, obstacles));
+        assert_eq!((g.start_heading, g.goal_heading), (None, None));
+        assert_eq!(g.name, "generated, 150 polygons, seed 7");
+        assert_eq!(generate(&spec(MapKind::Polygons, 7)).unwrap().obstacles.len(), DEFAULT_POLYGONS);
+    }
+
+    #[test]
+    fn every_kind_is_deterministic_valid_and_leaves_room_at_both_ends() {
+        let point = Footprint::point();
+        for kind in MapKind::ALL.into_iter().filter(|&k| k != MapKind::Polygons) {
+            for seed in 0..6 {
+                let a = generate(&spec(kind, seed)).unwrap();
+                assert_eq!(a, generate(&spec(kind, seed)).unwrap(), "{kind} {seed}");
+                assert_ne!(a.obstacles, generate(&spec(kind, seed + 100)).unwrap().obstacles, "{kind} {seed}");
+                let l = kind.default_lane().unwrap();
+                assert_eq!(a.bounds.min, Point::new(0.0, 0.0));
+                let world =
+                    World::new(a.bounds, a.obstacles.clone()).unwrap_or_else(|e| panic!("{kind} {seed}: {e:?}"));
+                // Both ends are well inside the map and at least 0.3 lanes from any obstacle.
+                for (p, heading) in [(a.start, a.start_heading), (a.goal, a.goal_heading)] {
+                    assert!(heading.is_some_and(Real::is_finite), "{kind} {seed}");
+                    let walls = (p.x - a.bounds.min.x).min(a.bounds.max.x - p.x).min(p.y).min(a.bounds.max.y - p.y);
+                    let c = world.clearance(&point, &crate::geometry::Pose::new(p, 0.0), l);
+                    assert!(walls >= 0.5 * l - 1e-9 && c.distance >= 0.3 * l, "{kind} {seed}: {p:?} {walls} {c:?}");
+                }
+                assert!((a.start - a.goal).length() > l, "{kind} {seed}");
+                let with = |lane: Real| generate(&MapSpec { lane: Some(lane), ..spec(kind, seed) }).unwrap();
+                // The lane scales the layout (up to the millimetre rounding); the default is
+                // the kind's.
+                let (doubled, same) = (with(2.0 * l), with(l));
+                assert_eq!(same.obstacles, a.obstacles);
+                assert!((doubled.bounds.max.x - 2.0 * a.bounds.max.x).abs() < 0.01, "{kind}");
+                assert!((doubled.goal - a.goal * 2.0).length() < 0.01, "{kind}");
+                let free = generate(&MapSpec { free_goal_heading: true, ..spec(kind, seed) }).unwrap();
+                assert_eq!(free.goal_heading, None);
+                assert_eq!((free.obstacles, free.start_heading), (a.obstacles, a.start_heading));
+                assert!(free.name.ends_with("free goal heading"), "{}", free.name);
+            }
+        }
+    }
+
+    #[test]
+    fn kinds_have_their_layout() {
+        let g = |kind| generate(&spec(kind, 3)).unwrap();
+        let parking = g(MapKind::Parking);
+        // The goal is a stall entered nose first: up into a lower row, down into an upper one.
+        assert!(parking.goal_heading.is_some_and(|h| (h.abs() - FRAC_PI_2).abs() < 1e-12));
+        let racks = g(MapKind::Racks);
+        assert!(racks.goal_heading.is_some_and(|h| h == 0.0 || h == PI));
+        assert!(racks.goal.y > 3.0, "in an upper aisle: {:?}", racks.goal);
+        let clutter = g(MapKind::Clutter);
+        assert_eq!(clutter.obstacles.len(), DEFAULT_CLUTTER);
+        for h in [clutter.start_heading, clutter.goal_heading] {
+            assert!(h.is_some_and(|h| (0.0..=FRAC_PI_2).contains(&h)));
+        }
+        let n = generate(&MapSpec { obstacles: Some(7), ..spec(MapKind::Clutter, 3) }).unwrap();
+        assert_eq!(n.obstacles.len(), 7);
+        // Clutter keeps the gap: no two obstacles closer than a lane (checked on the shapes).
+        let world = World::new(clutter.bounds, clutter.obstacles.clone()).unwrap();
+        for (i, o) in clutter.obstacles.iter().enumerate() {
+            let piece = match o {
+                ObstacleShape::Polygon { vertices } => {
+                    crate::robot::FootprintShape::ConvexPolygon { vertices: vertices.clone() }
+                }
+                ObstacleShape::Rectangle { center, size, angle } => {
+                    crate::robot::FootprintShape::Rectangle { center: *center, size: *size, yaw: *angle }
+                }
+                other => panic!("{other:?}"),
+            };
+            let fp = Footprint::from_pieces(vec![piece]).unwrap();
+            world.for_each_penetration(&fp, &crate::geometry::Pose::IDENTITY, 1.5 - 0.01, |part, _| {
+                assert_eq!(part.obstacle, i, "obstacles {i} and {} are closer than the lane", part.obstacle);
+            });
+        }
+        let track = g(MapKind::Track);
+        assert_eq!(track.start_heading, Some(0.0));
+        assert!(track.goal_heading == Some(0.0) && track.goal.x < track.start.x || track.goal_heading == Some(PI));
+        let corridor = g(MapKind::Corridor);
+        assert!(corridor.goal.y > corridor.start.y + 2.0 * 3.0);
+    }
+
+    #[test]
+    fn blocked_streets_never_disconnect_the_grid() {
+        // A 1 × 1 block: four segments round it; barring one leaves a path, barring two
+        // opposite ones splits the corners.
+        let (nx, ny) = (1, 1);
+        let ends = |s: usize| -> ((usize, usize), (usize, usize)) {
+            [((0, 0), (1, 0)), ((0, 1), (1, 1)), ((0, 0), (0, 1)), ((1, 0), (1, 1))][s]
+        };
+        assert!(streets_connected(nx, ny, 4, &ends, &[false; 4]));
+        assert!(streets_connected(nx, ny, 4, &ends, &[true, false, false, false]));
+        assert!(!streets_connected(nx, ny, 4, &ends, &[true, true, false, false]));
+    }
+
+    #[test]
+    fn bad_settings_name_their_flag() {
+        let err = |s: MapSpec| match generate(&s) {
+            Err(Error::InvalidConfig { field, reason }) => format!("{field}: {reason}"),
+            other => panic!("{other:?}"),
+        };
+        let racks = spec(MapKind::Racks, 1);
+        assert_eq!(
+            err(MapSpec { lane: Some(0.0), ..racks.clone() }),
+            "--lane: 0 m is out of range: allowed 0.1 to 1000 m"
+        );
+        assert!(err(MapSpec { lane: Some(Real::NAN), ..racks.clone() }).starts_with("--lane: NaN m"));
+        assert!(err(MapSpec { lane: Some(1e4), ..racks.clone() }).starts_with("--lane: 10000 m"));
+        assert_eq!(
+            err(MapSpec { obstacles: Some(5), ..racks }),
+            "--obstacles: applies to --kind polygons and clutter, not to racks"
+        );
+        let clutter = spec(MapKind::Clutter, 1);
+        assert_eq!(
+            err(MapSpec { obstacles: Some(0), ..clutter.clone() }),
+            "--obstacles: must be 1 to 10000 for --kind clutter, got 0"
+        );
+        assert!(err(MapSpec { obstacles: Some(MAX_CLUTTER + 1), ..clutter }).contains("got 10001"));
+        let polygons = spec(MapKind::Polygons, 1);
+        assert!(err(MapSpec { lane: Some(2.0), ..polygons.clone() })
+            .starts_with("--lane: applies to the heading-constrained kinds"));
+        assert!(err(MapSpec { free_goal_heading: true, ..polygons.clone() }).starts_with("--free-goal-heading"));
+        assert!(err(MapSpec { obstacles: Some(MAX_OBSTACLES + 1), ..polygons }).contains("must be 1 to 100000"));
+        assert_eq!(
+            MapKind::from_name("maze").unwrap_err().to_string(),
+            "invalid configuration: --kind: unknown kind 'maze': expected one of polygons, parking, racks, clutter, blocks, corridor, track"
+        );
+        for k in MapKind::ALL {
+            assert_eq!(MapKind::from_name(k.name()).unwrap(), k);
+        }
+    }
+
     #[test]
     fn density_is_constant_and_small_maps_have_room() {
         let area = |n: usize| {
