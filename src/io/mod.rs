@@ -4,6 +4,7 @@
 
 pub mod map;
 pub mod output;
+pub mod path_input;
 pub mod ros_map;
 pub mod urdf;
 

@@ -1,0 +1,347 @@
+//! The plan report: the JSON contract of `plan --out FILE.json`, its benchmark metrics, and
+//! the words and sentences that say why a path is not feasible.
+//!
+//! [`PlanReport`] is what every other format is written from ([`super::formats`]) and what
+//! `check` reads back ([`crate::io::path_input`]). Its fields are the contract: renaming one
+//! breaks users' scripts, so new fields get `#[serde(default)]` and old files keep loading.
+//!
+//! ```
+//! use slimepath::io::{map::load_map, output::PlanReport, urdf::load_robot};
+//! use slimepath::planner::{plan, PlannerConfig};
+//! use std::path::Path;
+//!
+//! let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+//! let (map_file, robot_file) = (root.join("maps/paper-scenario-2.ron"), root.join("robots/point.urdf"));
+//! let p = plan(&load_map(&map_file)?, &load_robot(&robot_file)?, &PlannerConfig { seed: 1, ..Default::default() })?;
+//! let report = PlanReport::new(&p, &map_file, &robot_file);
+//! assert!(report.feasible && report.failure.is_none());
+//! // Samples at most 5 cm apart in arc length, from the start to the goal.
+//! assert!(report.samples.windows(2).all(|w| w[1].s - w[0].s <= 0.05));
+//! assert_eq!(report.metrics.path_length, report.length);
+//! let json = serde_json::to_string(&report).unwrap();
+//! assert!(json.contains("\"feasible\":true"));
+//! # Ok::<(), slimepath::Error>(())
+//! ```
+
+use super::{MAX_SAMPLES, SAMPLE_SPACING};
+use crate::certify::Certificate;
+use crate::geometry::curve::{ArcSample, Interpolation, Knots, PathCurve};
+use crate::geometry::{Point, Real};
+use crate::planner::{Plan, RunSummary};
+use crate::world::World;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Why a path is not feasible, in one word for machines.
+pub fn failure_kind(cert: &Certificate) -> Option<&'static str> {
+    match (cert.collision_free, cert.curvature_ok, cert.in_bounds) {
+        (true, true, true) => None,
+        _ if cert.inconclusive => Some("inconclusive"),
+        (false, false, _) => Some("collision_and_curvature"),
+        (false, true, _) => Some("collision"),
+        (true, false, _) => Some("curvature"),
+        (true, true, false) => Some("out_of_bounds"),
+    }
+}
+
+/// A human sentence on what failed, for exit code 5: never empty for a certificate that is not
+/// feasible (every way [`Certificate::feasible`] can be false has its own clause).
+pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -> String {
+    let mut parts = Vec::new();
+    if let Some(v) = cert.first_collision {
+        let o = v.obstacle.map_or("an obstacle".to_string(), |o| {
+            format!("obstacle {o} ({})", world.obstacles().get(o).map_or("?", |x| x.shape.kind()))
+        });
+        parts.push(format!("the footprint hits {o} at ({:.3}, {:.3}), {:.3} m deep", v.x, v.y, v.depth));
+    } else if !cert.collision_free {
+        parts.push(
+            "collision-freedom could not be proven (the certifier's step budget ran out, or the curve has a cusp \
+             where the heading jumps)"
+                .to_string(),
+        );
+    }
+    if !cert.curvature_ok && cert.max_curvature.is_infinite() {
+        parts.push(format!(
+            "the path has corners (the heading jumps: infinite curvature), above the limit {:.4} 1/m",
+            limit.unwrap_or(Real::INFINITY)
+        ));
+    } else if !cert.curvature_ok {
+        let limit = limit.unwrap_or(Real::INFINITY);
+        if cert.max_curvature > limit {
+            parts.push(format!(
+                "curvature reaches {:.4} 1/m (proven bound {:.4}), above the limit {limit:.4} 1/m",
+                cert.max_curvature, cert.max_curvature_bound
+            ));
+        } else {
+            // The attained maximum is within the limit, but its proven upper bound is not.
+            parts.push(format!(
+                "the curvature's proven upper bound {:.4} 1/m is above the limit {limit:.4} 1/m (largest value \
+                 found {:.4} 1/m)",
+                cert.max_curvature_bound, cert.max_curvature
+            ));
+        }
+    }
+    if let Some(v) = cert.first_out_of_bounds {
+        parts.push(format!("the footprint leaves the map bounds at ({:.3}, {:.3}) by {:.3} m", v.x, v.y, v.depth));
+    } else if !cert.in_bounds {
+        parts.push(
+            "staying inside the map bounds could not be proven (the bounds check ran out of subdivisions)".into(),
+        );
+    }
+    if parts.is_empty() && !cert.feasible() {
+        parts.push("the certificate is not conclusive".into());
+    }
+    parts.join("; ")
+}
+
+/// The `--out FILE.json` document.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PlanReport {
+    /// Certified collision-free AND inside the bounds AND max_curvature ≤ curvature_limit.
+    pub feasible: bool,
+    /// Certified on the continuous swept footprint.
+    pub collision_free: bool,
+    /// The swept footprint stays inside the map bounds.
+    pub in_bounds: bool,
+    /// Arc length, m.
+    pub length: Real,
+    /// Largest |κ| on the continuous curve, 1/m.
+    pub max_curvature: Real,
+    /// 1/m; null when unconstrained.
+    pub curvature_limit: Option<Real>,
+    /// Proven lower bound on the footprint-to-obstacle distance over the whole continuous path,
+    /// m (capped at 2 m; within about 1 % of the true minimum).
+    pub min_clearance: Real,
+    /// Smallest footprint-to-obstacle distance at the certifier's queries, m: an upper bound on
+    /// the true minimum.
+    #[serde(default)]
+    pub min_clearance_sampled: Real,
+    /// Why it is not feasible (`collision`, `curvature`, `collision_and_curvature`,
+    /// `out_of_bounds`, `inconclusive`), null when feasible.
+    pub failure: Option<String>,
+    /// Method name.
+    pub method: String,
+    /// Seed.
+    pub seed: u64,
+    /// Iterations over all runs.
+    pub iterations: usize,
+    /// Objective evaluations over all runs.
+    pub evaluations: usize,
+    /// Wall time, s.
+    pub planning_time_s: Real,
+    /// The map file.
+    pub map: String,
+    /// The robot file.
+    pub robot: String,
+    /// slimepath version.
+    pub version: String,
+    /// Padding added around the footprint before planning and certification, m (`--padding`):
+    /// `collision_free` and `min_clearance` are for the padded footprint, so the real one
+    /// clears every obstacle by at least `min_clearance + padding`.
+    #[serde(default)]
+    pub padding: Real,
+    /// Start position the curve was built from (the map's, or `plan --start`), m. `check` rebuilds
+    /// the curve from it and refuses a file that disagrees with the map.
+    #[serde(default)]
+    pub start: Option<[Real; 2]>,
+    /// Goal position the curve was built from, m.
+    #[serde(default)]
+    pub goal: Option<[Real; 2]>,
+    /// Fixed start heading of the curve, rad (null: free).
+    #[serde(default)]
+    pub start_heading: Option<Real>,
+    /// Fixed goal heading of the curve, rad (null: free).
+    #[serde(default)]
+    pub goal_heading: Option<Real>,
+    /// Planner-benchmark metrics under their Bench-MR names.
+    pub metrics: Metrics,
+    /// The runs behind the plan.
+    #[serde(default)]
+    pub runs: Vec<RunSummary>,
+    /// What the Hybrid-A* route search did, when the default method ran it: `stop` (`found`,
+    /// `exhausted`, `expansion-limit`, `time-limit`, `start-blocked`, `goal-unreachable`),
+    /// `expansions`, the route's `length` (m) and `time_s`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub route_search: Option<crate::search::SearchSummary>,
+    /// The optimised Hermite nodes (start and goal excluded), m.
+    pub nodes: Vec<[Real; 2]>,
+    /// Knot spacing of the curve through start, nodes and goal (`uniform` or `chord_length`).
+    pub knots: Knots,
+    /// Slope rule of the curve (`pchip` or `cubic_spline`).
+    pub interpolation: Interpolation,
+    /// Poses from start to goal, at most 0.05 m apart in arc length.
+    pub samples: Vec<ArcSample>,
+}
+
+/// Bench-MR / OMPL metric names (see `docs/ecosystem.md` §4.2).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Metrics {
+    /// A path was returned (always true: the best attempt is returned when none is feasible).
+    pub path_found: bool,
+    /// The certified path collides.
+    pub path_collides: bool,
+    /// Wall time, s.
+    pub planning_time: Real,
+    /// Arc length, m.
+    pub path_length: Real,
+    /// Analytic maximum curvature, 1/m.
+    pub max_curvature: Real,
+    /// Σ |κ| Δs over the samples.
+    pub normalized_curvature: Real,
+    /// Σ |Δθ| / length, rad/m.
+    pub aol: Real,
+    /// OMPL smoothness Σ (2 (π − angle)/(a + b))² over consecutive sample segments.
+    pub smoothness: Real,
+    /// Smallest footprint clearance, m.
+    pub min_clearing_distance: Real,
+    /// Cusps (always 0: paths are forward-only curves).
+    pub cusps: usize,
+}
+
+/// The metrics of a path from its output samples and certificate; `time` is the planning time,
+/// s. Curvature-based metrics use the samples' analytic κ, turning metrics their headings.
+fn metrics(samples: &[ArcSample], cert: &Certificate, time: Real) -> Metrics {
+    let mut nc = 0.0;
+    let mut turn = 0.0;
+    let mut smooth = 0.0;
+    for w in samples.windows(2) {
+        nc += w[0].kappa.abs() * (w[1].s - w[0].s);
+        let mut d = w[1].theta - w[0].theta;
+        d = (d + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        turn += d.abs();
+    }
+    for w in samples.windows(3) {
+        let a = Point::new(w[1].x - w[0].x, w[1].y - w[0].y);
+        let b = Point::new(w[2].x - w[1].x, w[2].y - w[1].y);
+        let (la, lb) = (a.length(), b.length());
+        if la > 0.0 && lb > 0.0 {
+            let angle = std::f64::consts::PI - (a.dot(b) / (la * lb)).clamp(-1.0, 1.0).acos();
+            let k = 2.0 * (std::f64::consts::PI - angle) / (la + lb);
+            smooth += k * k;
+        }
+    }
+    Metrics {
+        path_found: true,
+        path_collides: !cert.collision_free,
+        planning_time: time,
+        path_length: cert.length,
+        max_curvature: cert.max_curvature,
+        normalized_curvature: nc,
+        aol: if cert.length > 0.0 { turn / cert.length } else { 0.0 },
+        smoothness: smooth,
+        min_clearing_distance: cert.min_clearance,
+        cusps: 0,
+    }
+}
+
+impl PlanReport {
+    /// The report of a plan.
+    pub fn new(plan: &Plan, map: &Path, robot: &Path) -> Self {
+        let samples = output_samples(&plan.curve, SAMPLE_SPACING * 0.999);
+        let c = &plan.certificate;
+        let time = plan.planning_time.as_secs_f64();
+        PlanReport {
+            feasible: c.feasible(),
+            collision_free: c.collision_free,
+            in_bounds: c.in_bounds,
+            length: c.length,
+            max_curvature: c.max_curvature,
+            curvature_limit: plan.curvature_limit,
+            min_clearance: c.min_clearance,
+            min_clearance_sampled: c.min_clearance_sampled,
+            failure: failure_kind(c).map(str::to_string),
+            method: plan.method.clone(),
+            seed: plan.seed,
+            iterations: plan.iterations,
+            evaluations: plan.evaluations,
+            planning_time_s: time,
+            map: map.display().to_string(),
+            robot: robot.display().to_string(),
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            padding: 0.0,
+            start: Some([plan.endpoints.start.x, plan.endpoints.start.y]),
+            goal: Some([plan.endpoints.goal.x, plan.endpoints.goal.y]),
+            start_heading: plan.endpoints.headings.start,
+            goal_heading: plan.endpoints.headings.goal,
+            metrics: metrics(&samples, c, time),
+            runs: plan.runs.clone(),
+            route_search: plan.route_search.clone(),
+            nodes: plan.nodes.iter().map(|p| [p.x, p.y]).collect(),
+            knots: plan.knots,
+            interpolation: plan.interpolation,
+            samples,
+        }
+    }
+}
+
+/// Samples of `curve` at most `spacing` m apart, or, on a path longer than `spacing` ×
+/// [`MAX_SAMPLES`], exactly [`MAX_SAMPLES`] or fewer equally spaced ones: output stays bounded
+/// whatever the length, and paths up to 10 km keep the 5 cm contract.
+pub fn output_samples(curve: &PathCurve, spacing: Real) -> Vec<ArcSample> {
+    // n intervals of length / n give n + 1 samples; ceil() may add one interval for round-off.
+    let capped = curve.length() / (MAX_SAMPLES - 2) as Real;
+    curve.sample_by_arc_length(if capped.is_finite() { spacing.max(capped) } else { spacing })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::curve::PathCurve;
+    use crate::robot::Robot;
+    use crate::world::Bounds;
+
+    fn straight() -> (World, Robot, Certificate) {
+        let bounds = Bounds { min: Point::new(-10.0, -10.0), max: Point::new(10.0, 10.0) };
+        let world = World::new(bounds, vec![]).unwrap();
+        let robot = Robot::paper_point();
+        let curve = PathCurve::new(
+            &[Point::new(-5.0, 0.0), Point::new(5.0, 0.0)],
+            Knots::Uniform,
+            Interpolation::Pchip,
+            Default::default(),
+        )
+        .unwrap();
+        let cert = crate::certify::certify(&curve, &world, &robot, &Default::default());
+        assert!(cert.feasible());
+        (world, robot, cert)
+    }
+
+    /// "not feasible: " used to be printed with nothing after it when the bounds check was
+    /// inconclusive (in_bounds false, no violation).
+    #[test]
+    fn every_infeasible_certificate_has_a_reason() {
+        let (world, robot, cert) = straight();
+        let limit = robot.max_curvature;
+        assert_eq!(failure_message(&cert, limit, &world), "");
+        let bounds = Certificate { in_bounds: false, inconclusive: true, ..cert.clone() };
+        assert!(failure_message(&bounds, limit, &world).contains("map bounds could not be proven"));
+        let collision = Certificate { collision_free: false, inconclusive: true, ..cert.clone() };
+        assert!(failure_message(&collision, limit, &world).contains("collision-freedom could not be proven"));
+        let bound_only =
+            Certificate { curvature_ok: false, max_curvature: 0.5, max_curvature_bound: 1.2, ..cert.clone() };
+        let m = failure_message(&bound_only, Some(1.0), &world);
+        assert!(m.contains("proven upper bound 1.2000 1/m is above the limit 1.0000"), "{m}");
+    }
+
+    /// Output samples keep the 5 cm spacing on short paths and are capped on long ones.
+    #[test]
+    fn output_samples_are_capped_on_long_paths() {
+        let line = |l: Real| {
+            PathCurve::new(
+                &[Point::new(0.0, 0.0), Point::new(l, 0.0)],
+                Knots::Uniform,
+                Interpolation::Pchip,
+                Default::default(),
+            )
+            .unwrap()
+        };
+        let short = output_samples(&line(30.0), SAMPLE_SPACING * 0.999);
+        assert_eq!(short.len(), 602);
+        assert!(short.windows(2).all(|w| w[1].s - w[0].s <= SAMPLE_SPACING));
+        for l in [10_000.0, 2e6, 2e7] {
+            let long = output_samples(&line(l), SAMPLE_SPACING * 0.999);
+            assert!(long.len() <= MAX_SAMPLES && long.len() >= MAX_SAMPLES - 2, "{l}: {}", long.len());
+            assert!((long.last().unwrap().s - l).abs() < 1e-6 * l);
+        }
+    }
+}

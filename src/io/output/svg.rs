@@ -1,0 +1,574 @@
+//! SVG pictures of a plan: the map with the path and the swept footprint ([`plan_svg`]), the
+//! curvature and clearance along the path ([`profile_svg`]), and the optimizer's convergence
+//! ([`history_svg`]).
+//!
+//! The pictures are plain SVG 1.1 text with stable ids and classes (`#path`, `.obstacle`,
+//! `.footprint`, `#collision`, `.kappa`, `.clearance`, `.insertion`), so tests and scripts can
+//! pick elements out of them, and the figures in `docs/` are written by exactly these functions
+//! (`slimepath reproduce`). Coordinates are printed with two decimals: the same plan gives the
+//! same bytes.
+//!
+//! ```
+//! use slimepath::io::{map::load_map, output::plan_svg, urdf::load_robot};
+//! use slimepath::planner::{plan, PlannerConfig};
+//! use std::path::Path;
+//!
+//! let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+//! let map = load_map(&root.join("maps/u-trap.ron"))?;
+//! let robot = load_robot(&root.join("robots/disc-agv.urdf"))?;
+//! let p = plan(&map, &robot, &PlannerConfig { seed: 1, ..Default::default() })?;
+//! let svg = plan_svg(&map.world, &robot, &p, "u-trap, disc AGV");
+//! assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+//! assert!(svg.contains(r#"<polyline id="path""#));
+//! assert_eq!(svg.matches(r#"class="obstacle""#).count(), map.world.obstacles().len());
+//! # Ok::<(), slimepath::Error>(())
+//! ```
+
+use super::report::{failure_kind, output_samples, PlanReport};
+use super::SAMPLE_SPACING;
+use crate::geometry::curve::ArcSample;
+use crate::geometry::{Point, Real};
+use crate::optimizer::{ConvergenceHistory, Event};
+use crate::planner::Plan;
+use crate::robot::Robot;
+use crate::world::{ObstacleShape, World};
+use std::fmt::Write as _;
+
+/// Escapes text for XML.
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// The map-to-pixel transform of [`plan_svg`]: the map's bounds scaled to a width, y flipped.
+struct Frame {
+    min: Point,
+    max: Point,
+    /// Pixels per metre.
+    scale: Real,
+    /// Pixels per half metre: extents are taken as differences of halves, which cannot
+    /// overflow (bounds of ±1e308 gave `width="NaN"`) and are exact otherwise, so pictures of
+    /// ordinary maps are unchanged bit for bit.
+    half_scale: Real,
+    /// Blank border around the map, px.
+    margin: Real,
+}
+
+impl Frame {
+    /// The frame that draws `world`'s bounds `width_px` pixels wide.
+    fn new(world: &World, width_px: Real) -> Self {
+        let b = world.bounds();
+        let half = |hi: Real, lo: Real| 0.5 * hi - 0.5 * lo;
+        let mut half_scale = width_px / half(b.max.x, b.min.x);
+        // A map more than 125 times taller than wide is drawn 100,000 px tall at most.
+        if half(b.max.y, b.min.y) * half_scale > 1e5 {
+            half_scale = 1e5 / half(b.max.y, b.min.y);
+        }
+        Frame { min: b.min, max: b.max, scale: 0.5 * half_scale, half_scale, margin: 20.0 }
+    }
+    /// World to pixel (y up in the world, down on screen).
+    fn px(&self, p: Point) -> (Real, Real) {
+        (
+            self.margin + (0.5 * p.x - 0.5 * self.min.x) * self.half_scale,
+            self.margin + (0.5 * self.max.y - 0.5 * p.y) * self.half_scale,
+        )
+    }
+    /// The picture's width and height, px: the map, its margins and 90 px for the legend.
+    fn size(&self) -> (Real, Real) {
+        let (w, h) = (
+            (0.5 * self.max.x - 0.5 * self.min.x) * self.half_scale,
+            (0.5 * self.max.y - 0.5 * self.min.y) * self.half_scale,
+        );
+        (w + 2.0 * self.margin, h + 2.0 * self.margin + 90.0)
+    }
+    /// Points as an SVG `points` attribute value, in pixels with two decimals.
+    fn points(&self, pts: impl IntoIterator<Item = Point>) -> String {
+        pts.into_iter()
+            .map(|p| {
+                let (x, y) = self.px(p);
+                format!("{x:.2},{y:.2}")
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+/// An SVG picture of the map, the path, the footprint along it, start, goal, nodes and a legend.
+pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> String {
+    let f = Frame::new(world, 800.0);
+    let (w, h) = f.size();
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(s, r#"<rect x="0" y="0" width="{w:.0}" height="{h:.0}" fill="white"/>"#);
+    let (x0, y0) = f.px(Point::new(f.min.x, f.max.y));
+    let (x1, y1) = f.px(Point::new(f.max.x, f.min.y));
+    let _ = writeln!(
+        s,
+        r##"<rect id="bounds" x="{x0:.2}" y="{y0:.2}" width="{:.2}" height="{:.2}" fill="#fafafa" stroke="#333" stroke-width="1.5"/>"##,
+        x1 - x0,
+        y1 - y0
+    );
+    draw_obstacles(&mut s, &f, world);
+    let samples = output_samples(&plan.curve, SAMPLE_SPACING);
+    draw_footprints(&mut s, &f, robot, &samples);
+    draw_path(&mut s, &f, plan, &samples);
+    draw_legend(&mut s, &f, plan, title, y1 + 24.0);
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Every obstacle as a `circle` or `polygon` of class `obstacle`, with id `obstacle-INDEX`.
+fn draw_obstacles(s: &mut String, f: &Frame, world: &World) {
+    for (i, o) in world.obstacles().iter().enumerate() {
+        let style = r##"fill="#9aa5b1" stroke="#52606d" stroke-width="1""##;
+        match &o.shape {
+            ObstacleShape::Circle { center, radius } => {
+                let (cx, cy) = f.px(Point::new(center[0], center[1]));
+                let _ = writeln!(
+                    s,
+                    r#"<circle class="obstacle" id="obstacle-{i}" cx="{cx:.2}" cy="{cy:.2}" r="{:.2}" {style}/>"#,
+                    radius * f.scale
+                );
+            }
+            ObstacleShape::Polygon { vertices } => {
+                let pts = f.points(vertices.iter().map(|v| Point::new(v[0], v[1])));
+                let _ = writeln!(s, r#"<polygon class="obstacle" id="obstacle-{i}" points="{pts}" {style}/>"#);
+            }
+            ObstacleShape::Rectangle { center, size, angle } => {
+                let (sn, cs) = angle.sin_cos();
+                let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
+                let pts = f.points(
+                    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                        .iter()
+                        .map(|&(x, y)| Point::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y)),
+                );
+                let _ = writeln!(s, r#"<polygon class="obstacle" id="obstacle-{i}" points="{pts}" {style}/>"#);
+            }
+        }
+    }
+}
+
+/// Footprint outlines about every metre (at most 60) and at the goal, so the swept area can be
+/// judged by eye; nothing for a point robot.
+fn draw_footprints(s: &mut String, f: &Frame, robot: &Robot, samples: &[ArcSample]) {
+    if robot.footprint.is_point() {
+        return;
+    }
+    let step = (samples.len() / 60).max((1.0 / SAMPLE_SPACING) as usize).max(1);
+    for smp in samples.iter().step_by(step).chain(samples.last()) {
+        let (sn, cs) = smp.theta.sin_cos();
+        for piece in robot.footprint.pieces() {
+            let pts = f.points(
+                piece
+                    .outline()
+                    .iter()
+                    .map(|v| Point::new(smp.x + cs * v[0] - sn * v[1], smp.y + sn * v[0] + cs * v[1])),
+            );
+            let _ = writeln!(
+                s,
+                r##"<polygon class="footprint" points="{pts}" fill="#4c9aff" fill-opacity="0.12" stroke="#1f6feb" stroke-width="0.8"/>"##
+            );
+        }
+    }
+}
+
+/// The path (green when feasible, red otherwise), the first collision, the nodes, start and goal.
+fn draw_path(s: &mut String, f: &Frame, plan: &Plan, samples: &[ArcSample]) {
+    let color = if plan.feasible() { "#0a7d32" } else { "#c62828" };
+    let pts = f.points(samples.iter().map(|p| Point::new(p.x, p.y)));
+    let _ = writeln!(s, r#"<polyline id="path" points="{pts}" fill="none" stroke="{color}" stroke-width="2.5"/>"#);
+    if let Some(v) = plan.certificate.first_collision {
+        let (cx, cy) = f.px(Point::new(v.x, v.y));
+        let _ = writeln!(
+            s,
+            r##"<circle id="collision" cx="{cx:.2}" cy="{cy:.2}" r="7" fill="none" stroke="#c62828" stroke-width="2.5"/>"##
+        );
+    }
+    for (i, n) in plan.nodes.iter().enumerate() {
+        let (cx, cy) = f.px(*n);
+        let _ = writeln!(
+            s,
+            r##"<circle class="node" id="node-{i}" cx="{cx:.2}" cy="{cy:.2}" r="4" fill="white" stroke="#6b3fa0" stroke-width="2"/>"##
+        );
+    }
+    for (id, p, fill) in [("start", plan.endpoints.start, "#0a7d32"), ("goal", plan.endpoints.goal, "#c62828")] {
+        let (cx, cy) = f.px(p);
+        let _ = writeln!(s, r#"<circle id="{id}" cx="{cx:.2}" cy="{cy:.2}" r="6" fill="{fill}"/>"#);
+    }
+}
+
+/// Three lines of legend under the map, from `ly` px down: title, method and seed; the verdict
+/// with length, curvature and clearance; nodes, evaluations and time.
+fn draw_legend(s: &mut String, f: &Frame, plan: &Plan, title: &str, ly: Real) {
+    let c = &plan.certificate;
+    let status = if plan.feasible() {
+        "certified feasible".to_string()
+    } else {
+        format!("NOT feasible: {}", failure_kind(c).unwrap_or("?"))
+    };
+    let limit = plan.curvature_limit.map_or("none".to_string(), |k| format!("{k:.3}"));
+    let lines = [
+        format!("{} — {} (seed {})", esc(title), esc(&plan.method), plan.seed),
+        format!(
+            "length {:.3} m · max curvature {:.3} 1/m (limit {limit}) · min clearance {:.3} m · {status}",
+            c.length, c.max_curvature, c.min_clearance
+        ),
+        format!(
+            "{} nodes · {} evaluations · {:.1} ms · green: start, red: goal, purple: nodes",
+            plan.nodes.len(),
+            plan.evaluations,
+            plan.planning_time.as_secs_f64() * 1e3
+        ),
+    ];
+    for (i, l) in lines.iter().enumerate() {
+        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" font-size="14">{l}</text>"#, f.margin, ly + 20.0 * i as Real);
+    }
+}
+
+/// Clearance of the footprint at each sample's pose, m, up to `cap` (further is reported as
+/// `cap`). Obstacles only: the map edge is not counted.
+pub fn sample_clearances(world: &World, robot: &Robot, samples: &[ArcSample], cap: Real) -> Vec<Real> {
+    samples
+        .iter()
+        .map(|s| {
+            world.clearance(&robot.footprint, &crate::geometry::Pose::new(Point::new(s.x, s.y), s.theta), cap).distance
+        })
+        .collect()
+}
+
+/// The layout of [`profile_svg`]: two panels over arc length, curvature on top, clearance
+/// below, all sizes in px.
+struct Profile {
+    /// Picture width.
+    w: Real,
+    /// Left margin (axis labels).
+    ml: Real,
+    /// Right margin.
+    mr: Real,
+    /// Top of the curvature panel.
+    mt: Real,
+    /// Panel height.
+    panel: Real,
+    /// Top of the clearance panel.
+    top2: Real,
+    /// Path length, m (the s axis spans it).
+    length: Real,
+    /// |κ| at the curvature panel's edge, 1/m.
+    kscale: Real,
+    /// Clearance at the clearance panel's top, m.
+    cmax: Real,
+}
+
+impl Profile {
+    /// x of arc length `s` (m).
+    fn xs(&self, s: Real) -> Real {
+        self.ml + (self.w - self.ml - self.mr) * s / self.length
+    }
+
+    /// y of curvature `k` (1/m) in the top panel.
+    fn y_k(&self, k: Real) -> Real {
+        self.mt + self.panel / 2.0 - (self.panel / 2.0) * (k / self.kscale)
+    }
+
+    /// y of clearance `c` (m) in the bottom panel.
+    fn y_c(&self, c: Real) -> Real {
+        self.top2 + self.panel - self.panel * (c / self.cmax)
+    }
+
+    /// A vertical axis title, centred on `y`, left of the panel.
+    fn y_label(&self, out: &mut String, label: &str, y: Real) {
+        let x = self.ml - 40.0;
+        let _ = writeln!(
+            out,
+            r#"<text x="{x:.1}" y="{y:.1}" font-size="12" transform="rotate(-90 {x:.1} {y:.1})" text-anchor="middle">{label}</text>"#
+        );
+    }
+}
+
+/// The path's profile along its arc length, as an SVG: signed curvature κ(s) with the limit
+/// ±κ_max as dashed lines (the parts above it drawn red), and the footprint's clearance to the
+/// nearest obstacle at each sample (capped at 2 m) with the smallest marked. The picture a
+/// controls engineer checks before driving a path.
+pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &str) -> String {
+    const CAP: Real = 2.0;
+    let samples = &report.samples;
+    let clear = sample_clearances(world, robot, samples, CAP);
+    let (w, ml, mr, mt, panel, gap) = (820.0, 70.0, 20.0, 40.0, 200.0, 50.0);
+    let h = mt + 2.0 * panel + gap + 50.0;
+    let length = samples.last().map_or(1.0, |s| s.s).max(1e-9);
+    let kmax_seen = samples.iter().map(|s| s.kappa.abs()).fold(0.0, Real::max);
+    let kscale = (report.curvature_limit.unwrap_or(0.0) * 1.25).max(kmax_seen * 1.05).max(1e-6);
+    let cmax = clear.iter().copied().fold(0.0, Real::max).max(0.05);
+    let lay = Profile { w, ml, mr, mt, panel, top2: mt + panel + gap, length, kscale, cmax };
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(out, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = writeln!(out, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
+    for top in [mt, lay.top2] {
+        let _ = writeln!(
+            out,
+            r##"<rect x="{ml}" y="{top}" width="{}" height="{panel}" fill="none" stroke="#333"/>"##,
+            w - ml - mr
+        );
+    }
+    curvature_panel(&mut out, &lay, samples, report.curvature_limit);
+    clearance_panel(&mut out, &lay, samples, &clear);
+    // The s axis, under both panels.
+    let top2 = lay.top2;
+    for k in 0..=5 {
+        let s = length * k as Real / 5.0;
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="middle">{s:.1}</text>"#,
+            lay.xs(s),
+            top2 + panel + 16.0
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">arc length s (m) · {} · clearance of the footprint to obstacles, samples every ≤ 5 cm, capped at {CAP} m</text>"#,
+        (ml + w - mr) / 2.0,
+        top2 + panel + 36.0,
+        if report.feasible { "certified feasible" } else { "NOT feasible" }
+    );
+    out.push_str("</svg>\n");
+    out
+}
+
+/// The top panel of [`profile_svg`]: κ(s), the zero line, the ±`limit` lines and the samples
+/// above the limit in red.
+fn curvature_panel(out: &mut String, lay: &Profile, samples: &[ArcSample], limit: Option<Real>) {
+    let (ml, mr, w, mt, panel) = (lay.ml, lay.mr, lay.w, lay.mt, lay.panel);
+    let _ = writeln!(
+        out,
+        r##"<line x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#bbb"/>"##,
+        w - mr,
+        lay.y_k(0.0),
+        lay.y_k(0.0)
+    );
+    if let Some(l) = limit {
+        for k in [l, -l] {
+            let _ = writeln!(
+                out,
+                r##"<line class="limit" x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#c62828" stroke-dasharray="6 4"/>"##,
+                w - mr,
+                lay.y_k(k),
+                lay.y_k(k)
+            );
+        }
+        let _ = writeln!(
+            out,
+            r##"<text x="{:.1}" y="{:.1}" font-size="11" fill="#c62828" text-anchor="end">±{l:.3} 1/m limit</text>"##,
+            w - mr - 4.0,
+            lay.y_k(l) - 4.0
+        );
+    }
+    let pts: Vec<String> = samples.iter().map(|s| format!("{:.2},{:.2}", lay.xs(s.s), lay.y_k(s.kappa))).collect();
+    let _ = writeln!(
+        out,
+        r##"<polyline class="kappa" points="{}" fill="none" stroke="#1f6feb" stroke-width="1.5"/>"##,
+        pts.join(" ")
+    );
+    if let Some(l) = limit {
+        for s in samples.iter().filter(|s| s.kappa.abs() > l) {
+            let _ = writeln!(
+                out,
+                r##"<circle class="over" cx="{:.2}" cy="{:.2}" r="2" fill="#c62828"/>"##,
+                lay.xs(s.s),
+                lay.y_k(s.kappa)
+            );
+        }
+    }
+    lay.y_label(out, "κ (1/m)", mt + panel / 2.0);
+    for k in [lay.kscale, 0.0, -lay.kscale] {
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{k:.2}</text>"#,
+            ml - 6.0,
+            lay.y_k(k) + 4.0
+        );
+    }
+}
+
+/// The bottom panel of [`profile_svg`]: the clearance at each sample, its minimum marked.
+fn clearance_panel(out: &mut String, lay: &Profile, samples: &[ArcSample], clear: &[Real]) {
+    let (ml, mr, w, top2, panel) = (lay.ml, lay.mr, lay.w, lay.top2, lay.panel);
+    let pts: Vec<String> =
+        samples.iter().zip(clear).map(|(s, c)| format!("{:.2},{:.2}", lay.xs(s.s), lay.y_c(*c))).collect();
+    let _ = writeln!(
+        out,
+        r##"<polyline class="clearance" points="{}" fill="none" stroke="#0a7d32" stroke-width="1.5"/>"##,
+        pts.join(" ")
+    );
+    if let Some((j, c)) = clear.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)) {
+        let s = samples[j].s;
+        // The label goes left of the mark in the right third, so it stays inside the picture.
+        let (dx, anchor) = if lay.xs(s) > ml + (w - ml - mr) * 2.0 / 3.0 { (-6.0, "end") } else { (6.0, "start") };
+        let _ = writeln!(
+            out,
+            r##"<circle class="min-clearance" cx="{:.2}" cy="{:.2}" r="4" fill="none" stroke="#c62828" stroke-width="2"/><text x="{:.2}" y="{:.2}" font-size="11" fill="#c62828" text-anchor="{anchor}">min {c:.3} m at s = {s:.2} m</text>"##,
+            lay.xs(s),
+            lay.y_c(*c),
+            lay.xs(s) + dx,
+            (lay.y_c(*c) - 6.0).max(top2 + 12.0)
+        );
+    }
+    lay.y_label(out, "clearance (m)", top2 + panel / 2.0);
+    for c in [lay.cmax, 0.0] {
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{c:.2}</text>"#,
+            ml - 6.0,
+            lay.y_c(c) + 4.0
+        );
+    }
+}
+
+/// The layout of [`history_svg`]: iterations along x (runs one after another), best fitness on
+/// a log scale along y, sizes in px.
+struct Chart {
+    /// Picture width and height.
+    w: Real,
+    h: Real,
+    /// Margins: left, right, top, bottom.
+    ml: Real,
+    mr: Real,
+    mt: Real,
+    mb: Real,
+    /// Iterations over all runs (at least 2).
+    total: usize,
+    /// log10 of the lowest and highest fitness drawn.
+    lo: Real,
+    hi: Real,
+}
+
+impl Chart {
+    /// x of overall iteration `i`.
+    fn xs(&self, i: usize) -> Real {
+        self.ml + (self.w - self.ml - self.mr) * i as Real / (self.total - 1) as Real
+    }
+
+    /// y of fitness `v` (log scale; non-positive values at the bottom edge's far side).
+    fn ys(&self, v: Real) -> Real {
+        self.mt + (self.h - self.mt - self.mb) * (1.0 - (v.max(1e-300).log10() - self.lo) / (self.hi - self.lo))
+    }
+}
+
+/// An SVG convergence chart: best fitness per iteration for each run (log scale), with node
+/// insertions (purple lines) and stagnation events (orange ticks) marked.
+pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> String {
+    let (w, h, ml, mr, mt, mb) = (820.0, 420.0, 70.0, 20.0, 40.0, 60.0);
+    let total: usize = history.iter().map(|(_, hst)| hst.records.len()).sum::<usize>().max(2);
+    let vals: Vec<Real> = history
+        .iter()
+        .flat_map(|(_, hst)| hst.records.iter().map(|r| r.best))
+        .filter(|v| *v > 0.0 && v.is_finite())
+        .collect();
+    let (lo, hi) = vals.iter().fold((Real::INFINITY, Real::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+    let (lo, hi) = if lo.is_finite() { (lo.log10(), (hi.log10()).max(lo.log10() + 1e-3)) } else { (0.0, 1.0) };
+    let chart = Chart { w, h, ml, mr, mt, mb, total, lo, hi };
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = writeln!(s, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
+    let _ = writeln!(
+        s,
+        r##"<rect x="{ml}" y="{mt}" width="{}" height="{}" fill="none" stroke="#333"/>"##,
+        w - ml - mr,
+        h - mt - mb
+    );
+    for k in 0..=4 {
+        let v = 10f64.powf(lo + (hi - lo) * k as Real / 4.0);
+        let y = chart.ys(v);
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{v:.3}</text>"#,
+            ml - 6.0,
+            y + 4.0
+        );
+    }
+    let mut offset = 0;
+    let mut insertions = 0;
+    for (k, (name, hst)) in history.iter().filter(|(_, h)| !h.records.is_empty()).enumerate() {
+        draw_run(&mut s, &chart, (k, name, hst), offset, &mut insertions);
+        offset += hst.records.len();
+    }
+    let _ = writeln!(
+        s,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">iteration (runs one after another) · best fitness, log scale · purple: node insertion · orange: stagnation</text>"#,
+        w / 2.0,
+        h - 8.0
+    );
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Run `k` (named `name`) of [`history_svg`], starting at overall iteration `offset`: its best
+/// fitness, its events, and its name under the chart. `insertions` counts the insertion labels
+/// drawn so far, to stagger them.
+fn draw_run(
+    s: &mut String,
+    chart: &Chart,
+    (k, name, hst): (usize, &str, &ConvergenceHistory),
+    offset: usize,
+    insertions: &mut usize,
+) {
+    let (h, mt, mb) = (chart.h, chart.mt, chart.mb);
+    let colors = ["#1f6feb", "#0a7d32", "#c62828", "#6b3fa0", "#b35900"];
+    let c = colors[k % colors.len()];
+    let pts: Vec<String> = hst
+        .records
+        .iter()
+        .enumerate()
+        .map(|(i, r)| format!("{:.2},{:.2}", chart.xs(offset + i), chart.ys(r.best)))
+        .collect();
+    let _ = writeln!(
+        s,
+        r#"<polyline class="best" data-run="{}" points="{}" fill="none" stroke="{c}" stroke-width="2"/>"#,
+        esc(name),
+        pts.join(" ")
+    );
+    for (i, r) in hst.records.iter().enumerate() {
+        for e in &r.events {
+            let x = chart.xs(offset + i);
+            match e {
+                Event::Insertion { dim } => {
+                    // Stagger the labels: insertions often come a few iterations apart.
+                    let label_y = mt + 14.0 + 13.0 * (*insertions % 4) as Real;
+                    *insertions += 1;
+                    let _ = writeln!(
+                        s,
+                        r##"<line class="insertion" x1="{x:.2}" x2="{x:.2}" y1="{mt}" y2="{}" stroke="#6b3fa0" stroke-dasharray="4 3"/><text x="{:.2}" y="{}" font-size="11" fill="#6b3fa0">m={}</text>"##,
+                        h - mb,
+                        x + 3.0,
+                        label_y,
+                        dim / 2
+                    );
+                }
+                Event::Stagnation => {
+                    let _ = writeln!(
+                        s,
+                        r##"<line class="stagnation" x1="{x:.2}" x2="{x:.2}" y1="{}" y2="{}" stroke="#e08a00" stroke-width="2"/>"##,
+                        h - mb,
+                        h - mb - 8.0
+                    );
+                }
+                _ => {}
+            }
+        }
+    }
+    let _ = writeln!(
+        s,
+        r#"<text x="{:.1}" y="{:.1}" font-size="12" fill="{c}">{}</text>"#,
+        chart.xs(offset) + 4.0,
+        h - mb + 36.0 + 0.0 * k as Real,
+        esc(name)
+    );
+}
