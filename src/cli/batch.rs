@@ -17,26 +17,36 @@ use std::path::PathBuf;
 #[derive(Args)]
 pub(super) struct BatchArgs {
     /// Map file (RON).
-    #[arg(long)]
-    map: PathBuf,
+    #[arg(long, required_unless_present = "suite", conflicts_with = "suite")]
+    map: Option<PathBuf>,
     /// Robot file (URDF).
-    #[arg(long)]
-    robot: PathBuf,
+    #[arg(long, required_unless_present = "suite", conflicts_with = "suite")]
+    robot: Option<PathBuf>,
     /// Planning procedure.
     #[arg(long, default_value = "slimepath")]
     method: String,
-    /// Seeds 0..N.
-    #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
-    seeds: u64,
+    /// Seeds 0..N (default 20; 3 with --suite).
+    #[arg(long, allow_hyphen_values = true)]
+    seeds: Option<u64>,
+    /// A suite manifest (e.g. maps/suite/suite.ron): plan each of its problems with the default
+    /// method and print a markdown table.
+    #[arg(long)]
+    suite: Option<PathBuf>,
 }
 
 /// `slimepath batch`: one JSON object (the statistics, plus `map`, `robot` and `method`).
 pub(super) fn run(
-    BatchArgs { map, robot, method, seeds }: BatchArgs,
+    BatchArgs { map, robot, method, seeds, suite }: BatchArgs,
     robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
     let method = method_flag(&method)?;
-    in_range("--seeds", seeds, 1, limits::MAX_RUNS, "")?;
+    let seeds = in_range("--seeds", seeds.unwrap_or(if suite.is_some() { 3 } else { 20 }), 1, limits::MAX_RUNS, "")?;
+    if let Some(path) = suite {
+        return run_suite(&path, method, seeds, robot_options);
+    }
+    let (Some(map), Some(robot)) = (map, robot) else {
+        return Err(slimepath::Error::config("--map", "give --map and --robot, or --suite").into());
+    };
     let m = map::load_map(&map)?;
     let r = load_robot(&robot, robot_options)?;
     let bar = std::io::stderr().is_terminal();
@@ -56,5 +66,24 @@ pub(super) fn run(
         d.insert("method".into(), method.name().into());
     }
     println!("{doc}");
+    Ok(0)
+}
+
+/// `slimepath batch --suite`: a markdown table, a row per problem of the manifest.
+fn run_suite(
+    path: &std::path::Path,
+    method: slimepath::planner::Method,
+    seeds: u64,
+    robot_options: &urdf::UrdfOptions,
+) -> Result<u8, Failure> {
+    if method != slimepath::planner::Method::Slimepath {
+        return Err(slimepath::Error::config("--method", "a suite is planned with the default method only").into());
+    }
+    let mut progress = |p: &slimepath::suite::ProblemReport| {
+        if std::io::stderr().is_terminal() {
+            eprintln!("{}: {}/{} certified", p.name, p.certified(), p.runs.len());
+        }
+    };
+    print!("{}", slimepath::suite::run_suite_table(path, seeds, robot_options, &mut progress)?);
     Ok(0)
 }

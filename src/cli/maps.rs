@@ -38,9 +38,21 @@ pub(super) struct ImportRosArgs {
 /// The arguments of `slimepath generate`.
 #[derive(Args)]
 pub(super) struct GenerateArgs {
-    /// Number of polygons, 1 to 100,000 (the largest map a map file may hold).
-    #[arg(long, default_value_t = 100)]
-    obstacles: usize,
+    /// Map kind: polygons (default), parking, racks, clutter, blocks, corridor, track (see
+    /// `slimepath::world::generate::MapKind`).
+    #[arg(long, default_value = "polygons")]
+    kind: String,
+    /// Number of obstacles: polygons 1 to 100,000 (the largest map a map file may hold; default
+    /// 100), clutter 1 to 10,000 (default 40).
+    #[arg(long)]
+    obstacles: Option<usize>,
+    /// Lane width, m (aisle, street or corridor; every dimension of the map scales with it);
+    /// not for polygons.
+    #[arg(long, allow_hyphen_values = true)]
+    lane: Option<f64>,
+    /// Leave the goal heading free; not for polygons.
+    #[arg(long)]
+    free_goal_heading: bool,
     /// Seed of the map (the benchmarks use 1).
     #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
     seed: u64,
@@ -108,9 +120,21 @@ fn validate(text: &str, yaml: &Path) -> Result<(), Failure> {
     })
 }
 
-/// `slimepath generate`: a seeded random benchmark map of convex polygons.
-pub(super) fn generate(GenerateArgs { obstacles, seed, out }: GenerateArgs) -> Result<u8, Failure> {
-    use slimepath::world::generate::MAX_OBSTACLES;
+/// `slimepath generate`: a seeded random benchmark map of convex polygons, or with `--kind` a
+/// heading-constrained map ([`slimepath::world::generate::MapKind`]).
+pub(super) fn generate(
+    GenerateArgs { kind, obstacles, lane, free_goal_heading, seed, out }: GenerateArgs,
+) -> Result<u8, Failure> {
+    use slimepath::world::generate::{MapKind, MapSpec, MAX_OBSTACLES};
+    let kind = MapKind::from_name(&kind)?;
+    if kind != MapKind::Polygons || lane.is_some() || free_goal_heading {
+        output::check_writable(&out)?;
+        let text = slimepath::suite::map_text(&MapSpec { kind, seed, obstacles, lane, free_goal_heading })?;
+        output::write_atomic(&out, text.as_bytes())?;
+        eprintln!("wrote {} ({kind} map)", out.display());
+        return Ok(0);
+    }
+    let obstacles = obstacles.unwrap_or(slimepath::world::generate::DEFAULT_POLYGONS);
     if obstacles == 0 || obstacles > MAX_OBSTACLES {
         let message = format!(
             "must be 1 to {MAX_OBSTACLES}, got {obstacles} (a larger map would exceed the {} MiB \

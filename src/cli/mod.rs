@@ -97,10 +97,12 @@ enum Command {
     /// unknown ones, unless --unknown-free) become exact rectangles, turned with the origin's yaw.
     ImportRos(maps::ImportRosArgs),
     /// Write a seeded random map of small convex polygons at constant density (the benchmark
-    /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners).
+    /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners), or with
+    /// --kind a heading-constrained map (parking, racks, clutter, blocks, corridor, track).
     Generate(maps::GenerateArgs),
     /// Plan many seeds and print statistics (median, worst, best length, certified count, time):
-    /// how `docs/quality.md` was measured. Prints one JSON object.
+    /// how `docs/quality.md` was measured. Prints one JSON object; with --suite, a markdown
+    /// table with a row per problem of a suite manifest.
     Batch(batch::BatchArgs),
     /// Print the Nav2 parameters for a robot as YAML: `footprint` (its convex outline) or
     /// `robot_radius` for a round robot, and Smac's `minimum_turning_radius`.
