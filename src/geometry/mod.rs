@@ -1,5 +1,6 @@
 //! Geometry: scalar and pose aliases (one place to switch precision) and the path curves.
 
+pub mod body;
 pub mod curve;
 pub mod poly;
 pub mod polygon;

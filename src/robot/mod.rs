@@ -269,6 +269,17 @@ impl Footprint {
     }
 }
 
+/// The world queries a footprint as the rigid body of its parts.
+impl crate::geometry::body::Body for Footprint {
+    fn parts(&self) -> &[(Pose, SharedShape)] {
+        Footprint::parts(self)
+    }
+
+    fn is_point(&self) -> bool {
+        Footprint::is_point(self)
+    }
+}
+
 /// Where a robot's curvature limit came from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum CurvatureSource {
