@@ -21,11 +21,66 @@
 //! # Ok::<(), slimepath::Error>(())
 //! ```
 //!
-//! Modules: [`geometry`] (curves, polynomial bounds), [`world`] (parry2d obstacles and BVH),
-//! [`robot`] (footprints), [`io`] (maps, URDF, output), [`cost`] (the objective), [`certify`]
-//! (continuous certification), [`optimizer`] (SMA, LRSMA, adaptive LRSMA; path-agnostic),
-//! [`planner`] (the procedures and [`planner::Plan`]), [`bound`] (exact lower bounds),
-//! [`reproduce`] (the paper's tables), [`search`] (Hybrid-A* over position and heading).
+//! # Where to start: the data flow
+//!
+//! A plan is made in one direction, from files to a certified curve; each arrow is a function
+//! you can call on its own.
+//!
+//! ```text
+//!  map file (RON, or ROS via import-ros)          robot file (URDF)
+//!        │ io::map::load_map                            │ io::urdf::load_robot
+//!        ▼                                              ▼
+//!  task::Map ── world::World ─────────────┐      robot::Robot
+//!  (start, goal,  (obstacles as convex     │      (footprint, κ limit)
+//!   headings)      parry parts, BVH)       │            │
+//!        │                                 ▼            ▼
+//!        │           search::hybrid_astar / bound::seed_path ──▶ seed route
+//!        ▼                                              │
+//!  cost::Objective: f1 length + f2 collision + f3 curvature of Hermite nodes
+//!        │ (an optimizer::Problem)                      │ seeds the population
+//!        ▼                                              ▼
+//!  optimizer::Driver runs SMA / LRSMA / adaptive LRSMA for T iterations
+//!        │
+//!        ▼
+//!  candidates: each run's best nodes ──▶ certify::certify (continuous verdicts)
+//!        │
+//!        ▼
+//!  planner::Plan: the curve, its Certificate, the runs, the convergence history
+//!        │ io::output
+//!        ▼
+//!  JSON report, CSV, nav_msgs/Path, GeoJSON, SVG
+//! ```
+//!
+//! - **Input**: [`io::map::load_map`] and [`io::urdf::load_robot`] read and validate files into
+//!   a [`task::Map`] (a [`world::World`] plus the task on it) and a [`robot::Robot`]. Every
+//!   problem with a file is an [`Error`] naming the file, the line and the field.
+//! - **Objective**: [`cost::Objective`] scores a vector of Hermite nodes between start and goal
+//!   the way the paper does (length, collision penalty, curvature penalty); the optimizers see
+//!   it only as an [`optimizer::Problem`].
+//! - **Search**: the optimizers start from a population seeded along a route: the Hybrid-A*
+//!   search over position and heading ([`search`]) for car-like robots, the exact shortest
+//!   path around discs ([`bound`]) otherwise.
+//! - **Optimisation**: [`optimizer::Driver`] owns the iteration count and the budget and runs
+//!   one of the slime-mould algorithms ([`optimizer`]), which know nothing about paths.
+//! - **Certification**: every candidate curve is certified on the continuous curve
+//!   ([`certify::certify`]): a typed [`certify::Verdict`] for collision, bounds and curvature.
+//!   Only a curve with three proofs is feasible.
+//! - **Result**: [`planner::plan`] returns a [`planner::Plan`]; [`io::output`] writes it.
+//!
+//! Paths from elsewhere enter at certification: [`certify::check_path`] certifies a node list
+//! or a list of waypoints against a task (what `slimepath check` runs). Many seeds at once:
+//! [`batch::plan_seeds`] and its [`batch::BatchStats`]. The paper's experiments:
+//! [`reproduce`]. The method itself is described in `docs/paper-spec.md`.
+//!
+//! # Modules
+//!
+//! [`geometry`] (curves, polynomial bounds, rigid bodies), [`world`] (parry2d obstacles and
+//! BVH), [`robot`] (footprints), [`task`] (the validated map and endpoints), [`io`] (maps, URDF,
+//! output), [`cost`] (the objective), [`certify`] (continuous certification and typed
+//! verdicts), [`optimizer`] (SMA, LRSMA, adaptive LRSMA; path-agnostic), [`planner`] (the
+//! procedures and [`planner::Plan`]), [`search`] (Hybrid-A* over position and heading),
+//! [`bound`] (exact lower bounds), [`batch`] (statistics over seeds), [`reproduce`] (the
+//! paper's tables), [`error`] (the one error type).
 #![warn(missing_docs)]
 
 pub mod batch;

@@ -1,19 +1,27 @@
 //! The binary, driven as a user would: every exit code, the JSON contract parsed back, the SVG
 //! checked for the path and every obstacle, and a path that is clear at the samples but crosses
 //! an obstacle between them.
+//!
+//! Each test runs the built binary (`CARGO_BIN_EXE_slimepath`) in its own temporary directory
+//! and asserts on exit codes, stdout's JSON and stderr's messages: what a script calling
+//! slimepath would see. Library behaviour is tested in the library; these tests pin the
+//! contract between the command line and its users.
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The slimepath binary Cargo built for these tests.
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_slimepath"))
 }
 
+/// `p` relative to the repository (maps, robots, test data).
 fn root(p: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
 }
 
+/// A fresh temporary directory for one test, named after it and this process.
 fn tmpdir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("slimepath-cli-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -21,6 +29,7 @@ fn tmpdir(name: &str) -> PathBuf {
     d
 }
 
+/// Runs the binary with `args` and collects its exit status, stdout and stderr.
 fn run(args: &[&str]) -> Output {
     bin().args(args).output().expect("the binary runs")
 }
@@ -30,7 +39,7 @@ fn plan(map: &Path, robot: &Path, extra: &[&str]) -> Output {
     bin().arg("plan").arg("--map").arg(map).arg("--robot").arg(robot).args(extra).output().expect("the binary runs")
 }
 
-/// `slimepath check --map MAP --robot ROBOT --path PATH`.
+/// `slimepath check --map MAP --robot ROBOT --path PATH`, the default tolerances and padding.
 fn check(map: &Path, robot: &Path, path: &Path) -> Output {
     bin()
         .arg("check")
@@ -44,20 +53,25 @@ fn check(map: &Path, robot: &Path, path: &Path) -> Output {
         .expect("the binary runs")
 }
 
+/// The exit code (a test fails if the process died from a signal).
 fn code(o: &Output) -> i32 {
     o.status.code().expect("exited normally, not by a signal")
 }
 
+/// stderr as text.
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// Asserts the process did not panic: no panic message, no exit code 101.
 fn no_panic(o: &Output) {
     let e = stderr(o);
     assert!(!e.contains("panicked") && !e.contains("RUST_BACKTRACE"), "panic: {e}");
     assert_ne!(code(o), 101);
 }
 
+/// `eval` reproduces the paper spec's test vectors (f1, f2, κ max and both objective forms) to
+/// 5e-7 for both maps and both knot spacings, and certifies both test paths as colliding.
 #[test]
 fn eval_reproduces_the_paper_spec_test_vectors() {
     let rows = [
@@ -92,6 +106,9 @@ fn eval_reproduces_the_paper_spec_test_vectors() {
     }
 }
 
+/// `plan` writes a feasible JSON report (samples at most 5 cm apart from start to goal), an SVG
+/// with the path and all 25 obstacles, and the convergence history; the same seed writes the
+/// same samples as CSV, and `check` certifies both files.
 #[test]
 fn plan_writes_a_certified_json_csv_and_svg() {
     let d = tmpdir("plan");
@@ -171,6 +188,9 @@ fn gap_map(dir: &Path) -> PathBuf {
     p
 }
 
+/// A straight path whose 100 objective samples all miss a 5 cm circle: the paper's collision
+/// term sees nothing (f2 = 0), the continuous certification finds the contact, and `check`
+/// reports the violation where it is: at the circle's edge, 9.85 m along the path.
 #[test]
 fn a_path_clear_at_the_samples_but_not_between_them_is_not_certified() {
     let d = tmpdir("gap");
@@ -190,8 +210,18 @@ fn a_path_clear_at_the_samples_but_not_between_them_is_not_certified() {
     assert_eq!(v["feasible"], Value::Bool(false));
     assert_eq!(v["failure"], Value::from("collision"));
     assert!(stderr(&o).contains("obstacle 0 (Circle)"), "{}", stderr(&o));
+    // The typed verdicts: violated where the line meets the circle, x = -0.05, 9.85 m from the
+    // start at x = -9.9; the bounds and the curvature are proven.
+    let collision = &v["verdicts"]["collision"];
+    assert_eq!(collision["verdict"], "violated", "{v}");
+    assert!((collision["at"]["s"].as_f64().unwrap() - 9.85).abs() < 1e-6, "{collision}");
+    assert!(collision["by"].as_f64().unwrap() >= 0.0);
+    assert_eq!(v["verdicts"]["bounds"]["verdict"], "proven");
+    assert_eq!(v["verdicts"]["curvature"]["verdict"], "proven");
 }
 
+/// A missing subcommand, an unknown one, a malformed seed, an unknown method and a negative
+/// time limit are usage errors: exit 2, naming the flag.
 #[test]
 fn usage_errors_exit_2() {
     for args in
@@ -214,6 +244,8 @@ fn usage_errors_exit_2() {
     }
 }
 
+/// A map with a syntax error exits 3 naming the file and line, a malformed URDF exits 3
+/// naming the file, and neither leaves an output behind.
 #[test]
 fn invalid_files_exit_3_and_write_nothing() {
     let d = tmpdir("invalid");
@@ -235,6 +267,8 @@ fn invalid_files_exit_3_and_write_nothing() {
     assert!(!out.exists());
 }
 
+/// A start 0.8 m inside a circle exits 4 and says which end, against which obstacle and by how
+/// much.
 #[test]
 fn start_in_collision_exits_4_and_says_against_what() {
     let d = tmpdir("endpoint");
@@ -253,6 +287,8 @@ fn start_in_collision_exits_4_and_says_against_what() {
     assert!(e.contains("start") && e.contains("obstacle 1 (Circle)") && e.contains("0.800 m"), "{e}");
 }
 
+/// An unreachable goal exits 5 with "no feasible path", and the best attempt is still written,
+/// marked infeasible.
 #[test]
 fn a_walled_off_goal_exits_5_with_the_best_attempt_written() {
     let d = tmpdir("walled");
@@ -268,6 +304,7 @@ fn a_walled_off_goal_exits_5_with_the_best_attempt_written() {
     assert_eq!(v["collision_free"], Value::Bool(false));
 }
 
+/// An output in a missing directory is refused before any planning starts.
 #[test]
 fn an_unwritable_output_is_an_error_before_planning() {
     let map = root("maps/paper-scenario-1.ron");
@@ -280,6 +317,8 @@ fn an_unwritable_output_is_an_error_before_planning() {
     assert!(!stderr(&o).contains("method"), "no planning was started: {}", stderr(&o));
 }
 
+/// Path files that are not a path for this map (empty, one point, NaN, ending away from the
+/// map's start) exit 3, naming the file and what is wrong.
 #[test]
 fn bad_paths_given_to_check_exit_3() {
     let d = tmpdir("check");
@@ -305,6 +344,7 @@ fn bad_paths_given_to_check_exit_3() {
     }
 }
 
+/// A plan interrupted by SIGINT or SIGKILL leaves the previous output file as it was.
 #[test]
 fn interrupting_plan_never_leaves_a_truncated_output() {
     let d = tmpdir("interrupt");
@@ -328,6 +368,8 @@ fn interrupting_plan_never_leaves_a_truncated_output() {
     }
 }
 
+/// The same seed gives bit-identical nodes, samples, evaluation counts and route search on one
+/// thread and on two, for a rectangle robot and for the car with both headings fixed.
 #[test]
 fn the_same_seed_gives_the_same_path_whatever_the_thread_count() {
     let d = tmpdir("threads");
@@ -360,6 +402,9 @@ fn the_same_seed_gives_the_same_path_whatever_the_thread_count() {
     }
 }
 
+/// `generate` writes the library generator's map for the seed; `bound` is exact on 100 polygons
+/// and says `"exact": false` (and "NOT a lower bound") on 10,000; 0 polygons is a usage error
+/// that writes nothing.
 #[test]
 fn generate_writes_a_map_that_loads_and_bound_says_when_it_is_not_exact() {
     let d = tmpdir("generate");
@@ -391,6 +436,9 @@ fn generate_writes_a_map_that_loads_and_bound_says_when_it_is_not_exact() {
     assert!(!d.join("none.ron").exists());
 }
 
+/// The nav_msgs/Path YAML (in `--frame-id`, headings as unit quaternions) and the GeoJSON carry
+/// the JSON's samples; `check` rebuilds the JSON's curve to the same length; an extension that
+/// names no format is a usage error, and `--format` overrides the extension.
 #[test]
 fn plan_writes_nav_path_yaml_and_geojson_with_the_same_samples_as_the_json() {
     let d = tmpdir("formats");
@@ -456,6 +504,9 @@ fn plan_writes_nav_path_yaml_and_geojson_with_the_same_samples_as_the_json() {
     assert!(std::fs::read_to_string(&txt).unwrap().starts_with("s,x,y,theta,kappa\n"));
 }
 
+/// `import-ros` turns the office map_server map into a map with the image's bounds that plans;
+/// unknown cells block unless `--unknown-free`; a start in a wall exits 4 and a missing image
+/// exits 3 naming it, both writing nothing.
 #[test]
 fn import_ros_turns_a_map_server_map_into_a_plannable_map() {
     let d = tmpdir("import-ros");
@@ -536,6 +587,8 @@ fn import_ros_turns_a_map_server_map_into_a_plannable_map() {
     assert!(!bad.exists());
 }
 
+/// `--padding 0.2` certifies the grown footprint; certified again for the real one, the path's
+/// clearance is 0.2 m more; a padding that does not fit at the start exits 4, a negative one 2.
 #[test]
 fn padding_keeps_the_real_footprint_that_far_from_obstacles() {
     let d = tmpdir("padding");
@@ -578,6 +631,8 @@ fn padding_keeps_the_real_footprint_that_far_from_obstacles() {
     assert_eq!(o.status.code(), Some(2));
 }
 
+/// `--profile` draws curvature against ±κ_max and clearance along the path, one point per
+/// output sample, none over the limit, and no sampled clearance below the proven minimum.
 #[test]
 fn profile_svg_plots_curvature_against_the_limit_and_clearance_along_the_path() {
     let d = tmpdir("profile");
@@ -604,6 +659,8 @@ fn profile_svg_plots_curvature_against_the_limit_and_clearance_along_the_path() 
     assert!(sampled_min + 5e-4 >= report["min_clearance"].as_f64().unwrap());
 }
 
+/// `--start` and `--goal` replace the map's endpoints and headings; a start in a rack exits 4
+/// saying it came from the command line; a malformed one is a usage error naming the flag.
 #[test]
 #[allow(clippy::approx_constant)] // 1.5708 is the heading given on the command line, not π/2
 fn start_and_goal_on_the_command_line_replace_the_maps() {
@@ -632,6 +689,8 @@ fn start_and_goal_on_the_command_line_replace_the_maps() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("--goal"));
 }
 
+/// `batch` over 5 seeds reports a success rate that matches its certified count and ordered
+/// quantiles, none shorter than the exact shortest path.
 #[test]
 fn batch_reports_success_rate_and_ordered_quantiles() {
     let out = run(&[

@@ -1,6 +1,12 @@
 //! `check` certifies exactly what it was given, and the bounds it and `bound` report are bounds
-//! (issue 13, items 2–4 and the CSV byte-order mark of 8). Each test failed on the code before
-//! the fix it guards.
+//! (issue 13, items 2–4 and the CSV byte-order mark of 8).
+//!
+//! "Exactly what it was given" means: the curve a plan file describes is rebuilt from the
+//! endpoints, headings and padding the file records (refused when they disagree with the task),
+//! and a list of waypoints is the polyline through them, so a spline that happens to avoid an
+//! obstacle its chord crosses does not make the waypoints clear. "Bounds are bounds" means:
+//! the proven clearance is never above what a dense oracle finds, and `bound` never claims no
+//! path exists when it only gave up.
 
 use serde_json::Value;
 use slimepath::geometry::curve::{EndHeadings, PathCurve};
@@ -8,10 +14,12 @@ use slimepath::geometry::{Point, Pose, Real};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// `p` relative to the repository.
 fn root(p: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(p)
 }
 
+/// A fresh temporary directory for one test.
 fn tmpdir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("slimepath-sound-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -19,28 +27,35 @@ fn tmpdir(name: &str) -> PathBuf {
     d
 }
 
+/// Runs the binary with `args`.
 fn run(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_slimepath")).args(args).output().expect("the binary runs")
 }
 
+/// A path as an argument.
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
+/// stderr as text.
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// stdout as JSON (the test fails with the text when it is not).
 fn json(o: &Output) -> Value {
     serde_json::from_slice(&o.stdout).unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&o.stdout)))
 }
 
+/// Writes `text` to `d/name` and returns the path.
 fn write(d: &Path, name: &str, text: &str) -> PathBuf {
     let p = d.join(name);
     std::fs::write(&p, text).unwrap();
     p
 }
 
+/// A plan made with `--start`/`--goal` is refused against the map's endpoints (naming the field
+/// and the distance), certified bit for bit against the same flags, and refused against others.
 #[test]
 fn a_plan_made_with_start_and_goal_flags_is_checked_against_them_not_the_map() {
     let d = tmpdir("flags");
@@ -65,8 +80,8 @@ fn a_plan_made_with_start_and_goal_flags_is_checked_against_them_not_the_map() {
     let report: Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
     assert_eq!(report["start"], serde_json::json!([-9.0, 9.0]));
     assert_eq!(report["goal"], serde_json::json!([9.0, -9.0]));
-    // Against the map's endpoints: refused, naming the field and the distance (before: the
-    // curve was rebuilt from the map's start and reported colliding).
+    // Against the map's endpoints: refused, naming the field and the distance, rather than
+    // rebuilding the curve from the map's start (a different curve, which collides).
     let o = run(&["check", "--map", s(&map), "--robot", s(&robot), "--path", s(&out)]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("start") && stderr(&o).contains("1.414214 m from the map's start"), "{}", stderr(&o));
@@ -86,6 +101,8 @@ fn a_plan_made_with_start_and_goal_flags_is_checked_against_them_not_the_map() {
     assert!(stderr(&o).contains("goal") && stderr(&o).contains("1.000000 m from --goal"), "{}", stderr(&o));
 }
 
+/// A plan with a fixed start heading is rebuilt with that heading (the same length and curvature
+/// to the bit); a different heading on the command line is a disagreement, by how much.
 #[test]
 fn a_plan_made_with_a_start_heading_is_rebuilt_with_that_heading() {
     let d = tmpdir("heading");
@@ -108,8 +125,8 @@ fn a_plan_made_with_a_start_heading_is_rebuilt_with_that_heading() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let report: Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
     assert_eq!(report["start_heading"], -0.3);
-    // Before, `check` rebuilt the curve with a free start heading: a different curve, called
-    // feasible. Now it is the planned one, the same length to the bit.
+    // Rebuilt with the recorded heading, not a free one (which would be a different curve):
+    // the planned one, the same length to the bit.
     let o = run(&["check", "--map", s(&map), "--robot", s(&robot), "--path", s(&out)]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v = json(&o);
@@ -122,6 +139,8 @@ fn a_plan_made_with_a_start_heading_is_rebuilt_with_that_heading() {
     assert!(stderr(&o).contains("start_heading") && stderr(&o).contains("by 0.500000 rad"), "{}", stderr(&o));
 }
 
+/// `check` certifies the padded footprint a plan file records, unless `--padding` says
+/// otherwise.
 #[test]
 fn check_uses_the_padding_the_plan_file_records() {
     let d = tmpdir("padding");
@@ -154,6 +173,9 @@ fn chord_map(d: &Path) -> PathBuf {
     )
 }
 
+/// Three sparse waypoints whose chord crosses a small circle: the spline through them clears it,
+/// but the polyline does not, so the samples are not feasible in any file format; waypoints
+/// around both circles are.
 #[test]
 fn sparse_waypoints_whose_chord_crosses_an_obstacle_are_not_feasible() {
     let d = tmpdir("chord");
@@ -175,8 +197,8 @@ fn sparse_waypoints_whose_chord_crosses_an_obstacle_are_not_feasible() {
         let c = spline.sample(i as Real / 10_000.0);
         world.clearance(&fp, &Pose::new(c.position, c.heading), 2.0).distance > 0.2
     }));
-    // Before: certified as that spline, exit 0. Now the polyline collides, so the samples are
-    // not feasible, however well the spline avoids the circle.
+    // The polyline collides, so the samples are not feasible, however well the spline avoids
+    // the circle.
     let o = run(&["check", "--map", s(&map), "--robot", s(&robot), "--path", s(&csv)]);
     assert_eq!(o.status.code(), Some(5), "{}", stderr(&o));
     let v = json(&o);
@@ -221,6 +243,8 @@ fn sparse_waypoints_whose_chord_crosses_an_obstacle_are_not_feasible() {
     assert_eq!(o.status.code(), Some(0), "{v}");
 }
 
+/// A plan's 5 cm samples, read back from CSV, YAML and GeoJSON, are certified as the spline
+/// through them within a centimetre of the polyline.
 #[test]
 fn the_samples_of_a_plan_are_certified_through_every_output_format() {
     let d = tmpdir("formats");
@@ -238,6 +262,8 @@ fn the_samples_of_a_plan_are_certified_through_every_output_format() {
     }
 }
 
+/// A CSV starting with a byte-order mark reads like one without; another invisible character is
+/// shown escaped in the error.
 #[test]
 fn a_csv_with_a_byte_order_mark_is_read() {
     let d = tmpdir("bom");
@@ -257,10 +283,13 @@ fn a_csv_with_a_byte_order_mark_is_read() {
     assert!(stderr(&o).contains(r"\u{200b}x,y"), "{}", stderr(&o));
 }
 
+/// The README's guarantee against a dense oracle on the planned curve: the proven clearance is
+/// below the dense minimum and within 2 % of it, and the real footprint clears obstacles by at
+/// least that plus the padding.
 #[test]
 fn the_real_footprint_clears_obstacles_by_min_clearance_plus_padding_on_the_continuous_curve() {
-    // The README's guarantee, against a dense oracle on the planned curve (before, the sampled
-    // minimum overstated the true one, and the guarantee failed by 20 µm).
+    // The README's guarantee, against a dense oracle on the planned curve: a sampled minimum
+    // would overstate the true one (by 20 µm here), the proven bound may not.
     let map = slimepath::io::map::load_map(&root("maps/warehouse.ron")).unwrap();
     let robot = slimepath::io::urdf::load_robot(&root("robots/rect-diffdrive.urdf")).unwrap();
     let padding = 0.2;
@@ -284,11 +313,13 @@ fn the_real_footprint_clears_obstacles_by_min_clearance_plus_padding_on_the_cont
     assert!(real >= c.min_clearance + padding, "{real} < {} + {padding}", c.min_clearance);
 }
 
+/// `bound --robot` uses the largest disc about `base_link` inside the footprint, which goes
+/// wherever the footprint can: a car whose rear axle is near the map edge still gets a path.
 #[test]
 fn bound_robot_uses_a_disc_inside_the_footprint_about_base_link() {
     // The car's base_link is its rear axle, 0.15 m from the back of the chassis: the 0.3 m
-    // half-width disc about it sticks out behind. With the map edge 0.2 m behind the start,
-    // `bound` used to say no path exists; `plan` certifies one.
+    // half-width disc about it sticks out behind. With the map edge 0.2 m behind the start, a
+    // bound with that disc would say no path exists, yet `plan` certifies one.
     let d = tmpdir("bound-car");
     let map = write(
         &d,
@@ -319,6 +350,8 @@ fn bound_robot_uses_a_disc_inside_the_footprint_about_base_link() {
     }
 }
 
+/// On a map too large for the exhaustive search, a blocked corridor is `none_found` (a path may
+/// exist), never `none_exists`.
 #[test]
 fn bound_says_none_found_when_only_the_corridor_search_gave_up() {
     use slimepath::bound::{search, Search};
@@ -398,6 +431,8 @@ fn clearance_bound_cost_and_tightness() {
     }
 }
 
+/// A robot without a curvature limit is certified on the polyline itself, turns in place
+/// included: a bar turning at a corner near a circle is clear or not as a dense check says.
 #[test]
 fn an_unconstrained_robot_is_certified_on_the_polyline_turns_in_place_included() {
     let d = tmpdir("polyline");

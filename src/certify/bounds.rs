@@ -14,6 +14,12 @@
 //! so when that margin is ≥ −tolerance for all four walls, the interval is proven inside. When
 //! the footprint at the interval's midpoint itself sticks out, that is a violation, reported
 //! with its depth. Otherwise the interval is split.
+//!
+//! A turn in place is the same with the root link fixed: only the rotation term remains, R
+//! times the turn over the interval. Each piece has a budget of [`SUBDIVISIONS`] intervals;
+//! a footprint that grazes a wall for longer than the budget can resolve is *unproven*, not
+//! inside. The slack [`super::CertifyConfig::bounds_tolerance`] lets a point robot start and
+//! end exactly on the boundary, as many maps place it.
 
 use super::curvature::SegmentPolys;
 use super::verdict::Why;
@@ -24,7 +30,8 @@ use crate::geometry::{Point, Pose, Real};
 use crate::robot::Footprint;
 use crate::world::World;
 
-/// Intervals the branch and bound may split per piece before it gives up as unproven.
+/// Intervals the branch and bound may split per piece before it gives up as unproven: enough to
+/// resolve a graze of 1e-10 of a segment, a bounded cost on any input.
 const SUBDIVISIONS: usize = 200_000;
 
 /// What the bounds proof found on one piece of the path.
@@ -40,6 +47,11 @@ pub(super) enum BoundsOutcome {
 
 /// Proves the swept footprint stays inside the map bounds on one cubic segment that starts at
 /// arc length `s0` (m) along the path (see the module docs).
+///
+/// Depth first over parameter intervals, starting with [0, 1]: each interval's midpoint pose
+/// is checked exactly (a violation there ends the proof), then the interval's proven margin;
+/// an interval whose margin is not proven is halved. A violation is reported at the first
+/// midpoint found outside, which is the first along the segment only up to the search order.
 pub(super) fn bounds_check(
     (seg, p, s0): (&Segment, &SegmentPolys, Real),
     world: &World,
@@ -99,6 +111,9 @@ pub(super) fn bounds_check(
 /// [`bounds_check`] for a turn in place at `at` (heading `from` + u · `turn`, u ∈ [0, 1]),
 /// reported at parameter `t` and arc length `s`: the footprint's extent changes by at most
 /// R · |turn| · Δu over a parameter interval Δu.
+///
+/// The root link does not move, so the midpoint's exact margin less that rotation term is the
+/// interval's proven margin.
 pub(super) fn bounds_turn(
     (at, from, turn): (Point, Real, Real),
     (t, s): (Real, Real),
@@ -132,4 +147,28 @@ pub(super) fn bounds_turn(
         stack.push((ua, m));
     }
     BoundsOutcome::Inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::{rectangle_robot, world};
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    /// A 2 m bar turning in place 0.5 m from the right wall: a small turn from vertical stays
+    /// inside, a quarter turn to horizontal sweeps its end 0.5 m through the wall, reported at
+    /// the turn's parameter and arc length.
+    #[test]
+    fn a_turn_in_place_near_a_wall_is_inside_or_outside_as_it_sweeps() {
+        let w = world(vec![]);
+        let bar = rectangle_robot([0.0, 0.0], [2.0, 0.1]);
+        let cfg = CertifyConfig::default();
+        let at = Point::new(9.5, 0.0);
+        let small = bounds_turn((at, FRAC_PI_2, -0.1), (1.0, 4.0), &w, &bar.footprint, &cfg);
+        assert_eq!(small, BoundsOutcome::Inside);
+        let quarter = bounds_turn((at, FRAC_PI_2, -FRAC_PI_2), (1.0, 4.0), &w, &bar.footprint, &cfg);
+        let BoundsOutcome::Outside(v) = quarter else { panic!("{quarter:?}") };
+        assert_eq!((v.t, v.s, v.x, v.y, v.obstacle), (1.0, 4.0, 9.5, 0.0, None));
+        assert!(v.depth > 0.0 && v.depth <= 0.5 + 0.05 + 1e-9, "{}", v.depth);
+    }
 }

@@ -91,6 +91,11 @@ pub(super) struct SegmentMax {
 /// Branch and bound for the largest |κ| on a segment, to `rel_tol` (see the module docs).
 /// Stops splitting an interval once its bound is within `rel_tol` of the best value, once it is
 /// shorter than 1e-9, or after 20,000 bounds; the bound is then looser, never wrong.
+///
+/// The best value starts from the ends and the middle, and every split evaluates the
+/// curvature at its midpoint, so the attained value only grows; an interval is settled when
+/// its bound cannot beat it by more than the tolerance (plus 1e-12 1/m, so a straight segment,
+/// whose bound and value are both 0, is settled at once).
 pub(super) fn segment_max_curvature(p: &SegmentPolys, rel_tol: Real) -> SegmentMax {
     let (mut best, mut best_u) = (p.curvature(0.0), 0.0);
     let mut nan = best.is_nan();
@@ -157,6 +162,8 @@ mod tests {
         Segment { cx, cy, t0: 0.0, h: 1.0 }
     }
 
+    /// On an S-shaped cubic, 1e5 samples never exceed the bound, the attained value is within
+    /// the tolerance of the densest sample, and it is the curvature at the reported parameter.
     #[test]
     fn the_bound_holds_on_a_dense_sample_and_the_attained_value_is_tight() {
         let s = segment([0.0, 3.0, -4.0, 2.0], [0.0, 0.5, 6.0, -5.0]);
@@ -168,6 +175,7 @@ mod tests {
         assert!((s.curvature(m.u).abs() - m.attained).abs() <= 1e-12 * m.attained);
     }
 
+    /// Overflow is reported as NaN and becomes an unproven verdict, never a bound of 0.
     #[test]
     fn overflowing_coefficients_give_nan_not_a_small_bound() {
         // Coordinates of 1e160 square to infinity: the quotient is NaN, which `f64::max` used
@@ -177,10 +185,11 @@ mod tests {
         assert!(m.bound.is_nan(), "{m:?}");
         let v = curvature_verdict(m.attained, At::Arc { s: 0.0 }, m.bound, Some(1.0), 1e-9);
         assert_eq!(v, Verdict::Unproven { why: Why::NotANumber });
-        // The speed bound too: it used to come out as 0, a standstill the sweep would skip past.
+        // The speed bound too: a bound of 0 would be a standstill the sweep steps straight past.
         assert!(SegmentPolys::new(&s).speed_bound(0.0, 1.0).is_nan());
     }
 
+    /// Each branch of the verdict: no limit, within, within the slack, violated, loose bound.
     #[test]
     fn the_verdict_tells_a_violation_from_a_loose_bound() {
         let at = At::Arc { s: 2.0 };

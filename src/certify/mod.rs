@@ -479,7 +479,8 @@ mod tests {
         assert!(cert.collision_free());
     }
 
-    /// A budget that runs out is unproven, not a collision: the two used to look the same.
+    /// A budget that runs out is unproven, not a collision: nothing was hit, and no clearance
+    /// is claimed.
     #[test]
     fn running_out_of_steps_is_unproven_not_a_hit() {
         let w = world(vec![ObstacleShape::Circle { center: [0.0, 1.5], radius: 1.0 }]);
@@ -493,7 +494,7 @@ mod tests {
     }
 
     /// A curve whose coordinates overflow when squared: every curvature quotient is NaN, which
-    /// `f64::max` used to drop, so the limit looked met. Now nothing is proven.
+    /// `f64::max` would drop, making the limit look met: nothing is proven.
     #[test]
     fn nan_curvature_is_unproven_not_compliant() {
         let pts = [Point::new(0.0, 0.0), Point::new(1e160, 1e160), Point::new(2e160, 0.0)];

@@ -12,6 +12,15 @@
 //! through the waypoints, and bounds how far it strays from the polyline
 //! ([`chord_deviation`]). The samples are called feasible only when *both* are clear: the path
 //! the samples describe, and a drivable curve near it.
+//!
+//! # The deviation bound
+//!
+//! On each segment the spline and the chord between its ends are compared at the same
+//! parameter: the distance between the two positions, and the angle between the spline's
+//! tangent and the chord, both bounded with Bernstein bounds. A footprint point at distance
+//! ≤ R from `base_link` is then at most `distance + R · angle` from its place on the polyline,
+//! which is the `deviation_bound` reported. For 5 cm samples of a planned path it is well under
+//! a centimetre; for sparse waypoints it says how far the drivable curve strays.
 
 use super::bounds::{bounds_check, bounds_turn};
 use super::curvature::SegmentPolys;
@@ -49,7 +58,9 @@ fn wrap(a: Real) -> Real {
     }
 }
 
-/// The straight pieces of the polyline through `points`, one unit of curve parameter each.
+/// The straight pieces of the polyline through `points`, one unit of curve parameter each:
+/// cubic segments whose quadratic and cubic coefficients are 0, so the curve machinery
+/// (speed and curvature bounds, the bounds proof) applies to them unchanged.
 fn straight_segments(points: &[Point]) -> Vec<Segment> {
     points
         .windows(2)
@@ -66,7 +77,9 @@ fn straight_segments(points: &[Point]) -> Vec<Segment> {
 /// The motion along a polyline: its pieces (straight runs and turns in place, in order) and the
 /// signed turns, rad.
 struct Motion<'a> {
+    /// Straight runs and turns in place, in the order the robot does them.
     pieces: Vec<Piece<'a>>,
+    /// Every turn, rad, including the zero ones at collinear vertices.
     turns: Vec<Real>,
 }
 

@@ -19,6 +19,25 @@
 //! ([`Pair::lower`]). With [`super::CertifyConfig::reporting`] the pairs near the minimum are
 //! then bisected, lowest bound first, until the bound is within
 //! [`super::CertifyConfig::clearance_rel_tol`] of the smallest clearance seen.
+//!
+//! # Why the steps stay large
+//!
+//! A step is `c / rate`, so it is long where the path is far from everything and short only
+//! near obstacles; a path with 0.5 m of clearance on a 20 m map needs a few hundred queries.
+//! Two things would make `rate` loose and the steps tiny, and both are handled:
+//!
+//! - the bounds are taken over eighths of a segment, not the whole, and halved again where
+//!   `R κ` exceeds 50 (a sharp turn of a long footprint), so a local peak of curvature does not
+//!   slow the whole segment;
+//! - the speed is bounded from the squared speed's Bernstein hull, which is tight on short
+//!   intervals.
+//!
+//! # When the proof stops
+//!
+//! The sweep stops at the first contact ([`super::Verdict::Violated`], with the penetration
+//! depth and the obstacle), or unproven: when the step budget runs out, at a cusp (zero speed,
+//! where the heading jumps), or on NaN. It never skips ahead: every stop is reported, and the
+//! clearance bound is then 0.
 
 use super::curvature::SegmentPolys;
 use super::verdict::{At, Verdict, Why};
@@ -31,10 +50,29 @@ use crate::world::{Clearance, World};
 /// What the footprint follows: a cubic segment with the heading along its tangent, or a turn in
 /// place at a polyline vertex (heading `from` + u · `turn`, u ∈ [0, 1]).
 pub(super) enum Piece<'a> {
-    /// A cubic segment, its derivative polynomials, and the arc length at its start, m.
-    Curve { seg: &'a Segment, polys: &'a SegmentPolys, s0: Real },
-    /// A turn in place at `at`, at curve parameter `t` and arc length `s` (m).
-    Turn { at: Point, from: Real, turn: Real, t: Real, s: Real },
+    /// A cubic segment, the root link following it with the heading along its tangent.
+    Curve {
+        /// The segment, u ∈ [0, 1].
+        seg: &'a Segment,
+        /// Its derivative polynomials, for the speed and curvature bounds.
+        polys: &'a SegmentPolys,
+        /// Arc length of the path at the segment's start, m.
+        s0: Real,
+    },
+    /// A turn in place: the root link stays at `at` while the heading goes from `from` to
+    /// `from + turn` (rad) as u goes from 0 to 1.
+    Turn {
+        /// Where, m.
+        at: Point,
+        /// Heading at u = 0, rad.
+        from: Real,
+        /// Signed turn, rad (|turn| ≤ π: the shorter way round).
+        turn: Real,
+        /// The path's curve parameter there.
+        t: Real,
+        /// The path's arc length there, m.
+        s: Real,
+    },
 }
 
 impl Piece<'_> {
@@ -89,11 +127,17 @@ impl Piece<'_> {
 /// parameters u0 < u1, with the speed bound `rate` (m per unit u) that holds between them.
 #[derive(Debug, Clone, Copy)]
 struct Pair {
+    /// Index of the piece.
     piece: usize,
+    /// Local parameter of the first query.
     u0: Real,
+    /// Clearance there, m.
     c0: Real,
+    /// Local parameter of the second query.
     u1: Real,
+    /// Clearance there, m.
     c1: Real,
+    /// Proven bound on any footprint point's speed between them, m per unit u.
     rate: Real,
 }
 
@@ -106,7 +150,8 @@ impl Pair {
     }
 }
 
-/// A [`Pair`] ordered so that a max-heap pops the lowest bound first.
+/// A [`Pair`] ordered so that a max-heap pops the lowest bound first: refinement spends its
+/// queries where the reported bound is decided.
 struct ByLower(Pair);
 
 impl PartialEq for ByLower {
@@ -134,9 +179,14 @@ impl Ord for ByLower {
 
 /// The sweep's state: the world and footprint it queries, and what it has learnt so far.
 struct Sweep<'a> {
+    /// The obstacles.
     world: &'a World,
+    /// The footprint swept.
     fp: &'a Footprint,
+    /// Its circumradius about `base_link`, m: how far rotation can move a footprint point per
+    /// radian.
     radius: Real,
+    /// Tolerances and budgets.
     config: &'a CertifyConfig,
     /// Pairs whose bound may end up near the minimum, kept for refinement.
     pairs: Vec<Pair>,
@@ -173,8 +223,10 @@ impl Sweep<'_> {
         cert.first_collision = Some(v);
     }
 
-    /// Advances over the sub-interval [a, b] of piece `index` with the point speed `rate`.
-    /// Returns false when the sweep must stop: a contact, a NaN, or the step budget.
+    /// Advances over the sub-interval [a, b] of piece `index` with the point speed `rate`: a
+    /// query, a step of clearance / rate, and so on until `b` (which is always queried, so the
+    /// next interval starts from a known clearance). Returns false when the sweep must stop:
+    /// a contact, a NaN, or the step budget.
     fn advance_interval(
         &mut self,
         index: usize,

@@ -3,6 +3,19 @@
 //! Every numeric flag has a range ([`limits`]), and a value outside it is a usage error (exit
 //! 2) that names the flag, the value and the range. Nothing is clamped: a clamped curvature
 //! limit or padding would certify something other than what was asked.
+//!
+//! # Messages
+//!
+//! A usage error reads `invalid configuration: --FLAG: VALUE is out of range: allowed LO to
+//! HI UNIT`, with very large or small floats in exponent form ([`num`]), so `--padding 1e300`
+//! is not printed as 301 digits. A pose flag says what it expected (`"x,y"` or `"x,y,yaw"`,
+//! m, m, rad) and quotes what it got.
+//!
+//! # Robots
+//!
+//! Every subcommand that reads a URDF does it through [`load_robot_report`], with the global
+//! `--ignore-link` and `--package-path` options, and prints the loader's warnings (a link
+//! without collision geometry, a mesh approximated by its hull) on stderr.
 
 use clap::ValueEnum;
 use slimepath::cost::CollisionTerm;
@@ -72,7 +85,8 @@ pub(super) fn load_robot_report(path: &Path, options: &urdf::UrdfOptions) -> Res
     Ok(report)
 }
 
-/// [`load_robot_report`]'s robot.
+/// [`load_robot_report`]'s robot, for the subcommands that need no more than the footprint and
+/// the curvature limit.
 pub(super) fn load_robot(path: &Path, options: &urdf::UrdfOptions) -> Result<Robot, Error> {
     load_robot_report(path, options).map(|r| r.robot)
 }
@@ -119,7 +133,8 @@ pub(super) fn float_in_range(flag: &str, value: f64, lo: f64, hi: f64, what: &st
     }
 }
 
-/// A position and an optional heading from `--start` or `--goal`, m and rad.
+/// A position and an optional heading from `--start` or `--goal`, m and rad. Without a heading
+/// the planner leaves that end's heading free.
 pub(super) type PoseFlag = (Point, Option<f64>);
 
 /// Parses `x,y` or `x,y,yaw` (m, m, rad) from a command-line flag: coordinates within the

@@ -3,6 +3,11 @@
 //! The runs and the statistics are [`slimepath::batch::plan_seeds`]'s; this module checks the
 //! flags, shows a counter on a terminal, and prints the [`slimepath::batch::BatchStats`] with
 //! the map, robot and method they are for.
+//!
+//! The JSON object's fields: `map`, `robot`, `method`, `seeds`, `certified`, `success_rate`,
+//! `best_length`, `q1_length`, `median_length`, `q3_length`, `worst_length` (m, certified runs
+//! only, `null` when there are none), `median_time_s` and `max_time_s` (every run). Seeds are
+//! `0..N`, so a batch is repeatable, and each run uses the method's default budget.
 
 use super::args::{in_range, limits, load_robot, method_flag};
 use super::Failure;
@@ -30,7 +35,8 @@ pub(super) struct BatchArgs {
     seeds: u64,
 }
 
-/// `slimepath batch`: one JSON object (the statistics, plus `map`, `robot` and `method`).
+/// `slimepath batch`: one JSON object (the statistics, plus `map`, `robot` and `method`). A
+/// counter of finished seeds is shown on a terminal.
 pub(super) fn run(
     BatchArgs { map, robot, method, seeds }: BatchArgs,
     robot_options: &urdf::UrdfOptions,

@@ -4,6 +4,18 @@
 //! [`slimepath::bound::search`] does the work; the disc is `--radius`, or the largest disc about
 //! `base_link` inside a robot's footprint, or a point. The answer is one JSON object, and the
 //! path's waypoints can be written as CSV.
+//!
+//! The JSON object's fields:
+//!
+//! - `length`: the path's length, m (`null` when there is none);
+//! - `exact`: true when the search was exhaustive, so `length` is a lower bound on any
+//!   collision-free path for the disc, curvature or not; false for a corridor path on a map
+//!   too large for it (collision-free, but not a bound);
+//! - `result`: `none_exists` (proven) or `none_found` (the corridor search gave up) when there
+//!   is no path;
+//! - `radius` (m), `pieces` (straight runs and arcs), `time_s`.
+//!
+//! Exit 0 with a path, 5 without.
 
 use super::args::load_robot;
 use super::Failure;
@@ -31,7 +43,8 @@ pub(super) struct BoundArgs {
     out: Option<PathBuf>,
 }
 
-/// `slimepath bound`: exit 0 with the path found, 5 when none exists or none was found.
+/// `slimepath bound`: exit 0 with the path found, 5 when none exists or none was found. The
+/// disc is `--radius`, the largest disc about `base_link` in `--robot`'s footprint, or a point.
 pub(super) fn run(
     BoundArgs { map, robot, radius, out }: BoundArgs,
     robot_options: &urdf::UrdfOptions,

@@ -4,6 +4,21 @@
 //! what it means and what gets certified is [`check_path`]'s business. This module names the
 //! endpoints after where they came from (the map, or `--start`/`--goal`), applies the padding,
 //! and prints the verdicts as one JSON object.
+//!
+//! # The JSON object
+//!
+//! - `certified`: what was certified (`hermite-nodes`, `polyline`, `c2-spline-through-samples`);
+//! - `feasible`, `collision_free`, `in_bounds`: proven or not, as booleans;
+//! - `verdicts`: the typed verdicts behind them, `{"collision": …, "bounds": …, "curvature":
+//!   …}`, each `{"verdict": "proven"}`, a violation with where (`at.s`, m) and by how much
+//!   (`by`), or `unproven` with `why`;
+//! - `length`, `min_clearance` (proven lower bound), `min_clearance_sampled` (m);
+//!   `max_curvature`, `max_curvature_bound`, `curvature_limit` (1/m);
+//! - `padding` (m), `start`, `goal`, `start_heading`, `goal_heading`: what was certified for;
+//! - `failure`: one word for why it is not feasible, `null` when it is;
+//! - for samples: `deviation_bound` (m) and `polyline`, the polyline's own verdict.
+//!
+//! Exit 0 when feasible, 5 when not, 3 for a file that is not a path for this map.
 
 use super::args::{apply_padding, load_robot, optional_pose, KnotsArg, PoseFlag};
 use super::Failure;
@@ -67,7 +82,9 @@ pub(super) fn run(
     }
 }
 
-/// The map's endpoints with `--start`/`--goal` in their place, named after where each came from.
+/// The map's endpoints with `--start`/`--goal` in their place, named after where each came from
+/// (`the map's start` or `--start`), with the hint to use those flags when a plan file
+/// disagrees.
 fn task_ends(m: &Map, start: Option<PoseFlag>, goal: Option<PoseFlag>) -> TaskEnds {
     let mut task = TaskEnds::new(m.endpoints());
     let e = &mut task.endpoints;
@@ -84,7 +101,8 @@ fn task_ends(m: &Map, start: Option<PoseFlag>, goal: Option<PoseFlag>) -> TaskEn
     task
 }
 
-/// The path file as the library's input, with `--knots` in place of the file's knot spacing.
+/// The path file as the library's input, with `--knots` in place of the file's knot spacing
+/// (a plan JSON records its own; older ones do not).
 fn path_to_check(source: PathBuf, file: output::PathFile, knots: Option<KnotsArg>) -> PathToCheck {
     let shape = match file.input {
         PathInput::Nodes(nodes, file_knots, interpolation) => {
@@ -101,7 +119,8 @@ fn path_to_check(source: PathBuf, file: output::PathFile, knots: Option<KnotsArg
 }
 
 /// The JSON `check` prints: the verdicts of what was certified, between which endpoints, and
-/// for samples the polyline's own verdict.
+/// for samples the polyline's own verdict (see the module docs for the fields). Keys print in
+/// alphabetical order, as `serde_json` keeps them.
 fn report(checked: &CheckedPath, curvature_limit: Option<f64>, padding: f64) -> serde_json::Value {
     let (cert, ends) = (&checked.certificate, &checked.endpoints);
     let mut doc = serde_json::json!({

@@ -3,6 +3,17 @@
 //! This is how the paper's test vectors are checked: the objective's terms (f1 length, f2
 //! collision, f3 curvature) for a node list, side by side with the certifier's verdict on the
 //! same curve.
+//!
+//! The JSON object's fields:
+//!
+//! - `f1`, `f2`, `f3`: the objective's length, collision and curvature terms, with the paper's
+//!   weights and form (`form1`, `form2` say which variants ran);
+//! - `max_curvature`: the largest |κ| at the objective's samples, 1/m;
+//! - `collision_free`, `in_bounds`, `certified_max_curvature`, `length`: the certifier's view of
+//!   the same curve (continuous, so a curve can score `f2 = 0` and still collide).
+//!
+//! Curvature is measured at the samples only (`curvature_at_knots: false`), as the paper's test
+//! vectors were computed.
 
 use super::args::{in_range, limits, load_robot, CollisionArg, KnotsArg};
 use super::Failure;
@@ -38,7 +49,8 @@ pub(super) struct EvalArgs {
 }
 
 /// `slimepath eval`: prints one JSON object with the objective's terms and the certificate's
-/// collision, bounds and curvature figures. Always exit 0 once the inputs are valid.
+/// collision, bounds and curvature figures. Always exit 0 once the inputs are valid: scoring
+/// an infeasible curve is not a failure.
 pub(super) fn run(
     EvalArgs { map, robot, nodes, knots, samples, collision }: EvalArgs,
     robot_options: &urdf::UrdfOptions,
@@ -78,6 +90,9 @@ pub(super) fn run(
 
 /// `--nodes "x1,y1;x2,y2;…"` as the flat vector the objective takes, m: finite pairs within
 /// the ±1e7 m every map coordinate must be in.
+///
+/// Empty entries (a trailing `;`) are skipped; at least one node is needed. A bad node is
+/// named by its index and its text, so a long list can be fixed.
 fn parse_nodes(text: &str) -> Result<Vec<f64>, Failure> {
     let mut x = Vec::new();
     for (i, pair) in text.split(';').filter(|s| !s.trim().is_empty()).enumerate() {

@@ -1,4 +1,12 @@
 //! `slimepath export-nav2` and `slimepath info`: what slimepath makes of a robot and a map.
+//!
+//! Both load and describe, and plan nothing. `info` is for checking an import: how many convex
+//! parts the obstacles became, which URDF links made the footprint and where the curvature limit
+//! came from (a `<planner>` tag, a steering joint's limits, or none). `export-nav2` prints the
+//! same robot in Nav2's terms, so a slimepath plan and a Nav2 controller agree on the footprint
+//! and the turning radius.
+//!
+//! Both honour `--ignore-link` and `--package-path`, like every robot-loading subcommand.
 
 use super::args::load_robot_report;
 use super::Failure;
@@ -26,7 +34,9 @@ pub(super) struct InfoArgs {
     robot: Option<PathBuf>,
 }
 
-/// `slimepath export-nav2`: the robot's Nav2 parameters as YAML on stdout.
+/// `slimepath export-nav2`: the robot's Nav2 parameters as YAML on stdout: `footprint` (the
+/// convex outline) or `robot_radius` for a round robot, and Smac's `minimum_turning_radius`
+/// from the curvature limit.
 pub(super) fn export_nav2(
     ExportNav2Args { robot }: ExportNav2Args,
     robot_options: &urdf::UrdfOptions,
@@ -36,8 +46,9 @@ pub(super) fn export_nav2(
     Ok(0)
 }
 
-/// `slimepath info`: one line for the map, a description of the robot and where its
-/// footprint and curvature limit came from.
+/// `slimepath info`: one line for the map (bounds, obstacles and their convex parts, start and
+/// goal), a description of the robot and where its footprint and curvature limit came from.
+/// At least one of `--map` and `--robot` is needed.
 pub(super) fn run(InfoArgs { map, robot }: InfoArgs, robot_options: &urdf::UrdfOptions) -> Result<u8, Failure> {
     if map.is_none() && robot.is_none() {
         return Err(Error::config("info", "give --map, --robot or both").into());

@@ -3,6 +3,15 @@
 //! Both build a map's text with [`map::to_ron_string`] and write it only once it is known to
 //! load: within the file-size cap [`map::MAX_FILE_BYTES`], and for `import-ros` parsed back and
 //! its start and goal in free space, so no command writes a map another command would refuse.
+//!
+//! A map_server map is a grid: every occupied cell (and every unknown one, unless
+//! `--unknown-free`) becomes part of a rectangle, and rows of cells merge into as few
+//! rectangles as the grid allows, turned with the origin's yaw. Cell-exact, so a path certified
+//! on the imported map is clear of every blocking cell. A generated map is the benchmark
+//! family: N small convex polygons at constant density, the same for the same seed.
+//!
+//! Messages name the input (the YAML), never the output, which is not written on error. Both
+//! subcommands print what they wrote on stderr, keeping stdout empty.
 
 use super::args::parse_pose;
 use super::{code_of, Failure};
@@ -50,6 +59,9 @@ pub(super) struct GenerateArgs {
 }
 
 /// `slimepath import-ros`: the map_server map as a slimepath map with the given start and goal.
+///
+/// In order: the flags, the output path, the grid (its warnings on stderr), the rectangles, the
+/// map text and its size, then the validation; only then is the file written.
 pub(super) fn import_ros(ImportRosArgs { yaml, start, goal, unknown_free, out }: ImportRosArgs) -> Result<u8, Failure> {
     let (start, goal) = (parse_pose("--start", &start)?, parse_pose("--goal", &goal)?);
     output::check_distinct(&[("--yaml", &yaml)], &[("--out", &out)])?;
@@ -79,7 +91,8 @@ pub(super) fn import_ros(ImportRosArgs { yaml, start, goal, unknown_free, out }:
     Ok(0)
 }
 
-/// The grid's blocking cells as rectangles, unless there are more than a map file may hold.
+/// The grid's blocking cells as rectangles, unless there are more than a map file may hold
+/// ([`ros_map::MAX_RECTANGLES`]): counting stops there, so a huge noisy image fails fast.
 fn rectangles(grid: &Grid, unknown_free: bool) -> Result<Vec<ObstacleShape>, Error> {
     let max = ros_map::MAX_RECTANGLES;
     grid.obstacles_at_most(unknown_free, max).ok_or_else(|| {
@@ -92,7 +105,8 @@ fn rectangles(grid: &Grid, unknown_free: bool) -> Result<Vec<ObstacleShape>, Err
     })
 }
 
-/// Parses the generated map as `plan` reads it, and checks start and goal are in free space
+/// Parses the generated map as `plan` reads it (with [`map::parse_map`], the loader's own
+/// parser), and checks start and goal are in free space
 /// (for a point; the robot's footprint is checked when it plans). Errors name the YAML file, the
 /// input, not `--out`, which is never written; a line and column in the generated text would
 /// mean nothing there, so they are dropped.
@@ -108,7 +122,9 @@ fn validate(text: &str, yaml: &Path) -> Result<(), Failure> {
     })
 }
 
-/// `slimepath generate`: a seeded random benchmark map of convex polygons.
+/// `slimepath generate`: a seeded random benchmark map of convex polygons, side
+/// 20·sqrt(N/100) m, start and goal 2 m in from opposite corners (`docs/performance.md` uses
+/// seed 1).
 pub(super) fn generate(GenerateArgs { obstacles, seed, out }: GenerateArgs) -> Result<u8, Failure> {
     use slimepath::world::generate::MAX_OBSTACLES;
     if obstacles == 0 || obstacles > MAX_OBSTACLES {

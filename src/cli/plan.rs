@@ -5,6 +5,31 @@
 //! [`planner::plan_observed`]; this module only watches it (a progress bar on a terminal) and
 //! writes what it returns: the JSON report or another format to `--out`, and pictures to
 //! `--svg`, `--profile` and `--history`.
+//!
+//! # What is written
+//!
+//! - `--out FILE`: the format from `--format`, else from the extension. `.json` is the full
+//!   report ([`PlanReport`]: verdict, length, curvature, clearance, the runs, the nodes and 5 cm
+//!   samples), which `check` reads back bit for bit; `.csv` the samples `s,x,y,theta,kappa`;
+//!   `.yaml` a nav_msgs/Path in `--frame-id`; `.geojson` a LineString feature.
+//! - `--svg`: the map, the path and the footprint along it; `--profile`: curvature against the
+//!   limit and clearance along the path; `--history`: each run's convergence.
+//!
+//! Every file is written atomically (a temporary file renamed over the target), so an
+//! interrupted run never leaves half a file. The best attempt is written even when it is not
+//! feasible, with `"feasible": false`: it shows where the planner got stuck.
+//!
+//! # Seeds and threads
+//!
+//! Without `--seed`, one is taken from the clock and printed, so any run can be repeated.
+//! `--threads N` (or `--parallel`) evaluates populations on several cores; the plan is the
+//! same bit for bit whatever the thread count.
+//!
+//! # Exit codes
+//!
+//! 0 feasible, 5 not feasible within the budget (with the reason, and the route search's
+//! when it found no route), 2 for a bad flag, 3 for a bad file, 4 for a start or goal in
+//! collision (naming the map, the flags that moved the endpoints and the padding).
 
 use super::args::{
     apply_padding, float_in_range, in_range, limits, load_robot, method_flag, num, optional_pose, thread_count,
@@ -146,11 +171,17 @@ fn is_ros_frame_id(id: &str) -> bool {
 
 /// The flags of `plan` once checked: what the rest of the command needs in typed form.
 struct Flags {
+    /// `--method`.
     method: Method,
+    /// `--time-limit`, checked.
     time_limit: Option<Duration>,
+    /// `--start`, parsed: replaces the map's start (and its heading).
     start: Option<PoseFlag>,
+    /// `--goal`, parsed.
     goal: Option<PoseFlag>,
+    /// Evaluate populations in parallel (`--parallel`, or `--threads` above 1).
     parallel: bool,
+    /// The format of `--out`.
     out_format: OutFormat,
 }
 
@@ -171,7 +202,8 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
 }
 
 /// Every flag, in the order the user reads them, then the outputs: nothing is read or
-/// planned yet. Starts the thread pool when `--threads` asks for one.
+/// planned yet. Starts the thread pool when `--threads` asks for one (once per process,
+/// before any parallel work, as rayon requires).
 fn check_flags(a: &PlanArgs) -> Result<Flags, Failure> {
     let method = method_flag(&a.method)?;
     check_ranges(a, method)?;
@@ -212,7 +244,9 @@ fn check_ranges(a: &PlanArgs, method: Method) -> Result<(), Error> {
     Ok(())
 }
 
-/// `--time-limit`: a positive, finite number of seconds up to [`limits::MAX_TIME_LIMIT`].
+/// `--time-limit`: a positive, finite number of seconds up to [`limits::MAX_TIME_LIMIT`]. When
+/// it runs out the planner returns its best result so far, certified as any other; the check
+/// is done here because `Duration` itself panics on NaN or negative seconds.
 fn time_limit(t: Option<f64>) -> Result<Option<Duration>, Error> {
     match t {
         Some(t) if !(t.is_finite() && t > 0.0 && t <= limits::MAX_TIME_LIMIT) => Err(Error::config(
@@ -228,7 +262,8 @@ fn time_limit(t: Option<f64>) -> Result<Option<Duration>, Error> {
 }
 
 /// The output paths: distinct from the inputs and each other, writable, and `--out`'s format
-/// known. Checked before any work, so a typo costs nothing.
+/// known. Checked before any work, so a typo costs nothing, and a plan never overwrites the map
+/// it was planned on.
 fn check_outputs(a: &PlanArgs) -> Result<OutFormat, Error> {
     let outputs: Vec<(&str, &Path)> =
         [("--out", &a.out), ("--svg", &a.svg), ("--history", &a.history), ("--profile", &a.profile)]
@@ -250,7 +285,8 @@ fn check_outputs(a: &PlanArgs) -> Result<OutFormat, Error> {
 }
 
 /// The map with `--start`/`--goal` in place of its endpoints, and the robot with
-/// `--max-curvature` and `--padding` applied (the padding is returned, m).
+/// `--max-curvature` and `--padding` applied (the padding is returned, m). A curvature limit
+/// from the command line is recorded as such, so the report says where the limit came from.
 fn load_task(a: &PlanArgs, flags: &Flags, robot_options: &urdf::UrdfOptions) -> Result<(Map, Robot, f64), Error> {
     let mut m = map::load_map(&a.map)?;
     if let Some(pose) = flags.start {
@@ -269,13 +305,15 @@ fn load_task(a: &PlanArgs, flags: &Flags, robot_options: &urdf::UrdfOptions) -> 
 }
 
 /// A seed from the clock and the process id, for a run without `--seed` (it is reported, so
-/// the run can be repeated).
+/// the run can be repeated). Two runs started in the same nanosecond by different processes
+/// still differ.
 fn clock_seed() -> u64 {
     let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
     (nanos as u64) ^ u64::from(std::process::id())
 }
 
-/// The planner's configuration from the flags.
+/// The planner's configuration from the flags; everything not given keeps the method's
+/// defaults (the paper's iterations per procedure, 20 agents, 100 objective samples).
 fn planner_config(a: &PlanArgs, flags: &Flags, seed: u64) -> PlannerConfig {
     PlannerConfig {
         method: flags.method,
@@ -295,7 +333,9 @@ fn planner_config(a: &PlanArgs, flags: &Flags, seed: u64) -> PlannerConfig {
     }
 }
 
-/// Plans, drawing a progress bar on a terminal unless `quiet`.
+/// Plans, drawing a progress bar on a terminal unless `quiet`: the run's name, its iterations,
+/// the best objective so far and the node count, redrawn after every iteration. Nothing is
+/// drawn when stderr is not a terminal, so logs stay clean.
 fn plan_with_progress(m: &Map, r: &Robot, config: &PlannerConfig, quiet: bool) -> Result<Plan, Error> {
     let bar = !quiet && std::io::stderr().is_terminal();
     let mut progress = |run: &str, s: &slimepath::optimizer::State| {
@@ -332,7 +372,8 @@ fn endpoint_context(e: Error, a: &PlanArgs, padding: f64) -> Failure {
     Failure { code, error: anyhow::Error::from(e).context(format!("{}{given}{padded}", a.map.display())) }
 }
 
-/// Writes `--out` in its format, and the pictures asked for.
+/// Writes `--out` in its format, and the pictures asked for. The report records the padding,
+/// so `check` certifies the same grown footprint by default.
 fn write_outputs(
     a: &PlanArgs,
     format: OutFormat,
@@ -366,7 +407,9 @@ fn write_outputs(
     Ok(())
 }
 
-/// Prints the one-line summary, and on failure why; returns the exit code.
+/// Prints the one-line summary on stdout (feasible or not, length, curvature against the
+/// limit, proven clearance, evaluations, time, seed), and on failure why on stderr; returns
+/// the exit code.
 fn summarise(plan: &Plan, r: &Robot, m: &Map, seed: u64) -> u8 {
     let c = &plan.certificate;
     println!(
@@ -392,7 +435,9 @@ fn summarise(plan: &Plan, r: &Robot, m: &Map, seed: u64) -> u8 {
     5
 }
 
-/// Why the route search stopped short, as the end of a sentence.
+/// Why the route search stopped short, as the end of a sentence: printed after a failure,
+/// because a missing route usually explains it (a gap narrower than the footprint, a turn
+/// tighter than the limit).
 fn stop_reason(stop: SearchStop) -> &'static str {
     match stop {
         SearchStop::GoalUnreachable => "the goal is unreachable at the grid's resolution",

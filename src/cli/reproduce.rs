@@ -4,6 +4,16 @@
 //! the inputs, creates the output directory (unlike `plan --out`, it is a directory of
 //! results), shows progress, and writes `report.md` (headed by the exact command line, quoted
 //! for a POSIX shell) and the figures.
+//!
+//! Every run's seed derives from `--seed`, and runs are independent, so the report does not
+//! depend on `--threads` (the timings aside). The output:
+//!
+//! - `DIR/report.md`: Tables 2–5 of the paper next to the measured values, and the notes on
+//!   where and why they differ;
+//! - `DIR/figures/*.svg`: Figures 3–5 (best paths per method, convergence curves).
+//!
+//! Inputs are checked before anything is created, so a typo in `--maps` leaves no empty
+//! directory behind.
 
 use super::args::{in_range, limits, thread_count, CollisionArg};
 use super::Failure;
@@ -96,7 +106,8 @@ pub(super) fn run(
     Ok(0)
 }
 
-/// Creates `out` and `out/figures` (returned) and checks `out/report.md` can be written.
+/// Creates `out` and `out/figures` (returned) and checks `out/report.md` can be written, before
+/// the experiments run: a read-only directory is found in a second, not after an hour.
 fn create_output_dir(out: &Path) -> Result<PathBuf, Error> {
     if out.exists() && !out.is_dir() {
         return Err(Error::Write { path: out.to_path_buf(), message: "exists and is not a directory".into() });
@@ -108,6 +119,7 @@ fn create_output_dir(out: &Path) -> Result<PathBuf, Error> {
 }
 
 /// Progress on stderr: a bar on a terminal, a line every 10 % otherwise, nothing when `quiet`.
+/// It is called from the worker threads, hence `Sync`.
 fn progress_printer(quiet: bool) -> impl Fn(usize, usize) + Sync {
     let bar = std::io::stderr().is_terminal();
     move |done: usize, total: usize| {
@@ -127,7 +139,9 @@ fn progress_printer(quiet: bool) -> impl Fn(usize, usize) + Sync {
     }
 }
 
-/// Joins arguments into a command line a POSIX shell reads back the same way.
+/// Joins arguments into a command line a POSIX shell reads back the same way: plain words as
+/// they are, anything else in single quotes (a quote inside as `'\''`). The report starts
+/// with it, so it says exactly how it was made.
 fn shell_join(args: &[String]) -> String {
     let safe = |a: &str| !a.is_empty() && a.chars().all(|c| c.is_ascii_alphanumeric() || "-_./=:,+@%".contains(c));
     args.iter()
