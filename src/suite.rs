@@ -168,9 +168,9 @@ pub fn load_suite(path: &Path) -> Result<Suite> {
             lane: g.lane,
             free_goal_heading: g.free_goal_heading,
         };
-        // Refuse an entry `generate` would refuse now, not when the suite is regenerated.
-        generate::generate(&MapSpec { obstacles: spec.obstacles.map(|_| 1), ..spec.clone() })
-            .map_err(|e| invalid(item.clone(), format!("generate: {e}")))?;
+        // Refuse an entry `generate` would refuse now, not when the suite is regenerated
+        // (generating is cheap: milliseconds for the suite's maps).
+        generate::generate(&spec).map_err(|e| invalid(item.clone(), format!("generate: {e}")))?;
         problems.push(Problem { name: p.name, map: dir.join(p.map), robot: dir.join(p.robot), spec });
     }
     Ok(Suite { name: file.name, path: path.to_path_buf(), reference: file.reference.map(|r| dir.join(r)), problems })

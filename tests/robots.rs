@@ -45,7 +45,7 @@ fn every_shipped_robot_is_tested() {
     names.sort();
     assert_eq!(
         names,
-        ["ackermann-car.urdf", "disc-agv.urdf", "point.urdf", "rect-diffdrive.urdf"],
+        ["ackermann-car.urdf", "disc-agv.urdf", "forklift.urdf", "large-car.urdf", "point.urdf", "rect-diffdrive.urdf"],
         "a new robot file needs its own test below"
     );
     for name in &names {
@@ -88,6 +88,25 @@ fn rect_diffdrive() {
     assert!(close(r.footprint.circumradius(), 0.3f64.hypot(0.2), 1e-12));
     assert_eq!(r.max_curvature, Some(1.0));
     assert_eq!(r.curvature_source, CurvatureSource::Explicit);
+}
+
+#[test]
+fn large_car_and_forklift_of_the_suite() {
+    // maps/suite/: one rectangle each, the turning radius given in <planner>.
+    let car = load("robots/large-car.urdf");
+    assert_eq!((car.name.as_str(), car.footprint.pieces().len()), ("large_car", 1));
+    assert_rectangle(&car.footprint.pieces()[0], [0.7, 0.0], [2.0, 1.0]);
+    assert!(close(car.max_curvature.unwrap(), 0.4, 1e-12));
+    assert!(close(car.footprint.circumradius(), 1.7f64.hypot(0.5), 1e-12));
+    let fork = load("robots/forklift.urdf");
+    assert_eq!((fork.name.as_str(), fork.footprint.pieces().len()), ("forklift", 1));
+    // base_link on the front axle: the body reaches 0.4 m ahead and 1.0 m behind.
+    assert_rectangle(&fork.footprint.pieces()[0], [-0.3, 0.0], [1.4, 0.8]);
+    assert_eq!(fork.max_curvature, Some(0.5));
+    assert!(close(fork.footprint.circumradius(), 1.0f64.hypot(0.4), 1e-12));
+    for r in [&car, &fork] {
+        assert_eq!(r.curvature_source, CurvatureSource::Explicit, "{}", r.name);
+    }
 }
 
 #[test]
