@@ -558,13 +558,18 @@ mod tests {
         assert_eq!(s.problems[0].spec, MapSpec::new(MapKind::Track, 1));
         assert_eq!(s.problems[0].map, s.path.parent().unwrap().join("m.ron"));
         assert!(s.reference.is_none());
-        let cases: [(&str, String, &str); 4] = [
+        let cases: [(&str, String, &str); 5] = [
             ("dup.ron", manifest(&[ok.clone(), ok.clone()]), "problem 1 (\"a\"): names must be unique"),
             ("kind.ron", manifest(&[entry("b", "kind: \"maze\", seed: 1")]), "unknown kind 'maze'"),
             (
                 "lane.ron",
                 manifest(&[entry("c", "kind: \"racks\", seed: 1, lane: Some(0.0)")]),
                 "--lane: 0 m is out of range",
+            ),
+            (
+                "count.ron",
+                manifest(&[entry("d", "kind: \"clutter\", seed: 1, obstacles: Some(0)")]),
+                "--obstacles: must be 1",
             ),
             ("field.ron", "(name: \"t\", problems: [], extra: 1)".into(), "extra"),
         ];
