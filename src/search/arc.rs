@@ -89,6 +89,241 @@ impl ArcPath {
     }
 }
 
+/// Which way the robot drives along a piece: the body heading stays along the direction of
+/// travel (forward) or opposite it (reverse).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Gear {
+    /// Driving forward.
+    Forward,
+    /// Driving backwards.
+    Reverse,
+}
+
+impl Gear {
+    /// +1 forward, −1 reverse: the sign of the body's signed arc length.
+    pub fn sign(self) -> Real {
+        match self {
+            Gear::Forward => 1.0,
+            Gear::Reverse => -1.0,
+        }
+    }
+}
+
+/// One motion of a [`Route`]: a constant-curvature piece driven forward or in reverse, or a turn
+/// on the spot.
+///
+/// A driven piece's `arc.kappa` is the steering curvature: the body heading changes by
+/// `kappa · s` over the signed body arc length `s` (`+length` forward, `−length` in reverse),
+/// so a car steering left while reversing turns clockwise, as a real one does.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Motion {
+    /// Drive `arc.length` m along `arc` in `gear`.
+    Drive {
+        /// The piece (curvature 1/m, length m ≥ 0).
+        arc: Arc,
+        /// Forward or reverse.
+        gear: Gear,
+    },
+    /// Turn on the spot by `angle` rad (positive: counter-clockwise) about `base_link`.
+    Spin {
+        /// Signed turn, rad.
+        angle: Real,
+    },
+}
+
+impl Motion {
+    /// The pose after this motion, starting at `from`.
+    pub fn end(&self, from: Pose2) -> Pose2 {
+        self.advance(from, 1.0)
+    }
+
+    /// The pose a fraction `t` ∈ [0, 1] of the way through this motion.
+    pub fn advance(&self, from: Pose2, t: Real) -> Pose2 {
+        match *self {
+            Motion::Drive { arc, gear } => arc.advance(from, gear.sign() * arc.length * t),
+            Motion::Spin { angle } => Pose2 { theta: from.theta + angle * t, ..from },
+        }
+    }
+
+    /// Distance driven, m (0 for a spin).
+    pub fn driven(&self) -> Real {
+        match self {
+            Motion::Drive { arc, .. } => arc.length,
+            Motion::Spin { .. } => 0.0,
+        }
+    }
+
+    /// The gear of a driven piece; `None` for a spin.
+    pub fn gear(&self) -> Option<Gear> {
+        match self {
+            Motion::Drive { gear, .. } => Some(*gear),
+            Motion::Spin { .. } => None,
+        }
+    }
+}
+
+/// A route that may reverse and turn on the spot: a start pose and the motions driven from it.
+/// Poses are continuous; the direction of travel flips at *cusps* (a change of gear) and the
+/// heading jumps at spins.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Route {
+    /// Where the route starts (body heading).
+    pub start: Pose2,
+    /// The motions, in order.
+    pub motions: Vec<Motion>,
+}
+
+/// A maximal run of a [`Route`] in one gear, or one spin: what the planner refines and the
+/// certifier proves piece by piece.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RouteSegment {
+    /// A run in one gear, as a forward path in the *travel frame*: its poses face the direction
+    /// of travel. For [`Gear::Forward`] that is the body pose; for [`Gear::Reverse`] the body
+    /// faces the other way, so the body heading is the path's heading + π and a footprint
+    /// point `b` in `base_link` sits at `−b` in the travel frame (see
+    /// [`crate::robot::Footprint::turned_half`]).
+    Drive {
+        /// Forward or reverse.
+        gear: Gear,
+        /// The run in the travel frame.
+        path: ArcPath,
+    },
+    /// A turn on the spot at `at` (body pose before the turn) by `angle` rad.
+    Spin {
+        /// The body pose before the turn.
+        at: Pose2,
+        /// Signed turn, rad.
+        angle: Real,
+    },
+}
+
+impl RouteSegment {
+    /// The body pose where this segment starts.
+    pub fn start_body_pose(&self) -> Pose2 {
+        match self {
+            RouteSegment::Drive { gear: Gear::Forward, path } => path.start,
+            RouteSegment::Drive { gear: Gear::Reverse, path } => turned_half(path.start),
+            RouteSegment::Spin { at, .. } => *at,
+        }
+    }
+
+    /// The body pose where this segment ends.
+    pub fn end_body_pose(&self) -> Pose2 {
+        match self {
+            RouteSegment::Drive { gear: Gear::Forward, path } => path.end(),
+            RouteSegment::Drive { gear: Gear::Reverse, path } => turned_half(path.end()),
+            RouteSegment::Spin { at, angle } => Pose2 { theta: at.theta + angle, ..*at },
+        }
+    }
+}
+
+/// The same position facing the other way.
+pub fn turned_half(p: Pose2) -> Pose2 {
+    Pose2 { theta: p.theta + std::f64::consts::PI, ..p }
+}
+
+impl Route {
+    /// Distance driven, m (spins add nothing).
+    pub fn length(&self) -> Real {
+        self.motions.iter().map(Motion::driven).sum()
+    }
+
+    /// Distance driven in reverse, m.
+    pub fn reverse_length(&self) -> Real {
+        self.motions.iter().filter(|m| m.gear() == Some(Gear::Reverse)).map(Motion::driven).sum()
+    }
+
+    /// Total angle turned on the spot, rad.
+    pub fn spin_angle(&self) -> Real {
+        self.motions
+            .iter()
+            .map(|m| match m {
+                Motion::Spin { angle } => angle.abs(),
+                Motion::Drive { .. } => 0.0,
+            })
+            .sum()
+    }
+
+    /// Changes of gear between consecutive driven pieces (spins between them do not count as
+    /// driving, so forward–spin–reverse is one cusp): Bench-MR's `cusps`.
+    pub fn cusps(&self) -> usize {
+        let gears: Vec<Gear> = self.motions.iter().filter_map(Motion::gear).collect();
+        gears.windows(2).filter(|w| w[0] != w[1]).count()
+    }
+
+    /// The pose at the end.
+    pub fn end(&self) -> Pose2 {
+        self.motions.iter().fold(self.start, |p, m| m.end(p))
+    }
+
+    /// Body poses along the route at most `step` m apart while driving and `step_angle` rad
+    /// apart while turning on the spot, both ends included.
+    pub fn sample(&self, step: Real, step_angle: Real) -> Vec<Pose2> {
+        let mut out = vec![self.start];
+        let mut at = self.start;
+        for m in &self.motions {
+            let extent = match m {
+                Motion::Drive { arc, .. } => arc.length / step,
+                Motion::Spin { angle } => angle.abs() / step_angle,
+            };
+            let n = extent.ceil().max(1.0) as usize;
+            for i in 1..=n {
+                out.push(m.advance(at, i as Real / n as Real));
+            }
+            at = m.end(at);
+        }
+        out
+    }
+
+    /// The route as a forward path when it neither reverses nor spins.
+    pub fn as_forward(&self) -> Option<ArcPath> {
+        let pieces = self
+            .motions
+            .iter()
+            .map(|m| match *m {
+                Motion::Drive { arc, gear: Gear::Forward } => Some(arc),
+                _ => None,
+            })
+            .collect::<Option<Vec<Arc>>>()?;
+        Some(ArcPath { start: self.start, pieces })
+    }
+
+    /// The route cut at every cusp and spin: runs in one gear (in their travel frames) and the
+    /// spins between them. Consecutive spins are merged, and zero-length pieces dropped.
+    pub fn segments(&self) -> Vec<RouteSegment> {
+        let mut out: Vec<RouteSegment> = Vec::new();
+        let mut at = self.start;
+        for m in &self.motions {
+            match *m {
+                Motion::Spin { angle } => match out.last_mut() {
+                    Some(RouteSegment::Spin { angle: a, .. }) => *a += angle,
+                    _ => out.push(RouteSegment::Spin { at, angle }),
+                },
+                Motion::Drive { arc, gear } if arc.length > 0.0 => {
+                    // In the travel frame a reverse piece is driven forward with the opposite
+                    // curvature: the body turns by κ·(−s) while the travel heading is body + π.
+                    let piece = match gear {
+                        Gear::Forward => arc,
+                        Gear::Reverse => Arc { kappa: -arc.kappa, length: arc.length },
+                    };
+                    match out.last_mut() {
+                        Some(RouteSegment::Drive { gear: g, path }) if *g == gear => path.pieces.push(piece),
+                        _ => {
+                            let start = if gear == Gear::Forward { at } else { turned_half(at) };
+                            out.push(RouteSegment::Drive { gear, path: ArcPath { start, pieces: vec![piece] } });
+                        }
+                    }
+                }
+                Motion::Drive { .. } => {}
+            }
+            at = m.end(at);
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -108,5 +343,42 @@ mod tests {
         let k = Arc { kappa: 1e-12, length: 3.0 }.advance(Pose2::new(0.0, 0.0, 0.3), 3.0);
         assert!((s.x - k.x).abs() < 1e-11 && (s.y - k.y).abs() < 1e-11);
         assert!((s.x - 3.0 * 0.3f64.cos()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_reverse_piece_in_its_travel_frame_visits_the_same_poses_turned_half() {
+        let start = Pose2::new(1.0, 2.0, 0.4);
+        let route = Route {
+            start,
+            motions: vec![
+                Motion::Drive { arc: Arc { kappa: 0.5, length: 2.0 }, gear: Gear::Forward },
+                Motion::Drive { arc: Arc { kappa: 0.5, length: 1.5 }, gear: Gear::Reverse },
+                Motion::Spin { angle: 0.3 },
+                Motion::Spin { angle: -0.1 },
+                Motion::Drive { arc: Arc { kappa: -0.25, length: 1.0 }, gear: Gear::Reverse },
+            ],
+        };
+        assert_eq!(route.cusps(), 1);
+        assert!((route.length() - 4.5).abs() < 1e-15 && (route.reverse_length() - 2.5).abs() < 1e-15);
+        let segs = route.segments();
+        assert_eq!(segs.len(), 4, "{segs:?}");
+        // Body poses join up, and the reverse run ends where the body ends.
+        for w in segs.windows(2) {
+            let (a, b) = (w[0].end_body_pose(), w[1].start_body_pose());
+            assert!((a.x - b.x).abs() < 1e-12 && (a.y - b.y).abs() < 1e-12);
+            let turn = a.theta - b.theta;
+            assert!(turn.sin().abs() < 1e-12 && turn.cos() > 0.0, "{a:?} {b:?}");
+        }
+        let end = segs.last().unwrap().end_body_pose();
+        let want = route.end();
+        assert!((end.x - want.x).abs() < 1e-12 && (end.y - want.y).abs() < 1e-12);
+        // The reverse run's travel-frame pose at 0.75 m is the body pose at 0.75 m, turned half.
+        let RouteSegment::Drive { gear: Gear::Reverse, path } = &segs[1] else { panic!("{segs:?}") };
+        let body = Motion::Drive { arc: Arc { kappa: 0.5, length: 1.5 }, gear: Gear::Reverse }
+            .advance(segs[0].end_body_pose(), 0.5);
+        let travel = path.pieces[0].advance(path.start, 0.75);
+        assert!((body.x - travel.x).abs() < 1e-12 && (body.y - travel.y).abs() < 1e-12);
+        assert!((body.theta + std::f64::consts::PI - travel.theta).abs() < 1e-12);
+        assert!(route.as_forward().is_none());
     }
 }

@@ -41,9 +41,10 @@
 
 pub mod arc;
 pub mod grid;
+pub mod reeds_shepp;
 mod sweep;
 
-pub use arc::{Arc, ArcPath, Pose2};
+pub use arc::{Arc, ArcPath, Gear, Motion, Pose2, Route, RouteSegment};
 pub use grid::{ClearanceField, DistanceGrid};
 
 use crate::geometry::{Point, Real};
@@ -80,6 +81,18 @@ pub struct SearchConfig {
     pub time_limit: Option<Duration>,
     /// Clearance (m) a primitive must keep from every obstacle.
     pub margin: Real,
+    /// Whether the robot may drive backwards: reverse primitives and Reeds–Shepp analytic
+    /// expansions (Smac's `REEDS_SHEPP` motion model).
+    pub reverse: bool,
+    /// Whether the robot may turn on the spot: rotation primitives of one heading bin and
+    /// spin–straight–spin analytic expansions.
+    pub rotate_in_place: bool,
+    /// Multiplier on the length of reverse primitives (Smac's `reverse_penalty`), ≥ 1.
+    pub reverse_penalty: Real,
+    /// Added per change of gear (a cusp: stopping and driving the other way), m.
+    pub cusp_penalty: Real,
+    /// Cost of turning on the spot, m per rad.
+    pub spin_penalty: Real,
 }
 
 impl Default for SearchConfig {
@@ -93,6 +106,11 @@ impl Default for SearchConfig {
             max_expansions: 500_000,
             time_limit: None,
             margin: 1e-6,
+            reverse: false,
+            rotate_in_place: false,
+            reverse_penalty: 2.0,
+            cusp_penalty: 2.0,
+            spin_penalty: 1.0,
         }
     }
 }
@@ -118,8 +136,11 @@ pub enum SearchStop {
 /// What [`hybrid_astar`] returns.
 #[derive(Debug, Clone)]
 pub struct SearchOutcome {
-    /// The route, when one was found.
+    /// The route, when one was found and it only drives forward (always so unless
+    /// [`SearchConfig::reverse`] or [`SearchConfig::rotate_in_place`] is set).
     pub path: Option<ArcPath>,
+    /// The route, when one was found, with any reversing and turning on the spot.
+    pub route: Option<Route>,
     /// Why the search stopped.
     pub stop: SearchStop,
     /// Nodes expanded.
@@ -141,8 +162,15 @@ pub struct SearchSummary {
     pub expansions: usize,
     /// Length of the route found, m.
     pub length: Option<Real>,
+    /// Changes of gear on the route found.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub cusps: usize,
     /// Wall time, s.
     pub time_s: Real,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 impl SearchOutcome {
@@ -151,7 +179,8 @@ impl SearchOutcome {
         SearchSummary {
             stop: self.stop,
             expansions: self.expansions,
-            length: self.path.as_ref().map(ArcPath::length),
+            length: self.route.as_ref().map(Route::length),
+            cusps: self.route.as_ref().map_or(0, Route::cusps),
             time_s,
         }
     }
@@ -161,7 +190,47 @@ struct Node {
     pose: Pose2,
     g: Real,
     parent: u32,
-    arc: Arc,
+    motion: Motion,
+    /// The gear of the last driven piece on the way here (`None` before the first).
+    gear: Option<Gear>,
+}
+
+/// What a motion costs the search, m: its length, times Smac's penalties for turning and
+/// reversing, plus the cusp penalty when it drives in another gear than `last_gear`, or the
+/// spin penalty per radian turned on the spot.
+fn motion_cost(config: &SearchConfig, motion: &Motion, last_gear: Option<Gear>, last_kappa: Real) -> Real {
+    match *motion {
+        Motion::Drive { arc, gear } => {
+            let mut cost = arc.length;
+            if arc.kappa != 0.0 {
+                cost *= config.non_straight_penalty;
+            }
+            if gear == Gear::Reverse {
+                cost *= config.reverse_penalty;
+            }
+            if arc.kappa * last_kappa < 0.0 {
+                cost += config.change_penalty * arc.length;
+            }
+            if last_gear.is_some_and(|g| g != gear) {
+                cost += config.cusp_penalty;
+            }
+            cost
+        }
+        Motion::Spin { angle } => config.spin_penalty * angle.abs(),
+    }
+}
+
+/// [`motion_cost`] summed along `motions`.
+fn motions_cost(config: &SearchConfig, motions: &[Motion], mut last_gear: Option<Gear>, mut last_kappa: Real) -> Real {
+    let mut total = 0.0;
+    for m in motions {
+        total += motion_cost(config, m, last_gear, last_kappa);
+        if let Motion::Drive { arc, gear } = m {
+            last_gear = Some(*gear);
+            last_kappa = arc.kappa;
+        }
+    }
+    total
 }
 
 /// The primitive length: the full-curvature arc turns a whole number of heading bins and the
@@ -250,6 +319,7 @@ pub fn hybrid_astar(
     let step = primitive_length(cell, kappa_max, bins);
     let mut out = SearchOutcome {
         path: None,
+        route: None,
         stop: SearchStop::Exhausted,
         expansions: 0,
         analytic_attempts: 0,
@@ -284,11 +354,29 @@ pub fn hybrid_astar(
     }
     let grid = DistanceGrid::new(world, &field, r_in, Point::new(goal.x, goal.y));
     let rho = 1.0 / kappa_max;
+    let bin_of = |p: Pose2| -> u64 {
+        let b = world.bounds();
+        let cx = ((p.x - b.min.x) / cell).floor().max(0.0) as u64;
+        let cy = ((p.y - b.min.y) / cell).floor().max(0.0) as u64;
+        let th = ((wrap(p.theta) / TAU * bins as Real).round() as u64) % bins as u64;
+        (cy * (1 << 24) + cx) * bins as u64 + th
+    };
+    // The obstacle-free part of the heuristic: the Dubins length for a car that drives
+    // forward; the Reeds–Shepp length (never longer) for one that may reverse, cached per bin
+    // because its 48 closed forms cost microseconds; and the straight line for a robot that
+    // turns on the spot, or when the goal heading is free.
+    let rs_cache: std::cell::RefCell<HashMap<u64, Real>> = std::cell::RefCell::new(HashMap::new());
     let heuristic = |p: Pose2| -> Real {
         let h2 = grid.distance(Point::new(p.x, p.y));
+        let euclid = (p.x - goal.x).hypot(p.y - goal.y);
         let analytic = match goal_heading {
+            Some(_) if config.rotate_in_place => euclid,
+            Some(th) if config.reverse => *rs_cache
+                .borrow_mut()
+                .entry(bin_of(p))
+                .or_insert_with(|| reeds_shepp::shortest_length(p, Pose2 { theta: th, ..goal }, kappa_max).min(1e300)),
             Some(th) => dubins(p, Pose2 { theta: th, ..goal }, rho).map_or(0.0, |d| d.length()),
-            None => (p.x - goal.x).hypot(p.y - goal.y),
+            None => euclid,
         };
         h2.max(analytic)
     };
@@ -297,14 +385,7 @@ pub fn hybrid_astar(
         out.stop = SearchStop::GoalUnreachable;
         return out;
     }
-    let curvatures = [0.0, kappa_max, -kappa_max, 0.5 * kappa_max, -0.5 * kappa_max];
-    let bin_of = |p: Pose2| -> u64 {
-        let b = world.bounds();
-        let cx = ((p.x - b.min.x) / cell).floor().max(0.0) as u64;
-        let cy = ((p.y - b.min.y) / cell).floor().max(0.0) as u64;
-        let th = ((wrap(p.theta) / TAU * bins as Real).round() as u64) % bins as u64;
-        (cy * (1 << 24) + cx) * bins as u64 + th
-    };
+    let primitives = primitives(config, kappa_max, step, bins);
     // Two passes: primitives proven clear by the clearance field alone (fast, but blind within
     // its slack of about 0.15 m from walls), then, if that finds nothing, with exact parry
     // queries where the field cannot decide (complete at the lattice's resolution).
@@ -312,7 +393,8 @@ pub fn hybrid_astar(
         sweeper.exact.set(exact);
         out.stop = SearchStop::Exhausted;
         let spent = out.expansions;
-        let mut nodes = vec![Node { pose: start, g: 0.0, parent: u32::MAX, arc: Arc { kappa: 0.0, length: 0.0 } }];
+        let origin = Motion::Drive { arc: Arc { kappa: 0.0, length: 0.0 }, gear: Gear::Forward };
+        let mut nodes = vec![Node { pose: start, g: 0.0, parent: u32::MAX, motion: origin, gear: None }];
         // Best node per bin; a bin is expanded at most once.
         let mut best: HashMap<u64, u32> = HashMap::new();
         let mut closed: std::collections::HashSet<u64> = std::collections::HashSet::new();
@@ -341,42 +423,41 @@ pub fn hybrid_astar(
             if since_analytic >= interval {
                 since_analytic = 0;
                 out.analytic_attempts += 1;
-                if let Some(tail) = analytic_expansion(&sweeper, pose, goal, goal_heading, kappa_max) {
-                    let mut pieces = tail;
+                let (last_gear, last_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
+                let tail = analytic_expansion(&sweeper, config, pose, goal, goal_heading, kappa_max, last_gear, last_kappa);
+                if let Some(tail) = tail {
+                    let mut motions = tail;
                     let mut at = idx;
                     while at != 0 {
                         let n = &nodes[at as usize];
-                        pieces.insert(0, n.arc);
+                        motions.insert(0, n.motion);
                         at = n.parent;
                     }
-                    let _ = g;
-                    out.path = Some(ArcPath { start, pieces: merge_pieces(pieces) });
+                    let route = Route { start, motions: merge_motions(motions) };
+                    out.path = route.as_forward();
+                    out.route = Some(route);
                     out.stop = SearchStop::Found;
                     return out;
                 }
             }
-            let parent_kappa = nodes[idx as usize].arc.kappa;
-            for &kappa in &curvatures {
-                let arc = Arc { kappa, length: step };
-                let next = arc.advance(pose, step);
+            let (parent_gear, parent_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
+            for motion in &primitives {
+                let next = motion.end(pose);
                 let key = bin_of(next);
                 if closed.contains(&key) {
                     continue;
                 }
-                let mut cost = step * if kappa != 0.0 { config.non_straight_penalty } else { 1.0 };
-                if kappa * parent_kappa < 0.0 {
-                    cost += config.change_penalty * step;
-                }
-                let ng = g + cost;
+                let ng = g + motion_cost(config, motion, parent_gear, parent_kappa);
                 if best.get(&key).is_some_and(|&b| nodes[b as usize].g <= ng) {
                     continue;
                 }
                 let h = heuristic(next);
-                if !h.is_finite() || sweeper.arc_is_free(pose, &arc).is_none() {
+                if !h.is_finite() || sweeper.motion_is_free(pose, motion).is_none() {
                     continue;
                 }
                 let id = nodes.len() as u32;
-                nodes.push(Node { pose: next, g: ng, parent: idx, arc });
+                let gear = motion.gear().or(parent_gear);
+                nodes.push(Node { pose: next, g: ng, parent: idx, motion: *motion, gear });
                 best.insert(key, id);
                 open.push(Reverse((Ordered(ng + h), id)));
             }
@@ -388,43 +469,131 @@ pub fn hybrid_astar(
     out
 }
 
-/// A collision-free Dubins path from `from` to the goal, if one is clear. With a free goal
+/// The motion primitives: forward arcs at 0, ±κ_max and ±κ_max/2, all `step` m long; the same
+/// in reverse when the robot may reverse; and turns of one heading bin each way on the spot
+/// when it may turn in place.
+fn primitives(config: &SearchConfig, kappa_max: Real, step: Real, bins: usize) -> Vec<Motion> {
+    let curvatures = [0.0, kappa_max, -kappa_max, 0.5 * kappa_max, -0.5 * kappa_max];
+    let mut gears = vec![Gear::Forward];
+    if config.reverse {
+        gears.push(Gear::Reverse);
+    }
+    let mut out: Vec<Motion> = gears
+        .iter()
+        .flat_map(|&gear| curvatures.iter().map(move |&kappa| Motion::Drive { arc: Arc { kappa, length: step }, gear }))
+        .collect();
+    if config.rotate_in_place {
+        let bin = TAU / bins as Real;
+        out.push(Motion::Spin { angle: bin });
+        out.push(Motion::Spin { angle: -bin });
+    }
+    out
+}
+
+/// The steering curvature of a driven motion, 0 for a spin.
+fn kappa_of(m: &Motion) -> Real {
+    match m {
+        Motion::Drive { arc, .. } => arc.kappa,
+        Motion::Spin { .. } => 0.0,
+    }
+}
+
+/// Most analytic candidates checked for collision per attempt: the cheapest ones by
+/// [`motions_cost`]. Each check sweeps the footprint along a whole path to the goal.
+const ANALYTIC_CANDIDATES: usize = 6;
+
+/// The cheapest collision-free analytic path from `from` to the goal, if one of the cheapest
+/// candidates is clear: Dubins paths, and with [`SearchConfig::reverse`] every Reeds–Shepp
+/// word, and with [`SearchConfig::rotate_in_place`] spin, straight, spin. With a free goal
 /// heading, the headings tried are the chord's and ±30° from it.
+#[allow(clippy::too_many_arguments)]
 fn analytic_expansion(
     sweeper: &Sweeper,
+    config: &SearchConfig,
     from: Pose2,
     goal: Pose2,
     goal_heading: Option<Real>,
     kappa_max: Real,
-) -> Option<Vec<Arc>> {
+    last_gear: Option<Gear>,
+    last_kappa: Real,
+) -> Option<Vec<Motion>> {
     let chord = (goal.y - from.y).atan2(goal.x - from.x);
     let headings: Vec<Real> = match goal_heading {
         Some(th) => vec![th],
         None => vec![chord, chord + std::f64::consts::FRAC_PI_6, chord - std::f64::consts::FRAC_PI_6],
     };
-    let mut candidates: Vec<(Real, Vec<Arc>)> = headings
-        .into_iter()
-        .filter_map(|th| dubins(from, Pose2 { theta: th, ..goal }, 1.0 / kappa_max))
-        .map(|d| (d.length(), dubins_arcs(&d, kappa_max)))
-        .collect();
-    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
-    candidates.into_iter().map(|(_, arcs)| arcs).find(|arcs| {
+    let mut candidates: Vec<Vec<Motion>> = Vec::new();
+    for &th in &headings {
+        let to = Pose2 { theta: th, ..goal };
+        if let Some(d) = dubins(from, to, 1.0 / kappa_max) {
+            let arcs = dubins_arcs(&d, kappa_max);
+            candidates.push(arcs.into_iter().map(|arc| Motion::Drive { arc, gear: Gear::Forward }).collect());
+        }
+        if config.reverse {
+            candidates.extend(reeds_shepp::words(from, to, kappa_max));
+        }
+        if config.rotate_in_place {
+            candidates.push(spin_straight_spin(from, to, goal_heading.is_some()));
+        }
+    }
+    let mut costed: Vec<(Real, Vec<Motion>)> =
+        candidates.into_iter().map(|m| (motions_cost(config, &m, last_gear, last_kappa), m)).collect();
+    // A stable sort keeps the order above (Dubins first) among equal costs: deterministic.
+    costed.sort_by(|a, b| a.0.total_cmp(&b.0));
+    costed.into_iter().take(ANALYTIC_CANDIDATES).map(|(_, m)| m).find(|motions| {
         let mut at = from;
-        arcs.iter().all(|a| {
-            let ok = sweeper.arc_is_free(at, a).is_some();
-            at = a.advance(at, a.length);
+        motions.iter().all(|m| {
+            let ok = sweeper.motion_is_free(at, m).is_some();
+            at = m.end(at);
             ok
         })
     })
 }
 
-/// Joins consecutive pieces of the same curvature.
-fn merge_pieces(pieces: Vec<Arc>) -> Vec<Arc> {
-    let mut out: Vec<Arc> = Vec::with_capacity(pieces.len());
-    for p in pieces {
-        match out.last_mut() {
-            Some(last) if last.kappa == p.kappa => last.length += p.length,
-            _ => out.push(p),
+/// Turn on the spot to face the goal, drive straight to it, and (when its heading is fixed)
+/// turn to the goal heading: what a differential drive does with no curvature to respect.
+fn spin_straight_spin(from: Pose2, to: Pose2, fix_heading: bool) -> Vec<Motion> {
+    let (dx, dy) = (to.x - from.x, to.y - from.y);
+    let dist = dx.hypot(dy);
+    let mut out = Vec::new();
+    let mut heading = from.theta;
+    if dist > 1e-12 {
+        let face = dy.atan2(dx);
+        let turn = angle_between(heading, face);
+        if turn != 0.0 {
+            out.push(Motion::Spin { angle: turn });
+        }
+        heading = face;
+        out.push(Motion::Drive { arc: Arc { kappa: 0.0, length: dist }, gear: Gear::Forward });
+    }
+    if fix_heading {
+        let turn = angle_between(heading, to.theta);
+        if turn != 0.0 {
+            out.push(Motion::Spin { angle: turn });
+        }
+    }
+    out
+}
+
+/// The signed turn in (−π, π] from heading `a` to heading `b`, rad.
+fn angle_between(a: Real, b: Real) -> Real {
+    let d = (b - a).rem_euclid(TAU);
+    if d > std::f64::consts::PI { d - TAU } else { d }
+}
+
+/// Joins consecutive motions of the same kind: pieces of one curvature in one gear, spins.
+fn merge_motions(motions: Vec<Motion>) -> Vec<Motion> {
+    let mut out: Vec<Motion> = Vec::with_capacity(motions.len());
+    for m in motions {
+        match (out.last_mut(), m) {
+            (Some(Motion::Drive { arc: last, gear: lg }), Motion::Drive { arc, gear })
+                if *lg == gear && last.kappa == arc.kappa =>
+            {
+                last.length += arc.length
+            }
+            (Some(Motion::Spin { angle: last }), Motion::Spin { angle }) => *last += angle,
+            (_, Motion::Drive { arc, .. }) if arc.length == 0.0 => {}
+            _ => out.push(m),
         }
     }
     out

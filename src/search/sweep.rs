@@ -7,7 +7,7 @@
 //! obstacle. The same bound holds for the distance to the map's edge, which lets a point robot
 //! start exactly on the boundary (the steps then grow geometrically away from it).
 
-use super::arc::{Arc, Pose2};
+use super::arc::{Arc, Gear, Motion, Pose2};
 use super::grid::ClearanceField;
 use crate::geometry::{Pose, Real, Vector};
 use crate::robot::Footprint;
@@ -159,5 +159,48 @@ impl<'a> Sweeper<'a> {
             s = (s + room / rate).min(arc.length);
         }
         None
+    }
+
+    /// Whether the footprint turning on the spot at `at` by `angle` rad stays clear and inside
+    /// the bounds, with the smallest obstacle clearance seen (m) when it does.
+    ///
+    /// Turning by dφ moves every footprint point by at most R·dφ (R the circumradius about
+    /// `base_link`), so the same conservative advancement as along an arc applies, in angle.
+    pub fn spin_is_free(&self, at: Pose2, angle: Real) -> Option<Real> {
+        let rate = self.circumradius.max(1e-12);
+        let total = angle.abs();
+        let mut phi = 0.0;
+        let mut smallest = Real::INFINITY;
+        for _ in 0..self.max_steps {
+            let pose = Pose2 { theta: at.theta + angle.signum() * phi, ..at };
+            let quick = self.field_bound(pose);
+            let (c, b) = if quick > self.margin + 0.005 {
+                (quick, self.bounds_margin(pose))
+            } else if self.exact.get() {
+                self.clearance(pose)
+            } else {
+                return None;
+            };
+            if c <= self.margin || b < -self.bounds_tolerance {
+                return None;
+            }
+            smallest = smallest.min(c);
+            if phi >= total {
+                return Some(smallest);
+            }
+            let room = (c - self.margin).min(b + self.bounds_tolerance);
+            phi = (phi + room / rate).min(total);
+        }
+        None
+    }
+
+    /// Whether `motion` from `from` keeps the footprint clear and inside the bounds. A reverse
+    /// piece sweeps the same poses as the forward piece driven back from its end.
+    pub fn motion_is_free(&self, from: Pose2, motion: &Motion) -> Option<Real> {
+        match *motion {
+            Motion::Drive { arc, gear: Gear::Forward } => self.arc_is_free(from, &arc),
+            Motion::Drive { arc, gear: Gear::Reverse } => self.arc_is_free(motion.end(from), &arc),
+            Motion::Spin { angle } => self.spin_is_free(from, angle),
+        }
     }
 }
