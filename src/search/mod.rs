@@ -536,8 +536,20 @@ fn analytic_expansion(
             candidates.push(spin_straight_spin(from, to, goal_heading.is_some()));
         }
     }
-    let mut costed: Vec<(Real, Vec<Motion>)> =
-        candidates.into_iter().map(|m| (motions_cost(config, &m, last_gear, last_kappa), m)).collect();
+    // A forward-only robot takes the shortest Dubins path that is clear (as Smac does); with
+    // more ways to move, the penalised cost decides, so that reversing must pay for itself.
+    let forward_only = !config.reverse && !config.rotate_in_place;
+    let mut costed: Vec<(Real, Vec<Motion>)> = candidates
+        .into_iter()
+        .map(|m| {
+            let cost = if forward_only {
+                m.iter().map(Motion::driven).sum()
+            } else {
+                motions_cost(config, &m, last_gear, last_kappa)
+            };
+            (cost, m)
+        })
+        .collect();
     // A stable sort keeps the order above (Dubins first) among equal costs: deterministic.
     costed.sort_by(|a, b| a.0.total_cmp(&b.0));
     costed.into_iter().take(ANALYTIC_CANDIDATES).map(|(_, m)| m).find(|motions| {
