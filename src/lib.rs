@@ -34,6 +34,7 @@ pub mod cost;
 pub mod error;
 pub mod geometry;
 pub mod io;
+pub mod maneuver;
 pub mod optimizer;
 pub mod planner;
 pub mod reproduce;

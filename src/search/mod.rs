@@ -298,6 +298,26 @@ fn wrap(theta: Real) -> Real {
     theta.rem_euclid(TAU)
 }
 
+/// Proves the footprint swept through `motion` from `from` clear of every obstacle (clearance
+/// above `contact_tolerance`, m) and inside the map (within `bounds_tolerance`, m), by
+/// conservative advancement with exact parry distances: between two checked poses nothing can
+/// touch, because no footprint point moves further than the clearance left. Returns the
+/// smallest clearance at a checked pose (m) when proven; `None` when the footprint touches or
+/// leaves the map, or when 200,000 queries do not settle it (never a false "clear").
+pub fn prove_motion_clear(
+    world: &World,
+    footprint: &Footprint,
+    from: Pose2,
+    motion: &Motion,
+    contact_tolerance: Real,
+    bounds_tolerance: Real,
+) -> Option<Real> {
+    let mut sweeper = Sweeper::new(world, footprint, contact_tolerance, 2.0);
+    sweeper.bounds_tolerance = bounds_tolerance;
+    sweeper.max_steps = 200_000;
+    sweeper.motion_is_free(from, motion)
+}
+
 /// Searches for a forward route from `start` to `goal` for `footprint` with curvature at most
 /// `kappa_max` (1/m). `goal_heading` fixes the goal's heading (rad); `None` accepts any.
 /// The start heading is always fixed (a car's); search both ways for a free one.

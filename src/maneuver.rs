@@ -1,0 +1,465 @@
+//! Plans that reverse and turn on the spot: paths made of segments.
+//!
+//! A car that starts facing a wall, or a forklift backing out of a dead-end aisle, has no
+//! forward path. For a robot that may reverse ([`Capabilities::reverse`]) or turn on the spot
+//! ([`Capabilities::rotate_in_place`]), [`plan_maneuvers`] first runs the Hybrid-A* search
+//! ([`crate::search`]) with reverse primitives, Reeds–Shepp expansions and rotations, whose
+//! penalties (Smac's `reverse_penalty`, a cusp penalty, a cost per radian turned) make it
+//! reverse only when that pays. A route that never reverses or turns in place is left to the
+//! forward planner ([`Maneuvers::Forward`]), so such robots plan exactly as before wherever a
+//! forward path is the better one.
+//!
+//! Otherwise the route is cut at its cusps and turns ([`crate::search::Route::segments`]).
+//! Each run in one gear is planned and certified by the forward planner on its own, with both
+//! end poses fixed:
+//!
+//! - a **forward** run as it is;
+//! - a **reverse** run in its *travel frame*: the poses face the way the robot moves, so the
+//!   body heading is the path heading + π and the footprint is turned half round
+//!   ([`turned_half`]). Certifying the turned footprint along the travel-frame curve proves
+//!   exactly the body's swept area;
+//! - when the smooth curve does not certify, the search's own arcs and lines, proven clear by
+//!   [`crate::search::prove_motion_clear`] (their curvature is at most κ_max by construction).
+//!
+//! A turn on the spot is proven by the footprint swept through the whole angle. Cusp poses are
+//! the end poses of the runs either side, which their certificates cover.
+//!
+//! ```
+//! use slimepath::maneuver::{plan_maneuvers, Capabilities, Maneuvers};
+//! use slimepath::planner::PlannerConfig;
+//! use slimepath::robot::{Footprint, FootprintShape, Robot, CurvatureSource};
+//! use slimepath::task::Endpoints;
+//! use slimepath::geometry::{curve::EndHeadings, Point, Vector};
+//! use slimepath::world::{Bounds, ObstacleShape, World};
+//!
+//! // A 3 m wide dead end, closed at x = 20; the car faces its end.
+//! let bounds = Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(30.0, 12.0) };
+//! let walls = vec![
+//!     ObstacleShape::Rectangle { center: [15.5, 3.0], size: [11.0, 1.0], angle: 0.0 },
+//!     ObstacleShape::Rectangle { center: [15.5, 7.0], size: [11.0, 1.0], angle: 0.0 },
+//!     ObstacleShape::Rectangle { center: [20.5, 5.0], size: [1.0, 5.0], angle: 0.0 },
+//! ];
+//! let world = World::new(bounds, walls).unwrap();
+//! let body = FootprintShape::Rectangle { center: [0.5, 0.0], size: [1.6, 0.8], yaw: 0.0 };
+//! let car = Robot {
+//!     name: "car".into(),
+//!     footprint: Footprint::from_pieces(vec![body]).unwrap(),
+//!     max_curvature: Some(1.0 / 1.5),
+//!     curvature_source: CurvatureSource::Explicit,
+//! };
+//! let endpoints = Endpoints {
+//!     start: Point::new(17.0, 5.0),
+//!     goal: Point::new(4.0, 5.0),
+//!     headings: EndHeadings { start: Some(0.0), goal: Some(std::f64::consts::PI) },
+//! };
+//! let can = Capabilities { reverse: true, rotate_in_place: false };
+//! let config = PlannerConfig { seed: 1, ..PlannerConfig::default() };
+//! let Maneuvers::Planned(plan) = plan_maneuvers(&world, &car, endpoints, can, &config)? else {
+//!     panic!("the car has to back out")
+//! };
+//! assert!(plan.feasible());
+//! assert!(plan.cusps() >= 1 && plan.reverse_length() > 3.0);
+//! # Ok::<(), slimepath::Error>(())
+//! ```
+
+use crate::geometry::{Point, Real};
+use crate::planner::{plan_in, Plan, PlannerConfig};
+use crate::robot::{Footprint, FootprintShape, Robot};
+use crate::search::{
+    hybrid_astar, prove_motion_clear, ArcPath, Gear, Motion, Pose2, Route, RouteSegment, SearchConfig, SearchSummary,
+};
+use crate::task::Endpoints;
+use crate::world::World;
+use crate::Result;
+use serde::Serialize;
+use std::time::{Duration, Instant};
+
+/// What a robot may do besides driving forward along a curvature-limited curve.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Capabilities {
+    /// It may drive backwards (URDF `<planner><reverse value="true"/>`, or `--reverse`).
+    pub reverse: bool,
+    /// It may turn on the spot (URDF `<planner><rotate_in_place value="true"/>`, or
+    /// `--rotate-in-place`): a differential drive.
+    pub rotate_in_place: bool,
+}
+
+impl Capabilities {
+    /// Whether the robot can do anything but drive forward.
+    pub fn any(&self) -> bool {
+        self.reverse || self.rotate_in_place
+    }
+}
+
+/// The same footprint turned half round about `base_link`: a point `b` goes to `−b`. Driving
+/// it forward along a curve sweeps what the real footprint sweeps reversing along that curve.
+pub fn turned_half(footprint: &Footprint) -> Footprint {
+    if footprint.is_point() {
+        return footprint.clone();
+    }
+    let neg = |p: &[Real; 2]| [-p[0], -p[1]];
+    let pieces = footprint
+        .pieces()
+        .iter()
+        .map(|piece| match piece {
+            FootprintShape::Disc { center, radius } => FootprintShape::Disc { center: neg(center), radius: *radius },
+            // A rectangle is symmetric under a half turn about its own centre.
+            FootprintShape::Rectangle { center, size, yaw } => {
+                FootprintShape::Rectangle { center: neg(center), size: *size, yaw: *yaw }
+            }
+            // A half turn keeps the winding counter-clockwise.
+            FootprintShape::ConvexPolygon { vertices } => {
+                FootprintShape::ConvexPolygon { vertices: vertices.iter().map(neg).collect() }
+            }
+        })
+        .collect();
+    Footprint::from_pieces(pieces).unwrap_or_else(|| footprint.clone())
+}
+
+/// How one run in a single gear is driven.
+#[derive(Debug, Clone)]
+pub enum SegmentCurve {
+    /// The forward planner's smooth curve, in the run's travel frame, with its certificate.
+    Smooth(Box<Plan>),
+    /// The search's own arcs and lines (travel frame), when no smooth curve certified; `clear`
+    /// when [`prove_motion_clear`] proved every piece.
+    Arcs {
+        /// The pieces, travel frame.
+        path: ArcPath,
+        /// Proven clear and inside the map.
+        clear: bool,
+    },
+}
+
+/// One planned segment of a [`ManeuverPlan`].
+#[derive(Debug, Clone)]
+pub enum PlannedSegment {
+    /// A run in one gear.
+    Drive {
+        /// Forward or reverse.
+        gear: Gear,
+        /// The curve driven.
+        curve: SegmentCurve,
+    },
+    /// A turn on the spot at `at` (body pose before it) by `angle` rad.
+    Spin {
+        /// Body pose before the turn.
+        at: Pose2,
+        /// Signed angle, rad (positive counter-clockwise).
+        angle: Real,
+        /// The footprint swept through the whole angle is proven clear and inside the map.
+        clear: bool,
+    },
+}
+
+impl PlannedSegment {
+    /// Certified: the curve (or the turn) is proven clear and, for curves, within κ_max.
+    pub fn feasible(&self) -> bool {
+        match self {
+            PlannedSegment::Drive { curve: SegmentCurve::Smooth(plan), .. } => plan.feasible(),
+            PlannedSegment::Drive { curve: SegmentCurve::Arcs { clear, .. }, .. } => *clear,
+            PlannedSegment::Spin { clear, .. } => *clear,
+        }
+    }
+
+    /// Length driven, m (0 for a turn on the spot).
+    pub fn length(&self) -> Real {
+        match self {
+            PlannedSegment::Drive { curve: SegmentCurve::Smooth(plan), .. } => plan.certificate.length,
+            PlannedSegment::Drive { curve: SegmentCurve::Arcs { path, .. }, .. } => path.length(),
+            PlannedSegment::Spin { .. } => 0.0,
+        }
+    }
+
+    /// +1 forward, −1 reverse, 0 for a turn on the spot (the `direction` of the samples).
+    pub fn direction(&self) -> i8 {
+        match self {
+            PlannedSegment::Drive { gear: Gear::Forward, .. } => 1,
+            PlannedSegment::Drive { gear: Gear::Reverse, .. } => -1,
+            PlannedSegment::Spin { .. } => 0,
+        }
+    }
+}
+
+/// A pose of a [`ManeuverPlan`], for outputs: body heading, steering curvature, direction.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ManeuverSample {
+    /// Distance driven from the start, m (turns on the spot add nothing).
+    pub s: Real,
+    /// Position, m.
+    pub x: Real,
+    /// Position, m.
+    pub y: Real,
+    /// Body heading, rad (opposite the direction of travel when reversing).
+    pub theta: Real,
+    /// Signed curvature of the path traced, 1/m, in the direction of travel.
+    pub kappa: Real,
+    /// +1 forward, −1 reverse, 0 turning on the spot.
+    pub direction: i8,
+    /// Index of the segment, from 0.
+    pub segment: usize,
+}
+
+/// A plan that may reverse and turn on the spot.
+#[derive(Debug, Clone)]
+pub struct ManeuverPlan {
+    /// The segments, in driving order.
+    pub segments: Vec<PlannedSegment>,
+    /// The search's route the segments refine.
+    pub route: Route,
+    /// What the search did.
+    pub route_search: SearchSummary,
+    /// Wall time of the whole plan.
+    pub planning_time: Duration,
+}
+
+impl ManeuverPlan {
+    /// Every segment certified.
+    pub fn feasible(&self) -> bool {
+        self.segments.iter().all(PlannedSegment::feasible)
+    }
+
+    /// Length driven, m.
+    pub fn length(&self) -> Real {
+        self.segments.iter().map(PlannedSegment::length).sum()
+    }
+
+    /// Length driven in reverse, m.
+    pub fn reverse_length(&self) -> Real {
+        self.segments.iter().filter(|s| s.direction() < 0).map(PlannedSegment::length).sum()
+    }
+
+    /// Changes of gear (Bench-MR's `cusps`).
+    pub fn cusps(&self) -> usize {
+        let dirs: Vec<i8> = self.segments.iter().map(PlannedSegment::direction).filter(|&d| d != 0).collect();
+        dirs.windows(2).filter(|w| w[0] != w[1]).count()
+    }
+
+    /// Total angle turned on the spot, rad.
+    pub fn spin_angle(&self) -> Real {
+        self.segments
+            .iter()
+            .map(|s| match s {
+                PlannedSegment::Spin { angle, .. } => angle.abs(),
+                _ => 0.0,
+            })
+            .sum()
+    }
+
+    /// Poses at most `spacing` m apart along each run and 0.05 rad apart through each turn,
+    /// both ends of every segment included (so a cusp appears once per segment).
+    pub fn samples(&self, spacing: Real) -> Vec<ManeuverSample> {
+        let mut out = Vec::new();
+        let mut s0 = 0.0;
+        for (segment, seg) in self.segments.iter().enumerate() {
+            match seg {
+                PlannedSegment::Drive { gear, curve } => {
+                    let travel: Vec<(Real, Real, Real, Real, Real)> = match curve {
+                        SegmentCurve::Smooth(plan) => plan
+                            .curve
+                            .sample_by_arc_length(spacing)
+                            .iter()
+                            .map(|a| (a.s, a.x, a.y, a.theta, a.kappa))
+                            .collect(),
+                        SegmentCurve::Arcs { path, .. } => arc_samples(path, spacing),
+                    };
+                    let (turn, direction) = match gear {
+                        Gear::Forward => (0.0, 1),
+                        Gear::Reverse => (std::f64::consts::PI, -1),
+                    };
+                    out.extend(travel.iter().map(|&(s, x, y, theta, kappa)| ManeuverSample {
+                        s: s0 + s,
+                        x,
+                        y,
+                        theta: wrap_pi(theta + turn),
+                        kappa,
+                        direction,
+                        segment,
+                    }));
+                    s0 += seg.length();
+                }
+                PlannedSegment::Spin { at, angle, .. } => {
+                    let n = (angle.abs() / 0.05).ceil().max(1.0) as usize;
+                    out.extend((0..=n).map(|i| ManeuverSample {
+                        s: s0,
+                        x: at.x,
+                        y: at.y,
+                        theta: wrap_pi(at.theta + angle * i as Real / n as Real),
+                        kappa: 0.0,
+                        direction: 0,
+                        segment,
+                    }));
+                }
+            }
+        }
+        out
+    }
+}
+
+fn wrap_pi(theta: Real) -> Real {
+    let t = (theta + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+    if t <= -std::f64::consts::PI {
+        t + std::f64::consts::TAU
+    } else {
+        t
+    }
+}
+
+/// (s, x, y, θ, κ) along an arc path, at most `spacing` m apart, both ends included.
+fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<(Real, Real, Real, Real, Real)> {
+    let mut out = vec![(0.0, path.start.x, path.start.y, path.start.theta, path.pieces.first().map_or(0.0, |a| a.kappa))];
+    let (mut at, mut s) = (path.start, 0.0);
+    for arc in &path.pieces {
+        let n = (arc.length / spacing).ceil().max(1.0) as usize;
+        for i in 1..=n {
+            let d = arc.length * i as Real / n as Real;
+            let p = arc.advance(at, d);
+            out.push((s + d, p.x, p.y, p.theta, arc.kappa));
+        }
+        at = arc.advance(at, arc.length);
+        s += arc.length;
+    }
+    out
+}
+
+/// What [`plan_maneuvers`] decided.
+#[derive(Debug, Clone)]
+pub enum Maneuvers {
+    /// The robot can only drive forward, or the search's best route does: plan it with the
+    /// forward planner, as for any robot.
+    Forward,
+    /// The search found no route at all, for the reason its summary gives.
+    NoRoute(SearchSummary),
+    /// A plan with cusps or turns on the spot.
+    Planned(ManeuverPlan),
+}
+
+/// Fraction of κ_max the search plans at, leaving the smooth refinement room to round the
+/// route's curvature jumps within the limit (the forward planner's search seed uses the same).
+const SEARCH_CURVATURE: Real = 0.85;
+
+/// Plans for a robot that may reverse or turn on the spot; see the module docs.
+///
+/// Deterministic for a given seed unless a time limit stops a search.
+pub fn plan_maneuvers(
+    world: &World,
+    robot: &Robot,
+    endpoints: Endpoints,
+    capabilities: Capabilities,
+    config: &PlannerConfig,
+) -> Result<Maneuvers> {
+    let started = Instant::now();
+    let Some(kappa) = robot.max_curvature else { return Ok(Maneuvers::Forward) };
+    if !capabilities.any() {
+        return Ok(Maneuvers::Forward);
+    }
+    crate::planner::check_endpoints(world, robot, &endpoints)?;
+    let deadline = config.time_limit.map(|t| started + t);
+    let remaining = || deadline.map(|d| d.saturating_duration_since(Instant::now()));
+    let (start, goal) = (endpoints.start, endpoints.goal);
+    let chord = (goal.y - start.y).atan2(goal.x - start.x);
+    let search = SearchConfig {
+        reverse: capabilities.reverse,
+        rotate_in_place: capabilities.rotate_in_place,
+        time_limit: remaining(),
+        ..SearchConfig::default()
+    };
+    let start_pose = Pose2::new(start.x, start.y, endpoints.headings.start.unwrap_or(chord));
+    let goal_pose = Pose2::new(goal.x, goal.y, endpoints.headings.goal.unwrap_or(0.0));
+    // At 0.85 κ_max first, for the refinement's sake; at the full limit when that finds nothing.
+    let mut outcome = None;
+    for fraction in [SEARCH_CURVATURE, 1.0] {
+        let began = Instant::now();
+        let out =
+            hybrid_astar(world, &robot.footprint, kappa * fraction, start_pose, endpoints.headings.goal, goal_pose, &search);
+        let summary = out.summary(began.elapsed().as_secs_f64());
+        let found = out.route.is_some();
+        outcome = Some((out, summary));
+        if found {
+            break;
+        }
+    }
+    let (out, summary) = outcome.expect("the loop runs at least once");
+    let Some(route) = out.route else { return Ok(Maneuvers::NoRoute(summary)) };
+    if route.as_forward().is_some() {
+        return Ok(Maneuvers::Forward);
+    }
+    let mut segments = Vec::new();
+    for seg in route.segments() {
+        segments.push(plan_segment(world, robot, &seg, config, remaining())?);
+    }
+    Ok(Maneuvers::Planned(ManeuverPlan {
+        segments,
+        route,
+        route_search: summary,
+        planning_time: started.elapsed(),
+    }))
+}
+
+/// Plans and certifies one segment of the route (see the module docs).
+fn plan_segment(
+    world: &World,
+    robot: &Robot,
+    seg: &RouteSegment,
+    config: &PlannerConfig,
+    time_limit: Option<Duration>,
+) -> Result<PlannedSegment> {
+    let tolerance = (config.certify.contact_tolerance, config.certify.bounds_tolerance);
+    match seg {
+        RouteSegment::Spin { at, angle } => {
+            let clear =
+                prove_motion_clear(world, &robot.footprint, *at, &Motion::Spin { angle: *angle }, tolerance.0, tolerance.1)
+                    .is_some();
+            Ok(PlannedSegment::Spin { at: *at, angle: *angle, clear })
+        }
+        RouteSegment::Drive { gear, path } => {
+            let travel_robot = match gear {
+                Gear::Forward => robot.clone(),
+                Gear::Reverse => Robot { footprint: turned_half(&robot.footprint), ..robot.clone() },
+            };
+            let end = path.end();
+            let endpoints = Endpoints {
+                start: Point::new(path.start.x, path.start.y),
+                goal: Point::new(end.x, end.y),
+                headings: crate::geometry::curve::EndHeadings { start: Some(path.start.theta), goal: Some(end.theta) },
+            };
+            let segment_config = PlannerConfig { time_limit, ..config.clone() };
+            let smooth = plan_in(world, &travel_robot, endpoints, &segment_config)?;
+            if smooth.feasible() {
+                return Ok(PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Smooth(Box::new(smooth)) });
+            }
+            let mut at = path.start;
+            let clear = path.pieces.iter().all(|arc| {
+                let motion = Motion::Drive { arc: *arc, gear: Gear::Forward };
+                let ok = prove_motion_clear(world, &travel_robot.footprint, at, &motion, tolerance.0, tolerance.1).is_some();
+                at = motion.end(at);
+                ok
+            });
+            Ok(PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Arcs { path: path.clone(), clear } })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_half_turned_footprint_puts_every_point_opposite() {
+        let fp = Footprint::from_pieces(vec![
+            FootprintShape::Rectangle { center: [0.5, 0.1], size: [1.6, 0.8], yaw: 0.2 },
+            FootprintShape::Disc { center: [1.2, 0.0], radius: 0.1 },
+        ])
+        .unwrap();
+        let turned = turned_half(&fp);
+        let probe = |f: &Footprint, x: Real, y: Real| {
+            f.parts().iter().any(|(pose, shape)| shape.contains_point(pose, &Point::new(x, y).into()))
+        };
+        for i in 0..40 {
+            for j in 0..20 {
+                let (x, y) = (-1.0 + 0.07 * i as Real, -0.7 + 0.07 * j as Real);
+                assert_eq!(probe(&fp, x, y), probe(&turned, -x, -y), "({x}, {y})");
+            }
+        }
+    }
+}

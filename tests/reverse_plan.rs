@@ -1,0 +1,118 @@
+//! Plans that reverse and turn on the spot (issue 12), end to end through the library: the
+//! segments are certified, the real (body) footprint at dense body poses is clear by an
+//! independent oracle, cusps join segments at one pose, and forward-capable routes are left to
+//! the forward planner.
+
+use slimepath::geometry::{curve::EndHeadings, Point, Pose, Vector};
+use slimepath::maneuver::{plan_maneuvers, Capabilities, ManeuverPlan, Maneuvers, PlannedSegment};
+use slimepath::planner::PlannerConfig;
+use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
+use slimepath::task::Endpoints;
+use slimepath::world::{Bounds, ObstacleShape, World};
+use std::f64::consts::PI;
+
+fn dead_end() -> World {
+    let bounds = Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(30.0, 12.0) };
+    let walls = vec![
+        ObstacleShape::Rectangle { center: [15.5, 3.0], size: [11.0, 1.0], angle: 0.0 },
+        ObstacleShape::Rectangle { center: [15.5, 7.0], size: [11.0, 1.0], angle: 0.0 },
+        ObstacleShape::Rectangle { center: [20.5, 5.0], size: [1.0, 5.0], angle: 0.0 },
+    ];
+    World::new(bounds, walls).unwrap()
+}
+
+fn robot(center_x: f64, size: [f64; 2], kappa: f64) -> Robot {
+    Robot {
+        name: "test".into(),
+        footprint: Footprint::from_pieces(vec![FootprintShape::Rectangle { center: [center_x, 0.0], size, yaw: 0.0 }])
+            .unwrap(),
+        max_curvature: Some(kappa),
+        curvature_source: CurvatureSource::Explicit,
+    }
+}
+
+fn endpoints(start: (f64, f64, f64), goal: (f64, f64, f64)) -> Endpoints {
+    Endpoints {
+        start: Point::new(start.0, start.1),
+        goal: Point::new(goal.0, goal.1),
+        headings: EndHeadings { start: Some(start.2), goal: Some(goal.2) },
+    }
+}
+
+/// Independent oracle on the body poses the plan reports, 2 mm apart while driving: the real
+/// footprint (not the turned one the reverse runs were certified with) is clear.
+fn body_poses_clear(world: &World, robot: &Robot, plan: &ManeuverPlan) -> bool {
+    plan.samples(0.002).iter().all(|p| {
+        let pose = Pose::new(Vector::new(p.x, p.y), p.theta);
+        !world.intersects(&robot.footprint, &pose)
+            && world.bounds().inner_margin(&World::footprint_aabb(&robot.footprint, &pose)) >= -1e-9
+    })
+}
+
+fn planned(m: Maneuvers) -> ManeuverPlan {
+    match m {
+        Maneuvers::Planned(p) => p,
+        other => panic!("expected a plan with cusps or turns, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_start_facing_a_wall_certifies_with_a_cusp() {
+    let world = dead_end();
+    let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
+    let can = Capabilities { reverse: true, rotate_in_place: false };
+    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let plan = planned(plan_maneuvers(&world, &car, endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), can, &config).unwrap());
+    assert!(plan.feasible(), "{:?}", plan.segments.iter().map(PlannedSegment::feasible).collect::<Vec<_>>());
+    assert!(plan.cusps() >= 1);
+    assert!(plan.reverse_length() > 3.0, "{}", plan.reverse_length());
+    assert!(body_poses_clear(&world, &car, &plan));
+    // Samples: the body starts facing the wall (east) and ends facing west; directions are
+    // ±1 only, and each change of direction happens at one pose.
+    let samples = plan.samples(0.05);
+    let (first, last) = (samples[0], *samples.last().unwrap());
+    assert!((first.x - 17.0).abs() < 1e-9 && first.theta.abs() < 1e-9, "{first:?}");
+    assert!((last.x - 4.0).abs() < 1e-9 && (last.theta.abs() - PI).abs() < 1e-9, "{last:?}");
+    assert!(samples.iter().all(|s| s.direction == 1 || s.direction == -1));
+    for w in samples.windows(2) {
+        if w[0].segment != w[1].segment {
+            assert!((w[0].x - w[1].x).abs() < 1e-6 && (w[0].y - w[1].y).abs() < 1e-6, "{w:?}");
+            assert_ne!(w[0].direction, w[1].direction);
+        }
+    }
+}
+
+#[test]
+fn a_rotate_in_place_robot_turns_on_the_spot_at_a_dead_end() {
+    let world = dead_end();
+    let diff = robot(0.0, [0.6, 0.4], 1.0);
+    let can = Capabilities { reverse: false, rotate_in_place: true };
+    let config = PlannerConfig { seed: 3, ..PlannerConfig::default() };
+    let plan = planned(plan_maneuvers(&world, &diff, endpoints((19.5, 5.0, 0.0), (4.0, 5.0, PI)), can, &config).unwrap());
+    assert!(plan.feasible());
+    assert!(plan.spin_angle() > 0.5);
+    assert_eq!(plan.reverse_length(), 0.0);
+    assert!(plan.segments.iter().any(|s| matches!(s, PlannedSegment::Spin { clear: true, .. })));
+    assert!(body_poses_clear(&world, &diff, &plan));
+}
+
+#[test]
+fn a_route_that_needs_no_reversing_goes_to_the_forward_planner() {
+    let world = dead_end();
+    let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
+    let can = Capabilities { reverse: true, rotate_in_place: false };
+    let out = plan_maneuvers(&world, &car, endpoints((3.0, 9.0, 0.0), (26.0, 9.0, 0.0)), can, &PlannerConfig::default());
+    assert!(matches!(out.unwrap(), Maneuvers::Forward));
+}
+
+#[test]
+fn a_walled_off_goal_is_no_route_with_the_search_reason() {
+    let bounds = Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(20.0, 10.0) };
+    let wall = ObstacleShape::Rectangle { center: [10.0, 5.0], size: [1.0, 10.0], angle: 0.0 };
+    let world = World::new(bounds, vec![wall]).unwrap();
+    let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
+    let can = Capabilities { reverse: true, rotate_in_place: true };
+    let out = plan_maneuvers(&world, &car, endpoints((3.0, 5.0, 0.0), (17.0, 5.0, 0.0)), can, &PlannerConfig::default());
+    let Maneuvers::NoRoute(summary) = out.unwrap() else { panic!("no route exists") };
+    assert_eq!(summary.stop, slimepath::search::SearchStop::GoalUnreachable);
+}
