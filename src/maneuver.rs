@@ -440,6 +440,146 @@ fn plan_segment(
     }
 }
 
+/// A pose read from a path file: position (m), body heading (rad) and direction of travel
+/// (+1 forward, −1 reverse, 0 turning on the spot).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DirectedPose {
+    /// Position, m.
+    pub x: Real,
+    /// Position, m.
+    pub y: Real,
+    /// Body heading, rad.
+    pub theta: Real,
+    /// +1, −1 or 0.
+    pub direction: i8,
+}
+
+/// The verdict on one segment of a directed path file.
+#[derive(Debug, Clone, Serialize)]
+pub struct DirectedSegmentCheck {
+    /// +1 forward, −1 reverse, 0 turning on the spot.
+    pub direction: i8,
+    /// Index of the first pose of the segment in the file's pose list.
+    pub first_pose: usize,
+    /// Poses in the segment.
+    pub poses: usize,
+    /// What was certified: `polyline` or `c2-spline-through-samples` for a run (see
+    /// [`crate::certify::certify_samples`]), `rotation` for a turn on the spot.
+    pub certified: &'static str,
+    /// Collision-free, inside the map and (for runs) within the curvature limit.
+    pub feasible: bool,
+    /// Proven clear of every obstacle.
+    pub collision_free: bool,
+    /// Proven inside the map.
+    pub in_bounds: bool,
+    /// Length driven, m.
+    pub length: Real,
+    /// Largest curvature of the certified object, 1/m (0 for a rotation).
+    pub max_curvature: Real,
+}
+
+/// Certifies a path given as directed poses (a plan's samples with `direction`, or poses
+/// whose direction was read from the orientation): cut where the direction changes, each run
+/// certified as the samples it lists ([`crate::certify::certify_samples`]) in its travel
+/// frame, with the footprint turned half round for a reverse run, and each turn on the spot
+/// by the footprint swept through the angle between its first and last heading (the shorter
+/// way round at every step).
+pub fn certify_directed(
+    poses: &[DirectedPose],
+    world: &World,
+    robot: &Robot,
+    config: &crate::certify::CertifyConfig,
+) -> Vec<DirectedSegmentCheck> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < poses.len() {
+        let direction = poses[i].direction;
+        let mut j = i;
+        while j + 1 < poses.len() && poses[j + 1].direction == direction {
+            j += 1;
+        }
+        out.push(check_run(&poses[i..=j], i, world, robot, config));
+        // A cusp's pose ends one run and starts the next; a run of one pose between two
+        // changes is a cusp written once.
+        i = j + 1;
+    }
+    out
+}
+
+fn check_run(
+    run: &[DirectedPose],
+    first_pose: usize,
+    world: &World,
+    robot: &Robot,
+    config: &crate::certify::CertifyConfig,
+) -> DirectedSegmentCheck {
+    let direction = run[0].direction;
+    let mut check = DirectedSegmentCheck {
+        direction,
+        first_pose,
+        poses: run.len(),
+        certified: "rotation",
+        feasible: false,
+        collision_free: false,
+        in_bounds: false,
+        length: 0.0,
+        max_curvature: 0.0,
+    };
+    if direction == 0 {
+        let at = Pose2::new(run[0].x, run[0].y, run[0].theta);
+        let angle: Real = run.windows(2).map(|w| crate::search::angle_between(w[0].theta, w[1].theta)).sum();
+        let same_place = run.iter().all(|p| (p.x - at.x).hypot(p.y - at.y) <= 1e-9);
+        check.feasible = same_place
+            && prove_motion_clear(
+                world,
+                &robot.footprint,
+                at,
+                &Motion::Spin { angle },
+                config.contact_tolerance,
+                config.bounds_tolerance,
+            )
+            .is_some();
+        // The sweep proves obstacles and bounds together.
+        (check.collision_free, check.in_bounds) = (check.feasible, check.feasible);
+        return check;
+    }
+    let turn = if direction < 0 { std::f64::consts::PI } else { 0.0 };
+    let mut points: Vec<Point> = Vec::with_capacity(run.len());
+    for p in run {
+        let q = Point::new(p.x, p.y);
+        if points.last() != Some(&q) {
+            points.push(q);
+        }
+    }
+    if points.len() < 2 {
+        // A run that does not move: the pose itself must be clear.
+        let pose = crate::geometry::Pose::new(crate::geometry::Vector::new(run[0].x, run[0].y), run[0].theta);
+        check.certified = "pose";
+        check.collision_free = !world.intersects(&robot.footprint, &pose);
+        check.in_bounds =
+            world.bounds().inner_margin(&World::footprint_aabb(&robot.footprint, &pose)) >= -config.bounds_tolerance;
+        check.feasible = check.collision_free && check.in_bounds;
+        return check;
+    }
+    let travel_robot = if direction < 0 {
+        Robot { footprint: turned_half(&robot.footprint), ..robot.clone() }
+    } else {
+        robot.clone()
+    };
+    let headings = crate::geometry::curve::EndHeadings {
+        start: Some(run[0].theta + turn),
+        goal: Some(run[run.len() - 1].theta + turn),
+    };
+    let verdict = crate::certify::certify_samples(&points, headings, world, &travel_robot, config);
+    check.certified = verdict.certified;
+    check.feasible = verdict.certificate.feasible();
+    check.collision_free = verdict.certificate.collision_free;
+    check.in_bounds = verdict.certificate.in_bounds;
+    check.length = verdict.certificate.length;
+    check.max_curvature = verdict.certificate.max_curvature;
+    check
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -116,3 +116,56 @@ fn a_walled_off_goal_is_no_route_with_the_search_reason() {
     let Maneuvers::NoRoute(summary) = out.unwrap() else { panic!("no route exists") };
     assert_eq!(summary.stop, slimepath::search::SearchStop::GoalUnreachable);
 }
+
+fn reversing_west(post_x: f64) -> (World, Vec<slimepath::maneuver::DirectedPose>) {
+    let bounds = Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(14.0, 10.0) };
+    let post = ObstacleShape::Rectangle { center: [post_x, 5.0], size: [0.04, 0.04], angle: 0.0 };
+    let world = World::new(bounds, vec![post]).unwrap();
+    // Body facing east, driving west from x = 10 to x = 4 with samples 3 m apart.
+    let poses = [10.0, 7.0, 4.0]
+        .iter()
+        .map(|&x| slimepath::maneuver::DirectedPose { x, y: 5.0, theta: 0.0, direction: -1 })
+        .collect();
+    (world, poses)
+}
+
+#[test]
+fn a_reverse_segment_whose_footprint_clips_an_obstacle_between_samples_is_rejected() {
+    let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
+    let config = slimepath::certify::CertifyConfig::default();
+    // The post at x = 9 is under no sampled footprint (they cover x ∈ [9.7, 11.3], [6.7, 8.3]
+    // and [3.7, 5.3]) but the body sweeps over it between the first two samples.
+    let (world, poses) = reversing_west(9.0);
+    let checks = slimepath::maneuver::certify_directed(&poses, &world, &car, &config);
+    assert_eq!(checks.len(), 1);
+    assert!(!checks[0].feasible, "{checks:?}");
+    // At x = 3.2 the post is behind the reversing car's end pose, clear of the body (which
+    // faces east, so its front overhang points away from the post): feasible. With the body
+    // wrongly taken to face the way it drives, its 1.3 m front would reach the post.
+    let (world, poses) = reversing_west(3.2);
+    let checks = slimepath::maneuver::certify_directed(&poses, &world, &car, &config);
+    assert!(checks[0].feasible, "{checks:?}");
+    assert_eq!(checks[0].certified, "polyline");
+    assert!((checks[0].length - 6.0).abs() < 1e-12);
+}
+
+#[test]
+fn a_planned_maneuver_checks_from_its_own_samples() {
+    let world = dead_end();
+    let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
+    let can = Capabilities { reverse: true, rotate_in_place: false };
+    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let plan = planned(plan_maneuvers(&world, &car, endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), can, &config).unwrap());
+    let poses: Vec<_> = plan
+        .samples(0.05)
+        .iter()
+        .map(|s| slimepath::maneuver::DirectedPose { x: s.x, y: s.y, theta: s.theta, direction: s.direction })
+        .collect();
+    let checks = slimepath::maneuver::certify_directed(&poses, &world, &car, &slimepath::certify::CertifyConfig::default());
+    assert_eq!(checks.len(), plan.segments.len());
+    // The spline through 5 cm samples of a curve that runs at the limit may overshoot it a
+    // little (that is the spline's curvature, honestly reported); clearance is the real test.
+    assert!(checks.iter().all(|c| c.collision_free && c.in_bounds), "{checks:?}");
+    assert!(checks.iter().all(|c| c.max_curvature <= 1.02 / 1.5), "{checks:?}");
+    assert_eq!(checks.iter().map(|c| c.direction).collect::<Vec<_>>(), plan.segments.iter().map(|s| s.direction()).collect::<Vec<_>>());
+}

@@ -608,7 +608,7 @@ fn spin_straight_spin(from: Pose2, to: Pose2, fix_heading: bool) -> Vec<Motion> 
 }
 
 /// The signed turn in (−π, π] from heading `a` to heading `b`, rad.
-fn angle_between(a: Real, b: Real) -> Real {
+pub fn angle_between(a: Real, b: Real) -> Real {
     let d = (b - a).rem_euclid(TAU);
     if d > std::f64::consts::PI { d - TAU } else { d }
 }
