@@ -75,7 +75,7 @@ use serde::Serialize;
 use std::time::{Duration, Instant};
 
 /// What a robot may do besides driving forward along a curvature-limited curve.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
 pub struct Capabilities {
     /// It may drive backwards (URDF `<planner><reverse value="true"/>`, or `--reverse`).
     pub reverse: bool,
@@ -182,7 +182,7 @@ impl PlannedSegment {
 }
 
 /// A pose of a [`ManeuverPlan`], for outputs: body heading, steering curvature, direction.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct ManeuverSample {
     /// Distance driven from the start, m (turns on the spot add nothing).
     pub s: Real,

@@ -169,3 +169,33 @@ fn a_planned_maneuver_checks_from_its_own_samples() {
     assert!(checks.iter().all(|c| c.max_curvature <= 1.02 / 1.5), "{checks:?}");
     assert_eq!(checks.iter().map(|c| c.direction).collect::<Vec<_>>(), plan.segments.iter().map(|s| s.direction()).collect::<Vec<_>>());
 }
+
+#[test]
+fn the_json_report_rebuilds_every_segment_exactly_and_a_tampered_one_fails() {
+    use slimepath::io::maneuver_out::{check_report, ManeuverReport};
+    let world = dead_end();
+    let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
+    let can = Capabilities { reverse: true, rotate_in_place: false };
+    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let task = endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI));
+    let plan = planned(plan_maneuvers(&world, &car, task, can, &config).unwrap());
+    let report = ManeuverReport::new(&plan, can, car.max_curvature, 7, "m.ron".as_ref(), "r.urdf".as_ref(), 0.0, &task);
+    let text = serde_json::to_string(&report).unwrap();
+    let back: ManeuverReport = serde_json::from_str(&text).unwrap();
+    let cfg = slimepath::certify::CertifyConfig::default();
+    let verdicts = check_report(&back, &world, &car, &cfg);
+    assert_eq!(verdicts.len(), plan.segments.len());
+    assert!(verdicts.iter().all(|v| v.feasible), "{verdicts:?}");
+    // The rebuilt lengths are the planned ones, bit for bit.
+    for (v, s) in verdicts.iter().zip(&plan.segments) {
+        assert_eq!(v.length, s.length());
+    }
+    assert!(back.cusps >= 1 && back.samples.iter().any(|s| s.direction == -1));
+    // Checked with the footprint the wrong way round, the reverse run hits the end wall.
+    let wrong = Robot { footprint: slimepath::maneuver::turned_half(&car.footprint), ..car.clone() };
+    assert!(!check_report(&back, &world, &wrong, &cfg).iter().all(|v| v.feasible));
+    // A report whose first segment no longer starts at the start is refused.
+    let mut moved = back.clone();
+    moved.start = [16.5, 5.0];
+    assert!(!check_report(&moved, &world, &car, &cfg)[0].feasible);
+}

@@ -2,6 +2,7 @@
 //! their meshes), path output. The only module that knows about serde schemas and file syntax;
 //! it parses into [`crate::task`] and the other domain types.
 
+pub mod maneuver_out;
 pub mod map;
 pub mod output;
 pub mod ros_map;

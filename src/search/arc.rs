@@ -24,7 +24,7 @@ impl Pose2 {
 
 /// A piece of constant curvature driven forward: a straight segment when `kappa` is 0, else a
 /// circular arc of radius 1/|kappa| turning left for positive `kappa`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct Arc {
     /// Signed curvature, 1/m (positive turns left).
     pub kappa: Real,
