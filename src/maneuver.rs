@@ -46,15 +46,15 @@
 //!     footprint: Footprint::from_pieces(vec![body]).unwrap(),
 //!     max_curvature: Some(1.0 / 1.5),
 //!     curvature_source: CurvatureSource::Explicit,
+//!     capabilities: Capabilities { reverse: true, rotate_in_place: false },
 //! };
 //! let endpoints = Endpoints {
 //!     start: Point::new(17.0, 5.0),
 //!     goal: Point::new(4.0, 5.0),
 //!     headings: EndHeadings { start: Some(0.0), goal: Some(std::f64::consts::PI) },
 //! };
-//! let can = Capabilities { reverse: true, rotate_in_place: false };
 //! let config = PlannerConfig { seed: 1, ..PlannerConfig::default() };
-//! let Maneuvers::Planned(plan) = plan_maneuvers(&world, &car, endpoints, can, &config)? else {
+//! let Maneuvers::Planned(plan) = plan_maneuvers(&world, &car, endpoints, &config)? else {
 //!     panic!("the car has to back out")
 //! };
 //! assert!(plan.feasible());
@@ -74,22 +74,7 @@ use crate::Result;
 use serde::Serialize;
 use std::time::{Duration, Instant};
 
-/// What a robot may do besides driving forward along a curvature-limited curve.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, serde::Deserialize)]
-pub struct Capabilities {
-    /// It may drive backwards (URDF `<planner><reverse value="true"/>`, or `--reverse`).
-    pub reverse: bool,
-    /// It may turn on the spot (URDF `<planner><rotate_in_place value="true"/>`, or
-    /// `--rotate-in-place`): a differential drive.
-    pub rotate_in_place: bool,
-}
-
-impl Capabilities {
-    /// Whether the robot can do anything but drive forward.
-    pub fn any(&self) -> bool {
-        self.reverse || self.rotate_in_place
-    }
-}
+pub use crate::robot::Capabilities;
 
 /// The same footprint turned half round about `base_link`: a point `b` goes to `−b`. Driving
 /// it forward along a curve sweeps what the real footprint sweeps reversing along that curve.
@@ -338,16 +323,17 @@ pub enum Maneuvers {
 /// route's curvature jumps within the limit (the forward planner's search seed uses the same).
 const SEARCH_CURVATURE: Real = 0.85;
 
-/// Plans for a robot that may reverse or turn on the spot; see the module docs.
+/// Plans for a robot that may reverse or turn on the spot ([`Robot::capabilities`]); see the
+/// module docs.
 ///
 /// Deterministic for a given seed unless a time limit stops a search.
 pub fn plan_maneuvers(
     world: &World,
     robot: &Robot,
     endpoints: Endpoints,
-    capabilities: Capabilities,
     config: &PlannerConfig,
 ) -> Result<Maneuvers> {
+    let capabilities = robot.capabilities;
     let started = Instant::now();
     let Some(kappa) = robot.max_curvature else { return Ok(Maneuvers::Forward) };
     if !capabilities.any() {
@@ -593,7 +579,7 @@ mod tests {
         .unwrap();
         let turned = turned_half(&fp);
         let probe = |f: &Footprint, x: Real, y: Real| {
-            f.parts().iter().any(|(pose, shape)| shape.contains_point(pose, &Point::new(x, y).into()))
+            f.parts().iter().any(|(pose, shape)| shape.contains_point(pose, Point::new(x, y)))
         };
         for i in 0..40 {
             for j in 0..20 {

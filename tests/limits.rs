@@ -20,6 +20,7 @@ fn the_time_limit_holds_on_a_10000_obstacle_map() {
         .unwrap(),
         max_curvature: Some(1.0),
         curvature_source: CurvatureSource::Explicit,
+        capabilities: Default::default(),
     };
     let limit = Duration::from_millis(400);
     let config = PlannerConfig { time_limit: Some(limit), iterations: Some(1_000_000), ..Default::default() };

@@ -146,7 +146,8 @@ fn robot() -> impl Strategy<Value = Robot> {
             name: "disc".into(),
             footprint: Footprint::disc(r).unwrap(),
             max_curvature: Some(1.0),
-            curvature_source: CurvatureSource::Explicit
+            curvature_source: CurvatureSource::Explicit,
+            capabilities: Default::default()
         }),
         ((0.3..1.2f64, 0.2..0.6f64), -0.3..0.3f64).prop_map(|(s, off)| Robot {
             name: "rect".into(),
@@ -157,7 +158,8 @@ fn robot() -> impl Strategy<Value = Robot> {
             }])
             .unwrap(),
             max_curvature: None,
-            curvature_source: CurvatureSource::Unconstrained
+            curvature_source: CurvatureSource::Unconstrained,
+            capabilities: Default::default()
         }),
     ]
 }

@@ -22,12 +22,17 @@ fn dead_end() -> World {
 }
 
 fn robot(center_x: f64, size: [f64; 2], kappa: f64) -> Robot {
+    robot_that(center_x, size, kappa, Capabilities::default())
+}
+
+fn robot_that(center_x: f64, size: [f64; 2], kappa: f64, capabilities: Capabilities) -> Robot {
     Robot {
         name: "test".into(),
         footprint: Footprint::from_pieces(vec![FootprintShape::Rectangle { center: [center_x, 0.0], size, yaw: 0.0 }])
             .unwrap(),
         max_curvature: Some(kappa),
         curvature_source: CurvatureSource::Explicit,
+        capabilities,
     }
 }
 
@@ -49,6 +54,16 @@ fn body_poses_clear(world: &World, robot: &Robot, plan: &ManeuverPlan) -> bool {
     })
 }
 
+trait Able {
+    fn able(&self, can: Capabilities) -> Robot;
+}
+
+impl Able for Robot {
+    fn able(&self, capabilities: Capabilities) -> Robot {
+        Robot { capabilities, ..self.clone() }
+    }
+}
+
 fn planned(m: Maneuvers) -> ManeuverPlan {
     match m {
         Maneuvers::Planned(p) => p,
@@ -62,7 +77,7 @@ fn a_start_facing_a_wall_certifies_with_a_cusp() {
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
     let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
-    let plan = planned(plan_maneuvers(&world, &car, endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), can, &config).unwrap());
+    let plan = planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     assert!(plan.feasible(), "{:?}", plan.segments.iter().map(PlannedSegment::feasible).collect::<Vec<_>>());
     assert!(plan.cusps() >= 1);
     assert!(plan.reverse_length() > 3.0, "{}", plan.reverse_length());
@@ -88,7 +103,7 @@ fn a_rotate_in_place_robot_turns_on_the_spot_at_a_dead_end() {
     let diff = robot(0.0, [0.6, 0.4], 1.0);
     let can = Capabilities { reverse: false, rotate_in_place: true };
     let config = PlannerConfig { seed: 3, ..PlannerConfig::default() };
-    let plan = planned(plan_maneuvers(&world, &diff, endpoints((19.5, 5.0, 0.0), (4.0, 5.0, PI)), can, &config).unwrap());
+    let plan = planned(plan_maneuvers(&world, &diff.able(can), endpoints((19.5, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     assert!(plan.feasible());
     assert!(plan.spin_angle() > 0.5);
     assert_eq!(plan.reverse_length(), 0.0);
@@ -101,7 +116,7 @@ fn a_route_that_needs_no_reversing_goes_to_the_forward_planner() {
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
-    let out = plan_maneuvers(&world, &car, endpoints((3.0, 9.0, 0.0), (26.0, 9.0, 0.0)), can, &PlannerConfig::default());
+    let out = plan_maneuvers(&world, &car.able(can), endpoints((3.0, 9.0, 0.0), (26.0, 9.0, 0.0)), &PlannerConfig::default());
     assert!(matches!(out.unwrap(), Maneuvers::Forward));
 }
 
@@ -112,7 +127,7 @@ fn a_walled_off_goal_is_no_route_with_the_search_reason() {
     let world = World::new(bounds, vec![wall]).unwrap();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: true };
-    let out = plan_maneuvers(&world, &car, endpoints((3.0, 5.0, 0.0), (17.0, 5.0, 0.0)), can, &PlannerConfig::default());
+    let out = plan_maneuvers(&world, &car.able(can), endpoints((3.0, 5.0, 0.0), (17.0, 5.0, 0.0)), &PlannerConfig::default());
     let Maneuvers::NoRoute(summary) = out.unwrap() else { panic!("no route exists") };
     assert_eq!(summary.stop, slimepath::search::SearchStop::GoalUnreachable);
 }
@@ -155,7 +170,7 @@ fn a_planned_maneuver_checks_from_its_own_samples() {
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
     let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
-    let plan = planned(plan_maneuvers(&world, &car, endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), can, &config).unwrap());
+    let plan = planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     let poses: Vec<_> = plan
         .samples(0.05)
         .iter()
@@ -178,7 +193,7 @@ fn the_json_report_rebuilds_every_segment_exactly_and_a_tampered_one_fails() {
     let can = Capabilities { reverse: true, rotate_in_place: false };
     let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
     let task = endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI));
-    let plan = planned(plan_maneuvers(&world, &car, task, can, &config).unwrap());
+    let plan = planned(plan_maneuvers(&world, &car.able(can), task, &config).unwrap());
     let report = ManeuverReport::new(&plan, can, car.max_curvature, 7, "m.ron".as_ref(), "r.urdf".as_ref(), 0.0, &task);
     let text = serde_json::to_string(&report).unwrap();
     let back: ManeuverReport = serde_json::from_str(&text).unwrap();
@@ -198,4 +213,34 @@ fn the_json_report_rebuilds_every_segment_exactly_and_a_tampered_one_fails() {
     let mut moved = back.clone();
     moved.start = [16.5, 5.0];
     assert!(!check_report(&moved, &world, &car, &cfg)[0].feasible);
+}
+
+#[test]
+fn urdf_planner_flags_set_the_capabilities_and_bad_values_are_refused() {
+    use slimepath::io::urdf::load_robot;
+    let dir = std::env::temp_dir().join(format!("slimepath-caps-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, planner: &str| {
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "<robot name=\"r\"><link name=\"base_link\"><collision><geometry><box size=\"0.6 0.4 0.2\"/></geometry></collision></link>\
+                 <planner><max_curvature value=\"1\"/>{planner}</planner></robot>"
+            ),
+        )
+        .unwrap();
+        path
+    };
+    let r = load_robot(&write("both.urdf", "<reverse value=\"true\"/><rotate_in_place value=\"True\"/>")).unwrap();
+    assert_eq!(r.capabilities, Capabilities { reverse: true, rotate_in_place: true });
+    let r = load_robot(&write("off.urdf", "<reverse value=\"false\"/>")).unwrap();
+    assert_eq!(r.capabilities, Capabilities::default());
+    let r = load_robot(&write("none.urdf", "")).unwrap();
+    assert_eq!(r.capabilities, Capabilities::default());
+    let err = load_robot(&write("bad.urdf", "<reverse value=\"yes please\"/>")).unwrap_err().to_string();
+    assert!(err.contains("planner/reverse") && err.contains("not true or false") && err.contains("bad.urdf"), "{err}");
+    let err = load_robot(&write("missing.urdf", "<rotate_in_place/>")).unwrap_err().to_string();
+    assert!(err.contains("planner/rotate_in_place") && err.contains("missing value"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
 }

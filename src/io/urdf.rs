@@ -49,6 +49,15 @@
 //! warning. A robot with neither is an error, unless it declares itself a point robot with
 //! `<planner><point/></planner>` ([`Footprint::point`]).
 //!
+//! # Reversing and turning on the spot
+//!
+//! ```xml
+//! <planner><reverse value="true"/></planner>          <!-- may drive backwards -->
+//! <planner><rotate_in_place value="true"/></planner>  <!-- may turn on the spot -->
+//! ```
+//! Both are false when absent ([`crate::robot::Capabilities`]); `plan --reverse` and
+//! `--rotate-in-place` set them from the command line.
+//!
 //! # Curvature limit
 //!
 //! In this order:
@@ -399,6 +408,7 @@ pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Res
     report.warnings.extend(warnings);
     report.robot.max_curvature = max_curvature;
     report.robot.curvature_source = curvature_source;
+    report.robot.capabilities = planner.capabilities;
     report.robot.name = match root.attribute("name") {
         Some(n) if !n.trim().is_empty() => n.to_string(),
         _ => path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
@@ -1768,6 +1778,7 @@ fn footprint(
             footprint: robot_footprint,
             max_curvature: None,
             curvature_source: CurvatureSource::Unconstrained,
+            capabilities: crate::robot::Capabilities::default(),
         },
         links: Vec::new(),
         excluded: Vec::new(),
@@ -2086,6 +2097,8 @@ struct Planner<'a, 'i> {
     ignore_links: Vec<(Node<'a, 'i>, String)>,
     /// `<point/>`: a point robot.
     point: bool,
+    /// `<reverse value=".."/>` and `<rotate_in_place value=".."/>`.
+    capabilities: crate::robot::Capabilities,
 }
 
 /// Reads `<planner>`: `<max_curvature value=".."/>` (1/m) or `<min_turning_radius value=".."/>`
@@ -2116,13 +2129,22 @@ fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<Planner<'a, 
                 out.point = true;
                 continue;
             }
+            "reverse" | "rotate_in_place" => {
+                let flag = boolean_value(ctx, c, &item)?;
+                if name == "reverse" {
+                    out.capabilities.reverse = flag;
+                } else {
+                    out.capabilities.rotate_in_place = flag;
+                }
+                continue;
+            }
             _ => {
                 return Err(ctx.invalid(
                     c,
                     "planner",
                     format!(
                         "unknown element <{name}> (expected max_curvature, min_turning_radius, \
-                         ignore_link or point)"
+                         ignore_link, point, reverse or rotate_in_place)"
                     ),
                 ))
             }
@@ -2169,6 +2191,19 @@ fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<Planner<'a, 
         ));
     }
     Ok(out)
+}
+
+/// The `value` of a `<planner>` flag: `true` or `false` (as xacro writes them, also `1`/`0`
+/// and any letter case).
+fn boolean_value(ctx: &Ctx, c: Node, item: &str) -> Result<bool> {
+    let Some(text) = c.attribute("value") else {
+        return Err(ctx.invalid(c, item, "missing value attribute (true or false)"));
+    };
+    match text.trim().to_ascii_lowercase().as_str() {
+        "true" | "1" => Ok(true),
+        "false" | "0" => Ok(false),
+        _ => Err(ctx.invalid(c, item, format!("value \"{text}\" is not true or false"))),
+    }
 }
 
 /// Ackermann limit (κ, L, δ_max), or `None` without steering joints (see the module docs).

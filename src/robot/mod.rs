@@ -287,7 +287,25 @@ pub enum CurvatureSource {
     Unconstrained,
 }
 
-/// A robot: a footprint and a curvature limit.
+/// What a robot may do besides driving forward along a curvature-limited curve. Both default
+/// to false: such a robot plans exactly as a forward-only one.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Capabilities {
+    /// It may drive backwards (URDF `<planner><reverse value="true"/>`, or `--reverse`).
+    pub reverse: bool,
+    /// It may turn on the spot (URDF `<planner><rotate_in_place value="true"/>`, or
+    /// `--rotate-in-place`): a differential drive.
+    pub rotate_in_place: bool,
+}
+
+impl Capabilities {
+    /// Whether the robot can do anything but drive forward.
+    pub fn any(&self) -> bool {
+        self.reverse || self.rotate_in_place
+    }
+}
+
+/// A robot: a footprint, a curvature limit and what else it may do.
 #[derive(Debug, Clone)]
 pub struct Robot {
     /// The URDF robot name.
@@ -298,6 +316,8 @@ pub struct Robot {
     pub max_curvature: Option<Real>,
     /// Where `max_curvature` came from.
     pub curvature_source: CurvatureSource,
+    /// Reversing and turning on the spot.
+    pub capabilities: Capabilities,
 }
 
 impl Robot {
@@ -308,6 +328,7 @@ impl Robot {
             footprint: Footprint::point(),
             max_curvature: Some(1.0),
             curvature_source: CurvatureSource::Explicit,
+            capabilities: Capabilities::default(),
         }
     }
 
