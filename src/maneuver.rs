@@ -557,10 +557,10 @@ fn check_run(
         goal: Some(run[run.len() - 1].theta + turn),
     };
     let verdict = crate::certify::certify_samples(&points, headings, world, &travel_robot, config);
-    check.certified = verdict.certified;
+    check.certified = verdict.certified.name();
     check.feasible = verdict.certificate.feasible();
-    check.collision_free = verdict.certificate.collision_free;
-    check.in_bounds = verdict.certificate.in_bounds;
+    check.collision_free = verdict.certificate.collision_free();
+    check.in_bounds = verdict.certificate.in_bounds();
     check.length = verdict.certificate.length;
     check.max_curvature = verdict.certificate.max_curvature;
     check

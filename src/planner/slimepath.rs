@@ -366,7 +366,16 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         } else {
             let adaptive = AdaptiveConfig { lrsma: config.lrsma, rho: config.rho, max_dim: 2 * (m0 + 4) };
             let mut optimizer = AdaptiveLrsma::new(adaptive)?;
-            Some(ctx.run_with("search", &mut optimizer, search_objective, m0, Form::Two, 60, Pick::Best, Some(initial)))
+            Some(ctx.run_with(
+                "search",
+                &mut optimizer,
+                search_objective,
+                m0,
+                Form::Two,
+                60,
+                Pick::Best,
+                Some(initial),
+            )?)
         };
         let route = route.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic));
         Ok((route, search))
@@ -569,10 +578,10 @@ fn refine_and_repair(
         let mut cfg = objective.config;
         if let Some(v) = cert.first_collision {
             cfg.clearance_margin += v.depth + 0.01;
-        } else if !cert.collision_free {
+        } else if !cert.collision_free() {
             cfg.clearance_margin += 0.02;
         }
-        if !cert.curvature_ok {
+        if !cert.curvature_ok() {
             if long {
                 // The paper's remedy for a curvature violation, applied locally: a node at the
                 // middle of each segment where |κ| breaks the limit, on the current curve (so the
