@@ -382,6 +382,41 @@ pub fn plan_maneuvers(
     }))
 }
 
+/// A plan of either kind: what [`plan_for`] returns.
+#[derive(Debug, Clone)]
+pub enum AnyPlan {
+    /// One forward curve (every robot that need not reverse or turn on the spot).
+    Forward(Box<Plan>),
+    /// Segments with cusps or turns on the spot.
+    Maneuvers(ManeuverPlan),
+}
+
+impl AnyPlan {
+    /// Certified feasible.
+    pub fn feasible(&self) -> bool {
+        match self {
+            AnyPlan::Forward(p) => p.feasible(),
+            AnyPlan::Maneuvers(m) => m.feasible(),
+        }
+    }
+}
+
+/// Plans for any robot: [`plan_maneuvers`] for one with [`Robot::capabilities`], and the forward
+/// planner ([`plan_in`]) whenever the search's best route drives forward only, finds nothing
+/// (the forward planner has seeds of its own and reports its own verdict), or its segments do
+/// not all certify while a forward plan does. A robot without capabilities plans exactly as
+/// with [`plan_in`].
+pub fn plan_for(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<AnyPlan> {
+    match plan_maneuvers(world, robot, endpoints, config)? {
+        Maneuvers::Planned(m) if m.feasible() => Ok(AnyPlan::Maneuvers(m)),
+        Maneuvers::Planned(m) => {
+            let forward = plan_in(world, robot, endpoints, config)?;
+            Ok(if forward.feasible() { AnyPlan::Forward(Box::new(forward)) } else { AnyPlan::Maneuvers(m) })
+        }
+        Maneuvers::Forward | Maneuvers::NoRoute(_) => Ok(AnyPlan::Forward(Box::new(plan_in(world, robot, endpoints, config)?))),
+    }
+}
+
 /// Plans and certifies one segment of the route (see the module docs).
 fn plan_segment(
     world: &World,

@@ -244,3 +244,47 @@ fn urdf_planner_flags_set_the_capabilities_and_bad_values_are_refused() {
     assert!(err.contains("planner/rotate_in_place") && err.contains("missing value"), "{err}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn every_output_format_round_trips_through_check_with_its_directions() {
+    use slimepath::io::maneuver_out::*;
+    use slimepath::maneuver::certify_directed;
+    let world = dead_end();
+    let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5).able(Capabilities { reverse: true, rotate_in_place: false });
+    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let task = endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI));
+    let plan = planned(plan_maneuvers(&world, &car, task, &config).unwrap());
+    let report =
+        ManeuverReport::new(&plan, car.capabilities, car.max_curvature, 7, "m.ron".as_ref(), "r.urdf".as_ref(), 0.0, &task);
+    let cfg = slimepath::certify::CertifyConfig::default();
+    let json = serde_json::to_string(&report).unwrap();
+    let files = [
+        ("plan.json", json),
+        ("plan.csv", maneuver_csv(&report.samples)),
+        ("plan.yaml", maneuver_nav_path_yaml(&report, "map")),
+        ("plan.geojson", maneuver_geojson(&report).to_string()),
+    ];
+    for (name, text) in &files {
+        let read = read_directed(name.as_ref(), text).unwrap().unwrap_or_else(|| panic!("{name}: no directions read"));
+        match read {
+            DirectedFile::Report(r) => {
+                let v = check_report(&r, &world, &car, &cfg);
+                assert!(v.iter().all(|v| v.feasible), "{name}: {v:?}");
+            }
+            DirectedFile::Poses(poses) => {
+                let checks = certify_directed(&poses, &world, &car, &cfg);
+                let dirs: Vec<i8> = checks.iter().map(|c| c.direction).collect();
+                assert_eq!(dirs, plan.segments.iter().map(|s| s.direction()).collect::<Vec<_>>(), "{name}");
+                assert!(checks.iter().all(|c| c.collision_free && c.in_bounds), "{name}: {checks:?}");
+            }
+        }
+    }
+    // The picture marks the cusp and draws the reverse run dashed.
+    let svg = maneuver_svg(&world, &car, &report, "dead end");
+    assert_eq!(svg.matches(r#"class="cusp""#).count(), report.cusps);
+    assert!(svg.contains(r#"class="reverse""#) && svg.contains("stroke-dasharray"));
+    // A forward-only CSV is no directed file; a bad direction is an error naming the row.
+    assert!(read_directed("f.csv".as_ref(), "s,x,y,theta,kappa\n0,1,1,0,0\n").unwrap().is_none());
+    let err = read_directed("d.csv".as_ref(), "s,x,y,theta,kappa,direction,segment\n0,1,1,0,0,2,0\n").unwrap_err();
+    assert!(err.to_string().contains("row 2 direction"), "{err}");
+}
