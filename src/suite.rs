@@ -576,7 +576,8 @@ mod tests {
     }
 
     fn run(seed: u64, feasible: bool, length: Real, time_s: Real, stop: SearchStop) -> Run {
-        let route_search = Some(SearchSummary { stop, expansions: 120, length: Some(30.0), cusps: 0, time_s: time_s / 2.0 });
+        let route_search =
+            Some(SearchSummary { stop, expansions: 120, length: Some(30.0), cusps: 0, time_s: time_s / 2.0 });
         Run { seed, feasible, length, time_s, route_search }
     }
 

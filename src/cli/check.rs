@@ -51,10 +51,13 @@ pub(super) fn run(
     let (given_start, given_goal) = (optional_pose("--start", &start)?, optional_pose("--goal", &goal)?);
     let m = map::load_map(&map)?;
     let mut r = load_robot(&robot, robot_options)?;
+    let task = task_ends(&m, given_start, given_goal);
+    if let Some(code) = super::maneuver::check(&path, &m, &mut r, padding, &task.endpoints)? {
+        return Ok(code);
+    }
     let file = output::read_path(&path)?;
     // The padding the file was certified with, unless the command line asks for another.
     let padding = apply_padding(&mut r, padding.or(file.padding))?;
-    let task = task_ends(&m, given_start, given_goal);
     let path = path_to_check(path, file, knots);
     let checked = check_path(&path, &task, &m.world, &r, &CertifyConfig::default().reporting())?;
     println!("{}", report(&checked, r.max_curvature, padding));

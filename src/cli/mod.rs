@@ -28,6 +28,7 @@ mod bound;
 mod check;
 mod eval;
 mod info;
+mod maneuver;
 mod maps;
 mod plan;
 mod reproduce;

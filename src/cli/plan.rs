@@ -103,6 +103,13 @@ pub(super) struct PlanArgs {
     /// Draw curvature and clearance along the path to FILE.svg.
     #[arg(long)]
     profile: Option<PathBuf>,
+    /// The robot may drive backwards (as URDF <planner><reverse value="true"/>): the plan may
+    /// have cusps.
+    #[arg(long)]
+    reverse: bool,
+    /// The robot may turn on the spot (as URDF <planner><rotate_in_place value="true"/>).
+    #[arg(long)]
+    rotate_in_place: bool,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
@@ -164,6 +171,19 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
     if !args.quiet {
         eprintln!("map {}: {} obstacles; robot {}", m.name, m.world.obstacles().len(), urdf::describe(&r));
         eprintln!("method {}, seed {seed}", flags.method.name());
+    }
+    if r.capabilities.any() {
+        let outputs = super::maneuver::Outputs {
+            out: args.out.as_deref().map(|o| (o, flags.out_format)),
+            svg: args.svg.as_deref(),
+            forward_only_pictures: args.profile.is_some() || args.history.is_some(),
+            frame_id: &args.frame_id,
+            files: (&args.map, &args.robot),
+        };
+        let planned = super::maneuver::plan(&m, &r, &config, padding, &outputs, args.quiet);
+        if let Some(code) = planned.map_err(|f| endpoint_failure(f, &args, padding))? {
+            return Ok(code);
+        }
     }
     let plan = plan_with_progress(&m, &r, &config, args.quiet).map_err(|e| endpoint_context(e, &args, padding))?;
     write_outputs(&args, flags.out_format, &plan, (&m, &r), padding)?;
@@ -265,6 +285,8 @@ fn load_task(a: &PlanArgs, flags: &Flags, robot_options: &urdf::UrdfOptions) -> 
         r.curvature_source = CurvatureSource::Override;
     }
     let padding = apply_padding(&mut r, a.padding)?;
+    r.capabilities.reverse |= a.reverse;
+    r.capabilities.rotate_in_place |= a.rotate_in_place;
     Ok((m, r, padding))
 }
 
@@ -330,6 +352,14 @@ fn endpoint_context(e: Error, a: &PlanArgs, padding: f64) -> Failure {
     let padded = if padding > 0.0 { format!(" (footprint padded by {padding} m)") } else { String::new() };
     let given = if a.start.is_none() && a.goal.is_none() { "" } else { " with --start/--goal" };
     Failure { code, error: anyhow::Error::from(e).context(format!("{}{given}{padded}", a.map.display())) }
+}
+
+/// [`endpoint_context`] for a failure that is already one (from the maneuver planner).
+fn endpoint_failure(f: Failure, a: &PlanArgs, padding: f64) -> Failure {
+    match f.error.downcast::<Error>() {
+        Ok(e) => endpoint_context(e, a, padding),
+        Err(error) => Failure { code: f.code, error },
+    }
 }
 
 /// Writes `--out` in its format, and the pictures asked for.

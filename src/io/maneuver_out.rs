@@ -272,7 +272,12 @@ pub struct SegmentVerdict {
 /// segments meet at one pose (a cusp or a turn), the first starts at the report's start and the
 /// last ends at its goal (within 1e-6 m and 1e-6 rad). A segment that cannot be rebuilt, or a
 /// gap, is reported as not feasible.
-pub fn check_report(report: &ManeuverReport, world: &World, robot: &Robot, config: &CertifyConfig) -> Vec<SegmentVerdict> {
+pub fn check_report(
+    report: &ManeuverReport,
+    world: &World,
+    robot: &Robot,
+    config: &CertifyConfig,
+) -> Vec<SegmentVerdict> {
     let turned = Robot { footprint: turned_half(&robot.footprint), ..robot.clone() };
     let mut out = Vec::new();
     let mut at: Option<Pose2> = None;
@@ -308,7 +313,17 @@ fn check_segment(
 ) -> (SegmentVerdict, Pose2, Pose2) {
     let half = |d: i8| if d < 0 { std::f64::consts::PI } else { 0.0 };
     match seg {
-        SegmentReport::Curve { direction, start, goal, start_heading, goal_heading, nodes, knots, interpolation, .. } => {
+        SegmentReport::Curve {
+            direction,
+            start,
+            goal,
+            start_heading,
+            goal_heading,
+            nodes,
+            knots,
+            interpolation,
+            ..
+        } => {
             let mut pts = vec![Point::new(start[0], start[1])];
             pts.extend(nodes.iter().map(|n| Point::new(n[0], n[1])));
             pts.push(Point::new(goal[0], goal[1]));
@@ -346,8 +361,15 @@ fn check_segment(
                 let m = Motion::Drive { arc: *arc, gear: Gear::Forward };
                 let ok = arc.length >= 0.0
                     && arc.kappa.abs() <= limit
-                    && prove_motion_clear(world, &who.footprint, at, &m, config.contact_tolerance, config.bounds_tolerance)
-                        .is_some();
+                    && prove_motion_clear(
+                        world,
+                        &who.footprint,
+                        at,
+                        &m,
+                        config.contact_tolerance,
+                        config.bounds_tolerance,
+                    )
+                    .is_some();
                 at = m.end(at);
                 ok
             });
@@ -374,8 +396,13 @@ fn check_segment(
                     config.bounds_tolerance,
                 )
                 .is_some();
-            let verdict =
-                SegmentVerdict { direction: 0, certified: "rotation", feasible: clear, length: 0.0, max_curvature: 0.0 };
+            let verdict = SegmentVerdict {
+                direction: 0,
+                certified: "rotation",
+                feasible: clear,
+                length: 0.0,
+                max_curvature: 0.0,
+            };
             (verdict, pose, Pose2 { theta: pose.theta + angle, ..pose })
         }
     }
@@ -441,7 +468,8 @@ impl Canvas {
 /// as a red ring (`class="cusp"`), with the verdict, length, reverse length and cusps below.
 pub fn maneuver_svg(world: &World, robot: &Robot, report: &ManeuverReport, title: &str) -> String {
     let f = Canvas::new(world, 800.0);
-    let (w, h) = ((f.max.x - f.min.x) * f.scale + 2.0 * f.margin, (f.max.y - f.min.y) * f.scale + 2.0 * f.margin + 70.0);
+    let (w, h) =
+        ((f.max.x - f.min.x) * f.scale + 2.0 * f.margin, (f.max.y - f.min.y) * f.scale + 2.0 * f.margin + 70.0);
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -470,7 +498,10 @@ pub fn maneuver_svg(world: &World, robot: &Robot, report: &ManeuverReport, title
             let (sn, cs) = smp.theta.sin_cos();
             for piece in robot.footprint.pieces() {
                 let pts = f.points(
-                    piece.outline().iter().map(|v| Point::new(smp.x + cs * v[0] - sn * v[1], smp.y + sn * v[0] + cs * v[1])),
+                    piece
+                        .outline()
+                        .iter()
+                        .map(|v| Point::new(smp.x + cs * v[0] - sn * v[1], smp.y + sn * v[0] + cs * v[1])),
                 );
                 let _ = writeln!(
                     s,
@@ -539,7 +570,12 @@ pub fn maneuver_svg(world: &World, robot: &Robot, report: &ManeuverReport, title
         "green: forward · dashed orange: reverse · red rings: cusps · purple rings: turns on the spot".to_string(),
     ];
     for (i, l) in lines.iter().enumerate() {
-        let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" font-size="14">{l}</text>"#, f.margin, y1 + 22.0 + 19.0 * i as Real);
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.1}" y="{:.1}" font-size="14">{l}</text>"#,
+            f.margin,
+            y1 + 22.0 + 19.0 * i as Real
+        );
     }
     s.push_str("</svg>\n");
     s
@@ -626,7 +662,12 @@ fn csv_poses(
         let d = num(dir, "direction")?;
         let direction = direction_of(d)
             .ok_or_else(|| invalid(&format!("row {} direction", row + 1), format!("{d} is not -1, 0 or 1")))?;
-        out.push(crate::maneuver::DirectedPose { x: num(x, "x")?, y: num(y, "y")?, theta: num(theta, "theta")?, direction });
+        out.push(crate::maneuver::DirectedPose {
+            x: num(x, "x")?,
+            y: num(y, "y")?,
+            theta: num(theta, "theta")?,
+            direction,
+        });
     }
     Ok(out)
 }
@@ -695,10 +736,7 @@ struct NavQuaternion {
 /// heading (negative dot product) is reversing, a step that turns without moving is a turn on
 /// the spot. `None` when every step drives forward (or the YAML is not a Path: the ordinary
 /// reader then reports what is wrong).
-fn nav_path_poses(
-    text: &str,
-    invalid: &dyn Fn(&str, String) -> crate::Error,
-) -> crate::Result<Option<DirectedFile>> {
+fn nav_path_poses(text: &str, invalid: &dyn Fn(&str, String) -> crate::Error) -> crate::Result<Option<DirectedFile>> {
     let Ok(path) = serde_saphyr::from_str::<NavPath>(text) else { return Ok(None) };
     let mut poses: Vec<crate::maneuver::DirectedPose> = Vec::with_capacity(path.poses.len());
     for (i, p) in path.poses.iter().enumerate() {

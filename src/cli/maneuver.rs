@@ -1,0 +1,173 @@
+//! `plan` and `check` for robots that may reverse or turn on the spot: the outputs of a
+//! [`ManeuverPlan`] and the certification of a path file that records directions.
+//!
+//! The planning and the certification are the library's ([`slimepath::maneuver`],
+//! [`slimepath::io::maneuver_out`]); this module writes the files, prints the summary and
+//! returns the exit code, as `plan` and `check` do for forward paths.
+
+use super::Failure;
+use anyhow::Context as _;
+use slimepath::certify::CertifyConfig;
+use slimepath::io::maneuver_out::{self as out, DirectedFile, ManeuverReport};
+use slimepath::io::output;
+use slimepath::maneuver::{certify_directed, ManeuverPlan, Maneuvers};
+use slimepath::planner::PlannerConfig;
+use slimepath::robot::Robot;
+use slimepath::task::{Endpoints, Map};
+use slimepath::Error;
+use std::path::Path;
+
+/// Where and how `plan` writes a plan with cusps or turns.
+pub(super) struct Outputs<'a> {
+    /// `--out` and its format.
+    pub out: Option<(&'a Path, super::plan::OutFormat)>,
+    /// `--svg`.
+    pub svg: Option<&'a Path>,
+    /// `--profile` or `--history`, which are drawn for forward plans only.
+    pub forward_only_pictures: bool,
+    /// `--frame-id`.
+    pub frame_id: &'a str,
+    /// `--map` and `--robot`, for the report.
+    pub files: (&'a Path, &'a Path),
+}
+
+/// Plans with reversing and turning on the spot. `Ok(Some(code))` when a plan with cusps or
+/// turns was written; `Ok(None)` when the forward planner should plan instead (the search's
+/// best route drives forward only, it found none, or its segments did not all certify: the
+/// forward planner then gives its own verdict).
+pub(super) fn plan(
+    m: &Map,
+    r: &Robot,
+    config: &PlannerConfig,
+    padding: f64,
+    outputs: &Outputs<'_>,
+    quiet: bool,
+) -> Result<Option<u8>, Failure> {
+    if !quiet {
+        let can = r.capabilities;
+        let what = match (can.reverse, can.rotate_in_place) {
+            (true, true) => "reverse and turn on the spot",
+            (true, false) => "reverse",
+            _ => "turn on the spot",
+        };
+        eprintln!("searching for a route that may {what}");
+    }
+    let plan = match slimepath::maneuver::plan_maneuvers(&m.world, r, m.endpoints(), config)? {
+        Maneuvers::Planned(p) if p.feasible() => p,
+        Maneuvers::Planned(_) => {
+            eprintln!("note: the route with cusps did not certify segment by segment; planning forward instead");
+            return Ok(None);
+        }
+        Maneuvers::Forward | Maneuvers::NoRoute(_) => return Ok(None),
+    };
+    let report = ManeuverReport::new(
+        &plan,
+        r.capabilities,
+        r.max_curvature,
+        config.seed,
+        outputs.files.0,
+        outputs.files.1,
+        padding,
+        &m.endpoints(),
+    );
+    write(&report, m, r, outputs)?;
+    summarise(&plan, config.seed);
+    Ok(Some(0))
+}
+
+fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> Result<(), Failure> {
+    use super::plan::OutFormat;
+    if let Some((path, format)) = outputs.out {
+        let bytes = match format {
+            OutFormat::Json => serde_json::to_vec_pretty(report).context("serialising the report")?,
+            OutFormat::Csv => out::maneuver_csv(&report.samples).into_bytes(),
+            OutFormat::NavPath => out::maneuver_nav_path_yaml(report, outputs.frame_id).into_bytes(),
+            OutFormat::Geojson => serde_json::to_vec(&out::maneuver_geojson(report)).context("serialising the path")?,
+        };
+        output::write_atomic(path, &bytes)?;
+    }
+    if let Some(path) = outputs.svg {
+        output::write_atomic(path, out::maneuver_svg(&m.world, r, report, &m.name).as_bytes())?;
+    }
+    if outputs.forward_only_pictures {
+        eprintln!("note: --profile and --history are drawn for forward plans only; not written");
+    }
+    Ok(())
+}
+
+fn summarise(plan: &ManeuverPlan, seed: u64) {
+    println!(
+        "feasible: length {:.3} m ({:.3} m reversing), {} cusps, {:.3} rad turned on the spot, {} segments, {:.1} ms, seed {seed}",
+        plan.length(),
+        plan.reverse_length(),
+        plan.cusps(),
+        plan.spin_angle(),
+        plan.segments.len(),
+        plan.planning_time.as_secs_f64() * 1e3
+    );
+}
+
+/// `check` on a path file that records directions: `Ok(None)` when it records none (an
+/// ordinary forward path file), else the exit code after printing the verdicts.
+pub(super) fn check(
+    path: &Path,
+    m: &Map,
+    r: &mut Robot,
+    padding: Option<f64>,
+    task: &Endpoints,
+) -> Result<Option<u8>, Failure> {
+    let text = slimepath::io::read_capped_text(path, output::MAX_PATH_BYTES, "path file")?;
+    let Some(file) = out::read_directed(path, &text)? else { return Ok(None) };
+    let config = CertifyConfig::default();
+    let (kind, verdicts, padding) = match file {
+        DirectedFile::Report(report) => {
+            agree(path, [report.start, report.goal], task)?;
+            let padding = super::args::apply_padding(r, padding.or(Some(report.padding)))?;
+            let v = out::check_report(&report, &m.world, r, &config);
+            ("segments", serde_json::to_value(&v).context("serialising the verdicts")?, padding)
+        }
+        DirectedFile::Poses(poses) => {
+            let (first, last) = match (poses.first(), poses.last()) {
+                (Some(a), Some(b)) => ([a.x, a.y], [b.x, b.y]),
+                _ => return Err(Error::invalid(path, "poses", "the file lists no poses").into()),
+            };
+            agree(path, [first, last], task)?;
+            let padding = super::args::apply_padding(r, padding)?;
+            let v = certify_directed(&poses, &m.world, r, &config);
+            ("directed-poses", serde_json::to_value(&v).context("serialising the verdicts")?, padding)
+        }
+    };
+    let feasible = verdicts.as_array().is_some_and(|a| {
+        !a.is_empty() && a.iter().all(|v| v.get("feasible").and_then(serde_json::Value::as_bool) == Some(true))
+    });
+    let doc = serde_json::json!({
+        "certified": kind,
+        "feasible": feasible,
+        "padding": padding,
+        "curvature_limit": r.max_curvature,
+        "segments": verdicts,
+    });
+    println!("{doc}");
+    if feasible {
+        Ok(Some(0))
+    } else {
+        eprintln!("not feasible: a segment is not certified (see \"segments\")");
+        Ok(Some(5))
+    }
+}
+
+/// The file's first and last positions must be the task's start and goal (within 1e-6 m).
+fn agree(path: &Path, [start, goal]: [[f64; 2]; 2], task: &Endpoints) -> Result<(), Error> {
+    for (what, got, want) in [("start", start, task.start), ("goal", goal, task.goal)] {
+        let off = (got[0] - want.x).hypot(got[1] - want.y);
+        if !(off <= 1e-6) {
+            let message = format!(
+                "the path's {what} ({}, {}) is {off:.3e} m from the task's ({}, {}); check it against the \
+                 endpoints it was planned for with --start/--goal",
+                got[0], got[1], want.x, want.y
+            );
+            return Err(Error::invalid(path, what, message));
+        }
+    }
+    Ok(())
+}
