@@ -327,6 +327,7 @@ fn bare_report(footprint: Footprint) -> RobotReport {
             footprint,
             max_curvature: None,
             curvature_source: CurvatureSource::Unconstrained,
+            capabilities: crate::robot::Capabilities::default(),
         },
         links: Vec::new(),
         excluded: Vec::new(),

@@ -49,6 +49,15 @@
 //! warning. A robot with neither is an error, unless it declares itself a point robot with
 //! `<planner><point/></planner>` ([`Footprint::point`]).
 //!
+//! # Reversing and turning on the spot
+//!
+//! ```xml
+//! <planner><reverse value="true"/></planner>          <!-- may drive backwards -->
+//! <planner><rotate_in_place value="true"/></planner>  <!-- may turn on the spot -->
+//! ```
+//! Both are false when absent ([`crate::robot::Capabilities`]); `plan --reverse` and
+//! `--rotate-in-place` set them from the command line.
+//!
 //! # Curvature limit
 //!
 //! In this order:
@@ -322,6 +331,7 @@ pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Res
     report.warnings.extend(warnings);
     report.robot.max_curvature = max_curvature;
     report.robot.curvature_source = curvature_source;
+    report.robot.capabilities = planner.capabilities;
     report.robot.name = match root.attribute("name") {
         Some(n) if !n.trim().is_empty() => n.to_string(),
         _ => path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(),
