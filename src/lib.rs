@@ -66,6 +66,10 @@
 //!   ([`certify::certify`]): a typed [`certify::Verdict`] for collision, bounds and curvature.
 //!   Only a curve with three proofs is feasible.
 //! - **Result**: [`planner::plan`] returns a [`planner::Plan`]; [`io::output`] writes it.
+//! - **Reversing and turning on the spot**: for a robot whose [`robot::Capabilities`] allow
+//!   them, [`maneuver::plan_for`] searches with reverse and rotation primitives, cuts the route
+//!   at its cusps and plans and certifies each run with the planner above (a reverse run in its
+//!   travel frame); [`io::maneuver_out`] writes the segments and `check` reads them back.
 //!
 //! Paths from elsewhere enter at certification: [`certify::check_path`] certifies a node list
 //! or a list of waypoints against a task (what `slimepath check` runs). Many seeds at once:
@@ -79,7 +83,8 @@
 //! output), [`cost`] (the objective), [`certify`] (continuous certification and typed
 //! verdicts), [`optimizer`] (SMA, LRSMA, adaptive LRSMA; path-agnostic), [`planner`] (the
 //! procedures and [`planner::Plan`]), [`search`] (Hybrid-A* over position and heading),
-//! [`bound`] (exact lower bounds), [`batch`] (statistics over seeds), [`reproduce`] (the
+//! [`bound`] (exact lower bounds), [`batch`] (statistics over seeds), [`maneuver`] (plans
+//! with cusps and turns on the spot), [`suite`] (benchmark manifests), [`reproduce`] (the
 //! paper's tables), [`error`] (the one error type).
 #![warn(missing_docs)]
 
