@@ -39,6 +39,7 @@ const MAPS: &[(&str, usize, Option<Real>)] = &[
     ("u-trap.ron", 1, Some(2.5)), // 3 and more
     ("walled-off.ron", 6, None),
     ("clutter-100.ron", 100, Some(0.5)), // 0.55
+    ("dead-end.ron", 3, Some(1.4)),      // 1.5, the corridor's half width
 ];
 
 #[test]
