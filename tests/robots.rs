@@ -49,22 +49,6 @@ fn every_shipped_robot_is_tested() {
 }
 
 #[test]
-fn large_car_is_one_2_by_1_m_rectangle_with_a_2_5_m_turning_radius() {
-    let r = load("robots/large-car.urdf");
-    assert_eq!(r.footprint.pieces().len(), 1, "{}", describe(&r));
-    assert_rectangle(&r.footprint.pieces()[0], [0.7, 0.0], [2.0, 1.0]);
-    assert!(close(r.max_curvature.unwrap(), 0.4, 1e-12));
-}
-
-#[test]
-fn forklift_is_one_1_4_by_0_8_m_rectangle_with_kappa_0_5() {
-    let r = load("robots/forklift.urdf");
-    assert_eq!(r.footprint.pieces().len(), 1, "{}", describe(&r));
-    assert_rectangle(&r.footprint.pieces()[0], [-0.3, 0.0], [1.4, 0.8]);
-    assert!(close(r.max_curvature.unwrap(), 0.5, 1e-12));
-}
-
-#[test]
 fn point_robot() {
     let r = load("point.urdf");
     assert_eq!(r.name, "point");
@@ -103,12 +87,12 @@ fn rect_diffdrive() {
 #[test]
 fn large_car_and_forklift_of_the_suite() {
     // maps/suite/: one rectangle each, the turning radius given in <planner>.
-    let car = load("robots/large-car.urdf");
+    let car = load("large-car.urdf");
     assert_eq!((car.name.as_str(), car.footprint.pieces().len()), ("large_car", 1));
     assert_rectangle(&car.footprint.pieces()[0], [0.7, 0.0], [2.0, 1.0]);
     assert!(close(car.max_curvature.unwrap(), 0.4, 1e-12));
     assert!(close(car.footprint.circumradius(), 1.7f64.hypot(0.5), 1e-12));
-    let fork = load("robots/forklift.urdf");
+    let fork = load("forklift.urdf");
     assert_eq!((fork.name.as_str(), fork.footprint.pieces().len()), ("forklift", 1));
     // base_link on the front axle: the body reaches 0.4 m ahead and 1.0 m behind.
     assert_rectangle(&fork.footprint.pieces()[0], [-0.3, 0.0], [1.4, 0.8]);
