@@ -68,13 +68,9 @@
 //! // Straight past the circle, 0.5 m below it.
 //! let cert = certify(&through(&[(-5.0, 0.0), (0.0, 0.0), (5.0, 0.0)]), &world, &robot, &config);
 //! assert!(cert.feasible());
+//! assert_eq!(cert.collision, Verdict::Proven);
 //! assert!(cert.min_clearance <= 0.5 && cert.min_clearance > 0.495); // proven, within 1 %
-//!
-//! // Straight through it: violated where the line enters the circle, at x = 0 − √0.75.
-//! let cert = certify(&through(&[(-5.0, 1.5), (0.0, 1.5), (5.0, 1.5)]), &world, &robot, &config);
-//! let Verdict::Violated { by, .. } = cert.collision else { panic!("{:?}", cert.collision) };
-//! assert!(!cert.feasible() && by >= 0.0);
-//! assert_eq!(cert.first_collision.unwrap().obstacle, Some(0));
+//! assert!(cert.min_clearance_sampled >= cert.min_clearance);
 //! ```
 
 mod bounds;
@@ -295,7 +291,29 @@ impl Certificate {
 ///
 /// The result never claims more than was shown: a budget that runs out or a NaN gives an
 /// [`Verdict::Unproven`] verdict, which is not feasible. Deterministic: the same inputs give a
-/// bit-identical certificate. See the module docs for an example.
+/// bit-identical certificate. The module docs have a path that is proven clear; here, one that
+/// is not:
+///
+/// ```
+/// use slimepath::certify::{certify, At, CertifyConfig, Verdict};
+/// use slimepath::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
+/// use slimepath::geometry::{Point, Vector};
+/// use slimepath::robot::Robot;
+/// use slimepath::world::{Bounds, ObstacleShape, World};
+///
+/// let bounds = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
+/// let world = World::new(bounds, vec![ObstacleShape::Circle { center: [0.0, 1.5], radius: 1.0 }]).unwrap();
+/// let pts = [Point::new(-5.0, 1.5), Point::new(0.0, 1.5), Point::new(5.0, 1.5)];
+/// let line = PathCurve::new(&pts, Knots::Uniform, Interpolation::Pchip, EndHeadings::default()).unwrap();
+/// let cert = certify(&line, &world, &Robot::paper_point(), &CertifyConfig::default());
+/// // Straight through the circle: violated where the line enters it, 4 m from the start.
+/// let Verdict::Violated { at: At::Arc { s }, by } = cert.collision else { panic!("{:?}", cert.collision) };
+/// assert!((s - 4.0).abs() < 1e-6 && by >= 0.0);
+/// assert_eq!(cert.first_collision.unwrap().obstacle, Some(0));
+/// // The other properties have their own verdicts: inside the bounds, and straight.
+/// assert!(cert.in_bounds() && cert.curvature_ok() && !cert.feasible());
+/// assert_eq!(cert.min_clearance, 0.0); // no clearance is claimed for a path that hits
+/// ```
 pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &CertifyConfig) -> Certificate {
     let segments = curve.segments();
     let polys: Vec<SegmentPolys> = segments.iter().map(SegmentPolys::new).collect();
