@@ -292,7 +292,8 @@ fn wrap_pi(theta: Real) -> Real {
 
 /// (s, x, y, θ, κ) along an arc path, at most `spacing` m apart, both ends included.
 fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<(Real, Real, Real, Real, Real)> {
-    let mut out = vec![(0.0, path.start.x, path.start.y, path.start.theta, path.pieces.first().map_or(0.0, |a| a.kappa))];
+    let mut out =
+        vec![(0.0, path.start.x, path.start.y, path.start.theta, path.pieces.first().map_or(0.0, |a| a.kappa))];
     let (mut at, mut s) = (path.start, 0.0);
     for arc in &path.pieces {
         let n = (arc.length / spacing).ceil().max(1.0) as usize;
@@ -327,12 +328,7 @@ const SEARCH_CURVATURE: Real = 0.85;
 /// module docs.
 ///
 /// Deterministic for a given seed unless a time limit stops a search.
-pub fn plan_maneuvers(
-    world: &World,
-    robot: &Robot,
-    endpoints: Endpoints,
-    config: &PlannerConfig,
-) -> Result<Maneuvers> {
+pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<Maneuvers> {
     let capabilities = robot.capabilities;
     let started = Instant::now();
     let Some(kappa) = robot.max_curvature else { return Ok(Maneuvers::Forward) };
@@ -356,8 +352,15 @@ pub fn plan_maneuvers(
     let mut outcome = None;
     for fraction in [SEARCH_CURVATURE, 1.0] {
         let began = Instant::now();
-        let out =
-            hybrid_astar(world, &robot.footprint, kappa * fraction, start_pose, endpoints.headings.goal, goal_pose, &search);
+        let out = hybrid_astar(
+            world,
+            &robot.footprint,
+            kappa * fraction,
+            start_pose,
+            endpoints.headings.goal,
+            goal_pose,
+            &search,
+        );
         let summary = out.summary(began.elapsed().as_secs_f64());
         let found = out.route.is_some();
         outcome = Some((out, summary));
@@ -374,12 +377,7 @@ pub fn plan_maneuvers(
     for seg in route.segments() {
         segments.push(plan_segment(world, robot, &seg, config, remaining())?);
     }
-    Ok(Maneuvers::Planned(ManeuverPlan {
-        segments,
-        route,
-        route_search: summary,
-        planning_time: started.elapsed(),
-    }))
+    Ok(Maneuvers::Planned(ManeuverPlan { segments, route, route_search: summary, planning_time: started.elapsed() }))
 }
 
 /// Plans and certifies one segment of the route (see the module docs).
@@ -393,9 +391,15 @@ fn plan_segment(
     let tolerance = (config.certify.contact_tolerance, config.certify.bounds_tolerance);
     match seg {
         RouteSegment::Spin { at, angle } => {
-            let clear =
-                prove_motion_clear(world, &robot.footprint, *at, &Motion::Spin { angle: *angle }, tolerance.0, tolerance.1)
-                    .is_some();
+            let clear = prove_motion_clear(
+                world,
+                &robot.footprint,
+                *at,
+                &Motion::Spin { angle: *angle },
+                tolerance.0,
+                tolerance.1,
+            )
+            .is_some();
             Ok(PlannedSegment::Spin { at: *at, angle: *angle, clear })
         }
         RouteSegment::Drive { gear, path } => {
@@ -417,7 +421,8 @@ fn plan_segment(
             let mut at = path.start;
             let clear = path.pieces.iter().all(|arc| {
                 let motion = Motion::Drive { arc: *arc, gear: Gear::Forward };
-                let ok = prove_motion_clear(world, &travel_robot.footprint, at, &motion, tolerance.0, tolerance.1).is_some();
+                let ok =
+                    prove_motion_clear(world, &travel_robot.footprint, at, &motion, tolerance.0, tolerance.1).is_some();
                 at = motion.end(at);
                 ok
             });
@@ -547,11 +552,8 @@ fn check_run(
         check.feasible = check.collision_free && check.in_bounds;
         return check;
     }
-    let travel_robot = if direction < 0 {
-        Robot { footprint: turned_half(&robot.footprint), ..robot.clone() }
-    } else {
-        robot.clone()
-    };
+    let travel_robot =
+        if direction < 0 { Robot { footprint: turned_half(&robot.footprint), ..robot.clone() } } else { robot.clone() };
     let headings = crate::geometry::curve::EndHeadings {
         start: Some(run[0].theta + turn),
         goal: Some(run[run.len() - 1].theta + turn),

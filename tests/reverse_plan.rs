@@ -77,7 +77,8 @@ fn a_start_facing_a_wall_certifies_with_a_cusp() {
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
     let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
-    let plan = planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
+    let plan =
+        planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     assert!(plan.feasible(), "{:?}", plan.segments.iter().map(PlannedSegment::feasible).collect::<Vec<_>>());
     assert!(plan.cusps() >= 1);
     assert!(plan.reverse_length() > 3.0, "{}", plan.reverse_length());
@@ -103,7 +104,8 @@ fn a_rotate_in_place_robot_turns_on_the_spot_at_a_dead_end() {
     let diff = robot(0.0, [0.6, 0.4], 1.0);
     let can = Capabilities { reverse: false, rotate_in_place: true };
     let config = PlannerConfig { seed: 3, ..PlannerConfig::default() };
-    let plan = planned(plan_maneuvers(&world, &diff.able(can), endpoints((19.5, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
+    let plan =
+        planned(plan_maneuvers(&world, &diff.able(can), endpoints((19.5, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     assert!(plan.feasible());
     assert!(plan.spin_angle() > 0.5);
     assert_eq!(plan.reverse_length(), 0.0);
@@ -116,7 +118,8 @@ fn a_route_that_needs_no_reversing_goes_to_the_forward_planner() {
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
-    let out = plan_maneuvers(&world, &car.able(can), endpoints((3.0, 9.0, 0.0), (26.0, 9.0, 0.0)), &PlannerConfig::default());
+    let out =
+        plan_maneuvers(&world, &car.able(can), endpoints((3.0, 9.0, 0.0), (26.0, 9.0, 0.0)), &PlannerConfig::default());
     assert!(matches!(out.unwrap(), Maneuvers::Forward));
 }
 
@@ -127,7 +130,8 @@ fn a_walled_off_goal_is_no_route_with_the_search_reason() {
     let world = World::new(bounds, vec![wall]).unwrap();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: true };
-    let out = plan_maneuvers(&world, &car.able(can), endpoints((3.0, 5.0, 0.0), (17.0, 5.0, 0.0)), &PlannerConfig::default());
+    let out =
+        plan_maneuvers(&world, &car.able(can), endpoints((3.0, 5.0, 0.0), (17.0, 5.0, 0.0)), &PlannerConfig::default());
     let Maneuvers::NoRoute(summary) = out.unwrap() else { panic!("no route exists") };
     assert_eq!(summary.stop, slimepath::search::SearchStop::GoalUnreachable);
 }
@@ -170,19 +174,24 @@ fn a_planned_maneuver_checks_from_its_own_samples() {
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
     let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
-    let plan = planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
+    let plan =
+        planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     let poses: Vec<_> = plan
         .samples(0.05)
         .iter()
         .map(|s| slimepath::maneuver::DirectedPose { x: s.x, y: s.y, theta: s.theta, direction: s.direction })
         .collect();
-    let checks = slimepath::maneuver::certify_directed(&poses, &world, &car, &slimepath::certify::CertifyConfig::default());
+    let checks =
+        slimepath::maneuver::certify_directed(&poses, &world, &car, &slimepath::certify::CertifyConfig::default());
     assert_eq!(checks.len(), plan.segments.len());
     // The spline through 5 cm samples of a curve that runs at the limit may overshoot it a
     // little (that is the spline's curvature, honestly reported); clearance is the real test.
     assert!(checks.iter().all(|c| c.collision_free && c.in_bounds), "{checks:?}");
     assert!(checks.iter().all(|c| c.max_curvature <= 1.02 / 1.5), "{checks:?}");
-    assert_eq!(checks.iter().map(|c| c.direction).collect::<Vec<_>>(), plan.segments.iter().map(|s| s.direction()).collect::<Vec<_>>());
+    assert_eq!(
+        checks.iter().map(|c| c.direction).collect::<Vec<_>>(),
+        plan.segments.iter().map(|s| s.direction()).collect::<Vec<_>>()
+    );
 }
 
 #[test]

@@ -76,8 +76,9 @@ fn a_car_facing_the_end_of_a_dead_end_backs_out_with_a_cusp() {
 #[test]
 fn a_differential_drive_turns_on_the_spot_at_a_dead_end() {
     let world = dead_end();
-    let robot = Footprint::from_pieces(vec![FootprintShape::Rectangle { center: [0.0, 0.0], size: [0.6, 0.4], yaw: 0.0 }])
-        .unwrap();
+    let robot =
+        Footprint::from_pieces(vec![FootprintShape::Rectangle { center: [0.0, 0.0], size: [0.6, 0.4], yaw: 0.0 }])
+            .unwrap();
     // With a 1 m turning radius a U-turn would fit across the corridor, but not in the 0.2 m
     // left between the robot's front and the end wall: it must turn on the spot (or reverse,
     // which it may not).

@@ -272,7 +272,12 @@ pub struct SegmentVerdict {
 /// segments meet at one pose (a cusp or a turn), the first starts at the report's start and the
 /// last ends at its goal (within 1e-6 m and 1e-6 rad). A segment that cannot be rebuilt, or a
 /// gap, is reported as not feasible.
-pub fn check_report(report: &ManeuverReport, world: &World, robot: &Robot, config: &CertifyConfig) -> Vec<SegmentVerdict> {
+pub fn check_report(
+    report: &ManeuverReport,
+    world: &World,
+    robot: &Robot,
+    config: &CertifyConfig,
+) -> Vec<SegmentVerdict> {
     let turned = Robot { footprint: turned_half(&robot.footprint), ..robot.clone() };
     let mut out = Vec::new();
     let mut at: Option<Pose2> = None;
@@ -308,7 +313,17 @@ fn check_segment(
 ) -> (SegmentVerdict, Pose2, Pose2) {
     let half = |d: i8| if d < 0 { std::f64::consts::PI } else { 0.0 };
     match seg {
-        SegmentReport::Curve { direction, start, goal, start_heading, goal_heading, nodes, knots, interpolation, .. } => {
+        SegmentReport::Curve {
+            direction,
+            start,
+            goal,
+            start_heading,
+            goal_heading,
+            nodes,
+            knots,
+            interpolation,
+            ..
+        } => {
             let mut pts = vec![Point::new(start[0], start[1])];
             pts.extend(nodes.iter().map(|n| Point::new(n[0], n[1])));
             pts.push(Point::new(goal[0], goal[1]));
@@ -346,8 +361,15 @@ fn check_segment(
                 let m = Motion::Drive { arc: *arc, gear: Gear::Forward };
                 let ok = arc.length >= 0.0
                     && arc.kappa.abs() <= limit
-                    && prove_motion_clear(world, &who.footprint, at, &m, config.contact_tolerance, config.bounds_tolerance)
-                        .is_some();
+                    && prove_motion_clear(
+                        world,
+                        &who.footprint,
+                        at,
+                        &m,
+                        config.contact_tolerance,
+                        config.bounds_tolerance,
+                    )
+                    .is_some();
                 at = m.end(at);
                 ok
             });
@@ -374,8 +396,13 @@ fn check_segment(
                     config.bounds_tolerance,
                 )
                 .is_some();
-            let verdict =
-                SegmentVerdict { direction: 0, certified: "rotation", feasible: clear, length: 0.0, max_curvature: 0.0 };
+            let verdict = SegmentVerdict {
+                direction: 0,
+                certified: "rotation",
+                feasible: clear,
+                length: 0.0,
+                max_curvature: 0.0,
+            };
             (verdict, pose, Pose2 { theta: pose.theta + angle, ..pose })
         }
     }

@@ -444,7 +444,8 @@ pub fn hybrid_astar(
                 since_analytic = 0;
                 out.analytic_attempts += 1;
                 let (last_gear, last_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
-                let tail = analytic_expansion(&sweeper, config, pose, goal, goal_heading, kappa_max, last_gear, last_kappa);
+                let tail =
+                    analytic_expansion(&sweeper, config, pose, goal, goal_heading, kappa_max, last_gear, last_kappa);
                 if let Some(tail) = tail {
                     let mut motions = tail;
                     let mut at = idx;
@@ -610,7 +611,11 @@ fn spin_straight_spin(from: Pose2, to: Pose2, fix_heading: bool) -> Vec<Motion> 
 /// The signed turn in (−π, π] from heading `a` to heading `b`, rad.
 pub fn angle_between(a: Real, b: Real) -> Real {
     let d = (b - a).rem_euclid(TAU);
-    if d > std::f64::consts::PI { d - TAU } else { d }
+    if d > std::f64::consts::PI {
+        d - TAU
+    } else {
+        d
+    }
 }
 
 /// Joins consecutive motions of the same kind: pieces of one curvature in one gear, spins.
