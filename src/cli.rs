@@ -298,7 +298,9 @@ enum Command {
     ImportRos(ImportRosArgs),
     /// Write a seeded random map of small convex polygons at constant density (the benchmark
     /// maps: side 20·sqrt(N/100) m, start and goal 2 m in from opposite corners), or with
-    /// --kind a heading-constrained map (parking, racks, clutter, blocks, corridor, track).
+    /// --kind a heading-constrained map (parking, racks, clutter, blocks, corridor, track) or one
+    /// that needs reversing or turning on the spot (dead-end, parallel-parking,
+    /// perpendicular-parking, u-turn, facing-wall).
     Generate(GenerateArgs),
     /// Plan many seeds and print statistics (median, worst, best length, certified count, time):
     /// how `docs/quality.md` was measured. Prints one JSON object; with --suite, a markdown
@@ -519,7 +521,8 @@ struct ImportRosArgs {
 /// The arguments of `slimepath generate`.
 #[derive(Args)]
 struct GenerateArgs {
-    /// Map kind: polygons (default), parking, racks, clutter, blocks, corridor, track (see
+    /// Map kind: polygons (default), parking, racks, clutter, blocks, corridor, track, dead-end,
+    /// parallel-parking, perpendicular-parking, u-turn, facing-wall (see
     /// `slimepath::world::generate::MapKind`).
     #[arg(long, default_value = "polygons")]
     kind: String,

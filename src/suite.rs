@@ -15,6 +15,10 @@
 //!             robot: "../../robots/ackermann-car.urdf",
 //!             // the `slimepath generate` flags that wrote the map (kind, seed, lane, ...)
 //!             generate: (kind: "parking", seed: 1, lane: Some(4.0)),
+//!             // optional, default false: what the robot may do besides driving forward, on
+//!             // top of what its URDF's <planner> element allows
+//!             reverse: true,
+//!             rotate_in_place: false,
 //!         ),
 //!     ],
 //! )
@@ -23,6 +27,10 @@
 //! [`run_suite`] plans every problem with the default method for seeds `0..N`, as
 //! `slimepath batch` does for one map, and [`SuiteReport::to_markdown`] gives the table that
 //! `slimepath batch --suite` prints and `docs/quality.md` and `docs/performance.md` quote.
+//! A problem whose robot may reverse or turn on the spot ([`Problem::capabilities`]) is planned
+//! by [`crate::maneuver::plan_maneuvers`] first, and by the forward planner when that leaves
+//! it to it ([`plan_problem`]); issue 12's suite, `maps/reverse/suite.ron`, is made of such
+//! problems.
 //! A problem's map and its `generate` entry must agree: [`map_text`] of the entry is the map
 //! file, byte for byte (the suite's tests check every one), so the manifest alone regenerates
 //! the suite (`maps/suite/generate.sh`).
@@ -30,6 +38,7 @@
 use crate::error::{Error, Result};
 use crate::geometry::Real;
 use crate::io::{map, urdf};
+use crate::maneuver::{plan_maneuvers, Capabilities, Maneuvers, PlannedSegment};
 use crate::planner::{self, PlannerConfig};
 use crate::search::{SearchStop, SearchSummary};
 use crate::world::generate::{self, MapKind, MapSpec};
@@ -86,6 +95,10 @@ struct ProblemFile {
     map: String,
     robot: String,
     generate: GenerateFile,
+    #[serde(default)]
+    reverse: bool,
+    #[serde(default)]
+    rotate_in_place: bool,
 }
 
 #[derive(Deserialize)]
@@ -126,6 +139,10 @@ pub struct Problem {
     pub robot: PathBuf,
     /// The `slimepath generate` settings that wrote the map.
     pub spec: MapSpec,
+    /// What the robot may do besides driving forward, from the manifest (`reverse`,
+    /// `rotate_in_place`, both false unless given); the robot's own URDF flags are added to
+    /// these when it is planned.
+    pub capabilities: Capabilities,
 }
 
 /// Reads a suite manifest; the maps and robots it names are read only when planned.
@@ -171,7 +188,8 @@ pub fn load_suite(path: &Path) -> Result<Suite> {
         // Refuse an entry `generate` would refuse now, not when the suite is regenerated.
         generate::generate(&MapSpec { obstacles: spec.obstacles.map(|_| 1), ..spec.clone() })
             .map_err(|e| invalid(item.clone(), format!("generate: {e}")))?;
-        problems.push(Problem { name: p.name, map: dir.join(p.map), robot: dir.join(p.robot), spec });
+        let capabilities = Capabilities { reverse: p.reverse, rotate_in_place: p.rotate_in_place };
+        problems.push(Problem { name: p.name, map: dir.join(p.map), robot: dir.join(p.robot), spec, capabilities });
     }
     Ok(Suite { name: file.name, path: path.to_path_buf(), reference: file.reference.map(|r| dir.join(r)), problems })
 }
@@ -179,19 +197,104 @@ pub fn load_suite(path: &Path) -> Result<Suite> {
 // ---------------------------------------------------------------------------------------------
 // Planning.
 
+/// Which planner gave a [`Run`] its path.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlannedBy {
+    /// The forward planner, for a robot that can only drive forward.
+    Forward,
+    /// [`plan_maneuvers`]: segments with cusps or turns on the spot.
+    Maneuvers,
+    /// The forward planner, because the best route [`plan_maneuvers`]' search found needs no
+    /// reversing or turning ([`Maneuvers::Forward`]).
+    ForwardRoute,
+    /// The forward planner, because [`plan_maneuvers`]' search found no route at all
+    /// ([`Maneuvers::NoRoute`]); the run's `route_search` is that search's.
+    NoRoute,
+}
+
+impl PlannedBy {
+    /// A short name for tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlannedBy::Forward => "forward",
+            PlannedBy::Maneuvers => "maneuvers",
+            PlannedBy::ForwardRoute => "forward route",
+            PlannedBy::NoRoute => "no route",
+        }
+    }
+}
+
 /// One plan of a problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Run {
     /// The planner's seed.
     pub seed: u64,
-    /// Certified feasible on the continuous curve.
+    /// Certified feasible: every curve on the continuous curve, every turn on the spot over its
+    /// whole angle.
     pub feasible: bool,
-    /// Arc length of the returned path, m (certified only when `feasible`).
+    /// Length driven along the returned path, m, forward and reverse (certified only when
+    /// `feasible`).
     pub length: Real,
-    /// Wall time of the plan, s.
+    /// Wall time of the plan, s (with [`PlannedBy::ForwardRoute`] and [`PlannedBy::NoRoute`],
+    /// the maneuver planner's time and the forward planner's).
     pub time_s: Real,
     /// What the Hybrid-A* route search did, when it ran.
     pub route_search: Option<SearchSummary>,
+    /// Which planner gave the path.
+    pub planned_by: PlannedBy,
+    /// Changes of gear (0 unless [`PlannedBy::Maneuvers`]).
+    pub cusps: usize,
+    /// Turns on the spot.
+    pub spins: usize,
+    /// Length driven in reverse, m.
+    pub reverse_length: Real,
+}
+
+/// Plans one problem for one seed as `slimepath plan` does: for a robot that may reverse or
+/// turn on the spot, [`plan_maneuvers`] first, and the forward planner when its search's best
+/// route drives only forward or when it finds none; otherwise the forward planner.
+///
+/// # Errors
+/// As [`planner::plan`] and [`plan_maneuvers`] (an endpoint the robot does not fit at).
+pub fn plan_problem(map: &map::Map, robot: &crate::robot::Robot, config: &PlannerConfig) -> Result<Run> {
+    let started = std::time::Instant::now();
+    let forward = |planned_by: PlannedBy, route_search: Option<SearchSummary>| -> Result<Run> {
+        let plan = planner::plan(map, robot, config)?;
+        Ok(Run {
+            seed: config.seed,
+            feasible: plan.feasible(),
+            length: plan.certificate.length,
+            // A forward-only robot's time is the plan's own, as before maneuvers existed.
+            time_s: if planned_by == PlannedBy::Forward {
+                plan.planning_time.as_secs_f64()
+            } else {
+                started.elapsed().as_secs_f64()
+            },
+            route_search: route_search.or_else(|| plan.route_search.clone()),
+            planned_by,
+            cusps: 0,
+            spins: 0,
+            reverse_length: 0.0,
+        })
+    };
+    if !robot.capabilities.any() {
+        return forward(PlannedBy::Forward, None);
+    }
+    match plan_maneuvers(&map.world, robot, map.endpoints(), config)? {
+        Maneuvers::Forward => forward(PlannedBy::ForwardRoute, None),
+        Maneuvers::NoRoute(summary) => forward(PlannedBy::NoRoute, Some(summary)),
+        Maneuvers::Planned(plan) => Ok(Run {
+            seed: config.seed,
+            feasible: plan.feasible(),
+            length: plan.length(),
+            time_s: started.elapsed().as_secs_f64(),
+            route_search: Some(plan.route_search.clone()),
+            planned_by: PlannedBy::Maneuvers,
+            cusps: plan.cusps(),
+            spins: plan.segments.iter().filter(|s| matches!(s, PlannedSegment::Spin { .. })).count(),
+            reverse_length: plan.reverse_length(),
+        }),
+    }
 }
 
 /// Every run of one problem.
@@ -203,6 +306,8 @@ pub struct ProblemReport {
     pub kind: MapKind,
     /// The robot file's stem (`ackermann-car`).
     pub robot: String,
+    /// What the robot was allowed besides driving forward (manifest and URDF together).
+    pub capabilities: Capabilities,
     /// One run per seed, in seed order.
     pub runs: Vec<Run>,
 }
@@ -239,6 +344,34 @@ impl ProblemReport {
         sorted(self.runs.iter().map(|r| r.time_s).collect()).last().copied()
     }
 
+    /// Median cusps and median turns on the spot of the certified runs.
+    pub fn median_maneuvers(&self) -> Option<(usize, usize)> {
+        let certified: Vec<&Run> = self.runs.iter().filter(|r| r.feasible).collect();
+        let median = |mut v: Vec<usize>| {
+            v.sort_unstable();
+            v[(v.len() / 2).min(v.len() - 1)]
+        };
+        (!certified.is_empty()).then(|| {
+            (median(certified.iter().map(|r| r.cusps).collect()), median(certified.iter().map(|r| r.spins).collect()))
+        })
+    }
+
+    /// Which planners gave the paths, with their counts when they differ: `maneuvers`,
+    /// `forward route`, `no route 2, maneuvers 1`.
+    pub fn planned_by(&self) -> String {
+        let mut seen: Vec<(PlannedBy, usize)> = Vec::new();
+        for r in &self.runs {
+            match seen.iter_mut().find(|(p, _)| *p == r.planned_by) {
+                Some((_, n)) => *n += 1,
+                None => seen.push((r.planned_by, 1)),
+            }
+        }
+        match seen.as_slice() {
+            [(p, _)] => p.name().to_string(),
+            _ => seen.iter().map(|(p, n)| format!("{} {n}", p.name())).collect::<Vec<_>>().join(", "),
+        }
+    }
+
     /// The route search in a few words: its stop reason, expansions and route length (of the
     /// first run; the search does not depend on the seed), or every stop reason seen when the
     /// runs disagree (a time limit can make them).
@@ -260,6 +393,9 @@ impl ProblemReport {
         if let Some(l) = first.length {
             let _ = write!(out, ", route {l:.2} m");
         }
+        if first.cusps > 0 {
+            let _ = write!(out, ", {} cusp{}", first.cusps, if first.cusps == 1 { "" } else { "s" });
+        }
         if let Some(t) = quantile(&times, 0.5) {
             let _ = write!(out, ", {t:.2} s");
         }
@@ -267,33 +403,45 @@ impl ProblemReport {
     }
 }
 
-/// Plans `problem` for seeds `0..seeds` with the default method (what `slimepath plan` does).
+/// The robot of `problem`, loaded, with the manifest's capabilities added to its URDF's.
+///
+/// # Errors
+/// As [`urdf::load_robot_with`].
+pub fn load_problem_robot(problem: &Problem, options: &urdf::UrdfOptions) -> Result<crate::robot::Robot> {
+    let mut robot = urdf::load_robot_with(&problem.robot, options)?;
+    robot.capabilities.reverse |= problem.capabilities.reverse;
+    robot.capabilities.rotate_in_place |= problem.capabilities.rotate_in_place;
+    Ok(robot)
+}
+
+/// Plans `problem` for seeds `0..seeds` with the default method (what `slimepath plan` does,
+/// see [`plan_problem`]).
 ///
 /// # Errors
 /// Errors loading the map or robot, and [`Error::Endpoint`] when the robot does not fit at the
 /// start or goal, each with the problem's name in the message.
 pub fn run_problem(problem: &Problem, seeds: u64, options: &urdf::UrdfOptions) -> Result<ProblemReport> {
     let m = map::load_map(&problem.map)?;
-    let robot = urdf::load_robot_with(&problem.robot, options)?;
+    let robot = load_problem_robot(problem, options)?;
     let mut runs = Vec::with_capacity(seeds as usize);
     for seed in 0..seeds {
         let config = PlannerConfig { seed, ..Default::default() };
-        let plan = planner::plan(&m, &robot, &config).map_err(|e| match e {
+        let run = plan_problem(&m, &robot, &config).map_err(|e| match e {
             Error::Endpoint { which, x, y, message } => {
                 Error::Endpoint { which, x, y, message: format!("{message} (suite problem {})", problem.name) }
             }
             e => e,
         })?;
-        runs.push(Run {
-            seed,
-            feasible: plan.feasible(),
-            length: plan.certificate.length,
-            time_s: plan.planning_time.as_secs_f64(),
-            route_search: plan.route_search.clone(),
-        });
+        runs.push(run);
     }
-    let robot = problem.robot.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
-    Ok(ProblemReport { name: problem.name.clone(), kind: problem.spec.kind, robot, runs })
+    let name = problem.robot.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    Ok(ProblemReport {
+        name: problem.name.clone(),
+        kind: problem.spec.kind,
+        robot: name,
+        capabilities: robot.capabilities,
+        runs,
+    })
 }
 
 /// Every problem of a suite, planned with [`run_problem`].
@@ -360,10 +508,15 @@ pub struct ReferenceRow {
     pub runs: usize,
     /// Median length of the solved runs, m.
     pub median_length: Option<Real>,
+    /// Runs solved and made by the forward-only variant of the reference (BIT* on Dubins
+    /// curves), from the optional columns `dubins_solved` and `dubins_runs` (the reversing
+    /// suite's reference has them).
+    pub forward_only: Option<(usize, usize)>,
 }
 
 /// Reads the reference CSV: a header naming at least `problem`, `solved`, `runs` and
-/// `median_length_m` (empty when nothing was solved), then one row per problem.
+/// `median_length_m` (empty when nothing was solved), optionally `dubins_solved` and
+/// `dubins_runs` (both or neither), then one row per problem.
 ///
 /// # Errors
 /// [`Error::Read`] when the file cannot be read, [`Error::Invalid`] for a missing column or a
@@ -382,6 +535,11 @@ pub fn load_reference(path: &Path) -> Result<HashMap<String, ReferenceRow>> {
         |name: &str| header.iter().position(|h| *h == name).ok_or_else(|| invalid(1, format!("no column '{name}'")));
     let (c_name, c_solved, c_runs, c_length) =
         (column("problem")?, column("solved")?, column("runs")?, column("median_length_m")?);
+    let c_forward = match (column("dubins_solved"), column("dubins_runs")) {
+        (Ok(solved), Ok(runs)) => Some((solved, runs)),
+        (Err(_), Err(_)) => None,
+        (Err(e), Ok(_)) | (Ok(_), Err(e)) => return Err(e),
+    };
     let mut rows = HashMap::new();
     for (i, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
         let f: Vec<&str> = line.split(',').map(str::trim).collect();
@@ -392,9 +550,13 @@ pub fn load_reference(path: &Path) -> Result<HashMap<String, ReferenceRow>> {
             "" => None,
             s => Some(s.parse::<Real>().map_err(|_| invalid(i + 2, format!("'{s}' is not a length")))?),
         };
+        let forward_only = match c_forward {
+            Some((solved, runs)) => Some((count(solved)?, count(runs)?)),
+            None => None,
+        };
         rows.insert(
             field(c_name).to_string(),
-            ReferenceRow { solved: count(c_solved)?, runs: count(c_runs)?, median_length },
+            ReferenceRow { solved: count(c_solved)?, runs: count(c_runs)?, median_length, forward_only },
         );
     }
     Ok(rows)
@@ -413,14 +575,23 @@ impl SuiteReport {
 
     /// The markdown table `slimepath batch --suite` prints: per problem the certified count,
     /// the median certified length against the reference's median, the median and longest plan
-    /// time and the route search; then a summary line.
+    /// time and the route search; then a summary line. When a problem's robot may reverse or
+    /// turn on the spot, three more columns follow the comparison: how often the forward-only
+    /// reference solved it, the median cusps and turns on the spot of the certified runs, and
+    /// which planner gave the paths ([`ProblemReport::planned_by`]).
     pub fn to_markdown(&self, reference: Option<&HashMap<String, ReferenceRow>>) -> String {
         let mut out = String::new();
+        let maneuvers = self.problems.iter().any(|p| p.capabilities.any());
+        let (extra_head, extra_rule) = if maneuvers {
+            (" forward-only reference solved | cusps, spins | planned by |", "---|---|---|")
+        } else {
+            ("", "")
+        };
         let _ = writeln!(
             out,
-            "| problem | robot | certified | median length (m) | reference median (m), solved | vs reference | median time (s) | max time (s) | route search |"
+            "| problem | robot | certified | median length (m) | reference median (m), solved | vs reference |{extra_head} median time (s) | max time (s) | route search |"
         );
-        let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(out, "|---|---|---|---|---|---|{extra_rule}---|---|---|");
         let mut within = (0, 0);
         for p in &self.problems {
             let length = p.median_length();
@@ -443,9 +614,19 @@ impl SuiteReport {
                 _ => "–".to_string(),
             };
             let opt = |v: Option<Real>, digits: usize| v.map_or_else(|| "–".to_string(), |v| format!("{v:.digits$}"));
+            let extra = if maneuvers {
+                let forward = match r.and_then(|r| r.forward_only) {
+                    Some((solved, runs)) => format!("{solved}/{runs}"),
+                    None => "–".into(),
+                };
+                let counts = p.median_maneuvers().map_or_else(|| "–".into(), |(c, s)| format!("{c}, {s}"));
+                format!(" {forward} | {counts} | {} |", p.planned_by())
+            } else {
+                String::new()
+            };
             let _ = writeln!(
                 out,
-                "| {} | {} | {}/{} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {}/{} | {} | {} | {} |{extra} {} | {} | {} |",
                 p.name,
                 p.robot,
                 p.certified(),
@@ -487,10 +668,28 @@ mod tests {
         load_suite(&root().join("maps/suite/suite.ron")).expect("the shipped manifest loads")
     }
 
+    fn shipped_reverse() -> Suite {
+        load_suite(&root().join("maps/reverse/suite.ron")).expect("the shipped manifest loads")
+    }
+
     #[test]
     fn the_shipped_suite_is_what_generate_writes() {
         let suite = shipped();
         assert!(suite.problems.len() >= 30, "{} problems", suite.problems.len());
+        assert!(suite.problems.iter().all(|p| !p.capabilities.any()), "the forward suite plans forward");
+        matches_generate(&suite, "maps/suite");
+    }
+
+    #[test]
+    fn the_shipped_reverse_suite_is_what_generate_writes() {
+        let suite = shipped_reverse();
+        assert!(suite.problems.len() >= 15, "{} problems", suite.problems.len());
+        matches_generate(&suite, "maps/reverse");
+    }
+
+    /// Every map of `suite` is what `generate` writes for its entry, and `DIR/generate.sh` runs
+    /// exactly the manifest's entries, in its order.
+    fn matches_generate(suite: &Suite, dir: &str) {
         for p in &suite.problems {
             let file = std::fs::read_to_string(&p.map).unwrap_or_else(|e| panic!("{}: {e}", p.map.display()));
             assert!(
@@ -500,15 +699,14 @@ mod tests {
                 generate_flags(&p.spec)
             );
         }
-        // generate.sh runs exactly the manifest's entries, in its order.
-        let script = std::fs::read_to_string(root().join("maps/suite/generate.sh")).unwrap();
+        let script = std::fs::read_to_string(root().join(dir).join("generate.sh")).unwrap();
         let lines: Vec<&str> = script.lines().filter(|l| l.starts_with("\"$BIN\" generate")).collect();
         let expected: Vec<String> = suite
             .problems
             .iter()
             .map(|p| {
                 let file = p.map.file_name().unwrap().to_string_lossy();
-                format!("\"$BIN\" generate {} --out maps/suite/{file}", generate_flags(&p.spec))
+                format!("\"$BIN\" generate {} --out {dir}/{file}", generate_flags(&p.spec))
             })
             .collect();
         assert_eq!(lines, expected);
@@ -532,11 +730,41 @@ mod tests {
             robots.insert(p.robot.file_name().unwrap().to_string_lossy().into_owned());
             assert!(p.name.starts_with(&format!("{}-{}-", p.spec.kind, p.spec.seed)), "{}", p.name);
         }
-        assert_eq!(kinds.len(), MapKind::ALL.len() - 1, "{kinds:?}");
-        assert!(!kinds.contains(&MapKind::Polygons));
+        // Every kind but polygons and the maneuver kinds (maps/reverse/).
+        let forward = MapKind::ALL.iter().filter(|&&k| k != MapKind::Polygons && !k.needs_maneuvers()).count();
+        assert_eq!(kinds.len(), forward, "{kinds:?}");
+        assert!(!kinds.contains(&MapKind::Polygons) && !kinds.iter().any(|k| k.needs_maneuvers()));
         let want = ["ackermann-car.urdf", "large-car.urdf", "forklift.urdf", "rect-diffdrive.urdf"];
         assert_eq!(robots, want.iter().map(|s| s.to_string()).collect(), "{robots:?}");
         assert!(free_goals >= 1 && free_goals * 4 < suite.problems.len(), "{free_goals}");
+    }
+
+    #[test]
+    fn the_shipped_reverse_suite_covers_every_maneuver_kind_and_robot() {
+        let suite = shipped_reverse();
+        let mut kinds = std::collections::HashSet::new();
+        let mut robots = std::collections::HashSet::new();
+        for p in &suite.problems {
+            let m = map::load_map(&p.map).unwrap();
+            let robot = urdf::load_robot(&p.robot).unwrap();
+            planner::check_endpoints(&m.world, &robot, &m.endpoints()).unwrap_or_else(|e| panic!("{}: {e}", p.name));
+            assert!(m.start_heading.is_some() && m.goal_heading.is_some(), "{}", p.name);
+            assert!(p.spec.kind.needs_maneuvers(), "{}", p.name);
+            kinds.insert(p.spec.kind);
+            let file = p.robot.file_name().unwrap().to_string_lossy().into_owned();
+            // The cars and the forklift reverse; the differential drive turns on the spot.
+            let rect = file == "rect-diffdrive.urdf";
+            let want = Capabilities { reverse: !rect, rotate_in_place: rect };
+            assert_eq!(p.capabilities, want, "{}", p.name);
+            // The URDFs allow neither: the manifest does.
+            assert!(!robot.capabilities.any(), "{file}");
+            assert!(load_problem_robot(p, &urdf::UrdfOptions::default()).unwrap().capabilities == want);
+            robots.insert(file);
+            assert!(p.name.starts_with(&format!("{}-{}-", p.spec.kind, p.spec.seed)), "{}", p.name);
+        }
+        assert_eq!(kinds, MapKind::MANEUVER.into_iter().collect(), "{kinds:?}");
+        let want = ["ackermann-car.urdf", "large-car.urdf", "forklift.urdf", "rect-diffdrive.urdf"];
+        assert_eq!(robots, want.iter().map(|s| s.to_string()).collect(), "{robots:?}");
     }
 
     fn tmp(name: &str, text: &str) -> PathBuf {
@@ -575,9 +803,107 @@ mod tests {
         assert!(matches!(load_suite(Path::new("/nonexistent/suite.ron")), Err(Error::Read { .. })));
     }
 
+    #[test]
+    fn manifest_capabilities_default_to_forward_only() {
+        let entry = |name: &str, extra: &str| {
+            format!(
+                "(name: \"{name}\", map: \"m.ron\", robot: \"r.urdf\", generate: (kind: \"u-turn\", seed: 1){extra})"
+            )
+        };
+        let text = format!(
+            "(name: \"t\", problems: [{}, {}, {}])",
+            entry("a", ""),
+            entry("b", ", reverse: true"),
+            entry("c", ", rotate_in_place: true, reverse: false")
+        );
+        let s = load_suite(&tmp("caps.ron", &text)).unwrap();
+        let caps: Vec<Capabilities> = s.problems.iter().map(|p| p.capabilities).collect();
+        assert_eq!(
+            caps,
+            [
+                Capabilities::default(),
+                Capabilities { reverse: true, rotate_in_place: false },
+                Capabilities { reverse: false, rotate_in_place: true },
+            ]
+        );
+        assert_eq!(s.problems[0].spec, MapSpec::new(MapKind::UTurn, 1));
+        let bad = format!("(name: \"t\", problems: [{}])", entry("d", ", reverse: 1"));
+        let e = load_suite(&tmp("caps-bad.ron", &bad)).unwrap_err();
+        assert!(matches!(e, Error::Syntax { .. }), "{e}");
+        let bad = format!("(name: \"t\", problems: [{}])", entry("d", ", reversing: true"));
+        assert!(load_suite(&tmp("caps-typo.ron", &bad)).unwrap_err().to_string().contains("reversing"));
+    }
+
+    #[test]
+    fn a_maneuver_table_adds_the_forward_only_reference_cusps_and_planner() {
+        let maneuver = |seed, feasible, cusps, spins, planned_by| Run {
+            cusps,
+            spins,
+            planned_by,
+            reverse_length: if cusps > 0 { 2.0 } else { 0.0 },
+            ..run(seed, feasible, 20.0 + seed as Real, 0.3, SearchStop::Found)
+        };
+        let a = ProblemReport {
+            name: "u-turn-1-car".into(),
+            kind: MapKind::UTurn,
+            robot: "ackermann-car".into(),
+            capabilities: Capabilities { reverse: true, rotate_in_place: false },
+            runs: vec![
+                maneuver(0, true, 2, 0, PlannedBy::Maneuvers),
+                maneuver(1, true, 4, 0, PlannedBy::Maneuvers),
+                maneuver(2, false, 3, 0, PlannedBy::Maneuvers),
+            ],
+        };
+        let b = ProblemReport {
+            name: "dead-end-1-rect".into(),
+            kind: MapKind::DeadEnd,
+            robot: "rect-diffdrive".into(),
+            capabilities: Capabilities { reverse: false, rotate_in_place: true },
+            runs: vec![maneuver(0, false, 0, 0, PlannedBy::NoRoute), maneuver(1, true, 0, 1, PlannedBy::Maneuvers)],
+        };
+        assert_eq!((a.median_maneuvers(), b.median_maneuvers()), (Some((4, 0)), Some((0, 1))));
+        assert_eq!((a.planned_by(), b.planned_by()), ("maneuvers".to_string(), "no route 1, maneuvers 1".to_string()));
+        let reference = load_reference(&tmp(
+            "ref-rs.csv",
+            "problem,solved,runs,median_length_m,dubins_solved,dubins_runs\nu-turn-1-car,3,3,22.0,0,3\n",
+        ))
+        .unwrap();
+        assert_eq!(reference["u-turn-1-car"].forward_only, Some((0, 3)));
+        let report = SuiteReport { name: "t".into(), seeds: 3, problems: vec![a, b] };
+        let table = report.to_markdown(Some(&reference));
+        let rows: Vec<&str> = table.lines().collect();
+        assert!(rows[0].contains(
+            "| vs reference | forward-only reference solved | cusps, spins | planned by | median time (s) |"
+        ));
+        assert_eq!(rows[1], "|---|---|---|---|---|---|---|---|---|---|---|---|");
+        assert_eq!(
+            rows[2],
+            "| u-turn-1-car | ackermann-car | 2/3 | 21.00 | 22.00, 3/3 | -4.5 % | 0/3 | 4, 0 | maneuvers | 0.30 | 0.30 | found, 120 expansions, route 30.00 m, 0.15 s |"
+        );
+        assert_eq!(
+            rows[3],
+            "| dead-end-1-rect | rect-diffdrive | 1/2 | 21.00 | – | – | – | 0, 1 | no route 1, maneuvers 1 | 0.30 | 0.30 | found, 120 expansions, route 30.00 m, 0.15 s |"
+        );
+        // One of the two optional columns alone is refused.
+        let e =
+            load_reference(&tmp("ref-half.csv", "problem,solved,runs,median_length_m,dubins_solved\n")).unwrap_err();
+        assert!(e.to_string().contains("no column 'dubins_runs'"), "{e}");
+    }
+
     fn run(seed: u64, feasible: bool, length: Real, time_s: Real, stop: SearchStop) -> Run {
-        let route_search = Some(SearchSummary { stop, expansions: 120, length: Some(30.0), cusps: 0, time_s: time_s / 2.0 });
-        Run { seed, feasible, length, time_s, route_search }
+        let route_search =
+            Some(SearchSummary { stop, expansions: 120, length: Some(30.0), cusps: 0, time_s: time_s / 2.0 });
+        Run {
+            seed,
+            feasible,
+            length,
+            time_s,
+            route_search,
+            planned_by: PlannedBy::Forward,
+            cusps: 0,
+            spins: 0,
+            reverse_length: 0.0,
+        }
     }
 
     #[test]
@@ -586,6 +912,7 @@ mod tests {
             name: "track-1-car".into(),
             kind: MapKind::Track,
             robot: "ackermann-car".into(),
+            capabilities: Capabilities::default(),
             runs: vec![
                 run(0, true, 31.0, 0.4, SearchStop::Found),
                 run(1, false, 29.0, 0.9, SearchStop::Found),
@@ -596,6 +923,7 @@ mod tests {
             name: "racks-1-rect".into(),
             kind: MapKind::Racks,
             robot: "rect-diffdrive".into(),
+            capabilities: Capabilities::default(),
             runs: vec![
                 run(0, false, 40.0, 2.5, SearchStop::TimeLimit),
                 run(1, false, 41.0, 3.0, SearchStop::Exhausted),

@@ -50,7 +50,19 @@ fn generate_refuses_bad_kinds_and_values_naming_the_flag() {
 #[test]
 fn generate_kinds_are_deterministic_and_load_with_their_headings() {
     let d = tmpdir("kinds");
-    for kind in ["parking", "racks", "clutter", "blocks", "corridor", "track"] {
+    for kind in [
+        "parking",
+        "racks",
+        "clutter",
+        "blocks",
+        "corridor",
+        "track",
+        "dead-end",
+        "parallel-parking",
+        "perpendicular-parking",
+        "u-turn",
+        "facing-wall",
+    ] {
         let (a, b, c) =
             (d.join(format!("{kind}-a.ron")), d.join(format!("{kind}-b.ron")), d.join(format!("{kind}-c.ron")));
         for (path, seed) in [(&a, "4"), (&b, "4"), (&c, "5")] {

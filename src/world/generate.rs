@@ -166,11 +166,37 @@ pub enum MapKind {
     /// either 1.5 l behind it, heading east (the whole loop), or on the top straight heading
     /// west (half of it).
     Track,
+    /// A dead end: a corridor of width l, 3–5 l long, closed at its far end, opening from the
+    /// side of a 4–5 l square yard with up to two parked boxes in it. Start 0.55 l from the
+    /// closed end, facing it; goal in the yard, heading along an axis. The corridor is narrower
+    /// than twice the turning radius of every suite robot, so the way out is backwards (or,
+    /// for a robot that turns on the spot, after a turn).
+    DeadEnd,
+    /// Parallel parking: a street with a driving lane of width l along a parking lane 0.3 l
+    /// deep against the curb, 5–7 parked boxes (0.4–0.48 l long) along it and one slot
+    /// 0.72–0.82 l long between two of them. Start at the street's west end heading east; goal
+    /// in the slot heading east, placed so every suite robot fits with the same margin front
+    /// and back.
+    ParallelParking,
+    /// Perpendicular parking: a row of 6–9 stalls (0.42 l wide, 0.65 l deep) against a wall,
+    /// most holding a parked box, with an aisle of width l in front. Goal in an empty stall,
+    /// heading out of it: it has to be entered backwards (or turned in on the spot). Start at
+    /// the aisle's west end heading east.
+    PerpendicularParking,
+    /// A U-turn: a straight corridor of width l, 6–9 l long and closed at both ends (so
+    /// narrower than twice the turning radius plus the body), with a box against a wall on
+    /// either side of the turn in half the maps. Start heading east; goal 1.2–2 l behind it,
+    /// heading west: a three-point turn.
+    UTurn,
+    /// Facing a wall: a 5–7 × 3.5–4.5 l room with 2–4 boxes in it and the start 0.45 l from its
+    /// top wall, facing it (closer than any suite robot's turning radius). Goal elsewhere in the
+    /// room, heading along an axis.
+    FacingWall,
 }
 
 impl MapKind {
     /// Every kind, in the order `--help` lists them.
-    pub const ALL: [MapKind; 7] = [
+    pub const ALL: [MapKind; 12] = [
         MapKind::Polygons,
         MapKind::Parking,
         MapKind::Racks,
@@ -178,7 +204,27 @@ impl MapKind {
         MapKind::Blocks,
         MapKind::Corridor,
         MapKind::Track,
+        MapKind::DeadEnd,
+        MapKind::ParallelParking,
+        MapKind::PerpendicularParking,
+        MapKind::UTurn,
+        MapKind::FacingWall,
     ];
+
+    /// The kinds whose problems need reversing or turning on the spot (issue 12's suite,
+    /// `maps/reverse/`): no forward-only path reaches their goal pose.
+    pub const MANEUVER: [MapKind; 5] = [
+        MapKind::DeadEnd,
+        MapKind::ParallelParking,
+        MapKind::PerpendicularParking,
+        MapKind::UTurn,
+        MapKind::FacingWall,
+    ];
+
+    /// Whether this kind's problems need reversing or turning on the spot ([`MapKind::MANEUVER`]).
+    pub fn needs_maneuvers(self) -> bool {
+        MapKind::MANEUVER.contains(&self)
+    }
 
     /// The name `--kind` takes.
     pub fn name(self) -> &'static str {
@@ -190,6 +236,11 @@ impl MapKind {
             MapKind::Blocks => "blocks",
             MapKind::Corridor => "corridor",
             MapKind::Track => "track",
+            MapKind::DeadEnd => "dead-end",
+            MapKind::ParallelParking => "parallel-parking",
+            MapKind::PerpendicularParking => "perpendicular-parking",
+            MapKind::UTurn => "u-turn",
+            MapKind::FacingWall => "facing-wall",
         }
     }
 
@@ -215,6 +266,13 @@ impl MapKind {
             MapKind::Blocks => Some(3.5),
             MapKind::Corridor => Some(3.0),
             MapKind::Track => Some(2.6),
+            // The corridor, street or aisle width: 3 m is less than twice the car's turning
+            // radius (3.3 m), and the suite's lanes scale it with the robot.
+            MapKind::DeadEnd
+            | MapKind::ParallelParking
+            | MapKind::PerpendicularParking
+            | MapKind::UTurn
+            | MapKind::FacingWall => Some(3.0),
         }
     }
 }
@@ -327,6 +385,11 @@ pub fn generate(spec: &MapSpec) -> Result<GeneratedMap> {
         MapKind::Blocks => blocks(&mut rng, l),
         MapKind::Corridor => corridor(&mut rng, l),
         MapKind::Track => track(&mut rng, l),
+        MapKind::DeadEnd => dead_end(&mut rng, l),
+        MapKind::ParallelParking => parallel_parking(&mut rng, l),
+        MapKind::PerpendicularParking => perpendicular_parking(&mut rng, l),
+        MapKind::UTurn => u_turn(&mut rng, l),
+        MapKind::FacingWall => facing_wall(&mut rng, l),
     };
     if spec.free_goal_heading {
         layout.goal.2 = None;
@@ -705,6 +768,179 @@ fn track(rng: &mut Pcg64, l: Real) -> Layout {
     Layout { size: (w, h), start, goal, obstacles }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Kinds that need reversing or turning on the spot (issue 12). In lanes of their suite maps
+// (`maps/reverse/`: 3 m for ackermann-car, scaled by 1.55, 1.25 and 0.65 for large-car,
+// forklift and rect-diffdrive), the suite's robots reach at most 0.37 l ahead of `base_link`,
+// 0.27 l behind it (the forklift's counterweight) and 0.112 l to either side, and their turning
+// radii are 0.51–0.55 l: the goal poses below leave room for all four, and every corridor,
+// street and aisle (l wide) is narrower than twice their turning radius.
+
+/// Wall thickness of the maneuver kinds, lanes.
+const WALL: Real = 0.15;
+
+/// One of the four axis headings, rad.
+fn axis_heading(rng: &mut Pcg64) -> Real {
+    [0.0, FRAC_PI_2, PI, -FRAC_PI_2][rng.random_range(0..4usize)]
+}
+
+/// Up to `n` parked boxes (0.45 × 0.25 l, long side along x or y) with their centres in the
+/// area `(x0, y0, x1, y1)`, each centre at least `r` from the point of each `(p, r)` in `keep`
+/// and a lane from the other boxes' centres: at most 200 draws, so a crowded area gets fewer.
+fn parked_boxes(
+    rng: &mut Pcg64,
+    l: Real,
+    n: usize,
+    area: (Real, Real, Real, Real),
+    keep: &[(Point, Real)],
+) -> Vec<ObstacleShape> {
+    let (x0, y0, x1, y1) = area;
+    let mut centres: Vec<Point> = Vec::new();
+    let mut out = Vec::new();
+    for _ in 0..200 {
+        if out.len() == n {
+            break;
+        }
+        let c = Point::new(mm(rng.random_range(x0..x1)), mm(rng.random_range(y0..y1)));
+        let along_x = rng.random_bool(0.5);
+        if keep.iter().any(|&(p, r)| (c - p).length() < r) || centres.iter().any(|&q| (c - q).length() < l) {
+            continue;
+        }
+        let (a, b) = if along_x { (0.225 * l, 0.125 * l) } else { (0.125 * l, 0.225 * l) };
+        centres.push(c);
+        out.push(rect(c.x - a, c.y - b, c.x + a, c.y + b));
+    }
+    out
+}
+
+fn dead_end(rng: &mut Pcg64, l: Real) -> Layout {
+    let t = mm(WALL * l);
+    let (yard_w, yard_h) = (lanes(rng, l, 4.0, 5.0), lanes(rng, l, 4.0, 5.0));
+    let len = lanes(rng, l, 3.0, 5.0);
+    // The corridor's centre line, at least a lane from the yard's top and bottom.
+    let yc = mm(rng.random_range(l..yard_h - l));
+    let (w, h) = (mm(yard_w + len + t), yard_h);
+    let (lo, hi) = (yc - l / 2.0, yc + l / 2.0);
+    let mut obstacles = vec![rect(yard_w, 0.0, w, lo), rect(yard_w, hi, w, h), rect(yard_w + len, lo, w, hi)];
+    let start = (mm(yard_w + len - 0.55 * l), yc, 0.0);
+    let goal = Point::new(mm(rng.random_range(0.8 * l..yard_w - 1.5 * l)), mm(rng.random_range(0.8 * l..h - 0.8 * l)));
+    let heading = axis_heading(rng);
+    let count = rng.random_range(0..=2usize);
+    let keep = [(goal, 1.2 * l), (Point::new(yard_w, yc), 1.8 * l)];
+    obstacles.extend(parked_boxes(rng, l, count, (0.5 * l, 0.5 * l, yard_w - 0.5 * l, h - 0.5 * l), &keep));
+    Layout { size: (w, h), start, goal: (goal.x, goal.y, Some(heading)), obstacles }
+}
+
+fn parallel_parking(rng: &mut Pcg64, l: Real) -> Layout {
+    // Curb and sidewalk walls, the parking lane against the curb, the driving lane above it.
+    let (c, p) = (mm(WALL * l), mm(0.3 * l));
+    let n = rng.random_range(5..=7usize);
+    // The slot is the gap before box `k`: at least two boxes before it and one after.
+    let k = rng.random_range(2..n);
+    let mut x = mm(1.5 * l);
+    let mut obstacles = Vec::new();
+    let mut goal_x = 0.0;
+    for i in 0..n {
+        if i == k {
+            let slot = lanes(rng, l, 0.72, 0.82);
+            // The same margin, (slot − 0.62 l) / 2, behind the forklift's counterweight
+            // (0.27 l behind base_link) and ahead of the large car's bumper (0.37 l ahead).
+            goal_x = mm(x + 0.3 * l + (slot - 0.7 * l) / 2.0);
+            x = mm(x + slot);
+        } else if i > 0 {
+            x = mm(x + lanes(rng, l, 0.08, 0.2));
+        }
+        let (len, depth) = (lanes(rng, l, 0.4, 0.48), lanes(rng, l, 0.22, 0.26));
+        obstacles.push(rect(x, c + (p - depth) / 2.0, x + len, c + (p + depth) / 2.0));
+        x = mm(x + len);
+    }
+    let (w, h) = (mm(x + 1.5 * l), mm(2.0 * c + p + l));
+    obstacles.push(rect(0.0, 0.0, w, c));
+    obstacles.push(rect(0.0, h - c, w, h));
+    Layout {
+        size: (w, h),
+        start: (mm(0.6 * l), mm(c + p + 0.5 * l), 0.0),
+        goal: (goal_x, mm(c + p / 2.0), Some(0.0)),
+        obstacles,
+    }
+}
+
+fn perpendicular_parking(rng: &mut Pcg64, l: Real) -> Layout {
+    let t = mm(WALL * l);
+    let (sw, sd) = (mm(0.42 * l), mm(0.65 * l));
+    let n = rng.random_range(6..=9usize);
+    let goal_stall = rng.random_range(1..n - 1);
+    let x0 = mm(1.5 * l);
+    let (w, h) = (mm(2.0 * x0 + n as Real * sw), mm(2.0 * t + sd + l));
+    let mut obstacles = vec![rect(0.0, 0.0, w, t), rect(0.0, h - t, w, h)];
+    let mut goal = (0.0, 0.0, None);
+    for j in 0..n {
+        let cx = x0 + (j as Real + 0.5) * sw;
+        // Every stall draws the same numbers, so the goal stall does not shift the others.
+        let occupied = rng.random_bool(0.7);
+        let dx = rng.random_range(-0.03..0.03) * sw;
+        if j == goal_stall {
+            // base_link 0.31 l from the back wall, facing the aisle: 0.04 l to spare behind the
+            // forklift; the cars' bumpers reach at most 0.03 l past the stall's mouth.
+            goal = (mm(cx), mm(t + 0.31 * l), Some(FRAC_PI_2));
+        } else if occupied || j.abs_diff(goal_stall) == 1 {
+            // The goal's neighbours are always taken: a tight stall.
+            obstacles.push(rect(cx + dx - 0.36 * sw, t + 0.05 * sd, cx + dx + 0.36 * sw, t + 0.85 * sd));
+        }
+    }
+    Layout { size: (w, h), start: (mm(0.6 * l), mm(t + sd + 0.5 * l), 0.0), goal, obstacles }
+}
+
+fn u_turn(rng: &mut Pcg64, l: Real) -> Layout {
+    let t = mm(WALL * l);
+    let len = lanes(rng, l, 6.0, 9.0);
+    let (w, h) = (mm(len + 2.0 * t), mm(l + 2.0 * t));
+    let mut obstacles =
+        vec![rect(0.0, 0.0, w, t), rect(0.0, h - t, w, h), rect(0.0, t, t, h - t), rect(w - t, t, w, h - t)];
+    let y = mm(t + 0.5 * l);
+    let sx = mm(rng.random_range(t + 2.5 * l..t + len - 3.0 * l));
+    let gx = mm(sx - lanes(rng, l, 1.2, 2.0));
+    // A box against one wall or the other, 0.6 × 0.25 l, beyond the turn on either side.
+    let mut side_box = |rng: &mut Pcg64, lo: Real, hi: Real| {
+        let present = rng.random_bool(0.5) && lo < hi;
+        let x = if lo < hi { rng.random_range(lo..hi) } else { lo };
+        let top = rng.random_bool(0.5);
+        if present {
+            let (ya, yb) = if top { (h - t - 0.25 * l, h - t) } else { (t, t + 0.25 * l) };
+            obstacles.push(rect(x - 0.3 * l, ya, x + 0.3 * l, yb));
+        }
+    };
+    side_box(rng, sx + 2.0 * l, w - t - 0.6 * l);
+    side_box(rng, t + 0.6 * l, gx - 1.5 * l);
+    Layout { size: (w, h), start: (sx, y, 0.0), goal: (gx, y, Some(PI)), obstacles }
+}
+
+fn facing_wall(rng: &mut Pcg64, l: Real) -> Layout {
+    let t = mm(WALL * l);
+    let (w, h) = (lanes(rng, l, 5.0, 7.0), lanes(rng, l, 3.5, 4.5));
+    let mut obstacles = vec![rect(0.0, h - t, w, h)];
+    let start = Point::new(mm(rng.random_range(1.5 * l..w - 1.5 * l)), mm(h - t - 0.45 * l));
+    // The goal at least 1.5 l to the side of the start: the first such draw of 100, else the
+    // farthest.
+    let mut goal = Point::new(0.0, 0.0);
+    let mut best = -1.0;
+    for _ in 0..100 {
+        let g = Point::new(mm(rng.random_range(0.8 * l..w - 0.8 * l)), mm(rng.random_range(0.8 * l..h - t - 1.5 * l)));
+        let d = (g.x - start.x).abs();
+        if d > best {
+            (goal, best) = (g, d);
+        }
+        if d >= 1.5 * l {
+            break;
+        }
+    }
+    let heading = axis_heading(rng);
+    let count = rng.random_range(2..=4usize);
+    let keep = [(start, 1.3 * l), (goal, 1.2 * l)];
+    obstacles.extend(parked_boxes(rng, l, count, (0.5 * l, 0.5 * l, w - 0.5 * l, h - t - 0.8 * l), &keep));
+    Layout { size: (w, h), start: (start.x, start.y, FRAC_PI_2), goal: (goal.x, goal.y, Some(heading)), obstacles }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -783,6 +1019,26 @@ mod tests {
         assert_eq!(generate(&spec(MapKind::Polygons, 7)).unwrap().obstacles.len(), DEFAULT_POLYGONS);
     }
 
+    /// The bounding boxes of the suite's robots (robots/{ackermann-car, large-car, forklift,
+    /// rect-diffdrive}.urdf) at the lanes `maps/reverse/` gives them (3, 4.65, 3.75 and 1.95 m
+    /// for a kind whose default is 3 m), scaled to lane `l`.
+    fn suite_bodies(l: Real) -> Vec<Footprint> {
+        let boxes =
+            [(3.0, -0.15, 1.056, 0.333), (4.65, -0.3, 1.7, 0.5), (3.75, -1.0, 0.4, 0.4), (1.95, -0.3, 0.3, 0.2)];
+        boxes
+            .iter()
+            .map(|&(lane, back, front, half)| {
+                let k = l / lane;
+                let piece = crate::robot::FootprintShape::Rectangle {
+                    center: [k * (back + front) / 2.0, 0.0],
+                    size: [k * (front - back), 2.0 * k * half],
+                    yaw: 0.0,
+                };
+                Footprint::from_pieces(vec![piece]).unwrap()
+            })
+            .collect()
+    }
+
     #[test]
     fn every_kind_is_deterministic_valid_and_leaves_room_at_both_ends() {
         let point = Footprint::point();
@@ -795,9 +1051,23 @@ mod tests {
                 assert_eq!(a.bounds.min, Point::new(0.0, 0.0));
                 let world =
                     World::new(a.bounds, a.obstacles.clone()).unwrap_or_else(|e| panic!("{kind} {seed}: {e:?}"));
-                // Both ends are well inside the map and at least 0.3 lanes from any obstacle.
                 for (p, heading) in [(a.start, a.start_heading), (a.goal, a.goal_heading)] {
                     assert!(heading.is_some_and(Real::is_finite), "{kind} {seed}");
+                    if kind.needs_maneuvers() {
+                        // Tight places by design: every suite robot fits at both ends, with
+                        // at least 0.03 lanes to spare.
+                        let pose = crate::geometry::Pose::new(p, heading.unwrap());
+                        for body in suite_bodies(l) {
+                            let c = world.clearance(&body, &pose, l);
+                            let inside = a.bounds.inner_margin(&World::footprint_aabb(&body, &pose));
+                            assert!(
+                                c.distance >= 0.03 * l && inside >= 0.03 * l,
+                                "{kind} {seed}: {p:?} {c:?} {inside}"
+                            );
+                        }
+                        continue;
+                    }
+                    // Both ends are well inside the map and at least 0.3 lanes from any obstacle.
                     let walls = (p.x - a.bounds.min.x).min(a.bounds.max.x - p.x).min(p.y).min(a.bounds.max.y - p.y);
                     let c = world.clearance(&point, &crate::geometry::Pose::new(p, 0.0), l);
                     assert!(walls >= 0.5 * l - 1e-9 && c.distance >= 0.3 * l, "{kind} {seed}: {p:?} {walls} {c:?}");
@@ -859,6 +1129,49 @@ mod tests {
     }
 
     #[test]
+    fn maneuver_kinds_leave_no_room_to_turn_forward() {
+        let point = Footprint::point();
+        for seed in 0..6 {
+            let g = |kind| generate(&spec(kind, seed)).unwrap();
+            let room = |m: &GeneratedMap, p: Point| {
+                let world = World::new(m.bounds, m.obstacles.clone()).unwrap();
+                world.clearance(&point, &crate::geometry::Pose::new(p, 0.0), 10.0).distance
+            };
+            let l = 3.0;
+            // Up to the millimetre rounding of the rectangles.
+            let close = |a: Real, b: Real| (a - b).abs() <= 1e-3;
+            // Dead end: the corridor is a lane wide and closed 0.55 l ahead of the start.
+            let d = g(MapKind::DeadEnd);
+            assert_eq!(d.start_heading, Some(0.0));
+            assert!(close(room(&d, d.start), 0.5 * l), "{seed}: {}", room(&d, d.start));
+            assert!(close(room(&d, d.start + Point::new(0.3 * l, 0.0)), 0.25 * l), "{seed}");
+            assert!(d.goal.x < d.start.x - 3.0 * l);
+            // U-turn: a closed corridor a lane wide; the goal is behind the start, turned round.
+            let u = g(MapKind::UTurn);
+            assert!(close(u.bounds.max.y, 1.3 * l) && close(room(&u, u.start), 0.5 * l), "{seed}");
+            assert_eq!((u.start_heading, u.goal_heading), (Some(0.0), Some(PI)));
+            assert!(u.goal.x < u.start.x - 1.2 * l + 1e-9 && u.goal.y == u.start.y);
+            // Facing a wall 0.45 l ahead: closer than any suite robot's turning radius.
+            let f = g(MapKind::FacingWall);
+            assert_eq!(f.start_heading, Some(FRAC_PI_2));
+            assert!(close(room(&f, f.start), 0.45 * l), "{seed}: {}", room(&f, f.start));
+            assert!((f.goal.x - f.start.x).abs() >= 1.5 * l);
+            // Parallel parking: the goal is in the parking lane, heading the way the start does.
+            let p = g(MapKind::ParallelParking);
+            assert_eq!((p.start_heading, p.goal_heading), (Some(0.0), Some(0.0)));
+            assert!(close(p.start.y - p.goal.y, 0.65 * l));
+            assert!(room(&p, p.goal) < 0.2 * l, "{seed}: {}", room(&p, p.goal));
+            // Perpendicular parking: the goal faces out of its stall, both neighbours taken.
+            let s = g(MapKind::PerpendicularParking);
+            assert_eq!(s.goal_heading, Some(FRAC_PI_2));
+            for side in [-1.0, 1.0] {
+                let beside = s.goal + Point::new(side * 0.42 * l, 0.0);
+                assert_eq!(room(&s, beside), 0.0, "{seed}: the stall beside the goal is empty");
+            }
+        }
+    }
+
+    #[test]
     fn blocked_streets_never_disconnect_the_grid() {
         // A 1 × 1 block: four segments round it; barring one leaves a path, barring two
         // opposite ones splits the corners.
@@ -901,7 +1214,7 @@ mod tests {
         assert!(err(MapSpec { obstacles: Some(MAX_OBSTACLES + 1), ..polygons }).contains("must be 1 to 100000"));
         assert_eq!(
             MapKind::from_name("maze").unwrap_err().to_string(),
-            "invalid configuration: --kind: unknown kind 'maze': expected one of polygons, parking, racks, clutter, blocks, corridor, track"
+            "invalid configuration: --kind: unknown kind 'maze': expected one of polygons, parking, racks, clutter, blocks, corridor, track, dead-end, parallel-parking, perpendicular-parking, u-turn, facing-wall"
         );
         for k in MapKind::ALL {
             assert_eq!(MapKind::from_name(k.name()).unwrap(), k);
