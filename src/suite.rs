@@ -185,9 +185,9 @@ pub fn load_suite(path: &Path) -> Result<Suite> {
             lane: g.lane,
             free_goal_heading: g.free_goal_heading,
         };
-        // Refuse an entry `generate` would refuse now, not when the suite is regenerated.
-        generate::generate(&MapSpec { obstacles: spec.obstacles.map(|_| 1), ..spec.clone() })
-            .map_err(|e| invalid(item.clone(), format!("generate: {e}")))?;
+        // Refuse an entry `generate` would refuse now, not when the suite is regenerated
+        // (generating is cheap: milliseconds for the suite's maps).
+        generate::generate(&spec).map_err(|e| invalid(item.clone(), format!("generate: {e}")))?;
         let capabilities = Capabilities { reverse: p.reverse, rotate_in_place: p.rotate_in_place };
         problems.push(Problem { name: p.name, map: dir.join(p.map), robot: dir.join(p.robot), spec, capabilities });
     }
@@ -210,6 +210,9 @@ pub enum PlannedBy {
     /// The forward planner, because [`plan_maneuvers`]' search found no route at all
     /// ([`Maneuvers::NoRoute`]); the run's `route_search` is that search's.
     NoRoute,
+    /// The forward planner, because not every segment of [`plan_maneuvers`]' plan certified
+    /// and the forward planner's path did; the run's `route_search` is the maneuver search's.
+    ForwardRescue,
 }
 
 impl PlannedBy {
@@ -220,6 +223,7 @@ impl PlannedBy {
             PlannedBy::Maneuvers => "maneuvers",
             PlannedBy::ForwardRoute => "forward route",
             PlannedBy::NoRoute => "no route",
+            PlannedBy::ForwardRescue => "forward rescue",
         }
     }
 }
@@ -250,9 +254,12 @@ pub struct Run {
     pub reverse_length: Real,
 }
 
-/// Plans one problem for one seed as `slimepath plan` does: for a robot that may reverse or
-/// turn on the spot, [`plan_maneuvers`] first, and the forward planner when its search's best
-/// route drives only forward or when it finds none; otherwise the forward planner.
+/// Plans one problem for one seed as `slimepath plan` does, deciding as
+/// [`crate::maneuver::plan_for`] does: for a robot that may reverse or turn on the spot,
+/// [`plan_maneuvers`] first, and the forward planner when its search's best route drives only
+/// forward, when it finds none, or when its segments do not all certify (the forward path is
+/// then taken if it certifies); otherwise the forward planner. Unlike `plan_for` it records
+/// which of these happened ([`PlannedBy`]) and the maneuver search's summary.
 ///
 /// # Errors
 /// As [`planner::plan`] and [`plan_maneuvers`] (an endpoint the robot does not fit at).
@@ -283,17 +290,29 @@ pub fn plan_problem(map: &map::Map, robot: &crate::robot::Robot, config: &Planne
     match plan_maneuvers(&map.world, robot, map.endpoints(), config)? {
         Maneuvers::Forward => forward(PlannedBy::ForwardRoute, None),
         Maneuvers::NoRoute(summary) => forward(PlannedBy::NoRoute, Some(summary)),
-        Maneuvers::Planned(plan) => Ok(Run {
-            seed: config.seed,
-            feasible: plan.feasible(),
-            length: plan.length(),
-            time_s: started.elapsed().as_secs_f64(),
-            route_search: Some(plan.route_search.clone()),
-            planned_by: PlannedBy::Maneuvers,
-            cusps: plan.cusps(),
-            spins: plan.segments.iter().filter(|s| matches!(s, PlannedSegment::Spin { .. })).count(),
-            reverse_length: plan.reverse_length(),
-        }),
+        Maneuvers::Planned(plan) if !plan.feasible() => {
+            let rescue = forward(PlannedBy::ForwardRescue, Some(plan.route_search.clone()))?;
+            if rescue.feasible {
+                return Ok(rescue);
+            }
+            Ok(Run { time_s: rescue.time_s, ..maneuver_run(&plan, config.seed, 0.0) })
+        }
+        Maneuvers::Planned(plan) => Ok(maneuver_run(&plan, config.seed, started.elapsed().as_secs_f64())),
+    }
+}
+
+/// The [`Run`] of a maneuver plan that took `time_s` s.
+fn maneuver_run(plan: &crate::maneuver::ManeuverPlan, seed: u64, time_s: Real) -> Run {
+    Run {
+        seed,
+        feasible: plan.feasible(),
+        length: plan.length(),
+        time_s,
+        route_search: Some(plan.route_search.clone()),
+        planned_by: PlannedBy::Maneuvers,
+        cusps: plan.cusps(),
+        spins: plan.segments.iter().filter(|s| matches!(s, PlannedSegment::Spin { .. })).count(),
+        reverse_length: plan.reverse_length(),
     }
 }
 
@@ -786,13 +805,18 @@ mod tests {
         assert_eq!(s.problems[0].spec, MapSpec::new(MapKind::Track, 1));
         assert_eq!(s.problems[0].map, s.path.parent().unwrap().join("m.ron"));
         assert!(s.reference.is_none());
-        let cases: [(&str, String, &str); 4] = [
+        let cases: [(&str, String, &str); 5] = [
             ("dup.ron", manifest(&[ok.clone(), ok.clone()]), "problem 1 (\"a\"): names must be unique"),
             ("kind.ron", manifest(&[entry("b", "kind: \"maze\", seed: 1")]), "unknown kind 'maze'"),
             (
                 "lane.ron",
                 manifest(&[entry("c", "kind: \"racks\", seed: 1, lane: Some(0.0)")]),
                 "--lane: 0 m is out of range",
+            ),
+            (
+                "count.ron",
+                manifest(&[entry("d", "kind: \"clutter\", seed: 1, obstacles: Some(0)")]),
+                "--obstacles: must be 1",
             ),
             ("field.ron", "(name: \"t\", problems: [], extra: 1)".into(), "extra"),
         ];

@@ -5,6 +5,7 @@
 pub mod maneuver_out;
 pub mod map;
 pub mod output;
+pub mod path_input;
 pub mod ros_map;
 pub mod urdf;
 
