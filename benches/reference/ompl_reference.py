@@ -8,8 +8,16 @@ Not part of the Rust build or tests. Needs `pip install ompl shapely` (see READM
         --planner bitstar --time 10 --runs 5 --seed 1 --start 2,1,0 --goal 20,13.8,0
 
 Model
-  * State space: OMPL's Dubins (forward only) or Reeds-Shepp SE(2) space with the given minimum
-    turning radius, x/y bounded by the map bounds. The pose is base_link; heading = yaw.
+  * State space: OMPL's Dubins (forward only) or Reeds-Shepp (reversing) SE(2) space with the
+    given minimum turning radius, x/y bounded by the map bounds. The pose is base_link; heading =
+    yaw (the body's, also when reversing). `--space spin` is for a robot that turns on the spot
+    and does not reverse: OMPL's plain SE(2) space, each motion between two states being a turn
+    on the spot to face the second position, a straight line to it and a turn to its heading
+    (each turn the shorter way round); its cost is the straight length plus --spin-cost m per
+    rad turned (default 0: length only), its `length_m` the length driven. It has no curvature
+    limit: slimepath's rotate-in-place robots also drive arcs, but straights and turns on the
+    spot can follow an arc that has clearance to spare as closely as they like without being
+    longer, so this reference is a length to beat from below, not the same motions.
   * Footprint: `rect:L,W,XOFF` (an L x W rectangle whose centre is XOFF m ahead of base_link),
     `disc:R` (centred on base_link) or `point`.
   * State validity (exact geometry, shapely/GEOS): the footprint lies inside the bounds and does
@@ -18,8 +26,10 @@ Model
     r * 7.5e-5). A disc footprint uses the exact distance to the obstacles (> R).
   * Motion validity: states are checked every `--resolution` m (default 0.01) of base_link arc
     length along the Dubins/Reeds-Shepp curve (a footprint corner at distance c from base_link
-    moves at most (1 + c / R_min) times as far). This is sampled, not certified like slimepath:
-    run `slimepath check` on the --csv output for that.
+    moves at most (1 + c / R_min) times as far); with `--space spin`, every `--resolution` m
+    along each straight and in steps that move the farthest footprint corner `--resolution` m
+    through each turn. This is sampled, not certified like slimepath: run `slimepath check` on
+    the --csv output for that.
   * Start heading: --start yaw, else the map's start_heading, else the start->goal chord
     (OMPL's Dubins/Reeds-Shepp spaces need a start heading).
   * Goal: exact pose if a goal heading is known (--goal yaw or the map's goal_heading).
@@ -31,9 +41,12 @@ Model
     per process), so any run repeats alone with `--runs 1 --seed S+i`. Timings are wall clock;
     the validity checks are Python callbacks, so absolute times are far slower than OMPL in C++.
 
-Output: one JSON line per run (solved, exact, length_m, time_first_s, time_final_s, ...), then a
-summary JSON line with the quartiles over solved runs. `--csv PATH` writes the shortest exact
-path as `x,y,theta` every 5 cm (theta in rad).
+Output: one JSON line per run (solved, exact, length_m, time_first_s, time_final_s, cusps (changes
+of direction along the dense path), spins and spin_rad with --space spin, ...), then a summary
+JSON line with the quartiles over solved runs. `--csv PATH` writes the shortest exact path as
+`x,y,theta,direction` every 5 cm (theta the body heading in rad; direction +1 forward, -1
+reverse, 0 turning on the spot), with every pose where the direction changes written once for
+each direction, as slimepath writes a cusp.
 
 Suite mode: `--suite maps/suite/suite.ron` runs every problem of a slimepath suite manifest
 (`--runs` runs each, default 3, of `--time` s), taking each robot's footprint (its convex
@@ -42,7 +55,13 @@ outline, `footprint:`) and turning radius (`minimum_turning_radius:`) from
 and writes `--out-csv` (default benches/reference/suite.csv: solved x/N and the median length
 per problem, the table `slimepath batch --suite` compares against), `--out-md` (the same as
 markdown) and `--out-runs` (every run's JSON line). Runs are sequential, one process at a time,
-each single-threaded: the whole suite uses one core.
+each single-threaded: the whole suite uses one core. Without --out-csv the outputs are the
+manifest's `reference` CSV and, beside it, the same name with .md and -runs.jsonl. `--space auto`
+(the default in suite mode) takes each problem's space from its manifest entry: reeds-shepp with
+`reverse: true`, spin with `rotate_in_place: true` alone, dubins otherwise; with a space other
+than dubins the CSV gains `space`, `median_cusps` and `median_spins`, and `--forward-only` also
+runs each problem on Dubins curves (`dubins_runs`, `dubins_solved`, `dubins_median_length_m`):
+`--suite maps/reverse/suite.ron --forward-only` writes benches/reference/reverse.csv.
 """
 import argparse
 import json
@@ -237,7 +256,11 @@ def plan_once(a):
     wrap = lambda t: (t + math.pi) % (2 * math.pi) - math.pi
     syaw, gyaw = wrap(syaw), (None if gyaw is None else wrap(gyaw))
 
-    space = (ob.DubinsStateSpace if a.space == "dubins" else ob.ReedsSheppStateSpace)(a.turning_radius)
+    spin = a.space == "spin"
+    if spin:
+        space = ob.SE2StateSpace()
+    else:
+        space = (ob.DubinsStateSpace if a.space == "dubins" else ob.ReedsSheppStateSpace)(a.turning_radius)
     b = ob.RealVectorBounds(2)
     b.setLow(0, m["bounds"]["min"][0]); b.setLow(1, m["bounds"]["min"][1])
     b.setHigh(0, m["bounds"]["max"][0]); b.setHigh(1, m["bounds"]["max"][1])
@@ -252,22 +275,44 @@ def plan_once(a):
 
     ss.setStateValidityChecker(state_valid)
     space.setLongestValidSegmentFraction(a.resolution / space.getMaximumExtent())
+    tmp_state = space.allocState()
+
+    def poses(s1, s2):
+        """The poses after s1 up to s2 along the motion from s1 to s2, at most `resolution` m
+        apart for every footprint point: along the Dubins / Reeds-Shepp curve, or spin, straight,
+        spin (a spin in steps that move the farthest footprint corner `resolution` m)."""
+        if not spin:
+            n = max(1, math.ceil(space.distance(s1, s2) / a.resolution))
+            out = []
+            for k in range(1, n + 1):
+                space.interpolate(s1, s2, k / n, tmp_state)
+                out.append((tmp_state.getX(), tmp_state.getY(), tmp_state.getYaw()))
+            return out
+        out = []
+        x, y, t = s1.getX(), s1.getY(), s1.getYaw()
+        for kind, value in spin_pieces(x, y, t, s2.getX(), s2.getY(), s2.getYaw()):
+            if kind == "spin":
+                n = max(1, math.ceil(abs(value) * max(fp.r, 1e-9) / a.resolution))
+                out += [(x, y, t + value * k / n) for k in range(1, n + 1)]
+                t += value
+            else:
+                n = max(1, math.ceil(value / a.resolution))
+                c, sn = math.cos(t), math.sin(t)
+                out += [(x + c * value * k / n, y + sn * value * k / n, t) for k in range(1, n + 1)]
+                x, y = x + c * value, y + sn * value
+        return out
 
     class MotionValidator(ob.MotionValidator):
-        """Checks the poses every `resolution` m along the curve, 64 at a time (vectorized)."""
+        """Checks the poses of `poses`, 64 at a time (vectorized)."""
 
         def __init__(self, si):
             super().__init__(si)
-            self.tmp = space.allocState()
 
         def checkMotion(self, s1, s2, *rest):
             counts["motions"] += 1
-            n = max(1, math.ceil(space.distance(s1, s2) / a.resolution))
-            for lo in range(1, n + 1, 64):
-                xs, ys, ts = [], [], []
-                for k in range(lo, min(n, lo + 63) + 1):
-                    space.interpolate(s1, s2, k / n, self.tmp)
-                    xs.append(self.tmp.getX()); ys.append(self.tmp.getY()); ts.append(self.tmp.getYaw())
+            ps = poses(s1, s2)
+            for lo in range(0, len(ps), 64):
+                xs, ys, ts = zip(*ps[lo:lo + 64])
                 if not fp.valid(fp.np.array(xs), fp.np.array(ys), fp.np.array(ts)).all():
                     return False
             return True
@@ -304,7 +349,26 @@ def plan_once(a):
         g = space.allocState()
         g.setX(gx); g.setY(gy); g.setYaw(gyaw)
         ss.setGoalState(g)
-    ss.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
+    if spin:
+        class SpinObjective(ob.OptimizationObjective):
+            """Length driven (the straight piece) plus --spin-cost m per rad turned on the spot."""
+
+            def __init__(self, si):
+                super().__init__(si)
+
+            def stateCost(self, st):
+                return ob.Cost(0.0)
+
+            def motionCost(self, s1, s2):
+                ps = spin_pieces(s1.getX(), s1.getY(), s1.getYaw(), s2.getX(), s2.getY(), s2.getYaw())
+                return ob.Cost(sum(v if k == "straight" else a.spin_cost * abs(v) for k, v in ps))
+
+            def motionCostHeuristic(self, s1, s2):
+                return ob.Cost(math.hypot(s2.getX() - s1.getX(), s2.getY() - s1.getY()))
+
+        ss.setOptimizationObjective(SpinObjective(si))
+    else:
+        ss.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
     planner = og.BITstar(si) if a.planner == "bitstar" else og.RRTstar(si)
     ss.setPlanner(planner)
     ss.setup()
@@ -329,28 +393,59 @@ def plan_once(a):
            "time_final_s": t_final, "state_checks": counts["states"], "motion_checks": counts["motions"]}
     if exact:
         path = ss.getSolutionPath()
-        res["length_m"] = path.length()  # sum of Dubins / Reeds-Shepp segment lengths
-        # Dense re-check and output: every resolution m for the check, every 5 cm for the CSV.
         sts = [path.getState(i) for i in range(path.getStateCount())]
-        dense, tmp = [], space.allocState()
+        if spin:
+            pieces = [p for s1, s2 in zip(sts, sts[1:])
+                      for p in spin_pieces(s1.getX(), s1.getY(), s1.getYaw(), s2.getX(), s2.getY(), s2.getYaw())]
+            res["length_m"] = sum(v for k, v in pieces if k == "straight")  # length driven
+            res["spin_rad"] = sum(abs(v) for k, v in pieces if k == "spin")
+            res["spins"] = sum(1 for k, v in pieces if k == "spin" and abs(v) > 1e-6)
+        else:
+            res["length_m"] = path.length()  # sum of Dubins / Reeds-Shepp segment lengths
+        # Dense re-check and output: every resolution m for the check, every 5 cm for the CSV.
+        first = sts[0]
+        dense = [(first.getX(), first.getY(), first.getYaw())]
         for s1, s2 in zip(sts, sts[1:]):
-            n = max(1, math.ceil(space.distance(s1, s2) / a.resolution))
-            for k in range(n):
-                space.interpolate(s1, s2, k / n, tmp)
-                dense.append((tmp.getX(), tmp.getY(), tmp.getYaw()))
+            dense += poses(s1, s2)
         last = sts[-1]
-        dense.append((last.getX(), last.getY(), last.getYaw()))
         arr = fp.np.array(dense)
         res["recheck_valid"] = bool(fp.valid(arr[:, 0], arr[:, 1], arr[:, 2]).all())
         res["end_pose"] = [last.getX(), last.getY(), last.getYaw()]
+        # Direction of each step: +1 forward, -1 reverse (against the heading), 0 on the spot.
+        steps = []
+        for (x1, y1, t1), (x2, y2, _) in zip(dense, dense[1:]):
+            along = (x2 - x1) * math.cos(t1) + (y2 - y1) * math.sin(t1)
+            steps.append(0 if math.hypot(x2 - x1, y2 - y1) < 1e-9 else (1 if along > 0 else -1))
+        moving = [d for d in steps if d != 0]
+        res["cusps"] = sum(1 for u, v in zip(moving, moving[1:]) if u != v)
         if a.csv:
+            # Every 5 cm, and every pose where the direction changes written once for each
+            # direction (as `slimepath plan` writes a cusp: the last pose of one segment and the
+            # first of the next).
             step = max(1, round(0.05 / a.resolution))
-            keep = list(range(0, len(dense) - 1, step)) + [len(dense) - 1]
             with open(a.csv, "w") as f:
-                f.write("x,y,theta\n")
-                for i in keep:
-                    f.write("%.6f,%.6f,%.6f\n" % dense[i])
+                f.write("x,y,theta,direction\n")
+                for i, pose in enumerate(dense):
+                    before = steps[i - 1] if i > 0 else steps[0] if steps else 1
+                    after = steps[i] if i < len(steps) else before
+                    if before != after:
+                        f.write("%.6f,%.6f,%.6f,%d\n" % (*pose, before))
+                        f.write("%.6f,%.6f,%.6f,%d\n" % (*pose, after))
+                    elif i % step == 0 or i == len(dense) - 1:
+                        f.write("%.6f,%.6f,%.6f,%d\n" % (*pose, after))
     return res
+
+
+def spin_pieces(x1, y1, t1, x2, y2, t2):
+    """The motion of a robot that turns on the spot from (x1, y1, t1) to (x2, y2, t2): turn to
+    face (x2, y2), drive straight to it, turn to t2 (each turn the shorter way round), as
+    [("spin", rad), ("straight", m), ("spin", rad)]; a single spin when the positions agree."""
+    wrap = lambda t: (t + math.pi) % (2 * math.pi) - math.pi
+    d = math.hypot(x2 - x1, y2 - y1)
+    if d < 1e-9:
+        return [("spin", wrap(t2 - t1))]
+    h = math.atan2(y2 - y1, x2 - x1)
+    return [("spin", wrap(h - t1)), ("straight", d), ("spin", wrap(t2 - h))]
 
 
 # ---------------------------------------------------------------- driver
@@ -372,18 +467,67 @@ def robot_model(slimepath, urdf):
     return f"disc:{float(fields['robot_radius'])}", radius
 
 
+def problem_space(prob, a):
+    """The reference's space for a manifest problem: --space, or with --space auto the one its
+    capabilities call for: reeds-shepp when it may reverse, spin when it may only turn on the
+    spot, dubins otherwise."""
+    if a.space != "auto":
+        return a.space
+    if prob.get("reverse"):
+        return "reeds-shepp"
+    return "spin" if prob.get("rotate_in_place") else "dubins"
+
+
+def run_problem(a, name, map_path, footprint, radius, space, out_runs):
+    """--runs single-threaded child runs of one problem in `space`; each run's JSON line is
+    appended to `out_runs`. Returns the runs."""
+    runs = []
+    for i in range(a.runs):
+        argv = [sys.executable, os.path.abspath(__file__), "--child", map_path, "--footprint", footprint,
+                "--turning-radius", repr(radius), "--space", space, "--planner", a.planner,
+                "--time", repr(a.time), "--seed", str(a.seed + i), "--runs", "1",
+                "--resolution", repr(a.resolution), "--mem-gb", repr(a.mem_gb), "--spin-cost", repr(a.spin_cost)]
+        out = subprocess.run(argv, capture_output=True, text=True, env=dict(os.environ, **ONE_THREAD))
+        line = out.stdout.strip().splitlines()[-1] if out.stdout.strip() else ""
+        try:
+            r = json.loads(line)
+        except ValueError:
+            r = {"seed": a.seed + i, "solved": False, "exact": False, "space": space,
+                 "error": (out.stderr.strip().splitlines() or ["no output"])[-1]}
+        r.update(problem=name, run=i)
+        runs.append(r)
+        with open(out_runs, "a", encoding="utf-8") as f:
+            f.write(json.dumps(r) + "\n")
+    return runs
+
+
 def run_suite(a):
     manifest = parse_ron(open(a.suite, encoding="utf-8").read())
     base = os.path.dirname(os.path.abspath(a.suite))
+    # Default outputs: the manifest's `reference` CSV, with .md and -runs.jsonl beside it.
+    ref = manifest.get("reference")
+    if a.out_csv:
+        stem = os.path.splitext(a.out_csv)[0]
+    else:
+        stem = os.path.splitext(os.path.relpath(os.path.join(base, ref)))[0] if ref else "benches/reference/suite"
+    a.out_csv = a.out_csv or stem + ".csv"
+    a.out_md = a.out_md or stem + ".md"
+    a.out_runs = a.out_runs or stem + "-runs.jsonl"
+    spaces = {p["name"]: problem_space(p, a) for p in manifest["problems"]}
+    # The forward suite's CSV keeps its columns; a suite planned in other spaces, or with the
+    # forward-only pass, says which space and how often forward-only (Dubins) curves solve it.
+    extended = a.forward_only or any(sp != "dubins" for sp in spaces.values())
     done = {}
     if a.resume and os.path.exists(a.out_csv):
         with open(a.out_csv, encoding="utf-8") as f:
             rows = [line.rstrip("\n").split(",") for line in f][1:]
         done = {r[0]: r for r in rows if r and r[0]}
     models = {}
-    header = "problem,robot,footprint,turning_radius_m,runs,solved,median_length_m,best_length_m,median_time_first_s,recheck_valid\n"
+    header = "problem,robot,footprint,turning_radius_m,runs,solved,median_length_m,best_length_m,median_time_first_s,recheck_valid"
+    if extended:
+        header += ",space,median_cusps,median_spins,dubins_runs,dubins_solved,dubins_median_length_m"
     if not done:
-        open(a.out_csv, "w", encoding="utf-8").write(header)
+        open(a.out_csv, "w", encoding="utf-8").write(header + "\n")
         open(a.out_runs, "w", encoding="utf-8").close()
     for prob in manifest["problems"]:
         name = prob["name"]
@@ -397,23 +541,8 @@ def run_suite(a):
             models[urdf] = robot_model(a.slimepath, urdf)
         footprint, radius = models[urdf]
         map_path = os.path.relpath(os.path.join(base, prob["map"]))
-        runs = []
-        for i in range(a.runs):
-            argv = [sys.executable, os.path.abspath(__file__), "--child", map_path, "--footprint", footprint,
-                    "--turning-radius", repr(radius), "--space", "dubins", "--planner", a.planner,
-                    "--time", repr(a.time), "--seed", str(a.seed + i), "--runs", "1",
-                    "--resolution", repr(a.resolution), "--mem-gb", repr(a.mem_gb)]
-            out = subprocess.run(argv, capture_output=True, text=True, env=dict(os.environ, **ONE_THREAD))
-            line = out.stdout.strip().splitlines()[-1] if out.stdout.strip() else ""
-            try:
-                r = json.loads(line)
-            except ValueError:
-                r = {"seed": a.seed + i, "solved": False, "exact": False,
-                     "error": (out.stderr.strip().splitlines() or ["no output"])[-1]}
-            r.update(problem=name, run=i)
-            runs.append(r)
-            with open(a.out_runs, "a", encoding="utf-8") as f:
-                f.write(json.dumps(r) + "\n")
+        space = spaces[name]
+        runs = run_problem(a, name, map_path, footprint, radius, space, a.out_runs)
         ok = [r for r in runs if r.get("exact")]
         lengths = sorted(r["length_m"] for r in ok)
         firsts = sorted(r["time_first_s"] for r in ok if r.get("time_first_s") is not None)
@@ -421,9 +550,26 @@ def run_suite(a):
         row = [name, os.path.basename(urdf), footprint.replace(",", " "), "%.4f" % radius, str(a.runs), str(len(ok)),
                med(lengths), "%.4f" % lengths[0] if lengths else "", med(firsts),
                str(sum(1 for r in ok if r.get("recheck_valid")))]
+        note = ""
+        if extended:
+            # Medians of counts: the lower middle value, as statistics.median_low.
+            mlow = lambda v: str(statistics.median_low(v)) if v else ""
+            row += [space, mlow([r.get("cusps", 0) for r in ok]), mlow([r.get("spins", 0) for r in ok])]
+            if space == "dubins":
+                fwd = runs
+            elif a.forward_only:
+                fwd = run_problem(a, name, map_path, footprint, radius, "dubins", a.out_runs)
+            else:
+                fwd = None
+            if fwd is None:
+                row += ["", "", ""]
+            else:
+                fok = sorted(r["length_m"] for r in fwd if r.get("exact"))
+                row += [str(len(fwd)), str(len(fok)), med(fok)]
+                note = f"; dubins {len(fok)}/{len(fwd)}"
         with open(a.out_csv, "a", encoding="utf-8") as f:
             f.write(",".join(row) + "\n")
-        print(f"{name}: {len(ok)}/{a.runs} solved, median {row[6] or '-'} m", flush=True)
+        print(f"{name}: {space} {len(ok)}/{a.runs} solved, median {row[6] or '-'} m{note}", flush=True)
     write_markdown(a.out_csv, a.out_md, a)
 
 
@@ -432,16 +578,38 @@ def write_markdown(csv_path, md_path, a):
         rows = [line.rstrip("\n").split(",") for line in f]
     head, rows = rows[0], [r for r in rows[1:] if r and r[0]]
     c = {h: i for i, h in enumerate(head)}
-    out = [f"OMPL {a.planner} on Dubins curves, {a.time:g} s per run, {a.runs} runs (seeds {a.seed}..{a.seed + a.runs - 1}), "
-           f"motions checked every {a.resolution} m; written by `ompl_reference.py --suite`.", "",
-           "| problem | robot | R_min (m) | solved | median length (m) | best (m) | median time to first (s) | pass the 0.01 m re-check |",
-           "|---|---|---|---|---|---|---|---|"]
+    extended = "space" in c
+    spaces = sorted({r[c["space"]] for r in rows}) if extended else ["dubins"]
+    names = {"dubins": "Dubins curves", "reeds-shepp": "Reeds-Shepp curves",
+             "spin": f"spin-straight-spin motions (SE(2), cost: length + {a.spin_cost:g} m/rad turned)"}
+    out = [f"OMPL {a.planner} on {', '.join(names.get(s, s) for s in spaces)}, {a.time:g} s per run, {a.runs} runs "
+           f"(seeds {a.seed}..{a.seed + a.runs - 1}), motions checked every {a.resolution} m; written by "
+           "`ompl_reference.py --suite`.", ""]
+    if extended:
+        out += ["| problem | robot | R_min (m) | space | solved | median length (m) | best (m) | median time to first (s) "
+                "| pass the 0.01 m re-check | median cusps, spins | Dubins (forward only) solved, median (m) |",
+                "|---|---|---|---|---|---|---|---|---|---|---|"]
+    else:
+        out += ["| problem | robot | R_min (m) | solved | median length (m) | best (m) | median time to first (s) "
+                "| pass the 0.01 m re-check |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        out.append(f"| {r[c['problem']]} | {r[c['robot']]} | {float(r[c['turning_radius_m']]):.3f} | "
-                   f"{r[c['solved']]}/{r[c['runs']]} | {r[c['median_length_m']] or '–'} | {r[c['best_length_m']] or '–'} | "
-                   f"{r[c['median_time_first_s']] or '–'} | {r[c['recheck_valid']]}/{r[c['solved']]} |")
+        cells = [r[c["problem"]], r[c["robot"]], "%.3f" % float(r[c["turning_radius_m"]])]
+        if extended:
+            cells.append(r[c["space"]])
+        cells += [f"{r[c['solved']]}/{r[c['runs']]}", r[c["median_length_m"]] or "–", r[c["best_length_m"]] or "–",
+                  r[c["median_time_first_s"]] or "–", f"{r[c['recheck_valid']]}/{r[c['solved']]}"]
+        if extended:
+            cells.append(f"{r[c['median_cusps']] or '–'}, {r[c['median_spins']] or '–'}")
+            dub = "–" if not r[c["dubins_runs"]] else \
+                f"{r[c['dubins_solved']]}/{r[c['dubins_runs']]}, {r[c['dubins_median_length_m']] or '–'}"
+            cells.append(dub)
+        out.append("| " + " | ".join(cells) + " |")
     solved = sum(1 for r in rows if int(r[c["solved"]]) > 0)
     out += ["", f"{solved} of {len(rows)} problems solved in at least one run."]
+    if extended and any(r[c["dubins_runs"]] for r in rows):
+        fwd = [r for r in rows if r[c["dubins_runs"]]]
+        unsolved = sum(1 for r in fwd if int(r[c["dubins_solved"]]) == 0)
+        out[-1] += f" Forward-only Dubins curves solve none of the runs of {unsolved} of {len(fwd)}."
     open(md_path, "w", encoding="utf-8").write("\n".join(out) + "\n")
 
 
@@ -454,16 +622,24 @@ def main():
     p.add_argument("map", nargs="?", help="map file (RON); not with --suite")
     p.add_argument("--suite", help="a slimepath suite manifest: run every problem (see the docstring)")
     p.add_argument("--slimepath", default="target/release/slimepath", help="slimepath binary (suite mode)")
-    p.add_argument("--out-csv", default="benches/reference/suite.csv", help="suite mode: per-problem CSV")
-    p.add_argument("--out-md", default="benches/reference/suite.md", help="suite mode: per-problem markdown")
-    p.add_argument("--out-runs", default="benches/reference/suite-runs.jsonl", help="suite mode: every run, JSON lines")
+    p.add_argument("--out-csv", help="suite mode: per-problem CSV (default: the manifest's reference, "
+                   "else benches/reference/suite.csv)")
+    p.add_argument("--out-md", help="suite mode: per-problem markdown (default: the CSV's name, .md)")
+    p.add_argument("--out-runs", help="suite mode: every run, JSON lines (default: the CSV's name, -runs.jsonl)")
+    p.add_argument("--forward-only", action="store_true",
+                   help="suite mode: also run every problem on Dubins curves (dubins_* columns)")
+    p.add_argument("--spin-cost", type=float, default=0.0,
+                   help="--space spin: cost of turning on the spot, m per rad (default 0: length only)")
     p.add_argument("--only", help="suite mode: comma-separated problem names")
     p.add_argument("--resume", action="store_true", help="suite mode: skip problems already in --out-csv")
     p.add_argument("--start", help="x,y[,yaw] (replaces the map's start)")
     p.add_argument("--goal", help="x,y[,yaw] (replaces the map's goal)")
     p.add_argument("--footprint", default="point", help="rect:LENGTH,WIDTH,XOFFSET | disc:R | point")
-    p.add_argument("--turning-radius", type=float, help="minimum turning radius, m (not with --suite)")
-    p.add_argument("--space", choices=["dubins", "reeds-shepp"], default="dubins")
+    p.add_argument("--turning-radius", type=float, help="minimum turning radius, m (not with --suite or --space spin)")
+    p.add_argument("--space", choices=["dubins", "reeds-shepp", "spin", "auto"],
+                   help="dubins (forward), reeds-shepp (reversing), spin (turning on the spot: spin, straight, "
+                        "spin; no curvature limit); auto (--suite only, the default there): from each problem's "
+                        "reverse / rotate_in_place; default dubins without --suite")
     p.add_argument("--planner", choices=["bitstar", "rrtstar"], default="bitstar")
     p.add_argument("--time", type=float, default=10.0, help="planning time per run, s")
     p.add_argument("--runs", type=int, help="runs (default 1; 3 with --suite)")
@@ -477,12 +653,16 @@ def main():
     a = p.parse_args()
     if a.runs is None:
         a.runs = 3 if a.suite else 1
+    if a.space is None:
+        a.space = "auto" if a.suite else "dubins"
     if a.suite:
         if a.map or a.turning_radius is not None:
             p.error("--suite takes the maps and robots from the manifest: give no MAP or --turning-radius")
         run_suite(a)
         return
-    if not a.map or a.turning_radius is None:
+    if a.space == "auto":
+        p.error("--space auto is for --suite")
+    if not a.map or (a.turning_radius is None and a.space != "spin"):
         p.error("give MAP and --turning-radius (or --suite)")
 
     if a.child:  # one run, in this process
