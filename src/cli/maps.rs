@@ -47,7 +47,8 @@ pub(super) struct ImportRosArgs {
 /// The arguments of `slimepath generate`.
 #[derive(Args)]
 pub(super) struct GenerateArgs {
-    /// Map kind: polygons (default), parking, racks, clutter, blocks, corridor, track (see
+    /// Map kind: polygons (default), parking, racks, clutter, blocks, corridor, track, dead-end,
+    /// parallel-parking, perpendicular-parking, u-turn, facing-wall (see
     /// `slimepath::world::generate::MapKind`).
     #[arg(long, default_value = "polygons")]
     kind: String,
