@@ -985,6 +985,28 @@ mod tests {
     }
 
     #[test]
+    fn a_car_facing_a_wall_backs_off_and_cannot_go_forward() {
+        // facing-wall-2-car: the car's nose is 0.45 lanes (1.35 m) from a wall, closer than its
+        // 1.65 m turning radius.
+        let suite = shipped_reverse();
+        let p = suite.problems.iter().find(|p| p.name == "facing-wall-2-car").expect("in the suite");
+        let m = map::load_map(&p.map).unwrap();
+        let robot = load_problem_robot(p, &urdf::UrdfOptions::default()).unwrap();
+        let config = PlannerConfig { seed: 0, ..Default::default() };
+        let run = plan_problem(&m, &robot, &config).unwrap();
+        assert_eq!(run.planned_by, PlannedBy::Maneuvers);
+        assert!(run.feasible && run.cusps >= 1 && run.reverse_length > 0.1, "{run:?}");
+        assert_eq!(run.spins, 0, "a car does not turn on the spot");
+        assert!(run.length >= run.reverse_length && run.route_search.as_ref().is_some_and(|s| s.cusps >= 1));
+        // The same car, forward only: nothing certifies (a 2 s budget is plenty to fail).
+        let forward = crate::robot::Robot { capabilities: Capabilities::default(), ..robot };
+        let limited = PlannerConfig { time_limit: Some(std::time::Duration::from_secs(2)), ..config };
+        let run = plan_problem(&m, &forward, &limited).unwrap();
+        assert_eq!(run.planned_by, PlannedBy::Forward);
+        assert!(!run.feasible && run.cusps == 0, "{run:?}");
+    }
+
+    #[test]
     fn a_bad_reference_is_refused_with_the_line() {
         let e = load_reference(&tmp("bad.csv", "problem,solved,runs,median_length_m\nx,3,3,long\n")).unwrap_err();
         assert!(e.to_string().contains(":2:1") && e.to_string().contains("'long' is not a length"), "{e}");

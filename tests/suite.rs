@@ -132,3 +132,36 @@ fn batch_plans_a_suite_and_prints_its_table() {
     let o = run(&["batch", "--suite", d.join("missing.ron").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
 }
+
+#[test]
+fn batch_plans_a_reversing_problem_with_the_maneuver_planner() {
+    // u-turn-1-rect: a closed corridor 1.95 m wide, narrower than twice the diff drive's 1 m
+    // turning radius; the goal is 3.87 m behind the start, facing the other way. Turning on
+    // the spot is the way round, and the manifest allows it.
+    let d = tmpdir("batch-rsuite");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let map = root.join("maps/reverse/u-turn-1-rect.ron");
+    let robot = root.join("robots/rect-diffdrive.urdf");
+    let manifest = d.join("suite.ron");
+    let entry = |caps: &str| {
+        format!(
+            "(name: \"one\", problems: [(name: \"u-turn-1-rect\", map: {:?}, robot: {:?}, \
+             generate: (kind: \"u-turn\", seed: 1, lane: Some(1.95)){caps})])",
+            map.to_str().unwrap(),
+            robot.to_str().unwrap()
+        )
+    };
+    std::fs::write(&manifest, entry(", rotate_in_place: true")).unwrap();
+    let o = run(&["batch", "--suite", manifest.to_str().unwrap(), "--seeds", "1"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let table = String::from_utf8(o.stdout).unwrap();
+    let lines: Vec<&str> = table.lines().collect();
+    assert!(lines[0].contains("| forward-only reference solved | cusps, spins | planned by |"), "{table}");
+    let row: Vec<&str> = lines[2].split(" | ").collect();
+    // certified, forward-only reference (none given), median cusps and spins, planner.
+    assert_eq!((row[2], row[6], row[8]), ("1/1", "–", "maneuvers"), "{table}");
+    let (cusps, spins) = row[7].split_once(", ").unwrap();
+    assert_eq!(cusps, "0", "it never reverses: {table}");
+    assert!(spins.parse::<usize>().unwrap() >= 1, "{table}");
+    assert!(lines[4].starts_with("1 of 1 problems certified"), "{table}");
+}
