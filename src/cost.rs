@@ -549,6 +549,68 @@ mod tests {
             curve.segments()[..2].iter().map(|s| crate::geometry::curve::segment_arc_length(s, 0.0, 1.0, 8)).sum();
         assert!(part.f1 < whole.f1 && (part.f1 - exact).abs() < 1e-3, "{} vs {exact}", part.f1);
     }
+
+    /// The bits of f1, f2, f3, κ_max, form 1 and form 2 for each case of
+    /// [`every_term_is_pinned_bit_for_bit`].
+    const PINNED: [[u64; 6]; 7] = [
+        [
+            0x403cdaecb5a4785b,
+            0x3fb32a5836b533af,
+            0x0000000000000000,
+            0x3fb6365b4af1878e,
+            0x4059ee1552d61290,
+            0x4059ee1552d61290,
+        ],
+        [
+            0x403cdaecb5a4785b,
+            0x4025a6d050164b56,
+            0x0000000000000000,
+            0x3fb6c7f15a0d8361,
+            0x40c53354e49097ce,
+            0x40c53354e49097ce,
+        ],
+        [
+            0x404c509035669d4d,
+            0x403bac4a7cf5cc70,
+            0x40123e02468acf13,
+            0x401638e38e38e38e,
+            0x40db14690622bcf4,
+            0x40df888c945ba082,
+        ],
+        [
+            0x404c5d2f69a71b6e,
+            0x404cfbf1ce54a178,
+            0x401bdb8822cec744,
+            0x4017d1514ca69f7d,
+            0x40ec55216f590f76,
+            0x40efbbadcd98cd49,
+        ],
+        [
+            0x403cdce5670f932b,
+            0x4048d3ffc9d35675,
+            0x0000000000000000,
+            0x3fbab5a77ea27cb9,
+            0x40e842a367c54460,
+            0x40e842a367c54460,
+        ],
+        [
+            0x404c5d2f69a71b6e,
+            0x4053bea82c36f433,
+            0x401bdb8822cec744,
+            0x4017d1514ca69f7d,
+            0x40f34bbbe11adf5d,
+            0x40f4ff02103abe46,
+        ],
+        [
+            0x404c5d2f69a71b6e,
+            0x404cfbf1ce54a178,
+            0x4013d67004f88b02,
+            0x4017d1514ca69f7d,
+            0x40ec55216f590f76,
+            0x40eec10e9bf4666e,
+        ],
+    ];
+
     /// Every term of the objective, bit for bit, for each collision term and curvature
     /// penalty, on the paper's scenarios, a disc and a rectangle. The values are those of the
     /// objective before it was split into one function per term (commit 6e43288): a
@@ -583,64 +645,6 @@ mod tests {
                 [-2., 8., 2., -8., 6., 6.],
             ),
         ];
-        let expected: [[u64; 6]; 7] = [
-            [
-                0x403cdaecb5a4785b,
-                0x3fb32a5836b533af,
-                0x0000000000000000,
-                0x3fb6365b4af1878e,
-                0x4059ee1552d61290,
-                0x4059ee1552d61290,
-            ],
-            [
-                0x403cdaecb5a4785b,
-                0x4025a6d050164b56,
-                0x0000000000000000,
-                0x3fb6c7f15a0d8361,
-                0x40c53354e49097ce,
-                0x40c53354e49097ce,
-            ],
-            [
-                0x404c509035669d4d,
-                0x403bac4a7cf5cc70,
-                0x40123e02468acf13,
-                0x401638e38e38e38e,
-                0x40db14690622bcf4,
-                0x40df888c945ba082,
-            ],
-            [
-                0x404c5d2f69a71b6e,
-                0x404cfbf1ce54a178,
-                0x401bdb8822cec744,
-                0x4017d1514ca69f7d,
-                0x40ec55216f590f76,
-                0x40efbbadcd98cd49,
-            ],
-            [
-                0x403cdce5670f932b,
-                0x4048d3ffc9d35675,
-                0x0000000000000000,
-                0x3fbab5a77ea27cb9,
-                0x40e842a367c54460,
-                0x40e842a367c54460,
-            ],
-            [
-                0x404c5d2f69a71b6e,
-                0x4053bea82c36f433,
-                0x401bdb8822cec744,
-                0x4017d1514ca69f7d,
-                0x40f34bbbe11adf5d,
-                0x40f4ff02103abe46,
-            ],
-            [
-                0x404c5d2f69a71b6e,
-                0x404cfbf1ce54a178,
-                0x4013d67004f88b02,
-                0x4017d1514ca69f7d,
-                0x40ec55216f590f76,
-                0x40eec10e9bf4666e,
-            ],
-        ];
         for (i, (name, s, robot, config, nodes)) in cases.into_iter().enumerate() {
             let world = scenario(s);
             let endpoints = Endpoints {
@@ -651,7 +655,7 @@ mod tests {
             let objective = Objective { world: &world, robot, endpoints, config };
             let b = objective.evaluate(&nodes, &mut Scratch::default());
             let got = [b.f1, b.f2, b.f3, b.max_curvature, b.form1, b.form2].map(Real::to_bits);
-            assert_eq!(got, expected[i], "{name} on S{s}: {b:?}");
+            assert_eq!(got, PINNED[i], "{name} on S{s}: {b:?}");
         }
     }
 }

@@ -7,11 +7,12 @@
 //! `lrsma-spline-m4` (§4.2, Figs 3–4).
 //!
 //! **Table 5** is composed from the same runs rather than by running `paper` and
-//! `paper-baseline` again: for run index k, "LRSMA (final)" selects among run k of `lrsma-m3`,
-//! `lrsma-m4` and `form2`, and "adaptive (final)" among run k of `adaptive` and `form2`, with
-//! the rule of those methods (`finish` in [`crate::planner`]): certified-feasible first, then the
-//! shorter certified length, the earlier sub-run on ties. Its time is the sum of the sub-runs'
-//! times, as the paper sums them. This is the same selection as `paper` / `paper-baseline`, but
+//! `paper-baseline` again: for run index k, "LRSMA (final)" selects between run k of `lrsma-m4`
+//! and `form2` (paper-spec §9.4; `lrsma-m3` is a component only for the time), and "adaptive
+//! (final)" between run k of `adaptive` and `form2`, with the rule of those methods
+//! ([`crate::planner::select`]): certified-feasible first, then the fewest violated properties,
+//! then the shorter certified length, the earlier sub-run on ties. Its time is the sum of all
+//! the components' times, `lrsma-m3` included, as the paper sums them. This is the same selection as `paper` / `paper-baseline`, but
 //! not the same random stream: those methods draw their sub-runs from one generator in sequence,
 //! here every sub-run has its own seed.
 //!
@@ -32,7 +33,7 @@ use crate::io::map::{load_map, Map};
 use crate::io::output::{history_svg, plan_svg};
 use crate::io::urdf::load_robot;
 use crate::optimizer::{ConvergenceHistory, Event};
-use crate::planner::{endpoints_of, plan_in, Method, Plan, PlannerConfig};
+use crate::planner::{endpoints_of, plan_in, Method, Plan, PlannerConfig, Standing};
 use crate::robot::Robot;
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -428,17 +429,11 @@ fn outcome_of(plan: &Plan, map: &Map, robot: &Robot, method: &Method, run: usize
     }
 }
 
-/// Index of the selected candidate: certified-feasible first, then the shorter certified length,
-/// the earlier candidate on ties (the rule of `paper` and `paper-baseline`).
+/// Index of the selected candidate, by the rule of `paper` and `paper-baseline`
+/// ([`crate::planner::select`]); `candidates` must not be empty.
 fn select(candidates: &[&RunOutcome]) -> usize {
-    let mut best = 0;
-    for (i, c) in candidates.iter().enumerate().skip(1) {
-        let b = candidates[best];
-        if (c.feasible() && !b.feasible()) || (c.feasible() == b.feasible() && c.length < b.length) {
-            best = i;
-        }
-    }
-    best
+    let standing = |c: &&RunOutcome| Standing::new(c.collision_free, c.in_bounds, c.curvature_ok, c.length);
+    crate::planner::select(candidates.iter().map(standing)).expect("a final selection has candidates")
 }
 
 /// Runs the reproduction. `progress(done, total)` is called after every run, one call at a time,
@@ -542,16 +537,17 @@ pub fn reproduce(config: &ReproduceConfig, progress: &(dyn Fn(usize, usize) + Sy
                 ));
             }
         }
-        // Table 5, composed run by run from the same runs.
-        for (label, file, components) in [
-            (FINAL_BASELINE, "final-lrsma", vec!["lrsma-m3", "lrsma-m4", "form2"]),
-            (FINAL_ADAPTIVE, "final-adaptive", vec!["adaptive", "form2"]),
+        // Table 5, composed run by run from the same runs; the components before `first` count
+        // for the time only (the baseline's m = 3 run, paper-spec §9.4).
+        for (label, file, components, first) in [
+            (FINAL_BASELINE, "final-lrsma", vec!["lrsma-m3", "lrsma-m4", "form2"], 1),
+            (FINAL_ADAPTIVE, "final-adaptive", vec!["adaptive", "form2"], 0),
         ] {
             let mut picked_plans = Vec::with_capacity(runs);
             let composed: Vec<RunOutcome> = (0..runs)
                 .map(|k| {
                     let cands: Vec<&RunOutcome> = components.iter().map(|c| &block(si, c)[k].outcome).collect();
-                    let i = select(&cands);
+                    let i = first + select(&cands[first..]);
                     picked_plans.push(&block(si, components[i])[k].plan);
                     RunOutcome {
                         time_ms: cands.iter().map(|c| c.time_ms).sum(),
@@ -919,8 +915,9 @@ impl Report {
             "**paper** columns: the paper's values (paper-spec §10b); † marks an average below the paper's own minimum \
              (impossible, a data error in the paper). **t** is wall time per run, ms; the paper's is in s.",
             "Table 5 is composed run by run from the runs of Tables 2–4: run k of \"LRSMA (final)\" is the selection \
-             of `paper-baseline` among run k of lrsma-m3, lrsma-m4 and form2, run k of \"adaptive (final)\" that of \
-             `paper` among run k of adaptive and form2 (certified-feasible first, then the shorter L). Its time is the \
+             of `paper-baseline` between run k of lrsma-m4 and form2 (paper-spec §9.4; lrsma-m3 counts for the time \
+             only), run k of \"adaptive (final)\" that of `paper` between run k of adaptive and form2 \
+             (certified-feasible first, then the fewest violated properties, then the shorter L). Its time is the \
              sum of the sub-runs'; **Σ min t** sums the sub-methods' minimum times, which is how the paper's totals \
              add up (e.g. 3.76 + 4.17 + 9.98 = 17.91 s). **picked**: how often each sub-run was selected.",
         ] {

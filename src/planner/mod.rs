@@ -1,271 +1,69 @@
-//! The planner: decision vectors ↔ Hermite paths, the paper's procedures (paper-spec §9), and
-//! the certified [`Plan`] they return.
+//! The planner: from a map and a robot to a certified [`Plan`].
 //!
-//! A decision vector holds the interleaved coordinates of the m free nodes between start and
-//! goal; each is clamped to the map bounds. The optimizers see only a [`Problem`]; this module
-//! builds it from an [`Objective`], runs the [`Driver`], and certifies the result on the
-//! continuous curve ([`crate::certify`]). A plan is `feasible` only when that certificate says
-//! so.
+//! # How a plan is made
+//!
+//! [`plan`] (or [`plan_in`], [`plan_observed`]) goes through the same steps for every
+//! [`Method`]:
+//!
+//! 1. **Check the ends** ([`check_endpoints`]): the robot must fit at the start and the goal,
+//!    or there is nothing to optimise, and the error says which end and why.
+//! 2. **Runs.** The method runs one or more optimizers (`runs.rs`). Each run wraps an
+//!    [`Objective`](crate::cost::Objective) in a [`PathProblem`], so the path-agnostic
+//!    optimizers see a box-bounded vector (the interleaved coordinates of the free nodes), and
+//!    lets the [`Driver`](crate::optimizer::Driver) run the optimizer on it. All runs draw from
+//!    one generator seeded with [`PlannerConfig::seed`], in a fixed order, so a seed gives the
+//!    same plan on any number of threads.
+//! 3. **Candidates.** Each run hands in its answer (for adaptive LRSMA, the best feasible
+//!    answer and the best at the final node count; for slimepath, every refinement round).
+//! 4. **Final selection** ([`select`]): every candidate is certified on the continuous curve
+//!    ([`crate::certify`]) with the robot's real footprint, and the best is kept:
+//!    certified-feasible first, then the fewest violated properties, then the shortest.
+//! 5. **The plan**: the chosen curve, its certificate (recomputed with the clearance bound
+//!    refined, for the report), the objective terms, and every run's summary and convergence.
+//!
+//! A plan is [`feasible`](Plan::feasible) only when its certificate says so. Running out of
+//! budget is not an error: the plan then comes back infeasible, with the best attempt.
+//!
+//! # The default method
+//!
+//! [`Method::Slimepath`] keeps the paper's optimizer but feeds it well (`slimepath.rs`): seeds
+//! from the exact shortest path of a disc ([`crate::bound`]) and, for robots whose heading
+//! matters, from a Hybrid-A* route ([`crate::search`]); a population search with a collision
+//! term that cannot be tunnelled; pattern-search refinement with dense samples (`refine.rs`,
+//! window by window for long paths, `window.rs`); and certification with repair. When nothing
+//! certifies it falls back on the paper's full method, so it never does worse than that.
+//!
+//! The paper's procedures and their names are listed in [`Method`] (paper-spec §9; paper-spec
+//! is `docs/paper-spec.md`).
 
-use crate::certify::{certify, Certificate, CertifyConfig};
-use crate::cost::{Breakdown, CollisionTerm, Endpoints, Form, Objective, ObjectiveConfig, Scratch};
+use crate::certify::Certificate;
+use crate::cost::{Breakdown, Endpoints, Form};
 use crate::geometry::curve::{Interpolation, Knots, PathCurve};
-use crate::geometry::{Point, Pose, Real};
-use crate::optimizer::{
-    rng_from_seed, AdaptiveConfig, AdaptiveLrsma, ConvergenceHistory, Driver, Eval, Individual, Lrsma, LrsmaConfig,
-    Observer, Optimizer, Problem, Rng, Sma, SmaConfig, State, Termination,
-};
+use crate::geometry::{Point, Real};
+use crate::optimizer::{rng_from_seed, ConvergenceHistory, Lrsma, Sma, SmaConfig, Termination};
 use crate::robot::Robot;
 use crate::task::Map;
 use crate::world::World;
-use crate::{Error, Result};
+use crate::Result;
+use runs::{Context, Pick, RunResult, RunSpec};
 use serde::{Deserialize, Serialize};
-use std::cell::RefCell;
 use std::time::{Duration, Instant};
 
+mod config;
+mod endpoints;
+mod problem;
+mod refine;
+mod runs;
+mod seeds;
+mod select;
 mod slimepath;
 mod window;
 
-thread_local! {
-    // One scratch per thread keeps evaluation allocation-free under rayon as well.
-    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
-}
-
-/// A path-planning problem as the optimizers see it.
-pub struct PathProblem<'a> {
-    /// The objective.
-    pub objective: Objective<'a>,
-    /// Initial number of free nodes m0.
-    pub initial_nodes: usize,
-    /// Form used as fitness.
-    pub form: Form,
-}
-
-impl PathProblem<'_> {
-    /// Full breakdown of `x`.
-    pub fn breakdown(&self, x: &[Real]) -> Breakdown {
-        SCRATCH.with(|s| self.objective.evaluate(x, &mut s.borrow_mut()))
-    }
-
-    /// The curve of `x`.
-    pub fn curve(&self, x: &[Real]) -> Option<PathCurve> {
-        let mut s = Scratch::default();
-        self.objective.curve(x, &mut s).cloned()
-    }
-}
-
-impl Problem for PathProblem<'_> {
-    fn initial_dim(&self) -> usize {
-        2 * self.initial_nodes
-    }
-
-    fn bounds(&self, i: usize) -> (Real, Real) {
-        let b = self.objective.world.bounds();
-        if i.is_multiple_of(2) {
-            (b.min.x, b.max.x)
-        } else {
-            (b.min.y, b.max.y)
-        }
-    }
-
-    /// The configured form as fitness; feasible when the samples see neither a collision nor
-    /// a curvature excess; growth wanted when the curvature limit breaks (one more node gives
-    /// the curve room to turn more gently, paper-spec §7.2).
-    fn evaluate(&self, x: &[Real]) -> Eval {
-        let b = self.breakdown(x);
-        Eval {
-            cost: b.fitness(self.form),
-            feasible: b.f2 == 0.0 && b.f3 == 0.0,
-            wants_growth: self.objective.robot.max_curvature.is_some_and(|k| b.max_curvature > k),
-        }
-    }
-
-    /// Resamples the current curve at one more node (paper-spec §7.2): uniform parameters
-    /// `k/(m+1)` for uniform knots, equal arc-length fractions for chord-length knots.
-    fn grow(&self, x: &[Real]) -> Option<Vec<Real>> {
-        let curve = self.curve(x)?;
-        let m = x.len() / 2 + 1;
-        let mut out = Vec::with_capacity(2 * m);
-        match self.objective.config.knots {
-            Knots::Uniform => {
-                for k in 1..=m {
-                    let p = curve.position(k as Real / (m + 1) as Real);
-                    out.extend([p.x, p.y]);
-                }
-            }
-            Knots::ChordLength => {
-                let samples = curve.sample_by_arc_length(curve.length() / (20 * (m + 1)) as Real);
-                let total = samples.last()?.s;
-                for k in 1..=m {
-                    let s = total * k as Real / (m + 1) as Real;
-                    let i = samples.partition_point(|a| a.s < s).min(samples.len() - 1);
-                    out.extend([samples[i].x, samples[i].y]);
-                }
-            }
-        }
-        for (i, v) in out.iter_mut().enumerate() {
-            let (lo, hi) = self.bounds(i);
-            *v = v.clamp(lo, hi);
-        }
-        Some(out)
-    }
-}
-
-/// The planning procedures, selectable by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Method {
-    /// LRSMA, Hermite curve, fixed m, form 1, T = 30 (paper Tables 2–3).
-    LrsmaHermite {
-        /// Free nodes.
-        m: usize,
-    },
-    /// SMA, Hermite curve, fixed m, form 1, T = 30.
-    SmaHermite {
-        /// Free nodes.
-        m: usize,
-    },
-    /// LRSMA, cubic spline ("B-spline"), fixed m, T = 30 (paper §4.2).
-    LrsmaSpline {
-        /// Free nodes.
-        m: usize,
-    },
-    /// SMA, cubic spline ("B-spline"), fixed m, T = 30 (paper §4.1).
-    SmaSpline {
-        /// Free nodes.
-        m: usize,
-    },
-    /// Adaptive LRSMA, Hermite, m from 3, T = 40 (paper Tables 2–3).
-    Adaptive,
-    /// Curvature-constrained LRSMA: form 2, m = 3, T = 100 (paper Table 4).
-    Form2,
-    /// The paper's full method: adaptive run and form-2 run, the shorter feasible wins (Table 5).
-    Paper,
-    /// The paper's baseline final selection: LRSMA m = 3 and m = 4 runs plus the form-2 run.
-    PaperBaseline,
-    /// slimepath's default: adaptive LRSMA seeded from a geometric shortest path, chord-length
-    /// knots, curvature-constrained fitness, then pattern-search refinement and certification
-    /// with repair (see [`crate::planner`] docs).
-    Slimepath,
-}
-
-impl Method {
-    /// Every method name `from_name` accepts.
-    pub const NAMES: &'static [&'static str] = &[
-        "slimepath",
-        "paper",
-        "paper-baseline",
-        "adaptive",
-        "form2",
-        "lrsma-m3",
-        "lrsma-m4",
-        "sma-m3",
-        "sma-m4",
-        "lrsma-spline-m3",
-        "lrsma-spline-m4",
-        "sma-spline-m3",
-        "sma-spline-m4",
-    ];
-
-    /// Parses a method name (`lrsma-m3`, `sma-spline-m4`, `adaptive`, `form2`, `paper`, …).
-    ///
-    /// # Errors
-    /// [`Error::InvalidConfig`] listing the valid names.
-    pub fn from_name(name: &str) -> Result<Method> {
-        let fixed = |prefix: &str| -> Option<usize> {
-            let m: usize = name.strip_prefix(prefix)?.parse().ok()?;
-            (1..=32).contains(&m).then_some(m)
-        };
-        Ok(match name {
-            "slimepath" => Method::Slimepath,
-            "paper" => Method::Paper,
-            "paper-baseline" => Method::PaperBaseline,
-            "adaptive" => Method::Adaptive,
-            "form2" => Method::Form2,
-            _ => {
-                if let Some(m) = fixed("lrsma-spline-m") {
-                    Method::LrsmaSpline { m }
-                } else if let Some(m) = fixed("sma-spline-m") {
-                    Method::SmaSpline { m }
-                } else if let Some(m) = fixed("lrsma-m") {
-                    Method::LrsmaHermite { m }
-                } else if let Some(m) = fixed("sma-m") {
-                    Method::SmaHermite { m }
-                } else {
-                    return Err(Error::config(
-                        "method",
-                        format!("unknown method '{name}'; expected one of: {}", Method::NAMES.join(", ")),
-                    ));
-                }
-            }
-        })
-    }
-
-    /// The canonical name.
-    pub fn name(&self) -> String {
-        match self {
-            Method::LrsmaHermite { m } => format!("lrsma-m{m}"),
-            Method::SmaHermite { m } => format!("sma-m{m}"),
-            Method::LrsmaSpline { m } => format!("lrsma-spline-m{m}"),
-            Method::SmaSpline { m } => format!("sma-spline-m{m}"),
-            Method::Adaptive => "adaptive".into(),
-            Method::Form2 => "form2".into(),
-            Method::Paper => "paper".into(),
-            Method::Slimepath => "slimepath".into(),
-            Method::PaperBaseline => "paper-baseline".into(),
-        }
-    }
-}
-
-/// Planner settings. Defaults are the paper's (paper-spec §10) except the collision term, which
-/// is [`CollisionTerm::Swept`]: the paper's sample-only term lets optimizers tunnel between
-/// samples, so its "best" paths are rarely collision-free on the continuous curve.
-#[derive(Debug, Clone)]
-pub struct PlannerConfig {
-    /// The procedure.
-    pub method: Method,
-    /// Seed of the one generator behind every draw.
-    pub seed: u64,
-    /// Population size N.
-    pub population: usize,
-    /// Overrides every sub-run's iteration count T.
-    pub iterations: Option<usize>,
-    /// Iterations of the form-2 run when not overridden (the paper does not state it; A25).
-    pub form2_iterations: usize,
-    /// Largest node count for adaptive insertion.
-    pub max_nodes: usize,
-    /// Objective settings (samples, knots, collision term, weights).
-    pub objective: ObjectiveConfig,
-    /// LRSMA operator settings.
-    pub lrsma: LrsmaConfig,
-    /// Maturity threshold ρ.
-    pub rho: Real,
-    /// Wall-clock budget for the whole plan.
-    pub time_limit: Option<Duration>,
-    /// Evaluate populations with rayon (bit-identical results).
-    pub parallel: bool,
-    /// Certification settings.
-    pub certify: CertifyConfig,
-}
-
-impl Default for PlannerConfig {
-    fn default() -> Self {
-        PlannerConfig {
-            method: Method::Slimepath,
-            seed: 0,
-            population: 20,
-            iterations: None,
-            form2_iterations: 100,
-            max_nodes: 4,
-            objective: ObjectiveConfig::default(),
-            lrsma: LrsmaConfig::default(),
-            rho: 0.9,
-            time_limit: None,
-            parallel: false,
-            certify: CertifyConfig::default(),
-        }
-    }
-}
+pub use config::{Method, PlannerConfig};
+pub use endpoints::check_endpoints;
+pub use problem::PathProblem;
+pub use runs::ProgressFn;
+pub use select::{select, Standing};
 
 /// Summary of one optimizer run inside a plan.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -341,268 +139,64 @@ impl Plan {
     }
 }
 
-/// Checks that the robot fits at the start and goal (exit code 4 in the CLI).
-///
-/// With a free heading, any heading that fits will do (72 are tried); a fixed heading is used as
-/// given.
-///
-/// # Errors
-/// [`Error::Endpoint`] saying which end, by how much, and against which obstacle.
-pub fn check_endpoints(world: &World, robot: &Robot, endpoints: &Endpoints) -> Result<()> {
-    use crate::error::Endpoint;
-    let gap = (endpoints.goal - endpoints.start).length();
-    if gap < 1e-6 {
-        // A curve from a point to itself is a loop or a cusp, not a plan.
-        return Err(Error::Endpoint {
-            which: Endpoint::Goal,
-            x: endpoints.goal.x,
-            y: endpoints.goal.y,
-            message: format!("the goal coincides with the start ({gap:.1e} m apart): nothing to plan"),
-        });
-    }
-    let ends = [
-        (Endpoint::Start, endpoints.start, endpoints.headings.start),
-        (Endpoint::Goal, endpoints.goal, endpoints.headings.goal),
-    ];
-    for (which, p, fixed) in ends {
-        let headings: Vec<Real> = match fixed {
-            Some(h) => vec![h],
-            None => (0..72).map(|i| i as Real * std::f64::consts::TAU / 72.0).collect(),
-        };
-        let bounds = world.bounds();
-        let mut best: Option<(Real, String)> = None;
-        for h in headings {
-            let pose = Pose::new(p, h);
-            let margin = bounds.inner_margin(&World::footprint_aabb(&robot.footprint, &pose));
-            let (depth, obstacle) = world.penetration(&robot.footprint, &pose);
-            let overlaps = world.intersects(&robot.footprint, &pose);
-            if margin >= -1e-9 && !overlaps {
-                best = None;
-                break;
-            }
-            let (badness, why) = if margin < -1e-9 {
-                (-margin, format!("the footprint is outside the map bounds by {:.3} m", -margin))
-            } else {
-                let o = obstacle.unwrap_or(0);
-                let kind = world.obstacles().get(o).map(|x| x.shape.kind()).unwrap_or("?");
-                (depth, format!("in collision with obstacle {o} ({kind}): penetration {depth:.3} m"))
-            };
-            if best.as_ref().is_none_or(|b| badness < b.0) {
-                best = Some((badness, why));
-            }
-        }
-        if let Some((_, message)) = best {
-            let message = if fixed.is_none() && !robot.footprint.is_point() {
-                format!("{message} (at the best of 72 headings)")
-            } else {
-                message
-            };
-            return Err(Error::Endpoint { which, x: p.x, y: p.y, message });
-        }
-    }
-    Ok(())
-}
-
 /// The endpoints of a map ([`Map::endpoints`]).
 pub fn endpoints_of(map: &Map) -> Endpoints {
     map.endpoints()
 }
 
-struct RunResult {
-    summary: RunSummary,
-    history: ConvergenceHistory,
-    /// Answers to consider, each with the objective settings it was optimised under.
-    candidates: Vec<(Individual, ObjectiveConfig)>,
-}
-
-/// A callback that sees each run's state after every iteration (progress bars, logs).
-pub type ProgressFn<'p> = &'p mut dyn FnMut(&str, &State);
-
-struct Context<'a, 'p> {
-    world: &'a World,
-    robot: &'a Robot,
-    endpoints: Endpoints,
-    config: &'a PlannerConfig,
-    rng: Rng,
-    deadline: Option<Instant>,
-    progress: Option<ProgressFn<'p>>,
-    /// What the default method's route search did, if it ran.
-    route_search: Option<crate::search::SearchSummary>,
-}
-
-struct ProgressObserver<'n, 'q, 'p> {
-    name: &'n str,
-    f: &'q mut ProgressFn<'p>,
-}
-
-impl Observer for ProgressObserver<'_, '_, '_> {
-    fn on_iter(&mut self, state: &State) -> std::ops::ControlFlow<()> {
-        (self.f)(self.name, state);
-        std::ops::ControlFlow::Continue(())
-    }
-}
-
-impl<'a> Context<'a, '_> {
-    fn objective(&self, interpolation: Interpolation) -> Objective<'a> {
-        Objective {
-            world: self.world,
-            robot: self.robot,
-            endpoints: self.endpoints,
-            config: ObjectiveConfig { interpolation, ..self.config.objective },
-        }
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn run(
-        &mut self,
-        name: &str,
-        optimizer: &mut dyn Optimizer,
-        m: usize,
-        form: Form,
-        interpolation: Interpolation,
-        iterations: usize,
-        pick: Pick,
-    ) -> Result<RunResult> {
-        let objective = self.objective(interpolation);
-        self.run_with(name, optimizer, objective, m, form, iterations, pick, None)
-    }
-
-    /// The paper's adaptive run: adaptive LRSMA, m from 3, T = 40, form 1 (paper-spec §9.2).
-    fn adaptive_run(&mut self, name: &str) -> Result<RunResult> {
-        let c = self.config;
-        let adaptive = AdaptiveConfig { lrsma: c.lrsma, rho: c.rho, max_dim: 2 * c.max_nodes.max(3) };
-        let mut optimizer = AdaptiveLrsma::new(adaptive)?;
-        self.run(name, &mut optimizer, 3, Form::One, Interpolation::Pchip, 40, Pick::BestFeasibleElseFinalDim)
-    }
-
-    /// The paper's curvature-constrained run: LRSMA, m = 3, form 2 (paper-spec §9.3).
-    fn form2_run(&mut self, name: &str) -> Result<RunResult> {
-        let c = self.config;
-        let mut optimizer = Lrsma::new(c.lrsma)?;
-        self.run(name, &mut optimizer, 3, Form::Two, Interpolation::Pchip, c.form2_iterations, Pick::Best)
-    }
-
-    /// Runs `optimizer` on `objective`, from `initial` or a uniform random population.
-    #[allow(clippy::too_many_arguments)]
-    fn run_with(
-        &mut self,
-        name: &str,
-        optimizer: &mut dyn Optimizer,
-        objective: Objective<'a>,
-        m: usize,
-        form: Form,
-        iterations: usize,
-        pick: Pick,
-        initial: Option<Vec<Vec<Real>>>,
-    ) -> Result<RunResult> {
-        let started = Instant::now();
-        let config = objective.config;
-        let problem = PathProblem { objective, initial_nodes: m, form };
-        let driver = Driver {
-            max_iterations: self.config.iterations.unwrap_or(iterations),
-            max_evaluations: None,
-            time_limit: self.deadline.map(|d| d.saturating_duration_since(Instant::now())),
-            target_cost: None,
-            parallel: self.config.parallel,
-        };
-        let mut history = ConvergenceHistory::default();
-        let out = match self.progress.as_mut() {
-            Some(f) => {
-                let mut p = ProgressObserver { name, f };
-                let mut observers: [&mut dyn Observer; 2] = [&mut history, &mut p];
-                match initial {
-                    Some(init) => driver.run_from(optimizer, &problem, init, &mut self.rng, &mut observers),
-                    None => driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers),
-                }
-            }
-            None => {
-                let mut observers: [&mut dyn Observer; 1] = [&mut history];
-                match initial {
-                    Some(init) => driver.run_from(optimizer, &problem, init, &mut self.rng, &mut observers),
-                    None => driver.run(optimizer, &problem, self.config.population, &mut self.rng, &mut observers),
-                }
-            }
-        }?;
-        let candidates = pick.candidates(&out.state);
-        let chosen = candidates.first().cloned().unwrap_or_else(|| out.state.best.clone());
-        let summary = self.summary(
-            name,
-            &objective,
-            &chosen.x,
-            (out.state.iteration, out.state.evaluations),
-            started,
-            out.termination,
-        );
-        Ok(RunResult { summary, history, candidates: candidates.into_iter().map(|c| (c, config)).collect() })
-    }
-
-    /// Summarises a run's answer `x`, certifying it.
-    fn summary(
-        &self,
-        name: &str,
-        objective: &Objective<'a>,
-        x: &[Real],
-        (iterations, evaluations): (usize, usize),
-        started: Instant,
-        termination: Termination,
-    ) -> RunSummary {
-        let config = objective.config;
-        let mut scratch = Scratch::default();
-        let b = objective.evaluate(x, &mut scratch);
-        let curve = objective.curve(x, &mut scratch).cloned();
-        let cert = curve.as_ref().map(|c| certify(c, self.world, self.robot, &self.config.certify));
-        let paper =
-            Objective { config: ObjectiveConfig { collision: CollisionTerm::PaperSamples, ..config }, ..*objective };
-        let sample_clear = paper.evaluate(x, &mut scratch).f2 == 0.0;
-        RunSummary {
-            name: name.to_string(),
-            iterations,
-            evaluations,
-            time_s: started.elapsed().as_secs_f64(),
-            termination,
-            nodes: x.len() / 2,
-            f1: b.f1,
-            feasible: cert.as_ref().is_some_and(|c| c.feasible()),
-            sample_collision_free: sample_clear,
-            collision_free: cert.as_ref().is_some_and(|c| c.collision_free),
-            max_curvature: cert.as_ref().map_or(Real::INFINITY, |c| c.max_curvature),
-            length: cert.as_ref().map_or(Real::INFINITY, |c| c.length),
-        }
-    }
-}
-
-/// Which archived solution a procedure returns.
-#[derive(Clone, Copy)]
-enum Pick {
-    /// The best by fitness (fixed-m runs, form 2).
-    Best,
-    /// The best sampled-feasible, else the best at the final dimension (adaptive, A23).
-    BestFeasibleElseFinalDim,
-}
-
-impl Pick {
-    fn candidates(self, s: &State) -> Vec<Individual> {
-        match self {
-            Pick::Best => vec![s.best.clone()],
-            Pick::BestFeasibleElseFinalDim => {
-                let final_dim = s.best_per_dim.iter().find(|b| b.x.len() == s.dim()).cloned();
-                s.best_feasible.iter().cloned().chain(final_dim).collect()
-            }
-        }
-    }
-}
-
 /// Plans a path on `map` for `robot`.
 ///
+/// ```
+/// use slimepath::io::{map::load_map, urdf::load_robot};
+/// use slimepath::planner::{plan, Method, PlannerConfig};
+/// use std::path::Path;
+///
+/// let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+/// let map = load_map(&root.join("maps/paper-scenario-1.ron"))?;
+/// let robot = load_robot(&root.join("robots/point.urdf"))?;
+/// // The paper's full method: an adaptive LRSMA run and a form-2 run, the better one wins.
+/// let config = PlannerConfig { method: Method::Paper, seed: 2, ..Default::default() };
+/// let plan = plan(&map, &robot, &config)?;
+/// let names: Vec<&str> = plan.runs.iter().map(|r| r.name.as_str()).collect();
+/// assert_eq!(names, ["adaptive", "form2"]);
+/// // The plan's totals are its runs' totals.
+/// assert_eq!(plan.iterations, 40 + 100);
+/// assert_eq!(plan.evaluations, plan.runs.iter().map(|r| r.evaluations).sum::<usize>());
+/// // Whatever was chosen, the plan is what its certificate says it is.
+/// assert_eq!(plan.feasible(), plan.certificate.feasible());
+/// # Ok::<(), slimepath::Error>(())
+/// ```
+///
 /// # Errors
-/// [`Error::Endpoint`] when the robot does not fit at the start or goal, and
-/// [`Error::InvalidConfig`] for bad settings. Running out of budget is not an error: the plan
-/// comes back with `feasible() == false`.
+/// [`Error::Endpoint`](crate::Error::Endpoint) when the robot does not fit at the start or
+/// goal, and [`Error::InvalidConfig`](crate::Error::InvalidConfig) for bad settings. Running
+/// out of budget is not an error: the plan comes back with `feasible() == false`.
 pub fn plan(map: &Map, robot: &Robot, config: &PlannerConfig) -> Result<Plan> {
     plan_in(&map.world, robot, endpoints_of(map), config)
 }
 
-/// [`plan`] on a world and endpoints directly.
+/// [`plan`] on a world and endpoints directly, e.g. ones built in code rather than loaded.
+///
+/// ```
+/// use slimepath::geometry::{Point, Vector};
+/// use slimepath::planner::{plan_in, PlannerConfig};
+/// use slimepath::robot::Robot;
+/// use slimepath::task::Endpoints;
+/// use slimepath::world::{Bounds, ObstacleShape, World};
+///
+/// // A 10 m × 6 m room with a 1 m pillar in the middle of the straight line.
+/// let bounds = Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(10.0, 6.0) };
+/// let pillar = ObstacleShape::Circle { center: [5.0, 3.0], radius: 1.0 };
+/// let world = World::new(bounds, vec![pillar]).expect("a valid world");
+/// let endpoints = Endpoints { start: Point::new(1.0, 3.0), goal: Point::new(9.0, 3.0), headings: Default::default() };
+/// let robot = Robot::paper_point(); // a point, κ ≤ 1 /m
+/// let plan = plan_in(&world, &robot, endpoints, &PlannerConfig { seed: 7, ..Default::default() })?;
+/// assert!(plan.feasible());
+/// // Around the pillar: longer than the 8 m straight line, shorter than half its circle.
+/// let length = plan.certificate.length;
+/// assert!(length > 8.0 && length < 8.0 + std::f64::consts::PI, "{length}");
+/// # Ok::<(), slimepath::Error>(())
+/// ```
 ///
 /// # Errors
 /// As [`plan`].
@@ -610,7 +204,8 @@ pub fn plan_in(world: &World, robot: &Robot, endpoints: Endpoints, config: &Plan
     plan_observed(world, robot, endpoints, config, None)
 }
 
-/// [`plan_in`] with a progress callback, called after every iteration of every run.
+/// [`plan_in`] with a progress callback, called after every iteration of every run with the
+/// run's name and state.
 ///
 /// # Errors
 /// As [`plan`].
@@ -621,21 +216,10 @@ pub fn plan_observed(
     config: &PlannerConfig,
     progress: Option<ProgressFn<'_>>,
 ) -> Result<Plan> {
-    if config.population < 2 {
-        return Err(Error::config("population", "must be at least 2"));
-    }
-    if config.objective.samples < 2 {
-        return Err(Error::config("samples", "must be at least 2"));
-    }
+    config.validate()?;
     check_endpoints(world, robot, &endpoints)?;
     let started = Instant::now();
-    // A footprint of many pieces (a car with swept front wheels has six) costs several times
-    // more per evaluation than one convex polygon. Where its convex cover is barely larger, the
-    // default method searches and refines with the cover, which is conservative; the final
-    // selection (`finish`) still certifies every candidate with the footprint itself.
-    let cover = if config.method == Method::Slimepath { planning_cover(robot) } else { None };
-    // The cover may not fit where the footprint starts or ends; then plan with the footprint.
-    let cover = cover.filter(|c| check_endpoints(world, c, &endpoints).is_ok());
+    let cover = planning_robot(world, robot, &endpoints, config);
     let mut ctx = Context {
         world,
         robot: cover.as_ref().unwrap_or(robot),
@@ -648,29 +232,52 @@ pub fn plan_observed(
         progress,
         route_search: None,
     };
-    let lrsma = || Lrsma::new(config.lrsma);
-    let sma = Sma::new(SmaConfig { z: config.lrsma.z });
+    let runs = run_method(&mut ctx)?;
+    Ok(select::finish(&ctx, robot, config.method.name(), runs, started))
+}
+
+/// The runs of the configured method, in order (each draws from the context's generator
+/// after the previous one, so the order is part of the result).
+fn run_method(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     use Interpolation::{CubicSpline, Pchip};
-    let runs: Vec<RunResult> = match config.method {
-        Method::LrsmaHermite { m } => vec![ctx.run("lrsma", &mut lrsma()?, m, Form::One, Pchip, 30, Pick::Best)?],
-        Method::SmaHermite { m } => vec![ctx.run("sma", &mut sma.clone(), m, Form::One, Pchip, 30, Pick::Best)?],
-        Method::LrsmaSpline { m } => {
-            vec![ctx.run("lrsma-spline", &mut lrsma()?, m, Form::One, CubicSpline, 30, Pick::Best)?]
-        }
-        Method::SmaSpline { m } => {
-            vec![ctx.run("sma-spline", &mut sma.clone(), m, Form::One, CubicSpline, 30, Pick::Best)?]
-        }
+    let config = ctx.config;
+    let lrsma = || Lrsma::new(config.lrsma);
+    let sma = || Sma::new(SmaConfig { z: config.lrsma.z });
+    // The fixed-m runs of the paper's Tables 2–3 and §4: form 1, T = 30, the archive's best.
+    let fixed = |name, nodes| RunSpec { name, nodes, form: Form::One, iterations: 30, pick: Pick::Best };
+    Ok(match config.method {
+        Method::LrsmaHermite { m } => vec![ctx.run(fixed("lrsma", m), &mut lrsma()?, Pchip)?],
+        Method::SmaHermite { m } => vec![ctx.run(fixed("sma", m), &mut sma(), Pchip)?],
+        Method::LrsmaSpline { m } => vec![ctx.run(fixed("lrsma-spline", m), &mut lrsma()?, CubicSpline)?],
+        Method::SmaSpline { m } => vec![ctx.run(fixed("sma-spline", m), &mut sma(), CubicSpline)?],
         Method::Adaptive => vec![ctx.adaptive_run("adaptive")?],
         Method::Form2 => vec![ctx.form2_run("form2")?],
         Method::Paper => vec![ctx.adaptive_run("adaptive")?, ctx.form2_run("form2")?],
-        Method::PaperBaseline => vec![
-            ctx.run("lrsma-m3", &mut lrsma()?, 3, Form::One, Pchip, 30, Pick::Best)?,
-            ctx.run("lrsma-m4", &mut lrsma()?, 4, Form::One, Pchip, 30, Pick::Best)?,
-            ctx.form2_run("form2")?,
-        ],
-        Method::Slimepath => slimepath::run(&mut ctx)?,
-    };
-    Ok(finish(&ctx, robot, config.method.name(), runs, started))
+        Method::PaperBaseline => {
+            // paper-spec §9.4: the baseline selects between the m = 4 and the form-2 answers.
+            // The m = 3 run still runs (the paper's total time includes it, and it draws from
+            // the generator before the others), and is reported, but it is no candidate.
+            let mut m3 = ctx.run(fixed("lrsma-m3", 3), &mut lrsma()?, Pchip)?;
+            m3.candidates.clear();
+            vec![m3, ctx.run(fixed("lrsma-m4", 4), &mut lrsma()?, Pchip)?, ctx.form2_run("form2")?]
+        }
+        Method::Slimepath => slimepath::run(ctx)?,
+    })
+}
+
+/// The robot the runs plan with: for the default method, the footprint's convex cover when it
+/// is barely larger ([`planning_cover`]) and fits at both ends; `None` for the robot itself.
+///
+/// A footprint of many pieces (a car with swept front wheels has six) costs several times more
+/// per evaluation than one convex polygon. The cover is conservative (it contains the
+/// footprint), and the final selection still certifies every candidate with the footprint
+/// itself, so planning with it loses no soundness.
+fn planning_robot(world: &World, robot: &Robot, endpoints: &Endpoints, config: &PlannerConfig) -> Option<Robot> {
+    if config.method != Method::Slimepath {
+        return None;
+    }
+    // The cover may not fit where the footprint starts or ends; then plan with the footprint.
+    planning_cover(robot).filter(|c| check_endpoints(world, c, endpoints).is_ok())
 }
 
 /// The robot with its footprint's convex cover ([`Footprint::convex_cover`]), when the footprint
@@ -692,48 +299,34 @@ fn planning_cover(robot: &Robot) -> Option<Robot> {
     (hull <= 1.2 * pieces).then(|| Robot { footprint: cover, ..robot.clone() })
 }
 
-/// Final selection (paper-spec §9.4): among the runs' certified-feasible answers keep the
-/// shortest; with none feasible, the best attempt (fewest violations, then shortest).
-fn finish(ctx: &Context<'_, '_>, robot: &Robot, method: String, runs: Vec<RunResult>, started: Instant) -> Plan {
-    let mut best: Option<(bool, Real, Individual, ObjectiveConfig, Certificate, PathCurve)> = None;
-    for run in &runs {
-        for (cand, config) in &run.candidates {
-            let objective = Objective { config: *config, ..ctx.objective(config.interpolation) };
-            let mut scratch = Scratch::default();
-            let Some(curve) = objective.curve(&cand.x, &mut scratch).cloned() else { continue };
-            let cert = certify(&curve, ctx.world, robot, &ctx.config.certify);
-            let feasible = cert.feasible();
-            let better = match &best {
-                None => true,
-                Some((bf, bl, ..)) => (feasible && !bf) || (feasible == *bf && cert.length < *bl),
-            };
-            if better {
-                best = Some((feasible, cert.length, cand.clone(), *config, cert, curve));
-            }
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::io::{map::load_map, urdf::load_robot};
+    use std::path::Path;
+
+    /// paper-spec §9.4: the baseline selects between the m = 4 and the form-2 answers; the
+    /// m = 3 run runs and is reported, but its answer is never the plan, even when it is the
+    /// only certified one.
+    #[test]
+    fn the_baseline_never_returns_the_m3_answer() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let map = load_map(&root.join("maps/paper-scenario-2.ron")).unwrap();
+        let robot = load_robot(&root.join("robots/point.urdf")).unwrap();
+        let mut only_m3_feasible = 0;
+        for seed in 1..=20 {
+            let config = PlannerConfig { method: Method::PaperBaseline, seed, ..Default::default() };
+            let p = plan(&map, &robot, &config).unwrap();
+            let names: Vec<&str> = p.runs.iter().map(|r| r.name.as_str()).collect();
+            assert_eq!(names, ["lrsma-m3", "lrsma-m4", "form2"]);
+            // The plan is one of the two candidates, bit for bit (same nodes, same objective).
+            let (m4, form2) = (&p.runs[1], &p.runs[2]);
+            assert!(p.breakdown.f1 == m4.f1 || p.breakdown.f1 == form2.f1, "seed {seed}");
+            // ... chosen by the rule: a feasible one when either is.
+            assert_eq!(p.feasible(), m4.feasible || form2.feasible, "seed {seed}");
+            only_m3_feasible += usize::from(p.runs[0].feasible && !p.feasible());
         }
-    }
-    let (_, _, chosen, config, _, curve) = best.expect("every run yields at least one candidate");
-    // Once more with the clearance bound refined, for the report (the verdict is the same: the
-    // refinement only adds clearance queries between proven-clear steps).
-    let certificate = certify(&curve, ctx.world, robot, &ctx.config.certify.reporting());
-    let objective = Objective { config, ..ctx.objective(config.interpolation) };
-    let breakdown = objective.evaluate(&chosen.x, &mut Scratch::default());
-    Plan {
-        method,
-        seed: ctx.config.seed,
-        nodes: chosen.x.chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect(),
-        endpoints: ctx.endpoints,
-        curve,
-        certificate,
-        breakdown,
-        iterations: runs.iter().map(|r| r.summary.iterations).sum(),
-        evaluations: runs.iter().map(|r| r.summary.evaluations).sum(),
-        history: runs.iter().map(|r| (r.summary.name.clone(), r.history.clone())).collect(),
-        runs: runs.into_iter().map(|r| r.summary).collect(),
-        planning_time: started.elapsed(),
-        curvature_limit: ctx.robot.max_curvature,
-        knots: config.knots,
-        interpolation: config.interpolation,
-        route_search: ctx.route_search.clone(),
+        // Runs where m = 3 alone certified exist, so the exclusion is exercised.
+        assert!(only_m3_feasible > 0);
     }
 }

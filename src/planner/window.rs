@@ -15,7 +15,7 @@
 
 use crate::cost::{Objective, Scratch};
 use crate::geometry::curve::Interpolation;
-use crate::geometry::Real;
+use crate::geometry::{Point, Real};
 use crate::optimizer::local::{pattern_search, PatternSearchConfig};
 use crate::optimizer::{Eval, Individual, Problem};
 use rayon::prelude::*;
@@ -81,6 +81,10 @@ pub(super) struct WindowOutcome {
 /// segments it can change with one sample per `spacing` m. With `only_infeasible`, windows
 /// whose segments are already free of penalties are left alone (repair, not shortening).
 /// Stops after a pass that improves nothing, and at `deadline`.
+///
+/// Windows four apart share no nodes (they are at least 3 × stride ≥ the window width apart),
+/// so each sweep runs in four phases whose windows are optimised in parallel, all from the same
+/// nodes, and then written back in order: the result does not depend on the thread count.
 pub(super) fn refine_windows(
     objective: Objective<'_>,
     mut x: Vec<Real>,
@@ -93,74 +97,18 @@ pub(super) fn refine_windows(
 ) -> WindowOutcome {
     let m = x.len() / 2;
     let mut evaluations = 0;
-    // Consecutive windows overlap by half.
-    let stride = (window_nodes / 2).max(1);
     if m < window_nodes {
         return WindowOutcome { x, evaluations };
     }
-    let n_segments = m + 1;
-    // Point i (1-based among the free nodes) moves the PCHIP slopes at i - 1, i and i + 1, so
-    // the segments i - 2 ..= i + 1; the spline reaches further (see the module docs).
-    let reach = match objective.config.interpolation {
-        Interpolation::Pchip => 0,
-        Interpolation::CubicSpline => 3,
-    };
-    let bounds = objective.world.bounds();
-    let starts: Vec<usize> = (0..=m - window_nodes)
-        .step_by(stride)
-        .chain(std::iter::once(m - window_nodes))
-        .collect::<std::collections::BTreeSet<_>>()
-        .into_iter()
-        .collect();
-    // One window's pattern search from the current nodes `x`: the evaluations it spent, and
-    // its nodes when they improved on the window's score.
-    let optimize = |first: usize, x: &[Real]| -> (usize, Option<Vec<Real>>) {
-        if deadline.is_some_and(|d| Instant::now() >= d) {
-            return (0, None);
-        }
-        let (p_lo, p_hi) = (first + 1, first + window_nodes);
-        let segments = p_lo.saturating_sub(2 + reach)..(p_hi + 2 + reach).min(n_segments);
-        // Samples in proportion to the chord length of those segments.
-        let point = |k: usize| -> crate::geometry::Point {
-            if k == 0 {
-                objective.endpoints.start
-            } else if k == m + 1 {
-                objective.endpoints.goal
-            } else {
-                crate::geometry::Point::new(x[2 * (k - 1)], x[2 * (k - 1) + 1])
-            }
-        };
-        let chord: Real = segments.clone().map(|k| (point(k + 1) - point(k)).length()).sum();
-        let samples = ((chord / spacing).ceil() as usize).max(8);
-        let window = &x[2 * first..2 * (first + window_nodes)];
-        let (lower, upper): (Vec<Real>, Vec<Real>) = window
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| {
-                let (lo, hi) = if i % 2 == 0 { (bounds.min.x, bounds.max.x) } else { (bounds.min.y, bounds.max.y) };
-                ((v - WINDOW_REACH).max(lo), (v + WINDOW_REACH).min(hi))
-            })
-            .unzip();
-        let problem = WindowProblem { objective, full: x, first, segments, samples, lower, upper };
-        let start = Individual { eval: problem.evaluate(window), x: window.to_vec() };
-        if only_infeasible && start.eval.feasible {
-            return (1, None);
-        }
-        // Steps are fractions of the 4 m box: 20 cm down to 1 mm.
-        let ps = PatternSearchConfig { initial_step: 0.05, min_step: 2.5e-4, max_evaluations };
-        let (best, used) = pattern_search(&problem, &start, &ps, deadline);
-        (used + 1, (best.eval.cost < start.eval.cost).then_some(best.x))
-    };
-    // Windows four apart in `starts` share no nodes (they are at least 3 × stride ≥ the window
-    // width apart), so each sweep runs in four phases whose windows are optimised in parallel,
-    // all from the same nodes, and then written back in order: the result does not depend on
-    // the thread count.
+    let windows = Windows { objective, spacing, window_nodes, max_evaluations, only_infeasible, deadline };
+    let starts = window_starts(m, window_nodes);
     for _ in 0..sweeps {
         let mut improved = false;
         for phase in 0..4 {
             let batch: Vec<usize> =
                 starts.iter().enumerate().filter(|(i, _)| i % 4 == phase).map(|(_, &f)| f).collect();
-            let results: Vec<(usize, Option<Vec<Real>>)> = batch.par_iter().map(|&first| optimize(first, &x)).collect();
+            let results: Vec<(usize, Option<Vec<Real>>)> =
+                batch.par_iter().map(|&first| windows.optimize(first, &x)).collect();
             for (&first, (used, best)) in batch.iter().zip(results) {
                 evaluations += used;
                 if let Some(b) = best {
@@ -168,7 +116,7 @@ pub(super) fn refine_windows(
                     x[2 * first..2 * (first + window_nodes)].copy_from_slice(&b);
                 }
             }
-            if deadline.is_some_and(|d| Instant::now() >= d) {
+            if windows.out_of_time() {
                 return WindowOutcome { x, evaluations };
             }
         }
@@ -177,6 +125,96 @@ pub(super) fn refine_windows(
         }
     }
     WindowOutcome { x, evaluations }
+}
+
+/// The first node of every window of `window_nodes` among `m` free nodes: every half window
+/// (consecutive windows overlap by half), and a last one flush with the goal end.
+fn window_starts(m: usize, window_nodes: usize) -> Vec<usize> {
+    let stride = (window_nodes / 2).max(1);
+    (0..=m - window_nodes)
+        .step_by(stride)
+        .chain(std::iter::once(m - window_nodes))
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect()
+}
+
+/// The settings of one [`refine_windows`] call, shared by its windows.
+struct Windows<'a> {
+    objective: Objective<'a>,
+    spacing: Real,
+    window_nodes: usize,
+    max_evaluations: usize,
+    only_infeasible: bool,
+    deadline: Option<Instant>,
+}
+
+impl Windows<'_> {
+    /// Whether the deadline has passed.
+    fn out_of_time(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// The segments the window starting at free node `first` can change, among those of `m`
+    /// free nodes. Point i (1-based among the free nodes) moves the PCHIP slopes at i − 1, i
+    /// and i + 1, so the segments i − 2 ..= i + 1; the spline reaches three segments further
+    /// (see the module docs).
+    fn segments(&self, first: usize, m: usize) -> Range<usize> {
+        let reach = match self.objective.config.interpolation {
+            Interpolation::Pchip => 0,
+            Interpolation::CubicSpline => 3,
+        };
+        let (p_lo, p_hi) = (first + 1, first + self.window_nodes);
+        p_lo.saturating_sub(2 + reach)..(p_hi + 2 + reach).min(m + 1)
+    }
+
+    /// One window's pattern search from the current nodes `x`: the evaluations it spent, and
+    /// its nodes when they improved on the window's score.
+    fn optimize(&self, first: usize, x: &[Real]) -> (usize, Option<Vec<Real>>) {
+        if self.out_of_time() {
+            return (0, None);
+        }
+        let m = x.len() / 2;
+        let segments = self.segments(first, m);
+        // Samples in proportion to the chord length of those segments.
+        let ends = self.objective.endpoints;
+        let point = |k: usize| -> Point {
+            if k == 0 {
+                ends.start
+            } else if k == m + 1 {
+                ends.goal
+            } else {
+                Point::new(x[2 * (k - 1)], x[2 * (k - 1) + 1])
+            }
+        };
+        let chord: Real = segments.clone().map(|k| (point(k + 1) - point(k)).length()).sum();
+        let samples = ((chord / self.spacing).ceil() as usize).max(8);
+        let window = &x[2 * first..2 * (first + self.window_nodes)];
+        let (lower, upper) = self.reach_box(window);
+        let problem = WindowProblem { objective: self.objective, full: x, first, segments, samples, lower, upper };
+        let start = Individual { eval: problem.evaluate(window), x: window.to_vec() };
+        if self.only_infeasible && start.eval.feasible {
+            return (1, None);
+        }
+        // Steps are fractions of the 4 m box: 20 cm down to 1 mm.
+        let ps = PatternSearchConfig { initial_step: 0.05, min_step: 2.5e-4, max_evaluations: self.max_evaluations };
+        let (best, used) = pattern_search(&problem, &start, &ps, self.deadline);
+        (used + 1, (best.eval.cost < start.eval.cost).then_some(best.x))
+    }
+
+    /// The box the window's coordinates may move in: [`WINDOW_REACH`] around where they are,
+    /// within the map.
+    fn reach_box(&self, window: &[Real]) -> (Vec<Real>, Vec<Real>) {
+        let bounds = self.objective.world.bounds();
+        window
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| {
+                let (lo, hi) = if i % 2 == 0 { (bounds.min.x, bounds.max.x) } else { (bounds.min.y, bounds.max.y) };
+                ((v - WINDOW_REACH).max(lo), (v + WINDOW_REACH).min(hi))
+            })
+            .unzip()
+    }
 }
 
 #[cfg(test)]

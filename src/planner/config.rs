@@ -1,0 +1,211 @@
+//! What a plan is asked to do: the procedure ([`Method`]) and its settings
+//! ([`PlannerConfig`]).
+//!
+//! The methods are the paper's procedures (paper-spec §9, `docs/paper-spec.md`), kept so that
+//! its tables can be reproduced, plus slimepath's own default. They differ in which optimizer
+//! runs, on how many free nodes, with which curve and fitness, and for how many iterations:
+//!
+//! | method | runs | m | curve | fitness | T |
+//! | --- | --- | --- | --- | --- | --- |
+//! | `lrsma-mM`, `sma-mM` | one | M | PCHIP | form 1 | 30 |
+//! | `lrsma-spline-mM`, `sma-spline-mM` | one | M | C2 cubic spline | form 1 | 30 |
+//! | `adaptive` | adaptive LRSMA | 3 → `max_nodes` | PCHIP | form 1 | 40 |
+//! | `form2` | LRSMA | 3 | PCHIP | form 2 | `form2_iterations` |
+//! | `paper` | `adaptive` + `form2` | | | | |
+//! | `paper-baseline` | `lrsma-m3` + `lrsma-m4` + `form2` | | | | |
+//! | `slimepath` | seeds, adaptive LRSMA, refinement | from the seeds | both | form 2 | 60 |
+//!
+//! ```
+//! use slimepath::planner::Method;
+//!
+//! let m = Method::from_name("lrsma-spline-m4")?;
+//! assert_eq!(m, Method::LrsmaSpline { m: 4 });
+//! assert_eq!(m.name(), "lrsma-spline-m4"); // names round-trip
+//! assert!(Method::from_name("lrsma-m0").is_err()); // m runs from 1 to 32
+//! # Ok::<(), slimepath::Error>(())
+//! ```
+
+use crate::certify::CertifyConfig;
+use crate::cost::ObjectiveConfig;
+use crate::geometry::Real;
+use crate::optimizer::LrsmaConfig;
+use crate::{Error, Result};
+use serde::Serialize;
+use std::time::Duration;
+
+/// The planning procedures, selectable by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// LRSMA, Hermite curve, fixed m, form 1, T = 30 (paper Tables 2–3).
+    LrsmaHermite {
+        /// Free nodes.
+        m: usize,
+    },
+    /// SMA, Hermite curve, fixed m, form 1, T = 30.
+    SmaHermite {
+        /// Free nodes.
+        m: usize,
+    },
+    /// LRSMA, cubic spline ("B-spline"), fixed m, T = 30 (paper §4.2).
+    LrsmaSpline {
+        /// Free nodes.
+        m: usize,
+    },
+    /// SMA, cubic spline ("B-spline"), fixed m, T = 30 (paper §4.1).
+    SmaSpline {
+        /// Free nodes.
+        m: usize,
+    },
+    /// Adaptive LRSMA, Hermite, m from 3, T = 40 (paper Tables 2–3).
+    Adaptive,
+    /// Curvature-constrained LRSMA: form 2, m = 3, T = 100 (paper Table 4).
+    Form2,
+    /// The paper's full method: adaptive run and form-2 run, the shorter feasible wins (Table 5).
+    Paper,
+    /// The paper's baseline final selection: LRSMA m = 3 and m = 4 runs plus the form-2 run,
+    /// selecting between the m = 4 and the form-2 answers (paper-spec §9.4; the m = 3 run is
+    /// run, and its time counted, as the paper's total includes it, but it is not a candidate).
+    PaperBaseline,
+    /// slimepath's default: adaptive LRSMA seeded from a geometric shortest path, chord-length
+    /// knots, curvature-constrained fitness, then pattern-search refinement and certification
+    /// with repair (see the [`crate::planner`] docs).
+    Slimepath,
+}
+
+impl Method {
+    /// Every method name `from_name` accepts.
+    pub const NAMES: &'static [&'static str] = &[
+        "slimepath",
+        "paper",
+        "paper-baseline",
+        "adaptive",
+        "form2",
+        "lrsma-m3",
+        "lrsma-m4",
+        "sma-m3",
+        "sma-m4",
+        "lrsma-spline-m3",
+        "lrsma-spline-m4",
+        "sma-spline-m3",
+        "sma-spline-m4",
+    ];
+
+    /// Parses a method name (`lrsma-m3`, `sma-spline-m4`, `adaptive`, `form2`, `paper`, …).
+    /// The fixed-m methods take any m from 1 to 32, not only the listed 3 and 4.
+    ///
+    /// # Errors
+    /// [`Error::InvalidConfig`] listing the valid names.
+    pub fn from_name(name: &str) -> Result<Method> {
+        let fixed = |prefix: &str| -> Option<usize> {
+            let m: usize = name.strip_prefix(prefix)?.parse().ok()?;
+            (1..=32).contains(&m).then_some(m)
+        };
+        Ok(match name {
+            "slimepath" => Method::Slimepath,
+            "paper" => Method::Paper,
+            "paper-baseline" => Method::PaperBaseline,
+            "adaptive" => Method::Adaptive,
+            "form2" => Method::Form2,
+            // The longer prefixes first: "lrsma-spline-m4" also starts with "lrsma-".
+            _ => {
+                if let Some(m) = fixed("lrsma-spline-m") {
+                    Method::LrsmaSpline { m }
+                } else if let Some(m) = fixed("sma-spline-m") {
+                    Method::SmaSpline { m }
+                } else if let Some(m) = fixed("lrsma-m") {
+                    Method::LrsmaHermite { m }
+                } else if let Some(m) = fixed("sma-m") {
+                    Method::SmaHermite { m }
+                } else {
+                    return Err(Error::config(
+                        "method",
+                        format!("unknown method '{name}'; expected one of: {}", Method::NAMES.join(", ")),
+                    ));
+                }
+            }
+        })
+    }
+
+    /// The canonical name.
+    pub fn name(&self) -> String {
+        match self {
+            Method::LrsmaHermite { m } => format!("lrsma-m{m}"),
+            Method::SmaHermite { m } => format!("sma-m{m}"),
+            Method::LrsmaSpline { m } => format!("lrsma-spline-m{m}"),
+            Method::SmaSpline { m } => format!("sma-spline-m{m}"),
+            Method::Adaptive => "adaptive".into(),
+            Method::Form2 => "form2".into(),
+            Method::Paper => "paper".into(),
+            Method::Slimepath => "slimepath".into(),
+            Method::PaperBaseline => "paper-baseline".into(),
+        }
+    }
+}
+
+/// Planner settings. Defaults are the paper's (paper-spec §10) except the collision term, which
+/// is [`CollisionTerm::Swept`](crate::cost::CollisionTerm::Swept): the paper's sample-only term
+/// lets optimizers tunnel between samples, so its "best" paths are rarely collision-free on the
+/// continuous curve.
+#[derive(Debug, Clone)]
+pub struct PlannerConfig {
+    /// The procedure.
+    pub method: Method,
+    /// Seed of the one generator behind every draw.
+    pub seed: u64,
+    /// Population size N.
+    pub population: usize,
+    /// Overrides every sub-run's iteration count T.
+    pub iterations: Option<usize>,
+    /// Iterations of the form-2 run when not overridden (the paper does not state it; A25).
+    pub form2_iterations: usize,
+    /// Largest node count for adaptive insertion.
+    pub max_nodes: usize,
+    /// Objective settings (samples, knots, collision term, weights).
+    pub objective: ObjectiveConfig,
+    /// LRSMA operator settings.
+    pub lrsma: LrsmaConfig,
+    /// Maturity threshold ρ.
+    pub rho: Real,
+    /// Wall-clock budget for the whole plan.
+    pub time_limit: Option<Duration>,
+    /// Evaluate populations with rayon (bit-identical results).
+    pub parallel: bool,
+    /// Certification settings.
+    pub certify: CertifyConfig,
+}
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        PlannerConfig {
+            method: Method::Slimepath,
+            seed: 0,
+            population: 20,
+            iterations: None,
+            form2_iterations: 100,
+            max_nodes: 4,
+            objective: ObjectiveConfig::default(),
+            lrsma: LrsmaConfig::default(),
+            rho: 0.9,
+            time_limit: None,
+            parallel: false,
+            certify: CertifyConfig::default(),
+        }
+    }
+}
+
+impl PlannerConfig {
+    /// Checks the settings no run can start without.
+    ///
+    /// # Errors
+    /// [`Error::InvalidConfig`] for fewer than 2 individuals or fewer than 2 samples.
+    pub(super) fn validate(&self) -> Result<()> {
+        if self.population < 2 {
+            return Err(Error::config("population", "must be at least 2"));
+        }
+        if self.objective.samples < 2 {
+            return Err(Error::config("samples", "must be at least 2"));
+        }
+        Ok(())
+    }
+}

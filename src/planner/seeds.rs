@@ -1,0 +1,310 @@
+//! Where the default method starts: node sets from geometric routes, so the optimizers refine
+//! a good guess instead of searching the whole map from random nodes.
+//!
+//! Two kinds of seed:
+//!
+//! - **Disc seeds** ([`seed_node_sets`]): the exact shortest path of a disc around the
+//!   obstacles ([`crate::bound::seed_path`]), for the footprint's inscribed half-width and for
+//!   a roomier disc, as the points where it turns ([`turn_nodes`]) and resampled evenly. On a
+//!   map too large for the exact search it comes from a corridor or the obstacle-aware grid
+//!   ([`crate::search`]), and is then *inexact*: a disc's path may go where a long footprint
+//!   cannot follow.
+//! - **A route seed** ([`search_seed`]): a Hybrid-A* route over position and heading, for the
+//!   robots whose paths depend on the heading (the rule is [`wants_search_seed`]).
+//!
+//! A seed is a list of free nodes, start and goal excluded.
+
+use super::runs::Context;
+use crate::bound::{PathKind, PathPiece, ShortestPath};
+use crate::cost::Endpoints;
+use crate::geometry::{Point, Pose, Real};
+use crate::robot::{Footprint, Robot};
+use crate::search::{hybrid_astar, ClearanceField, DistanceGrid, Pose2, SearchConfig, SearchSummary};
+use crate::world::World;
+use std::time::Instant;
+
+/// Clearance added to the seed radius, m, so a seed does not start out touching obstacles.
+pub(super) const SEED_CLEARANCE: Real = 0.05;
+
+/// Node spacing of a grid-route seed, m.
+const GRID_ROUTE_NODE_SPACING: Real = 1.0;
+
+/// Most expansions of the seed search: enough for the warehouse's 40 m detour around the row
+/// ends (about 47,000), bounded so a hopeless problem costs at most a few seconds.
+const SEARCH_SEED_EXPANSIONS: usize = 150_000;
+
+/// The seed search turns at most this fraction of κ_max: a smooth curve through points of an
+/// arc at exactly κ_max overshoots it between the points, and the refinement needs the slack.
+const SEARCH_SEED_CURVATURE: Real = 0.85;
+
+/// Circumradius × κ_max from which a footprint counts as swinging out in turns, so that it gets
+/// a search seed even with free headings.
+const SWEEPING_FOOTPRINT: Real = 0.5;
+
+/// Node spacings of the search seeds, in turning radii: one start for refinement each. Dense
+/// nodes follow the route's arcs; sparse ones leave the C2 spline room to keep its curvature
+/// within the limit (on the car's warehouse entry the 0.8 R start certified nowhere).
+const SEARCH_SEED_NODE_SPACING: [Real; 2] = [0.8, 1.6];
+
+/// Map area (m²) above which long disc seeds are left to the windowed refinement rather than
+/// given a route seed: 100 m × 100 m.
+const VAST_MAP_AREA: Real = 1e4;
+
+/// Seed node sets from start to goal: for each disc radius ([`seed_radii`]) its turn points and
+/// its path resampled evenly, and finally the straight line (no nodes) as a fallback. Also
+/// whether a seed came from a corridor or the grid rather than the exact tangent graph.
+pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> (Vec<Vec<Point>>, bool) {
+    let mut inexact = false;
+    let mut seeds = Vec::new();
+    let mut used: Vec<Real> = Vec::new();
+    for r in seed_radii(&ctx.robot.footprint) {
+        let radius = fitting_radius(ctx, r);
+        // Two requested radii can shrink to the same one; its seeds would only repeat work.
+        if used.iter().any(|u| (u - radius).abs() < 1e-6) {
+            continue;
+        }
+        used.push(radius);
+        seeds.extend(disc_seeds(ctx, radius, &mut inexact));
+    }
+    seeds.push(Vec::new());
+    (seeds, inexact)
+}
+
+/// The disc radii to seed with, m: the footprint's inscribed half-width, and a roomier one.
+///
+/// The exact shortest path of a disc may squeeze through a gap exactly as wide as the disc,
+/// where no path with clearance exists, hence the second radius: an elongated footprint gets
+/// its circumradius, a round one a disc 0.15 m larger (this took the disc AGV in `clutter-100`
+/// from 5/20 to 20/20 certified, with a shorter median). A point gets 0 and 0.25 m, the exact
+/// path hugging the obstacles and one kept off them.
+fn seed_radii(fp: &Footprint) -> Vec<Real> {
+    if fp.is_point() {
+        return vec![0.0, 0.25];
+    }
+    let half_width = fp.half_width();
+    if fp.circumradius() > half_width * 1.2 {
+        vec![half_width, fp.circumradius()]
+    } else {
+        vec![half_width, half_width + 0.15]
+    }
+}
+
+/// `r`, or less where the start or goal lies closer than `r` to an obstacle or the bounds (a
+/// point robot may start on the map corner): the largest radius that fits at both ends.
+/// Other reasons for finding no path (too many obstacles in reach) do not improve with a
+/// smaller radius, so only the ends are measured.
+fn fitting_radius(ctx: &Context<'_, '_>, r: Real) -> Real {
+    let b = ctx.world.bounds();
+    let room = |p: Point| {
+        let walls = (p.x - b.min.x).min(b.max.x - p.x).min(p.y - b.min.y).min(b.max.y - p.y);
+        let c = ctx.world.clearance(&Footprint::point(), &Pose::new(p, 0.0), r.max(1e-9)).distance;
+        walls.min(c)
+    };
+    let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
+    r.min(room(start).min(room(goal)) - 1e-9).max(0.0)
+}
+
+/// The seeds of the disc of `radius` m: its path's turn points and the path resampled evenly
+/// (from the tangent graph or a corridor), or else a grid route resampled every metre.
+/// Sets `inexact` when the path is not the exact one.
+fn disc_seeds(ctx: &Context<'_, '_>, radius: Real, inexact: &mut bool) -> Vec<Vec<Point>> {
+    let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
+    let found = crate::bound::seed_path(ctx.world, start, goal, radius);
+    let Some((path, kind)) = found else {
+        // No tangent-graph path (a map too large for it, and the corridor along the start–goal
+        // line holds none: a long detour). The grid route finds every route that exists at its
+        // resolution; its nodes are spaced about a metre apart.
+        *inexact = true;
+        let Some(route) = grid_route(ctx, radius + SEED_CLEARANCE).or_else(|| grid_route(ctx, radius)) else {
+            return Vec::new();
+        };
+        let m = ((polyline_length(&route) / GRID_ROUTE_NODE_SPACING).ceil() as usize).max(3);
+        return vec![points(&resample_polyline(&route, m))];
+    };
+    *inexact |= kind == PathKind::Corridor;
+    // A little above the turning radius, so the seed does not start at the limit.
+    let min_radius = ctx.robot.max_curvature.map_or(0.0, |k| 1.05 / k);
+    let turns = turn_nodes(&path, min_radius);
+    // Also the path itself, resampled evenly with as many nodes as it has turn points: a
+    // different start for the same homotopy class. At least one node per 5 m: a few sharp
+    // corners (polygon maps) give few turn points, and three nodes cannot follow a 25 m path
+    // through aisles.
+    let m = turns.len().max((path.length / 5.0).ceil() as usize).clamp(3, 14);
+    let even = points(&resample_polyline(&path.waypoints, m));
+    vec![turns, even]
+}
+
+/// Interleaved coordinates as points.
+pub(super) fn points(x: &[Real]) -> Vec<Point> {
+    x.chunks_exact(2).map(|c| Point::new(c[0], c[1])).collect()
+}
+
+/// Points as interleaved coordinates.
+pub(super) fn coordinates(nodes: &[Point]) -> Vec<Real> {
+    nodes.iter().flat_map(|p| [p.x, p.y]).collect()
+}
+
+/// A polyline route for a disc of `radius` m on the obstacle-aware grid of [`crate::search`],
+/// on cells of a tenth of a metre or finer (at most 4 million cells over the map).
+fn grid_route(ctx: &Context<'_, '_>, radius: Real) -> Option<Vec<Point>> {
+    let b = ctx.world.bounds();
+    let area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+    let cell = (radius / 2.0).clamp(0.02, 0.1).max((area / 4e6).sqrt());
+    let field = ClearanceField::new(ctx.world, cell, radius + 1.5 * cell, ctx.deadline)?;
+    let grid = DistanceGrid::new(ctx.world, &field, radius, ctx.endpoints.goal);
+    grid.route(ctx.world, ctx.endpoints.start)
+}
+
+/// What the disc seeds turned out to be, which decides whether a route seed is wanted.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct DiscSeeds {
+    /// No disc seed was found (only the straight line remains).
+    pub none: bool,
+    /// A disc seed came from a corridor or the grid, not the exact tangent graph.
+    pub inexact: bool,
+    /// A disc seed has more than `LONG_PATH_NODES` turn points (a long path through clutter).
+    pub long: bool,
+}
+
+/// Whether a curvature-limited `robot` gets a Hybrid-A* route seed. This is the one place
+/// the rule lives; each condition and its reason:
+///
+/// 1. **An end heading is fixed** → yes. The route then depends on the turning radius (how
+///    wide to swing out to arrive at the heading), which the disc seeds ignore.
+/// 2. **No disc seed was found** → yes: the route is the only start there is.
+///
+/// Otherwise all of 3–5 must hold:
+///
+/// 3. **The footprint is not round** (neither a point nor a disc centred on `base_link`). A
+///    round footprint sweeps the same whatever its heading, so a disc seed is already exact
+///    for it.
+/// 4. **Not long disc seeds on a vast map** (more than `LONG_PATH_NODES` turn points, and a map
+///    over 100 m × 100 m, like the 10,000-polygon crossing). The search's grids there cost
+///    seconds, and the windowed refinement handles long seeds.
+/// 5. **The footprint swings out in turns, or the disc seeds are inexact.** A footprint with
+///    circumradius × κ_max ≥ 0.5 (the car: 0.66) sweeps more in a turn than the disc seeds
+///    assume; and a disc path from a corridor or the grid may go where a long footprint cannot
+///    follow. The 0.6 × 0.4 m diff-drive (0.36) on exact disc seeds gets no route: its seeds
+///    certify 20/20, and the route would shorten its paths by 0.1–0.9 % at twice the time.
+fn wants_search_seed(world: &World, robot: &Robot, kappa: Real, endpoints: &Endpoints, disc: DiscSeeds) -> bool {
+    let headings_fixed = endpoints.headings.start.is_some() || endpoints.headings.goal.is_some();
+    let fp = &robot.footprint;
+    let round = fp.is_point() || fp.centered_disc_radius().is_some();
+    let b = world.bounds();
+    let vast = (b.max.x - b.min.x) * (b.max.y - b.min.y) > VAST_MAP_AREA;
+    let long_and_vast = disc.long && vast;
+    let swings = fp.circumradius() * kappa >= SWEEPING_FOOTPRINT;
+    headings_fixed || disc.none || (!round && !long_and_vast && (swings || disc.inexact))
+}
+
+/// Route seeds from the Hybrid-A* search over position and heading ([`crate::search`]), when
+/// [`wants_search_seed`] says so: the route resampled at each of
+/// [`SEARCH_SEED_NODE_SPACING`] (0.8 and 1.6 turning radii between nodes), so the curve
+/// through them can follow its arcs. Empty when the robot is unconstrained, the rule says no,
+/// or the search finds nothing; the search's summary whenever it ran.
+pub(super) fn search_seed(
+    world: &World,
+    robot: &Robot,
+    endpoints: &Endpoints,
+    deadline: Option<Instant>,
+    disc: DiscSeeds,
+) -> (Vec<Vec<Point>>, Option<SearchSummary>) {
+    let Some(kappa) = robot.max_curvature else { return (Vec::new(), None) };
+    if !wants_search_seed(world, robot, kappa, endpoints, disc) {
+        return (Vec::new(), None);
+    }
+    let began = Instant::now();
+    let (start, goal, headings) = (endpoints.start, endpoints.goal, endpoints.headings);
+    // A free start heading points along the chord; a free goal heading is left to the search.
+    let chord = (goal.y - start.y).atan2(goal.x - start.x);
+    let config = SearchConfig {
+        max_expansions: SEARCH_SEED_EXPANSIONS,
+        time_limit: deadline.map(|d| d.saturating_duration_since(Instant::now())),
+        ..SearchConfig::default()
+    };
+    let out = hybrid_astar(
+        world,
+        &robot.footprint,
+        kappa * SEARCH_SEED_CURVATURE,
+        Pose2::new(start.x, start.y, headings.start.unwrap_or(chord)),
+        headings.goal,
+        Pose2::new(goal.x, goal.y, headings.goal.unwrap_or(0.0)),
+        &config,
+    );
+    let summary = out.summary(began.elapsed().as_secs_f64());
+    let Some(route) = out.path else { return (Vec::new(), Some(summary)) };
+    let poly: Vec<Point> = route.sample(0.05).iter().map(|p| Point::new(p.x, p.y)).collect();
+    let starts = SEARCH_SEED_NODE_SPACING
+        .iter()
+        .map(|spacing| {
+            let m = ((route.length() * kappa / spacing).ceil() as usize).max(3);
+            points(&resample_polyline(&poly, m))
+        })
+        .collect();
+    (starts, Some(summary))
+}
+
+/// Points where a shortest path turns: along each arc, nodes at most 0.6 rad apart (both ends
+/// included), pushed [`SEED_CLEARANCE`] outwards, and merged when closer than 0.5 m.
+///
+/// An arc tighter than the robot's turning radius (a polygon corner, radius = the footprint's
+/// half-width) is replaced by the fillet of radius `min_radius` that turns through the same
+/// angle between the same two tangent lines: it lies further from the corner than the arc does,
+/// so it is a curvature-feasible seed for the same turn.
+fn turn_nodes(path: &ShortestPath, min_radius: Real) -> Vec<Point> {
+    let mut pts: Vec<Point> = Vec::new();
+    for piece in &path.pieces {
+        if let PathPiece::Arc { center, radius, from_angle, sweep } = *piece {
+            let ring = radius + SEED_CLEARANCE;
+            let r = ring.max(min_radius);
+            let mid = from_angle + sweep / 2.0;
+            let normal = Point::new(mid.cos(), mid.sin());
+            let half = (sweep.abs() / 2.0).cos();
+            // Centre of the fillet: on the bisector, where a circle of radius r touches both
+            // tangent lines; near a U-turn the lines barely meet, so keep the far point instead.
+            let c = if half > 0.2 { center + normal * ((ring - r) / half) } else { center + normal * (ring - r) };
+            let k = ((sweep.abs() / 0.6).ceil() as usize).max(1);
+            for i in 0..=k {
+                let a = from_angle + sweep * i as Real / k as Real;
+                pts.push(c + Point::new(a.cos(), a.sin()) * r);
+            }
+        }
+    }
+    let mut merged: Vec<Point> = Vec::new();
+    for p in pts {
+        match merged.last_mut() {
+            Some(q) if (p - *q).length() < 0.5 => *q = (*q + p) * 0.5,
+            _ => merged.push(p),
+        }
+    }
+    merged
+}
+
+/// `m` points at equal arc-length fractions k/(m+1) of a polyline, interleaved.
+///
+/// A polyline of fewer than two points has no length to divide; its points are repeated.
+pub(super) fn resample_polyline(poly: &[Point], m: usize) -> Vec<Real> {
+    if poly.len() < 2 {
+        return poly.iter().cycle().take(m).flat_map(|p| [p.x, p.y]).collect();
+    }
+    let lengths: Vec<Real> = poly.windows(2).map(|w| (w[1] - w[0]).length()).collect();
+    let total: Real = lengths.iter().sum();
+    let mut out = Vec::with_capacity(2 * m);
+    for k in 1..=m {
+        let mut target = total * k as Real / (m + 1) as Real;
+        let mut i = 0;
+        while i + 1 < lengths.len() && target > lengths[i] {
+            target -= lengths[i];
+            i += 1;
+        }
+        let w = if lengths[i] > 0.0 { (target / lengths[i]).clamp(0.0, 1.0) } else { 0.0 };
+        let p = poly[i] + (poly[i + 1] - poly[i]) * w;
+        out.extend([p.x, p.y]);
+    }
+    out
+}
+
+/// The length of a polyline, m.
+pub(super) fn polyline_length(poly: &[Point]) -> Real {
+    poly.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+}
