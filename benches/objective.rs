@@ -35,16 +35,19 @@ use slimepath::world::World;
 use std::hint::black_box;
 use std::time::Duration;
 
+/// Measures `objective.evaluate(nodes)` with a scratch warmed by one evaluation first.
 fn run(c: &mut Criterion, id: &str, objective: &Objective<'_>, nodes: &[Real]) {
     let mut scratch = Scratch::default();
     objective.evaluate(nodes, &mut scratch);
     c.bench_function(&format!("objective/{id}"), |b| b.iter(|| objective.evaluate(black_box(nodes), &mut scratch)));
 }
 
+/// The objective of `robot` on `world` between `endpoints`, with `config`.
 fn objective<'a>(world: &'a World, robot: &'a Robot, endpoints: Endpoints, config: ObjectiveConfig) -> Objective<'a> {
     Objective { world, robot, endpoints, config }
 }
 
+/// The point robot (and the car) on scenario 1 and the mine drift.
 fn bench_point(c: &mut Criterion) {
     let map = common::map("paper-scenario-1.ron");
     let robot = common::robot("point.urdf");
@@ -65,6 +68,7 @@ fn bench_point(c: &mut Criterion) {
     run(c, "ackermann/mine-drift", &obj, &centreline);
 }
 
+/// The rectangle on the warehouse, through the racks and along the aisles.
 fn bench_rect_warehouse(c: &mut Criterion) {
     let map = common::map("warehouse.ron");
     let robot = common::robot("rect-diffdrive.urdf");
@@ -77,6 +81,7 @@ fn bench_rect_warehouse(c: &mut Criterion) {
     run(c, "rect/warehouse-aisles", &obj, &aisles);
 }
 
+/// The rectangle on generated maps of growing obstacle count.
 fn bench_rect_generated(c: &mut Criterion) {
     let robot = common::robot("rect-diffdrive.urdf");
     for n in [100, 1_000, 10_000] {

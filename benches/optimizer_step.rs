@@ -1,6 +1,11 @@
-//! One optimizer iteration (`Optimizer::next_iter`) of SMA, LRSMA and adaptive LRSMA on the
-//! paper scenario 1 `PathProblem` (point robot, default objective = swept term, form 1, N = 20,
-//! m = 3, serial evaluation).
+//! One optimizer iteration (`Driver::step`, which calls `Optimizer::next_iter`) of SMA, LRSMA
+//! and adaptive LRSMA on the paper scenario 1 `PathProblem` (point robot, default objective =
+//! swept term, form 1, N = 20, m = 3, serial evaluation).
+//!
+//! The figures are in `docs/performance.md`. An iteration is dominated by its objective
+//! evaluations: N for the SMA move, plus 1 to 3 for
+//! LRSMA's Lévy step and N/2 when a rotation fires; so the three differ mostly by how many
+//! evaluations they make, and `objective` measures what one costs.
 //!
 //! The state is prepared once per optimizer: a uniform population (seed 0), `Driver::start`,
 //! then `WARM` iterations of `Driver::step` so the step measured is a mid-run one (iteration 11 of T = 30, or of
@@ -20,10 +25,15 @@ use slimepath::optimizer::{
 use slimepath::planner::{endpoints_of, PathProblem};
 use std::time::Duration;
 
+/// Population size N, the planner's default.
 const POPULATION: usize = 20;
+/// Free nodes m, the paper's starting count.
 const NODES: usize = 3;
+/// Iterations run before measuring, so the measured step is a mid-run one.
 const WARM: usize = 10;
 
+/// Measures one iteration of `opt` on `problem` under an iteration budget of `t`, from the
+/// state after [`WARM`] iterations.
 fn bench_step<O: Optimizer + Clone>(c: &mut Criterion, id: &str, problem: &PathProblem<'_>, mut opt: O, t: usize) {
     // The driver's own one-iteration step, so the measured work is what `Driver::run` does
     // per iteration (observers aside): the solver's move plus the driver's bookkeeping.
@@ -47,6 +57,7 @@ fn bench_step<O: Optimizer + Clone>(c: &mut Criterion, id: &str, problem: &PathP
     });
 }
 
+/// The three optimizers on scenario 1, with the planner's budgets (T = 30; 40 for adaptive).
 fn bench_optimizers(c: &mut Criterion) {
     let map = common::map("paper-scenario-1.ron");
     let robot = common::robot("point.urdf");

@@ -1,15 +1,24 @@
-//! The objective of paper-spec §4, generalised to footprints.
+//! The objective of paper-spec §4 (`docs/paper-spec.md`), generalised to footprints: what the
+//! optimizers minimise, for the free nodes of a path between a fixed start and goal.
+//!
+//! An evaluation builds the curve through start, nodes and goal ([`Objective::curve`]),
+//! samples it at n_s points (position, unit tangent, signed curvature), and scores the samples
+//! term by term, one function each:
 //!
 //! - **f1**: length of the sampled polyline, m.
 //! - **f2**: the collision term. The footprint is posed at each sample, heading along the
 //!   tangent, and parry measures how deep it reaches into each obstacle part. Depth is
 //!   normalised by the obstacle's [`scale`](crate::world::Obstacle::scale) (the radius for a
-//!   circle), averaged over samples and summed over parts. For a point robot among circles this
-//!   is exactly the paper's `Σ_k (1/n) Σ_j max(0, 1 − |q_j − c_k|/r_k)`.
-//! - **f3**: the curvature excess `max(0, κ_max − κ_limit)`, 1/m.
-//! - Form 1 = η1 f1 + η2 f2; form 2 = form 1 + η3 f3.
+//!   circle) and summed over parts and samples (the paper's term averages over samples). For a
+//!   point robot among circles the paper's term is exactly its
+//!   `Σ_k (1/n) Σ_j max(0, 1 − |q_j − c_k|/r_k)`.
+//! - **f3**: the curvature excess `max(0, κ_max − κ_limit)`, 1/m, with κ_max over the samples
+//!   (and both sides of every knot, where PCHIP's curvature jumps).
+//! - Form 1 = η1 f1 + η2 f2; form 2 = form 1 + η3 f3. The weights η2 = η3 = 1000 make a
+//!   centimetre of penetration cost about as much as ten metres of length: the penalties act
+//!   as near-hard constraints.
 //!
-//! Two collision terms are available ([`CollisionTerm`]):
+//! Three collision terms are available ([`CollisionTerm`]):
 //! - [`CollisionTerm::PaperSamples`]: the paper's, literal. It looks only at the samples, and
 //!   optimizers exploit that: their best paths slip between samples through obstacles.
 //! - [`CollisionTerm::Swept`] (the default for planning): each sample's footprint is inflated by
@@ -20,6 +29,11 @@
 //!   is penalised for its sparseness, which also pushes samples to spread evenly. The continuous
 //!   certificate ([`crate::certify`]) remains the judge. The swept term is summed over samples,
 //!   not averaged, so that it acts as a near-hard constraint.
+//! - [`CollisionTerm::Chord`]: for a point or a centred disc, the chords between samples
+//!   inflated by their sagitta; much tighter, still tunnel-proof with dense samples.
+//!
+//! The objective only ever sees samples; whether a path is feasible is decided on the
+//! continuous curve by [`crate::certify`], never here.
 
 use crate::geometry::curve::{Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Pose, Real};
@@ -44,7 +58,8 @@ pub enum CollisionTerm {
     Chord,
 }
 
-/// Form 1 (no curvature term) or form 2 (curvature constrained).
+/// Form 1 (no curvature term) or form 2 (curvature constrained). Both are always computed;
+/// the form only says which one is the optimizer's fitness.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Form {
     /// η1 f1 + η2 f2.
@@ -71,22 +86,24 @@ pub enum CurvaturePenalty {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ObjectiveConfig {
-    /// Number of samples n_s (endpoints included), default 100 as in the paper.
+    /// Number of samples n_s (endpoints included), default 100 as in the paper. More samples
+    /// cost proportionally more per evaluation and shrink the swept term's margin.
     pub samples: usize,
-    /// Knot spacing.
+    /// Knot spacing: uniform (the paper's) or by chord length (keeps nodes evenly spread).
     pub knots: Knots,
-    /// Slope rule.
+    /// Slope rule: PCHIP (the paper's Hermite curve, C1) or the C2 cubic spline.
     pub interpolation: Interpolation,
     /// Collision term.
     pub collision: CollisionTerm,
     /// Objective form used as the optimizer's fitness.
     pub form: Form,
-    /// Weights η1, η2, η3.
+    /// Weights η1 (per m), η2 and η3 (per unit of penalty).
     pub weights: [Real; 3],
     /// Also test curvature on both sides of every knot, where PCHIP's curvature jumps
     /// (off for the paper's literal objective, which looks only at samples).
     pub curvature_at_knots: bool,
-    /// Extra clearance, m, demanded by the swept term (a safety margin).
+    /// Extra clearance, m, demanded by the swept and chord terms (a safety margin; the
+    /// default method's repair raises it where the certificate found a contact).
     pub clearance_margin: Real,
     /// f3 measures the excess over `curvature_safety × limit` (1 = the limit itself; slightly
     /// below 1 leaves room for what the samples do not see).
@@ -114,7 +131,9 @@ impl Default for ObjectiveConfig {
 }
 
 impl ObjectiveConfig {
-    /// The paper's literal objective (paper-spec §4): 100 samples, sample-only f2.
+    /// The paper's literal objective (paper-spec §4): 100 samples, sample-only f2, curvature at
+    /// the samples only and measured against the limit itself. For reproducing the paper; its
+    /// optima tunnel between samples.
     pub fn paper() -> Self {
         ObjectiveConfig {
             collision: CollisionTerm::PaperSamples,
@@ -125,12 +144,12 @@ impl ObjectiveConfig {
     }
 }
 
-/// The terms of one evaluation.
+/// The terms of one evaluation, and both forms (whichever is the fitness).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Breakdown {
-    /// Sampled length, m.
+    /// Sampled length, m: the polyline through the samples, slightly shorter than the curve.
     pub f1: Real,
-    /// Collision term.
+    /// Collision term: normalised penetration, 0 when the (inflated) samples are clear.
     pub f2: Real,
     /// Curvature excess, 1/m.
     pub f3: Real,
@@ -159,15 +178,20 @@ impl Breakdown {
     }
 }
 
-/// Reusable buffers for one evaluation (one per thread).
+/// Reusable buffers for one evaluation (one per thread): an evaluation is called tens of
+/// thousands of times per plan, and reusing these keeps it free of allocations.
 #[derive(Debug, Default, Clone)]
 pub struct Scratch {
+    /// Start, nodes and goal.
     points: Vec<Point>,
+    /// The curve through them.
     curve: PathCurve,
+    /// Its samples.
     samples: Vec<Sample>,
 }
 
-/// The pose at `p` heading along the unit `tangent`, without trigonometry.
+/// The pose at `p` heading along the unit `tangent`, without trigonometry (the tangent already
+/// is the rotation's cosine and sine).
 #[inline]
 fn frame(p: Point, tangent: Point) -> Pose {
     Pose::from_parts(p, Rot2::from_cos_sin_unchecked(tangent.x, tangent.y))
@@ -177,6 +201,34 @@ fn frame(p: Point, tangent: Point) -> Pose {
 pub use crate::task::Endpoints;
 
 /// Evaluates decision vectors (interleaved node coordinates) against a world and robot.
+///
+/// ```
+/// use slimepath::cost::{CollisionTerm, Objective, ObjectiveConfig, Scratch};
+/// use slimepath::geometry::{Point, Vector};
+/// use slimepath::robot::Robot;
+/// use slimepath::task::Endpoints;
+/// use slimepath::world::{Bounds, ObstacleShape, World};
+///
+/// // A 0.05 m post on the straight line from (-9.9, 0) to (9.9, 0).
+/// let bounds = Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) };
+/// let world = World::new(bounds, vec![ObstacleShape::Circle { center: [0.0, 0.0], radius: 0.05 }]).unwrap();
+/// let robot = Robot::paper_point();
+/// let endpoints = Endpoints { start: Point::new(-9.9, 0.0), goal: Point::new(9.9, 0.0), headings: Default::default() };
+/// let mut objective = Objective { world: &world, robot: &robot, endpoints, config: ObjectiveConfig::paper() };
+/// let straight = [-3.3, 0.0, 3.3, 0.0]; // two free nodes on the line
+/// let mut scratch = Scratch::default();
+///
+/// // The paper's term: 100 samples, 0.2 m apart; the nearest lie at x = ±0.1, outside the post.
+/// let paper = objective.evaluate(&straight, &mut scratch);
+/// assert!((paper.f1 - 19.8).abs() < 1e-9); // the straight line's length
+/// assert_eq!(paper.f2, 0.0); // "collision-free": the samples straddle the post
+/// assert_eq!(paper.form1, paper.f1);
+///
+/// // The swept term inflates each sample by half the motion to its neighbours: it sees it.
+/// objective.config.collision = CollisionTerm::Swept;
+/// let swept = objective.evaluate(&straight, &mut scratch);
+/// assert!(swept.f2 > 0.0 && swept.form1 > swept.f1 + 1.0);
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct Objective<'a> {
     /// The world.
@@ -190,9 +242,11 @@ pub struct Objective<'a> {
 }
 
 impl<'a> Objective<'a> {
-    /// Builds the curve for `nodes` (interleaved x1, y1, …) into `scratch`, returning it.
+    /// Builds the curve for `nodes` (interleaved x1, y1, …) into `scratch`, returning it; the
+    /// curve runs from the start through the nodes to the goal, with the configured knots,
+    /// slopes and fixed headings.
     ///
-    /// Non-finite nodes give a curve error; callers clamp nodes to the bounds first.
+    /// `None` for non-finite nodes, which make no curve; callers clamp nodes to the bounds first.
     pub fn curve<'s>(&self, nodes: &[Real], scratch: &'s mut Scratch) -> Option<&'s PathCurve> {
         scratch.points.clear();
         scratch.points.push(self.endpoints.start);
@@ -203,7 +257,8 @@ impl<'a> Objective<'a> {
         Some(&scratch.curve)
     }
 
-    /// Evaluates `nodes`. Allocation-free once `scratch` has grown to size.
+    /// Evaluates `nodes`: every term and both forms. Allocation-free once `scratch` has grown to
+    /// size. Nodes that make no curve get every term infinite.
     pub fn evaluate(&self, nodes: &[Real], scratch: &mut Scratch) -> Breakdown {
         self.evaluate_impl(nodes, scratch, None)
     }
@@ -411,6 +466,8 @@ mod tests {
     use crate::geometry::Vector;
     use crate::world::{Bounds, ObstacleShape};
 
+    /// The paper's scenario 1 (25 unit circles in five columns) or 2 (nine circles of radius
+    /// 2 and 3), on [−10, 10]², as `maps/paper-scenario-{1,2}.ron` hold them.
     fn scenario(which: u8) -> World {
         let mut circles = Vec::new();
         if which == 1 {
@@ -444,7 +501,8 @@ mod tests {
         World::new(Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) }, circles).unwrap()
     }
 
-    /// paper-spec §4 test vectors, to 6 decimals.
+    /// paper-spec §4 test vectors, to 6 decimals: f1, f2, κ_max and both forms of the paper's
+    /// literal objective for given nodes, as the spec's reference computation gives them.
     #[test]
     fn paper_test_vectors() {
         let robot = Robot::paper_point();
@@ -500,6 +558,8 @@ mod tests {
         }
     }
 
+    /// The reason the swept term exists: a post between two samples is invisible to the
+    /// paper's term and not to the swept one.
     #[test]
     fn the_swept_term_sees_what_the_samples_miss() {
         // A straight path whose samples straddle a small circle: the paper term is 0.
@@ -527,6 +587,8 @@ mod tests {
         assert!(swept.f2 > 0.0);
     }
 
+    /// The windowed refinement's contract: the segment evaluation over all segments is the
+    /// whole evaluation bit for bit, and over a part it measures only that part.
     #[test]
     fn evaluate_segments_over_everything_is_evaluate_and_a_part_scores_only_its_part() {
         let world = scenario(1);

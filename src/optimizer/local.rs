@@ -1,24 +1,58 @@
 //! Hooke–Jeeves pattern search: a deterministic, derivative-free local refinement for a
 //! box-bounded problem. slimepath's default method uses it to polish the best individual of the
-//! population search (the paper's optimizers converge slowly near the optimum).
+//! population search: population methods find the right basin quickly but converge slowly
+//! inside it, where a local search that follows the slope does better.
 //!
 //! Exploratory moves try ±step on each coordinate (keeping improvements at once), each
 //! coordinate with its own step that doubles after a success and halves after a failure; a
-//! successful sweep is followed by a pattern move along the last displacement. It stops when every step is below `min_step` (relative to each coordinate's range), the
-//! evaluation budget is spent, or the deadline passes.
+//! successful sweep is followed by a pattern move along the last displacement. It stops when
+//! every step is below `min_step` (relative to each coordinate's range), the evaluation budget
+//! is spent, or the deadline passes.
+//!
+//! It needs no gradient, so it works on the objective's kinks (a penetration depth that starts
+//! at zero, a maximum curvature), and it draws nothing: the same start gives the same result.
+//!
+//! ```
+//! use slimepath::optimizer::local::{pattern_search, PatternSearchConfig};
+//! use slimepath::optimizer::{Eval, Individual, Problem};
+//!
+//! /// |x − 1| + |y + 2|: a kink at the minimum, where a gradient method would stall.
+//! struct Kinked;
+//! impl Problem for Kinked {
+//!     fn initial_dim(&self) -> usize {
+//!         2
+//!     }
+//!     fn bounds(&self, _i: usize) -> (f64, f64) {
+//!         (-10.0, 10.0)
+//!     }
+//!     fn evaluate(&self, x: &[f64]) -> Eval {
+//!         Eval { cost: (x[0] - 1.0).abs() + (x[1] + 2.0).abs(), feasible: true, wants_growth: false }
+//!     }
+//! }
+//!
+//! let x0 = vec![6.0, 6.0];
+//! let start = Individual { eval: Kinked.evaluate(&x0), x: x0 };
+//! let config = PatternSearchConfig { initial_step: 0.05, min_step: 1e-9, max_evaluations: 10_000 };
+//! let (best, evaluations) = pattern_search(&Kinked, &start, &config, None);
+//! assert!(best.eval.cost < 1e-6, "{}", best.eval.cost);
+//! assert!(evaluations <= 10_000);
+//! // Deterministic: the same start, the same answer, bit for bit.
+//! assert_eq!(pattern_search(&Kinked, &start, &config, None).0, best);
+//! ```
 
 use super::{CountingProblem, Individual, Problem};
 use crate::geometry::Real;
 use std::time::Instant;
 
-/// Settings of [`pattern_search`].
+/// Settings of [`pattern_search`]. Steps are fractions of each coordinate's range, so one
+/// setting fits coordinates of any scale.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PatternSearchConfig {
-    /// Initial step as a fraction of each coordinate's range.
+    /// Initial step as a fraction of each coordinate's range; steps may grow to 4× this.
     pub initial_step: Real,
     /// Stop once every step is below this fraction of the range.
     pub min_step: Real,
-    /// Evaluation budget.
+    /// Evaluation budget (checked before every probe, so never exceeded).
     pub max_evaluations: usize,
 }
 
@@ -29,7 +63,8 @@ impl Default for PatternSearchConfig {
 }
 
 /// Refines `start` and returns the best point found and the evaluations used. Never worse than
-/// `start`.
+/// `start` (whose own evaluation is taken as given, not repeated). Every probe is clamped into
+/// the bounds; a probe that clamping leaves where the current best is costs nothing.
 pub fn pattern_search(
     problem: &dyn Problem,
     start: &Individual,

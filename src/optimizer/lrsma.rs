@@ -1,4 +1,12 @@
-//! LRSMA: SMA with the Lévy-flight and rotation operators of Chen et al. 2024 (§2; paper-spec §6).
+//! LRSMA: SMA with the Lévy-flight and rotation operators of Chen et al. 2024 (§2; paper-spec
+//! §6, `docs/paper-spec.md`).
+//!
+//! SMA alone converges on the leader and then idles there: once the population has contracted,
+//! nothing moves it out of a local minimum. LRSMA adds two remedies. A *Lévy flight* (steps
+//! drawn from a heavy-tailed distribution: mostly small, occasionally very large) probes around
+//! the leader every iteration, and when the leader has stopped improving, a *rotation* shakes
+//! the best half of the population, with a *Metropolis* rule that may even accept a worse
+//! leader to leave the basin. The archive keeps the best ever, so nothing found is lost.
 //!
 //! Per iteration, after the SMA move:
 //! 1. **Elite variable-neighbourhood Lévy step** on the leader: up to three candidates
@@ -10,6 +18,39 @@
 //! 4. **Metropolis acceptance** of the rotated population's best as leader, even if worse, with
 //!    probability exp(−Δ/λ). The elitist archive keeps the best ever, so the answer never gets
 //!    worse.
+//!
+//! An iteration costs N evaluations (the SMA move) plus 1 to 3 (the Lévy step) plus N·pr when
+//! stagnation fires (the rotation).
+//!
+//! ```
+//! use slimepath::optimizer::{rng_from_seed, ConvergenceHistory, Driver, Eval, Event, Lrsma, LrsmaConfig, Problem};
+//!
+//! /// The sphere Σ (x_i − 2)² in 4-D.
+//! struct Sphere;
+//! impl Problem for Sphere {
+//!     fn initial_dim(&self) -> usize {
+//!         4
+//!     }
+//!     fn bounds(&self, _i: usize) -> (f64, f64) {
+//!         (-5.0, 5.0)
+//!     }
+//!     fn evaluate(&self, x: &[f64]) -> Eval {
+//!         Eval { cost: x.iter().map(|v| (v - 2.0).powi(2)).sum(), feasible: true, wants_growth: false }
+//!     }
+//! }
+//!
+//! let mut lrsma = Lrsma::new(LrsmaConfig { z: 0.03, ..LrsmaConfig::default() })?;
+//! let mut history = ConvergenceHistory::default();
+//! let mut rng = rng_from_seed(1);
+//! let out = Driver::new(200).run(&mut lrsma, &Sphere, 20, &mut rng, &mut [&mut history])?;
+//! assert!(out.state.best.eval.cost < 1e-3, "{}", out.state.best.eval.cost);
+//! // The history shows the operators at work: the Lévy step improved the leader, and the
+//! // flat stretches near the end fired stagnation and rotations.
+//! let events: Vec<Event> = history.records.iter().flat_map(|r| r.events.clone()).collect();
+//! assert!(events.iter().any(|e| matches!(e, Event::LevyImproved { .. })));
+//! assert!(events.iter().any(|e| matches!(e, Event::Stagnation)));
+//! # Ok::<(), slimepath::Error>(())
+//! ```
 
 use super::sma::sma_move;
 use super::{best_of, CountingProblem, Event, Individual, Optimizer, Rng, State};
@@ -23,21 +64,25 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LrsmaConfig {
-    /// SMA restart probability z.
+    /// SMA restart probability z (see [`SmaConfig`](super::SmaConfig)).
     pub z: Real,
-    /// Lévy exponent β: 1.5 (paper-spec A15); the paper's table prints 0.15.
+    /// Lévy exponent β in (0, 2]: 1.5 (paper-spec A15; the paper's table prints 0.15, which
+    /// would make almost every step either tiny or enormous). Smaller β, heavier tails.
     pub beta: Real,
     /// Lévy step as a fraction of each component's range: 0.01 (0.2 on [-10, 10], A16).
     pub step_fraction: Real,
-    /// Stagnation counter limit τ_max.
+    /// Stagnation counter limit τ_max: stagnation fires on the (τ_max + 1)-th flat iteration
+    /// in a row.
     pub tau_max: u32,
-    /// Stagnation threshold F_min, fitness units.
+    /// Stagnation threshold F_min, fitness units: a leader that moved by less is "flat". For
+    /// paths (fitness ≈ length in m plus 1000 × penalties) 1 means "less than a metre".
     pub f_min: Real,
-    /// Fraction of the population rotated, pr.
+    /// Fraction of the population rotated, pr (the best N·pr individuals).
     pub rotation_fraction: Real,
-    /// Range of the rotation magnitude ω.
+    /// Range of the rotation magnitude ω, relative: a rotated X moves by up to ω ‖X‖ in norm.
     pub omega: (Real, Real),
-    /// Metropolis temperature λ.
+    /// Metropolis temperature λ, fitness units: a worse leader by Δ is accepted with
+    /// probability exp(−Δ/λ), so λ = 1000 accepts most losses of a few metres.
     pub lambda: Real,
 }
 
@@ -85,14 +130,25 @@ impl LrsmaConfig {
     }
 }
 
-/// Mantegna's σ_u for a Lévy exponent β (σ_v = 1).
+/// Mantegna's σ_u for a Lévy exponent β (σ_v = 1):
+/// `σ_u = (Γ(1 + β) sin(πβ/2) / (Γ((1 + β)/2) β 2^((β−1)/2)))^(1/β)`.
+///
+/// Mantegna's method draws a Lévy-stable step as `u / |v|^(1/β)` with `u ~ N(0, σ_u²)` and
+/// `v ~ N(0, 1)`; this σ_u makes the step's scale match the stable law's.
+///
+/// ```
+/// use slimepath::optimizer::lrsma::mantegna_sigma;
+/// // β = 1.5, the default: σ_u ≈ 0.6966 (paper-spec §6.1).
+/// assert!((mantegna_sigma(1.5) - 0.696575).abs() < 1e-6);
+/// ```
 pub fn mantegna_sigma(beta: Real) -> Real {
     let num = gamma(1.0 + beta) * (std::f64::consts::PI * beta / 2.0).sin();
     let den = gamma((1.0 + beta) / 2.0) * beta * 2f64.powf((beta - 1.0) / 2.0);
     (num / den).powf(1.0 / beta)
 }
 
-/// Γ(x) for x > 0 (Lanczos, g = 7, 9 terms; ~1e-15 relative).
+/// Γ(x) for x > 0 (Lanczos, g = 7, 9 terms; ~1e-15 relative). Below ½ it uses the
+/// reflection formula Γ(x) Γ(1 − x) = π / sin(πx), where the series is less accurate.
 pub fn gamma(x: Real) -> Real {
     const G: Real = 7.0;
     const C: [Real; 9] = [
@@ -118,7 +174,7 @@ pub fn gamma(x: Real) -> Real {
     (2.0 * std::f64::consts::PI).sqrt() * t.powf(x + 0.5) * (-t).exp() * a
 }
 
-/// Draws Lévy(β) steps with Mantegna's method.
+/// Draws Lévy(β) steps with Mantegna's method (see [`mantegna_sigma`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Levy {
     u: Normal<Real>,
@@ -130,7 +186,8 @@ impl Levy {
         Levy { u: Normal::new(0.0, mantegna_sigma(beta)).expect("σ_u is finite and positive for β in (0, 2]") }
     }
 
-    /// One step u/|v|^{1/β}; `beta` must be the one given to [`Levy::new`].
+    /// One step u/|v|^{1/β}; `beta` must be the one given to [`Levy::new`]. Draws u, then v,
+    /// from `rng`.
     pub fn sample(&self, beta: Real, rng: &mut Rng) -> Real {
         let u = self.u.sample(rng);
         let v: Real = StandardNormal.sample(rng);
@@ -139,6 +196,24 @@ impl Levy {
 }
 
 /// Tolerance-based stagnation detection (paper-spec §6.2).
+///
+/// It compares the leader's fitness at the end of each iteration with the previous one; τ
+/// counts the flat iterations in a row (change below F_min), and the detector fires when τ
+/// would exceed τ_max, then starts counting again.
+///
+/// ```
+/// use slimepath::optimizer::lrsma::StagnationDetector;
+///
+/// let mut s = StagnationDetector::default();
+/// let (tau_max, f_min) = (2, 1.0);
+/// let mut fired = Vec::new();
+/// for fitness in [10.0, 9.6, 9.3, 9.1, 5.0, 4.9] {
+///     fired.push(s.update(fitness, tau_max, f_min));
+///     s.record(fitness);
+/// }
+/// // No reference at first; then three flat steps fire; a big drop resets τ.
+/// assert_eq!(fired, [false, false, false, true, false, false]);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StagnationDetector {
     tau: u32,
@@ -180,18 +255,27 @@ impl StagnationDetector {
 /// The LRSMA operators with their state, shared by [`Lrsma`] and adaptive LRSMA.
 #[derive(Debug, Clone)]
 pub(crate) struct Operators {
+    /// The settings (validated by whoever built this).
     pub config: LrsmaConfig,
+    /// The Lévy step generator for `config.beta`.
     levy: Levy,
+    /// The stagnation detector; the only memory an LRSMA solver keeps between iterations.
     pub stagnation: StagnationDetector,
 }
 
 impl Operators {
+    /// The operators for `config`, with a fresh stagnation detector.
     pub fn new(config: LrsmaConfig) -> Self {
         Operators { levy: Levy::new(config.beta), config, stagnation: StagnationDetector::default() }
     }
 
     /// The elite variable-neighbourhood Lévy step (paper-spec §6.1). Returns the index that
     /// improved, if any. The leader never gets worse here.
+    ///
+    /// Three neighbourhoods are tried in turn, each scaled by α = 1 + index · U(0, 0.5): the
+    /// first is a plain Lévy step around the leader, the later ones also stretch the leader's
+    /// position away from the origin, reaching further out. Each candidate is archived, and the
+    /// first that beats the leader replaces it (so 1 to 3 evaluations).
     pub fn levy_step(&self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Option<usize> {
         let dim = state.dim();
         for index in 0..3 {
@@ -217,6 +301,13 @@ impl Operators {
     }
 
     /// Rotation of the best N·pr individuals, greedy (paper-spec §6.3); returns how many improved.
+    ///
+    /// Each chosen X becomes `X + ω (R ⊙ X)/‖X‖` with R uniform in [−1, 1] per component and ω
+    /// uniform in the configured range: a perturbation proportional to X itself, so it
+    /// reshapes the individual rather than translating it. A rotated individual replaces the
+    /// original only if it is better; every candidate is archived. An individual at the origin
+    /// has no direction to rotate and is skipped (after its ω was drawn, keeping the draws in
+    /// step).
     pub fn rotate(&self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> usize {
         let n = state.population.len();
         let k = ((n as Real * self.config.rotation_fraction).round() as usize).min(n);
@@ -255,6 +346,11 @@ impl Operators {
 
     /// Metropolis acceptance of the population's best as leader (paper-spec §6.4); true when a
     /// worse leader was accepted.
+    ///
+    /// A better population best always becomes the leader. A worse one by Δ does with
+    /// probability exp(−Δ/λ): the leader may get worse so the next SMA moves are drawn towards
+    /// a different basin. A tie always passes (p = 1): the leader becomes the population's best
+    /// of equal fitness, which is not reported as worse.
     pub fn metropolis(&self, state: &mut State, rng: &mut Rng) -> bool {
         let best = best_of(&state.population).clone();
         let df = state.leader.eval.cost;
@@ -290,7 +386,8 @@ impl Operators {
     }
 }
 
-/// LRSMA (fixed dimension).
+/// LRSMA (fixed dimension), as a solver for the [`Driver`](super::Driver); the module docs
+/// show it at work.
 #[derive(Debug, Clone)]
 pub struct Lrsma {
     ops: Operators,

@@ -1,29 +1,7 @@
 //! What a plan is asked to do: the procedure ([`Method`]) and its settings
 //! ([`PlannerConfig`]).
 //!
-//! The methods are the paper's procedures (paper-spec §9, `docs/paper-spec.md`), kept so that
-//! its tables can be reproduced, plus slimepath's own default. They differ in which optimizer
-//! runs, on how many free nodes, with which curve and fitness, and for how many iterations:
-//!
-//! | method | runs | m | curve | fitness | T |
-//! | --- | --- | --- | --- | --- | --- |
-//! | `lrsma-mM`, `sma-mM` | one | M | PCHIP | form 1 | 30 |
-//! | `lrsma-spline-mM`, `sma-spline-mM` | one | M | C2 cubic spline | form 1 | 30 |
-//! | `adaptive` | adaptive LRSMA | 3 → `max_nodes` | PCHIP | form 1 | 40 |
-//! | `form2` | LRSMA | 3 | PCHIP | form 2 | `form2_iterations` |
-//! | `paper` | `adaptive` + `form2` | | | | |
-//! | `paper-baseline` | `lrsma-m3` + `lrsma-m4` + `form2` | | | | |
-//! | `slimepath` | seeds, adaptive LRSMA, refinement | from the seeds | both | form 2 | 60 |
-//!
-//! ```
-//! use slimepath::planner::Method;
-//!
-//! let m = Method::from_name("lrsma-spline-m4")?;
-//! assert_eq!(m, Method::LrsmaSpline { m: 4 });
-//! assert_eq!(m.name(), "lrsma-spline-m4"); // names round-trip
-//! assert!(Method::from_name("lrsma-m0").is_err()); // m runs from 1 to 32
-//! # Ok::<(), slimepath::Error>(())
-//! ```
+//! The methods and what sets them apart are tabled on [`Method`].
 
 use crate::certify::CertifyConfig;
 use crate::cost::ObjectiveConfig;
@@ -34,6 +12,30 @@ use serde::Serialize;
 use std::time::Duration;
 
 /// The planning procedures, selectable by name.
+///
+/// The methods are the paper's procedures (paper-spec §9, `docs/paper-spec.md`), kept so that
+/// its tables can be reproduced, plus slimepath's own default. They differ in which optimizer
+/// runs, on how many free nodes, with which curve and fitness, and for how many iterations:
+///
+/// | method | runs | m | curve | fitness | T |
+/// | --- | --- | --- | --- | --- | --- |
+/// | `lrsma-mM`, `sma-mM` | one | M | PCHIP | form 1 | 30 |
+/// | `lrsma-spline-mM`, `sma-spline-mM` | one | M | C2 cubic spline | form 1 | 30 |
+/// | `adaptive` | adaptive LRSMA | 3 → `max_nodes` | PCHIP | form 1 | 40 |
+/// | `form2` | LRSMA | 3 | PCHIP | form 2 | `form2_iterations` |
+/// | `paper` | `adaptive` + `form2` | | | | |
+/// | `paper-baseline` | `lrsma-m3` + `lrsma-m4` + `form2` | | | | |
+/// | `slimepath` | seeds, adaptive LRSMA, refinement | from the seeds | both | form 2 | 60 |
+///
+/// ```
+/// use slimepath::planner::Method;
+///
+/// let m = Method::from_name("lrsma-spline-m4")?;
+/// assert_eq!(m, Method::LrsmaSpline { m: 4 });
+/// assert_eq!(m.name(), "lrsma-spline-m4"); // names round-trip
+/// assert!(Method::from_name("lrsma-m0").is_err()); // m runs from 1 to 32
+/// # Ok::<(), slimepath::Error>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {

@@ -37,14 +37,18 @@ const MAX_LONG_PATH_SAMPLES: usize = 50_000;
 /// settings, and when to stop.
 #[derive(Clone, Copy)]
 pub(super) struct Target<'w> {
+    /// The obstacles and bounds.
     pub world: &'w World,
+    /// The robot the refined path is certified for.
     pub robot: &'w Robot,
+    /// The certificate's settings (step budget, tolerances).
     pub certify: &'w CertifyConfig,
+    /// When to stop refining: checked between rounds, and by the pattern search itself.
     pub deadline: Option<Instant>,
 }
 
 impl Target<'_> {
-    /// Whether the deadline has passed.
+    /// Whether the deadline has passed (never, without one).
     fn out_of_time(&self) -> bool {
         self.deadline.is_some_and(|d| Instant::now() >= d)
     }
@@ -54,14 +58,19 @@ impl Target<'_> {
 /// refined individual), the evaluations spent, and whether a round certified.
 #[derive(Default)]
 pub(super) struct Refinement {
+    /// Each round's objective settings (the margin and curvature target it was refined under,
+    /// which rebuild its curve) and its refined individual, in order.
     pub rounds: Vec<(ObjectiveConfig, Individual)>,
+    /// Objective evaluations spent, whole or windowed.
     pub evaluations: usize,
+    /// Whether the last round certified.
     pub feasible: bool,
 }
 
-/// Samples of a whole evaluation of the long path `x`: one per 5 cm of its polyline, however
-/// long (whole evaluations of a long path are rare, once per round, and fewer samples would
-/// widen the swept margin), at most [`MAX_LONG_PATH_SAMPLES`].
+/// Samples of a whole evaluation of the long path `x` (through start and goal): one per 5 cm
+/// of its polyline, however long (whole evaluations of a long path are rare, once per round,
+/// and fewer samples would widen the swept margin), at most [`MAX_LONG_PATH_SAMPLES`], and
+/// never fewer than the objective already has.
 pub(super) fn long_path_samples(objective: &Objective<'_>, x: &[Real]) -> usize {
     let mut poly = vec![objective.endpoints.start];
     poly.extend(x.chunks_exact(2).map(|c| Point::new(c[0], c[1])));

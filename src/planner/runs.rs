@@ -5,6 +5,16 @@
 //! A run builds a [`PathProblem`] from an [`Objective`], lets the [`Driver`] run the optimizer
 //! on it, picks its answer(s) from the archive ([`Pick`]), and summarises the answer,
 //! certified, for the report ([`RunSummary`]).
+//!
+//! Runs of one plan are made one after another on the same [`Context`], and each draws its
+//! initial population and its moves from the context's one generator. Their order is
+//! therefore part of every result: a procedure that ran its runs in another order would get
+//! other plans from the same seed. The driver is told the plan's remaining time, so a run
+//! that would overrun the plan's limit stops early instead.
+//!
+//! A run's summary is certified with the robot the run planned with (the convex cover, for
+//! the default method on a many-piece footprint); the final selection certifies again with
+//! the real footprint, which is the verdict that counts.
 
 use super::{PathProblem, PlannerConfig, RunSummary};
 use crate::certify::certify;
@@ -73,15 +83,19 @@ pub(super) struct RunSpec<'n> {
 
 /// What every run of one plan shares.
 pub(super) struct Context<'a, 'p> {
+    /// The obstacles and the map bounds.
     pub world: &'a World,
     /// The robot the runs plan for: the real one, or its convex cover (see `planning_cover`).
     pub robot: &'a Robot,
+    /// Start, goal and fixed headings.
     pub endpoints: Endpoints,
+    /// The plan's settings.
     pub config: &'a PlannerConfig,
     /// The one generator behind every draw of every run, in run order.
     pub rng: Rng,
     /// When the optimizers must stop (a little before the plan's own time limit).
     pub deadline: Option<Instant>,
+    /// The caller's progress callback, told about every iteration of every run.
     pub progress: Option<ProgressFn<'p>>,
     /// What the default method's route search did, if it ran.
     pub route_search: Option<crate::search::SearchSummary>,
@@ -124,6 +138,8 @@ impl<'a> Context<'a, '_> {
     }
 
     /// The paper's adaptive run: adaptive LRSMA, m from 3, T = 40, form 1 (paper-spec §9.2).
+    /// Its answers are the best sampled-feasible and the best at the final node count (A23);
+    /// nodes may be inserted up to [`PlannerConfig::max_nodes`] (at least 3).
     pub fn adaptive_run(&mut self, name: &str) -> Result<RunResult> {
         let c = self.config;
         let adaptive = AdaptiveConfig { lrsma: c.lrsma, rho: c.rho, max_dim: 2 * c.max_nodes.max(3) };
@@ -132,7 +148,8 @@ impl<'a> Context<'a, '_> {
         self.run(spec, &mut optimizer, Interpolation::Pchip)
     }
 
-    /// The paper's curvature-constrained run: LRSMA, m = 3, form 2 (paper-spec §9.3).
+    /// The paper's curvature-constrained run: LRSMA, m = 3, form 2 (paper-spec §9.3), for
+    /// [`PlannerConfig::form2_iterations`] iterations (the paper does not give T; A25).
     pub fn form2_run(&mut self, name: &str) -> Result<RunResult> {
         let c = self.config;
         let mut optimizer = Lrsma::new(c.lrsma)?;
@@ -166,7 +183,8 @@ impl<'a> Context<'a, '_> {
     }
 
     /// The driver's run of `optimizer` on `problem`, observed by `history` and the progress
-    /// callback. The driver stops at the plan's deadline as well as at T.
+    /// callback. The driver stops at the plan's deadline as well as at T; the evaluation
+    /// budget and the target cost are not used by any procedure.
     fn drive(
         &mut self,
         spec: RunSpec<'_>,
@@ -194,6 +212,11 @@ impl<'a> Context<'a, '_> {
     }
 
     /// Summarises a run's answer `x`, certifying it (with the robot the run planned for).
+    ///
+    /// The summary records both what the paper could check (clear at the samples under its
+    /// own term) and what the certificate proves on the continuous curve, so a report can show
+    /// where the two disagree. Nodes that make no curve summarise as infeasible, of infinite
+    /// length and curvature.
     pub fn summary(&self, name: &str, objective: &Objective<'a>, x: &[Real], stats: RunStats) -> RunSummary {
         let config = objective.config;
         let mut scratch = Scratch::default();

@@ -43,7 +43,7 @@ const SWEEPING_FOOTPRINT: Real = 0.5;
 
 /// Node spacings of the search seeds, in turning radii: one start for refinement each. Dense
 /// nodes follow the route's arcs; sparse ones leave the C2 spline room to keep its curvature
-/// within the limit (on the car's warehouse entry the 0.8 R start certified nowhere).
+/// within the limit, and some problems certify only from the sparse start.
 const SEARCH_SEED_NODE_SPACING: [Real; 2] = [0.8, 1.6];
 
 /// Map area (m²) above which long disc seeds are left to the windowed refinement rather than
@@ -74,9 +74,9 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> (Vec<Vec<Point>>, bool) {
 ///
 /// The exact shortest path of a disc may squeeze through a gap exactly as wide as the disc,
 /// where no path with clearance exists, hence the second radius: an elongated footprint gets
-/// its circumradius, a round one a disc 0.15 m larger (this took the disc AGV in `clutter-100`
-/// from 5/20 to 20/20 certified, with a shorter median). A point gets 0 and 0.25 m, the exact
-/// path hugging the obstacles and one kept off them.
+/// its circumradius, a round one a disc 0.15 m larger (enough to keep a round robot out of
+/// the gaps it only just fits). A point gets 0 and 0.25 m, the exact path hugging the
+/// obstacles and one kept off them.
 fn seed_radii(fp: &Footprint) -> Vec<Real> {
     if fp.is_point() {
         return vec![0.0, 0.25];
@@ -184,8 +184,8 @@ pub(super) struct DiscSeeds {
 /// 5. **The footprint swings out in turns, or the disc seeds are inexact.** A footprint with
 ///    circumradius × κ_max ≥ 0.5 (the car: 0.66) sweeps more in a turn than the disc seeds
 ///    assume; and a disc path from a corridor or the grid may go where a long footprint cannot
-///    follow. The 0.6 × 0.4 m diff-drive (0.36) on exact disc seeds gets no route: its seeds
-///    certify 20/20, and the route would shorten its paths by 0.1–0.9 % at twice the time.
+///    follow. Below the threshold (the 0.6 × 0.4 m diff-drive: 0.36) exact disc seeds
+///    certify, and a route would shorten the paths by under 1 % at twice the time.
 fn wants_search_seed(world: &World, robot: &Robot, kappa: Real, endpoints: &Endpoints, disc: DiscSeeds) -> bool {
     let headings_fixed = endpoints.headings.start.is_some() || endpoints.headings.goal.is_some();
     let fp = &robot.footprint;

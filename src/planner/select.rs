@@ -86,9 +86,13 @@ pub fn select(standings: impl IntoIterator<Item = Standing>) -> Option<usize> {
 /// A certified candidate: the individual, the settings that rebuild its curve, the curve and
 /// its certificate.
 struct Certified {
+    /// The candidate's nodes and fitness.
     individual: Individual,
+    /// The objective settings it was optimised under (knots and slopes rebuild its curve).
     config: ObjectiveConfig,
+    /// Its curve.
     curve: PathCurve,
+    /// The curve's certificate, with the real robot.
     certificate: Certificate,
 }
 

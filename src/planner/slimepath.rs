@@ -56,6 +56,11 @@ const SEED_JITTER: Real = 0.3;
 
 /// The default method's runs: the population search (unless the seeds are long), the
 /// refinement of every start, and the fallback when nothing certified.
+///
+/// In order: the seeds (no draws), the initial population (draws), the population search
+/// beside the route search (draws; the route draws nothing), the refinements (no draws), and
+/// the fallback runs (draws). The refinement's candidates come after the search's, so on a
+/// tie in the final selection the search's answer wins.
 pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
     let (seeds, inexact) = seed_node_sets(ctx);
     let setup = Setup::new(ctx, &seeds);
@@ -122,7 +127,7 @@ impl Setup {
     }
 }
 
-/// The start, `nodes` and the goal, as one polyline.
+/// The start, `nodes` and the goal, as one polyline (seeds hold the free nodes only).
 fn with_ends(ctx: &Context<'_, '_>, nodes: &[Point]) -> Vec<Point> {
     let mut v = vec![ctx.endpoints.start];
     v.extend(nodes.iter().copied());
@@ -211,9 +216,9 @@ fn search_beside_route<'a>(
 ///
 /// The route is a start for refinement only: the population, and so every other candidate,
 /// stays what it is without it (the final selection can only gain). With a route, the disc
-/// seeds' own refinements are dropped (the search's best is kept): on the car's problems they
-/// never certified shorter than the route (same lengths on warehouse, mine-drift, u-trap and
-/// clutter-100, 5 seeds each) and cost half the time.
+/// seeds' own refinements are dropped (the search's best is kept): for the robots that get a
+/// route, the route's refinement certifies at least as short, and the disc seeds' would double
+/// the refinement's time.
 fn refinement_starts(
     ctx: &Context<'_, '_>,
     search: Option<&RunResult>,
@@ -233,10 +238,10 @@ fn refinement_starts(
 }
 
 /// Long seeds from different disc radii follow different corridors. One whose footprint starts
-/// out in deep collision all along (the rectangle on its half-width disc's path: collision sum
-/// 92 against 0.18 for the circumradius disc's, on the 10,000-polygon map) costs seconds of
-/// windows and is dropped after them anyway; keep the corridors within ten times the cleanest
-/// one's collision sum.
+/// out in deep collision all along (a rectangle on the path of a disc as wide as its
+/// half-width, through gaps the rectangle cannot turn in) costs seconds of windows and is
+/// dropped after them anyway; keep the corridors within ten times the cleanest one's collision
+/// sum (plus 1, so several clean ones all stay).
 fn keep_clean_corridors(starts: Vec<Vec<Real>>, refine_objective: Objective<'_>) -> Vec<Vec<Real>> {
     let f2: Vec<Real> = starts
         .iter()

@@ -12,6 +12,18 @@
 //! global, but a node's influence decays by a factor of about 0.27 per node, so the window is
 //! scored over three more segments on each side; whatever the approximation misses, the
 //! continuous certification of the whole curve that follows still catches.
+//!
+//! A pass (a *sweep*) slides the windows from start to goal. Windows far enough apart share no
+//! node, so they are optimised in parallel, in four interleaved phases (see
+//! [`refine_windows`]); the result is the same on any number of threads.
+//!
+//! ```text
+//! nodes:    1  2  3  4  5  6  7  8  9 10 11 12 13 14 15 16
+//! phase 0: [1  2  3  4  5  6]                   [13 ...
+//! phase 1:          [4  5  6  7  8  9]
+//! phase 2:                   [7  8  9 10 11 12]
+//! phase 3:                            [10 11 12 13 14 15]
+//! ```
 
 use crate::cost::{Objective, Scratch};
 use crate::geometry::curve::Interpolation;
@@ -28,22 +40,28 @@ use std::time::Instant;
 const WINDOW_REACH: Real = 2.0;
 
 thread_local! {
+    // The scratch and the full node vector of a window evaluation, one per thread, so probes
+    // allocate nothing.
     static WINDOW_SCRATCH: RefCell<(Scratch, Vec<Real>)> = RefCell::new((Scratch::default(), Vec::new()));
 }
 
 /// The nodes `first .. first + len` of a path as a problem of their own; the other nodes stay
 /// where `full` has them.
 struct WindowProblem<'a, 'b> {
+    /// The whole path's objective.
     objective: Objective<'a>,
+    /// All free nodes, as the window found them.
     full: &'b [Real],
     /// Index of the window's first free node.
     first: usize,
     /// Segments the window's nodes can change (segment k joins points k and k + 1, point 0
     /// being the start).
     segments: Range<usize>,
+    /// Samples over those segments.
     samples: usize,
-    /// The box around the window's starting position, per coordinate.
+    /// The box around the window's starting position, per coordinate: lower bounds.
     lower: Vec<Real>,
+    /// Upper bounds.
     upper: Vec<Real>,
 }
 
@@ -56,6 +74,7 @@ impl Problem for WindowProblem<'_, '_> {
         (self.lower[i], self.upper[i])
     }
 
+    /// Form 2 of the window's segments with the window's nodes replaced by `x`.
     fn evaluate(&self, x: &[Real]) -> Eval {
         WINDOW_SCRATCH.with(|cell| {
             let (scratch, nodes) = &mut *cell.borrow_mut();
@@ -68,7 +87,7 @@ impl Problem for WindowProblem<'_, '_> {
     }
 }
 
-/// What one window pass did.
+/// What one [`refine_windows`] call did.
 pub(super) struct WindowOutcome {
     /// The refined nodes (interleaved x, y), as many as given.
     pub x: Vec<Real>,
@@ -81,6 +100,15 @@ pub(super) struct WindowOutcome {
 /// segments it can change with one sample per `spacing` m. With `only_infeasible`, windows
 /// whose segments are already free of penalties are left alone (repair, not shortening).
 /// Stops after a pass that improves nothing, and at `deadline`.
+///
+/// The settings, in the order given:
+///
+/// - `spacing`, m: sample spacing over a window's segments (at least 8 samples each);
+/// - `window_nodes`: free nodes per window (a path with fewer is returned as it is);
+/// - `sweeps`: most passes;
+/// - `max_evaluations`: probes per window;
+/// - `only_infeasible`: repair mode;
+/// - `deadline`: checked before each window and after each phase.
 ///
 /// Windows four apart share no nodes (they are at least 3 × stride ≥ the window width apart),
 /// so each sweep runs in four phases whose windows are optimised in parallel, all from the same
@@ -128,7 +156,8 @@ pub(super) fn refine_windows(
 }
 
 /// The first node of every window of `window_nodes` among `m` free nodes: every half window
-/// (consecutive windows overlap by half), and a last one flush with the goal end.
+/// (consecutive windows overlap by half, so no node sits on a window border in every pass),
+/// and a last one flush with the goal end, so every node belongs to some window.
 fn window_starts(m: usize, window_nodes: usize) -> Vec<usize> {
     let stride = (window_nodes / 2).max(1);
     (0..=m - window_nodes)
@@ -141,11 +170,17 @@ fn window_starts(m: usize, window_nodes: usize) -> Vec<usize> {
 
 /// The settings of one [`refine_windows`] call, shared by its windows.
 struct Windows<'a> {
+    /// The whole path's objective.
     objective: Objective<'a>,
+    /// Sample spacing over a window's segments, m.
     spacing: Real,
+    /// Free nodes per window.
     window_nodes: usize,
+    /// Pattern-search probes per window.
     max_evaluations: usize,
+    /// Leave windows alone whose segments are already free of penalties.
     only_infeasible: bool,
+    /// When to stop.
     deadline: Option<Instant>,
 }
 
@@ -226,6 +261,9 @@ mod tests {
     use crate::world::generate::generate_polygon_map;
     use crate::world::World;
 
+    /// The two promises of the module docs for PCHIP: a pass never worsens the whole path
+    /// (the window's score differs from the whole score only by what the window cannot
+    /// change), and the same input gives the same output.
     #[test]
     fn pchip_windows_never_worsen_the_whole_path_and_are_deterministic() {
         // 60 nodes on the diagonal of a 100-polygon map: the straight line runs through
