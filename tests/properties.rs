@@ -146,7 +146,8 @@ fn robot() -> impl Strategy<Value = Robot> {
             name: "disc".into(),
             footprint: Footprint::disc(r).unwrap(),
             max_curvature: Some(1.0),
-            curvature_source: CurvatureSource::Explicit
+            curvature_source: CurvatureSource::Explicit,
+            capabilities: Default::default()
         }),
         ((0.3..1.2f64, 0.2..0.6f64), -0.3..0.3f64).prop_map(|(s, off)| Robot {
             name: "rect".into(),
@@ -157,7 +158,8 @@ fn robot() -> impl Strategy<Value = Robot> {
             }])
             .unwrap(),
             max_curvature: None,
-            curvature_source: CurvatureSource::Unconstrained
+            curvature_source: CurvatureSource::Unconstrained,
+            capabilities: Default::default()
         }),
     ]
 }
@@ -340,12 +342,12 @@ proptest! {
             Err(slimepath::Error::Endpoint { .. }) => {}
             Err(e) => prop_assert!(false, "unexpected error: {e}"),
             Ok(plan) => {
-                if plan.certificate.collision_free {
+                if plan.certificate.collision_free() {
                     prop_assert_eq!(dense_check_collides(&plan, &robot, &obstacles), None);
                 }
                 if plan.feasible() {
                     prop_assert!(plan.certificate.max_curvature <= robot.max_curvature.unwrap_or(f64::INFINITY));
-                    prop_assert!(plan.certificate.in_bounds);
+                    prop_assert!(plan.certificate.in_bounds());
                 }
             }
         }
@@ -459,7 +461,7 @@ fn a_path_across_a_wall_1e_8_m_thick_is_not_certified() {
         ..Default::default()
     };
     let plan = planner::plan_in(&world, &robot, endpoints, &config).unwrap();
-    if plan.certificate.collision_free {
+    if plan.certificate.collision_free() {
         assert_eq!(dense_check_collides(&plan, &robot, &obstacles), None);
     }
     // And the wall itself: a straight line across it is refused.
@@ -471,5 +473,5 @@ fn a_path_across_a_wall_1e_8_m_thick_is_not_certified() {
     )
     .unwrap();
     let cert = slimepath::certify::certify(&line, &world, &robot, &Default::default());
-    assert!(!cert.collision_free, "{cert:?}");
+    assert!(!cert.collision_free(), "{cert:?}");
 }

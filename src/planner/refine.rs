@@ -117,7 +117,7 @@ pub(super) fn refine_and_repair(mut objective: Objective<'_>, x0: Vec<Real>, tar
             break;
         }
         objective.config = tightened(objective.config, &cert, long);
-        if long && !cert.curvature_ok {
+        if long && !cert.curvature_ok() {
             let limit = target.robot.max_curvature.unwrap_or(Real::INFINITY);
             best_x = insert_nodes_where_curvature_breaks(&curve, &best_x, limit);
         }
@@ -157,10 +157,10 @@ fn refine_round(
 fn tightened(mut config: ObjectiveConfig, cert: &Certificate, long: bool) -> ObjectiveConfig {
     if let Some(v) = cert.first_collision {
         config.clearance_margin += v.depth + 0.01;
-    } else if !cert.collision_free {
+    } else if !cert.collision_free() {
         config.clearance_margin += 0.02;
     }
-    if !cert.curvature_ok && !long {
+    if !cert.curvature_ok() && !long {
         config.curvature_safety *= 0.98;
     }
     config

@@ -49,7 +49,12 @@ impl Standing {
 
     /// The standing a certificate gives.
     pub fn of(certificate: &Certificate) -> Self {
-        Standing::new(certificate.collision_free, certificate.in_bounds, certificate.curvature_ok, certificate.length)
+        Standing::new(
+            certificate.collision_free(),
+            certificate.in_bounds(),
+            certificate.curvature_ok(),
+            certificate.length,
+        )
     }
 
     /// Certified feasible: no property fails.
