@@ -320,9 +320,9 @@ pub enum Maneuvers {
     Planned(ManeuverPlan),
 }
 
-/// Fraction of κ_max the search plans at, leaving the smooth refinement room to round the
-/// route's curvature jumps within the limit (the forward planner's search seed uses the same).
-const SEARCH_CURVATURE: Real = 0.85;
+/// Relative length a run must be able to lose to the smooth refinement (against the Dubins
+/// distance between its end poses) before the refinement is tried.
+const SMOOTHING_GAIN: Real = 0.01;
 
 /// Plans for a robot that may reverse or turn on the spot ([`Robot::capabilities`]); see the
 /// module docs.
@@ -340,35 +340,27 @@ pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config
     let remaining = || deadline.map(|d| d.saturating_duration_since(Instant::now()));
     let (start, goal) = (endpoints.start, endpoints.goal);
     let chord = (goal.y - start.y).atan2(goal.x - start.x);
+    config.maneuver_penalties.validate()?;
+    let penalties = config.maneuver_penalties;
     let search = SearchConfig {
         reverse: capabilities.reverse,
         rotate_in_place: capabilities.rotate_in_place,
         time_limit: remaining(),
+        reverse_penalty: penalties.reverse,
+        cusp_penalty: penalties.cusp,
+        spin_penalty: penalties.spin,
+        shortcut: true,
         ..SearchConfig::default()
     };
     let start_pose = Pose2::new(start.x, start.y, endpoints.headings.start.unwrap_or(chord));
     let goal_pose = Pose2::new(goal.x, goal.y, endpoints.headings.goal.unwrap_or(0.0));
-    // At 0.85 κ_max first, for the refinement's sake; at the full limit when that finds nothing.
-    let mut outcome = None;
-    for fraction in [SEARCH_CURVATURE, 1.0] {
-        let began = Instant::now();
-        let out = hybrid_astar(
-            world,
-            &robot.footprint,
-            kappa * fraction,
-            start_pose,
-            endpoints.headings.goal,
-            goal_pose,
-            &search,
-        );
-        let summary = out.summary(began.elapsed().as_secs_f64());
-        let found = out.route.is_some();
-        outcome = Some((out, summary));
-        if found {
-            break;
-        }
-    }
-    let (out, summary) = outcome.expect("the loop runs at least once");
+    // At the robot's own κ_max: the route's arcs are a certified answer by themselves
+    // (curvature ≤ κ_max by construction, proven clear below), so the search needs no slack
+    // for a smoothing step; at 0.85 κ_max (the forward planner's choice) the suite's U-turns
+    // and parking manoeuvres came out 10-20 % longer.
+    let began = Instant::now();
+    let out = hybrid_astar(world, &robot.footprint, kappa, start_pose, endpoints.headings.goal, goal_pose, &search);
+    let summary = out.summary(began.elapsed().as_secs_f64());
     let Some(route) = out.route else { return Ok(Maneuvers::NoRoute(summary)) };
     if route.as_forward().is_some() {
         return Ok(Maneuvers::Forward);
@@ -377,7 +369,8 @@ pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config
     for seg in route.segments() {
         segments.push(plan_segment(world, robot, &seg, config, remaining())?);
     }
-    Ok(Maneuvers::Planned(ManeuverPlan { segments, route, route_search: summary, planning_time: started.elapsed() }))
+    let plan = ManeuverPlan { segments, route, route_search: summary, planning_time: started.elapsed() };
+    Ok(Maneuvers::Planned(plan))
 }
 
 /// A plan of either kind: what [`plan_for`] returns.
@@ -444,17 +437,6 @@ fn plan_segment(
                 Gear::Forward => robot.clone(),
                 Gear::Reverse => Robot { footprint: turned_half(&robot.footprint), ..robot.clone() },
             };
-            let end = path.end();
-            let endpoints = Endpoints {
-                start: Point::new(path.start.x, path.start.y),
-                goal: Point::new(end.x, end.y),
-                headings: crate::geometry::curve::EndHeadings { start: Some(path.start.theta), goal: Some(end.theta) },
-            };
-            let segment_config = PlannerConfig { time_limit, ..config.clone() };
-            let smooth = plan_in(world, &travel_robot, endpoints, &segment_config)?;
-            if smooth.feasible() {
-                return Ok(PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Smooth(Box::new(smooth)) });
-            }
             let mut at = path.start;
             let clear = path.pieces.iter().all(|arc| {
                 let motion = Motion::Drive { arc: *arc, gear: Gear::Forward };
@@ -463,7 +445,33 @@ fn plan_segment(
                 at = motion.end(at);
                 ok
             });
-            Ok(PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Arcs { path: path.clone(), clear } })
+            let arcs = PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Arcs { path: path.clone(), clear } };
+            let end = path.end();
+            // A run already within SMOOTHING_GAIN of the Dubins distance between its end poses
+            // (typically one arc of a Reeds–Shepp word, or a short turn at the limit) has
+            // nothing for smoothing to gain, and its fixed end poses leave the smooth curve no
+            // slack: on the suite's U-turns such runs took seconds each to fail.
+            let kappa = robot.max_curvature.unwrap_or(Real::INFINITY);
+            let shortest = crate::search::dubins_length(path.start, end, kappa).unwrap_or(0.0);
+            if clear && path.length() <= shortest * (1.0 + SMOOTHING_GAIN) {
+                return Ok(arcs);
+            }
+            let endpoints = Endpoints {
+                start: Point::new(path.start.x, path.start.y),
+                goal: Point::new(end.x, end.y),
+                headings: crate::geometry::curve::EndHeadings { start: Some(path.start.theta), goal: Some(end.theta) },
+            };
+            let segment_config = PlannerConfig { time_limit, ..config.clone() };
+            let smooth = plan_in(world, &travel_robot, endpoints, &segment_config)?;
+            // The smooth curve replaces the arcs only when it certifies and is shorter: with
+            // both ends fixed the forward planner may find a different, longer way round (on a
+            // car facing a wall, a 15.8 m loop for a 0.8 m reversing turn).
+            let smooth_is_better = smooth.feasible() && (!clear || smooth.certificate.length < path.length());
+            Ok(if smooth_is_better {
+                PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Smooth(Box::new(smooth)) }
+            } else {
+                arcs
+            })
         }
     }
 }
@@ -591,6 +599,31 @@ fn check_run(
     }
     let travel_robot =
         if direction < 0 { Robot { footprint: turned_half(&robot.footprint), ..robot.clone() } } else { robot.clone() };
+    if let Some(arcs) = arcs_through(run, turn) {
+        check.certified = "arcs-through-samples";
+        let mut at = arcs.start;
+        let clear = arcs.pieces.iter().all(|arc| {
+            let motion = Motion::Drive { arc: *arc, gear: Gear::Forward };
+            let ok = prove_motion_clear(
+                world,
+                &travel_robot.footprint,
+                at,
+                &motion,
+                config.contact_tolerance,
+                config.bounds_tolerance,
+            )
+            .is_some();
+            at = motion.end(at);
+            ok
+        });
+        // The sweep proves obstacles and bounds together.
+        (check.collision_free, check.in_bounds) = (clear, clear);
+        check.length = arcs.length();
+        check.max_curvature = arcs.max_curvature();
+        let limit = robot.max_curvature.unwrap_or(Real::INFINITY);
+        check.feasible = clear && check.max_curvature <= limit + config.curvature_tolerance;
+        return check;
+    }
     let headings = crate::geometry::curve::EndHeadings {
         start: Some(run[0].theta + turn),
         goal: Some(run[run.len() - 1].theta + turn),
@@ -605,9 +638,71 @@ fn check_run(
     check
 }
 
+/// Largest heading mismatch (rad) at which consecutive samples count as lying on one circular
+/// arc: far below any heading change a real curve makes between 5 cm samples (a curve whose
+/// curvature changes by 0.01 /m per m misses by about 1e-6 rad), far above rounding.
+const ARC_HEADING_TOLERANCE: Real = 1e-9;
+
+/// The samples of a run as the arcs and lines they lie on, when they do: each pair of
+/// consecutive poses (travel frame: body heading + `turn`) must be joined by the circular arc
+/// that leaves the first pose along its heading and passes through the second, and arrive at
+/// the second pose's heading within [`ARC_HEADING_TOLERANCE`]. A plan's own arcs, sampled, pass
+/// exactly; a smooth curve's samples do not, and go to the spline through the samples instead.
+/// The arcs are the exact path, so their curvature is the path's and no spline overshoots it
+/// where an arc meets a line.
+fn arcs_through(run: &[DirectedPose], turn: Real) -> Option<ArcPath> {
+    use crate::search::{angle_between, Arc};
+    let pose = |p: &DirectedPose| Pose2::new(p.x, p.y, p.theta + turn);
+    let mut pieces = Vec::with_capacity(run.len());
+    for w in run.windows(2) {
+        let (a, b) = (pose(&w[0]), pose(&w[1]));
+        let d = (b.x - a.x).hypot(b.y - a.y);
+        if d == 0.0 {
+            // A repeated sample: it must not turn (a turn on the spot has direction 0).
+            if angle_between(a.theta, b.theta).abs() > ARC_HEADING_TOLERANCE {
+                return None;
+            }
+            continue;
+        }
+        // φ: the angle from the heading to the chord; the arc turns by 2φ over the chord.
+        let phi = angle_between(a.theta, (b.y - a.y).atan2(b.x - a.x));
+        if phi.abs() >= std::f64::consts::FRAC_PI_2 {
+            return None;
+        }
+        if angle_between(a.theta + 2.0 * phi, b.theta).abs() > ARC_HEADING_TOLERANCE {
+            return None;
+        }
+        let (kappa, length) = if phi == 0.0 { (0.0, d) } else { (2.0 * phi.sin() / d, d * phi / phi.sin()) };
+        pieces.push(Arc { kappa, length });
+    }
+    (!pieces.is_empty()).then(|| ArcPath { start: pose(&run[0]), pieces })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn samples_on_arcs_are_read_back_as_those_arcs() {
+        use crate::search::Arc;
+        // A left arc of radius 2 m then a line, sampled every 5 cm: the arcs come back with
+        // curvature 0.5 /m exactly (to rounding), the line with 0.
+        let path = ArcPath {
+            start: Pose2::new(1.0, 2.0, 0.3),
+            pieces: vec![Arc { kappa: 0.5, length: 1.5 }, Arc { kappa: 0.0, length: 1.0 }],
+        };
+        let run: Vec<DirectedPose> = arc_samples(&path, 0.05)
+            .iter()
+            .map(|&(_, x, y, theta, _)| DirectedPose { x, y, theta, direction: 1 })
+            .collect();
+        let back = arcs_through(&run, 0.0).expect("samples on arcs");
+        assert!((back.length() - 2.5).abs() < 1e-9, "{}", back.length());
+        assert!((back.max_curvature() - 0.5).abs() < 1e-9);
+        // Bend one heading by 1e-6 rad: no longer on arcs.
+        let mut bent = run.clone();
+        bent[10].theta += 1e-6;
+        assert!(arcs_through(&bent, 0.0).is_none());
+    }
 
     #[test]
     fn the_half_turned_footprint_puts_every_point_opposite() {

@@ -13,12 +13,15 @@ use std::f64::consts::PI;
 
 fn dead_end() -> World {
     let bounds = Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(30.0, 12.0) };
-    let walls = vec![
+    World::new(bounds, dead_end_walls()).unwrap()
+}
+
+fn dead_end_walls() -> Vec<ObstacleShape> {
+    vec![
         ObstacleShape::Rectangle { center: [15.5, 3.0], size: [11.0, 1.0], angle: 0.0 },
         ObstacleShape::Rectangle { center: [15.5, 7.0], size: [11.0, 1.0], angle: 0.0 },
         ObstacleShape::Rectangle { center: [20.5, 5.0], size: [1.0, 5.0], angle: 0.0 },
-    ];
-    World::new(bounds, walls).unwrap()
+    ]
 }
 
 fn robot(center_x: f64, size: [f64; 2], kappa: f64) -> Robot {
@@ -164,7 +167,8 @@ fn a_reverse_segment_whose_footprint_clips_an_obstacle_between_samples_is_reject
     let (world, poses) = reversing_west(3.2);
     let checks = slimepath::maneuver::certify_directed(&poses, &world, &car, &config);
     assert!(checks[0].feasible, "{checks:?}");
-    assert_eq!(checks[0].certified, "polyline");
+    // Samples on a line are read back as that line (the arcs through the samples).
+    assert_eq!(checks[0].certified, "arcs-through-samples");
     assert!((checks[0].length - 6.0).abs() < 1e-12);
 }
 
@@ -215,9 +219,19 @@ fn the_json_report_rebuilds_every_segment_exactly_and_a_tampered_one_fails() {
         assert_eq!(v.length, s.length());
     }
     assert!(back.cusps >= 1 && back.samples.iter().any(|s| s.direction == -1));
-    // Checked with the footprint the wrong way round, the reverse run hits the end wall.
+    // A post 1 m behind the body where the first (reverse) run ends: the real body's rear is
+    // 0.3 m behind base_link, so the run stays clear of it; with the footprint the wrong way
+    // round (its 1.3 m front taken to point the way it drives) the run hits it.
+    assert_eq!(plan.segments[0].direction(), -1);
+    let end = plan.route.segments()[0].end_body_pose();
+    let behind = [end.x - end.theta.cos(), end.y - end.theta.sin()];
+    let post = ObstacleShape::Rectangle { center: behind, size: [0.04, 0.04], angle: 0.0 };
+    let mut obstacles = dead_end_walls();
+    obstacles.push(post);
+    let with_post = World::new(world.bounds(), obstacles).unwrap();
+    assert!(check_report(&back, &with_post, &car, &cfg)[0].feasible);
     let wrong = Robot { footprint: slimepath::maneuver::turned_half(&car.footprint), ..car.clone() };
-    assert!(!check_report(&back, &world, &wrong, &cfg).iter().all(|v| v.feasible));
+    assert!(!check_report(&back, &with_post, &wrong, &cfg)[0].feasible);
     // A report whose first segment no longer starts at the start is refused.
     let mut moved = back.clone();
     moved.start = [16.5, 5.0];

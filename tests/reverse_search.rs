@@ -115,3 +115,26 @@ fn reversing_is_used_only_when_it_pays() {
     assert_eq!(route.cusps(), 0, "{route:?}");
     assert_eq!(route.reverse_length(), 0.0);
 }
+
+#[test]
+fn shortcutting_a_route_keeps_its_ends_shortens_it_and_stays_clear() {
+    // The car in the dead end: with `shortcut` the route still runs
+    // from the start pose to the goal pose, is clear by the dense oracle, stays within κ_max,
+    // and is no longer than the lattice route (the penalties here charge nothing beyond
+    // length, so cost and length agree).
+    let world = dead_end();
+    let kappa = 1.0 / 1.5;
+    let (start, goal) = (Pose2::new(17.0, 5.0, 0.0), Pose2::new(4.0, 5.0, PI));
+    let plain = SearchConfig { reverse: true, reverse_penalty: 1.0, cusp_penalty: 0.0, ..SearchConfig::default() };
+    let lattice = hybrid_astar(&world, &car(), kappa, start, Some(goal.theta), goal, &plain).route.unwrap();
+    let config = SearchConfig { shortcut: true, ..plain };
+    let short = hybrid_astar(&world, &car(), kappa, start, Some(goal.theta), goal, &config).route.unwrap();
+    assert!(same_pose(short.start, start) && same_pose(short.end(), goal), "{:?}", short.end());
+    assert!(dense_clear(&world, &car(), &short), "{short:?}");
+    assert!(short.length() <= lattice.length() + 1e-9, "{} vs {}", short.length(), lattice.length());
+    for m in &short.motions {
+        if let Motion::Drive { arc, .. } = m {
+            assert!(arc.kappa.abs() <= kappa + 1e-12, "{m:?}");
+        }
+    }
+}

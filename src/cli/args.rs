@@ -51,6 +51,9 @@ pub(super) mod limits {
     pub const MAX_CURVATURE: f64 = 1e9;
     /// `--padding`, m.
     pub const MAX_PADDING: f64 = 1000.0;
+    /// `--reverse-penalty`, `--cusp-penalty` (m) and `--spin-penalty` (m/rad): beyond this a
+    /// weight only says "never", which leaving the capability off says better.
+    pub const MAX_MANEUVER_PENALTY: f64 = 1e6;
     /// `batch --seeds` and `reproduce --runs`.
     pub const MAX_RUNS: u64 = 100_000;
     /// |yaw| of `--start`/`--goal`, rad.

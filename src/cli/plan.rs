@@ -43,7 +43,7 @@ use slimepath::io::output::{self, PlanReport};
 use slimepath::io::{map, urdf};
 use slimepath::planner::{self, Method, Plan, PlannerConfig};
 use slimepath::robot::{CurvatureSource, Robot};
-use slimepath::search::SearchStop;
+use slimepath::search::{ManeuverPenalties, SearchStop};
 use slimepath::task::Map;
 use slimepath::Error;
 use std::io::IsTerminal;
@@ -135,6 +135,15 @@ pub(super) struct PlanArgs {
     /// The robot may turn on the spot (as URDF <planner><rotate_in_place value="true"/>).
     #[arg(long)]
     rotate_in_place: bool,
+    /// Multiplier on reverse length in the route search (Smac's reverse_penalty), at least 1.
+    #[arg(long, value_name = "FACTOR", default_value_t = ManeuverPenalties::default().reverse)]
+    reverse_penalty: f64,
+    /// Cost of each change between forward and reverse in the route search, m.
+    #[arg(long, value_name = "M", default_value_t = ManeuverPenalties::default().cusp)]
+    cusp_penalty: f64,
+    /// Cost per radian turned on the spot in the route search, m/rad.
+    #[arg(long, value_name = "M_PER_RAD", default_value_t = ManeuverPenalties::default().spin)]
+    spin_penalty: f64,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
@@ -257,6 +266,9 @@ fn check_ranges(a: &PlanArgs, method: Method) -> Result<(), Error> {
     if let Some(p) = a.padding {
         float_in_range("--padding", p, 0.0, limits::MAX_PADDING, " m")?;
     }
+    float_in_range("--reverse-penalty", a.reverse_penalty, 1.0, limits::MAX_MANEUVER_PENALTY, "")?;
+    float_in_range("--cusp-penalty", a.cusp_penalty, 0.0, limits::MAX_MANEUVER_PENALTY, " m")?;
+    float_in_range("--spin-penalty", a.spin_penalty, 0.0, limits::MAX_MANEUVER_PENALTY, " m/rad")?;
     if !is_ros_frame_id(&a.frame_id) {
         let why = "is not a ROS frame id: use letters, digits, '_' and '/', not starting with a digit";
         return Err(Error::config("--frame-id", format!("{:?} {why}", a.frame_id)));
@@ -350,6 +362,11 @@ fn planner_config(a: &PlanArgs, flags: &Flags, seed: u64) -> PlannerConfig {
             knots: a.knots.into(),
             collision: a.collision.into(),
             ..Default::default()
+        },
+        maneuver_penalties: ManeuverPenalties {
+            reverse: a.reverse_penalty,
+            cusp: a.cusp_penalty,
+            spin: a.spin_penalty,
         },
         ..Default::default()
     }

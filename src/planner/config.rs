@@ -175,6 +175,9 @@ pub struct PlannerConfig {
     pub parallel: bool,
     /// Certification settings.
     pub certify: CertifyConfig,
+    /// What reversing and turning on the spot cost the route search (robots with
+    /// [`crate::robot::Capabilities`] only).
+    pub maneuver_penalties: crate::search::ManeuverPenalties,
 }
 
 impl Default for PlannerConfig {
@@ -192,6 +195,7 @@ impl Default for PlannerConfig {
             time_limit: None,
             parallel: false,
             certify: CertifyConfig::default(),
+            maneuver_penalties: crate::search::ManeuverPenalties::default(),
         }
     }
 }

@@ -42,6 +42,7 @@
 pub mod arc;
 pub mod grid;
 pub mod reeds_shepp;
+mod shortcut;
 mod sweep;
 
 pub use arc::{Arc, ArcPath, Gear, Motion, Pose2, Route, RouteSegment};
@@ -93,6 +94,10 @@ pub struct SearchConfig {
     pub cusp_penalty: Real,
     /// Cost of turning on the spot, m per rad.
     pub spin_penalty: Real,
+    /// Shorten the found route by replacing stretches of it with analytic paths whose sweep
+    /// is clear and whose cost is lower (see `shortcut.rs`), as sampling planners' path
+    /// simplifiers do. Off by default: the forward planner refines the route itself.
+    pub shortcut: bool,
 }
 
 impl Default for SearchConfig {
@@ -108,10 +113,61 @@ impl Default for SearchConfig {
             margin: 1e-6,
             reverse: false,
             rotate_in_place: false,
-            reverse_penalty: 2.0,
-            cusp_penalty: 2.0,
-            spin_penalty: 1.0,
+            reverse_penalty: ManeuverPenalties::default().reverse,
+            cusp_penalty: ManeuverPenalties::default().cusp,
+            spin_penalty: ManeuverPenalties::default().spin,
+            shortcut: false,
         }
+    }
+}
+
+/// What reversing and turning on the spot cost the search beyond their length: the weights a
+/// Nav2 user sets on Smac's Reeds–Shepp model (`reverse_penalty`, and a penalty per change of
+/// direction) plus a cost per radian turned on the spot.
+///
+/// The defaults keep the search after the *shortest* route while still making every cusp and
+/// every turn on the spot pay: a cusp costs as much as driving 0.5 m, a half turn on the spot
+/// as much as 0.31 m. Reverse length costs the same as forward length (multiplier 1.0): on the
+/// reversing suite (`maps/reverse/`) Smac's multiplier of 2 made routes up to 21 % longer than
+/// OMPL's Reeds–Shepp BIT* by avoiding reversing that would have shortened them. A robot that
+/// should avoid reversing (a tricycle AGV with one rear sensor, say) raises `reverse`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ManeuverPenalties {
+    /// Multiplier on reverse length, ≥ 1.
+    pub reverse: Real,
+    /// Cost of each change of gear (cusp), m ≥ 0.
+    pub cusp: Real,
+    /// Cost per radian turned on the spot, m/rad ≥ 0.
+    pub spin: Real,
+}
+
+impl Default for ManeuverPenalties {
+    fn default() -> Self {
+        ManeuverPenalties { reverse: 1.0, cusp: 0.5, spin: 0.1 }
+    }
+}
+
+impl ManeuverPenalties {
+    /// Checks the ranges: `reverse` at least 1 (below 1 reversing would be cheaper than driving
+    /// forward, and the Reeds–Shepp heuristic would overestimate), the others finite and ≥ 0.
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidConfig`] naming the weight (`reverse_penalty`, `cusp_penalty`,
+    /// `spin_penalty`).
+    pub fn validate(&self) -> crate::Result<()> {
+        let bad = |field: &str, v: Real, lo: Real| {
+            crate::Error::config(field, format!("{v} is out of range: allowed a finite number of at least {lo}"))
+        };
+        if !(self.reverse.is_finite() && self.reverse >= 1.0) {
+            return Err(bad("reverse_penalty", self.reverse, 1.0));
+        }
+        if !(self.cusp.is_finite() && self.cusp >= 0.0) {
+            return Err(bad("cusp_penalty", self.cusp, 0.0));
+        }
+        if !(self.spin.is_finite() && self.spin >= 0.0) {
+            return Err(bad("spin_penalty", self.spin, 0.0));
+        }
+        Ok(())
     }
 }
 
@@ -269,13 +325,51 @@ fn inscribed_radius(footprint: &Footprint) -> Real {
         .fold(0.0, Real::max)
 }
 
+/// Length of the shortest forward path of curvature at most `kappa_max` (1/m) from `from` to
+/// `to` with no obstacles (the Dubins distance), m; `None` where the Dubins solver fails.
+///
+/// No path between these poses within the curvature limit is shorter, so a route already
+/// within a fraction of it has nothing left for a smoothing step to gain.
+///
+/// ```
+/// use slimepath::search::{dubins_length, Pose2};
+/// // A quarter circle of radius 2 m is the shortest way to turn left by 90° onto (2, 2).
+/// let d = dubins_length(Pose2::new(0.0, 0.0, 0.0), Pose2::new(2.0, 2.0, std::f64::consts::FRAC_PI_2), 0.5).unwrap();
+/// assert!((d - std::f64::consts::PI).abs() < 1e-6, "{d}");
+/// ```
+pub fn dubins_length(from: Pose2, to: Pose2, kappa_max: Real) -> Option<Real> {
+    dubins(from, to, 1.0 / kappa_max).map(|p| p.length())
+}
+
+/// Turns (rad) this close to a full circle are rounding, not loops (see [`dubins`]): the crate's
+/// turning angles are accurate to about 1e-8 rad; leaving one out moves the end by at most
+/// this times the turning radius.
+const LOOP_TOLERANCE: Real = 1e-6;
+
+/// The shortest Dubins path from `from` to `to` at turning radius `rho` (m).
+///
+/// `dubins_paths` 3.3 wraps each segment's turning angle into [0, 2π) with `%`, so a turn that
+/// should be 0 but comes out slightly negative becomes a full loop: for a quarter circle of
+/// radius 2 m its LSL word fails and its shortest answer is RSL with a first turn of
+/// 2π − 1.3e-8 rad, 15.7 m instead of π m. A full turn returns to the same pose, so a turn within
+/// [`LOOP_TOLERANCE`] of 2π is taken as the 0 it is, and the shortest word is chosen again.
 fn dubins(from: Pose2, to: Pose2, rho: Real) -> Option<DubinsPath> {
-    DubinsPath::shortest_from(
-        PosRot::from_floats(from.x, from.y, from.theta),
-        PosRot::from_floats(to.x, to.y, to.theta),
-        rho,
-    )
-    .ok()
+    use dubins_paths::PathType;
+    let (q0, q1) = (PosRot::from_floats(from.x, from.y, from.theta), PosRot::from_floats(to.x, to.y, to.theta));
+    let unloop = |mut path: DubinsPath| {
+        let types = path.path_type.to_segment_types();
+        for (p, kind) in path.param.iter_mut().zip(types) {
+            // Only turns wrap; a straight's parameter is its length over ρ, any size.
+            if kind != SegmentType::S && (*p - TAU).abs() < LOOP_TOLERANCE {
+                *p = 0.0;
+            }
+        }
+        path
+    };
+    PathType::ALL
+        .iter()
+        .filter_map(|&word| DubinsPath::new(q0, q1, rho, word).ok().map(unloop))
+        .min_by(|a, b| a.length().total_cmp(&b.length()))
 }
 
 /// The pieces of a Dubins path, zero-length pieces dropped.
@@ -454,7 +548,11 @@ pub fn hybrid_astar(
                         motions.insert(0, n.motion);
                         at = n.parent;
                     }
-                    let route = Route { start, motions: merge_motions(motions) };
+                    let mut route = Route { start, motions: merge_motions(motions) };
+                    if config.shortcut {
+                        sweeper.exact.set(true);
+                        route = shortcut::shortcut(&sweeper, config, route, kappa_max, step);
+                    }
                     out.path = route.as_forward();
                     out.route = Some(route);
                     out.stop = SearchStop::Found;
@@ -546,16 +644,7 @@ fn analytic_expansion(
     let mut candidates: Vec<Vec<Motion>> = Vec::new();
     for &th in &headings {
         let to = Pose2 { theta: th, ..goal };
-        if let Some(d) = dubins(from, to, 1.0 / kappa_max) {
-            let arcs = dubins_arcs(&d, kappa_max);
-            candidates.push(arcs.into_iter().map(|arc| Motion::Drive { arc, gear: Gear::Forward }).collect());
-        }
-        if config.reverse {
-            candidates.extend(reeds_shepp::words(from, to, kappa_max));
-        }
-        if config.rotate_in_place {
-            candidates.push(spin_straight_spin(from, to, goal_heading.is_some()));
-        }
+        candidates.extend(analytic_candidates(config, from, to, kappa_max, goal_heading.is_some()));
     }
     // A forward-only robot takes the shortest Dubins path that is clear (as Smac does); with
     // more ways to move, the penalised cost decides, so that reversing must pay for itself.
@@ -581,6 +670,119 @@ fn analytic_expansion(
             ok
         })
     })
+}
+
+/// The analytic paths from `from` to `to` the robot can drive, unordered: the shortest Dubins
+/// path, and every Reeds–Shepp word with [`SearchConfig::reverse`], and spin–straight–spin
+/// (ending at `to`'s heading when `fix_heading`) with [`SearchConfig::rotate_in_place`].
+fn analytic_candidates(
+    config: &SearchConfig,
+    from: Pose2,
+    to: Pose2,
+    kappa_max: Real,
+    fix_heading: bool,
+) -> Vec<Vec<Motion>> {
+    let mut candidates: Vec<Vec<Motion>> = Vec::new();
+    if let Some(d) = dubins(from, to, 1.0 / kappa_max) {
+        let arcs = dubins_arcs(&d, kappa_max);
+        candidates.push(arcs.into_iter().map(|arc| Motion::Drive { arc, gear: Gear::Forward }).collect());
+    }
+    if config.reverse {
+        candidates.extend(reeds_shepp::words(from, to, kappa_max));
+    }
+    if config.rotate_in_place {
+        candidates.push(spin_straight_spin(from, to, fix_heading));
+    }
+    candidates.into_iter().map(|c| polish(from, to, c, fix_heading)).collect()
+}
+
+/// The end pose's miss of `to`: position (m) and, when `fix_heading`, heading (rad).
+fn miss(from: Pose2, to: Pose2, motions: &[Motion], fix_heading: bool) -> [Real; 3] {
+    let end = motions.iter().fold(from, |p, m| m.end(p));
+    let turn = if fix_heading { angle_between(to.theta, end.theta) } else { 0.0 };
+    [end.x - to.x, end.y - to.y, turn]
+}
+
+/// `motions` with their driven lengths corrected by a few Gauss–Newton steps so that they end
+/// on `to` to rounding. The closed forms behind Dubins and Reeds–Shepp words lose about 1e-8 in
+/// degenerate cases (a turn of zero length, a straight of 2.5e-8 m), which leaves a route's end
+/// 2e-8 m off the goal it claims to reach. The Jacobian is exact: lengthening piece k by δ moves
+/// the end by δ along piece k's end tangent and turns everything after it about that point.
+/// Each step solves the damped normal equations over the driven lengths and clamps them at 0;
+/// a step that does not reduce the miss is not taken.
+fn polish(from: Pose2, to: Pose2, motions: Vec<Motion>, fix_heading: bool) -> Vec<Motion> {
+    let norm = |r: [Real; 3]| r[0].hypot(r[1]).max(r[2].abs());
+    let mut best = motions;
+    let mut best_miss = norm(miss(from, to, &best, fix_heading));
+    for _ in 0..6 {
+        if best_miss < 1e-14 {
+            break;
+        }
+        let r = miss(from, to, &best, fix_heading);
+        let end = best.iter().fold(from, |p, m| m.end(p));
+        // Jacobian columns, one per driven piece.
+        let mut columns: Vec<(usize, [Real; 3])> = Vec::new();
+        let mut at = from;
+        for (k, m) in best.iter().enumerate() {
+            at = m.end(at);
+            if let Motion::Drive { arc, gear } = m {
+                let (g, omega) = (gear.sign(), gear.sign() * arc.kappa);
+                let h = if fix_heading { omega } else { 0.0 };
+                columns.push((
+                    k,
+                    [g * at.theta.cos() - omega * (end.y - at.y), g * at.theta.sin() + omega * (end.x - at.x), h],
+                ));
+            }
+        }
+        // (JᵀJ + λI) δ = −Jᵀ r, λ tiny: the least-squares step, defined even where a piece
+        // cannot move the end.
+        let n = columns.len();
+        let mut a = vec![vec![0.0; n + 1]; n];
+        for (i, (_, ci)) in columns.iter().enumerate() {
+            for (j, (_, cj)) in columns.iter().enumerate() {
+                a[i][j] = ci[0] * cj[0] + ci[1] * cj[1] + ci[2] * cj[2] + if i == j { 1e-12 } else { 0.0 };
+            }
+            a[i][n] = -(ci[0] * r[0] + ci[1] * r[1] + ci[2] * r[2]);
+        }
+        let Some(step) = solve(a) else { break };
+        let mut next = best.clone();
+        for ((k, _), d) in columns.iter().zip(step) {
+            if let Motion::Drive { arc, .. } = &mut next[*k] {
+                arc.length = (arc.length + d).max(0.0);
+            }
+        }
+        let next_miss = norm(miss(from, to, &next, fix_heading));
+        if next_miss >= best_miss {
+            break;
+        }
+        (best, best_miss) = (next, next_miss);
+    }
+    best
+}
+
+/// Solves the augmented system `a` (n rows of n coefficients and the right-hand side) by
+/// Gaussian elimination with partial pivoting; `None` when a pivot vanishes.
+fn solve(mut a: Vec<Vec<Real>>) -> Option<Vec<Real>> {
+    let n = a.len();
+    for col in 0..n {
+        let pivot = (col..n).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
+        if a[pivot][col].abs() < 1e-300 {
+            return None;
+        }
+        a.swap(col, pivot);
+        for row in col + 1..n {
+            let f = a[row][col] / a[col][col];
+            for k in col..=n {
+                a[row][k] -= f * a[col][k];
+            }
+        }
+    }
+    let mut x = vec![0.0; n];
+    for row in (0..n).rev() {
+        let tail: Real = (row + 1..n).map(|k| a[row][k] * x[k]).sum();
+        x[row] = (a[row][n] - tail) / a[row][row];
+    }
+    Some(x)
 }
 
 /// Turn on the spot to face the goal, drive straight to it, and (when its heading is fixed)
@@ -634,4 +836,29 @@ fn merge_motions(motions: Vec<Motion>) -> Vec<Motion> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_degenerate_dubins_word_is_no_loop_and_polishing_lands_on_the_goal() {
+        // A quarter circle of radius 2 m: the crate's own answer loops once (15.7 m) and misses
+        // the goal by about 2e-8 m; unlooped and polished it is the quarter circle, ending on
+        // the goal to rounding.
+        let (from, to) = (Pose2::new(0.0, 0.0, 0.0), Pose2::new(2.0, 2.0, std::f64::consts::FRAC_PI_2));
+        let config = SearchConfig::default();
+        let best = analytic_candidates(&config, from, to, 0.5, true).remove(0);
+        let length: Real = best.iter().map(Motion::driven).sum();
+        assert!((length - std::f64::consts::PI).abs() < 1e-9, "{best:?}");
+        let r = miss(from, to, &best, true);
+        assert!(r.iter().all(|v| v.abs() < 1e-12), "{r:?}");
+        // Every Reeds–Shepp word lands too.
+        let reversing = SearchConfig { reverse: true, ..SearchConfig::default() };
+        for word in analytic_candidates(&reversing, from, Pose2::new(-1.0, 0.8, 0.3), 0.5, true) {
+            let r = miss(from, Pose2::new(-1.0, 0.8, 0.3), &word, true);
+            assert!(r.iter().all(|v| v.abs() < 1e-9), "{word:?}: {r:?}");
+        }
+    }
 }

@@ -1,0 +1,131 @@
+//! Shortcutting a found route: replace stretches of lattice primitives by analytic paths.
+//!
+//! A Hybrid-A* route is built from primitives of one length and five curvatures, so between
+//! its turns it zig-zags at the lattice's resolution and its cusps sit where a primitive
+//! happened to end. Sampling planners shorten their answers the same way (OMPL's path
+//! simplifier): pick two poses on the route and, if an analytic path (Dubins, and with the
+//! robot's capabilities Reeds–Shepp or spin–straight–spin) joins them for less cost and its
+//! swept footprint is clear, drive that instead.
+//!
+//! Everything here is a *proposal*: the analytic pieces are checked by the same conservative
+//! sweep as the search's primitives, and the planner proves every piece again
+//! ([`super::prove_motion_clear`]) before it reports anything as clear.
+
+use super::arc::{Arc, Motion, Pose2, Route};
+use super::sweep::Sweeper;
+use super::{analytic_candidates, merge_motions, motions_cost, SearchConfig};
+use crate::geometry::Real;
+
+/// Full passes over the route; each pass only ever lowers the cost, and on the reversing
+/// suite a third pass found nothing the second had not.
+const PASSES: usize = 2;
+
+/// How many of the cheapest analytic candidates between two poses get a collision check.
+const CANDIDATES_PER_PAIR: usize = 4;
+
+/// The motions of `route` cut into pieces at most `step` m long (spins at most `step_angle`
+/// rad), so that poses between primitives' ends can anchor a shortcut too.
+fn subdivide(motions: &[Motion], step: Real, step_angle: Real) -> Vec<Motion> {
+    let mut out = Vec::new();
+    for m in motions {
+        match *m {
+            Motion::Drive { arc, gear } => {
+                let n = (arc.length / step).ceil().max(1.0) as usize;
+                let piece = Arc { kappa: arc.kappa, length: arc.length / n as Real };
+                out.extend(std::iter::repeat_n(Motion::Drive { arc: piece, gear }, n));
+            }
+            Motion::Spin { angle } => {
+                let n = (angle.abs() / step_angle).ceil().max(1.0) as usize;
+                out.extend(std::iter::repeat_n(Motion::Spin { angle: angle / n as Real }, n));
+            }
+        }
+    }
+    out
+}
+
+/// `route` with stretches replaced by cheaper analytic paths whose sweep `sweeper` finds
+/// clear; the search's cost ([`motions_cost`]) decides what is cheaper, so penalties for
+/// reversing, cusps and spins count here as they do in the search. Deterministic: pairs are
+/// tried in a fixed order (each start pose against the farthest end pose first).
+pub(super) fn shortcut(sweeper: &Sweeper, config: &SearchConfig, route: Route, kappa_max: Real, step: Real) -> Route {
+    let mut motions = merge_motions(route.motions.clone());
+    let cost_of = |m: &[Motion]| motions_cost(config, m, None, 0.0);
+    for _ in 0..PASSES {
+        let before = cost_of(&motions);
+        let pieces = subdivide(&motions, step, step * kappa_max);
+        let mut poses = Vec::with_capacity(pieces.len() + 1);
+        let mut at = route.start;
+        poses.push(at);
+        for m in &pieces {
+            at = m.end(at);
+            poses.push(at);
+        }
+        // kept: the new route's motions up to pose i.
+        let mut kept: Vec<Motion> = Vec::new();
+        let mut i = 0;
+        while i < pieces.len() {
+            // The cost of a stretch depends on the gear and curvature driven before it (cusp
+            // and direction-change penalties) and on the piece after it (a cusp there).
+            let (last_gear, last_kappa) = last_state(&kept);
+            let mut jumped = false;
+            for j in (i + 2..=pieces.len()).rev() {
+                let next = pieces.get(j).copied();
+                let cost = |stretch: &[Motion]| {
+                    let with_next: Vec<Motion> = stretch.iter().copied().chain(next).collect();
+                    motions_cost(config, &with_next, last_gear, last_kappa)
+                };
+                let old = cost(&pieces[i..j]);
+                let mut cheaper: Vec<(Real, Vec<Motion>)> =
+                    analytic_candidates(config, poses[i], poses[j], kappa_max, true)
+                        .into_iter()
+                        .map(|c| (cost(&c), c))
+                        .filter(|(c, _)| *c < old - 1e-9)
+                        .collect();
+                // A stable sort on cost: ties keep the candidates' fixed order.
+                cheaper.sort_by(|a, b| a.0.total_cmp(&b.0));
+                let found =
+                    cheaper.into_iter().take(CANDIDATES_PER_PAIR).map(|(_, c)| c).find(|c| clear(sweeper, poses[i], c));
+                if let Some(replacement) = found {
+                    kept.extend(replacement);
+                    i = j;
+                    jumped = true;
+                    break;
+                }
+            }
+            if !jumped {
+                kept.push(pieces[i]);
+                i += 1;
+            }
+        }
+        let merged = merge_motions(kept);
+        if cost_of(&merged) < before - 1e-9 {
+            motions = merged;
+        } else {
+            break;
+        }
+    }
+    Route { start: route.start, motions }
+}
+
+/// The gear and steering curvature of the last driven piece of `motions` (what the cost of the
+/// next piece depends on).
+fn last_state(motions: &[Motion]) -> (Option<super::Gear>, Real) {
+    motions
+        .iter()
+        .rev()
+        .find_map(|m| match m {
+            Motion::Drive { arc, gear } => Some((Some(*gear), arc.kappa)),
+            Motion::Spin { .. } => None,
+        })
+        .unwrap_or((None, 0.0))
+}
+
+/// Whether every motion of `motions`, driven from `from`, sweeps clear.
+fn clear(sweeper: &Sweeper, from: Pose2, motions: &[Motion]) -> bool {
+    let mut at = from;
+    motions.iter().all(|m| {
+        let ok = sweeper.motion_is_free(at, m).is_some();
+        at = m.end(at);
+        ok
+    })
+}
