@@ -1,0 +1,104 @@
+//! The figures: Figures 3–4 (the best path of every row, drawn on its map) and Figure 5 (the
+//! adaptive method's convergence with its node insertions).
+//!
+//! Figures are SVG documents ([`crate::io::output::plan_svg`], [`crate::io::output::history_svg`])
+//! kept in memory with a file name and a caption; the caller writes them under `figures/` and
+//! the report lists them. Which run a figure shows follows the tables' rules: the row's
+//! [`Row::best`](super::Row::best) path, and, when that one is not certified feasible, the
+//! shortest feasible one as well (`-feasible`).
+
+use super::runs::{Done, RunOutcome};
+use super::table::{fmt_kappa, shortest};
+use crate::io::map::Map;
+use crate::io::output::{history_svg, plan_svg};
+use crate::optimizer::ConvergenceHistory;
+use crate::planner::Plan;
+use crate::robot::Robot;
+
+/// A figure: an SVG file (relative to the output directory's `figures/`) and what it shows.
+#[derive(Debug, Clone)]
+pub struct Figure {
+    /// File name, e.g. `s1-adaptive.svg`.
+    pub file: String,
+    /// One-line description.
+    pub caption: String,
+    /// The SVG document.
+    pub svg: String,
+}
+
+/// The figure of `plan`, run `run` of row `label` on `scenario`, saved as `s{scenario}-{file}.svg`;
+/// `which` says why this run is shown (`best`, `shortest feasible`). The caption gives the
+/// length, κ_max and the verdict in words.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn path_figure(
+    map: &Map,
+    robot: &Robot,
+    scenario: u8,
+    file: &str,
+    label: &str,
+    plan: &Plan,
+    run: &RunOutcome,
+    which: &str,
+) -> Figure {
+    let status = if run.feasible() {
+        "certified feasible"
+    } else if run.sample_only() {
+        "NOT feasible: clear at the samples, crosses an obstacle between them"
+    } else if !run.collision_free {
+        "NOT feasible: collides"
+    } else if !run.in_bounds {
+        "NOT feasible: leaves the search area"
+    } else {
+        "NOT feasible: breaks κ ≤ 1"
+    };
+    let title = format!("Scenario {scenario}, {label}: {which} of the runs (run {})", run.run);
+    Figure {
+        file: format!("s{scenario}-{file}.svg"),
+        caption: format!("{title}; {:.2} m, κ_max {}, {status}", run.length, fmt_kappa(run.max_curvature)),
+        svg: plan_svg(&map.world, robot, plan, &title),
+    }
+}
+
+/// Figure 5 for `scenario`: the convergence of one adaptive run (the shortest feasible run that
+/// inserted a node, else the shortest that inserted, else the shortest), and, when some runs
+/// inserted, the first five of them together.
+pub(super) fn convergence_figures(scenario: u8, adaptive: &[Done]) -> Vec<Figure> {
+    let inserted: Vec<&Done> = adaptive.iter().filter(|d| d.outcome.inserted).collect();
+    // The shortest feasible run that inserted a node, else the shortest that inserted, else the
+    // shortest run.
+    let pick = |pool: &[&Done]| -> Option<usize> {
+        let feasible: Vec<&Done> = pool.iter().copied().filter(|d| d.outcome.feasible()).collect();
+        let from = if feasible.is_empty() { pool.to_vec() } else { feasible };
+        shortest(from.iter().map(|d| &d.outcome)).map(|o| o.run)
+    };
+    let all: Vec<&Done> = adaptive.iter().collect();
+    let k = pick(&inserted).or_else(|| pick(&all)).expect("at least one run");
+    let d = &adaptive[k];
+    let title = format!("Scenario {scenario}, adaptive LRSMA: convergence of run {k}");
+    let mut out = vec![Figure {
+        file: format!("s{scenario}-adaptive-convergence.svg"),
+        caption: format!(
+            "{title} ({:.2} m, m = {}, {}; {})",
+            d.outcome.length,
+            d.outcome.nodes,
+            if d.outcome.feasible() { "feasible" } else { "not feasible" },
+            if d.outcome.inserted { "a node was inserted" } else { "no run inserted a node" }
+        ),
+        svg: history_svg(&d.plan.history, &title),
+    }];
+    let several: Vec<(String, ConvergenceHistory)> = inserted
+        .iter()
+        .take(5)
+        .flat_map(|d| d.plan.history.iter().map(|(_, h)| (format!("run {}", d.outcome.run), h.clone())))
+        .collect();
+    if !several.is_empty() {
+        let title =
+            format!("Scenario {scenario}, adaptive LRSMA: the first {} runs that inserted a node", several.len());
+        out.push(Figure {
+            file: format!("s{scenario}-adaptive-convergence-runs.svg"),
+            caption: title.clone(),
+            svg: history_svg(&several, &title),
+        });
+    }
+    out
+}
