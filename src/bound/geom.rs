@@ -5,8 +5,8 @@
 //! The tolerances at the top are the whole of the bound's numerical policy: a distance within
 //! [`TOL`] is a touch, not a gap and not an overlap.
 
+use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Real};
-use crate::world::signed_area;
 use parry2d_f64::bounding_volume::Aabb;
 use std::f64::consts::{PI, TAU};
 
@@ -88,14 +88,6 @@ pub(super) fn ccw(vertices: &[[Real; 2]]) -> Vec<Point> {
         v.reverse();
     }
     v
-}
-
-/// The corners of a rectangle of full `size` (m) centred at `center`, turned by `angle` (rad),
-/// counter-clockwise from the (−x, −y) corner.
-pub(super) fn rectangle_corners(center: [Real; 2], size: [Real; 2], angle: Real) -> Vec<Point> {
-    let (c, rot) = (Point::new(center[0], center[1]), Point::from_angle(angle));
-    let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
-    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)].iter().map(|&(x, y)| c + rot.rotate(Point::new(x, y))).collect()
 }
 
 /// Wraps an angle into [0, 2π).

@@ -61,8 +61,9 @@ mod graph;
 mod scene;
 mod search;
 
+use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Real};
-use crate::world::{signed_area, World};
+use crate::world::World;
 use geom::{MIN_SEGMENT, TOL};
 use scene::Scene;
 use search::{Region, TooLarge};
@@ -504,8 +505,8 @@ mod tests {
 
     #[test]
     fn rectangle_corners_and_concave_vertices() {
-        let c = geom::rectangle_corners([1.0, 2.0], [4.0, 2.0], 0.0);
-        assert_eq!(c, vec![p(-1.0, 1.0), p(3.0, 1.0), p(3.0, 3.0), p(-1.0, 3.0)]);
+        let c = crate::geometry::polygon::rectangle_corners([1.0, 2.0], [4.0, 2.0], 0.0);
+        assert_eq!(c, [p(-1.0, 1.0), p(3.0, 1.0), p(3.0, 3.0), p(-1.0, 3.0)]);
         // An L: five convex vertices, the reflex one (1, 1) gets no circle.
         let l = ObstacleShape::Polygon {
             vertices: vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]],

@@ -16,11 +16,12 @@
 //! Lipschitz bisection down to [`ARC_RESOLUTION`].
 
 use super::geom::{
-    ccw, cross, outward, point_segment_distance, polygon_signed_distance, rectangle_corners, segment_meets_aabb,
-    wrap_positive, wrap_signed, ANG_TOL, ARC_RESOLUTION, MIN_SEGMENT, PINCH_TOL, TOL,
+    ccw, cross, outward, point_segment_distance, polygon_signed_distance, segment_meets_aabb, wrap_positive,
+    wrap_signed, ANG_TOL, ARC_RESOLUTION, MIN_SEGMENT, PINCH_TOL, TOL,
 };
+use crate::geometry::polygon::{rectangle_corners, signed_area};
 use crate::geometry::{Point, Real};
-use crate::world::{signed_area, ObstacleShape, World};
+use crate::world::{ObstacleShape, World};
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use std::f64::consts::TAU;
@@ -428,7 +429,7 @@ fn obstacle_circles(index: usize, shape: &ObstacleShape, r: Real, circles: &mut 
             circles.push(Circle { c, rho: radius + r, obstacle: Some(index), vertex: None });
             return;
         }
-        ObstacleShape::Rectangle { center, size, angle } => rectangle_corners(*center, *size, *angle),
+        ObstacleShape::Rectangle { center, size, angle } => rectangle_corners(*center, *size, *angle).to_vec(),
         ObstacleShape::Polygon { vertices } => ccw(vertices),
     };
     let n = outline.len();

@@ -11,6 +11,7 @@
 
 use super::{Real, Vector};
 use parry2d_f64::shape::ConvexPolygon;
+use std::f64::consts::{PI, TAU};
 
 /// z component of `(b − a) × (c − b)`: positive for a left (counter-clockwise) turn at `b`.
 #[inline]
@@ -61,10 +62,25 @@ pub fn is_strictly_convex_ccw(ring: &[Vector]) -> bool {
     n >= 3 && (0..n).all(|i| turn(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]) > 0.0)
 }
 
-/// The convex hull of `points`, counter-clockwise (Andrew's monotone chain). A point is left
-/// out only when its `f64` orientation test says it is inside or exactly on the hull, so the
-/// hull never cuts off a point that lies outside by more than rounding: unlike parry's
-/// `convex_hull` + `from_convex_polyline`, no nearly-straight vertex is dropped.
+/// The convex hull of `points`, counter-clockwise from the lowest-x point, without repeated or
+/// collinear points (Andrew's monotone chain).
+///
+/// A point is left out only when its `f64` orientation test ([`turn`] ≤ 0) says it is inside or
+/// exactly on the hull, so the hull never cuts off a point that lies outside by more than
+/// rounding: unlike parry's `convex_hull` + `from_convex_polyline`, no nearly-straight vertex
+/// is dropped. Points exactly on an edge are dropped, which is what both of its uses want: an
+/// exact parry polygon needs no zero-length or straight corners, and a footprint outline is
+/// cleaner without them (the URDF loader's own hull, now this one, did the same).
+///
+/// ```
+/// use slimepath::geometry::polygon::convex_hull;
+/// use slimepath::geometry::Vector;
+///
+/// let v = |x, y| Vector::new(x, y);
+/// // (1, 0) lies on an edge and (1, 1) inside: both go.
+/// let hull = convex_hull(&[v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0), v(2.0, 2.0), v(1.0, 1.0), v(0.0, 2.0)]);
+/// assert_eq!(hull, [v(0.0, 0.0), v(2.0, 0.0), v(2.0, 2.0), v(0.0, 2.0)]);
+/// ```
 pub fn convex_hull(points: &[Vector]) -> Vec<Vector> {
     let mut pts: Vec<Vector> = points.to_vec();
     pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
@@ -89,6 +105,13 @@ pub fn convex_hull(points: &[Vector]) -> Vec<Vector> {
     hull
 }
 
+/// [`convex_hull`] of coordinate pairs, as coordinate pairs (the form footprints and maps
+/// store polygons in).
+pub fn convex_hull_xy(points: &[[Real; 2]]) -> Vec<[Real; 2]> {
+    let v: Vec<Vector> = points.iter().map(|p| Vector::new(p[0], p[1])).collect();
+    convex_hull(&v).iter().map(|p| [p.x, p.y]).collect()
+}
+
 /// A parry convex polygon with exactly the given vertices (a clean, convex, counter-clockwise
 /// ring of at least 3 points). `None` when an edge is so short that its normal cannot be
 /// computed (under about 1e-154 m) or the ring has fewer than 3 points.
@@ -96,11 +119,84 @@ pub fn exact_convex_polygon(ring: Vec<Vector>) -> Option<ConvexPolygon> {
     ConvexPolygon::from_convex_polyline_unmodified(ring)
 }
 
+/// Signed area of a polygon given as coordinate pairs, m²: positive when its vertices run
+/// counter-clockwise, negative clockwise, about zero for a degenerate one. The last vertex is
+/// joined to the first.
+///
+/// ```
+/// use slimepath::geometry::polygon::signed_area;
+///
+/// let square = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+/// assert_eq!(signed_area(&square), 4.0);
+/// let clockwise: Vec<[f64; 2]> = square.iter().rev().copied().collect();
+/// assert_eq!(signed_area(&clockwise), -4.0);
+/// ```
+pub fn signed_area(v: &[[Real; 2]]) -> Real {
+    shoelace(v.len(), |i| v[i], [0.0, 0.0])
+}
+
 /// Area of a ring, m², positive for counter-clockwise, computed about `origin` (pass a point
 /// near the ring: shoelace products of large coordinates would lose the small area).
 pub fn ring_area_about(ring: &[Vector], origin: Vector) -> Real {
-    let n = ring.len();
-    (0..n).map(|i| (ring[i] - origin).perp_dot(ring[(i + 1) % n] - origin)).sum::<Real>() / 2.0
+    shoelace(ring.len(), |i| [ring[i].x, ring[i].y], [origin.x, origin.y])
+}
+
+/// The shoelace formula about `o`: half the sum of the cross products of consecutive vertices
+/// taken relative to `o` (which is exact to subtract when `o` is zero, so [`signed_area`] is
+/// the plain formula bit for bit).
+fn shoelace(n: usize, at: impl Fn(usize) -> [Real; 2], o: [Real; 2]) -> Real {
+    (0..n)
+        .map(|i| {
+            let (a, b) = (at(i), at((i + 1) % n));
+            let (ax, ay, bx, by) = (a[0] - o[0], a[1] - o[1], b[0] - o[0], b[1] - o[1]);
+            ax * by - ay * bx
+        })
+        .sum::<Real>()
+        / 2.0
+}
+
+/// The corners of a rectangle of full `size` (m) centred at `center` and turned by `angle`
+/// (rad), counter-clockwise from the corner at (−x, −y) in its own frame. Maps, footprints,
+/// the lower bound and the pictures all take a rectangle's corners from here, so they agree
+/// to the bit on where its edges are.
+///
+/// ```
+/// use slimepath::geometry::polygon::rectangle_corners;
+///
+/// let c = rectangle_corners([1.0, 2.0], [4.0, 2.0], 0.0);
+/// assert_eq!([c[0].x, c[0].y, c[2].x, c[2].y], [-1.0, 1.0, 3.0, 3.0]);
+/// ```
+pub fn rectangle_corners(center: [Real; 2], size: [Real; 2], angle: Real) -> [Vector; 4] {
+    let (s, c) = angle.sin_cos();
+    let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
+    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+        .map(|(x, y)| Vector::new(center[0] + c * x - s * y, center[1] + s * x + c * y))
+}
+
+/// The `n` vertices of the regular polygon inscribed in the circle of radius `r` (m) about
+/// `center`, counter-clockwise from angle 0: the polygon lies *inside* the circle, its
+/// vertices on it. For drawing.
+pub fn regular_polygon(center: [Real; 2], r: Real, n: usize) -> impl Iterator<Item = [Real; 2]> {
+    (0..n).map(move |i| {
+        let t = i as Real * TAU / n as Real;
+        [center[0] + r * t.cos(), center[1] + r * t.sin()]
+    })
+}
+
+/// The `n` vertices of the regular polygon circumscribing the circle of radius `r` (m) about
+/// `center`: its edges touch the circle, so it *contains* the disc, at vertex radius
+/// r / cos(π/n). Where a disc must be covered by a polygon (a swept outline, a convex cover, a
+/// Nav2 footprint), this is the polygon.
+///
+/// ```
+/// use slimepath::geometry::polygon::circumscribed_polygon;
+///
+/// let square: Vec<[f64; 2]> = circumscribed_polygon([0.0, 0.0], 1.0, 4).collect();
+/// // The vertices of the square around the unit circle are √2 from the centre.
+/// assert!(square.iter().all(|v| (v[0].hypot(v[1]) - 2f64.sqrt()).abs() < 1e-12));
+/// ```
+pub fn circumscribed_polygon(center: [Real; 2], r: Real, n: usize) -> impl Iterator<Item = [Real; 2]> {
+    regular_polygon(center, r / (PI / n as Real).cos(), n)
 }
 
 #[cfg(test)]

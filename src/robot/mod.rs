@@ -5,7 +5,10 @@
 //! is the centre of the rear axle). A robot is normally loaded from URDF with
 //! [`crate::io::urdf::load_robot`].
 
-use crate::geometry::polygon::{convex_hull, exact_convex_polygon};
+use crate::geometry::polygon::{
+    circumscribed_polygon, convex_hull, convex_hull_xy, exact_convex_polygon, rectangle_corners, regular_polygon,
+    signed_area,
+};
 use crate::geometry::{Pose, Real, Vector};
 use parry2d_f64::shape::{Ball, Cuboid, SharedShape};
 
@@ -39,19 +42,9 @@ impl FootprintShape {
     /// The piece's outline as a closed polygon in `base_link` (discs as 32-gons), for drawing.
     pub fn outline(&self) -> Vec<[Real; 2]> {
         match self {
-            FootprintShape::Disc { center, radius } => (0..32)
-                .map(|i| {
-                    let a = i as Real * std::f64::consts::TAU / 32.0;
-                    [center[0] + radius * a.cos(), center[1] + radius * a.sin()]
-                })
-                .collect(),
+            FootprintShape::Disc { center, radius } => regular_polygon(*center, *radius, 32).collect(),
             FootprintShape::Rectangle { center, size, yaw } => {
-                let (s, c) = yaw.sin_cos();
-                let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
-                [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-                    .iter()
-                    .map(|&(x, y)| [center[0] + c * x - s * y, center[1] + s * x + c * y])
-                    .collect()
+                rectangle_corners(*center, *size, *yaw).iter().map(|v| [v.x, v.y]).collect()
             }
             FootprintShape::ConvexPolygon { vertices } => vertices.clone(),
         }
@@ -184,9 +177,7 @@ impl Footprint {
                 },
                 FootprintShape::ConvexPolygon { vertices } => {
                     // The mitre assumes a convex counter-clockwise ring: offset the exact hull.
-                    let pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
-                    let hull: Vec<[Real; 2]> = convex_hull(&pts).iter().map(|p| [p.x, p.y]).collect();
-                    FootprintShape::ConvexPolygon { vertices: mitred_offset(&hull, padding) }
+                    FootprintShape::ConvexPolygon { vertices: mitred_offset(&convex_hull_xy(vertices), padding) }
                 }
             })
             .collect();
@@ -215,24 +206,37 @@ impl Footprint {
         if self.is_point() || self.centered_disc_radius().is_some() {
             return None;
         }
+        Footprint::from_pieces(vec![FootprintShape::ConvexPolygon { vertices: self.convex_outline() }])
+    }
+
+    /// The footprint's convex outline, counter-clockwise in `base_link` (m): the hull of every
+    /// piece, discs as the 16-gons circumscribing them, so it contains the footprint. This is
+    /// the polygon of [`Footprint::convex_cover`] and of Nav2's one-polygon `footprint`
+    /// parameter. Empty for a point.
+    ///
+    /// ```
+    /// use slimepath::robot::{Footprint, FootprintShape};
+    ///
+    /// // A 1 × 0.5 m body with a disc of radius 0.25 m on its front edge: a hull of 4 + 16 points.
+    /// let f = Footprint::from_pieces(vec![
+    ///     FootprintShape::Rectangle { center: [0.0, 0.0], size: [1.0, 0.5], yaw: 0.0 },
+    ///     FootprintShape::Disc { center: [0.5, 0.0], radius: 0.25 },
+    /// ])
+    /// .unwrap();
+    /// let outline = f.convex_outline();
+    /// let max_x = outline.iter().map(|v| v[0]).fold(f64::MIN, f64::max);
+    /// assert!(max_x >= 0.75); // the 16-gon reaches past the disc
+    /// assert!(Footprint::point().convex_outline().is_empty());
+    /// ```
+    pub fn convex_outline(&self) -> Vec<[Real; 2]> {
         let mut points = Vec::new();
         for piece in &self.pieces {
             match piece {
-                FootprintShape::Disc { center, radius } => {
-                    // The 16-gon's edges touch the circle: its vertices lie at r / cos(π/16).
-                    let rho = radius / (std::f64::consts::PI / 16.0).cos();
-                    points.extend((0..16).map(|i| {
-                        let a = i as Real * std::f64::consts::TAU / 16.0;
-                        Vector::new(center[0] + rho * a.cos(), center[1] + rho * a.sin())
-                    }));
-                }
-                other => points.extend(other.outline().iter().map(|v| Vector::new(v[0], v[1]))),
+                FootprintShape::Disc { center, radius } => points.extend(circumscribed_polygon(*center, *radius, 16)),
+                other => points.extend(other.outline()),
             }
         }
-        let hull = crate::geometry::polygon::convex_hull(&points);
-        Footprint::from_pieces(vec![FootprintShape::ConvexPolygon {
-            vertices: hull.iter().map(|v| [v.x, v.y]).collect(),
-        }])
+        convex_hull_xy(&points)
     }
 
     /// True for the point robot.
@@ -321,14 +325,8 @@ impl Robot {
 /// outward edge normals to where both offset edges meet.
 fn mitred_offset(vertices: &[[Real; 2]], d: Real) -> Vec<[Real; 2]> {
     let n = vertices.len();
-    let area2: Real = (0..n)
-        .map(|i| {
-            let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-            a[0] * b[1] - b[0] * a[1]
-        })
-        .sum();
     // Outward normal of the edge a → b: to the right for counter-clockwise order.
-    let sign = if area2 >= 0.0 { 1.0 } else { -1.0 };
+    let sign = if signed_area(vertices) >= 0.0 { 1.0 } else { -1.0 };
     let normal = |a: [Real; 2], b: [Real; 2]| {
         let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
         let l = ex.hypot(ey).max(Real::MIN_POSITIVE);

@@ -7,7 +7,9 @@
 
 pub mod generate;
 
-use crate::geometry::polygon::{clean_ring, exact_convex_polygon, is_strictly_convex_ccw, ring_area_about};
+use crate::geometry::polygon::{
+    clean_ring, exact_convex_polygon, is_strictly_convex_ccw, rectangle_corners, ring_area_about,
+};
 use crate::geometry::{Point, Pose, Real, Vector};
 use crate::robot::Footprint;
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
@@ -61,17 +63,8 @@ impl ObstacleShape {
     }
 }
 
-/// Twice-signed area / 2 (positive for counter-clockwise), m².
-pub fn signed_area(v: &[[Real; 2]]) -> Real {
-    let n = v.len();
-    (0..n)
-        .map(|i| {
-            let (a, b) = (v[i], v[(i + 1) % n]);
-            a[0] * b[1] - b[0] * a[1]
-        })
-        .sum::<Real>()
-        / 2.0
-}
+/// Signed area (positive for counter-clockwise), m²: [`crate::geometry::polygon::signed_area`].
+pub use crate::geometry::polygon::signed_area;
 
 /// One obstacle: its map description, convex parry parts, and the normalising scale of the
 /// collision penalty.
@@ -293,7 +286,7 @@ impl World {
             let (outline, expected): (Vec<Vector>, Real) = match &obstacle.shape {
                 ObstacleShape::Circle { radius, .. } => (Vec::new(), std::f64::consts::PI * radius * radius),
                 ObstacleShape::Rectangle { center, size, angle } => {
-                    (rectangle_corners(*center, *size, *angle), size[0] * size[1])
+                    (rectangle_corners(*center, *size, *angle).to_vec(), size[0] * size[1])
                 }
                 ObstacleShape::Polygon { vertices } => {
                     let ring: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
@@ -601,16 +594,6 @@ fn convex_diameter(ring: &[Vector]) -> Real {
 /// quadratic or worse in it (a 10,000-vertex comb took 17 s); convex polygons skip both and are
 /// limited only by the map's file size.
 pub const MAX_CONCAVE_VERTICES: usize = 2_000;
-
-/// The corners of a rectangle, counter-clockwise, m.
-fn rectangle_corners(center: [Real; 2], size: [Real; 2], angle: Real) -> Vec<Vector> {
-    let (sn, cs) = angle.sin_cos();
-    let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
-    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-        .iter()
-        .map(|&(x, y)| Vector::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y))
-        .collect()
-}
 
 /// A convex piece of an obstacle before it becomes a [`Part`].
 enum PieceShape {

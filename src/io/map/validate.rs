@@ -19,8 +19,9 @@
 use super::locate::{location_at, Skeleton};
 use super::schema::{MapFile, ObstacleFile};
 use crate::error::{Endpoint, Error, Result};
+use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Real};
-use crate::world::{signed_area, Bounds};
+use crate::world::Bounds;
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use std::path::Path;

@@ -27,6 +27,7 @@
 use super::report::{failure_kind, output_samples, PlanReport};
 use super::SAMPLE_SPACING;
 use crate::geometry::curve::ArcSample;
+use crate::geometry::polygon::rectangle_corners;
 use crate::geometry::{Point, Real};
 use crate::optimizer::{ConvergenceHistory, Event};
 use crate::planner::Plan;
@@ -136,13 +137,7 @@ fn draw_obstacles(s: &mut String, f: &Frame, world: &World) {
                 let _ = writeln!(s, r#"<polygon class="obstacle" id="obstacle-{i}" points="{pts}" {style}/>"#);
             }
             ObstacleShape::Rectangle { center, size, angle } => {
-                let (sn, cs) = angle.sin_cos();
-                let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
-                let pts = f.points(
-                    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-                        .iter()
-                        .map(|&(x, y)| Point::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y)),
-                );
+                let pts = f.points(rectangle_corners(*center, *size, *angle));
                 let _ = writeln!(s, r#"<polygon class="obstacle" id="obstacle-{i}" points="{pts}" {style}/>"#);
             }
         }

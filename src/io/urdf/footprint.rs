@@ -466,6 +466,7 @@ fn assemble(ctx: &Ctx, model: &Model, tree: &Tree, collected: Collected) -> Resu
 mod tests {
     use super::super::test_support::*;
     use super::super::{parse_robot_report, UrdfOptions};
+    use crate::geometry::polygon::signed_area;
     use crate::geometry::Real;
     use crate::robot::{CurvatureSource, FootprintShape};
     use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
@@ -549,7 +550,7 @@ mod tests {
         let p = pieces(&text);
         let [shape] = &p[..] else { panic!("{p:?}") };
         let outline = shape.outline();
-        let ccw = if polygon_area(&outline) < 0.0 { outline.iter().rev().copied().collect() } else { outline };
+        let ccw = if signed_area(&outline) < 0.0 { outline.iter().rev().copied().collect() } else { outline };
         // Sample the cylinder's surface and turn it about the joint axis.
         let origin = Isometry3::from_parts(
             Translation3::new(off[0], off[1], off[2]),

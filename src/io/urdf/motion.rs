@@ -18,11 +18,11 @@
 
 use super::footprint::Solid;
 use super::model::Shape;
-use super::project::convex_hull;
+use crate::geometry::polygon::{circumscribed_polygon, convex_hull_xy};
 use crate::geometry::Real;
 use crate::robot::FootprintShape;
 use nalgebra::{Point3, Vector3};
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::PI;
 
 /// Radius of a sphere about the shape's origin that contains it, m.
 pub(super) fn bounding_radius(shape: &Shape) -> Real {
@@ -100,7 +100,7 @@ pub(super) fn hull_inradius(s: &Solid, points: &[Point3<Real>], o: Vector3<Real>
             [w.dot(&e1), w.dot(&e2)]
         })
         .collect();
-    let hull = convex_hull(&q);
+    let hull = convex_hull_xy(&q);
     if hull.len() < 3 {
         return Real::NEG_INFINITY;
     }
@@ -121,15 +121,7 @@ pub(super) fn hull_inradius(s: &Solid, points: &[Point3<Real>], o: Vector3<Real>
 /// first replaced by the 32-gon circumscribing them.
 pub(super) fn sweep(piece: &FootprintShape, pivot: [Real; 2], lo: Real, hi: Real, grow: Real) -> FootprintShape {
     let vertices = match piece {
-        FootprintShape::Disc { center, radius } => {
-            let rho = radius / (PI / 32.0).cos();
-            (0..32)
-                .map(|i| {
-                    let t = i as Real * TAU / 32.0;
-                    [center[0] + rho * t.cos(), center[1] + rho * t.sin()]
-                })
-                .collect()
-        }
+        FootprintShape::Disc { center, radius } => circumscribed_polygon(*center, *radius, 32).collect(),
         other => other.outline(),
     };
     let steps = ((hi - lo) / (PI / 16.0)).ceil().max(1.0) as usize;
@@ -150,24 +142,16 @@ pub(super) fn sweep(piece: &FootprintShape, pivot: [Real; 2], lo: Real, hi: Real
     }
     if grow > 0.0 {
         // Each point becomes the octagon circumscribing a disc of radius `grow` about it.
-        let rho = grow / (PI / 8.0).cos();
-        points = points
-            .iter()
-            .flat_map(|p| {
-                (0..8).map(move |i| {
-                    let t = i as Real * PI / 4.0;
-                    [p[0] + rho * t.cos(), p[1] + rho * t.sin()]
-                })
-            })
-            .collect();
+        points = points.iter().flat_map(|p| circumscribed_polygon(*p, grow, 8)).collect();
     }
-    FootprintShape::ConvexPolygon { vertices: convex_hull(&points) }
+    FootprintShape::ConvexPolygon { vertices: convex_hull_xy(&points) }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::test_support::inside;
     use super::*;
+    use std::f64::consts::TAU;
 
     /// The swept polygon contains the piece at 2,001 angles across the range (and, when grown,
     /// a disc of the growth about every boundary point), and no hull vertex reaches more than

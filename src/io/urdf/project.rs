@@ -28,6 +28,7 @@
 //! ```
 
 use crate::error::{Error, Result};
+use crate::geometry::polygon::convex_hull_xy;
 use crate::geometry::Real;
 use crate::robot::FootprintShape;
 use nalgebra::{Isometry3, Point3, Vector3};
@@ -121,7 +122,7 @@ pub(super) fn project_shape(
         }
         Shape::Hull(points) => {
             let projected: Vec<[Real; 2]> = points.iter().map(|p| xy(&(frame * p))).collect();
-            out.push(FootprintShape::ConvexPolygon { vertices: convex_hull(&projected) });
+            out.push(FootprintShape::ConvexPolygon { vertices: convex_hull_xy(&projected) });
         }
     }
     Ok(())
@@ -148,7 +149,7 @@ fn project_box(frame: &Isometry3<Real>, size: &[Real; 3]) -> FootprintShape {
             let n = side.x.hypot(side.y);
             bounding_rectangle(&corners, [side.x / n, side.y / n])
         }
-        None => FootprintShape::ConvexPolygon { vertices: convex_hull(&corners) },
+        None => FootprintShape::ConvexPolygon { vertices: convex_hull_xy(&corners) },
     }
 }
 
@@ -186,7 +187,7 @@ fn project_cylinder(frame: &Isometry3<Real>, r: Real, len: Real) -> FootprintSha
             points.push([p.x, p.y]);
         }
     }
-    FootprintShape::ConvexPolygon { vertices: convex_hull(&points) }
+    FootprintShape::ConvexPolygon { vertices: convex_hull_xy(&points) }
 }
 
 /// A capsule of radius `r` and cylinder length `len` (m) along the z axis of `frame`. Its
@@ -211,37 +212,11 @@ fn project_capsule(frame: &Isometry3<Real>, r: Real, len: Real, out: &mut Vec<Fo
     }
 }
 
-/// Convex hull, counter-clockwise, without collinear points (Andrew's monotone chain).
-pub(super) fn convex_hull(points: &[[Real; 2]]) -> Vec<[Real; 2]> {
-    let mut p = points.to_vec();
-    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    p.dedup();
-    if p.len() < 3 {
-        return p;
-    }
-    let cross =
-        |o: [Real; 2], a: [Real; 2], b: [Real; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-    let mut hull: Vec<[Real; 2]> = Vec::with_capacity(2 * p.len());
-    for pass in 0..2 {
-        let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &[Real; 2]>> =
-            if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
-        for &q in iter {
-            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
-                hull.pop();
-            }
-            hull.push(q);
-        }
-        // The last point of each chain is the first of the next.
-        hull.pop();
-    }
-    hull
-}
-
 #[cfg(test)]
 mod tests {
     use super::super::test_support::*;
     use super::*;
+    use crate::geometry::polygon::signed_area;
     use nalgebra::UnitQuaternion;
     /// A box yawed about its vertical axis keeps its (x, y) size order and takes the yaw.
     #[test]
@@ -308,8 +283,8 @@ mod tests {
         let rot = UnitQuaternion::from_euler_angles(roll, pitch, yaw);
         let n = rot.inverse() * Vector3::z();
         let want = n.x.abs() * sy * sz + n.y.abs() * sx * sz + n.z.abs() * sx * sy;
-        assert!(close(polygon_area(vertices), want, 1e-12), "{} vs {want}", polygon_area(vertices));
-        assert!(polygon_area(vertices) > 0.0, "counter-clockwise");
+        assert!(close(signed_area(vertices), want, 1e-12), "{} vs {want}", signed_area(vertices));
+        assert!(signed_area(vertices) > 0.0, "counter-clockwise");
         let mean_x = vertices.iter().map(|v| v[0]).sum::<Real>() / vertices.len() as Real;
         assert!(close(mean_x, 0.5, 0.3));
     }
@@ -409,12 +384,5 @@ mod tests {
         let mut xs: Vec<Real> = discs.iter().map(|c| c[0]).collect();
         xs.sort_by(Real::total_cmp);
         assert!(close(xs[0], 0.0, 1e-12) && close(xs[1], 1.0, 1e-12), "{discs:?}");
-    }
-
-    /// The hull is counter-clockwise and drops points on its edges.
-    #[test]
-    fn hull_is_ccw_without_collinear_points() {
-        let h = convex_hull(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 2.0], [1.0, 1.0], [0.0, 2.0]]);
-        assert_eq!(h, vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]);
     }
 }

@@ -18,11 +18,10 @@
 //! which contains the footprint; its coordinates are rounded *outwards* to the millimetre, so
 //! the rounded polygon still contains it.
 
-use super::project::convex_hull;
 use super::RobotReport;
+use crate::geometry::polygon::convex_hull_xy;
 use crate::geometry::Real;
 use crate::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
-use std::f64::consts::{PI, TAU};
 
 /// 0.900 m, δ_max 0.500 rad)`. Without a limit the second half reads `curvature unconstrained:
 /// no <planner> limit and no steering joints`.
@@ -90,22 +89,9 @@ pub fn extents(footprint: &Footprint) -> Option<[[Real; 2]; 2]> {
 
 /// The footprint's convex outline, counter-clockwise in `base_link` (m): the hull of every piece,
 /// discs as the 16-gons circumscribing them, so it contains the footprint (Nav2's `footprint`
-/// parameter is one polygon). Empty for a point.
+/// parameter is one polygon). Empty for a point. The same as [`Footprint::convex_outline`].
 pub fn convex_outline(footprint: &Footprint) -> Vec<[Real; 2]> {
-    let mut points = Vec::new();
-    for piece in footprint.pieces() {
-        match piece {
-            FootprintShape::Disc { center, radius } => {
-                let rho = radius / (PI / 16.0).cos();
-                points.extend((0..16).map(|i| {
-                    let a = i as Real * TAU / 16.0;
-                    [center[0] + rho * a.cos(), center[1] + rho * a.sin()]
-                }));
-            }
-            other => points.extend(other.outline()),
-        }
-    }
-    convex_hull(&points)
+    footprint.convex_outline()
 }
 
 /// Coordinates rounded away from zero to the millimetre, as `[[x, y], ...]` (Nav2's string form).
@@ -124,7 +110,7 @@ fn nav2_polygon(footprint: &Footprint) -> String {
     };
     let rounded: Vec<[Real; 2]> = convex_outline(footprint).iter().map(|p| [outward(p[0]), outward(p[1])]).collect();
     // Rounding can make points coincide or collinear; the hull drops them again.
-    let points = convex_hull(&rounded);
+    let points = convex_hull_xy(&rounded);
     let poly: Vec<String> = points.iter().map(|p| format!("[{}, {}]", p[0], p[1])).collect();
     format!("[{}]", poly.join(", "))
 }

@@ -61,12 +61,6 @@ pub(super) fn assert_same_points(got: &[[Real; 2]], want: &[[Real; 2]], tol: Rea
     }
 }
 
-/// Signed area of a ring, m² (positive counter-clockwise).
-pub(super) fn polygon_area(v: &[[Real; 2]]) -> Real {
-    let n = v.len();
-    (0..n).map(|i| v[i][0] * v[(i + 1) % n][1] - v[(i + 1) % n][0] * v[i][1]).sum::<Real>() / 2.0
-}
-
 /// True when `p` is inside (or on) the CCW convex polygon, with slack `tol`.
 pub(super) fn inside(poly: &[[Real; 2]], p: [Real; 2], tol: Real) -> bool {
     let n = poly.len();
