@@ -11,6 +11,48 @@
 //! in its local parameter u = (t - t_k)/h_k, so evaluation is a few multiply-adds and never
 //! allocates. [`PathCurve::rebuild`] reuses its buffers, which keeps the optimizer's hot loop
 //! allocation-free.
+//!
+//! # The segment
+//!
+//! On segment k, between points P_k and P_{k+1} with slopes d_k, d_{k+1} (dP/dt at the knots),
+//! the curve is the cubic Hermite interpolant in u ∈ [0, 1]:
+//!
+//! ```text
+//! P(u) = h00(u) P_k + h10(u) h d_k + h01(u) P_{k+1} + h11(u) h d_{k+1},     h = t_{k+1} − t_k
+//! h00 = 2u³ − 3u² + 1,  h10 = u³ − 2u² + u,  h01 = −2u³ + 3u²,  h11 = u³ − u²
+//! ```
+//!
+//! stored expanded in powers of u ([`Segment::cx`], [`Segment::cy`]). The slope rule decides
+//! the d_k: PCHIP's keep the curve from overshooting its points (a slope is 0 where the points
+//! turn back, so the curve is only C1 and can stop at a knot, where κ is infinite, which is why
+//! certification bounds κ on the continuous curve); the spline's make it C2.
+//!
+//! Curvature is parametrisation-independent, κ = (x′y″ − y′x″) / |P′|³, so it is computed in u
+//! directly. Arc length is not stored: [`PathCurve::length`] integrates |P′| by Gauss–Legendre.
+//!
+//! # Example
+//!
+//! ```
+//! use slimepath::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
+//! use slimepath::geometry::Point;
+//!
+//! // Start, one node, goal: a PCHIP curve through all three.
+//! let points = [Point::new(0.0, 0.0), Point::new(5.0, 2.0), Point::new(10.0, 0.0)];
+//! let curve = PathCurve::new(&points, Knots::Uniform, Interpolation::Pchip, EndHeadings::default())?;
+//! assert_eq!(curve.segments().len(), 2);
+//! assert_eq!(curve.position(0.5), Point::new(5.0, 2.0)); // t = 0.5 is the node (uniform knots)
+//! let length = curve.length(); // m
+//! assert!(length > 10.77 && length < 11.5); // longer than the two chords, 2 × √29 m
+//! // Poses every ≤ 5 cm of arc length, from the start to the goal.
+//! let samples = curve.sample_by_arc_length(0.05);
+//! assert_eq!((samples[0].x, samples[0].y), (0.0, 0.0));
+//! assert!((samples.last().unwrap().s - length).abs() < 1e-9);
+//! // A fixed start heading turns the first tangent (its magnitude, the chord's, is kept).
+//! let north = EndHeadings { start: Some(std::f64::consts::FRAC_PI_2), goal: None };
+//! let turned = PathCurve::new(&points, Knots::Uniform, Interpolation::Pchip, north)?;
+//! assert!((turned.heading(0.0) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+//! # Ok::<(), slimepath::geometry::curve::CurveError>(())
+//! ```
 
 use super::{Point, Real};
 use serde::{Deserialize, Serialize};
@@ -38,6 +80,10 @@ pub enum Interpolation {
 }
 
 /// One cubic segment: x(u) = Σ cx_i u^i, y(u) = Σ cy_i u^i for u in [0, 1].
+///
+/// The segment covers t ∈ [t0, t0 + h]; derivatives in u are derivatives in t times h, so
+/// [`PathCurve::velocity`] divides by h and [`PathCurve::acceleration`] by h². Certification
+/// bounds these polynomials over sub-intervals of u ([`super::poly`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Segment {
     /// Power-basis coefficients of x in the local parameter u.
@@ -73,20 +119,24 @@ impl Segment {
     }
 }
 
+/// Σ c_i u^i by Horner's rule: three multiply-adds, the hot loop's whole cost per coordinate.
 #[inline]
 fn horner(c: &[Real; 4], u: Real) -> Real {
     ((c[3] * u + c[2]) * u + c[1]) * u + c[0]
 }
+/// The first derivative of the cubic `c` in u.
 #[inline]
 fn d1(c: &[Real; 4], u: Real) -> Real {
     (3.0 * c[3] * u + 2.0 * c[2]) * u + c[1]
 }
+/// The second derivative of the cubic `c` in u.
 #[inline]
 fn d2(c: &[Real; 4], u: Real) -> Real {
     6.0 * c[3] * u + 2.0 * c[2]
 }
 
-/// Signed curvature from first and second derivatives (any parametrisation), 1/m.
+/// Signed curvature from first and second derivatives (any parametrisation), 1/m: positive
+/// when the curve turns left (counter-clockwise), κ = (x′y″ − y′x″) / |P′|³.
 /// The speed floor of 1e-12 follows paper-spec §3.5: a zero-speed point has (near) infinite
 /// curvature and is rightly infeasible.
 #[inline]
@@ -95,7 +145,7 @@ pub fn signed_curvature(d: Point, dd: Point) -> Real {
     (d.x * dd.y - d.y * dd.x) / (speed2 * speed2.sqrt()).max(1e-12)
 }
 
-/// A sample of a curve.
+/// A sample of a curve at parameter t (not arc length; see [`ArcSample`] for that).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CurveSample {
     /// Curve parameter in [0, 1].
@@ -108,7 +158,7 @@ pub struct CurveSample {
     pub curvature: Real,
 }
 
-/// A pose sampled by arc length.
+/// A pose sampled by arc length: what every output format writes, one per at most 5 cm.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ArcSample {
     /// Arc length from the start, m.
@@ -142,6 +192,8 @@ pub enum CurveError {
 
 /// End-tangent directions, rad: when a map fixes a start or goal heading, the end tangent points
 /// that way (its magnitude stays that of the end chord, so the curve's scale is unchanged).
+/// `None` leaves the end free: the slope rule decides it. Headings are measured from the map's
+/// x axis, counter-clockwise, as everywhere in the crate.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct EndHeadings {
     /// Heading at the start, rad.
@@ -151,10 +203,19 @@ pub struct EndHeadings {
 }
 
 /// A piecewise cubic through K points. Build once, then [`rebuild`](Self::rebuild) in place.
+///
+/// The curve is parametrised by t ∈ [0, 1] (not by arc length): t = t_k at the k-th point.
+/// Queries by t ([`position`](Self::position), [`heading`](Self::heading),
+/// [`curvature`](Self::curvature)) find the segment in O(1) for uniform knots and by binary
+/// search otherwise; queries by arc length go through
+/// [`sample_by_arc_length`](Self::sample_by_arc_length). See the module docs for an example.
 #[derive(Debug, Clone, Default)]
 pub struct PathCurve {
+    /// The K − 1 cubic segments, in order.
     segments: Vec<Segment>,
+    /// The K knot parameters, 0 to 1.
     knots: Vec<Real>,
+    /// Whether the knots are uniform (segment lookup by division instead of search).
     uniform: bool,
     // Scratch, kept to make rebuilds allocation-free.
     dx: Vec<Real>,
@@ -196,6 +257,39 @@ impl PathCurve {
         if let Some(index) = points.iter().position(|p| !(p.x.is_finite() && p.y.is_finite())) {
             return Err(CurveError::NonFinite { index });
         }
+        self.place_knots(points, knots);
+        self.dx.resize(k, 0.0);
+        self.dy.resize(k, 0.0);
+        let (t, dx, dy, scratch) = (&self.knots, &mut self.dx, &mut self.dy, &mut self.scratch);
+        match interpolation {
+            Interpolation::Pchip => {
+                pchip_slopes(t, points, |p| p.x, dx);
+                pchip_slopes(t, points, |p| p.y, dy);
+            }
+            Interpolation::CubicSpline => {
+                spline_slopes(t, points, |p| p.x, dx, scratch);
+                spline_slopes(t, points, |p| p.y, dy, scratch);
+            }
+        }
+        fix_end_headings(points, t, dx, dy, headings);
+        self.segments.clear();
+        for i in 0..k - 1 {
+            let h = t[i + 1] - t[i];
+            self.segments.push(Segment {
+                cx: hermite_coeffs(points[i].x, points[i + 1].x, h * dx[i], h * dx[i + 1]),
+                cy: hermite_coeffs(points[i].y, points[i + 1].y, h * dy[i], h * dy[i + 1]),
+                t0: t[i],
+                h,
+            });
+        }
+        Ok(())
+    }
+
+    /// The knot parameters of `points` into `self.knots`: k/(K−1), or cumulative chord length
+    /// normalised to 1 (each chord + 1e-9 m, so coincident points cannot give zero-length
+    /// intervals). The last knot is exactly 1 either way.
+    fn place_knots(&mut self, points: &[Point], knots: Knots) {
+        let k = points.len();
         self.knots.clear();
         self.uniform = knots == Knots::Uniform;
         match knots {
@@ -214,41 +308,6 @@ impl PathCurve {
                 self.knots[k - 1] = 1.0;
             }
         }
-        self.dx.resize(k, 0.0);
-        self.dy.resize(k, 0.0);
-        let (t, dx, dy, scratch) = (&self.knots, &mut self.dx, &mut self.dy, &mut self.scratch);
-        match interpolation {
-            Interpolation::Pchip => {
-                pchip_slopes(t, points, |p| p.x, dx);
-                pchip_slopes(t, points, |p| p.y, dy);
-            }
-            Interpolation::CubicSpline => {
-                spline_slopes(t, points, |p| p.x, dx, scratch);
-                spline_slopes(t, points, |p| p.y, dy, scratch);
-            }
-        }
-        // Fixed end headings: keep the slope magnitude of the end chord, change the direction.
-        if let Some(h) = headings.start {
-            let speed = (points[1] - points[0]).length() / (t[1] - t[0]);
-            dx[0] = speed * h.cos();
-            dy[0] = speed * h.sin();
-        }
-        if let Some(h) = headings.goal {
-            let speed = (points[k - 1] - points[k - 2]).length() / (t[k - 1] - t[k - 2]);
-            dx[k - 1] = speed * h.cos();
-            dy[k - 1] = speed * h.sin();
-        }
-        self.segments.clear();
-        for i in 0..k - 1 {
-            let h = t[i + 1] - t[i];
-            self.segments.push(Segment {
-                cx: hermite_coeffs(points[i].x, points[i + 1].x, h * dx[i], h * dx[i + 1]),
-                cy: hermite_coeffs(points[i].y, points[i + 1].y, h * dy[i], h * dy[i + 1]),
-                t0: t[i],
-                h,
-            });
-        }
-        Ok(())
     }
 
     /// The segments, in order.
@@ -256,18 +315,23 @@ impl PathCurve {
         &self.segments
     }
 
-    /// The knot parameters t_k.
+    /// The knot parameters t_k, from 0 at the start to 1 at the goal.
+    /// The k-th point of the curve is at t_k.
     pub fn knots(&self) -> &[Real] {
         &self.knots
     }
 
-    /// The slopes dx/dt, dy/dt at the knots.
+    /// The slopes dx/dt, dy/dt at the knots (after any fixed end heading was applied),
+    /// m per unit t.
     pub fn slopes(&self) -> (&[Real], &[Real]) {
         (&self.dx, &self.dy)
     }
 
     /// The segment containing `t` and the local parameter (the last one includes t = 1; a knot
     /// belongs to the segment on its right, as paper-spec §3.5 asks).
+    ///
+    /// Uniform knots: segment ⌊t·(K−1)⌋, clamped, in O(1). Chord-length knots: a binary search
+    /// over the knots. Either way the local parameter is u = (t − t_k)/h_k.
     #[inline]
     pub fn locate(&self, t: Real) -> (usize, Real) {
         let n = self.segments.len();
@@ -287,13 +351,15 @@ impl PathCurve {
         self.segments[i].position(u)
     }
 
-    /// First derivative with respect to t.
+    /// First derivative with respect to t, m per unit t (not m/s: t is not time). Its direction
+    /// is the heading; its length is the speed at which the parameter sweeps the curve, which
+    /// PCHIP may bring to zero at a knot.
     pub fn velocity(&self, t: Real) -> Point {
         let (i, u) = self.locate(t);
         self.segments[i].du(u) / self.segments[i].h
     }
 
-    /// Second derivative with respect to t.
+    /// Second derivative with respect to t, m per unit t².
     pub fn acceleration(&self, t: Real) -> Point {
         let (i, u) = self.locate(t);
         let h = self.segments[i].h;
@@ -320,7 +386,8 @@ impl PathCurve {
         CurveSample { t, position: s.position(u), heading: d.y.atan2(d.x), curvature: s.curvature(u) }
     }
 
-    /// Calls `f` with `n` samples at t_j = j/(n-1) (endpoints included), in order.
+    /// Calls `f` with `n` samples at t_j = j/(n-1) (endpoints included), in order. The paper's
+    /// objective samples the curve this way (n = 100), evenly in t, not in arc length.
     #[inline]
     pub fn for_each_sample(&self, n: usize, mut f: impl FnMut(usize, &CurveSample)) {
         let denom = (n.max(2) - 1) as Real;
@@ -381,6 +448,12 @@ impl PathCurve {
     }
 
     /// Poses at most `max_spacing` m apart in arc length, from start to goal, equally spaced.
+    ///
+    /// How: a table of cumulative arc length at 64 sub-intervals per segment (one
+    /// Gauss–Legendre panel each), then for each target s the table step that holds it, a
+    /// linear guess of u inside the step and two Newton steps on the arc-length error (ds/du is
+    /// the speed |P′(u)|). The spacing is then exact to rounding, not just at most
+    /// `max_spacing`, which the output contract (samples ≤ 5 cm apart) and the metrics rely on.
     pub fn sample_by_arc_length(&self, max_spacing: Real) -> Vec<ArcSample> {
         // Dense table of (s, segment, u), then linear interpolation in u and exact evaluation.
         const SUB: usize = 64;
@@ -427,7 +500,28 @@ impl PathCurve {
     }
 }
 
-/// Arc length of a segment between local u0 and u1, with `pieces` Gauss–Legendre panels.
+/// Fixed end headings: the end slopes keep the magnitude of the end chord over its knot
+/// interval (m per unit t) and take the heading's direction, so fixing a heading turns the
+/// curve's end without changing its scale.
+fn fix_end_headings(points: &[Point], t: &[Real], dx: &mut [Real], dy: &mut [Real], headings: EndHeadings) {
+    let k = points.len();
+    if let Some(h) = headings.start {
+        let speed = (points[1] - points[0]).length() / (t[1] - t[0]);
+        dx[0] = speed * h.cos();
+        dy[0] = speed * h.sin();
+    }
+    if let Some(h) = headings.goal {
+        let speed = (points[k - 1] - points[k - 2]).length() / (t[k - 1] - t[k - 2]);
+        dx[k - 1] = speed * h.cos();
+        dy[k - 1] = speed * h.sin();
+    }
+}
+
+/// Arc length of a segment between local u0 and u1, with `pieces` Gauss–Legendre panels, m.
+///
+/// Each panel integrates the speed |P′(u)| with the 5-point Gauss–Legendre rule, exact for
+/// polynomials of degree 9; the speed of a cubic is the square root of a quartic, smooth away
+/// from cusps, so 8 panels per segment give about 1e-10 relative error.
 pub fn segment_arc_length(seg: &Segment, u0: Real, u1: Real, pieces: usize) -> Real {
     const X: [Real; 5] =
         [0.0, -0.538_469_310_105_683_1, 0.538_469_310_105_683_1, -0.906_179_845_938_664, 0.906_179_845_938_664];
@@ -451,12 +545,14 @@ pub fn segment_arc_length(seg: &Segment, u0: Real, u1: Real, pieces: usize) -> R
 }
 
 /// Power-basis coefficients of the cubic Hermite interpolant on u in [0,1] with end values
-/// v0, v1 and end derivatives (in u) m0, m1.
+/// v0, v1 and end derivatives (in u) m0, m1: the Hermite basis of the module docs expanded,
+/// c0 = v0, c1 = m0, c2 = −3v0 − 2m0 + 3v1 − m1, c3 = 2v0 + m0 − 2v1 + m1.
 #[inline]
 fn hermite_coeffs(v0: Real, v1: Real, m0: Real, m1: Real) -> [Real; 4] {
     [v0, m0, -3.0 * v0 - 2.0 * m0 + 3.0 * v1 - m1, 2.0 * v0 + m0 - 2.0 * v1 + m1]
 }
 
+/// −1, 0 or 1 (unlike `f64::signum`, 0 for ±0): PCHIP's end rule compares signs this way.
 fn sign(x: Real) -> Real {
     if x > 0.0 {
         1.0
@@ -467,7 +563,14 @@ fn sign(x: Real) -> Real {
     }
 }
 
-/// PCHIP slopes (Fritsch–Carlson with the MATLAB/SciPy end rule), paper-spec §3.2.
+/// PCHIP slopes (Fritsch–Carlson with the MATLAB/SciPy end rule), paper-spec §3.2, of the
+/// coordinate `v` of `p` at knots `t`, into `d`.
+///
+/// With δ_k the secant slopes and h_k the knot intervals, an interior slope is 0 where δ
+/// changes sign (a local extremum stays one), and otherwise the weighted harmonic mean
+/// (w1 + w2) / (w1/δ_{k−1} + w2/δ_k), w1 = 2h_k + h_{k−1}, w2 = h_k + 2h_{k−1}. The end slopes
+/// come from the three-point formula, set to 0 when it has the wrong sign and capped at 3δ
+/// when the data turn: the same numbers as MATLAB `pchip` and SciPy `PchipInterpolator`.
 fn pchip_slopes(t: &[Real], p: &[Point], v: impl Fn(&Point) -> Real, d: &mut [Real]) {
     let k = t.len();
     let h = |i: usize| t[i + 1] - t[i];
@@ -502,6 +605,12 @@ fn pchip_slopes(t: &[Real], p: &[Point], v: impl Fn(&Point) -> Real, d: &mut [Re
 
 /// Not-a-knot C2 cubic-spline slopes (SciPy `CubicSpline` formulation), solved with the Thomas
 /// algorithm. Three points give the interpolating parabola, as SciPy does.
+///
+/// Continuity of the second derivative at every interior knot gives one linear equation per
+/// knot in the slopes; "not-a-knot" adds that the third derivative is continuous at the second
+/// and the second-to-last knot (the first two and last two segments are one cubic each). The
+/// system is tridiagonal, solved in O(K) with `scratch` as the work row, without allocating
+/// once `scratch` has grown.
 fn spline_slopes(t: &[Real], p: &[Point], v: impl Fn(&Point) -> Real, d: &mut [Real], scratch: &mut Vec<Real>) {
     let k = t.len();
     let h = |i: usize| t[i + 1] - t[i];
@@ -556,10 +665,12 @@ fn spline_slopes(t: &[Real], p: &[Point], v: impl Fn(&Point) -> Real, d: &mut [R
 mod tests {
     use super::*;
 
+    /// Points from (x, y) pairs.
     fn pts(v: &[(Real, Real)]) -> Vec<Point> {
         v.iter().map(|&(x, y)| Point::new(x, y)).collect()
     }
 
+    /// The PCHIP slopes of paper-spec §4's worked example, to 1e-12.
     #[test]
     fn pchip_slopes_match_paper_spec_section_4() {
         let p = pts(&[(-10.0, 10.0), (-6.0, 3.0), (0.0, -2.0), (5.0, -5.0), (10.0, -10.0)]);
@@ -573,6 +684,7 @@ mod tests {
         }
     }
 
+    /// The curve passes through every point at its knot, with the slopes the rule chose.
     #[test]
     fn curve_interpolates_its_points_and_slopes() {
         let p = pts(&[(-10.0, 10.0), (-6.0, 3.0), (0.0, -2.0), (5.0, -5.0), (10.0, -10.0)]);
@@ -588,6 +700,7 @@ mod tests {
         }
     }
 
+    /// The not-a-knot spline through samples of a cubic is that cubic (its defining property).
     #[test]
     fn not_a_knot_spline_reproduces_a_cubic_exactly() {
         // x = t, y = t^3 - t on uniform knots: a single cubic, which not-a-knot reproduces.
@@ -610,6 +723,7 @@ mod tests {
         assert!((j(&s[2]) - j(&s[3])).abs() < 1e-9);
     }
 
+    /// κ of y = x² against 2 / (1 + 4x²)^{3/2}.
     #[test]
     fn curvature_of_a_parabola_matches_its_closed_form() {
         // Three points on y = x^2 with chord... a straight parametric parabola: the quadratic
@@ -624,6 +738,7 @@ mod tests {
         }
     }
 
+    /// A fixed start heading is the tangent's direction at t = 0.
     #[test]
     fn fixed_heading_sets_the_end_tangent() {
         let p = pts(&[(0.0, 0.0), (5.0, 5.0), (10.0, 0.0)]);
@@ -633,6 +748,7 @@ mod tests {
         assert!((c.heading(1.0) + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     }
 
+    /// Arc-length samples are evenly spaced within the bound and end exactly at the goal.
     #[test]
     fn arc_length_sampling_is_even_and_complete() {
         let p = pts(&[(-10.0, 10.0), (-6.0, 3.0), (0.0, -2.0), (5.0, -5.0), (10.0, -10.0)]);
@@ -648,6 +764,7 @@ mod tests {
         }
     }
 
+    /// Too few points and non-finite points are errors, not panics.
     #[test]
     fn bad_points_are_errors() {
         assert_eq!(

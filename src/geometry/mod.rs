@@ -1,4 +1,14 @@
 //! Geometry: scalar and pose aliases (one place to switch precision) and the path curves.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`curve`] | [`curve::PathCurve`]: the piecewise cubic a plan is, its sampling by t and by arc length |
+//! | [`poly`] | polynomial range bounds (Bernstein), which make certification a proof |
+//! | [`polygon`] | exact polygon helpers: hulls, areas, rectangle corners, regular polygons |
+//!
+//! Everything is in the map frame, in metres and radians, with headings counter-clockwise from
+//! the x axis. The vector type is parry's (glam's `DVec2` in parry 0.31), so shapes and curves
+//! share one point type without conversions.
 
 pub mod curve;
 pub mod poly;

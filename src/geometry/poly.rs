@@ -4,10 +4,23 @@
 //! smallest and largest Bernstein coefficient (convex-hull property). Bisecting tightens the
 //! bound quadratically. Certification uses this for speed and curvature bounds, so "the limit
 //! holds everywhere" is a proof, not a sample.
+//!
+//! ```
+//! use slimepath::geometry::poly::{eval, range_bounds, Poly4};
+//!
+//! // p(u) = u² − u on [0, 1] has its minimum −1/4 at u = 1/2 and is 0 at both ends.
+//! let p: Poly4 = [0.0, -1.0, 1.0, 0.0, 0.0];
+//! let (lo, hi) = range_bounds(&p, 0.0, 1.0);
+//! assert!(lo <= -0.25 && hi >= 0.0); // a bound, not the exact range: lo is −1/3 here
+//! // On a quarter of the interval the bound is much tighter.
+//! let (lo, hi) = range_bounds(&p, 0.5, 0.75);
+//! assert!(lo <= eval(&p, 0.5) && hi >= eval(&p, 0.75) && hi - lo < 0.1);
+//! ```
 
 use super::Real;
 
-/// Degree-≤4 polynomial in power basis: p(u) = Σ c_i u^i.
+/// Degree-≤4 polynomial in power basis: p(u) = Σ c_i u^i. Degree 4 is enough for what
+/// certification bounds: |P′|² of a cubic segment is a quartic, and κ's numerator a cubic.
 pub type Poly4 = [Real; 5];
 
 /// Evaluates a [`Poly4`].
@@ -27,7 +40,8 @@ pub fn mul(a: &Poly4, b: &Poly4) -> Poly4 {
     out
 }
 
-/// Coefficients of q(w) = p(a + (b - a) w).
+/// Coefficients of q(w) = p(a + (b - a) w): `p` restricted to [a, b] and stretched onto
+/// [0, 1], where the Bernstein bound applies.
 pub fn restrict(c: &Poly4, a: Real, b: Real) -> Poly4 {
     // Taylor shift to a, then scale by (b - a).
     let mut d = *c;
@@ -46,6 +60,10 @@ pub fn restrict(c: &Poly4, a: Real, b: Real) -> Poly4 {
 }
 
 /// Lower and upper bounds of p over [a, b] (Bernstein coefficients, treated as degree 4).
+///
+/// The bounds are always valid (up to rounding of the coefficients) and exact at the ends of
+/// the interval; their gap shrinks with the square of the interval's length, so bisecting an
+/// interval that fails the test either proves the limit or finds where it is broken.
 pub fn range_bounds(c: &Poly4, a: Real, b: Real) -> (Real, Real) {
     const BINOM: [[Real; 5]; 5] = [
         [1.0, 0.0, 0.0, 0.0, 0.0],
@@ -69,6 +87,8 @@ pub fn range_bounds(c: &Poly4, a: Real, b: Real) -> (Real, Real) {
 mod tests {
     use super::*;
 
+    /// The bounds contain 1,001 samples of a quartic on three intervals, and the restricted
+    /// polynomial takes p's values at the ends.
     #[test]
     fn bounds_contain_the_range_and_are_exact_at_the_ends() {
         let p: Poly4 = [1.0, -3.0, 0.5, 2.0, -1.0];
@@ -85,6 +105,7 @@ mod tests {
         }
     }
 
+    /// On an interval of 1e-3 the bound of u² is within 1e-3 of its values.
     #[test]
     fn bounds_tighten_on_small_intervals() {
         let p: Poly4 = [0.0, 0.0, 1.0, 0.0, 0.0]; // u^2
