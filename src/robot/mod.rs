@@ -4,6 +4,34 @@
 //! tangent (Nav2's convention: the footprint is given in `base_link`, which for a car-like robot
 //! is the centre of the rear axle). A robot is normally loaded from URDF with
 //! [`crate::io::urdf::load_robot`].
+//!
+//! A [`Footprint`] is a *union* of convex pieces ([`FootprintShape`]: discs, rectangles,
+//! convex polygons), kept twice: as written, for drawing and export, and as parry shapes for
+//! collision queries, where a piece that lies inside another is dropped (it changes nothing in
+//! the union but would cost a query per sample). No pieces is a point robot, the paper's model.
+//!
+//! Two numbers summarise a footprint for the rest of the crate: its circumradius (how far a
+//! footprint point moves per radian of heading change, which the certifier's step bound uses)
+//! and its half-width (the radius of a disc that passes wherever the footprint can, which the
+//! lower bounds and the search use).
+//!
+//! ```
+//! use slimepath::robot::{Footprint, FootprintShape, Robot, CurvatureSource};
+//!
+//! // A 1.2 × 0.6 m chassis whose base_link is 0.3 m behind its centre, plus a round bumper.
+//! let footprint = Footprint::from_pieces(vec![
+//!     FootprintShape::Rectangle { center: [0.3, 0.0], size: [1.2, 0.6], yaw: 0.0 },
+//!     FootprintShape::Disc { center: [0.9, 0.0], radius: 0.3 },
+//! ])
+//! .expect("valid pieces");
+//! assert!((footprint.circumradius() - 1.2).abs() < 1e-12); // the bumper's tip, 0.9 + 0.3 m
+//! assert!((footprint.half_width() - 0.3).abs() < 1e-12);
+//! let robot = Robot { name: "cart".into(), footprint, max_curvature: Some(0.5), curvature_source: CurvatureSource::Override };
+//! assert_eq!(robot.min_turning_radius(), Some(2.0)); // m
+//! // Padding grows every piece: Nav2's footprint_padding.
+//! let padded = robot.footprint.padded(0.05).unwrap();
+//! assert!((padded.circumradius() - 1.25).abs() < 1e-12);
+//! ```
 
 use crate::geometry::polygon::{
     circumscribed_polygon, convex_hull, convex_hull_xy, exact_convex_polygon, rectangle_corners, regular_polygon,
@@ -78,7 +106,9 @@ impl FootprintShape {
     }
 }
 
-/// Whether the convex `outer` part contains the whole `inner` piece.
+/// Whether the convex `outer` part contains the whole `inner` piece: a disc when its centre is
+/// inside and at least its radius from the boundary, any other piece when all its vertices
+/// are inside (enough for convex pieces).
 fn contains(outer: &(Pose, SharedShape), inner: &FootprintShape) -> bool {
     let (pose, shape) = outer;
     match inner {
@@ -321,8 +351,11 @@ impl Robot {
     }
 }
 
-/// A convex polygon's edges moved out by `d`: each vertex goes along the bisector of its two
-/// outward edge normals to where both offset edges meet.
+/// A convex polygon's edges moved out by `d` (m): each vertex goes along the bisector of its two
+/// outward edge normals to where both offset edges meet. The result contains the polygon's
+/// Minkowski sum with a disc of radius `d` (the mitred corners stick out further than the
+/// rounded ones of the exact sum), so padding is never too thin. Either winding works: the
+/// normals' side follows the sign of the area.
 fn mitred_offset(vertices: &[[Real; 2]], d: Real) -> Vec<[Real; 2]> {
     let n = vertices.len();
     // Outward normal of the edge a → b: to the right for counter-clockwise order.
@@ -350,6 +383,7 @@ mod tests {
     use super::*;
     use parry2d_f64::shape::ConvexPolygon;
 
+    /// A caster disc inside the chassis box stays a piece (for drawing) but is no collision part.
     #[test]
     fn a_caster_inside_the_chassis_is_dropped_from_the_collision_parts_only() {
         let chassis = FootprintShape::Rectangle { center: [0.0, 0.0], size: [0.6, 0.4], yaw: 0.0 };
@@ -364,6 +398,7 @@ mod tests {
         assert_eq!(f.parts().len(), 1);
     }
 
+    /// A polygon footprint keeps a vertex that parry's own hull would drop as nearly straight.
     #[test]
     fn a_polygon_footprint_keeps_its_nearly_straight_vertices() {
         // The front edge bulges 15 µm at its middle (a turn of 1.2e-4 rad): parry's hull dropped
@@ -384,6 +419,8 @@ mod tests {
         assert!(gs.contains_point(gp, Vector::new(0.3 + 1.5e-5 + 0.01 - 1e-6, 0.0)));
     }
 
+    /// A point within the padding of any piece's boundary lies inside the padded footprint,
+    /// for discs, rectangles and polygons of either winding.
     #[test]
     fn padding_keeps_every_point_within_the_padding_inside() {
         // Points at distance < d from the original footprint must lie in the padded one, and
@@ -416,6 +453,7 @@ mod tests {
         assert!(Footprint::point().padded(-0.1).is_none() && Footprint::point().padded(Real::NAN).is_none());
     }
 
+    /// The convex cover contains every piece of a concave footprint, discs included.
     #[test]
     fn the_convex_cover_contains_every_piece() {
         // A chassis, a disc sticking out at the back and a wheel sticking out at the side.
