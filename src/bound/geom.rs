@@ -10,7 +10,9 @@ use crate::geometry::{Point, Real};
 use parry2d_f64::bounding_volume::Aabb;
 use std::f64::consts::{PI, TAU};
 
-/// Distance tolerance of the collision tests, m: touching within it is touching.
+/// Distance tolerance of the collision tests, m: touching within it is touching. A nanometre is
+/// far below any map's precision and far above the rounding of coordinates up to 1e6 m, so
+/// "touching" means what it should on real maps.
 pub(super) const TOL: Real = 1e-9;
 /// Angular tolerance of the vertex tangency tests, rad.
 pub(super) const ANG_TOL: Real = 1e-9;
@@ -18,20 +20,24 @@ pub(super) const ANG_TOL: Real = 1e-9;
 pub(super) const PINCH_TOL: Real = 1e-6;
 /// Arc bisection stops when the Lipschitz bound leaves less than this unresolved, m.
 pub(super) const ARC_RESOLUTION: Real = 1e-7;
-/// Segments shorter than this (m) are not graph edges.
+/// Segments shorter than this (m) are not graph edges (and a start equal to the goal is a path
+/// of length 0).
 pub(super) const MIN_SEGMENT: Real = 1e-12;
 
-/// The z component of `a × b`: positive when `b` turns left from `a`.
+/// The z component of `a × b`: positive when `b` turns left from `a`, zero when they are
+/// parallel.
 pub(super) fn cross(a: Point, b: Point) -> Real {
     a.perp_dot(b)
 }
 
-/// Outward unit normal of a counter-clockwise polygon edge with direction `e`.
+/// Outward unit normal of a counter-clockwise polygon edge with direction `e`: `e` turned a
+/// quarter turn clockwise, since the inside is on the edge's left.
 pub(super) fn outward(e: Point) -> Point {
     Point::new(e.y, -e.x).normalize()
 }
 
-/// Distance from `p` to the segment `a`–`b`, m (to `a` when the segment is a point).
+/// Distance from `p` to the segment `a`–`b`, m (to `a` when the segment is a point): to the
+/// foot of `p` on the line, clamped to the segment.
 pub(super) fn point_segment_distance(p: Point, a: Point, b: Point) -> Real {
     let ab = b - a;
     let l2 = ab.length_squared();
@@ -81,7 +87,8 @@ pub(super) fn segment_meets_aabb(a: Point, b: Point, aabb: &Aabb) -> bool {
     true
 }
 
-/// A polygon from the map, counter-clockwise.
+/// A polygon from the map, counter-clockwise (maps may give either winding; the tangent and
+/// normal-cone rules assume this one).
 pub(super) fn ccw(vertices: &[[Real; 2]]) -> Vec<Point> {
     let mut v: Vec<Point> = vertices.iter().map(|p| Point::new(p[0], p[1])).collect();
     if signed_area(vertices) < 0.0 {
@@ -90,7 +97,7 @@ pub(super) fn ccw(vertices: &[[Real; 2]]) -> Vec<Point> {
     v
 }
 
-/// Wraps an angle into [0, 2π).
+/// Wraps an angle into [0, 2π): arcs are measured counter-clockwise from their start.
 pub(super) fn wrap_positive(a: Real) -> Real {
     let w = a.rem_euclid(TAU);
     // rem_euclid can round up to exactly 2π for tiny negative inputs.
@@ -101,7 +108,7 @@ pub(super) fn wrap_positive(a: Real) -> Real {
     }
 }
 
-/// Wraps an angle into [-π, π).
+/// Wraps an angle into [-π, π): where an arc starts relative to a vertex's normal cone.
 pub(super) fn wrap_signed(a: Real) -> Real {
     wrap_positive(a + PI) - PI
 }
@@ -159,6 +166,7 @@ pub(super) fn tangents(c1: Point, r1: Real, c2: Point, r2: Real) -> Vec<Tangent>
 mod tests {
     use super::*;
 
+    /// A point from its coordinates, m.
     fn p(x: Real, y: Real) -> Point {
         Point::new(x, y)
     }

@@ -17,6 +17,10 @@ use std::collections::BinaryHeap;
 pub(super) type Step = (usize, usize, Option<Real>);
 
 /// An undirected weighted graph of tangent points.
+///
+/// Nodes are never merged: two tangents that touch a circle at the same point give two nodes,
+/// joined by a zero-length arc, which keeps the construction simple and costs nothing in
+/// Dijkstra.
 #[derive(Default)]
 pub(super) struct Graph {
     /// Each node's position, m.

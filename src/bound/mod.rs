@@ -171,6 +171,25 @@ impl PathPiece {
 /// Returns `None` when the radius or a point is not finite or the radius is negative, when the
 /// start or goal is inside a grown obstacle or outside the shrunk bounds, when no path exists,
 /// and when the search would need more than [`MAX_CIRCLES`] tangent circles.
+///
+/// ```
+/// use slimepath::bound::{shortest_path, PathPiece};
+/// use slimepath::geometry::Point;
+/// use slimepath::world::{Bounds, ObstacleShape, World};
+///
+/// // One unit circle between start and goal, 10 m apart.
+/// let bounds = Bounds { min: Point::new(-10.0, -10.0), max: Point::new(10.0, 10.0) };
+/// let world = World::new(bounds, vec![ObstacleShape::Circle { center: [0.0, 0.0], radius: 1.0 }]).unwrap();
+/// let (start, goal) = (Point::new(-5.0, 0.0), Point::new(5.0, 0.0));
+/// let point = shortest_path(&world, start, goal, 0.0).expect("a path");
+/// // Tangent, arc, tangent: 2·√(5² − 1²) + (π − 2·acos(1/5)) m.
+/// let exact = 2.0 * 24f64.sqrt() + (std::f64::consts::PI - 2.0 * (0.2f64).acos());
+/// assert!((point.length - exact).abs() < 1e-9);
+/// assert!(matches!(point.pieces[1], PathPiece::Arc { .. }));
+/// // A disc of radius 0.5 m goes round the circle grown to 1.5 m: a longer bound.
+/// let disc = shortest_path(&world, start, goal, 0.5).unwrap();
+/// assert!(disc.length > point.length);
+/// ```
 pub fn shortest_path(world: &World, start: Point, goal: Point, robot_radius: Real) -> Option<ShortestPath> {
     exact(world, start, goal, robot_radius).ok().flatten()
 }
@@ -281,6 +300,11 @@ pub fn base_link_disc_radius(footprint: &crate::robot::Footprint) -> Real {
 }
 
 /// [`shortest_path`], telling "too large to search" apart from the other reasons for `None`.
+///
+/// The rounds of the module docs: a straight line when it is free, else ellipses of growing
+/// length limit (1.05 × the direct distance, then widened fourfold while they hold no path,
+/// or raised to a found path's length to make the next round exact), until a round returns a
+/// path no longer than its limit or the whole map has been searched.
 fn exact(world: &World, start: Point, goal: Point, robot_radius: Real) -> Result<Option<ShortestPath>, TooLarge> {
     if !(robot_radius.is_finite() && robot_radius >= 0.0 && start.is_finite() && goal.is_finite()) {
         return Ok(None);
@@ -353,15 +377,18 @@ mod tests {
     use crate::world::{Bounds, ObstacleShape};
     use std::f64::consts::PI;
 
+    /// A world in the 20 × 20 m box [−10, 10]² with these obstacles.
     fn world(shapes: Vec<ObstacleShape>) -> World {
         let b = Bounds { min: Point::new(-10.0, -10.0), max: Point::new(10.0, 10.0) };
         World::new(b, shapes).unwrap()
     }
 
+    /// A circle obstacle at (x, y), m.
     fn circle(x: Real, y: Real, radius: Real) -> ObstacleShape {
         ObstacleShape::Circle { center: [x, y], radius }
     }
 
+    /// A point, m.
     fn p(x: Real, y: Real) -> Point {
         Point::new(x, y)
     }
@@ -380,6 +407,7 @@ mod tests {
         assert!((*path.waypoints.last().unwrap() - goal).length() < 1e-9);
     }
 
+    /// With nothing in the way the path is the segment, and start = goal is a path of length 0.
     #[test]
     fn empty_world_is_a_straight_line() {
         let w = world(vec![]);
@@ -392,6 +420,8 @@ mod tests {
         assert_eq!(shortest_path(&w, s, s, 0.0).unwrap().length, 0.0);
     }
 
+    /// Round one circle: two tangents and an arc, against the closed form, for a point and a disc;
+    /// the waypoints circumscribe the arc within the spacing and deviation promised.
     #[test]
     fn one_circle_closed_form() {
         for r in [0.0, 0.5] {
@@ -417,6 +447,7 @@ mod tests {
         }
     }
 
+    /// Blocked or out-of-bounds endpoints give no path; touching an obstacle is allowed.
     #[test]
     fn start_or_goal_inside_an_obstacle() {
         let w = world(vec![circle(0.0, 0.0, 1.0)]);
@@ -429,6 +460,7 @@ mod tests {
         assert!(shortest_path(&w, p(-10.0, 10.0), p(5.0, 5.0), 0.0).is_some());
     }
 
+    /// Out of a U-shaped trap, over its corners, against the closed form for a point and a disc.
     #[test]
     fn u_trap_closed_form() {
         let u = ObstacleShape::Polygon {
@@ -461,6 +493,8 @@ mod tests {
         check_pieces(&path, s, g);
     }
 
+    /// A wall of touching circles has no gap, not even through the touching points; a real gap
+    /// lets a point through but not a disc wider than it.
     #[test]
     fn touching_circles_leave_no_gap() {
         // A column of unit circles touching each other and both bounds: a closed wall.
@@ -488,6 +522,7 @@ mod tests {
         check_pieces(&fat, s, g);
     }
 
+    /// Rectangles side by side are one wall: the path goes over its outer corners.
     #[test]
     fn abutting_rectangles_are_one_wall() {
         // Three rectangles side by side make one 6 m wall; the path runs along its top corners
@@ -503,6 +538,8 @@ mod tests {
         check_pieces(&path, s, g);
     }
 
+    /// An L-shaped polygon gets a tangent circle at each of its five convex vertices, none at
+    /// the reflex one.
     #[test]
     fn rectangle_corners_and_concave_vertices() {
         let c = crate::geometry::polygon::rectangle_corners([1.0, 2.0], [4.0, 2.0], 0.0);
@@ -518,6 +555,7 @@ mod tests {
         assert!(!vertices.contains(&p(1.0, 1.0)));
     }
 
+    /// Two overlapping circles are gone round as one blob, never along an arc inside the other.
     #[test]
     fn arcs_blocked_by_an_overlapping_circle() {
         // Two overlapping circles: the path from left to right goes round both as one blob,

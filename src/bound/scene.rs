@@ -14,6 +14,26 @@
 //! allowed, squeezing through a zero-width gap is not), and whether a tangent can leave a
 //! polygon vertex in a given direction. All are exact up to [`TOL`]; arcs are proven clear by
 //! Lipschitz bisection down to [`ARC_RESOLUTION`].
+//!
+//! # Touching and pinches
+//!
+//! A shortest path hugs obstacles, so "touching" must be allowed: a segment whose distance to a
+//! grown obstacle is within ±[`TOL`] is a [`Contact`], not a collision. But two contacts at the
+//! same place from opposite sides mean the segment squeezes through a gap of zero width,
+//! which no robot can, so the segment is refused ([`pinched`]):
+//!
+//! ```text
+//!    ●●●●●                     ●●●●●
+//!    ●●●●●  ← left contact     ●●●●●  ← left contact
+//! ───────────── segment    ───────────── segment: fine, one side only
+//!    ○○○○○  ← right contact
+//!    ○○○○○    (same place: a pinch, refused)
+//! ```
+//!
+//! The same rule catches a segment that runs along the seam between two convex parts of one
+//! concave polygon: each part touches it, from opposite sides, and the segment is inside the
+//! polygon. Contacts with the map bounds count like an obstacle's, except against each other
+//! (a path may run into a corner of the bounds).
 
 use super::geom::{
     ccw, cross, outward, point_segment_distance, polygon_signed_distance, segment_meets_aabb, wrap_positive,
@@ -61,9 +81,13 @@ pub(super) struct Blocker {
 /// the incoming and outgoing edges (the normal cone of the vertex lies between them).
 #[derive(Clone, Copy)]
 pub(super) struct Vertex {
+    /// Unit direction from the vertex to the previous one.
     to_prev: Point,
+    /// Unit direction from the vertex to the next one.
     to_next: Point,
+    /// Outward unit normal of the edge arriving at the vertex.
     n_in: Point,
+    /// Outward unit normal of the edge leaving it.
     n_out: Point,
 }
 
@@ -88,7 +112,9 @@ pub(super) struct Scene {
     pub(super) lo: Point,
     /// The upper corner of the bounds shrunk by the robot radius.
     pub(super) hi: Point,
+    /// The world's convex parts, grown, in the world's order.
     blockers: Vec<Blocker>,
+    /// A BVH over the blockers' grown boxes: the broad phase of every query.
     bvh: Bvh,
     /// Index 0 is the start, 1 the goal.
     pub(super) circles: Vec<Circle>,
@@ -97,7 +123,9 @@ pub(super) struct Scene {
 /// Which side of a segment an obstacle touches it from.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum Side {
+    /// On the left of the segment's direction.
     Left,
+    /// On its right.
     Right,
     /// The obstacle straddles the segment's line (it touches head-on at an end).
     Both,
@@ -106,9 +134,13 @@ enum Side {
 /// Where a segment touches an obstacle: parameter interval along it (m) and the side.
 #[derive(Debug)]
 struct Contact {
+    /// The obstacle touched ([`WALLS`] for the bounds).
     obstacle: usize,
+    /// Where along the segment the contact starts, m from its start.
     t0: Real,
+    /// Where it ends, m.
     t1: Real,
+    /// Which side the obstacle is on.
     side: Side,
 }
 
@@ -125,7 +157,9 @@ enum Hit {
 /// A segment with its length and unit direction, as the collision tests take it.
 #[derive(Clone, Copy)]
 struct Seg {
+    /// Start, m.
     a: Point,
+    /// End, m.
     b: Point,
     /// Unit direction from `a` to `b`.
     u: Point,
@@ -206,6 +240,12 @@ impl Scene {
 
     /// The segment against one grown convex polygon of `obstacle`, exactly: separating axes for
     /// the sign, closest features for the distance, and the touching interval when it touches.
+    ///
+    /// Two convex shapes are disjoint exactly when some axis separates them, and for a polygon
+    /// and a segment the candidate axes are the polygon's edge normals and the segment's
+    /// normal. The largest separation over those axes is a lower bound on the distance, so it
+    /// decides "clear" cheaply for the many far blockers; only near ones get the exact
+    /// vertex–edge distances.
     fn polygon_hit(&self, obstacle: usize, verts: &[Point], normals: &[Point], seg: Seg) -> Hit {
         let Seg { a, b, u, .. } = seg;
         let left = u.perp();
@@ -259,7 +299,9 @@ impl Scene {
         Hit::Touch(Contact { obstacle, t0, t1, side })
     }
 
-    /// Contacts of a segment (already inside the shrunk bounds) with the bounds.
+    /// Contacts of a segment (already inside the shrunk bounds) with the bounds: a segment that
+    /// runs along a wall touches it over its whole length, one that ends on a wall touches it
+    /// at that end only (from "both" sides, since the wall is head-on).
     fn wall_contacts(&self, seg: Seg, out: &mut Vec<Contact>) {
         let Seg { a, b, u, len } = seg;
         // (margin of a, margin of b, outward normal) per wall.
@@ -286,6 +328,9 @@ impl Scene {
 
     /// Blockers that can stop an arc on circle `ci`: near it, not its own obstacle where the
     /// arc rides on that obstacle's boundary, and not wholly inside the circle.
+    ///
+    /// The filter is computed once per circle and shared by all of its arcs, which is what
+    /// makes the arc tests cheap next to the tangent tests.
     pub(super) fn arc_candidates(&self, ci: usize) -> Vec<usize> {
         let circle = &self.circles[ci];
         let aabb = Aabb::new(circle.c - Point::splat(circle.rho), circle.c + Point::splat(circle.rho)).loosened(TOL);
@@ -377,6 +422,11 @@ impl Scene {
     /// `dir`, can be part of a shortest path there: always for circles, and for a polygon
     /// vertex when the tangent point is in the vertex's normal cone (a disc robot) or the line
     /// supports the polygon at the vertex (a point robot).
+    ///
+    /// This is the reduced visibility graph: a tangent that would leave a vertex into or across
+    /// its corner cannot be on a shortest path, so it is dropped before its (expensive)
+    /// collision test. For a point robot, a line supports the vertex when both neighbours lie
+    /// on the same side of it (or on it).
     pub(super) fn tangent_fits(&self, ci: usize, n: Point, dir: Point) -> bool {
         let circle = &self.circles[ci];
         let Some(v) = &circle.vertex else { return true };
@@ -390,6 +440,9 @@ impl Scene {
 }
 
 /// The grown blocker of one world part and its broad-phase box (loosened by [`TOL`]).
+///
+/// A polygon part keeps its own vertices (counter-clockwise) and is tested at distance `r`;
+/// its box is grown by `r`. A ball part becomes a ball of radius + `r`.
 fn blocker(part: &crate::world::Part, r: Real) -> (Blocker, Aabb) {
     let geom = if let Some(radius) = part.ball_radius {
         Geom::Ball { c: part.pose.translation, rho: radius + r }
@@ -422,6 +475,10 @@ fn blocker(part: &crate::world::Part, r: Real) -> (Blocker, Aabb) {
 
 /// Appends the tangent circles of obstacle `index` for a robot of radius `r`: the grown circle,
 /// or a circle of radius `r` about each convex vertex of its outline.
+///
+/// The outline is the obstacle as the map gives it, not its convex parts: the seams between
+/// parts are inside the polygon and carry no path, and a reflex or collinear vertex (turn
+/// ≤ 1e-12 of its edge lengths) is skipped, since a shortest path never bends there.
 fn obstacle_circles(index: usize, shape: &ObstacleShape, r: Real, circles: &mut Vec<Circle>) {
     let outline = match shape {
         ObstacleShape::Circle { center, radius } => {
@@ -451,7 +508,9 @@ fn obstacle_circles(index: usize, shape: &ObstacleShape, r: Real, circles: &mut 
 }
 
 /// The segment against a grown circle of `obstacle` (centre `c`, grown radius `rho`), by the
-/// distance from the centre to the segment.
+/// distance from the centre to the segment. A touch is at one point, the foot of the centre on
+/// the segment; its side is where the centre is, or both when the circle straddles the line
+/// (it touches the segment head-on at an end).
 fn ball_hit(obstacle: usize, c: Point, rho: Real, seg: Seg) -> Hit {
     let Seg { a, u, len, .. } = seg;
     let left = u.perp();
@@ -505,7 +564,14 @@ fn touch_interval(verts: &[Point], normals: &[Point], seg: Seg, infl: Real) -> (
 
 /// Whether the arc of `circle` from `from` sweeping `sweep` ≥ 0 comes within [`TOL`] of the
 /// grown circle (`c`, `rho`). The points of `circle` within `rho + TOL` of `c` form one angular
-/// interval about the direction of `c` (law of cosines), so the test is exact.
+/// interval about the direction of `c` (law of cosines), so the test is exact:
+///
+/// ```text
+/// cos(half) = (R² + d² − reach²) / (2 R d),   R = circle radius, d = |c − centre|, reach = ρ + TOL
+/// ```
+///
+/// and the arc meets the ball exactly when the interval [mid − half, mid + half] overlaps
+/// [from, from + sweep] (mod 2π). `cos(half)` ≥ 1 means the circles do not come that close.
 fn arc_meets_ball(circle: &Circle, c: Point, rho: Real, from: Real, sweep: Real) -> bool {
     let reach = rho + TOL;
     let d = (c - circle.c).length();

@@ -43,13 +43,16 @@ pub(super) enum Region {
     },
 }
 
-/// A found path: its length (m) and its pieces from start to goal.
+/// A found path: its length (m) and its pieces from start to goal (zero-length pieces are
+/// dropped later, by the caller).
 pub(super) type Found = (Real, Vec<PathPiece>);
 
 /// The circles one round takes, and what its pair filter needs.
 struct Round {
-    /// Each circle's distance from the start and from the goal (0 when it contains them), m.
+    /// Each circle's distance from the start (0 when it contains it), m: a path through the
+    /// circle is at least `to_start + to_goal` long.
     to_start: Vec<Real>,
+    /// Each circle's distance from the goal, m.
     to_goal: Vec<Real>,
     /// The length limit of an [`Region::Ellipse`].
     limit: Option<Real>,
@@ -61,7 +64,8 @@ struct Round {
     rho_max: Real,
 }
 
-/// What to do with a pair of circles.
+/// What to do with a pair of circles, decided before any of its tangents is built.
+/// Deciding per pair, cheaply, is what keeps a round's work near the pairs that matter.
 enum Pair {
     /// Build its tangents.
     Take,
@@ -73,12 +77,15 @@ enum Pair {
 
 /// The graph under construction, with each circle's nodes.
 struct Tangents {
+    /// The graph so far.
     graph: Graph,
     /// The one node of each radius-0 circle, once made.
     point_node: Vec<Option<usize>>,
     /// The nodes on each proper circle, for its arcs.
     on_circle: Vec<Vec<usize>>,
+    /// The start's node.
     source: usize,
+    /// The goal's node.
     target: usize,
 }
 
@@ -103,6 +110,10 @@ impl Scene {
     }
 
     /// Selects the circles of `region`, refusing more than the region's cap.
+    ///
+    /// An ellipse keeps a circle when some path of the limit's length could touch it (its
+    /// distance from the start plus its distance from the goal is within the limit); a corridor
+    /// keeps the circles near the start–goal segment. The start and goal are always kept.
     fn round(&self, region: Region) -> Result<Round, TooLarge> {
         let (s, g) = (self.circles[0].c, self.circles[1].c);
         let n = self.circles.len();
@@ -137,7 +148,9 @@ impl Scene {
     }
 
     /// Whether the pair (`i` at position `k` of the selection, `j` after it) can carry a path
-    /// of the round.
+    /// of the round: within a corridor's reach, and, in an ellipse, on some start → i → j →
+    /// goal (or j before i) route no longer than the limit, the gap between the circles counted
+    /// at its shortest.
     fn pair(&self, round: &Round, k: usize, i: usize, j: usize) -> Pair {
         if i == 0 && j == 1 {
             return Pair::Skip; // the caller tested the straight line
@@ -192,6 +205,8 @@ impl Scene {
     }
 
     /// Step 2: on each circle, an arc edge between angularly consecutive nodes, where clear.
+    /// Only consecutive pairs are joined (counter-clockwise, and the last back to the first):
+    /// a longer arc passes a node and is the sum of shorter ones, so nothing is lost.
     fn add_arcs(&self, t: &mut Tangents) {
         for (ci, ids) in t.on_circle.iter_mut().enumerate() {
             if ids.len() < 2 {
@@ -210,7 +225,9 @@ impl Scene {
         }
     }
 
-    /// Step 3: the shortest route from start to goal, as path pieces.
+    /// Step 3: the shortest route from start to goal, as path pieces: a straight edge becomes a
+    /// [`PathPiece::Line`], an arc edge a [`PathPiece::Arc`] on its circle with the sweep the
+    /// edge was stored with (negated when walked backwards).
     fn route(&self, t: &Tangents) -> Option<Found> {
         let graph = &t.graph;
         graph.dijkstra(t.source, t.target).map(|(length, route)| {
