@@ -10,6 +10,7 @@
 //! the x axis. The vector type is parry's (glam's `DVec2` in parry 0.31), so shapes and curves
 //! share one point type without conversions.
 
+pub mod body;
 pub mod curve;
 pub mod poly;
 pub mod polygon;

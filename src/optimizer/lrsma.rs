@@ -1,4 +1,12 @@
-//! LRSMA: SMA with the Lévy-flight and rotation operators of Chen et al. 2024 (§2; paper-spec §6).
+//! LRSMA: SMA with the Lévy-flight and rotation operators of Chen et al. 2024 (§2; paper-spec
+//! §6, `docs/paper-spec.md`).
+//!
+//! SMA alone converges on the leader and then idles there: once the population has contracted,
+//! nothing moves it out of a local minimum. LRSMA adds two remedies. A *Lévy flight* (steps
+//! drawn from a heavy-tailed distribution: mostly small, occasionally very large) probes around
+//! the leader every iteration, and when the leader has stopped improving, a *rotation* shakes
+//! the best half of the population, with a *Metropolis* rule that may even accept a worse
+//! leader to leave the basin. The archive keeps the best ever, so nothing found is lost.
 //!
 //! Per iteration, after the SMA move:
 //! 1. **Elite variable-neighbourhood Lévy step** on the leader: up to three candidates
@@ -10,10 +18,44 @@
 //! 4. **Metropolis acceptance** of the rotated population's best as leader, even if worse, with
 //!    probability exp(−Δ/λ). The elitist archive keeps the best ever, so the answer never gets
 //!    worse.
+//!
+//! An iteration costs N evaluations (the SMA move) plus 1 to 3 (the Lévy step) plus N·pr when
+//! stagnation fires (the rotation).
+//!
+//! ```
+//! use slimepath::optimizer::{rng_from_seed, ConvergenceHistory, Driver, Eval, Event, Lrsma, LrsmaConfig, Problem};
+//!
+//! /// The sphere Σ (x_i − 2)² in 4-D.
+//! struct Sphere;
+//! impl Problem for Sphere {
+//!     fn initial_dim(&self) -> usize {
+//!         4
+//!     }
+//!     fn bounds(&self, _i: usize) -> (f64, f64) {
+//!         (-5.0, 5.0)
+//!     }
+//!     fn evaluate(&self, x: &[f64]) -> Eval {
+//!         Eval { cost: x.iter().map(|v| (v - 2.0).powi(2)).sum(), feasible: true, wants_growth: false }
+//!     }
+//! }
+//!
+//! let mut lrsma = Lrsma::new(LrsmaConfig { z: 0.03, ..LrsmaConfig::default() })?;
+//! let mut history = ConvergenceHistory::default();
+//! let mut rng = rng_from_seed(1);
+//! let out = Driver::new(200).run(&mut lrsma, &Sphere, 20, &mut rng, &mut [&mut history])?;
+//! assert!(out.state.best.eval.cost < 1e-3, "{}", out.state.best.eval.cost);
+//! // The history shows the operators at work: the Lévy step improved the leader, and the
+//! // flat stretches near the end fired stagnation and rotations.
+//! let events: Vec<Event> = history.records.iter().flat_map(|r| r.events.clone()).collect();
+//! assert!(events.iter().any(|e| matches!(e, Event::LevyImproved { .. })));
+//! assert!(events.iter().any(|e| matches!(e, Event::Stagnation)));
+//! # Ok::<(), slimepath::Error>(())
+//! ```
 
 use super::sma::sma_move;
-use super::{clamp, evaluate, evaluate_all, initial_state, Event, Individual, Optimizer, Problem, Rng, State};
+use super::{best_of, CountingProblem, Event, Individual, Optimizer, Rng, State};
 use crate::geometry::Real;
+use crate::Result;
 use rand::RngExt;
 use rand_distr::{Distribution, Normal, StandardNormal};
 use serde::{Deserialize, Serialize};
@@ -22,21 +64,25 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LrsmaConfig {
-    /// SMA restart probability z.
+    /// SMA restart probability z (see [`SmaConfig`](super::SmaConfig)).
     pub z: Real,
-    /// Lévy exponent β: 1.5 (paper-spec A15); the paper's table prints 0.15.
+    /// Lévy exponent β in (0, 2]: 1.5 (paper-spec A15; the paper's table prints 0.15, which
+    /// would make almost every step either tiny or enormous). Smaller β, heavier tails.
     pub beta: Real,
     /// Lévy step as a fraction of each component's range: 0.01 (0.2 on [-10, 10], A16).
     pub step_fraction: Real,
-    /// Stagnation counter limit τ_max.
+    /// Stagnation counter limit τ_max: stagnation fires on the (τ_max + 1)-th flat iteration
+    /// in a row.
     pub tau_max: u32,
-    /// Stagnation threshold F_min, fitness units.
+    /// Stagnation threshold F_min, fitness units: a leader that moved by less is "flat". For
+    /// paths (fitness ≈ length in m plus 1000 × penalties) 1 means "less than a metre".
     pub f_min: Real,
-    /// Fraction of the population rotated, pr.
+    /// Fraction of the population rotated, pr (the best N·pr individuals).
     pub rotation_fraction: Real,
-    /// Range of the rotation magnitude ω.
+    /// Range of the rotation magnitude ω, relative: a rotated X moves by up to ω ‖X‖ in norm.
     pub omega: (Real, Real),
-    /// Metropolis temperature λ.
+    /// Metropolis temperature λ, fitness units: a worse leader by Δ is accepted with
+    /// probability exp(−Δ/λ), so λ = 1000 accepts most losses of a few metres.
     pub lambda: Real,
 }
 
@@ -84,14 +130,25 @@ impl LrsmaConfig {
     }
 }
 
-/// Mantegna's σ_u for a Lévy exponent β (σ_v = 1).
+/// Mantegna's σ_u for a Lévy exponent β (σ_v = 1):
+/// `σ_u = (Γ(1 + β) sin(πβ/2) / (Γ((1 + β)/2) β 2^((β−1)/2)))^(1/β)`.
+///
+/// Mantegna's method draws a Lévy-stable step as `u / |v|^(1/β)` with `u ~ N(0, σ_u²)` and
+/// `v ~ N(0, 1)`; this σ_u makes the step's scale match the stable law's.
+///
+/// ```
+/// use slimepath::optimizer::lrsma::mantegna_sigma;
+/// // β = 1.5, the default: σ_u ≈ 0.6966 (paper-spec §6.1).
+/// assert!((mantegna_sigma(1.5) - 0.696575).abs() < 1e-6);
+/// ```
 pub fn mantegna_sigma(beta: Real) -> Real {
     let num = gamma(1.0 + beta) * (std::f64::consts::PI * beta / 2.0).sin();
     let den = gamma((1.0 + beta) / 2.0) * beta * 2f64.powf((beta - 1.0) / 2.0);
     (num / den).powf(1.0 / beta)
 }
 
-/// Γ(x) for x > 0 (Lanczos, g = 7, 9 terms; ~1e-15 relative).
+/// Γ(x) for x > 0 (Lanczos, g = 7, 9 terms; ~1e-15 relative). Below ½ it uses the
+/// reflection formula Γ(x) Γ(1 − x) = π / sin(πx), where the series is less accurate.
 pub fn gamma(x: Real) -> Real {
     const G: Real = 7.0;
     const C: [Real; 9] = [
@@ -117,7 +174,7 @@ pub fn gamma(x: Real) -> Real {
     (2.0 * std::f64::consts::PI).sqrt() * t.powf(x + 0.5) * (-t).exp() * a
 }
 
-/// Draws Lévy(β) steps with Mantegna's method.
+/// Draws Lévy(β) steps with Mantegna's method (see [`mantegna_sigma`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Levy {
     u: Normal<Real>,
@@ -129,7 +186,8 @@ impl Levy {
         Levy { u: Normal::new(0.0, mantegna_sigma(beta)).expect("σ_u is finite and positive for β in (0, 2]") }
     }
 
-    /// One step u/|v|^{1/β}; `beta` must be the one given to [`Levy::new`].
+    /// One step u/|v|^{1/β}; `beta` must be the one given to [`Levy::new`]. Draws u, then v,
+    /// from `rng`.
     pub fn sample(&self, beta: Real, rng: &mut Rng) -> Real {
         let u = self.u.sample(rng);
         let v: Real = StandardNormal.sample(rng);
@@ -138,6 +196,24 @@ impl Levy {
 }
 
 /// Tolerance-based stagnation detection (paper-spec §6.2).
+///
+/// It compares the leader's fitness at the end of each iteration with the previous one; τ
+/// counts the flat iterations in a row (change below F_min), and the detector fires when τ
+/// would exceed τ_max, then starts counting again.
+///
+/// ```
+/// use slimepath::optimizer::lrsma::StagnationDetector;
+///
+/// let mut s = StagnationDetector::default();
+/// let (tau_max, f_min) = (2, 1.0);
+/// let mut fired = Vec::new();
+/// for fitness in [10.0, 9.6, 9.3, 9.1, 5.0, 4.9] {
+///     fired.push(s.update(fitness, tau_max, f_min));
+///     s.record(fitness);
+/// }
+/// // No reference at first; then three flat steps fire; a big drop resets τ.
+/// assert_eq!(fired, [false, false, false, true, false, false]);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StagnationDetector {
     tau: u32,
@@ -179,19 +255,28 @@ impl StagnationDetector {
 /// The LRSMA operators with their state, shared by [`Lrsma`] and adaptive LRSMA.
 #[derive(Debug, Clone)]
 pub(crate) struct Operators {
+    /// The settings (validated by whoever built this).
     pub config: LrsmaConfig,
+    /// The Lévy step generator for `config.beta`.
     levy: Levy,
+    /// The stagnation detector; the only memory an LRSMA solver keeps between iterations.
     pub stagnation: StagnationDetector,
 }
 
 impl Operators {
+    /// The operators for `config`, with a fresh stagnation detector.
     pub fn new(config: LrsmaConfig) -> Self {
         Operators { levy: Levy::new(config.beta), config, stagnation: StagnationDetector::default() }
     }
 
     /// The elite variable-neighbourhood Lévy step (paper-spec §6.1). Returns the index that
     /// improved, if any. The leader never gets worse here.
-    pub fn levy_step(&self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) -> Option<usize> {
+    ///
+    /// Three neighbourhoods are tried in turn, each scaled by α = 1 + index · U(0, 0.5): the
+    /// first is a plain Lévy step around the leader, the later ones also stretch the leader's
+    /// position away from the origin, reaching further out. Each candidate is archived, and the
+    /// first that beats the leader replaces it (so 1 to 3 evaluations).
+    pub fn levy_step(&self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Option<usize> {
         let dim = state.dim();
         for index in 0..3 {
             let r_l = rng.random_range(0.0..0.5);
@@ -203,9 +288,8 @@ impl Operators {
                     alpha * (state.leader.x[j] + self.config.step_fraction * (hi - lo) * l)
                 })
                 .collect();
-            clamp(problem, &mut y);
-            let eval = evaluate(problem, &y);
-            state.evaluations += 1;
+            problem.clamp(&mut y);
+            let eval = problem.evaluate(&y);
             let cand = Individual { x: y, eval };
             state.archive(&cand);
             if eval.cost < state.leader.eval.cost {
@@ -217,7 +301,14 @@ impl Operators {
     }
 
     /// Rotation of the best N·pr individuals, greedy (paper-spec §6.3); returns how many improved.
-    pub fn rotate(&self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) -> usize {
+    ///
+    /// Each chosen X becomes `X + ω (R ⊙ X)/‖X‖` with R uniform in [−1, 1] per component and ω
+    /// uniform in the configured range: a perturbation proportional to X itself, so it
+    /// reshapes the individual rather than translating it. A rotated individual replaces the
+    /// original only if it is better; every candidate is archived. An individual at the origin
+    /// has no direction to rotate and is skipped (after its ω was drawn, keeping the draws in
+    /// step).
+    pub fn rotate(&self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> usize {
         let n = state.population.len();
         let k = ((n as Real * self.config.rotation_fraction).round() as usize).min(n);
         let mut order: Vec<usize> = (0..n).collect();
@@ -233,12 +324,11 @@ impl Operators {
                 continue;
             }
             let mut y: Vec<Real> = x.iter().map(|&v| v + omega * rng.random_range(-1.0..=1.0) * v / norm).collect();
-            clamp(problem, &mut y);
+            problem.clamp(&mut y);
             candidates.push(y);
             slots.push(i);
         }
-        let evals = evaluate_all(problem, &candidates, state.parallel);
-        state.evaluations += candidates.len();
+        let evals = problem.evaluate_all(&candidates);
         let mut improved = 0;
         for ((x, eval), i) in candidates.into_iter().zip(evals).zip(slots) {
             let cand = Individual { x, eval };
@@ -256,13 +346,13 @@ impl Operators {
 
     /// Metropolis acceptance of the population's best as leader (paper-spec §6.4); true when a
     /// worse leader was accepted.
+    ///
+    /// A better population best always becomes the leader. A worse one by Δ does with
+    /// probability exp(−Δ/λ): the leader may get worse so the next SMA moves are drawn towards
+    /// a different basin. A tie always passes (p = 1): the leader becomes the population's best
+    /// of equal fitness, which is not reported as worse.
     pub fn metropolis(&self, state: &mut State, rng: &mut Rng) -> bool {
-        let best = state
-            .population
-            .iter()
-            .min_by(|a, b| a.eval.cost.total_cmp(&b.eval.cost))
-            .cloned()
-            .expect("non-empty population");
+        let best = best_of(&state.population).clone();
         let df = state.leader.eval.cost;
         if best.eval.cost < df {
             state.leader = best;
@@ -279,7 +369,7 @@ impl Operators {
 
     /// Lévy step, stagnation test, rotation and Metropolis: everything LRSMA adds after the SMA
     /// move (paper-spec §8).
-    pub fn after_move(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
+    pub fn after_move(&mut self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) {
         if let Some(index) = self.levy_step(problem, state, rng) {
             state.events.push(Event::LevyImproved { index });
         }
@@ -296,7 +386,8 @@ impl Operators {
     }
 }
 
-/// LRSMA (fixed dimension).
+/// LRSMA (fixed dimension), as a solver for the [`Driver`](super::Driver); the module docs
+/// show it at work.
 #[derive(Debug, Clone)]
 pub struct Lrsma {
     ops: Operators,
@@ -318,26 +409,22 @@ impl Optimizer for Lrsma {
         "lrsma"
     }
 
-    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State {
+    fn init(&mut self, problem: &CountingProblem<'_>, initial: Vec<Vec<Real>>) -> Result<State> {
         self.ops.stagnation = StagnationDetector::default();
-        initial_state(problem, initial, max_iterations, parallel)
+        State::new(problem, initial)
     }
 
-    fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng) {
-        // Past T the schedules are undefined (an empty random range): a documented no-op.
-        if state.iteration >= state.max_iterations {
-            return;
-        }
-        sma_move(problem, state, self.ops.config.z, rng);
+    fn next_iter(&mut self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Result<()> {
+        sma_move(problem, state, self.ops.config.z, rng)?;
         self.ops.after_move(problem, state, rng);
-        state.iteration += 1;
+        Ok(())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::super::testfns::TestFn;
-    use super::super::{rng_from_seed, Driver};
+    use super::super::{rng_from_seed, Driver, Problem};
     use super::*;
 
     #[test]
@@ -375,12 +462,13 @@ mod tests {
         let f = TestFn { dim: 4, rastrigin: false, shift: 1.0 };
         let mut rng = rng_from_seed(3);
         let ops = Operators::new(LrsmaConfig::default());
+        let problem = CountingProblem::new(&f, false);
         let init = super::super::uniform_population(&f, 4, 10, &mut rng);
-        let mut state = initial_state(&f, init, 10, false);
+        let mut state = State::new(&problem, init).unwrap();
         let mut improved_once = false;
         for _ in 0..200 {
             let before = state.leader.eval.cost;
-            let out = ops.levy_step(&f, &mut state, &mut rng);
+            let out = ops.levy_step(&problem, &mut state, &mut rng);
             assert!(state.leader.eval.cost <= before);
             assert_eq!(out.is_some(), state.leader.eval.cost < before);
             assert_eq!(f.evaluate(&state.leader.x).cost, state.leader.eval.cost);
@@ -394,12 +482,13 @@ mod tests {
         let f = TestFn { dim: 4, rastrigin: true, shift: 0.3 };
         let mut rng = rng_from_seed(5);
         let ops = Operators::new(LrsmaConfig::default());
+        let problem = CountingProblem::new(&f, false);
         let init = super::super::uniform_population(&f, 4, 20, &mut rng);
-        let mut state = initial_state(&f, init, 10, false);
+        let mut state = State::new(&problem, init).unwrap();
         let before: Vec<Real> = state.population.iter().map(|i| i.eval.cost).collect();
-        let evals = state.evaluations;
-        ops.rotate(&f, &mut state, &mut rng);
-        assert_eq!(state.evaluations, evals + 10);
+        let evals = problem.evaluations();
+        ops.rotate(&problem, &mut state, &mut rng);
+        assert_eq!(problem.evaluations(), evals + 10);
         for (i, ind) in state.population.iter().enumerate() {
             assert!(ind.eval.cost <= before[i]);
         }
@@ -412,9 +501,9 @@ mod tests {
         for seed in 0..5 {
             let mut rng = rng_from_seed(seed);
             let cfg = LrsmaConfig { z: 0.03, ..Default::default() };
-            let out = Driver::new(300).run(&mut Lrsma::new(cfg).unwrap(), &sphere, 30, &mut rng, &mut []);
+            let out = Driver::new(300).run(&mut Lrsma::new(cfg).unwrap(), &sphere, 30, &mut rng, &mut []).unwrap();
             assert!(out.state.best.eval.cost < 1e-3, "sphere seed {seed}: {}", out.state.best.eval.cost);
-            let out = Driver::new(500).run(&mut Lrsma::new(cfg).unwrap(), &rastrigin, 40, &mut rng, &mut []);
+            let out = Driver::new(500).run(&mut Lrsma::new(cfg).unwrap(), &rastrigin, 40, &mut rng, &mut []).unwrap();
             assert!(out.state.best.eval.cost < 1e-3, "rastrigin seed {seed}: {}", out.state.best.eval.cost);
         }
     }

@@ -1,33 +1,80 @@
 //! Population optimizers over box-bounded vectors: SMA, LRSMA and adaptive LRSMA.
 //!
-//! They know nothing about paths (argmin's split): a [`Problem`] gives bounds and a fitness, an
-//! [`Optimizer`] does one iteration at a time on a [`State`], and the [`Driver`] owns the loop,
-//! the termination rules (iterations, time budget, target cost), the seeded generator and the
-//! [`Observer`]s. A problem may also offer a *growth* step (adding dimensions while keeping the
-//! solution's meaning), which adaptive LRSMA uses for node insertion.
+//! They know nothing about paths. The split is argmin's:
+//!
+//! - a [`Problem`] gives bounds and a fitness (and, optionally, a way to grow the dimension);
+//! - an [`Optimizer`] (a *solver*) knows how to build a [`State`] and how to do one iteration
+//!   on it, and nothing else;
+//! - the [`Driver`] (argmin's `Executor`) owns the loop: the iteration count, the budget
+//!   (iterations, evaluations, wall-clock time, a target cost), the counting of evaluations
+//!   through [`CountingProblem`], and the [`Observer`]s, which only ever see finished
+//!   iterations.
+//!
+//! A run therefore reads: `Driver::run` → [`Optimizer::init`] → (budget checks,
+//! [`Optimizer::terminate`], [`Optimizer::next_iter`], observers) × T → [`Outcome`].
+//!
+//! ```
+//! use slimepath::optimizer::{rng_from_seed, Driver, Eval, Problem, Sma, SmaConfig, Termination};
+//!
+//! /// The sphere Σ (x_i − 1)² on [-5, 5]²: its minimum is 0 at (1, 1).
+//! struct Sphere;
+//! impl Problem for Sphere {
+//!     fn initial_dim(&self) -> usize {
+//!         2
+//!     }
+//!     fn bounds(&self, _i: usize) -> (f64, f64) {
+//!         (-5.0, 5.0)
+//!     }
+//!     fn evaluate(&self, x: &[f64]) -> Eval {
+//!         let cost = x.iter().map(|v| (v - 1.0) * (v - 1.0)).sum();
+//!         Eval { cost, feasible: true, wants_growth: false }
+//!     }
+//! }
+//!
+//! let mut rng = rng_from_seed(1);
+//! let out = Driver::new(200).run(&mut Sma::new(SmaConfig::original()), &Sphere, 20, &mut rng, &mut [])?;
+//! assert_eq!(out.termination, Termination::MaxIterations);
+//! assert_eq!(out.state.iteration, 200);
+//! assert!(out.state.best.eval.cost < 1e-6);
+//! // 20 for the initial population, then 20 per SMA iteration: the driver counted them.
+//! assert_eq!(out.state.evaluations, 20 + 200 * 20);
+//! # Ok::<(), slimepath::Error>(())
+//! ```
+//!
+//! # Determinism
 //!
 //! Every random draw comes from the one generator the caller seeds ([`Rng`], PCG-64: portable,
 //! so results do not shift when `rand` changes `StdRng`). Draws happen serially in a fixed
 //! order, and population evaluations (optionally parallel with rayon) are pure, so a seed gives
-//! bit-identical results whatever the thread count.
+//! bit-identical results whatever the thread count. The only non-deterministic rule is the
+//! wall-clock budget, which is checked between iterations and documented as such.
+//!
+//! # Bounds and non-finite components
+//!
+//! Every vector a solver proposes is clamped into the problem's box before it is evaluated.
+//! A component that is not finite (NaN or ±∞, which a Lévy step or a rotation of a huge vector
+//! can produce) has no nearest point in the box, so it is put at the box's midpoint
+//! `(lo + hi) / 2`: a definite, finite value that keeps the run going and the draws in step.
+//! Likewise a non-finite fitness is replaced by 10¹⁸ (and the vector marked infeasible), so the
+//! rank-based weights of SMA stay defined.
 
 pub mod adaptive;
+mod driver;
 pub mod local;
 pub mod lrsma;
 pub mod observer;
 pub mod sma;
 
 pub use adaptive::{AdaptiveConfig, AdaptiveLrsma};
+pub use driver::{CountingProblem, Driver, Outcome, Termination};
 pub use lrsma::{Lrsma, LrsmaConfig};
 pub use observer::{ConvergenceHistory, IterRecord, Observer};
 pub use sma::{Sma, SmaConfig};
 
 use crate::geometry::Real;
+use crate::{Error, Result};
 use rand::{RngExt, SeedableRng};
-use rayon::prelude::*;
 use serde::Serialize;
-use std::ops::ControlFlow;
-use std::time::{Duration, Instant};
 
 /// The generator every optimizer draws from.
 pub type Rng = rand_pcg::Pcg64;
@@ -37,16 +84,25 @@ pub fn rng_from_seed(seed: u64) -> Rng {
     Rng::seed_from_u64(seed)
 }
 
-/// Fitness of one vector, and whether the problem considers it feasible.
+/// Fitness of one vector, and what the problem says about it besides.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Eval {
-    /// Fitness (lower is better), always finite.
+    /// Fitness (lower is better). Finite once it has passed through [`CountingProblem`].
     pub cost: Real,
     /// The problem's own feasibility verdict (for the archive's best feasible).
     pub feasible: bool,
+    /// Whether the vector should gain dimensions: it breaks a constraint the problem can fix
+    /// by growing (for paths: the curvature limit, fixed by one more node). Adaptive LRSMA
+    /// reads it on the leader; a problem that cannot [`grow`](Problem::grow) says `false`.
+    ///
+    /// It is part of the evaluation, not a separate query, because answering it needs the
+    /// evaluation anyway: asking separately would cost a second, uncounted evaluation.
+    pub wants_growth: bool,
 }
 
 /// What an optimizer optimizes.
+///
+/// Implementations must be pure: the same `x` gives the same [`Eval`], whichever thread asks.
 pub trait Problem: Sync {
     /// Dimension of the initial vectors.
     fn initial_dim(&self) -> usize;
@@ -54,10 +110,6 @@ pub trait Problem: Sync {
     fn bounds(&self, i: usize) -> (Real, Real);
     /// Fitness of `x` (its length is the current dimension).
     fn evaluate(&self, x: &[Real]) -> Eval;
-    /// Whether `x` should gain dimensions (e.g. its path breaks the curvature limit).
-    fn wants_growth(&self, _x: &[Real]) -> bool {
-        false
-    }
     /// `x` re-expressed with more dimensions, keeping its meaning; `None` when not supported.
     fn grow(&self, _x: &[Real]) -> Option<Vec<Real>> {
         None
@@ -98,7 +150,11 @@ pub enum Event {
     },
 }
 
-/// The optimizer state. Solvers mutate it; the driver and observers read it.
+/// The optimizer state.
+///
+/// The population, the leader, the archive and the events belong to the solver, which
+/// mutates them. `iteration`, `max_iterations` and `evaluations` belong to the [`Driver`]:
+/// solvers only read them (SMA's schedules need t/T, see [`State::fraction`]).
 #[derive(Debug, Clone)]
 pub struct State {
     /// Current population.
@@ -113,19 +169,57 @@ pub struct State {
     pub best_feasible: Option<Individual>,
     /// Elitist archive: the best per dimension (ordered by dimension).
     pub best_per_dim: Vec<Individual>,
-    /// 1-based iteration number of the last completed iteration (0 after init).
-    pub iteration: usize,
-    /// The iteration budget T, which drives the schedules.
-    pub max_iterations: usize,
-    /// Objective evaluations so far.
-    pub evaluations: usize,
     /// Events of the last iteration.
     pub events: Vec<Event>,
-    /// Evaluate populations with rayon.
-    pub parallel: bool,
+    /// Driver-owned: 1-based number of the last completed iteration (0 after init).
+    pub iteration: usize,
+    /// Driver-owned: the iteration budget T, which drives the schedules.
+    pub max_iterations: usize,
+    /// Driver-owned: objective evaluations so far, as [`CountingProblem`] counted them.
+    pub evaluations: usize,
 }
 
 impl State {
+    /// The state of a fresh population, shared by the SMA family: `initial` is clamped into
+    /// the bounds and evaluated as one batch, the leader is its best, and every individual is
+    /// filed in the archive. The driver-owned fields start at 0.
+    ///
+    /// # Errors
+    /// [`Error::InvalidConfig`] for an empty population or vectors of different lengths.
+    pub fn new(problem: &CountingProblem<'_>, mut initial: Vec<Vec<Real>>) -> Result<State> {
+        let Some(dim) = initial.first().map(Vec::len) else {
+            return Err(Error::config("population", "the initial population must not be empty"));
+        };
+        if let Some((i, x)) = initial.iter().enumerate().find(|(_, x)| x.len() != dim) {
+            let reason = format!("vector {i} has {} components, vector 0 has {dim}", x.len());
+            return Err(Error::config("population", reason));
+        }
+        for x in &mut initial {
+            problem.clamp(x);
+        }
+        let evals = problem.evaluate_all(&initial);
+        let population: Vec<Individual> =
+            initial.into_iter().zip(evals).map(|(x, eval)| Individual { x, eval }).collect();
+        let leader = best_of(&population).clone();
+        let mut state = State {
+            personal_best: population.clone(),
+            best: leader.clone(),
+            best_feasible: None,
+            best_per_dim: Vec::new(),
+            leader,
+            population,
+            events: Vec::new(),
+            iteration: 0,
+            max_iterations: 0,
+            evaluations: 0,
+        };
+        for i in 0..state.population.len() {
+            let ind = state.population[i].clone();
+            state.archive(&ind);
+        }
+        Ok(state)
+    }
+
     /// Current dimension.
     pub fn dim(&self) -> usize {
         self.leader.x.len()
@@ -134,6 +228,19 @@ impl State {
     /// Mean fitness of the population.
     pub fn mean_fitness(&self) -> Real {
         self.population.iter().map(|i| i.eval.cost).sum::<Real>() / self.population.len() as Real
+    }
+
+    /// t/T for the iteration about to run (t = `iteration + 1`): the argument of SMA's
+    /// schedules `a = atanh(1 − t/T)` and `b = 1 − t/T`.
+    ///
+    /// # Errors
+    /// [`Error::PastBudget`] when the budget is used (t > T): the schedules are undefined
+    /// there (b < 0 is an empty random range), so a solver must not draw at all.
+    pub fn fraction(&self) -> Result<Real> {
+        if self.iteration >= self.max_iterations {
+            return Err(Error::PastBudget { iteration: self.iteration + 1, max_iterations: self.max_iterations });
+        }
+        Ok((self.iteration + 1) as Real / self.max_iterations as Real)
     }
 
     /// Files `ind` in the archive.
@@ -155,190 +262,51 @@ impl State {
     }
 }
 
-/// One optimizer iteration at a time; the loop lives in [`Driver`].
+/// The individual of lowest fitness (the first of equals); `population` must not be empty,
+/// which [`State::new`] guarantees for every state.
+pub(crate) fn best_of(population: &[Individual]) -> &Individual {
+    population.iter().min_by(|a, b| a.eval.cost.total_cmp(&b.eval.cost)).expect("a state's population is non-empty")
+}
+
+/// A solver: one iteration at a time. The loop, the budget and the counting live in [`Driver`].
 pub trait Optimizer {
     /// Short name.
     fn name(&self) -> &'static str;
-    /// Builds the initial state from `initial` (already inside the bounds).
-    fn init(&mut self, problem: &dyn Problem, initial: Vec<Vec<Real>>, max_iterations: usize, parallel: bool) -> State;
-    /// Runs iteration `state.iteration + 1`.
+
+    /// Builds the initial state from `initial` (and resets the solver's own memory, such as
+    /// LRSMA's stagnation counter, so a solver can be reused for another run).
     ///
-    /// Past the budget (`state.iteration >= state.max_iterations`) it is a no-op: the schedules
-    /// are only defined for t ≤ T, so the state, the generator and `state.iteration` are left
-    /// exactly as they were. [`Driver`] never calls it there.
-    fn next_iter(&mut self, problem: &dyn Problem, state: &mut State, rng: &mut Rng);
-}
+    /// # Errors
+    /// [`Error::InvalidConfig`] for a population the solver cannot start from.
+    fn init(&mut self, problem: &CountingProblem<'_>, initial: Vec<Vec<Real>>) -> Result<State>;
 
-/// Why a run stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Termination {
-    /// The iteration budget was used.
-    MaxIterations,
-    /// The time budget was used.
-    TimeLimit,
-    /// The target fitness was reached.
-    TargetCost,
-    /// An observer asked to stop.
-    Observer,
-}
+    /// Runs iteration `state.iteration + 1` of `state.max_iterations`, drawing only from `rng`
+    /// and evaluating only through `problem`. It does not advance `state.iteration`: the
+    /// driver does, after it returns.
+    ///
+    /// # Errors
+    /// [`Error::PastBudget`] when `state.iteration >= state.max_iterations`; the state and the
+    /// generator are then left exactly as they were.
+    fn next_iter(&mut self, problem: &CountingProblem<'_>, state: &mut State, rng: &mut Rng) -> Result<()>;
 
-/// The loop: termination rules, the generator and observers.
-#[derive(Debug, Clone)]
-pub struct Driver {
-    /// Iteration budget T.
-    pub max_iterations: usize,
-    /// Wall-clock budget (checked between iterations; a documented non-deterministic cap).
-    pub time_limit: Option<Duration>,
-    /// Stop once the best fitness is at or below this.
-    pub target_cost: Option<Real>,
-    /// Evaluate populations in parallel (bit-identical to serial).
-    pub parallel: bool,
-}
-
-/// The result of [`Driver::run`].
-#[derive(Debug, Clone)]
-pub struct Outcome {
-    /// The final state (archive included).
-    pub state: State,
-    /// Why it stopped.
-    pub termination: Termination,
-    /// Wall time.
-    pub elapsed: Duration,
-}
-
-impl Driver {
-    /// A driver with an iteration budget only.
-    pub fn new(max_iterations: usize) -> Self {
-        Driver { max_iterations, time_limit: None, target_cost: None, parallel: false }
-    }
-
-    /// Runs `optimizer` on `problem` from a uniform random population of `population` vectors.
-    pub fn run(
-        &self,
-        optimizer: &mut dyn Optimizer,
-        problem: &dyn Problem,
-        population: usize,
-        rng: &mut Rng,
-        observers: &mut [&mut dyn Observer],
-    ) -> Outcome {
-        let initial = uniform_population(problem, problem.initial_dim(), population, rng);
-        self.run_from(optimizer, problem, initial, rng, observers)
-    }
-
-    /// Runs from a given initial population.
-    pub fn run_from(
-        &self,
-        optimizer: &mut dyn Optimizer,
-        problem: &dyn Problem,
-        initial: Vec<Vec<Real>>,
-        rng: &mut Rng,
-        observers: &mut [&mut dyn Observer],
-    ) -> Outcome {
-        let started = Instant::now();
-        let mut state = optimizer.init(problem, initial, self.max_iterations, self.parallel);
-        for o in observers.iter_mut() {
-            o.on_init(&state);
-        }
-        let mut termination = Termination::MaxIterations;
-        while state.iteration < self.max_iterations {
-            if self.target_cost.is_some_and(|t| state.best.eval.cost <= t) {
-                termination = Termination::TargetCost;
-                break;
-            }
-            if self.time_limit.is_some_and(|l| started.elapsed() >= l) {
-                termination = Termination::TimeLimit;
-                break;
-            }
-            state.events.clear();
-            optimizer.next_iter(problem, &mut state, rng);
-            let mut stop = false;
-            for o in observers.iter_mut() {
-                stop |= o.on_iter(&state) == ControlFlow::Break(());
-            }
-            if stop {
-                termination = Termination::Observer;
-                break;
-            }
-        }
-        for o in observers.iter_mut() {
-            o.on_finish(&state, termination);
-        }
-        Outcome { state, termination, elapsed: started.elapsed() }
+    /// The solver's own stopping rule (argmin's `terminate_internal` hook), asked before every
+    /// iteration: `true` stops the run with [`Termination::SolverConverged`]. The SMA family
+    /// has none (their schedules are defined over the whole budget), hence the default.
+    fn terminate(&self, _state: &State) -> bool {
+        false
     }
 }
 
-/// `n` vectors drawn uniformly inside the problem's bounds.
+/// `n` vectors drawn uniformly inside the problem's bounds (component by component, vector by
+/// vector: the order of the draws is part of every seed's result).
 pub fn uniform_population(problem: &dyn Problem, dim: usize, n: usize, rng: &mut Rng) -> Vec<Vec<Real>> {
     (0..n).map(|_| (0..dim).map(|i| uniform_in(problem.bounds(i), rng)).collect()).collect()
 }
 
+/// One uniform draw in `[lo, hi)`.
 #[inline]
 pub(crate) fn uniform_in((lo, hi): (Real, Real), rng: &mut Rng) -> Real {
     lo + rng.random::<Real>() * (hi - lo)
-}
-
-/// Clamps every component into the problem's bounds.
-pub(crate) fn clamp(problem: &dyn Problem, x: &mut [Real]) {
-    for (i, v) in x.iter_mut().enumerate() {
-        let (lo, hi) = problem.bounds(i);
-        *v = if v.is_finite() { v.clamp(lo, hi) } else { 0.5 * (lo + hi) };
-    }
-}
-
-/// Evaluates one vector, mapping a non-finite fitness to a huge finite one (so rank-based
-/// weights stay defined).
-pub(crate) fn evaluate(problem: &dyn Problem, x: &[Real]) -> Eval {
-    let mut e = problem.evaluate(x);
-    if !e.cost.is_finite() {
-        e.cost = 1e18;
-        e.feasible = false;
-    }
-    e
-}
-
-/// Evaluates many vectors, in parallel if asked; the order of results is the order of `xs`.
-pub(crate) fn evaluate_all(problem: &dyn Problem, xs: &[Vec<Real>], parallel: bool) -> Vec<Eval> {
-    if parallel {
-        xs.par_iter().map(|x| evaluate(problem, x)).collect()
-    } else {
-        xs.iter().map(|x| evaluate(problem, x)).collect()
-    }
-}
-
-/// Shared initial state of the SMA family.
-pub(crate) fn initial_state(
-    problem: &dyn Problem,
-    mut initial: Vec<Vec<Real>>,
-    max_iterations: usize,
-    parallel: bool,
-) -> State {
-    assert!(!initial.is_empty(), "the population must not be empty");
-    for x in &mut initial {
-        clamp(problem, x);
-    }
-    let evals = evaluate_all(problem, &initial, parallel);
-    let population: Vec<Individual> = initial.into_iter().zip(evals).map(|(x, eval)| Individual { x, eval }).collect();
-    let leader =
-        population.iter().min_by(|a, b| a.eval.cost.total_cmp(&b.eval.cost)).cloned().expect("non-empty population");
-    let mut state = State {
-        personal_best: population.clone(),
-        evaluations: population.len(),
-        best: leader.clone(),
-        best_feasible: None,
-        best_per_dim: Vec::new(),
-        leader,
-        population,
-        iteration: 0,
-        max_iterations,
-        events: Vec::new(),
-        parallel,
-    };
-    for i in 0..state.population.len() {
-        let ind = state.population[i].clone();
-        state.archive(&ind);
-    }
-    state
 }
 
 #[cfg(test)]
@@ -372,63 +340,7 @@ pub(crate) mod testfns {
                     }
                 })
                 .sum();
-            Eval { cost, feasible: true }
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::testfns::TestFn;
-    use super::*;
-
-    fn optimizers() -> Vec<Box<dyn Optimizer>> {
-        let adaptive = AdaptiveConfig { lrsma: LrsmaConfig::default(), rho: 0.9, max_dim: 8 };
-        vec![
-            Box::new(Sma::new(SmaConfig::default())),
-            Box::new(Lrsma::new(LrsmaConfig::default()).unwrap()),
-            Box::new(AdaptiveLrsma::new(adaptive).unwrap()),
-        ]
-    }
-
-    /// `next_iter` past T used to panic on an empty random range (b = 1 - t/T < 0).
-    #[test]
-    fn next_iter_past_the_budget_is_a_no_op() {
-        let f = TestFn { dim: 4, rastrigin: false, shift: 0.5 };
-        for mut opt in optimizers() {
-            let mut rng = rng_from_seed(7);
-            let initial = uniform_population(&f, 4, 6, &mut rng);
-            let mut state = opt.init(&f, initial, 2, false);
-            for _ in 0..2 {
-                opt.next_iter(&f, &mut state, &mut rng);
-            }
-            assert_eq!(state.iteration, 2, "{}", opt.name());
-            let (before, evaluations, rng_before) = (state.population.clone(), state.evaluations, rng.clone());
-            for _ in 0..3 {
-                opt.next_iter(&f, &mut state, &mut rng);
-            }
-            assert_eq!(state.iteration, 2, "{}", opt.name());
-            assert_eq!(state.population, before, "{}", opt.name());
-            assert_eq!(state.evaluations, evaluations, "{}", opt.name());
-            assert_eq!(rng, rng_before, "{}: the generator was drawn from", opt.name());
-        }
-    }
-
-    /// A budget T so large that 1 - 1/T rounds to 1 used to give atanh(1) = ∞ and an `unwrap`
-    /// panic on a non-finite range in the SMA move.
-    #[test]
-    fn a_huge_iteration_budget_still_iterates() {
-        let f = TestFn { dim: 4, rastrigin: false, shift: 0.5 };
-        for mut opt in optimizers() {
-            let mut rng = rng_from_seed(3);
-            let initial = uniform_population(&f, 4, 6, &mut rng);
-            let mut state = opt.init(&f, initial, 100_000_000_000_000_000, false);
-            for _ in 0..3 {
-                opt.next_iter(&f, &mut state, &mut rng);
-            }
-            assert_eq!(state.iteration, 3, "{}", opt.name());
-            assert!(state.best.eval.cost.is_finite(), "{}", opt.name());
-            assert!(state.population.iter().flat_map(|i| &i.x).all(|v| v.is_finite()), "{}", opt.name());
+            Eval { cost, feasible: true, wants_growth: false }
         }
     }
 }

@@ -7,11 +7,12 @@
 //! `lrsma-spline-m4` (§4.2, Figs 3–4).
 //!
 //! **Table 5** is composed from the same runs rather than by running `paper` and
-//! `paper-baseline` again: for run index k, "LRSMA (final)" selects among run k of `lrsma-m3`,
-//! `lrsma-m4` and `form2`, and "adaptive (final)" among run k of `adaptive` and `form2`, with
-//! the rule of those methods (`finish` in [`crate::planner`]): certified-feasible first, then the
-//! shorter certified length, the earlier sub-run on ties. Its time is the sum of the sub-runs'
-//! times, as the paper sums them. This is the same selection as `paper` / `paper-baseline`, but
+//! `paper-baseline` again: for run index k, "LRSMA (final)" selects between run k of `lrsma-m4`
+//! and `form2` (paper-spec §9.4; `lrsma-m3` is a component only for the time), and "adaptive
+//! (final)" between run k of `adaptive` and `form2`, with the rule of those methods
+//! ([`crate::planner::select`]): certified-feasible first, then the fewest violated properties,
+//! then the shorter certified length, the earlier sub-run on ties. Its time is the sum of all
+//! the components' times, `lrsma-m3` included, as the paper sums them. This is the same selection as `paper` / `paper-baseline`, but
 //! not the same random stream: those methods draw their sub-runs from one generator in sequence,
 //! here every sub-run has its own seed.
 //!
@@ -212,11 +213,13 @@ pub fn reproduce(config: &ReproduceConfig, progress: &(dyn Fn(usize, usize) + Sy
     for (si, &s) in scenarios.iter().enumerate() {
         let scene = Scenario { grid: &grid, si, s, map: &maps[si], robot: &robot };
         let mut scenario_rows = scene.method_rows(&mut figures);
-        for (label, file, components) in [
-            (FINAL_BASELINE, "final-lrsma", vec!["lrsma-m3", "lrsma-m4", "form2"]),
-            (FINAL_ADAPTIVE, "final-adaptive", vec!["adaptive", "form2"]),
+        // The components before `first` count for the time only (the baseline's m = 3 run,
+        // paper-spec §9.4).
+        for (label, file, components, first) in [
+            (FINAL_BASELINE, "final-lrsma", vec!["lrsma-m3", "lrsma-m4", "form2"], 1),
+            (FINAL_ADAPTIVE, "final-adaptive", vec!["adaptive", "form2"], 0),
         ] {
-            let row = scene.final_row(&scenario_rows, label, file, components, &mut figures);
+            let row = scene.final_row(&scenario_rows, label, file, (components, first), &mut figures);
             scenario_rows.push(row);
         }
         // Figure 5: convergence of the adaptive method with its insertion points.
@@ -308,13 +311,14 @@ impl Scenario<'_> {
     }
 
     /// A Table 5 row, composed run by run from the same runs: run k selects among run k of each
-    /// of `components` (see [`runs::select`]), with the sum of their times. Adds its figures.
+    /// of `components` from index `first` on (see [`runs::select`]), with the sum of all their
+    /// times (the ones before `first` count for the time only). Adds its figures.
     fn final_row(
         &self,
         scenario_rows: &[Row],
         label: &'static str,
         file: &str,
-        components: Vec<&'static str>,
+        (components, first): (Vec<&'static str>, usize),
         figures: &mut Vec<Figure>,
     ) -> Row {
         let (map, robot, s, runs) = (self.map, self.robot, self.s, self.grid.runs);
@@ -323,7 +327,7 @@ impl Scenario<'_> {
             .map(|k| {
                 let cands: Vec<&RunOutcome> =
                     components.iter().map(|c| &self.grid.block(self.si, c)[k].outcome).collect();
-                let i = select(&cands);
+                let i = first + select(&cands[first..]);
                 picked_plans.push(&self.grid.block(self.si, components[i])[k].plan);
                 RunOutcome {
                     time_ms: cands.iter().map(|c| c.time_ms).sum(),

@@ -23,7 +23,7 @@ use crate::geometry::curve::Interpolation;
 use crate::geometry::Real;
 use crate::io::map::Map;
 use crate::optimizer::Event;
-use crate::planner::{endpoints_of, plan_in, Method, Plan, PlannerConfig};
+use crate::planner::{endpoints_of, plan_in, Method, Plan, PlannerConfig, Standing};
 use crate::robot::Robot;
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -131,9 +131,9 @@ pub(super) fn outcome_of(plan: &Plan, map: &Map, robot: &Robot, method: &Method,
         f1: plan.breakdown.f1,
         max_curvature: c.max_curvature,
         sampled_curvature: sampled.max_curvature,
-        curvature_ok: c.curvature_ok,
-        collision_free: c.collision_free,
-        in_bounds: c.in_bounds,
+        curvature_ok: c.curvature_ok(),
+        collision_free: c.collision_free(),
+        in_bounds: c.in_bounds(),
         sample_collision_free: sampled.f2 == 0.0,
         nodes: plan.nodes.len(),
         inserted: plan
@@ -145,17 +145,11 @@ pub(super) fn outcome_of(plan: &Plan, map: &Map, robot: &Robot, method: &Method,
     }
 }
 
-/// Index of the selected candidate: certified-feasible first, then the shorter certified length,
-/// the earlier candidate on ties (the rule of `paper` and `paper-baseline`).
+/// Index of the selected candidate, by the rule of `paper` and `paper-baseline`
+/// ([`crate::planner::select`]); `candidates` must not be empty.
 pub(super) fn select(candidates: &[&RunOutcome]) -> usize {
-    let mut best = 0;
-    for (i, c) in candidates.iter().enumerate().skip(1) {
-        let b = candidates[best];
-        if (c.feasible() && !b.feasible()) || (c.feasible() == b.feasible() && c.length < b.length) {
-            best = i;
-        }
-    }
-    best
+    let standing = |c: &&RunOutcome| Standing::new(c.collision_free, c.in_bounds, c.curvature_ok, c.length);
+    crate::planner::select(candidates.iter().map(standing)).expect("a final selection has candidates")
 }
 
 /// Every run of the grid (scenario index × method index × run index, in that order), on a pool

@@ -456,8 +456,9 @@ fn legend(s: &mut String) {
         "**paper** columns: the paper's values (paper-spec §10b); † marks an average below the paper's own minimum \
          (impossible, a data error in the paper). **t** is wall time per run, ms; the paper's is in s.",
         "Table 5 is composed run by run from the runs of Tables 2–4: run k of \"LRSMA (final)\" is the selection \
-         of `paper-baseline` among run k of lrsma-m3, lrsma-m4 and form2, run k of \"adaptive (final)\" that of \
-         `paper` among run k of adaptive and form2 (certified-feasible first, then the shorter L). Its time is the \
+         of `paper-baseline` between run k of lrsma-m4 and form2 (paper-spec §9.4; lrsma-m3 counts for the time \
+         only), run k of \"adaptive (final)\" that of `paper` between run k of adaptive and form2 \
+         (certified-feasible first, then the fewest violated properties, then the shorter L). Its time is the \
          sum of the sub-runs'; **Σ min t** sums the sub-methods' minimum times, which is how the paper's totals \
          add up (e.g. 3.76 + 4.17 + 9.98 = 17.91 s). **picked**: how often each sub-run was selected.",
     ] {

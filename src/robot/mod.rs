@@ -16,7 +16,7 @@
 //! lower bounds and the search use).
 //!
 //! ```
-//! use slimepath::robot::{Footprint, FootprintShape, Robot, CurvatureSource};
+//! use slimepath::robot::{Capabilities, CurvatureSource, Footprint, FootprintShape, Robot};
 //!
 //! // A 1.2 × 0.6 m chassis whose base_link is 0.3 m behind its centre, plus a round bumper.
 //! let footprint = Footprint::from_pieces(vec![
@@ -26,7 +26,13 @@
 //! .expect("valid pieces");
 //! assert!((footprint.circumradius() - 1.2).abs() < 1e-12); // the bumper's tip, 0.9 + 0.3 m
 //! assert!((footprint.half_width() - 0.3).abs() < 1e-12);
-//! let robot = Robot { name: "cart".into(), footprint, max_curvature: Some(0.5), curvature_source: CurvatureSource::Override };
+//! let robot = Robot {
+//!     name: "cart".into(),
+//!     footprint,
+//!     max_curvature: Some(0.5),
+//!     curvature_source: CurvatureSource::Override,
+//!     capabilities: Capabilities::default(), // forward only
+//! };
 //! assert_eq!(robot.min_turning_radius(), Some(2.0)); // m
 //! // Padding grows every piece: Nav2's footprint_padding.
 //! let padded = robot.footprint.padded(0.05).unwrap();
@@ -303,6 +309,17 @@ impl Footprint {
     }
 }
 
+/// The world queries a footprint as the rigid body of its parts.
+impl crate::geometry::body::Body for Footprint {
+    fn parts(&self) -> &[(Pose, SharedShape)] {
+        Footprint::parts(self)
+    }
+
+    fn is_point(&self) -> bool {
+        Footprint::is_point(self)
+    }
+}
+
 /// Where a robot's curvature limit came from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum CurvatureSource {
@@ -321,7 +338,25 @@ pub enum CurvatureSource {
     Unconstrained,
 }
 
-/// A robot: a footprint and a curvature limit.
+/// What a robot may do besides driving forward along a curvature-limited curve. Both default
+/// to false: such a robot plans exactly as a forward-only one.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Capabilities {
+    /// It may drive backwards (URDF `<planner><reverse value="true"/>`, or `--reverse`).
+    pub reverse: bool,
+    /// It may turn on the spot (URDF `<planner><rotate_in_place value="true"/>`, or
+    /// `--rotate-in-place`): a differential drive.
+    pub rotate_in_place: bool,
+}
+
+impl Capabilities {
+    /// Whether the robot can do anything but drive forward.
+    pub fn any(&self) -> bool {
+        self.reverse || self.rotate_in_place
+    }
+}
+
+/// A robot: a footprint, a curvature limit and what else it may do.
 #[derive(Debug, Clone)]
 pub struct Robot {
     /// The URDF robot name.
@@ -332,6 +367,8 @@ pub struct Robot {
     pub max_curvature: Option<Real>,
     /// Where `max_curvature` came from.
     pub curvature_source: CurvatureSource,
+    /// Reversing and turning on the spot.
+    pub capabilities: Capabilities,
 }
 
 impl Robot {
@@ -342,6 +379,7 @@ impl Robot {
             footprint: Footprint::point(),
             max_curvature: Some(1.0),
             curvature_source: CurvatureSource::Explicit,
+            capabilities: Capabilities::default(),
         }
     }
 

@@ -60,6 +60,8 @@ pub(super) struct Planner<'a, 'i> {
     pub(super) ignore_links: Vec<(Node<'a, 'i>, String)>,
     /// `<point/>`: a point robot.
     pub(super) point: bool,
+    /// `<reverse value=".."/>` and `<rotate_in_place value=".."/>`.
+    pub(super) capabilities: crate::robot::Capabilities,
 }
 
 /// The robot's limit and where it came from: the explicit one, else Ackermann's, else none.
@@ -118,13 +120,22 @@ pub(super) fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<P
                 out.point = true;
                 continue;
             }
+            "reverse" | "rotate_in_place" => {
+                let flag = boolean_value(ctx, c, &item)?;
+                if name == "reverse" {
+                    out.capabilities.reverse = flag;
+                } else {
+                    out.capabilities.rotate_in_place = flag;
+                }
+                continue;
+            }
             _ => {
                 return Err(ctx.invalid(
                     c,
                     "planner",
                     format!(
                         "unknown element <{name}> (expected max_curvature, min_turning_radius, \
-                         ignore_link or point)"
+                         ignore_link, point, reverse or rotate_in_place)"
                     ),
                 ))
             }
@@ -256,6 +267,19 @@ fn roles(model: &Model, tree: &Tree, axes: &[Vector3<Real>]) -> Roles {
     let steering: Vec<usize> = candidates.iter().copied().filter(|&s| carries_wheel(s)).collect();
     let rear: Vec<usize> = (0..joints.len()).filter(|&w| wheel(w) && !tree.ancestors(w).any(vertical)).collect();
     Roles { candidates, steering, rear }
+}
+
+/// The `value` of a `<planner>` flag: `true` or `false` (as xacro writes them, also `1`/`0`
+/// and any letter case).
+fn boolean_value(ctx: &Ctx, c: Node, item: &str) -> Result<bool> {
+    let Some(text) = c.attribute("value") else {
+        return Err(ctx.invalid(c, item, "missing value attribute (true or false)"));
+    };
+    match text.trim().to_ascii_lowercase().as_str() {
+        "true" | "1" => Ok(true),
+        "false" | "0" => Ok(false),
+        _ => Err(ctx.invalid(c, item, format!("value \"{text}\" is not true or false"))),
+    }
 }
 
 /// Ackermann limit (κ, L, δ_max), or `None` without steering joints (see the module docs).
