@@ -16,6 +16,9 @@ use crate::planner::Plan;
 use crate::robot::Robot;
 
 /// A figure: an SVG file (relative to the output directory's `figures/`) and what it shows.
+///
+/// The report's figure list is made of the captions, so a reader who only has the Markdown
+/// knows what each picture shows and whether its path is certified.
 #[derive(Debug, Clone)]
 pub struct Figure {
     /// File name, e.g. `s1-adaptive.svg`.
@@ -29,6 +32,11 @@ pub struct Figure {
 /// The figure of `plan`, run `run` of row `label` on `scenario`, saved as `s{scenario}-{file}.svg`;
 /// `which` says why this run is shown (`best`, `shortest feasible`). The caption gives the
 /// length, κ_max and the verdict in words.
+///
+/// The verdict names the *first* failure in this order: certified feasible; tunnelling (clear
+/// at the samples, colliding between them, the failure the paper cannot see); a collision; out
+/// of the search area; above the curvature limit. The picture ([`plan_svg`]) draws the path red
+/// when it is not feasible, and circles its first collision when it has one.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn path_figure(
     map: &Map,
@@ -62,6 +70,10 @@ pub(super) fn path_figure(
 /// Figure 5 for `scenario`: the convergence of one adaptive run (the shortest feasible run that
 /// inserted a node, else the shortest that inserted, else the shortest), and, when some runs
 /// inserted, the first five of them together.
+///
+/// The paper's Figure 5 shows one run whose curve drops where a node is inserted; choosing a
+/// run that did insert (and a feasible one, when there is one) shows that moment rather than a
+/// run in which nothing happens.
 pub(super) fn convergence_figures(scenario: u8, adaptive: &[Done]) -> Vec<Figure> {
     let inserted: Vec<&Done> = adaptive.iter().filter(|d| d.outcome.inserted).collect();
     // The shortest feasible run that inserted a node, else the shortest that inserted, else the

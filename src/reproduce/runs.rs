@@ -30,6 +30,11 @@ use rayon::prelude::*;
 use std::sync::Mutex;
 
 /// One step of splitmix64 (Steele, Lea & Flood 2014): a bijective 64-bit mixer.
+///
+/// Bijective: distinct inputs give distinct outputs, so in [`run_seed`]'s chain two runs of the
+/// same scenario and method, whose last inputs differ only in the run index, never share a
+/// seed. The mixing spreads nearby inputs (run 0, 1, 2) over the whole range, so consecutive
+/// runs do not get related random streams.
 pub fn splitmix64(x: u64) -> u64 {
     let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -39,11 +44,19 @@ pub fn splitmix64(x: u64) -> u64 {
 
 /// The seed of run `run` of method `METHODS[method]` on `scenario`: splitmix64 of the base seed,
 /// then of that xor the scenario, the method index and the run index in turn.
+///
+/// The report prints the base seed and the method indices, so the seed of any of its runs can
+/// be recomputed from the report alone.
 pub fn run_seed(base_seed: u64, scenario: u8, method: usize, run: usize) -> u64 {
     [u64::from(scenario), method as u64, run as u64].into_iter().fold(splitmix64(base_seed), |h, v| splitmix64(h ^ v))
 }
 
 /// The measured outcome of one run (one certified path).
+///
+/// Two views side by side: the certificate's (`length`, `max_curvature`, `curvature_ok`,
+/// `collision_free`, `in_bounds`: proven on the continuous curve) and the paper's (`f1`,
+/// `sampled_curvature`, `sample_collision_free`: measured at the 100 samples, which is all the
+/// paper measures). Where they disagree, the paper's check is fooled.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunOutcome {
     /// Run index k (0-based).

@@ -22,6 +22,11 @@ use crate::geometry::Real;
 use std::fmt::Write as _;
 
 /// One row of a table: R runs of one method (or one final selection) on one scenario.
+///
+/// The runs are kept whole, not summarised, so every column is a function of the same runs and
+/// a reader can check one column against another (e.g. that `min L (feasible)` ≥ `min L
+/// (all)`). Which runs a statistic is over is part of its name: all runs, the runs clear at the
+/// samples (f2 = 0, the paper's view), the collision-free or the feasible ones.
 #[derive(Debug, Clone)]
 pub struct Row {
     /// Its table.
@@ -42,7 +47,7 @@ pub struct Row {
     pub summed_min_time_ms: Option<Real>,
 }
 
-/// The mean of `v`, `None` when it is empty.
+/// The mean of `v`, `None` when it is empty (a statistic over no runs is shown as `—`).
 fn mean(v: impl Iterator<Item = Real>) -> Option<Real> {
     let (n, s) = v.fold((0usize, 0.0), |(n, s), x| (n + 1, s + x));
     (n > 0).then(|| s / n as Real)
@@ -60,7 +65,8 @@ impl Row {
         shortest(self.runs.iter()).expect("a row has at least one run")
     }
 
-    /// The shortest certified-feasible run.
+    /// The shortest certified-feasible run: the path a user of the method would get, which
+    /// the paper's "best" need not be.
     pub fn best_feasible(&self) -> Option<&RunOutcome> {
         shortest(self.runs.iter().filter(|r| r.feasible()))
     }
@@ -100,13 +106,14 @@ impl Row {
         mean(self.runs.iter().map(|r| r.time_ms)).unwrap_or(Real::NAN)
     }
 
-    /// How many runs satisfy `f`.
+    /// How many runs satisfy `f` (the count columns, written `n/R`).
     pub fn count(&self, f: impl Fn(&RunOutcome) -> bool) -> usize {
         self.runs.iter().filter(|r| f(r)).count()
     }
 }
 
-/// The shortest of `runs` by certified length, the earliest on ties.
+/// The shortest of `runs` by certified length, the earliest on ties (so the choice, and the
+/// figure drawn from it, does not depend on the order in which threads finished).
 pub(super) fn shortest<'a>(runs: impl Iterator<Item = &'a RunOutcome>) -> Option<&'a RunOutcome> {
     runs.fold(None, |best: Option<&RunOutcome>, r| match best {
         Some(b) if b.length <= r.length => Some(b),
@@ -114,7 +121,8 @@ pub(super) fn shortest<'a>(runs: impl Iterator<Item = &'a RunOutcome>) -> Option
     })
 }
 
-/// κ with three decimals, `∞` for a corner.
+/// κ with three decimals, `∞` for a corner (PCHIP's zero-speed knots, where the curve stops
+/// and turns: the paper's sampled κ misses them, the certificate does not).
 pub(super) fn fmt_kappa(k: Real) -> String {
     if k.is_finite() {
         format!("{k:.3}")
@@ -123,7 +131,8 @@ pub(super) fn fmt_kappa(k: Real) -> String {
     }
 }
 
-/// A length with two decimals, `—` when there is none (NaN).
+/// A length with two decimals, `—` when there is none (NaN). Two decimals (1 cm) is the
+/// paper's precision.
 fn fmt_len(x: Real) -> String {
     if x.is_finite() {
         format!("{x:.2}")
@@ -132,7 +141,7 @@ fn fmt_len(x: Real) -> String {
     }
 }
 
-/// `yes` or `no`.
+/// `yes` or `no`, as the paper's tables write whether a path meets the limit.
 fn yes_no(b: bool) -> &'static str {
     if b {
         "yes"
@@ -141,7 +150,8 @@ fn yes_no(b: bool) -> &'static str {
     }
 }
 
-/// `f(v)`, or `—` for `None`.
+/// `f(v)`, or `—` for `None` (a statistic over an empty subset, or a value the paper does
+/// not give).
 fn opt(v: Option<Real>, f: fn(Real) -> String) -> String {
     v.map_or_else(|| "—".to_string(), f)
 }
@@ -149,7 +159,8 @@ fn opt(v: Option<Real>, f: fn(Real) -> String) -> String {
 /// A column: header and cell.
 type Column = (&'static str, fn(&Row) -> String);
 
-/// `n/R`: how many of the row's R runs satisfy `f`.
+/// `n/R`: how many of the row's R runs satisfy `f`. Writing R beside n keeps rows of different
+/// run counts comparable.
 fn count_of(row: &Row, f: fn(&RunOutcome) -> bool) -> String {
     format!("{}/{}", row.count(f), row.runs.len())
 }
@@ -162,136 +173,120 @@ fn paper_avg_time(r: &Row) -> String {
     })
 }
 
+/// The scenario, 1 or 2.
 const C_SCENARIO: Column = ("S", |r| r.scenario.to_string());
+/// The method's name, or Table 5's label.
 const C_METHOD: Column = ("method", |r| r.label.clone());
+/// The method's number of free nodes m.
 const C_M: Column = ("m", |r| r.m.clone());
+/// The shortest certified length over all runs, colliding or not.
 const C_MIN_L: Column = ("min L (all)", |r| fmt_len(r.min_length()));
+/// The paper's minimum length.
 const C_P_MIN_L: Column = ("paper", |r| r.paper.map_or("—".into(), |p| fmt_len(p.min_length)));
+/// The shortest length over the runs clear at the 100 samples: what the paper can compare.
 const C_MIN_CLEAR: Column = ("min L (f2 = 0)", |r| opt(r.min_clear_length(), fmt_len));
+/// The average length over the runs clear at the samples.
 const C_AVG_CLEAR: Column = ("avg L (f2 = 0)", |r| opt(r.avg_clear_length(), fmt_len));
+/// How many runs are clear at the samples.
 const C_CLEAR: Column = ("f2 = 0", |r| count_of(r, |o| o.sample_collision_free));
+/// The average length over all runs.
 const C_AVG_L: Column = ("avg L (all)", |r| fmt_len(r.avg_length()));
+/// The paper's average length.
 const C_P_AVG_L: Column = ("paper", |r| r.paper.map_or("—".into(), |p| opt(p.avg_length, fmt_len)));
+/// The certified maximum curvature of the best path.
 const C_KAPPA: Column = ("κ_max (best)", |r| fmt_kappa(r.best().max_curvature));
+/// The paper's κ_max.
 const C_P_KAPPA: Column = ("paper", |r| r.paper.map_or("—".into(), |p| fmt_kappa(p.max_curvature)));
+/// The best path's largest curvature at the 100 samples: what the paper measures.
 const C_KAPPA_SAMPLED: Column = ("κ at samples (best)", |r| fmt_kappa(r.best().sampled_curvature));
+/// Whether the best path's proven curvature bound meets κ ≤ 1.
 const C_MEETS: Column = ("κ ≤ 1 (best)", |r| yes_no(r.best().curvature_ok).into());
+/// Whether the paper says its best path meets the limit.
 const C_P_MEETS: Column = ("paper", |r| r.paper.map_or("—".into(), |p| yes_no(p.meets).into()));
+/// The fastest run, ms.
 const C_MIN_T: Column = ("min t (ms)", |r| format!("{:.1}", r.min_time_ms()));
+/// The paper's minimum time, s.
 const C_P_MIN_T: Column = ("paper (s)", |r| r.paper.map_or("—".into(), |p| opt(p.min_time_s, |v| format!("{v:.2}"))));
+/// The average run time, ms.
 const C_AVG_T: Column = ("avg t (ms)", |r| format!("{:.1}", r.avg_time_ms()));
+/// The paper's average time, s (marked † when below its own minimum).
 const C_P_AVG_T: Column = ("paper (s)", paper_avg_time);
+/// The best path's number of nodes.
 const C_NODES: Column = ("nodes (best)", |r| r.best().nodes.to_string());
+/// The best path's length as the paper measures it: the 100-sample polyline f1.
 const C_F1: Column = ("f1 (best)", |r| fmt_len(r.best().f1));
+/// The shortest certified-feasible run.
 const C_MIN_FEAS: Column = ("min L (feasible)", |r| opt(r.best_feasible().map(|b| b.length), fmt_len));
+/// The shortest run collision-free on the continuous curve (κ not considered).
 const C_MIN_FREE: Column = ("min L (collision-free)", |r| {
     opt(shortest(r.runs.iter().filter(|o| o.collision_free)).map(|b| b.length), fmt_len)
 });
+/// The average length of the certified-feasible runs.
 const C_AVG_FEAS: Column = ("avg L (feasible)", |r| opt(r.avg_feasible_length(), fmt_len));
+/// How many runs are collision-free on the continuous curve.
 const C_FREE: Column = ("collision-free", |r| count_of(r, |o| o.collision_free));
+/// How many runs are certified feasible.
 const C_FEASIBLE: Column = ("feasible", |r| count_of(r, RunOutcome::feasible));
+/// How many runs are clear at the samples but collide between them (tunnelling).
 const C_SAMPLE_ONLY: Column = ("sample-only", |r| count_of(r, RunOutcome::sample_only));
+/// How many runs leave the search area.
 const C_OUT: Column = ("out of bounds", |r| count_of(r, |o| !o.in_bounds));
+/// How many runs break κ ≤ 1 somewhere on the curve.
 const C_KAPPA_BAD: Column = ("κ > 1", |r| count_of(r, |o| !o.curvature_ok));
+/// How many break it only between the samples, where the paper's check cannot see.
 const C_KAPPA_UNSEEN: Column = ("κ > 1 unseen", |r| count_of(r, |o| !o.curvature_ok && o.sampled_curvature <= 1.0));
+/// Table 5: the sub-methods selected among.
 const C_FROM: Column = ("selects among", |r| r.components.join(" + "));
+/// Table 5: the sum of the sub-methods' minimum times, ms (how the paper totals).
 const C_SUM_T: Column = ("Σ min t (ms)", |r| opt(r.summed_min_time_ms, |v| format!("{v:.1}")));
+/// Table 5: the paper's total time, s.
 const C_P_TOTAL: Column =
     ("paper total (s)", |r| r.paper.map_or("—".into(), |p| opt(p.total_time_s, |v| format!("{v:.2}"))));
+/// Table 5: how often each sub-method's run was picked.
 const C_PICKED: Column = ("picked", |r| {
     r.components.iter().map(|c| format!("{c} {}", r.count(|o| o.picked == Some(*c)))).collect::<Vec<_>>().join(", ")
 });
 
-const HERMITE_COLUMNS: &[Column] = &[
-    C_SCENARIO,
-    C_METHOD,
-    C_M,
-    C_MIN_L,
-    C_MIN_CLEAR,
-    C_P_MIN_L,
-    C_AVG_L,
-    C_AVG_CLEAR,
-    C_P_AVG_L,
-    C_KAPPA,
-    C_KAPPA_SAMPLED,
-    C_P_KAPPA,
-    C_MEETS,
-    C_P_MEETS,
-    C_MIN_T,
-    C_P_MIN_T,
-    C_AVG_T,
-    C_P_AVG_T,
-    C_NODES,
-    C_F1,
-    C_MIN_FREE,
-    C_MIN_FEAS,
-    C_AVG_FEAS,
-    C_CLEAR,
-    C_FREE,
-    C_FEASIBLE,
-    C_SAMPLE_ONLY,
-    C_OUT,
-    C_KAPPA_BAD,
-    C_KAPPA_UNSEEN,
+/// The certificate's view of a row, shown in every table: lengths and counts over the runs
+/// that really are collision-free or feasible, and how many passed the paper's sample check
+/// while colliding.
+const FEASIBILITY: &[Column] = &[C_MIN_FREE, C_MIN_FEAS, C_AVG_FEAS, C_CLEAR, C_FREE, C_FEASIBLE, C_SAMPLE_ONLY];
+
+/// How runs fail: outside the search area, or above the curvature limit (seen or not).
+const FAILURES: &[Column] = &[C_OUT, C_KAPPA_BAD, C_KAPPA_UNSEEN];
+
+/// Tables 2–4: every measured column beside the paper's.
+const HERMITE_COLUMNS: &[&[Column]] = &[
+    &[C_SCENARIO, C_METHOD, C_M],
+    &[C_MIN_L, C_MIN_CLEAR, C_P_MIN_L, C_AVG_L, C_AVG_CLEAR, C_P_AVG_L],
+    &[C_KAPPA, C_KAPPA_SAMPLED, C_P_KAPPA, C_MEETS, C_P_MEETS],
+    &[C_MIN_T, C_P_MIN_T, C_AVG_T, C_P_AVG_T, C_NODES, C_F1],
+    FEASIBILITY,
+    FAILURES,
 ];
 
-const FINAL_COLUMNS: &[Column] = &[
-    C_SCENARIO,
-    C_METHOD,
-    C_FROM,
-    C_MIN_L,
-    C_MIN_CLEAR,
-    C_P_MIN_L,
-    C_AVG_L,
-    C_AVG_CLEAR,
-    C_KAPPA,
-    C_KAPPA_SAMPLED,
-    C_P_KAPPA,
-    C_MEETS,
-    C_P_MEETS,
-    C_SUM_T,
-    C_P_TOTAL,
-    C_MIN_T,
-    C_AVG_T,
-    C_NODES,
-    C_MIN_FREE,
-    C_MIN_FEAS,
-    C_AVG_FEAS,
-    C_CLEAR,
-    C_FREE,
-    C_FEASIBLE,
-    C_SAMPLE_ONLY,
-    C_PICKED,
+/// Table 5: the selection, its totals as the paper adds them, and what was picked.
+const FINAL_COLUMNS: &[&[Column]] = &[
+    &[C_SCENARIO, C_METHOD, C_FROM],
+    &[C_MIN_L, C_MIN_CLEAR, C_P_MIN_L, C_AVG_L, C_AVG_CLEAR],
+    &[C_KAPPA, C_KAPPA_SAMPLED, C_P_KAPPA, C_MEETS, C_P_MEETS],
+    &[C_SUM_T, C_P_TOTAL, C_MIN_T, C_AVG_T, C_NODES],
+    FEASIBILITY,
+    &[C_PICKED],
 ];
 
-const SPLINE_COLUMNS: &[Column] = &[
-    C_SCENARIO,
-    C_METHOD,
-    C_M,
-    C_MIN_L,
-    C_MIN_CLEAR,
-    C_AVG_L,
-    C_AVG_CLEAR,
-    C_KAPPA,
-    C_KAPPA_SAMPLED,
-    C_MEETS,
-    C_MIN_T,
-    C_AVG_T,
-    C_NODES,
-    C_MIN_FREE,
-    C_MIN_FEAS,
-    C_AVG_FEAS,
-    C_CLEAR,
-    C_FREE,
-    C_FEASIBLE,
-    C_SAMPLE_ONLY,
-    C_OUT,
-    C_KAPPA_BAD,
-    C_KAPPA_UNSEEN,
+/// The spline baseline: no paper columns (the paper gives no numbers for it).
+const SPLINE_COLUMNS: &[&[Column]] = &[
+    &[C_SCENARIO, C_METHOD, C_M],
+    &[C_MIN_L, C_MIN_CLEAR, C_AVG_L, C_AVG_CLEAR],
+    &[C_KAPPA, C_KAPPA_SAMPLED, C_MEETS, C_MIN_T, C_AVG_T, C_NODES],
+    FEASIBILITY,
+    FAILURES,
 ];
 
-/// Appends a Markdown table of `rows` with `columns`.
-fn table(out: &mut String, columns: &[Column], rows: &[&Row]) {
+/// Appends a Markdown table of `rows` with the columns of `groups`, in order.
+fn table(out: &mut String, groups: &[&[Column]], rows: &[&Row]) {
+    let columns: Vec<Column> = groups.concat();
     let _ = writeln!(out, "| {} |", columns.iter().map(|c| c.0).collect::<Vec<_>>().join(" | "));
     let _ = writeln!(out, "|{}", "---|".repeat(columns.len()));
     for r in rows {
@@ -301,18 +296,27 @@ fn table(out: &mut String, columns: &[Column], rows: &[&Row]) {
 }
 
 impl Report {
-    /// The rows of `table`, in scenario order.
+    /// The rows of `table`, in scenario order (tests check tables through this rather than
+    /// through the Markdown).
     pub fn rows_of(&self, table: TableId) -> Vec<&Row> {
         self.rows.iter().filter(|r| r.table == table).collect()
     }
 
-    /// The row of `label` on `scenario` in `table`.
+    /// The row of `label` on `scenario` in `table`, e.g. `(TableId::T2, 1, "adaptive")`;
+    /// `None` when that scenario was not run.
     pub fn row(&self, table: TableId, scenario: u8, label: &str) -> Option<&Row> {
         self.rows.iter().find(|r| r.table == table && r.scenario == scenario && r.label == label)
     }
 
     /// The report as Markdown: `command` (how it was produced), settings, legend, the tables
     /// with the paper's numbers beside the measured ones, and the list of figures.
+    ///
+    /// The sections, in order: the title and command; the settings every number depends on
+    /// (R, the scenarios, the base seed and how run seeds derive from it, the optimizer's
+    /// collision term, the threads and wall time); the legend; Tables 2, 3, 4, 5 and the spline
+    /// baseline, each with its notes, skipping tables without rows; the figure list. Everything
+    /// but the timing columns and the wall time is the same for the same settings, whatever the
+    /// thread count.
     pub fn to_markdown(&self, command: &str) -> String {
         let mut s = String::new();
         self.settings(&mut s, command);
@@ -322,7 +326,8 @@ impl Report {
         s
     }
 
-    /// The title, the command, and the settings the numbers depend on.
+    /// The title, the command, and the settings the numbers depend on: what someone rerunning
+    /// the report must give to get the same numbers.
     fn settings(&self, s: &mut String, command: &str) {
         let r = self.runs;
         let term = match self.collision {
@@ -359,6 +364,8 @@ impl Report {
     }
 
     /// Tables 2–5 and the spline baseline, each with its notes; tables without rows are left out.
+    /// The notes: how often the adaptive method inserted a node, Table 5's κ oddity in the paper,
+    /// and what the spline baseline's failure counts mean.
     fn tables(&self, s: &mut String) {
         for (t, title, columns) in [
             (
@@ -433,7 +440,8 @@ impl Report {
     }
 }
 
-/// The legend: what every column means.
+/// The legend: what every column means. It is part of the report, not of the docs, so that a
+/// report read on its own (`docs/reproduction.md`) explains itself.
 fn legend(s: &mut String) {
     let _ = writeln!(s, "## Legend\n");
     for line in [

@@ -96,6 +96,9 @@ impl ObstacleFile {
     }
 }
 
+/// The file's obstacle as the world's: the same fields, without serde's names. (The two enums
+/// are kept apart so that only `io` knows the file schema, and the world's type is free to
+/// change without changing the file format.)
 impl From<ObstacleFile> for ObstacleShape {
     fn from(o: ObstacleFile) -> Self {
         match o {
@@ -109,6 +112,8 @@ impl From<ObstacleFile> for ObstacleShape {
 /// Turns a ron error into ours: schema mistakes (unknown, missing or duplicate field, unknown
 /// obstacle kind) become [`Error::Invalid`] naming the field and, when the scan finds it, the
 /// obstacle; everything else is [`Error::Syntax`].
+/// The location is ron's; the item comes from the [`Skeleton`] scan, which names the obstacle
+/// the error is in even though ron does not.
 pub(super) fn ron_error(e: ron::error::SpannedError, text: &str, path: &Path) -> Error {
     use ron::error::Error as R;
     let location = Some(Location { line: e.span.start.line, column: e.span.start.col });

@@ -1,5 +1,8 @@
 //! Helpers for the map loader's unit tests: a small valid map to edit, and the parts of an
 //! [`Error::Invalid`] to compare.
+//!
+//! Tests write maps as text, one obstacle per line, so a test can say "the error is at line 7"
+//! and mean "at the second obstacle": [`with_obstacles`] puts obstacle k on line 6 + k.
 
 use super::{parse_map, Map};
 use crate::error::{Error, Result};

@@ -32,7 +32,9 @@ use crate::world::World;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// Why a path is not feasible, in one word for machines.
+/// Why a path is not feasible, in one word for machines: the JSON report's `failure` and the
+/// SVG legend; `None` when it is feasible. An inconclusive certificate says so rather than
+/// claim a collision it did not find.
 pub fn failure_kind(cert: &Certificate) -> Option<&'static str> {
     match (cert.collision_free(), cert.curvature_ok(), cert.in_bounds()) {
         (true, true, true) => None,
@@ -235,7 +237,9 @@ fn metrics(samples: &[ArcSample], cert: &Certificate, time: Real) -> Metrics {
 }
 
 impl PlanReport {
-    /// The report of a plan.
+    /// The report of a plan. `map` and `robot` are the files it was planned on, recorded as
+    /// given so that the report says where it came from; the samples are taken 0.1 % closer
+    /// than [`SAMPLE_SPACING`] so rounding never puts two of them more than 5 cm apart.
     pub fn new(plan: &Plan, map: &Path, robot: &Path) -> Self {
         let samples = output_samples(&plan.curve, SAMPLE_SPACING * 0.999);
         let c = &plan.certificate;

@@ -19,11 +19,17 @@ use crate::geometry::Real;
 
 /// A pixel's cell, from the mean of its colour channels `mean` (0 to `maxval`) and its alpha
 /// (`None` without an alpha channel), as Nav2's `loadMapFromFile` computes it (module docs).
+/// For grey images the "mean" is the grey value itself; for RGB images rounding the mean
+/// would misclassify pixels at a threshold, so PNG colour images use [`classify_shade`].
 pub(super) fn classify(mean: u32, alpha: Option<u32>, maxval: u32, meta: &RosMapMeta) -> Cell {
     classify_shade(mean as Real, alpha, maxval, meta)
 }
 
 /// [`classify`] with the channel mean as a real number (an RGB mean need not be whole).
+///
+/// The comparisons are strict on both sides, as in map_io.cpp: an occupancy exactly at a
+/// threshold is unknown. In `raw` mode the thresholds still apply to percent / 100, so a raw
+/// map with the usual thresholds has cells of 66 % and more occupied, 19 % and less free.
 pub(super) fn classify_shade(mean: Real, alpha: Option<u32>, maxval: u32, meta: &RosMapMeta) -> Cell {
     let max = maxval as Real;
     let occ = match meta.mode.as_str() {

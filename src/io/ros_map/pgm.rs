@@ -17,7 +17,8 @@ use super::check_pixel_count;
 use crate::error::{Error, Result};
 use std::path::Path;
 
-/// A PGM header: the image's size, maxval, kind and where its pixels start.
+/// A PGM header: the image's size, maxval, kind and where its pixels start. Read once from the
+/// first bytes (to refuse a huge image unread) and again from the whole file.
 pub(super) struct PgmHeader {
     /// Pixels per row.
     pub(super) width: usize,
@@ -27,12 +28,14 @@ pub(super) struct PgmHeader {
     pub(super) maxval: u32,
     /// P2 (ASCII) rather than P5.
     ascii: bool,
-    /// Offset of the byte after the maxval field.
+    /// Offset of the byte after the maxval field: P5 pixels start one byte later, P2 pixels
+    /// after any whitespace.
     pos: usize,
 }
 
 /// Parses the header and checks the pixel count against [`MAX_PIXELS`], before anything is
-/// allocated.
+/// allocated: the grid is sized from the header, so a forged width × height must be refused
+/// before it becomes an allocation.
 pub(super) fn pgm_header(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
     let h = pgm_fields(bytes, path)?;
     check_pixel_count(h.width, h.height, path, "PGM image")?;
@@ -40,6 +43,8 @@ pub(super) fn pgm_header(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
 }
 
 /// The header's fields (magic, width, height, maxval), unchecked against [`MAX_PIXELS`].
+/// Each field may be preceded by whitespace and `#` comments running to the end of the line;
+/// a zero or missing field, or a maxval above 65535, is an error naming the field.
 pub(super) fn pgm_fields(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
     let bad = |message: String| Error::invalid(path, "PGM image", message);
     if bytes.len() < 2 || bytes[0] != b'P' || !(bytes[1] == b'2' || bytes[1] == b'5') {
@@ -80,6 +85,11 @@ pub(super) fn pgm_fields(bytes: &[u8], path: &Path) -> Result<PgmHeader> {
 }
 
 /// Calls `f` with every pixel value in file order (row 0 at the top).
+///
+/// P2 pixels are whitespace-separated decimal numbers; P5 pixels start after exactly one
+/// whitespace byte following maxval, one byte each (maxval ≤ 255) or two, big-endian. Only
+/// width × height values are read: data after them is ignored (in a P2 file it must still be
+/// ASCII).
 pub(super) fn pgm_pixels(bytes: &[u8], h: &PgmHeader, path: &Path, mut f: impl FnMut(u32)) -> Result<()> {
     let bad = |message: String| Error::invalid(path, "PGM image", message);
     let (width, height, n) = (h.width, h.height, h.width * h.height);
@@ -113,7 +123,8 @@ pub(super) fn pgm_pixels(bytes: &[u8], h: &PgmHeader, path: &Path, mut f: impl F
     Ok(())
 }
 
-/// A PGM image: width, height, maxval and the pixels, row 0 at the top.
+/// A PGM image: width, height, maxval and the pixels, row 0 at the top (for tests: the loader
+/// itself never keeps the pixels).
 #[cfg(test)]
 fn parse_pgm(bytes: &[u8], path: &Path) -> Result<(usize, usize, u32, Vec<u32>)> {
     let h = pgm_header(bytes, path)?;

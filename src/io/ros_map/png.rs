@@ -5,7 +5,8 @@
 //! GraphicsMagick presents them to map_io.cpp; 16-bit samples are kept. The size comes from
 //! the IHDR chunk ([`png_size`]) and is checked against [`super::MAX_PIXELS`] before any pixel is
 //! decoded; rows are classified as they are decoded, except for interlaced images, whose
-//! passes must be decoded whole first.
+//! passes must be decoded whole first. The png crate does the decoding; this module only asks
+//! it for rows and classifies them.
 
 use super::classify::classify_shade;
 use super::{check_pixel_count, Cell, RosMapMeta};
@@ -13,11 +14,14 @@ use crate::error::{Error, Result};
 use crate::geometry::Real;
 use std::path::Path;
 
-/// The eight bytes every PNG file starts with.
+/// The eight bytes every PNG file starts with: how an image is told to be PNG (the file's name
+/// is not trusted; map_server's GraphicsMagick does the same).
 pub(super) const PNG_MAGIC: &[u8] = b"\x89PNG\r\n\x1a\n";
 
 /// Width and height from a PNG's IHDR chunk (the first chunk, bytes 16 to 24), before the
-/// image is read.
+/// image is read: the signature (8 bytes), the chunk length (4) and type `IHDR` (4), then the
+/// width and height as big-endian 32-bit numbers. A forged header that claims a huge image is
+/// refused here, from its first 24 bytes.
 pub(super) fn png_size(head: &[u8], path: &Path) -> Result<(usize, usize)> {
     if head.len() < 24 || &head[12..16] != b"IHDR" {
         return Err(Error::invalid(path, "PNG image", "no IHDR header chunk after the signature"));
@@ -29,6 +33,13 @@ pub(super) fn png_size(head: &[u8], path: &Path) -> Result<(usize, usize)> {
 /// A PNG image's classified cells, row 0 at the bottom. Palette images are expanded to RGB(A),
 /// transparency chunks to an alpha channel and 1, 2 and 4-bit grey to 8 bits (as GraphicsMagick
 /// presents them to map_io.cpp); 16-bit samples are kept.
+///
+/// A pixel's colour mean is the sum of its colour channels over their count (1 for grey, 3 for
+/// RGB), and its alpha, when the image has one, goes to [`classify_shade`] separately. The
+/// decoder's own memory is capped at 256 MiB; the pixel cap bounds the grid.
+///
+/// # Errors
+/// [`crate::Error::Invalid`] (item `PNG image`) for a malformed or truncated file.
 pub(super) fn png_cells(bytes: &[u8], meta: &RosMapMeta) -> Result<(usize, usize, Vec<Cell>)> {
     let path = &meta.image;
     let bad = |e: png::DecodingError| Error::invalid(path, "PNG image", e.to_string());
