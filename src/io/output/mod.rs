@@ -35,7 +35,7 @@
 mod files;
 mod formats;
 mod report;
-mod svg;
+pub(super) mod svg;
 
 pub use crate::io::path_input::{agree, read_path, waypoints, PathFile, PathInput, StoredEndpoints, MAX_PATH_BYTES};
 pub use files::{check_distinct, check_writable, same_file, write_atomic};

@@ -36,13 +36,16 @@ use crate::world::{ObstacleShape, World};
 use std::fmt::Write as _;
 
 /// Escapes text for XML.
-fn esc(s: &str) -> String {
+pub(in crate::io) fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-/// The map-to-pixel transform of [`plan_svg`]: the map's bounds scaled to a width, y flipped.
-struct Frame {
+/// The map-to-pixel transform of the map pictures ([`plan_svg`] and
+/// [`crate::io::maneuver_out::maneuver_svg`]): the map's bounds scaled to a width, y flipped.
+pub(in crate::io) struct Frame {
+    /// The map's lower-left corner, m.
     min: Point,
+    /// The map's upper-right corner, m.
     max: Point,
     /// Pixels per metre.
     scale: Real,
@@ -51,12 +54,12 @@ struct Frame {
     /// ordinary maps are unchanged bit for bit.
     half_scale: Real,
     /// Blank border around the map, px.
-    margin: Real,
+    pub(in crate::io) margin: Real,
 }
 
 impl Frame {
     /// The frame that draws `world`'s bounds `width_px` pixels wide.
-    fn new(world: &World, width_px: Real) -> Self {
+    pub(in crate::io) fn new(world: &World, width_px: Real) -> Self {
         let b = world.bounds();
         let half = |hi: Real, lo: Real| 0.5 * hi - 0.5 * lo;
         let mut half_scale = width_px / half(b.max.x, b.min.x);
@@ -67,22 +70,22 @@ impl Frame {
         Frame { min: b.min, max: b.max, scale: 0.5 * half_scale, half_scale, margin: 20.0 }
     }
     /// World to pixel (y up in the world, down on screen).
-    fn px(&self, p: Point) -> (Real, Real) {
+    pub(in crate::io) fn px(&self, p: Point) -> (Real, Real) {
         (
             self.margin + (0.5 * p.x - 0.5 * self.min.x) * self.half_scale,
             self.margin + (0.5 * self.max.y - 0.5 * p.y) * self.half_scale,
         )
     }
-    /// The picture's width and height, px: the map, its margins and 90 px for the legend.
-    fn size(&self) -> (Real, Real) {
+    /// The picture's width and height, px: the map, its margins and `legend_px` for the legend.
+    fn size(&self, legend_px: Real) -> (Real, Real) {
         let (w, h) = (
             (0.5 * self.max.x - 0.5 * self.min.x) * self.half_scale,
             (0.5 * self.max.y - 0.5 * self.min.y) * self.half_scale,
         );
-        (w + 2.0 * self.margin, h + 2.0 * self.margin + 90.0)
+        (w + 2.0 * self.margin, h + 2.0 * self.margin + legend_px)
     }
     /// Points as an SVG `points` attribute value, in pixels with two decimals.
-    fn points(&self, pts: impl IntoIterator<Item = Point>) -> String {
+    pub(in crate::io) fn points(&self, pts: impl IntoIterator<Item = Point>) -> String {
         pts.into_iter()
             .map(|p| {
                 let (x, y) = self.px(p);
@@ -92,11 +95,26 @@ impl Frame {
             .join(" ")
     }
 }
+
 /// An SVG picture of the map, the path, the footprint along it, start, goal, nodes and a legend.
 pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> String {
     let f = Frame::new(world, 800.0);
-    let (w, h) = f.size();
     let mut s = String::new();
+    let bottom = open_picture(&mut s, &f, 90.0);
+    draw_obstacles(&mut s, &f, world);
+    let samples = output_samples(&plan.curve, SAMPLE_SPACING);
+    draw_footprints(&mut s, &f, robot, &samples);
+    draw_path(&mut s, &f, plan, &samples);
+    draw_legend(&mut s, &f, plan, title, bottom + 24.0);
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Opens a picture of `f`'s map with `legend_px` of room below it for the legend: the `<svg>`
+/// element, a white background and the map's bounds (`#bounds`). Returns the y of the map's
+/// lower edge, px, from which the caller writes its legend. The caller closes the `<svg>`.
+pub(in crate::io) fn open_picture(s: &mut String, f: &Frame, legend_px: Real) -> Real {
+    let (w, h) = f.size(legend_px);
     let _ = writeln!(
         s,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif">"#
@@ -110,17 +128,11 @@ pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> Strin
         x1 - x0,
         y1 - y0
     );
-    draw_obstacles(&mut s, &f, world);
-    let samples = output_samples(&plan.curve, SAMPLE_SPACING);
-    draw_footprints(&mut s, &f, robot, &samples);
-    draw_path(&mut s, &f, plan, &samples);
-    draw_legend(&mut s, &f, plan, title, y1 + 24.0);
-    s.push_str("</svg>\n");
-    s
+    y1
 }
 
 /// Every obstacle as a `circle` or `polygon` of class `obstacle`, with id `obstacle-INDEX`.
-fn draw_obstacles(s: &mut String, f: &Frame, world: &World) {
+pub(in crate::io) fn draw_obstacles(s: &mut String, f: &Frame, world: &World) {
     for (i, o) in world.obstacles().iter().enumerate() {
         let style = r##"fill="#9aa5b1" stroke="#52606d" stroke-width="1""##;
         match &o.shape {
@@ -152,19 +164,26 @@ fn draw_footprints(s: &mut String, f: &Frame, robot: &Robot, samples: &[ArcSampl
     }
     let step = (samples.len() / 60).max((1.0 / SAMPLE_SPACING) as usize).max(1);
     for smp in samples.iter().step_by(step).chain(samples.last()) {
-        let (sn, cs) = smp.theta.sin_cos();
-        for piece in robot.footprint.pieces() {
-            let pts = f.points(
-                piece
-                    .outline()
-                    .iter()
-                    .map(|v| Point::new(smp.x + cs * v[0] - sn * v[1], smp.y + sn * v[0] + cs * v[1])),
-            );
-            let _ = writeln!(
-                s,
-                r##"<polygon class="footprint" points="{pts}" fill="#4c9aff" fill-opacity="0.12" stroke="#1f6feb" stroke-width="0.8"/>"##
-            );
-        }
+        let style = r##"fill="#4c9aff" fill-opacity="0.12" stroke="#1f6feb" stroke-width="0.8""##;
+        draw_footprint_at(s, f, robot, (smp.x, smp.y, smp.theta), style);
+    }
+}
+
+/// The footprint's pieces at the body pose `(x, y, theta)` (m, m, rad), each a `polygon` of
+/// class `footprint` drawn with the SVG attributes `style`.
+pub(in crate::io) fn draw_footprint_at(
+    s: &mut String,
+    f: &Frame,
+    robot: &Robot,
+    pose: (Real, Real, Real),
+    style: &str,
+) {
+    let (x, y, theta) = pose;
+    let (sn, cs) = theta.sin_cos();
+    for piece in robot.footprint.pieces() {
+        let pts =
+            f.points(piece.outline().iter().map(|v| Point::new(x + cs * v[0] - sn * v[1], y + sn * v[0] + cs * v[1])));
+        let _ = writeln!(s, r#"<polygon class="footprint" points="{pts}" {style}/>"#);
     }
 }
 
