@@ -75,6 +75,9 @@ pub(super) fn plan(
     Ok(Some(0))
 }
 
+/// Writes `--out` in its format and `--svg`, each atomically (a failed write leaves no
+/// half-written file), and notes that `--profile` and `--history` were not drawn: their
+/// pictures are of one forward curve, which a plan with cusps is not.
 fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> Result<(), Failure> {
     use super::plan::OutFormat;
     if let Some((path, format)) = outputs.out {
@@ -95,6 +98,9 @@ fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> 
     Ok(())
 }
 
+/// The one-line summary on stdout, as a forward plan's, plus what only a maneuver plan has:
+/// the length driven in reverse (m), the cusps, the angle turned on the spot (rad) and the
+/// segment count.
 fn summarise(plan: &ManeuverPlan, seed: u64) {
     println!(
         "feasible: length {:.3} m ({:.3} m reversing), {} cusps, {:.3} rad turned on the spot, {} segments, {:.1} ms, seed {seed}",

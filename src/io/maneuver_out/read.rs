@@ -63,10 +63,16 @@ pub fn read_directed(path: &Path, text: &str) -> crate::Result<Option<DirectedFi
     nav_path_poses(text, &invalid)
 }
 
+/// A direction written as a number: exactly −1, 0 or 1 (a CSV cell or a JSON number), else
+/// `None`. Anything in between is refused rather than rounded: a file that says 0.5 is wrong.
 fn direction_of(v: Real) -> Option<i8> {
     [(-1.0, -1), (0.0, 0), (1.0, 1)].iter().find(|(f, _)| *f == v).map(|(_, d)| *d)
 }
 
+/// The poses of a CSV with a `direction` column, found by name in `header` (the column order
+/// is free; `x`, `y` and `theta` must be there too). Blank lines and `#` comments are skipped;
+/// every cell must be a finite number, and a bad one is named by its row (1-based, the header
+/// being row 1) and column.
 fn csv_poses(
     text: &str,
     header: &[&str],
@@ -102,6 +108,9 @@ fn csv_poses(
     Ok(out)
 }
 
+/// The poses of a GeoJSON `Feature` whose properties carry `heading_rad` and `direction` per
+/// vertex of its `LineString`, as [`super::maneuver_geojson`] writes them; the three arrays
+/// must be the same length.
 fn geojson_poses(
     value: &serde_json::Value,
     props: &serde_json::Value,
@@ -134,6 +143,8 @@ fn geojson_poses(
     Ok(out)
 }
 
+/// The parts of a `nav_msgs/Path` YAML that carry a pose: each stamped pose's position and
+/// the yaw part (z, w) of its orientation quaternion; everything else is ignored.
 #[derive(Deserialize)]
 struct NavPath {
     poses: Vec<NavPoseStamped>,
