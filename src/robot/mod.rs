@@ -4,8 +4,45 @@
 //! tangent (Nav2's convention: the footprint is given in `base_link`, which for a car-like robot
 //! is the centre of the rear axle). A robot is normally loaded from URDF with
 //! [`crate::io::urdf::load_robot`].
+//!
+//! A [`Footprint`] is a *union* of convex pieces ([`FootprintShape`]: discs, rectangles,
+//! convex polygons), kept twice: as written, for drawing and export, and as parry shapes for
+//! collision queries, where a piece that lies inside another is dropped (it changes nothing in
+//! the union but would cost a query per sample). No pieces is a point robot, the paper's model.
+//!
+//! Two numbers summarise a footprint for the rest of the crate: its circumradius (how far a
+//! footprint point moves per radian of heading change, which the certifier's step bound uses)
+//! and its half-width (the radius of a disc that passes wherever the footprint can, which the
+//! lower bounds and the search use).
+//!
+//! ```
+//! use slimepath::robot::{Capabilities, CurvatureSource, Footprint, FootprintShape, Robot};
+//!
+//! // A 1.2 × 0.6 m chassis whose base_link is 0.3 m behind its centre, plus a round bumper.
+//! let footprint = Footprint::from_pieces(vec![
+//!     FootprintShape::Rectangle { center: [0.3, 0.0], size: [1.2, 0.6], yaw: 0.0 },
+//!     FootprintShape::Disc { center: [0.9, 0.0], radius: 0.3 },
+//! ])
+//! .expect("valid pieces");
+//! assert!((footprint.circumradius() - 1.2).abs() < 1e-12); // the bumper's tip, 0.9 + 0.3 m
+//! assert!((footprint.half_width() - 0.3).abs() < 1e-12);
+//! let robot = Robot {
+//!     name: "cart".into(),
+//!     footprint,
+//!     max_curvature: Some(0.5),
+//!     curvature_source: CurvatureSource::Override,
+//!     capabilities: Capabilities::default(), // forward only
+//! };
+//! assert_eq!(robot.min_turning_radius(), Some(2.0)); // m
+//! // Padding grows every piece: Nav2's footprint_padding.
+//! let padded = robot.footprint.padded(0.05).unwrap();
+//! assert!((padded.circumradius() - 1.25).abs() < 1e-12);
+//! ```
 
-use crate::geometry::polygon::{convex_hull, exact_convex_polygon};
+use crate::geometry::polygon::{
+    circumscribed_polygon, convex_hull, convex_hull_xy, exact_convex_polygon, rectangle_corners, regular_polygon,
+    signed_area,
+};
 use crate::geometry::{Pose, Real, Vector};
 use parry2d_f64::shape::{Ball, Cuboid, SharedShape};
 
@@ -39,19 +76,9 @@ impl FootprintShape {
     /// The piece's outline as a closed polygon in `base_link` (discs as 32-gons), for drawing.
     pub fn outline(&self) -> Vec<[Real; 2]> {
         match self {
-            FootprintShape::Disc { center, radius } => (0..32)
-                .map(|i| {
-                    let a = i as Real * std::f64::consts::TAU / 32.0;
-                    [center[0] + radius * a.cos(), center[1] + radius * a.sin()]
-                })
-                .collect(),
+            FootprintShape::Disc { center, radius } => regular_polygon(*center, *radius, 32).collect(),
             FootprintShape::Rectangle { center, size, yaw } => {
-                let (s, c) = yaw.sin_cos();
-                let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
-                [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-                    .iter()
-                    .map(|&(x, y)| [center[0] + c * x - s * y, center[1] + s * x + c * y])
-                    .collect()
+                rectangle_corners(*center, *size, *yaw).iter().map(|v| [v.x, v.y]).collect()
             }
             FootprintShape::ConvexPolygon { vertices } => vertices.clone(),
         }
@@ -85,7 +112,9 @@ impl FootprintShape {
     }
 }
 
-/// Whether the convex `outer` part contains the whole `inner` piece.
+/// Whether the convex `outer` part contains the whole `inner` piece: a disc when its centre is
+/// inside and at least its radius from the boundary, any other piece when all its vertices
+/// are inside (enough for convex pieces).
 fn contains(outer: &(Pose, SharedShape), inner: &FootprintShape) -> bool {
     let (pose, shape) = outer;
     match inner {
@@ -184,9 +213,7 @@ impl Footprint {
                 },
                 FootprintShape::ConvexPolygon { vertices } => {
                     // The mitre assumes a convex counter-clockwise ring: offset the exact hull.
-                    let pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
-                    let hull: Vec<[Real; 2]> = convex_hull(&pts).iter().map(|p| [p.x, p.y]).collect();
-                    FootprintShape::ConvexPolygon { vertices: mitred_offset(&hull, padding) }
+                    FootprintShape::ConvexPolygon { vertices: mitred_offset(&convex_hull_xy(vertices), padding) }
                 }
             })
             .collect();
@@ -215,24 +242,37 @@ impl Footprint {
         if self.is_point() || self.centered_disc_radius().is_some() {
             return None;
         }
+        Footprint::from_pieces(vec![FootprintShape::ConvexPolygon { vertices: self.convex_outline() }])
+    }
+
+    /// The footprint's convex outline, counter-clockwise in `base_link` (m): the hull of every
+    /// piece, discs as the 16-gons circumscribing them, so it contains the footprint. This is
+    /// the polygon of [`Footprint::convex_cover`] and of Nav2's one-polygon `footprint`
+    /// parameter. Empty for a point.
+    ///
+    /// ```
+    /// use slimepath::robot::{Footprint, FootprintShape};
+    ///
+    /// // A 1 × 0.5 m body with a disc of radius 0.25 m on its front edge: a hull of 4 + 16 points.
+    /// let f = Footprint::from_pieces(vec![
+    ///     FootprintShape::Rectangle { center: [0.0, 0.0], size: [1.0, 0.5], yaw: 0.0 },
+    ///     FootprintShape::Disc { center: [0.5, 0.0], radius: 0.25 },
+    /// ])
+    /// .unwrap();
+    /// let outline = f.convex_outline();
+    /// let max_x = outline.iter().map(|v| v[0]).fold(f64::MIN, f64::max);
+    /// assert!(max_x >= 0.75); // the 16-gon reaches past the disc
+    /// assert!(Footprint::point().convex_outline().is_empty());
+    /// ```
+    pub fn convex_outline(&self) -> Vec<[Real; 2]> {
         let mut points = Vec::new();
         for piece in &self.pieces {
             match piece {
-                FootprintShape::Disc { center, radius } => {
-                    // The 16-gon's edges touch the circle: its vertices lie at r / cos(π/16).
-                    let rho = radius / (std::f64::consts::PI / 16.0).cos();
-                    points.extend((0..16).map(|i| {
-                        let a = i as Real * std::f64::consts::TAU / 16.0;
-                        Vector::new(center[0] + rho * a.cos(), center[1] + rho * a.sin())
-                    }));
-                }
-                other => points.extend(other.outline().iter().map(|v| Vector::new(v[0], v[1]))),
+                FootprintShape::Disc { center, radius } => points.extend(circumscribed_polygon(*center, *radius, 16)),
+                other => points.extend(other.outline()),
             }
         }
-        let hull = crate::geometry::polygon::convex_hull(&points);
-        Footprint::from_pieces(vec![FootprintShape::ConvexPolygon {
-            vertices: hull.iter().map(|v| [v.x, v.y]).collect(),
-        }])
+        convex_hull_xy(&points)
     }
 
     /// True for the point robot.
@@ -349,18 +389,15 @@ impl Robot {
     }
 }
 
-/// A convex polygon's edges moved out by `d`: each vertex goes along the bisector of its two
-/// outward edge normals to where both offset edges meet.
+/// A convex polygon's edges moved out by `d` (m): each vertex goes along the bisector of its two
+/// outward edge normals to where both offset edges meet. The result contains the polygon's
+/// Minkowski sum with a disc of radius `d` (the mitred corners stick out further than the
+/// rounded ones of the exact sum), so padding is never too thin. Either winding works: the
+/// normals' side follows the sign of the area.
 fn mitred_offset(vertices: &[[Real; 2]], d: Real) -> Vec<[Real; 2]> {
     let n = vertices.len();
-    let area2: Real = (0..n)
-        .map(|i| {
-            let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-            a[0] * b[1] - b[0] * a[1]
-        })
-        .sum();
     // Outward normal of the edge a → b: to the right for counter-clockwise order.
-    let sign = if area2 >= 0.0 { 1.0 } else { -1.0 };
+    let sign = if signed_area(vertices) >= 0.0 { 1.0 } else { -1.0 };
     let normal = |a: [Real; 2], b: [Real; 2]| {
         let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
         let l = ex.hypot(ey).max(Real::MIN_POSITIVE);
@@ -384,6 +421,7 @@ mod tests {
     use super::*;
     use parry2d_f64::shape::ConvexPolygon;
 
+    /// A caster disc inside the chassis box stays a piece (for drawing) but is no collision part.
     #[test]
     fn a_caster_inside_the_chassis_is_dropped_from_the_collision_parts_only() {
         let chassis = FootprintShape::Rectangle { center: [0.0, 0.0], size: [0.6, 0.4], yaw: 0.0 };
@@ -398,6 +436,7 @@ mod tests {
         assert_eq!(f.parts().len(), 1);
     }
 
+    /// A polygon footprint keeps a vertex that parry's own hull would drop as nearly straight.
     #[test]
     fn a_polygon_footprint_keeps_its_nearly_straight_vertices() {
         // The front edge bulges 15 µm at its middle (a turn of 1.2e-4 rad): parry's hull dropped
@@ -418,6 +457,8 @@ mod tests {
         assert!(gs.contains_point(gp, Vector::new(0.3 + 1.5e-5 + 0.01 - 1e-6, 0.0)));
     }
 
+    /// A point within the padding of any piece's boundary lies inside the padded footprint,
+    /// for discs, rectangles and polygons of either winding.
     #[test]
     fn padding_keeps_every_point_within_the_padding_inside() {
         // Points at distance < d from the original footprint must lie in the padded one, and
@@ -450,6 +491,7 @@ mod tests {
         assert!(Footprint::point().padded(-0.1).is_none() && Footprint::point().padded(Real::NAN).is_none());
     }
 
+    /// The convex cover contains every piece of a concave footprint, discs included.
     #[test]
     fn the_convex_cover_contains_every_piece() {
         // A chassis, a disc sticking out at the back and a wheel sticking out at the side.

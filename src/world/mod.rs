@@ -56,11 +56,12 @@ mod parts;
 mod query;
 mod verify;
 
+use crate::geometry::polygon::rectangle_corners;
 use crate::geometry::{Point, Pose, Real, Vector};
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry2d_f64::shape::{Ball, Cuboid, SharedShape};
-use parts::{convex_decomposition, convex_diameter, convex_width, rectangle_corners, split_into_cells, PieceShape};
+use parts::{convex_decomposition, convex_diameter, convex_width, split_into_cells, PieceShape};
 
 /// An obstacle as the map describes it (m, rad).
 #[derive(Debug, Clone, PartialEq)]
@@ -108,17 +109,8 @@ impl ObstacleShape {
     }
 }
 
-/// Twice-signed area / 2 (positive for counter-clockwise), m².
-pub fn signed_area(v: &[[Real; 2]]) -> Real {
-    let n = v.len();
-    (0..n)
-        .map(|i| {
-            let (a, b) = (v[i], v[(i + 1) % n]);
-            a[0] * b[1] - b[0] * a[1]
-        })
-        .sum::<Real>()
-        / 2.0
-}
+/// Signed area (positive for counter-clockwise), m²: [`crate::geometry::polygon::signed_area`].
+pub use crate::geometry::polygon::signed_area;
 
 /// One obstacle: its map description, convex parry parts, and the normalising scale of the
 /// collision penalty.

@@ -58,18 +58,6 @@ pub(super) fn convex_diameter(ring: &[Vector]) -> Real {
     (hi - lo).max_element()
 }
 
-/// The corners of a rectangle (centre and full size in m, rotation in rad), counter-clockwise,
-/// m: the outline a large rectangle is split from, and the vertices the invariant check looks
-/// for on its parts.
-pub(super) fn rectangle_corners(center: [Real; 2], size: [Real; 2], angle: Real) -> Vec<Vector> {
-    let (sn, cs) = angle.sin_cos();
-    let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
-    [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-        .iter()
-        .map(|&(x, y)| Vector::new(center[0] + cs * x - sn * y, center[1] + sn * x + cs * y))
-        .collect()
-}
-
 /// A convex piece of an obstacle before it becomes a [`Part`]: what clipping and decomposition
 /// produce, degenerate cases included, since a sliver too thin for a polygon is still wall.
 pub(super) enum PieceShape {

@@ -26,9 +26,8 @@
 //! Areas are shoelace sums about a point of the ring itself, never about the origin: about a
 //! far origin the products cancel catastrophically and round to more than a sliver's area.
 
-use super::parts::rectangle_corners;
 use super::{ObstacleShape, Part, World};
-use crate::geometry::polygon::ring_area_about;
+use crate::geometry::polygon::{rectangle_corners, ring_area_about};
 use crate::geometry::{Point, Real, Vector};
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 
@@ -90,7 +89,7 @@ impl World {
         let (outline, expected): (Vec<Vector>, Real) = match &obstacle.shape {
             ObstacleShape::Circle { radius, .. } => (Vec::new(), std::f64::consts::PI * radius * radius),
             ObstacleShape::Rectangle { center, size, angle } => {
-                (rectangle_corners(*center, *size, *angle), size[0] * size[1])
+                (rectangle_corners(*center, *size, *angle).to_vec(), size[0] * size[1])
             }
             ObstacleShape::Polygon { vertices } => {
                 let ring: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
