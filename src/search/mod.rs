@@ -440,24 +440,11 @@ pub fn hybrid_astar(
         cell_size: cell,
         primitive_length: step,
     };
-    // One query proves a whole primitive clear when the clearance covers its sweep; a larger
-    // radius only makes each query slower (more BVH candidates).
-    let search_radius = step * (1.0 + footprint.circumradius() * kappa_max) * 1.01 + config.margin;
-    let r_in = inscribed_radius(footprint);
     let deadline = config.time_limit.map(|t| began + t);
-    let b = world.bounds();
-    let area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
-    // The sweeps' field is finer than the search cells (its half diagonal is slack in every
-    // bound), and the footprint's cover discs are small where the robot is small.
-    let fine = cell.min(0.075).max((area / 4e6).sqrt());
-    let cover = sweep::cover_discs(footprint, (0.5 * footprint.half_width()).clamp(0.05, 0.15));
-    let cover_radius = cover.iter().map(|c| c.1).fold(0.0, Real::max);
-    let Some(sweep_field) = grid::ClearanceField::new(world, fine, cover_radius + search_radius + fine, deadline)
+    let r_in = inscribed_radius(footprint);
+    let Some(Fields { sweep_field, field, cover, search_radius }) =
+        Fields::new(world, footprint, kappa_max, cell, step, config.margin, deadline)
     else {
-        out.stop = SearchStop::TimeLimit;
-        return out;
-    };
-    let Some(field) = grid::ClearanceField::new(world, cell, r_in + 1.5 * cell, deadline) else {
         out.stop = SearchStop::TimeLimit;
         return out;
     };
@@ -503,89 +490,198 @@ pub fn hybrid_astar(
     // Two passes: primitives proven clear by the clearance field alone (fast, but blind within
     // its slack of about 0.15 m from walls), then, if that finds nothing, with exact parry
     // queries where the field cannot decide (complete at the lattice's resolution).
+    let pass = Pass {
+        sweeper: &sweeper,
+        config,
+        kappa_max,
+        step,
+        start,
+        goal,
+        goal_heading,
+        primitives: &primitives,
+        heuristic: &heuristic,
+        bin_of: &bin_of,
+        began,
+    };
     for exact in [false, true] {
         sweeper.exact.set(exact);
-        out.stop = SearchStop::Exhausted;
-        let spent = out.expansions;
-        let origin = Motion::Drive { arc: Arc { kappa: 0.0, length: 0.0 }, gear: Gear::Forward };
-        let mut nodes = vec![Node { pose: start, g: 0.0, parent: u32::MAX, motion: origin, gear: None }];
-        // Best node per bin; a bin is expanded at most once.
-        let mut best: HashMap<u64, u32> = HashMap::new();
-        let mut closed: std::collections::HashSet<u64> = std::collections::HashSet::new();
-        best.insert(bin_of(start), 0);
-        let mut open = BinaryHeap::new();
-        // Ties broken by insertion order, which keeps the search deterministic.
-        open.push(Reverse((Ordered(h0), 0u32)));
-        let mut since_analytic = usize::MAX / 2;
-        while let Some(Reverse((_, idx))) = open.pop() {
-            let (pose, g) = (nodes[idx as usize].pose, nodes[idx as usize].g);
-            if !closed.insert(bin_of(pose)) {
-                continue;
-            }
-            out.expansions += 1;
-            if out.expansions - spent > config.max_expansions {
-                out.stop = SearchStop::ExpansionLimit;
-                break;
-            }
-            if out.expansions.is_multiple_of(256) && config.time_limit.is_some_and(|t| began.elapsed() > t) {
-                out.stop = SearchStop::TimeLimit;
-                return out;
-            }
-            let h = heuristic(pose);
-            let interval = ((h / (config.analytic_expansion_ratio * step)) as usize).max(1);
-            since_analytic += 1;
-            if since_analytic >= interval {
-                since_analytic = 0;
-                out.analytic_attempts += 1;
-                let (last_gear, last_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
-                let tail =
-                    analytic_expansion(&sweeper, config, pose, goal, goal_heading, kappa_max, last_gear, last_kappa);
-                if let Some(tail) = tail {
-                    let mut motions = tail;
-                    let mut at = idx;
-                    while at != 0 {
-                        let n = &nodes[at as usize];
-                        motions.insert(0, n.motion);
-                        at = n.parent;
-                    }
-                    let mut route = Route { start, motions: merge_motions(motions) };
-                    if config.shortcut {
-                        sweeper.exact.set(true);
-                        route = shortcut::shortcut(&sweeper, config, route, kappa_max, step);
-                    }
-                    out.path = route.as_forward();
-                    out.route = Some(route);
-                    out.stop = SearchStop::Found;
-                    return out;
-                }
-            }
-            let (parent_gear, parent_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
-            for motion in &primitives {
-                let next = motion.end(pose);
-                let key = bin_of(next);
-                if closed.contains(&key) {
-                    continue;
-                }
-                let ng = g + motion_cost(config, motion, parent_gear, parent_kappa);
-                if best.get(&key).is_some_and(|&b| nodes[b as usize].g <= ng) {
-                    continue;
-                }
-                let h = heuristic(next);
-                if !h.is_finite() || sweeper.motion_is_free(pose, motion).is_none() {
-                    continue;
-                }
-                let id = nodes.len() as u32;
-                let gear = motion.gear().or(parent_gear);
-                nodes.push(Node { pose: next, g: ng, parent: idx, motion: *motion, gear });
-                best.insert(key, id);
-                open.push(Reverse((Ordered(ng + h), id)));
-            }
+        if let Some(route) = pass.run(&mut out, h0) {
+            out.path = route.as_forward();
+            out.route = Some(route);
+            out.stop = SearchStop::Found;
+            return out;
         }
         if out.stop == SearchStop::TimeLimit {
             break;
         }
     }
     out
+}
+
+/// The grids [`hybrid_astar`] builds once per search.
+struct Fields {
+    /// Fine clearance field for the primitives' sweeps.
+    sweep_field: grid::ClearanceField,
+    /// Clearance at the search's cell size, for the 2-D distance heuristic.
+    field: grid::ClearanceField,
+    /// The footprint's cover discs (centre in `base_link`, radius), m.
+    cover: Vec<([Real; 2], Real)>,
+    /// Radius of the exact queries, m.
+    search_radius: Real,
+}
+
+impl Fields {
+    /// `None` when the deadline passes while the fields are built.
+    fn new(
+        world: &World,
+        footprint: &Footprint,
+        kappa_max: Real,
+        cell: Real,
+        step: Real,
+        margin: Real,
+        deadline: Option<Instant>,
+    ) -> Option<Fields> {
+        // One query proves a whole primitive clear when the clearance covers its sweep; a larger
+        // radius only makes each query slower (more BVH candidates).
+        let search_radius = step * (1.0 + footprint.circumradius() * kappa_max) * 1.01 + margin;
+        let r_in = inscribed_radius(footprint);
+        let b = world.bounds();
+        let area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+        // The sweeps' field is finer than the search cells (its half diagonal is slack in every
+        // bound), and the footprint's cover discs are small where the robot is small.
+        let fine = cell.min(0.075).max((area / 4e6).sqrt());
+        let cover = sweep::cover_discs(footprint, (0.5 * footprint.half_width()).clamp(0.05, 0.15));
+        let cover_radius = cover.iter().map(|c| c.1).fold(0.0, Real::max);
+        let sweep_field = grid::ClearanceField::new(world, fine, cover_radius + search_radius + fine, deadline)?;
+        let field = grid::ClearanceField::new(world, cell, r_in + 1.5 * cell, deadline)?;
+        Some(Fields { sweep_field, field, cover, search_radius })
+    }
+}
+
+/// What one pass of the search works with: everything [`hybrid_astar`] sets up once.
+struct Pass<'a> {
+    sweeper: &'a Sweeper<'a>,
+    config: &'a SearchConfig,
+    kappa_max: Real,
+    step: Real,
+    start: Pose2,
+    goal: Pose2,
+    goal_heading: Option<Real>,
+    primitives: &'a [Motion],
+    heuristic: &'a dyn Fn(Pose2) -> Real,
+    bin_of: &'a dyn Fn(Pose2) -> u64,
+    began: Instant,
+}
+
+impl Pass<'_> {
+    /// One A* over the bins from the start (heuristic `h0` there), with the sweeper's current
+    /// mode: the route when an analytic expansion reaches the goal, else `None` with
+    /// `out.stop` saying why (the expansion cap, the time limit, or every bin expanded).
+    fn run(&self, out: &mut SearchOutcome, h0: Real) -> Option<Route> {
+        let (config, bin_of) = (self.config, self.bin_of);
+        out.stop = SearchStop::Exhausted;
+        let spent = out.expansions;
+        let origin = Motion::Drive { arc: Arc { kappa: 0.0, length: 0.0 }, gear: Gear::Forward };
+        let mut nodes = vec![Node { pose: self.start, g: 0.0, parent: u32::MAX, motion: origin, gear: None }];
+        // Best node per bin; a bin is expanded at most once.
+        let mut best: HashMap<u64, u32> = HashMap::new();
+        let mut closed: std::collections::HashSet<u64> = std::collections::HashSet::new();
+        best.insert(bin_of(self.start), 0);
+        let mut open = BinaryHeap::new();
+        // Ties broken by insertion order, which keeps the search deterministic.
+        open.push(Reverse((Ordered(h0), 0u32)));
+        let mut since_analytic = usize::MAX / 2;
+        while let Some(Reverse((_, idx))) = open.pop() {
+            let pose = nodes[idx as usize].pose;
+            if !closed.insert(bin_of(pose)) {
+                continue;
+            }
+            out.expansions += 1;
+            if out.expansions - spent > config.max_expansions {
+                out.stop = SearchStop::ExpansionLimit;
+                return None;
+            }
+            if out.expansions.is_multiple_of(256) && config.time_limit.is_some_and(|t| self.began.elapsed() > t) {
+                out.stop = SearchStop::TimeLimit;
+                return None;
+            }
+            let interval = (((self.heuristic)(pose) / (config.analytic_expansion_ratio * self.step)) as usize).max(1);
+            since_analytic += 1;
+            if since_analytic >= interval {
+                since_analytic = 0;
+                out.analytic_attempts += 1;
+                if let Some(route) = self.try_analytic(&nodes, idx) {
+                    return Some(route);
+                }
+            }
+            self.expand(&mut nodes, &mut best, &closed, &mut open, idx);
+        }
+        None
+    }
+
+    /// The route through node `idx` and an analytic expansion from it to the goal, shortened
+    /// when [`SearchConfig::shortcut`] asks, if the expansion is clear.
+    fn try_analytic(&self, nodes: &[Node], idx: u32) -> Option<Route> {
+        let node = &nodes[idx as usize];
+        let (last_gear, last_kappa) = (node.gear, kappa_of(&node.motion));
+        let (sweeper, config) = (self.sweeper, self.config);
+        let mut motions = analytic_expansion(
+            sweeper,
+            config,
+            node.pose,
+            self.goal,
+            self.goal_heading,
+            self.kappa_max,
+            last_gear,
+            last_kappa,
+        )?;
+        let mut at = idx;
+        while at != 0 {
+            let n = &nodes[at as usize];
+            motions.insert(0, n.motion);
+            at = n.parent;
+        }
+        let mut route = Route { start: self.start, motions: merge_motions(motions) };
+        if config.shortcut {
+            sweeper.exact.set(true);
+            route = shortcut::shortcut(sweeper, config, route, self.kappa_max, self.step);
+        }
+        Some(route)
+    }
+
+    /// Pushes every clear primitive from node `idx` into a bin not yet expanded, where it is
+    /// cheaper than the bin's best so far.
+    fn expand(
+        &self,
+        nodes: &mut Vec<Node>,
+        best: &mut HashMap<u64, u32>,
+        closed: &std::collections::HashSet<u64>,
+        open: &mut BinaryHeap<Reverse<(Ordered, u32)>>,
+        idx: u32,
+    ) {
+        let (pose, g) = (nodes[idx as usize].pose, nodes[idx as usize].g);
+        let (parent_gear, parent_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
+        for motion in self.primitives {
+            let next = motion.end(pose);
+            let key = (self.bin_of)(next);
+            if closed.contains(&key) {
+                continue;
+            }
+            let ng = g + motion_cost(self.config, motion, parent_gear, parent_kappa);
+            if best.get(&key).is_some_and(|&b| nodes[b as usize].g <= ng) {
+                continue;
+            }
+            let h = (self.heuristic)(next);
+            if !h.is_finite() || self.sweeper.motion_is_free(pose, motion).is_none() {
+                continue;
+            }
+            let id = nodes.len() as u32;
+            let gear = motion.gear().or(parent_gear);
+            nodes.push(Node { pose: next, g: ng, parent: idx, motion: *motion, gear });
+            best.insert(key, id);
+            open.push(Reverse((Ordered(ng + h), id)));
+        }
+    }
 }
 
 /// The motion primitives: forward arcs at 0, ±κ_max and ±κ_max/2, all `step` m long; the same
