@@ -128,7 +128,9 @@ pub struct Plan {
     /// Slope rule of `curve`.
     pub interpolation: Interpolation,
     /// What the Hybrid-A* route search did (default method, when it ran): its stop reason,
-    /// expansions and route length.
+    /// expansions and route length. When a second search ran at the robot's own κ_max, the
+    /// stop reason and length are those of the route kept (the full-curvature one when it was
+    /// shorter), and the expansions and time those of both searches together.
     pub route_search: Option<crate::search::SearchSummary>,
 }
 

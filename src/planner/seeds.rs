@@ -9,8 +9,10 @@
 //!   map too large for the exact search it comes from a corridor or the obstacle-aware grid
 //!   ([`crate::search`]), and is then *inexact*: a disc's path may go where a long footprint
 //!   cannot follow.
-//! - **A route seed** ([`search_seed`]): a Hybrid-A* route over position and heading, for the
-//!   robots whose paths depend on the heading (the rule is [`wants_search_seed`]).
+//! - **Route seeds** ([`search_seed`]): Hybrid-A* routes over position and heading, for the
+//!   robots whose paths depend on the heading (the rule is [`wants_search_seed`]): one at
+//!   0.85 κ_max, and one at the robot's own κ_max when the first is much longer than the
+//!   problem needs ([`full_curvature_budget`]).
 //!
 //! A seed is a list of free nodes, start and goal excluded.
 
@@ -19,7 +21,9 @@ use crate::bound::{PathKind, PathPiece, ShortestPath};
 use crate::cost::Endpoints;
 use crate::geometry::{Point, Pose, Real};
 use crate::robot::{Footprint, Robot};
-use crate::search::{hybrid_astar, ClearanceField, DistanceGrid, Pose2, SearchConfig, SearchSummary};
+use crate::search::{
+    hybrid_astar, ArcPath, ClearanceField, DistanceGrid, Pose2, SearchConfig, SearchOutcome, SearchSummary,
+};
 use crate::world::World;
 use std::time::Instant;
 
@@ -37,6 +41,29 @@ const SEARCH_SEED_EXPANSIONS: usize = 150_000;
 /// arc at exactly κ_max overshoots it between the points, and the refinement needs the slack.
 const SEARCH_SEED_CURVATURE: Real = 0.85;
 
+/// The second route search, at the robot's own κ_max, runs when the first route is longer than
+/// this many times its lower bound ([`route_lower_bound`]). Turns that fit only at the robot's
+/// own radius (a stall entry, a cross aisle) make the 0.85 κ_max route a detour of 1.2–2.7
+/// times the bound on the suite's parking and rack maps; where the route is within 15 % of the
+/// bound (clutter, corridors), the full-curvature route was at most 2 % shorter.
+const FULL_CURVATURE_RATIO: Real = 1.15;
+
+/// Expansions of the full-curvature search per pass (the search makes two, the second with exact
+/// queries), as a fraction of what the first search spent (at least
+/// [`MIN_FULL_CURVATURE_EXPANSIONS`]). A route that only fits at κ_max is found quickly there:
+/// 1–1,800 expansions on the suite's parking and rack maps, or under 800 in the exact pass
+/// (`racks-1-car`, `racks-1-large-car`, after a first pass that found nothing in 44,000). A
+/// search that needs more is retracing the first route at about its length (blocks, tracks),
+/// so it is cut short: at most half the first search's expansions are added.
+const FULL_CURVATURE_EXPANSIONS: Real = 0.25;
+
+/// Least expansion budget of the full-curvature search.
+const MIN_FULL_CURVATURE_EXPANSIONS: usize = 2_000;
+
+/// A full-curvature route is a refinement start only when it is shorter than this fraction of
+/// the first route: otherwise it is the same way round and would only double the refinement.
+const FULL_CURVATURE_SHORTER: Real = 0.99;
+
 /// Circumradius × κ_max from which a footprint counts as swinging out in turns, so that it gets
 /// a search seed even with free headings.
 const SWEEPING_FOOTPRINT: Real = 0.5;
@@ -52,9 +79,12 @@ const VAST_MAP_AREA: Real = 1e4;
 
 /// Seed node sets from start to goal: for each disc radius ([`seed_radii`]) its turn points and
 /// its path resampled evenly, and finally the straight line (no nodes) as a fallback. Also
-/// whether a seed came from a corridor or the grid rather than the exact tangent graph.
-pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> (Vec<Vec<Point>>, bool) {
+/// whether a seed came from a corridor or the grid rather than the exact tangent graph, and the
+/// length of the shortest exact disc path, m (0 without one): a lower bound on the footprint's
+/// path when the disc fits inside it.
+pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> (Vec<Vec<Point>>, bool, Real) {
     let mut inexact = false;
+    let mut shortest = Real::INFINITY;
     let mut seeds = Vec::new();
     let mut used: Vec<Real> = Vec::new();
     for r in seed_radii(&ctx.robot.footprint) {
@@ -64,10 +94,10 @@ pub(super) fn seed_node_sets(ctx: &Context<'_, '_>) -> (Vec<Vec<Point>>, bool) {
             continue;
         }
         used.push(radius);
-        seeds.extend(disc_seeds(ctx, radius, &mut inexact));
+        seeds.extend(disc_seeds(ctx, radius, &mut inexact, &mut shortest));
     }
     seeds.push(Vec::new());
-    (seeds, inexact)
+    (seeds, inexact, if shortest.is_finite() { shortest } else { 0.0 })
 }
 
 /// The disc radii to seed with, m: the footprint's inscribed half-width, and a roomier one.
@@ -106,8 +136,9 @@ fn fitting_radius(ctx: &Context<'_, '_>, r: Real) -> Real {
 
 /// The seeds of the disc of `radius` m: its path's turn points and the path resampled evenly
 /// (from the tangent graph or a corridor), or else a grid route resampled every metre.
-/// Sets `inexact` when the path is not the exact one.
-fn disc_seeds(ctx: &Context<'_, '_>, radius: Real, inexact: &mut bool) -> Vec<Vec<Point>> {
+/// Sets `inexact` when the path is not the exact one, and lowers `shortest` (m) to an exact
+/// path's length.
+fn disc_seeds(ctx: &Context<'_, '_>, radius: Real, inexact: &mut bool, shortest: &mut Real) -> Vec<Vec<Point>> {
     let (start, goal) = (ctx.endpoints.start, ctx.endpoints.goal);
     let found = crate::bound::seed_path(ctx.world, start, goal, radius);
     let Some((path, kind)) = found else {
@@ -122,6 +153,9 @@ fn disc_seeds(ctx: &Context<'_, '_>, radius: Real, inexact: &mut bool) -> Vec<Ve
         return vec![points(&resample_polyline(&route, m))];
     };
     *inexact |= kind == PathKind::Corridor;
+    if kind == PathKind::Exact {
+        *shortest = shortest.min(path.length);
+    }
     // A little above the turning radius, so the seed does not start at the limit.
     let min_radius = ctx.robot.max_curvature.map_or(0.0, |k| 1.05 / k);
     let turns = turn_nodes(&path, min_radius);
@@ -164,6 +198,8 @@ pub(super) struct DiscSeeds {
     pub inexact: bool,
     /// A disc seed has more than `LONG_PATH_NODES` turn points (a long path through clutter).
     pub long: bool,
+    /// Length of the shortest exact disc path, m (0 without one).
+    pub shortest: Real,
 }
 
 /// Whether a curvature-limited `robot` gets a Hybrid-A* route seed. This is the one place
@@ -198,10 +234,17 @@ fn wants_search_seed(world: &World, robot: &Robot, kappa: Real, endpoints: &Endp
 }
 
 /// Route seeds from the Hybrid-A* search over position and heading ([`crate::search`]), when
-/// [`wants_search_seed`] says so: the route resampled at each of
-/// [`SEARCH_SEED_NODE_SPACING`] (0.8 and 1.6 turning radii between nodes), so the curve
-/// through them can follow its arcs. Empty when the robot is unconstrained, the rule says no,
-/// or the search finds nothing; the search's summary whenever it ran.
+/// [`wants_search_seed`] says so: each route resampled at each of [`SEARCH_SEED_NODE_SPACING`]
+/// (0.8 and 1.6 turning radii between nodes), so the curve through them can follow its arcs.
+///
+/// The first route is searched at [`SEARCH_SEED_CURVATURE`] (0.85) κ_max, which leaves the
+/// smooth refinement room to round the route's curvature jumps. Where its turns only fit at the
+/// robot's own radius that route is a long detour, so when it is much longer than the problem
+/// needs, a second search runs at κ_max itself ([`full_curvature_budget`]) and its
+/// route, when shorter, gives further starts (after the first route's): its smooth refinement
+/// turns at the limit wherever it can, and the final selection keeps whichever certifies
+/// shorter. Empty when the robot is unconstrained, the rule says no, or no search finds a
+/// route; the searches' summary whenever one ran ([`merge_summaries`]).
 pub(super) fn search_seed(
     world: &World,
     robot: &Robot,
@@ -213,35 +256,94 @@ pub(super) fn search_seed(
     if !wants_search_seed(world, robot, kappa, endpoints, disc) {
         return (Vec::new(), None);
     }
-    let began = Instant::now();
     let (start, goal, headings) = (endpoints.start, endpoints.goal, endpoints.headings);
     // A free start heading points along the chord; a free goal heading is left to the search.
     let chord = (goal.y - start.y).atan2(goal.x - start.x);
-    let config = SearchConfig {
-        max_expansions: SEARCH_SEED_EXPANSIONS,
-        time_limit: deadline.map(|d| d.saturating_duration_since(Instant::now())),
-        ..SearchConfig::default()
+    let start_pose = Pose2::new(start.x, start.y, headings.start.unwrap_or(chord));
+    let goal_pose = Pose2::new(goal.x, goal.y, headings.goal.unwrap_or(0.0));
+    let search = |fraction: Real, max_expansions: usize| -> (SearchOutcome, SearchSummary) {
+        let began = Instant::now();
+        let config = SearchConfig {
+            max_expansions,
+            time_limit: deadline.map(|d| d.saturating_duration_since(Instant::now())),
+            ..SearchConfig::default()
+        };
+        let out =
+            hybrid_astar(world, &robot.footprint, kappa * fraction, start_pose, headings.goal, goal_pose, &config);
+        let summary = out.summary(began.elapsed().as_secs_f64());
+        (out, summary)
     };
-    let out = hybrid_astar(
-        world,
-        &robot.footprint,
-        kappa * SEARCH_SEED_CURVATURE,
-        Pose2::new(start.x, start.y, headings.start.unwrap_or(chord)),
-        headings.goal,
-        Pose2::new(goal.x, goal.y, headings.goal.unwrap_or(0.0)),
-        &config,
-    );
-    let summary = out.summary(began.elapsed().as_secs_f64());
-    let Some(route) = out.path else { return (Vec::new(), Some(summary)) };
-    let poly: Vec<Point> = route.sample(0.05).iter().map(|p| Point::new(p.x, p.y)).collect();
-    let starts = SEARCH_SEED_NODE_SPACING
+    let (first, mut summary) = search(SEARCH_SEED_CURVATURE, SEARCH_SEED_EXPANSIONS);
+    let mut routes: Vec<ArcPath> = first.path.iter().cloned().collect();
+    let bound = route_lower_bound(endpoints, start_pose, goal_pose, kappa, disc.shortest);
+    let out_of_time = deadline.is_some_and(|d| Instant::now() >= d);
+    if let Some(budget) = full_curvature_budget(&first, bound).filter(|_| !out_of_time) {
+        let (full, full_summary) = search(1.0, budget);
+        let shorter =
+            full.path.filter(|p| first.path.as_ref().is_none_or(|f| p.length() < FULL_CURVATURE_SHORTER * f.length()));
+        summary = merge_summaries(summary, full_summary, shorter.is_some());
+        routes.extend(shorter);
+    }
+    let starts = routes
         .iter()
-        .map(|spacing| {
-            let m = ((route.length() * kappa / spacing).ceil() as usize).max(3);
-            points(&resample_polyline(&poly, m))
+        .flat_map(|route| {
+            let poly: Vec<Point> = route.sample(0.05).iter().map(|p| Point::new(p.x, p.y)).collect();
+            SEARCH_SEED_NODE_SPACING
+                .iter()
+                .map(|spacing| {
+                    let m = ((route.length() * kappa / spacing).ceil() as usize).max(3);
+                    points(&resample_polyline(&poly, m))
+                })
+                .collect::<Vec<_>>()
         })
         .collect();
     (starts, Some(summary))
+}
+
+/// A lower bound on the length of any forward path between the ends, m, for deciding whether a
+/// route is a detour: the obstacle-free Dubins distance at `kappa` (1/m) between the end poses
+/// when both headings are fixed (else the straight-line distance), or the shortest exact disc
+/// path's length `disc_shortest` (m), whichever is longer.
+fn route_lower_bound(endpoints: &Endpoints, start: Pose2, goal: Pose2, kappa: Real, disc_shortest: Real) -> Real {
+    let straight = (endpoints.goal - endpoints.start).length();
+    let fixed = endpoints.headings.start.is_some() && endpoints.headings.goal.is_some();
+    let free_space = if fixed { dubins_length(start, goal, kappa).unwrap_or(straight) } else { straight };
+    free_space.max(disc_shortest)
+}
+
+/// Length of the shortest obstacle-free forward path of curvature at most `kappa` (1/m)
+/// between two poses (the Dubins distance, from the `dubins_paths` crate), m.
+fn dubins_length(from: Pose2, to: Pose2, kappa: Real) -> Option<Real> {
+    use dubins_paths::f64::{DubinsPath, PosRot};
+    let pose = |p: Pose2| PosRot::from_floats(p.x, p.y, p.theta);
+    DubinsPath::shortest_from(pose(from), pose(to), 1.0 / kappa).ok().map(|p| p.length())
+}
+
+/// The expansion budget (per pass) of the search at the robot's own κ_max, or `None` when it is
+/// not worth running: the first search found no route, or its route is within
+/// [`FULL_CURVATURE_RATIO`] of `bound` (m). The budget is [`FULL_CURVATURE_EXPANSIONS`] of the
+/// first search's effort.
+///
+/// Without a first route the plan stays as it was: a full-curvature route would then be the
+/// only route start and would displace the disc seeds' refinements, which certified where the
+/// route's smooth refinement did not (the reversing suite's segments, whose fixed end poses
+/// often leave no forward route at 0.85 κ_max), and a second search after a failed one doubles
+/// the cost of failing.
+fn full_curvature_budget(first: &SearchOutcome, bound: Real) -> Option<usize> {
+    let route = first.path.as_ref()?;
+    (route.length() > FULL_CURVATURE_RATIO * bound).then(|| {
+        let spent = (first.expansions as Real * FULL_CURVATURE_EXPANSIONS) as usize;
+        spent.clamp(MIN_FULL_CURVATURE_EXPANSIONS, SEARCH_SEED_EXPANSIONS)
+    })
+}
+
+/// The summary of both route searches, for the plan report: the stop reason and route length
+/// of the full-curvature search when its route was `taken` (it is the shorter one), else of the
+/// first; the expansions and wall time of both together.
+fn merge_summaries(first: SearchSummary, full: SearchSummary, taken: bool) -> SearchSummary {
+    let (expansions, time_s) = (first.expansions + full.expansions, first.time_s + full.time_s);
+    let chosen = if taken { full } else { first };
+    SearchSummary { expansions, time_s, ..chosen }
 }
 
 /// Points where a shortest path turns: along each arc, nodes at most 0.6 rad apart (both ends
@@ -307,4 +409,74 @@ pub(super) fn resample_polyline(poly: &[Point], m: usize) -> Vec<Real> {
 /// The length of a polyline, m.
 pub(super) fn polyline_length(poly: &[Point]) -> Real {
     poly.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::curve::EndHeadings;
+    use crate::search::{Arc, SearchStop};
+    use std::f64::consts::{FRAC_PI_2, PI};
+
+    fn outcome(route_length: Option<Real>, expansions: usize) -> SearchOutcome {
+        let path = route_length
+            .map(|length| ArcPath { start: Pose2::new(0.0, 0.0, 0.0), pieces: vec![Arc { kappa: 0.0, length }] });
+        let stop = if path.is_some() { SearchStop::Found } else { SearchStop::Exhausted };
+        SearchOutcome {
+            path,
+            route: None,
+            stop,
+            expansions,
+            analytic_attempts: 0,
+            cell_size: 0.1,
+            primitive_length: 0.2,
+        }
+    }
+
+    /// The bound is the Dubins distance with both headings fixed, the straight line with one
+    /// free, and the disc path's length when that is longer.
+    #[test]
+    fn the_route_lower_bound_is_dubins_or_the_chord_or_the_disc_path() {
+        let (from, to) = (Pose2::new(0.0, 0.0, 0.0), Pose2::new(6.0, 4.0, FRAC_PI_2));
+        let ends = |goal: Option<Real>| Endpoints {
+            start: Point::new(0.0, 0.0),
+            goal: Point::new(6.0, 4.0),
+            headings: EndHeadings { start: Some(0.0), goal },
+        };
+        // Radius 2 m: left on the circle about (0, 2), straight along the line between the
+        // centres (0, 2) and (4, 4), left on the circle about (4, 4); the two arcs turn π/2 in
+        // all, so the length is 2 · π/2 + √20.
+        let fixed = route_lower_bound(&ends(Some(FRAC_PI_2)), from, to, 0.5, 0.0);
+        assert!((fixed - (PI + 20.0f64.sqrt())).abs() < 1e-9, "{fixed}");
+        let free = route_lower_bound(&ends(None), from, to, 0.5, 0.0);
+        assert!((free - 52.0f64.sqrt()).abs() < 1e-12, "{free}");
+        assert_eq!(route_lower_bound(&ends(Some(FRAC_PI_2)), from, to, 0.5, 9.0), 9.0);
+    }
+
+    /// The full-curvature search runs only after a route more than 1.15 times the bound, with a
+    /// quarter of the first search's expansions, at least 2,000 and at most the first's cap.
+    #[test]
+    fn the_full_curvature_search_runs_only_after_a_detour_with_a_bounded_budget() {
+        assert_eq!(full_curvature_budget(&outcome(None, 40_000), 10.0), None);
+        assert_eq!(full_curvature_budget(&outcome(Some(11.4), 40_000), 10.0), None);
+        assert_eq!(full_curvature_budget(&outcome(Some(11.6), 40_000), 10.0), Some(10_000));
+        assert_eq!(full_curvature_budget(&outcome(Some(30.0), 1), 10.0), Some(MIN_FULL_CURVATURE_EXPANSIONS));
+        assert_eq!(full_curvature_budget(&outcome(Some(30.0), 10_000_000), 10.0), Some(SEARCH_SEED_EXPANSIONS));
+    }
+
+    /// Both searches' effort is reported; the stop reason and length are the kept route's.
+    #[test]
+    fn merged_summaries_add_the_effort_and_keep_the_chosen_route() {
+        let s = |expansions, length: Real, time_s| SearchSummary {
+            stop: SearchStop::Found,
+            expansions,
+            length: Some(length),
+            cusps: 0,
+            time_s,
+        };
+        let taken = merge_summaries(s(100, 40.0, 1.0), s(7, 20.0, 0.5), true);
+        assert_eq!((taken.expansions, taken.length, taken.time_s), (107, Some(20.0), 1.5));
+        let kept = merge_summaries(s(100, 40.0, 1.0), s(7, 39.9, 0.5), false);
+        assert_eq!((kept.expansions, kept.length), (107, Some(40.0)));
+    }
 }

@@ -62,7 +62,7 @@ const SEED_JITTER: Real = 0.3;
 /// the fallback runs (draws). The refinement's candidates come after the search's, so on a
 /// tie in the final selection the search's answer wins.
 pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
-    let (seeds, inexact) = seed_node_sets(ctx);
+    let (seeds, inexact, shortest) = seed_node_sets(ctx);
     let setup = Setup::new(ctx, &seeds);
     let search_objective = Objective { config: setup.search, ..ctx.objective(Interpolation::Pchip) };
     let initial = initial_population(ctx, &seeds, &setup, search_objective);
@@ -74,6 +74,7 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         none: seeds.iter().all(|s| s.is_empty()),
         inexact,
         long: seeds.iter().any(|s| s.len() > LONG_PATH_NODES),
+        shortest,
     };
     let (route, search) = search_beside_route(ctx, disc, &setup, search_objective, initial)?;
     let started = Instant::now();
