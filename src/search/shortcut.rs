@@ -11,9 +11,10 @@
 //! sweep as the search's primitives, and the planner proves every piece again
 //! ([`super::prove_motion_clear`]) before it reports anything as clear.
 
+use super::analytic::analytic_candidates;
 use super::arc::{Arc, Motion, Pose2, Route};
 use super::sweep::Sweeper;
-use super::{analytic_candidates, merge_motions, motions_cost, SearchConfig};
+use super::{merge_motions, motions_cost, SearchConfig};
 use crate::geometry::Real;
 
 /// Full passes over the route; each pass only ever lowers the cost, and on the reversing
