@@ -355,7 +355,25 @@ pub fn prove_motion_clear(
 /// The start heading is always fixed (a car's); search both ways for a free one.
 ///
 /// Deterministic: the same inputs give the same path, bit for bit, unless the time limit
-/// stops the search.
+/// stops the search. When it finds nothing, [`SearchOutcome::stop`] says why, which is what a
+/// plan report gives as the reason for "no feasible path".
+///
+/// ```
+/// use slimepath::search::{hybrid_astar, Pose2, SearchConfig, SearchStop};
+/// use slimepath::robot::Footprint;
+/// use slimepath::world::{Bounds, ObstacleShape, World};
+/// use slimepath::geometry::Vector;
+///
+/// // A wall right across the map: the goal is walled off, and the 2-D grid already knows.
+/// let bounds = Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(20.0, 10.0) };
+/// let wall = ObstacleShape::Rectangle { center: [10.0, 5.0], size: [1.0, 10.0], angle: 0.0 };
+/// let world = World::new(bounds, vec![wall]).unwrap();
+/// let disc = Footprint::disc(0.3).unwrap();
+/// let (start, goal) = (Pose2::new(3.0, 5.0, 0.0), Pose2::new(17.0, 5.0, 0.0));
+/// let out = hybrid_astar(&world, &disc, 1.0, start, None, goal, &SearchConfig::default());
+/// assert!(out.route.is_none());
+/// assert_eq!(out.stop, SearchStop::GoalUnreachable);
+/// ```
 pub fn hybrid_astar(
     world: &World,
     footprint: &Footprint,
