@@ -133,6 +133,7 @@ pub(super) fn analytic_expansion(
 /// The analytic paths from `from` to `to` the robot can drive, unordered: the shortest Dubins
 /// path, and every Reeds–Shepp word with [`SearchConfig::reverse`], and spin–straight–spin
 /// (ending at `to`'s heading when `fix_heading`) with [`SearchConfig::rotate_in_place`].
+/// Each is polished onto `to` ([`polish`]); one that still misses is left out.
 pub(super) fn analytic_candidates(
     config: &SearchConfig,
     from: Pose2,
@@ -151,7 +152,17 @@ pub(super) fn analytic_candidates(
     if config.rotate_in_place {
         candidates.push(spin_straight_spin(from, to, fix_heading));
     }
-    candidates.into_iter().map(|c| polish(from, to, c, fix_heading)).collect()
+    // A candidate that still misses after polishing (a closed form gone wrong) is dropped, so a
+    // route never claims to reach a goal it does not: 1e-9 of the turning radius, and 1e-9 rad.
+    let (reach, turn) = (1e-9 / kappa_max, 1e-9);
+    candidates
+        .into_iter()
+        .map(|c| polish(from, to, c, fix_heading))
+        .filter(|c| {
+            let r = miss(from, to, c, fix_heading);
+            r[0].hypot(r[1]) <= reach && r[2].abs() <= turn
+        })
+        .collect()
 }
 
 /// The end pose's miss of `to`: position (m) and, when `fix_heading`, heading (rad).
