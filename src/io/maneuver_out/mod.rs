@@ -215,15 +215,7 @@ pub fn maneuver_nav_path_yaml(report: &ManeuverReport, frame_id: &str) -> String
         "# slimepath {}: feasible {}, length {:.3} m ({:.3} m reversing), {} cusps, {:.3} rad turned on the spot",
         report.version, report.feasible, report.length, report.reverse_length, report.cusps, report.rotation
     );
-    let _ = writeln!(out, "header:\n  frame_id: {frame_id}\nposes:");
-    for s in &report.samples {
-        let (sin, cos) = (s.theta / 2.0).sin_cos();
-        let _ = writeln!(
-            out,
-            "  - header: {{frame_id: {frame_id}}}\n    pose:\n      position: {{x: {:?}, y: {:?}, z: 0.0}}\n      orientation: {{x: 0.0, y: 0.0, z: {sin:?}, w: {cos:?}}}",
-            s.x, s.y
-        );
-    }
+    crate::io::output::formats::write_nav_poses(&mut out, frame_id, report.samples.iter().map(|s| (s.x, s.y, s.theta)));
     out
 }
 

@@ -42,10 +42,6 @@ pub fn samples_csv(samples: &[ArcSample]) -> String {
 /// robot paths in the comments have control characters replaced, so no input can end a comment
 /// line early. (The CLI refuses such frame ids outright.)
 pub fn nav_path_yaml(report: &PlanReport, frame_id: &str) -> String {
-    let plain = frame_id.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_' || c == '/')
-        && frame_id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '/');
-    let frame_id =
-        if plain { frame_id.to_string() } else { serde_json::to_string(frame_id).unwrap_or_else(|_| "\"map\"".into()) };
     let comment = |s: &str| s.chars().map(|c| if c.is_control() { '?' } else { c }).collect::<String>();
     let mut out = String::new();
     let _ = writeln!(
@@ -61,17 +57,28 @@ pub fn nav_path_yaml(report: &PlanReport, frame_id: &str) -> String {
         comment(&report.method),
         report.seed
     );
+    write_nav_poses(&mut out, frame_id, report.samples.iter().map(|s| (s.x, s.y, s.theta)));
+    out
+}
+
+/// Appends a `nav_msgs/Path` body to `out`: its `header` and one stamped pose per `(x, y, θ)`
+/// (m, m, rad; θ as a quaternion about z), all in `frame_id`. A `frame_id` that is not a plain
+/// ROS name is written as a double-quoted scalar with JSON escapes, which YAML reads back as the
+/// same string. The forward and the segmented plans' files share it.
+pub(crate) fn write_nav_poses(out: &mut String, frame_id: &str, poses: impl Iterator<Item = (Real, Real, Real)>) {
+    let plain = frame_id.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_' || c == '/')
+        && frame_id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '/');
+    let frame_id =
+        if plain { frame_id.to_string() } else { serde_json::to_string(frame_id).unwrap_or_else(|_| "\"map\"".into()) };
     let _ = writeln!(out, "header:\n  frame_id: {frame_id}\nposes:");
-    for s in &report.samples {
-        let (sin, cos) = (s.theta / 2.0).sin_cos();
+    for (x, y, theta) in poses {
+        let (sin, cos) = (theta / 2.0).sin_cos();
         let _ = writeln!(
             out,
             // `{:?}` always writes a decimal point: rclpy rejects an integer for a float64 field.
-            "  - header: {{frame_id: {frame_id}}}\n    pose:\n      position: {{x: {:?}, y: {:?}, z: 0.0}}\n      orientation: {{x: 0.0, y: 0.0, z: {sin:?}, w: {cos:?}}}",
-            s.x, s.y
+            "  - header: {{frame_id: {frame_id}}}\n    pose:\n      position: {{x: {x:?}, y: {y:?}, z: 0.0}}\n      orientation: {{x: 0.0, y: 0.0, z: {sin:?}, w: {cos:?}}}"
         );
     }
-    out
 }
 
 /// The path as a GeoJSON `Feature` with a `LineString` of the samples and the verdict in its

@@ -33,7 +33,7 @@
 //! ```
 
 mod files;
-mod formats;
+pub(crate) mod formats;
 mod report;
 pub(super) mod svg;
 
