@@ -437,14 +437,7 @@ fn plan_segment(
                 Gear::Forward => robot.clone(),
                 Gear::Reverse => Robot { footprint: turned_half(&robot.footprint), ..robot.clone() },
             };
-            let mut at = path.start;
-            let clear = path.pieces.iter().all(|arc| {
-                let motion = Motion::Drive { arc: *arc, gear: Gear::Forward };
-                let ok =
-                    prove_motion_clear(world, &travel_robot.footprint, at, &motion, tolerance.0, tolerance.1).is_some();
-                at = motion.end(at);
-                ok
-            });
+            let clear = arcs_clear(world, &travel_robot.footprint, path, tolerance.0, tolerance.1);
             let arcs = PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Arcs { path: path.clone(), clear } };
             let end = path.end();
             // A run already within SMOOTHING_GAIN of the Dubins distance between its end poses
@@ -474,6 +467,18 @@ fn plan_segment(
             })
         }
     }
+}
+
+/// Whether every piece of `path`, driven forward in its frame, is proven clear and inside the
+/// map by [`prove_motion_clear`] (contact and bounds tolerances in m).
+fn arcs_clear(world: &World, footprint: &Footprint, path: &ArcPath, contact: Real, bounds: Real) -> bool {
+    let mut at = path.start;
+    path.pieces.iter().all(|arc| {
+        let motion = Motion::Drive { arc: *arc, gear: Gear::Forward };
+        let ok = prove_motion_clear(world, footprint, at, &motion, contact, bounds).is_some();
+        at = motion.end(at);
+        ok
+    })
 }
 
 /// A pose read from a path file: position (m), body heading (rad) and direction of travel
@@ -601,21 +606,8 @@ fn check_run(
         if direction < 0 { Robot { footprint: turned_half(&robot.footprint), ..robot.clone() } } else { robot.clone() };
     if let Some(arcs) = arcs_through(run, turn) {
         check.certified = "arcs-through-samples";
-        let mut at = arcs.start;
-        let clear = arcs.pieces.iter().all(|arc| {
-            let motion = Motion::Drive { arc: *arc, gear: Gear::Forward };
-            let ok = prove_motion_clear(
-                world,
-                &travel_robot.footprint,
-                at,
-                &motion,
-                config.contact_tolerance,
-                config.bounds_tolerance,
-            )
-            .is_some();
-            at = motion.end(at);
-            ok
-        });
+        let clear =
+            arcs_clear(world, &travel_robot.footprint, &arcs, config.contact_tolerance, config.bounds_tolerance);
         // The sweep proves obstacles and bounds together.
         (check.collision_free, check.in_bounds) = (clear, clear);
         check.length = arcs.length();

@@ -120,14 +120,7 @@ pub(super) fn analytic_expansion(
         .collect();
     // A stable sort keeps the order above (Dubins first) among equal costs: deterministic.
     costed.sort_by(|a, b| a.0.total_cmp(&b.0));
-    costed.into_iter().take(ANALYTIC_CANDIDATES).map(|(_, m)| m).find(|motions| {
-        let mut at = from;
-        motions.iter().all(|m| {
-            let ok = sweeper.motion_is_free(at, m).is_some();
-            at = m.end(at);
-            ok
-        })
-    })
+    costed.into_iter().take(ANALYTIC_CANDIDATES).map(|(_, m)| m).find(|motions| sweeper.motions_are_free(from, motions))
 }
 
 /// The analytic paths from `from` to `to` the robot can drive, unordered: the shortest Dubins
@@ -158,10 +151,8 @@ pub(super) fn analytic_candidates(
     candidates
         .into_iter()
         .map(|c| polish(from, to, c, fix_heading))
-        .filter(|c| {
-            let r = miss(from, to, c, fix_heading);
-            r[0].hypot(r[1]) <= reach && r[2].abs() <= turn
-        })
+        .filter(|(_, r)| r[0].hypot(r[1]) <= reach && r[2].abs() <= turn)
+        .map(|(c, _)| c)
         .collect()
 }
 
@@ -178,16 +169,16 @@ pub(super) fn miss(from: Pose2, to: Pose2, motions: &[Motion], fix_heading: bool
 /// 2e-8 m off the goal it claims to reach. The Jacobian is exact: lengthening piece k by δ moves
 /// the end by δ along piece k's end tangent and turns everything after it about that point.
 /// Each step solves the damped normal equations over the driven lengths and clamps them at 0;
-/// a step that does not reduce the miss is not taken.
-pub(super) fn polish(from: Pose2, to: Pose2, motions: Vec<Motion>, fix_heading: bool) -> Vec<Motion> {
+/// a step that does not reduce the miss is not taken. Returns the motions and their final miss
+/// ([`miss`]: x, y in m, heading in rad).
+pub(super) fn polish(from: Pose2, to: Pose2, motions: Vec<Motion>, fix_heading: bool) -> (Vec<Motion>, [Real; 3]) {
     let norm = |r: [Real; 3]| r[0].hypot(r[1]).max(r[2].abs());
     let mut best = motions;
-    let mut best_miss = norm(miss(from, to, &best, fix_heading));
+    let mut r = miss(from, to, &best, fix_heading);
     for _ in 0..6 {
-        if best_miss < 1e-14 {
+        if norm(r) < 1e-14 {
             break;
         }
-        let r = miss(from, to, &best, fix_heading);
         let end = best.iter().fold(from, |p, m| m.end(p));
         // Jacobian columns, one per driven piece.
         let mut columns: Vec<(usize, [Real; 3])> = Vec::new();
@@ -220,13 +211,13 @@ pub(super) fn polish(from: Pose2, to: Pose2, motions: Vec<Motion>, fix_heading: 
                 arc.length = (arc.length + d).max(0.0);
             }
         }
-        let next_miss = norm(miss(from, to, &next, fix_heading));
-        if next_miss >= best_miss {
+        let next_r = miss(from, to, &next, fix_heading);
+        if norm(next_r) >= norm(r) {
             break;
         }
-        (best, best_miss) = (next, next_miss);
+        (best, r) = (next, next_r);
     }
-    best
+    (best, r)
 }
 
 /// Solves the augmented system `a` (n rows of n coefficients and the right-hand side) by

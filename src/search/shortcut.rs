@@ -12,7 +12,7 @@
 //! ([`super::prove_motion_clear`]) before it reports anything as clear.
 
 use super::analytic::analytic_candidates;
-use super::arc::{Arc, Motion, Pose2, Route};
+use super::arc::{Arc, Motion, Route};
 use super::sweep::Sweeper;
 use super::{merge_motions, motions_cost, SearchConfig};
 use crate::geometry::Real;
@@ -84,8 +84,11 @@ pub(super) fn shortcut(sweeper: &Sweeper, config: &SearchConfig, route: Route, k
                         .collect();
                 // A stable sort on cost: ties keep the candidates' fixed order.
                 cheaper.sort_by(|a, b| a.0.total_cmp(&b.0));
-                let found =
-                    cheaper.into_iter().take(CANDIDATES_PER_PAIR).map(|(_, c)| c).find(|c| clear(sweeper, poses[i], c));
+                let found = cheaper
+                    .into_iter()
+                    .take(CANDIDATES_PER_PAIR)
+                    .map(|(_, c)| c)
+                    .find(|c| sweeper.motions_are_free(poses[i], c));
                 if let Some(replacement) = found {
                     kept.extend(replacement);
                     i = j;
@@ -119,14 +122,4 @@ fn last_state(motions: &[Motion]) -> (Option<super::Gear>, Real) {
             Motion::Spin { .. } => None,
         })
         .unwrap_or((None, 0.0))
-}
-
-/// Whether every motion of `motions`, driven from `from`, sweeps clear.
-fn clear(sweeper: &Sweeper, from: Pose2, motions: &[Motion]) -> bool {
-    let mut at = from;
-    motions.iter().all(|m| {
-        let ok = sweeper.motion_is_free(at, m).is_some();
-        at = m.end(at);
-        ok
-    })
 }

@@ -194,6 +194,17 @@ impl<'a> Sweeper<'a> {
         None
     }
 
+    /// Whether every motion of `motions`, driven one after another from `from`, keeps the
+    /// footprint clear and inside the bounds.
+    pub fn motions_are_free(&self, from: Pose2, motions: &[Motion]) -> bool {
+        let mut at = from;
+        motions.iter().all(|m| {
+            let ok = self.motion_is_free(at, m).is_some();
+            at = m.end(at);
+            ok
+        })
+    }
+
     /// Whether `motion` from `from` keeps the footprint clear and inside the bounds. A reverse
     /// piece sweeps the same poses as the forward piece driven back from its end.
     pub fn motion_is_free(&self, from: Pose2, motion: &Motion) -> Option<Real> {
