@@ -1,4 +1,11 @@
-//! Plans that reverse and turn on the spot: paths made of segments.
+//! Route-first plans: paths made of segments, for robots that reverse or turn on the spot and
+//! for curvature-limited robots with a fixed end heading ([`plans_route_first`]).
+//!
+//! A car with a fixed start and goal pose needs the turns at its own κ_max to park or to enter
+//! an aisle; a search over position and heading finds them, and its arcs are a certified answer
+//! by themselves. For such a robot that only drives forward, [`plan_maneuvers`] runs the search
+//! forward only and returns its shortened route as one forward run of arcs and lines (smoothed
+//! only with [`PlannerConfig::smooth_forward_routes`]).
 //!
 //! A car that starts facing a wall, or a forklift backing out of a dead-end aisle, has no
 //! forward path. For a robot that may reverse ([`Capabilities::reverse`]) or turn on the spot
@@ -63,7 +70,7 @@
 //! ```
 
 use crate::geometry::{Point, Real};
-use crate::planner::{plan_in, Plan, PlannerConfig};
+use crate::planner::{plan_along, plan_in, Method, Plan, PlannerConfig};
 use crate::robot::{Footprint, FootprintShape, Robot};
 use crate::search::{
     hybrid_astar, prove_motion_clear, ArcPath, Gear, Motion, Pose2, Route, RouteSegment, SearchConfig, SearchSummary,
@@ -211,7 +218,8 @@ impl ManeuverPlan {
 
     /// Length driven in reverse, m.
     pub fn reverse_length(&self) -> Real {
-        self.segments.iter().filter(|s| s.direction() < 0).map(PlannedSegment::length).sum()
+        // + 0.0: an empty float sum is −0.0, which the reports would print as "-0.000".
+        self.segments.iter().filter(|s| s.direction() < 0).map(PlannedSegment::length).sum::<Real>() + 0.0
     }
 
     /// Changes of gear (Bench-MR's `cusps`).
@@ -311,8 +319,9 @@ fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<(Real, Real, Real, Real, Re
 /// What [`plan_maneuvers`] decided.
 #[derive(Debug, Clone)]
 pub enum Maneuvers {
-    /// The robot can only drive forward, or the search's best route does: plan it with the
-    /// forward planner, as for any robot.
+    /// The robot does not plan route first ([`plans_route_first`]), or it may reverse but its
+    /// ends are free and the search's best route drives forward only: plan it with the forward
+    /// planner, as for any robot.
     Forward,
     /// The search found no route at all, for the reason its summary gives.
     NoRoute(SearchSummary),
@@ -324,15 +333,45 @@ pub enum Maneuvers {
 /// distance between its end poses) before the refinement is tried.
 const SMOOTHING_GAIN: Real = 0.01;
 
-/// Plans for a robot that may reverse or turn on the spot ([`Robot::capabilities`]); see the
-/// module docs.
+/// Most expansions of the route-first search for a robot that only drives forward: the
+/// forward planner's own seed search has the same cap.
+const ROUTE_FIRST_EXPANSIONS: usize = 150_000;
+
+/// Whether [`plan_maneuvers`] plans for `robot` from a Hybrid-A* route first, rather than
+/// leaving it to the forward planner: a robot that may reverse or turn on the spot, and, for
+/// the default method ([`Method::Slimepath`]; the paper's procedures stay as the paper has
+/// them), a curvature-limited robot with a fixed start or goal heading.
+///
+/// With a fixed heading and a turning radius, the route (how wide to swing out, which way to
+/// enter an aisle) is decided by the turns at the robot's own κ_max, which a search over
+/// position and heading finds, and the search's arcs are a certified answer by themselves.
+/// Measured on the heading-constrained suite (`maps/suite`), that route was at or below OMPL's
+/// BIT* on Dubins curves on 31 of 32 problems, where the smooth curves, which cannot turn at
+/// exactly κ_max, came out up to 170 % longer in parking lots and rack aisles
+/// (`docs/quality.md`). Free headings (and robots without a limit) keep the forward planner:
+/// its exact disc seeds already find the route there.
+pub fn plans_route_first(robot: &Robot, endpoints: &Endpoints, method: &Method) -> bool {
+    robot.capabilities.any() || (*method == Method::Slimepath && forward_route_first(robot, endpoints))
+}
+
+/// A curvature-limited robot with a fixed start or goal heading: its forward route is the
+/// answer (one run), not left to the forward planner.
+fn forward_route_first(robot: &Robot, endpoints: &Endpoints) -> bool {
+    let headings = endpoints.headings;
+    robot.max_curvature.is_some() && (headings.start.is_some() || headings.goal.is_some())
+}
+
+/// Plans from a Hybrid-A* route for a robot that may reverse or turn on the spot
+/// ([`Robot::capabilities`]), or that has a curvature limit and a fixed end heading
+/// ([`plans_route_first`]); see the module docs.
 ///
 /// Deterministic for a given seed unless a time limit stops a search.
 pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<Maneuvers> {
     let capabilities = robot.capabilities;
     let started = Instant::now();
     let Some(kappa) = robot.max_curvature else { return Ok(Maneuvers::Forward) };
-    if !capabilities.any() {
+    let route_first = config.method == Method::Slimepath && forward_route_first(robot, &endpoints);
+    if !capabilities.any() && !route_first {
         return Ok(Maneuvers::Forward);
     }
     crate::planner::check_endpoints(world, robot, &endpoints)?;
@@ -350,6 +389,14 @@ pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config
         cusp_penalty: penalties.cusp,
         spin_penalty: penalties.spin,
         shortcut: true,
+        // A forward-only robot still has the forward planner (its own searches, the disc
+        // seeds) when this search gives up, so a hopeless search should cost it seconds, not
+        // the full budget; a robot that may reverse has no other way out.
+        max_expansions: if capabilities.any() {
+            SearchConfig::default().max_expansions
+        } else {
+            ROUTE_FIRST_EXPANSIONS
+        },
         ..SearchConfig::default()
     };
     let start_pose = Pose2::new(start.x, start.y, endpoints.headings.start.unwrap_or(chord));
@@ -362,12 +409,15 @@ pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config
     let out = hybrid_astar(world, &robot.footprint, kappa, start_pose, endpoints.headings.goal, goal_pose, &search);
     let summary = out.summary(began.elapsed().as_secs_f64());
     let Some(route) = out.route else { return Ok(Maneuvers::NoRoute(summary)) };
-    if route.as_forward().is_some() {
+    if route.as_forward().is_some() && !route_first {
         return Ok(Maneuvers::Forward);
     }
+    // A route that drives forward only is one run; its smoothing is opt-in (see
+    // `PlannerConfig::smooth_forward_routes` for the measurements behind that).
+    let smooth = route.as_forward().is_none() || config.smooth_forward_routes;
     let mut segments = Vec::new();
     for seg in route.segments() {
-        segments.push(plan_segment(world, robot, &seg, config, remaining())?);
+        segments.push(plan_segment(world, robot, &seg, config, remaining(), smooth)?);
     }
     let plan = ManeuverPlan { segments, route, route_search: summary, planning_time: started.elapsed() };
     Ok(Maneuvers::Planned(plan))
@@ -392,21 +442,24 @@ impl AnyPlan {
     }
 }
 
-/// Plans for any robot: [`plan_maneuvers`] for one with [`Robot::capabilities`], and the forward
-/// planner ([`plan_in`]) whenever the search's best route drives forward only, finds nothing
-/// (the forward planner has seeds of its own and reports its own verdict), or its segments do
-/// not all certify while a forward plan does. A robot without capabilities plans exactly as
-/// with [`plan_in`].
+/// Plans for any robot: [`plan_maneuvers`] for one that plans route first
+/// ([`plans_route_first`]), and the forward planner ([`plan_in`]) for the others, and whenever
+/// the route search finds nothing (the forward planner has seeds and searches of its own and
+/// reports its own verdict), its best route drives forward only with free ends, or its segments
+/// do not all certify while a forward plan does. A robot without capabilities and without a
+/// fixed end heading plans exactly as with [`plan_in`].
+///
+/// A time limit covers the whole call: the forward planner gets what the route search left.
 pub fn plan_for(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<AnyPlan> {
+    let started = Instant::now();
+    let forward = || plan_in(world, robot, endpoints, &config.with_time_spent(started.elapsed()));
     match plan_maneuvers(world, robot, endpoints, config)? {
         Maneuvers::Planned(m) if m.feasible() => Ok(AnyPlan::Maneuvers(m)),
         Maneuvers::Planned(m) => {
-            let forward = plan_in(world, robot, endpoints, config)?;
+            let forward = forward()?;
             Ok(if forward.feasible() { AnyPlan::Forward(Box::new(forward)) } else { AnyPlan::Maneuvers(m) })
         }
-        Maneuvers::Forward | Maneuvers::NoRoute(_) => {
-            Ok(AnyPlan::Forward(Box::new(plan_in(world, robot, endpoints, config)?)))
-        }
+        Maneuvers::Forward | Maneuvers::NoRoute(_) => Ok(AnyPlan::Forward(Box::new(forward()?))),
     }
 }
 
@@ -417,6 +470,7 @@ fn plan_segment(
     seg: &RouteSegment,
     config: &PlannerConfig,
     time_limit: Option<Duration>,
+    smooth: bool,
 ) -> Result<PlannedSegment> {
     let tolerance = (config.certify.contact_tolerance, config.certify.bounds_tolerance);
     match seg {
@@ -446,7 +500,7 @@ fn plan_segment(
             // slack: on the suite's U-turns such runs took seconds each to fail.
             let kappa = robot.max_curvature.unwrap_or(Real::INFINITY);
             let shortest = crate::search::dubins_length(path.start, end, kappa).unwrap_or(0.0);
-            if clear && path.length() <= shortest * (1.0 + SMOOTHING_GAIN) {
+            if clear && (!smooth || path.length() <= shortest * (1.0 + SMOOTHING_GAIN)) {
                 return Ok(arcs);
             }
             let endpoints = Endpoints {
@@ -455,7 +509,7 @@ fn plan_segment(
                 headings: crate::geometry::curve::EndHeadings { start: Some(path.start.theta), goal: Some(end.theta) },
             };
             let segment_config = PlannerConfig { time_limit, ..config.clone() };
-            let smooth = plan_in(world, &travel_robot, endpoints, &segment_config)?;
+            let smooth = plan_along(world, &travel_robot, endpoints, &segment_config, path)?;
             // The smooth curve replaces the arcs only when it certifies and is shorter: with
             // both ends fixed the forward planner may find a different, longer way round (on a
             // car facing a wall, a 15.8 m loop for a 0.8 m reversing turn).

@@ -7,6 +7,7 @@ use slimepath::geometry::{curve::EndHeadings, Point, Pose, Vector};
 use slimepath::maneuver::{plan_maneuvers, Capabilities, ManeuverPlan, Maneuvers, PlannedSegment};
 use slimepath::planner::PlannerConfig;
 use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
+use slimepath::search::Gear;
 use slimepath::task::Endpoints;
 use slimepath::world::{Bounds, ObstacleShape, World};
 use std::f64::consts::PI;
@@ -116,13 +117,21 @@ fn a_rotate_in_place_robot_turns_on_the_spot_at_a_dead_end() {
     assert!(body_poses_clear(&world, &diff, &plan));
 }
 
+/// A route that never reverses: with both end poses fixed it is one forward run (the search's
+/// arcs, or a shorter certified smooth curve); with free ends it goes to the forward planner.
 #[test]
-fn a_route_that_needs_no_reversing_goes_to_the_forward_planner() {
+fn a_route_that_needs_no_reversing_is_one_forward_run_or_the_forward_planners() {
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
-    let out =
-        plan_maneuvers(&world, &car.able(can), endpoints((3.0, 9.0, 0.0), (26.0, 9.0, 0.0)), &PlannerConfig::default());
+    let fixed = endpoints((3.0, 9.0, 0.0), (26.0, 9.0, 0.0));
+    let plan = planned(plan_maneuvers(&world, &car.able(can), fixed, &PlannerConfig::default()).unwrap());
+    assert!(plan.feasible());
+    assert_eq!((plan.cusps(), plan.reverse_length(), plan.segments.len()), (0, 0.0, 1));
+    assert!(matches!(plan.segments[0], PlannedSegment::Drive { gear: Gear::Forward, .. }));
+    assert!(body_poses_clear(&world, &car, &plan));
+    let free = Endpoints { headings: EndHeadings::default(), ..fixed };
+    let out = plan_maneuvers(&world, &car.able(can), free, &PlannerConfig::default());
     assert!(matches!(out.unwrap(), Maneuvers::Forward));
 }
 

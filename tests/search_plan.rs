@@ -62,3 +62,90 @@ fn a_walled_off_goal_is_not_feasible_and_the_report_says_why() {
     let json = serde_json::to_value(&report).unwrap();
     assert_eq!(json["route_search"]["stop"], "goal-unreachable");
 }
+
+/// `maps/suite/parking-1-car.ron`: the car drives out of one stall and into another, both poses
+/// fixed. The smooth refinement certified 35.67 m here (a detour: a curve with continuous
+/// curvature cannot follow the turns at exactly κ_max that the short way needs); the
+/// route-first plan is the search's Dubins path itself, proven clear, at the Dubins distance.
+#[test]
+fn a_parking_car_gets_the_searchs_own_arcs_at_the_dubins_distance() {
+    use slimepath::maneuver::{plan_for, plans_route_first, AnyPlan, PlannedSegment, SegmentCurve};
+    use slimepath::search::{dubins_length, Gear, Pose2};
+    let map = load_map("suite/parking-1-car.ron");
+    let robot = load_robot("ackermann-car.urdf");
+    let endpoints = map.endpoints();
+    assert!(plans_route_first(&robot, &endpoints, &slimepath::planner::Method::Slimepath));
+    let config = PlannerConfig { seed: 3, ..Default::default() };
+    let AnyPlan::Maneuvers(plan) = plan_for(&map.world, &robot, endpoints, &config).unwrap() else {
+        panic!("a car with fixed headings plans route first")
+    };
+    assert!(plan.feasible());
+    let [PlannedSegment::Drive { gear: Gear::Forward, curve: SegmentCurve::Arcs { path, clear: true } }] =
+        plan.segments.as_slice()
+    else {
+        panic!("one forward run of proven arcs: {:?}", plan.segments)
+    };
+    let kappa = robot.max_curvature.unwrap();
+    assert!(path.pieces.iter().all(|a| a.kappa.abs() <= kappa * (1.0 + 1e-12)));
+    let (s, g) = (map.start, map.goal);
+    let from = Pose2::new(s.x, s.y, map.start_heading.unwrap());
+    let to = Pose2::new(g.x, g.y, map.goal_heading.unwrap());
+    let end = path.end();
+    assert!((end.x - to.x).hypot(end.y - to.y) < 1e-9 && (end.theta - to.theta).sin().abs() < 1e-9, "{end:?}");
+    let dubins = dubins_length(from, to, kappa).unwrap();
+    assert!((plan.length() - dubins).abs() < 1e-6, "{} against the Dubins distance {dubins}", plan.length());
+    // Independently of the planner's proof: the samples, read back as the arcs they lie on,
+    // certify (the same check `slimepath check` runs on a CSV of them).
+    let poses: Vec<_> = plan
+        .samples(0.05)
+        .iter()
+        .map(|p| slimepath::maneuver::DirectedPose { x: p.x, y: p.y, theta: p.theta, direction: p.direction })
+        .collect();
+    let checks = slimepath::maneuver::certify_directed(&poses, &map.world, &robot, &CertifyConfig::default());
+    assert_eq!(checks.len(), 1);
+    assert!(checks[0].feasible, "{:?}", checks[0]);
+    assert_eq!(checks[0].certified, "arcs-through-samples");
+}
+
+/// With `smooth_forward_routes`, the route is also refined into a smooth curve; the plan keeps
+/// whichever certifies shorter, so it is never longer than the arcs alone, and a kept smooth
+/// curve is certified on the continuous curve with the end poses of the route.
+#[test]
+fn smoothing_a_forward_route_never_lengthens_it() {
+    use slimepath::maneuver::{plan_for, AnyPlan, PlannedSegment, SegmentCurve};
+    let map = load_map("suite/racks-1-rect.ron");
+    let robot = load_robot("rect-diffdrive.urdf");
+    let plan_with = |smooth| {
+        let config = PlannerConfig { seed: 1, smooth_forward_routes: smooth, ..Default::default() };
+        match plan_for(&map.world, &robot, map.endpoints(), &config).unwrap() {
+            AnyPlan::Maneuvers(m) => m,
+            AnyPlan::Forward(_) => panic!("route first"),
+        }
+    };
+    let (arcs, smoothed) = (plan_with(false), plan_with(true));
+    assert!(arcs.feasible() && smoothed.feasible());
+    assert!(matches!(arcs.segments[0], PlannedSegment::Drive { curve: SegmentCurve::Arcs { .. }, .. }));
+    assert!(smoothed.length() <= arcs.length(), "{} > {}", smoothed.length(), arcs.length());
+    if let PlannedSegment::Drive { curve: SegmentCurve::Smooth(p), .. } = &smoothed.segments[0] {
+        let cert = certify(&p.curve, &map.world, &robot, &CertifyConfig::default());
+        assert!(cert.feasible());
+        assert!((p.curve.heading(0.0) - map.start_heading.unwrap()).sin().abs() < 1e-9);
+    }
+}
+
+/// `slimepath plan` writes the route-first plan as a segmented report, which `slimepath check`
+/// certifies again from the file (exit 0 both times).
+#[test]
+fn the_cli_writes_a_route_first_plan_that_check_certifies() {
+    let d = common::tmpdir("route-first");
+    let out = d.join("plan.json");
+    let (map, robot) = (common::map_path("suite/parking-1-rect.ron"), common::robot_path("rect-diffdrive.urdf"));
+    let o = common::plan_cli(&map, &robot, &["--seed", "1", "--out", common::s(&out), "-q"]);
+    assert_eq!(common::code(&o), 0, "{}", common::stderr(&o));
+    assert!(common::stdout(&o).contains("the route's arcs and lines"), "{}", common::stdout(&o));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(report["segments"][0]["kind"], "arcs");
+    assert_eq!(report["cusps"], 0);
+    let o = common::check_cli(&map, &robot, &out);
+    assert_eq!(common::code(&o), 0, "{}", common::stderr(&o));
+}

@@ -108,13 +108,17 @@ fn a_plan_made_with_a_start_heading_is_rebuilt_with_that_heading() {
     let d = tmpdir("heading");
     let (map, robot) = (root("maps/paper-scenario-1.ron"), root("robots/point.urdf"));
     let out = d.join("plan.json");
-    // The map's start, with a heading the map does not fix.
+    // The map's start, with a heading the map does not fix. The paper's method: the default
+    // one plans a curvature-limited robot with a fixed heading route first, whose report is
+    // the segmented one (`tests/search_plan.rs` checks that).
     let o = run(&[
         "plan",
         "--map",
         s(&map),
         "--robot",
         s(&robot),
+        "--method",
+        "paper",
         "--seed",
         "1",
         "--start",

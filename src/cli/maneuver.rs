@@ -46,11 +46,12 @@ pub(super) fn plan(
     if !quiet {
         let can = r.capabilities;
         let what = match (can.reverse, can.rotate_in_place) {
-            (true, true) => "reverse and turn on the spot",
-            (true, false) => "reverse",
-            _ => "turn on the spot",
+            (true, true) => " that may reverse and turn on the spot",
+            (true, false) => " that may reverse",
+            (false, true) => " that may turn on the spot",
+            (false, false) => " over position and heading",
         };
-        eprintln!("searching for a route that may {what}");
+        eprintln!("searching for a route{what}");
     }
     let plan = match slimepath::maneuver::plan_maneuvers(&m.world, r, m.endpoints(), config)? {
         Maneuvers::Planned(p) if p.feasible() => p,
@@ -102,6 +103,23 @@ fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> 
 /// the length driven in reverse (m), the cusps, the angle turned on the spot (rad) and the
 /// segment count.
 fn summarise(plan: &ManeuverPlan, seed: u64) {
+    use slimepath::maneuver::{PlannedSegment, SegmentCurve};
+    if let [PlannedSegment::Drive { gear: slimepath::search::Gear::Forward, curve }] = plan.segments.as_slice() {
+        // A forward-only route: say which curve was kept, since the two differ in kind (the
+        // search's arcs jump in curvature where an arc meets a line; the smooth curve is C1/C2).
+        let (kind, kappa) = match curve {
+            SegmentCurve::Smooth(p) => ("smooth curve", p.certificate.max_curvature),
+            SegmentCurve::Arcs { path, .. } => {
+                ("the route's arcs and lines", path.pieces.iter().map(|a| a.kappa.abs()).fold(0.0, f64::max))
+            }
+        };
+        println!(
+            "feasible: length {:.3} m, {kind}, max curvature {kappa:.4} 1/m, {:.1} ms, seed {seed}",
+            plan.length(),
+            plan.planning_time.as_secs_f64() * 1e3
+        );
+        return;
+    }
     println!(
         "feasible: length {:.3} m ({:.3} m reversing), {} cusps, {:.3} rad turned on the spot, {} segments, {:.1} ms, seed {seed}",
         plan.length(),

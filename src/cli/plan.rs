@@ -144,6 +144,11 @@ pub(super) struct PlanArgs {
     /// Cost per radian turned on the spot in the route search, m/rad.
     #[arg(long, value_name = "M_PER_RAD", default_value_t = ManeuverPenalties::default().spin)]
     spin_penalty: f64,
+    /// For a curvature-limited robot with a fixed start or goal heading, whose answer is the
+    /// route search's arcs and lines: also refine the route into a smooth curve (continuous
+    /// curvature with the C2 spline) and keep it when it certifies shorter. Costs seconds.
+    #[arg(long)]
+    smooth_route: bool,
     /// No progress bar.
     #[arg(long, short)]
     quiet: bool,
@@ -212,7 +217,8 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
         eprintln!("map {}: {} obstacles; robot {}", m.name, m.world.obstacles().len(), urdf::describe(&r));
         eprintln!("method {}, seed {seed}", flags.method.name());
     }
-    if r.capabilities.any() {
+    let planning_started = std::time::Instant::now();
+    if slimepath::maneuver::plans_route_first(&r, &m.endpoints(), &config.method) {
         let outputs = super::maneuver::Outputs {
             out: args.out.as_deref().map(|o| (o, flags.out_format)),
             svg: args.svg.as_deref(),
@@ -225,6 +231,8 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
             return Ok(code);
         }
     }
+    // After a route-first attempt, the forward planner gets what is left of --time-limit.
+    let config = config.with_time_spent(planning_started.elapsed());
     let plan = plan_with_progress(&m, &r, &config, args.quiet).map_err(|e| endpoint_context(e, &args, padding))?;
     write_outputs(&args, flags.out_format, &plan, (&m, &r), padding)?;
     Ok(summarise(&plan, &r, &m, seed))
@@ -368,6 +376,7 @@ fn planner_config(a: &PlanArgs, flags: &Flags, seed: u64) -> PlannerConfig {
             cusp: a.cusp_penalty,
             spin: a.spin_penalty,
         },
+        smooth_forward_routes: a.smooth_route,
         ..Default::default()
     }
 }

@@ -178,6 +178,14 @@ pub struct PlannerConfig {
     /// What reversing and turning on the spot cost the route search (robots with
     /// [`crate::robot::Capabilities`] only).
     pub maneuver_penalties: crate::search::ManeuverPenalties,
+    /// For a route-first plan that drives forward only ([`crate::maneuver::plans_route_first`]),
+    /// also refine the route into a smooth curve and keep it when it certifies shorter than the
+    /// route's arcs. Off by default: on the heading-constrained suite the smooth curve was
+    /// shorter on 2 of 32 problems, by at most 0.7 %, and cost 1–5 s per plan, because a curve
+    /// with continuous curvature cannot turn at exactly κ_max where the arcs do. Turn it on for
+    /// a controller that needs continuous curvature where it certifies. The runs of a plan with
+    /// cusps or turns on the spot are always refined this way.
+    pub smooth_forward_routes: bool,
 }
 
 impl Default for PlannerConfig {
@@ -196,11 +204,18 @@ impl Default for PlannerConfig {
             parallel: false,
             certify: CertifyConfig::default(),
             maneuver_penalties: crate::search::ManeuverPenalties::default(),
+            smooth_forward_routes: false,
         }
     }
 }
 
 impl PlannerConfig {
+    /// These settings with `spent` taken off the time limit (no limit stays none): for a plan
+    /// that falls back on another planner within the same budget.
+    pub fn with_time_spent(&self, spent: Duration) -> PlannerConfig {
+        PlannerConfig { time_limit: self.time_limit.map(|t| t.saturating_sub(spent)), ..self.clone() }
+    }
+
     /// Checks the settings no run can start without.
     ///
     /// # Errors

@@ -218,6 +218,40 @@ pub fn plan_observed(
     config: &PlannerConfig,
     progress: Option<ProgressFn<'_>>,
 ) -> Result<Plan> {
+    plan_context(world, robot, endpoints, config, progress, None)
+}
+
+/// The smooth curve closest to a route the caller has already searched: [`plan_in`] for the
+/// default method, but with `route` (whose ends are `endpoints`, both headings fixed) as the only
+/// start of the refinement, and without the default method's own seeds, population search,
+/// route searches and fallback. The other methods ignore the route.
+///
+/// This is the smoothing step of a route-first plan ([`crate::maneuver`]): the route's arcs are
+/// already a certified answer there, so the smooth curve is wanted only when it certifies
+/// shorter, and a search of its own (or the paper's method from random nodes) would spend
+/// seconds to find the same way round again.
+///
+/// # Errors
+/// As [`plan`].
+pub fn plan_along(
+    world: &World,
+    robot: &Robot,
+    endpoints: Endpoints,
+    config: &PlannerConfig,
+    route: &crate::search::ArcPath,
+) -> Result<Plan> {
+    plan_context(world, robot, endpoints, config, None, Some(route))
+}
+
+/// [`plan_observed`], and [`plan_along`] when `given_route` is set.
+fn plan_context(
+    world: &World,
+    robot: &Robot,
+    endpoints: Endpoints,
+    config: &PlannerConfig,
+    progress: Option<ProgressFn<'_>>,
+    given_route: Option<&crate::search::ArcPath>,
+) -> Result<Plan> {
     config.validate()?;
     check_endpoints(world, robot, &endpoints)?;
     let started = Instant::now();
@@ -233,6 +267,7 @@ pub fn plan_observed(
         deadline: config.time_limit.map(|l| started + l.mul_f64(0.95)),
         progress,
         route_search: None,
+        given_route,
     };
     let runs = run_method(&mut ctx)?;
     Ok(select::finish(&ctx, robot, config.method.name(), runs, started))

@@ -99,6 +99,9 @@ pub(super) struct Context<'a, 'p> {
     pub progress: Option<ProgressFn<'p>>,
     /// What the default method's route search did, if it ran.
     pub route_search: Option<crate::search::SearchSummary>,
+    /// A route the caller already searched and proved ([`super::plan_along`]): the default
+    /// method then only smooths it, with no searches of its own.
+    pub given_route: Option<&'a crate::search::ArcPath>,
 }
 
 /// Forwards each iteration's state to the plan's progress callback, with the run's name.

@@ -284,7 +284,13 @@ pub(super) fn search_seed(
         summary = merge_summaries(summary, full_summary, shorter.is_some());
         routes.extend(shorter);
     }
-    let starts = routes
+    (route_node_sets(&routes, kappa), Some(summary))
+}
+
+/// Each route resampled at each of [`SEARCH_SEED_NODE_SPACING`] turning radii (at `kappa`,
+/// 1/m) between nodes, at least 3 nodes: the refinement's starts along the routes, in order.
+pub(super) fn route_node_sets(routes: &[ArcPath], kappa: Real) -> Vec<Vec<Point>> {
+    routes
         .iter()
         .flat_map(|route| {
             let poly: Vec<Point> = route.sample(0.05).iter().map(|p| Point::new(p.x, p.y)).collect();
@@ -296,8 +302,7 @@ pub(super) fn search_seed(
                 })
                 .collect::<Vec<_>>()
         })
-        .collect();
-    (starts, Some(summary))
+        .collect()
 }
 
 /// A lower bound on the length of any forward path between the ends, m, for deciding whether a

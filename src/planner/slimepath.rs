@@ -27,7 +27,9 @@
 
 use super::refine::{long_path_samples, refine_and_repair, Refinement, Target, LONG_PATH_NODES};
 use super::runs::{Context, Pick, RunResult, RunSpec, RunStats};
-use super::seeds::{coordinates, polyline_length, resample_polyline, search_seed, seed_node_sets, DiscSeeds};
+use super::seeds::{
+    coordinates, polyline_length, resample_polyline, route_node_sets, search_seed, seed_node_sets, DiscSeeds,
+};
 use super::PathProblem;
 use crate::cost::{CollisionTerm, CurvaturePenalty, Form, Objective, ObjectiveConfig};
 use crate::geometry::curve::{Interpolation, Knots};
@@ -62,6 +64,9 @@ const SEED_JITTER: Real = 0.3;
 /// the fallback runs (draws). The refinement's candidates come after the search's, so on a
 /// tie in the final selection the search's answer wins.
 pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
+    if let Some(route) = ctx.given_route {
+        return Ok(vec![smooth_route(ctx, route)]);
+    }
     let (seeds, inexact, shortest) = seed_node_sets(ctx);
     let setup = Setup::new(ctx, &seeds);
     let search_objective = Objective { config: setup.search, ..ctx.objective(Interpolation::Pchip) };
@@ -93,6 +98,19 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
         results.push(ctx.form2_run("fallback-form2")?);
     }
     Ok(results)
+}
+
+/// The refinement of a given route alone ([`super::plan_along`]): its node sets
+/// ([`route_node_sets`]) as the only starts, with repair; no draws from the generator.
+fn smooth_route(ctx: &Context<'_, '_>, route: &crate::search::ArcPath) -> RunResult {
+    let kappa = ctx.robot.max_curvature.unwrap_or(1.0 / route.length().max(1e-9));
+    let node_sets = route_node_sets(std::slice::from_ref(route), kappa);
+    let setup = Setup::new(ctx, &node_sets);
+    let objective = ctx.objective(Interpolation::Pchip);
+    let refine_objective =
+        Objective { config: ObjectiveConfig { samples: setup.refine_samples, ..setup.search }, ..objective };
+    let starts = node_sets.iter().map(|nodes| coordinates(nodes)).collect();
+    refine_all(ctx, starts, refine_objective, Instant::now()).0
 }
 
 /// The search's size and objective, from the first seed.

@@ -27,10 +27,12 @@
 //! [`run_suite`] plans every problem with the default method for seeds `0..N`, as
 //! `slimepath batch` does for one map, and [`SuiteReport::to_markdown`] gives the table that
 //! `slimepath batch --suite` prints and `docs/quality.md` and `docs/performance.md` quote.
-//! A problem whose robot may reverse or turn on the spot ([`Problem::capabilities`]) is planned
-//! by [`crate::maneuver::plan_maneuvers`] first, and by the forward planner when that leaves
-//! it to it ([`plan_problem`]); issue 12's suite, `maps/reverse/suite.ron`, is made of such
-//! problems.
+//! A problem whose robot plans route first ([`crate::maneuver::plans_route_first`]: it may
+//! reverse or turn on the spot ([`Problem::capabilities`]), or it has a curvature limit and a
+//! fixed end heading, as every problem of both suites does) is planned by
+//! [`crate::maneuver::plan_maneuvers`] first, and by the forward planner when that leaves it to
+//! it ([`plan_problem`]); issue 12's suite, `maps/reverse/suite.ron`, is made of robots that
+//! may reverse.
 //! A problem's map and its `generate` entry must agree: [`map_text`] of the entry is the map
 //! file, byte for byte (the suite's tests check every one), so the manifest alone regenerates
 //! the suite (`maps/suite/generate.sh`).
@@ -225,6 +227,9 @@ pub enum PlannedBy {
     /// The forward planner, because [`plan_maneuvers`]' search found no route at all
     /// ([`Maneuvers::NoRoute`]); the run's `route_search` is that search's.
     NoRoute,
+    /// [`plan_maneuvers`], for a route that drives forward only: one run, the search's arcs or
+    /// the smooth curve that certifies shorter ([`crate::maneuver::plans_route_first`]).
+    Route,
     /// The forward planner, because not every segment of [`plan_maneuvers`]' plan certified
     /// and the forward planner's path did; the run's `route_search` is the maneuver search's.
     ForwardRescue,
@@ -239,6 +244,7 @@ impl PlannedBy {
             PlannedBy::ForwardRoute => "forward route",
             PlannedBy::NoRoute => "no route",
             PlannedBy::ForwardRescue => "forward rescue",
+            PlannedBy::Route => "route",
         }
     }
 }
@@ -270,10 +276,10 @@ pub struct Run {
 }
 
 /// Plans one problem for one seed as `slimepath plan` does, deciding as
-/// [`crate::maneuver::plan_for`] does: for a robot that may reverse or turn on the spot,
+/// [`crate::maneuver::plan_for`] does: for a robot that plans route first,
 /// [`plan_maneuvers`] first, and the forward planner when its search's best route drives only
-/// forward, when it finds none, or when its segments do not all certify (the forward path is
-/// then taken if it certifies); otherwise the forward planner. Unlike `plan_for` it records
+/// forward with free ends, when it finds none, or when its segments do not all certify (the
+/// forward path is then taken if it certifies); otherwise the forward planner. Unlike `plan_for` it records
 /// which of these happened ([`PlannedBy`]) and the maneuver search's summary.
 ///
 /// # Errors
@@ -281,7 +287,8 @@ pub struct Run {
 pub fn plan_problem(map: &map::Map, robot: &crate::robot::Robot, config: &PlannerConfig) -> Result<Run> {
     let started = std::time::Instant::now();
     let forward = |planned_by: PlannedBy, route_search: Option<SearchSummary>| -> Result<Run> {
-        let plan = planner::plan(map, robot, config)?;
+        // The fallback gets what the route search left of a time limit, as in `plan_for`.
+        let plan = planner::plan(map, robot, &config.with_time_spent(started.elapsed()))?;
         Ok(Run {
             seed: config.seed,
             feasible: plan.feasible(),
@@ -299,7 +306,7 @@ pub fn plan_problem(map: &map::Map, robot: &crate::robot::Robot, config: &Planne
             reverse_length: 0.0,
         })
     };
-    if !robot.capabilities.any() {
+    if !crate::maneuver::plans_route_first(robot, &map.endpoints(), &config.method) {
         return forward(PlannedBy::Forward, None);
     }
     match plan_maneuvers(&map.world, robot, map.endpoints(), config)? {
@@ -324,7 +331,7 @@ fn maneuver_run(plan: &crate::maneuver::ManeuverPlan, seed: u64, time_s: Real) -
         length: plan.length(),
         time_s,
         route_search: Some(plan.route_search.clone()),
-        planned_by: PlannedBy::Maneuvers,
+        planned_by: if plan.segments.len() == 1 { PlannedBy::Route } else { PlannedBy::Maneuvers },
         cusps: plan.cusps(),
         spins: plan.segments.iter().filter(|s| matches!(s, PlannedSegment::Spin { .. })).count(),
         reverse_length: plan.reverse_length(),

@@ -316,11 +316,14 @@ fn a_car_facing_a_wall_backs_off_and_cannot_go_forward() {
     assert!(run.feasible && run.cusps >= 1 && run.reverse_length > 0.1, "{run:?}");
     assert_eq!(run.spins, 0, "a car does not turn on the spot");
     assert!(run.length >= run.reverse_length && run.route_search.as_ref().is_some_and(|s| s.cusps >= 1));
-    // The same car, forward only: nothing certifies (a 2 s budget is plenty to fail).
+    // The same car, forward only: it plans route first (its headings are fixed), the forward
+    // search finds no route, and the forward planner it falls back on certifies nothing either
+    // (a 2 s budget for both is plenty to fail).
     let forward = crate::robot::Robot { capabilities: Capabilities::default(), ..robot };
     let limited = PlannerConfig { time_limit: Some(std::time::Duration::from_secs(2)), ..config };
     let run = plan_problem(&m, &forward, &limited).unwrap();
-    assert_eq!(run.planned_by, PlannedBy::Forward);
+    assert_eq!(run.planned_by, PlannedBy::NoRoute);
+    assert!(run.route_search.as_ref().is_some_and(|s| s.length.is_none()), "{run:?}");
     assert!(!run.feasible && run.cusps == 0, "{run:?}");
 }
 

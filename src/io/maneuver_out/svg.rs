@@ -107,14 +107,29 @@ fn draw_cusps(s: &mut String, f: &Frame, samples: &[ManeuverSample]) {
 /// lengths, cusps, angle turned on the spot and verdict; what the colours mean.
 fn draw_legend(s: &mut String, f: &Frame, report: &ManeuverReport, title: &str, bottom: Real) {
     let status = if report.feasible { "certified feasible" } else { "NOT feasible" };
-    let lines = [
-        format!("{} (seed {})", esc(title), report.seed),
-        format!(
-            "length {:.3} m, {:.3} m reversing · {} cusps · {:.2} rad turned on the spot · {status}",
-            report.length, report.reverse_length, report.cusps, report.rotation
-        ),
-        "green: forward · dashed orange: reverse · red rings: cusps · purple rings: turns on the spot".to_string(),
-    ];
+    // A route that drives forward only (a forward-only robot's route-first plan) has nothing to
+    // say about reversing; its legend says which curve it is instead.
+    let forward_only = report.cusps == 0 && report.rotation == 0.0 && report.reverse_length <= 0.0;
+    let lines = if forward_only {
+        let kind = match report.segments.as_slice() {
+            [crate::io::maneuver_out::SegmentReport::Arcs { .. }] => "the route's arcs and lines",
+            _ => "smooth curve",
+        };
+        [
+            format!("{} (seed {})", esc(title), report.seed),
+            format!("length {:.3} m · {kind} · {status}", report.length),
+            "green: the path (forward) · blue: the footprint along it".to_string(),
+        ]
+    } else {
+        [
+            format!("{} (seed {})", esc(title), report.seed),
+            format!(
+                "length {:.3} m, {:.3} m reversing · {} cusps · {:.2} rad turned on the spot · {status}",
+                report.length, report.reverse_length, report.cusps, report.rotation
+            ),
+            "green: forward · dashed orange: reverse · red rings: cusps · purple rings: turns on the spot".to_string(),
+        ]
+    };
     for (i, l) in lines.iter().enumerate() {
         let y = bottom + 22.0 + 19.0 * i as Real;
         let _ = writeln!(s, r#"<text x="{:.1}" y="{y:.1}" font-size="14">{l}</text>"#, f.margin);
