@@ -21,7 +21,7 @@ Model
   * Footprint: `rect:L,W,XOFF` (an L x W rectangle whose centre is XOFF m ahead of base_link),
     `disc:R` (centred on base_link) or `point`.
   * State validity (exact geometry, shapely/GEOS): the footprint lies inside the bounds and does
-    not intersect (touching counts) the union of the obstacles. Rectangles and polygons are exact;
+    not intersect (touching counts) any obstacle (an STR-tree query). Rectangles and polygons are exact;
     Circle obstacles become 256-gons *circumscribing* the circle (conservative by at most
     r * 7.5e-5). A disc footprint uses the exact distance to the obstacles (> R).
   * Motion validity: states are checked every `--resolution` m (default 0.01) of base_link arc
@@ -153,10 +153,37 @@ def load_map(path):
 
 
 # ---------------------------------------------------------------- geometry
+class Obstacles:
+    """The obstacles in an STR-tree (GEOS), queried in batches: a geometry hits the obstacles'
+    union exactly when it hits one of them, and is farther than r from the union exactly when it
+    is farther than r from each. Same answers as one prepared union, but the union of 10,000
+    polygons takes seconds to build and each query against it scans every part (0.6 ms per pose
+    on the 10,000-polygon map), where the tree takes microseconds."""
+
+    def __init__(self, shapes):
+        import shapely
+        self.tree = shapely.STRtree(shapes)
+
+    def intersecting(self, geoms):
+        """Boolean array: geoms[i] intersects (touching counts) some obstacle."""
+        import numpy as np
+        hit = np.zeros(len(geoms), dtype=bool)
+        pairs = self.tree.query(geoms, predicate="intersects")
+        hit[pairs[0]] = True
+        return hit
+
+    def within(self, points, r):
+        """Boolean array: points[i] is at most r from some obstacle."""
+        import numpy as np
+        hit = np.zeros(len(points), dtype=bool)
+        pairs = self.tree.query(points, predicate="dwithin", distance=r)
+        hit[pairs[0]] = True
+        return hit
+
+
 def obstacle_union(m):
-    import shapely
+    """The map's obstacles as shapely geometry, in an [`Obstacles`] index."""
     from shapely.geometry import Point, Polygon
-    from shapely.ops import unary_union
     shapes = []
     for ob in m["obstacles"]:
         kind = ob["_type"]
@@ -176,9 +203,7 @@ def obstacle_union(m):
             shapes.append(p)
         else:
             raise ValueError(f"unknown obstacle type {kind}")
-    u = unary_union(shapes)
-    shapely.prepare(u)
-    return u
+    return Obstacles(shapes)
 
 
 class Footprint:
@@ -223,13 +248,13 @@ class Footprint:
             ok = ((px >= self.x0) & (px <= self.x1) & (py >= self.y0) & (py <= self.y1)).all(axis=1)
             if ok.any():
                 polys = shapely.polygons(np.stack([px[ok], py[ok]], axis=-1))
-                ok[ok] = ~shapely.intersects(self.union, polys)
+                ok[ok] = ~self.union.intersecting(polys)
             return ok
         r = self.r
         ok = (x - r >= self.x0) & (x + r <= self.x1) & (y - r >= self.y0) & (y + r <= self.y1)
         if ok.any():
             pts = shapely.points(x[ok], y[ok])
-            ok[ok] = shapely.distance(self.union, pts) > r if r > 0 else ~shapely.intersects(self.union, pts)
+            ok[ok] = ~self.union.within(pts, r) if r > 0 else ~self.union.intersecting(pts)
         return ok
 
 
