@@ -29,7 +29,8 @@
 //! ```
 
 use crate::geometry::Real;
-use crate::planner::{plan, PlannerConfig};
+use crate::maneuver::plan_for;
+use crate::planner::PlannerConfig;
 use crate::robot::Robot;
 use crate::task::Map;
 use crate::Result;
@@ -113,6 +114,9 @@ pub fn quantile(sorted: &[Real], q: Real) -> Option<Real> {
 /// Plans seeds `0..seeds` of `map` for `robot` with `config` (its `seed` replaced by each one in
 /// turn) and summarises them. `done(k)` is called after the k-th run, for progress output.
 ///
+/// Each run is planned as `slimepath plan` plans it ([`crate::maneuver::plan_for`]): route first
+/// for a robot that may reverse or has a fixed end heading, else the forward planner.
+///
 /// The runs are independent and deterministic, so the statistics are too, timings aside.
 ///
 /// # Errors
@@ -127,12 +131,10 @@ pub fn plan_seeds(
 ) -> Result<BatchStats> {
     let mut runs = Vec::new();
     for seed in 0..seeds {
-        let p = plan(map, robot, &PlannerConfig { seed, ..config.clone() })?;
-        runs.push(BatchRun {
-            feasible: p.feasible(),
-            length: p.certificate.length,
-            time_s: p.planning_time.as_secs_f64(),
-        });
+        let started = std::time::Instant::now();
+        let p = plan_for(&map.world, robot, map.endpoints(), &PlannerConfig { seed, ..config.clone() })?;
+        let time_s = started.elapsed().as_secs_f64();
+        runs.push(BatchRun { feasible: p.feasible(), length: p.length(), time_s });
         done(seed + 1);
     }
     Ok(BatchStats::new(&runs))

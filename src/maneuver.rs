@@ -440,6 +440,14 @@ impl AnyPlan {
             AnyPlan::Maneuvers(m) => m.feasible(),
         }
     }
+
+    /// Length driven, m, forward and reverse (certified only when [`AnyPlan::feasible`]).
+    pub fn length(&self) -> Real {
+        match self {
+            AnyPlan::Forward(p) => p.certificate.length,
+            AnyPlan::Maneuvers(m) => m.length(),
+        }
+    }
 }
 
 /// Plans for any robot: [`plan_maneuvers`] for one that plans route first
