@@ -54,7 +54,13 @@
 //! distance and grows until the path found is no longer than `L`, which makes the result exact
 //! (a shorter path could only touch circles in the ellipse). When more than [`MAX_CIRCLES`]
 //! circles lie in the ellipse, [`shortest_path`] gives up and returns `None` rather than run
-//! for minutes.
+//! for minutes ([`seed_path`] gives up at [`MAX_SEED_CIRCLES`] and searches a corridor).
+//!
+//! Only convex corners of the *union* of the obstacles get circles: a polygon vertex inside
+//! another obstacle, or where two obstacles meet so that no outward directions of positive angle
+//! have it as their nearest point (side by side, corner to corner), carries no shortest path.
+//! On an imported occupancy grid, whose rectangles abut everywhere, this keeps about a quarter
+//! to a third of the rectangle corners (8,338 → 2,231 on Nav2's warehouse map).
 
 mod geom;
 mod graph;
@@ -68,11 +74,18 @@ use geom::{MIN_SEGMENT, TOL};
 use scene::Scene;
 use search::{Region, TooLarge};
 
-/// Most tangent circles (grown circle obstacles plus convex polygon vertices) that one search
-/// may consider; beyond it [`shortest_path`] returns `None`. The graph grows with the square of
-/// this number; a search over 2,000 circles (about 500 random polygons) takes about half a
-/// second on one core.
-pub const MAX_CIRCLES: usize = 2000;
+/// Most tangent circles (grown circle obstacles plus the polygon vertices that are convex corners
+/// of the obstacles' union) that one exact search of [`shortest_path`] or [`search`] (the
+/// `slimepath bound` command) may consider; beyond it they give up rather than run for minutes.
+/// The graph grows with the square of this number: Nav2's warehouse map (2,231 corners, all in
+/// reach of its 67 m path) takes about 2.5 s on one core.
+pub const MAX_CIRCLES: usize = 4000;
+
+/// Most tangent circles of the exact search that seeds the planner ([`seed_path`]); beyond it
+/// the planner's seed comes from a corridor. Lower than [`MAX_CIRCLES`] because a seed is
+/// needed in a fraction of the plan's time budget: 2,000 circles (about 500 random polygons)
+/// take about half a second on one core.
+pub const MAX_SEED_CIRCLES: usize = 2000;
 
 /// Most tangent circles one [`seed_path`] corridor round may take; its pairs are limited to
 /// [`CORRIDOR_MAX_EDGE`], so the work grows linearly with this number.
@@ -191,7 +204,7 @@ impl PathPiece {
 /// assert!(disc.length > point.length);
 /// ```
 pub fn shortest_path(world: &World, start: Point, goal: Point, robot_radius: Real) -> Option<ShortestPath> {
-    exact(world, start, goal, robot_radius).ok().flatten()
+    exact(world, start, goal, robot_radius, MAX_CIRCLES).ok().flatten()
 }
 
 /// How [`seed_path`] found its path.
@@ -205,7 +218,7 @@ pub enum PathKind {
 
 /// A collision-free path for a disc of radius `robot_radius` from `start` to `goal`, ignoring
 /// curvature, also on maps too large for [`shortest_path`]: the exact shortest path when its
-/// search fits in [`MAX_CIRCLES`], and otherwise the shortest path in a *corridor* — the
+/// search fits in [`MAX_SEED_CIRCLES`], and otherwise the shortest path in a *corridor* — the
 /// tangent graph over the circles within [`CORRIDOR_HALF_WIDTH`] of the start–goal segment
 /// (doubling while no path is found, at most [`CORRIDOR_ROUNDS`] rounds of at most
 /// [`MAX_CORRIDOR_CIRCLES`] circles) with tangent edges at most [`CORRIDOR_MAX_EDGE`] long. A corridor path is exactly collision-free for the disc,
@@ -213,7 +226,7 @@ pub enum PathKind {
 /// edge. `None` as for [`shortest_path`], or when even the widest corridor that fits holds no
 /// path.
 pub fn seed_path(world: &World, start: Point, goal: Point, robot_radius: Real) -> Option<(ShortestPath, PathKind)> {
-    match search(world, start, goal, robot_radius) {
+    match search_capped(world, start, goal, robot_radius, MAX_SEED_CIRCLES) {
         Search::Found(p, kind) => Some((p, kind)),
         Search::NoneExists | Search::NoneFound => None,
     }
@@ -234,8 +247,17 @@ pub enum Search {
 
 /// [`seed_path`], telling "no path exists" (exhaustive search) apart from "none found" (the
 /// corridor search gave up), so that a caller never claims the first when only the second holds.
+///
+/// Unlike [`seed_path`], whose exact search stops at [`MAX_SEED_CIRCLES`], this one takes up to
+/// [`MAX_CIRCLES`] before it falls back on a corridor: it is the bound, not a seed, and a bound
+/// is worth a few seconds.
 pub fn search(world: &World, start: Point, goal: Point, robot_radius: Real) -> Search {
-    match exact(world, start, goal, robot_radius) {
+    search_capped(world, start, goal, robot_radius, MAX_CIRCLES)
+}
+
+/// [`search`] with an exact search of at most `cap` circles.
+fn search_capped(world: &World, start: Point, goal: Point, robot_radius: Real, cap: usize) -> Search {
+    match exact(world, start, goal, robot_radius, cap) {
         Ok(Some(p)) => Search::Found(p, PathKind::Exact),
         Ok(None) => Search::NoneExists,
         Err(TooLarge) => {
@@ -243,7 +265,7 @@ pub fn search(world: &World, start: Point, goal: Point, robot_radius: Real) -> S
             let mut half_width = CORRIDOR_HALF_WIDTH;
             for _ in 0..CORRIDOR_ROUNDS {
                 let region = Region::Corridor { half_width, max_edge: CORRIDOR_MAX_EDGE };
-                match scene.solve_in(region) {
+                match scene.solve_in(region, MAX_CORRIDOR_CIRCLES) {
                     Ok(Some((length, pieces))) => {
                         return Search::Found(finish(start, length, pieces), PathKind::Corridor)
                     }
@@ -299,13 +321,20 @@ pub fn base_link_disc_radius(footprint: &crate::robot::Footprint) -> Real {
     footprint.pieces().iter().map(piece).filter(|r| r.is_finite()).fold(0.0, Real::max)
 }
 
-/// [`shortest_path`], telling "too large to search" apart from the other reasons for `None`.
+/// [`shortest_path`] with at most `cap` circles per round, telling "too large to search" apart
+/// from the other reasons for `None`.
 ///
 /// The rounds of the module docs: a straight line when it is free, else ellipses of growing
 /// length limit (1.05 × the direct distance, then widened fourfold while they hold no path,
 /// or raised to a found path's length to make the next round exact), until a round returns a
 /// path no longer than its limit or the whole map has been searched.
-fn exact(world: &World, start: Point, goal: Point, robot_radius: Real) -> Result<Option<ShortestPath>, TooLarge> {
+fn exact(
+    world: &World,
+    start: Point,
+    goal: Point,
+    robot_radius: Real,
+    cap: usize,
+) -> Result<Option<ShortestPath>, TooLarge> {
     if !(robot_radius.is_finite() && robot_radius >= 0.0 && start.is_finite() && goal.is_finite()) {
         return Ok(None);
     }
@@ -331,7 +360,7 @@ fn exact(world: &World, start: Point, goal: Point, robot_radius: Real) -> Result
     let mut limit = 1.05 * direct;
     loop {
         let round = if limit >= whole { None } else { Some(limit) };
-        match scene.solve(round) {
+        match scene.solve(round, cap) {
             Err(TooLarge) => return Err(TooLarge),
             Ok(Some((length, pieces))) if round.is_none() || length <= limit + TOL => {
                 return Ok(Some(finish(start, length, pieces)));
@@ -536,6 +565,51 @@ mod tests {
         let expected = 2.0 * 10f64.sqrt() + 6.0;
         assert!((path.length - expected).abs() < 1e-9, "{} vs {expected}", path.length);
         check_pieces(&path, s, g);
+    }
+
+    /// Cells of an occupancy grid: only the corners of their union get tangent circles, and the
+    /// path is the one round the merged block.
+    #[test]
+    fn only_corners_of_the_union_get_circles() {
+        let cell =
+            |x: Real, y: Real| ObstacleShape::Rectangle { center: [x + 0.5, y + 0.5], size: [1.0, 1.0], angle: 0.0 };
+        // A 4 × 2 block of unit cells: 32 cell corners, 4 corners of the union.
+        let cells: Vec<ObstacleShape> = (0..8).map(|i| cell((i % 4) as Real - 2.0, (i / 4) as Real - 1.0)).collect();
+        let (s, g) = (p(-6.0, 0.2), p(6.0, -0.3));
+        let w = world(cells);
+        let scene = Scene::new(&w, s, g, 0.3).unwrap();
+        let mut corners: Vec<(Real, Real)> = scene.circles[2..].iter().map(|c| (c.c.x, c.c.y)).collect();
+        corners.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        assert_eq!(corners, vec![(-2.0, -1.0), (-2.0, 1.0), (2.0, -1.0), (2.0, 1.0)]);
+        let block = world(vec![ObstacleShape::Rectangle { center: [0.0, 0.0], size: [4.0, 2.0], angle: 0.0 }]);
+        for r in [0.0, 0.3] {
+            let (cells, one) = (shortest_path(&w, s, g, r).unwrap(), shortest_path(&block, s, g, r).unwrap());
+            assert!((cells.length - one.length).abs() < 1e-9, "r = {r}: {} vs {}", cells.length, one.length);
+        }
+        // Two cells corner to corner: their shared corner is no corner of the union (its
+        // outward directions all point into a free quadrant nearer the cells' sides).
+        let w = world(vec![cell(0.0, 0.0), cell(1.0, 1.0)]);
+        let scene = Scene::new(&w, s, g, 0.3).unwrap();
+        assert_eq!(scene.circles.len() - 2, 6);
+        assert!(scene.circles.iter().all(|c| c.c != p(1.0, 1.0)));
+        // Two thin triangles meeting at the origin within a quarter turn: the origin is a convex
+        // corner of the union and keeps both its circles.
+        let tri = |v: [[Real; 2]; 3]| ObstacleShape::Polygon { vertices: v.to_vec() };
+        let w = world(vec![tri([[0.0, 0.0], [2.0, 0.0], [2.0, 1.0]]), tri([[0.0, 0.0], [1.0, 2.0], [0.0, 2.0]])]);
+        let scene = Scene::new(&w, s, g, 0.3).unwrap();
+        assert_eq!(scene.circles.iter().filter(|c| c.c == p(0.0, 0.0)).count(), 2);
+        // A cell inside a larger obstacle, and one whose corner lies on a circle obstacle's
+        // boundary: those corners are dropped.
+        let w = world(vec![
+            ObstacleShape::Rectangle { center: [0.0, 0.0], size: [3.0, 3.0], angle: 0.0 },
+            cell(-0.5, -0.5),
+            ObstacleShape::Circle { center: [5.0, 5.0], radius: 1.0 },
+            cell(6.0, 4.0),
+        ]);
+        let scene = Scene::new(&w, s, g, 0.0).unwrap();
+        let near = |q: Point| scene.circles.iter().any(|c| (c.c - q).length() < 1e-12);
+        assert!(!near(p(0.5, 0.5)) && near(p(1.5, 1.5)));
+        assert!(!near(p(6.0, 5.0)) && near(p(7.0, 5.0)) && near(p(6.0, 4.0)));
     }
 
     /// An L-shaped polygon gets a tangent circle at each of its five convex vertices, none at

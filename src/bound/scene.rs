@@ -44,7 +44,7 @@ use crate::geometry::{Point, Real};
 use crate::world::{ObstacleShape, World};
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 /// The obstacle id of the map bounds in contact lists.
 const WALLS: usize = usize::MAX;
@@ -185,7 +185,77 @@ impl Scene {
         for (index, obstacle) in world.obstacles().iter().enumerate() {
             obstacle_circles(index, &obstacle.shape, r, &mut circles);
         }
-        Some(Scene { r, lo, hi, blockers, bvh, circles })
+        let mut scene = Scene { r, lo, hi, blockers, bvh, circles };
+        // A vertex that another obstacle covers or abuts so that it is no corner of the union
+        // carries no shortest path either (see `union_corner`). On imported occupancy grids
+        // nearly every cell corner is such a vertex, so this is what brings them within reach
+        // of the exact search.
+        let keep: Vec<bool> = scene.circles.iter().map(|c| scene.union_corner(c)).collect();
+        let mut keep = keep.into_iter();
+        scene.circles.retain(|_| keep.next().unwrap_or(true));
+        Some(scene)
+    }
+
+    /// Whether a tangent circle can carry a bend of a shortest path: always for the start, the
+    /// goal and circle obstacles; for a polygon vertex `v`, only when `v` is a corner of the
+    /// *union* of the obstacles with a normal cone of positive angle.
+    ///
+    /// Free space is the complement of the union, so a shortest path bends only round points
+    /// of the union's boundary where some open set of outward directions has that point as its
+    /// nearest obstacle point: convex corners of the union. Near `v` the union is the union of
+    /// the tangent cones at `v` of every obstacle part that contains it (the vertex's own
+    /// polygon corner, the half-plane of an edge `v` lies on, the corner of a part `v` is a
+    /// vertex of). Its normal cone has positive angle exactly when those cones leave an
+    /// angular gap wider than π. A vertex inside another obstacle, on another's edge, or where
+    /// two cells of an occupancy grid meet side by side or corner to corner, leaves none.
+    ///
+    /// Dropping such vertices removes only graph nodes no shortest path uses, so the search
+    /// stays exact; the collision tests still use every part.
+    fn union_corner(&self, circle: &Circle) -> bool {
+        let (Some(vertex), Some(own)) = (&circle.vertex, circle.obstacle) else { return true };
+        let v = circle.c;
+        let angle = |d: Point| d.y.atan2(d.x);
+        // Each cone as (start angle, counter-clockwise span), rad. The vertex's own corner
+        // runs from the edge to the next vertex round to the edge to the previous one.
+        let start = angle(vertex.to_next);
+        let mut cones = vec![(start, wrap_positive(angle(vertex.to_prev) - start))];
+        let probe = Aabb::new(v, v).loosened(TOL);
+        for leaf in self.bvh.intersect_aabb(&probe) {
+            let b = &self.blockers[leaf as usize];
+            if b.obstacle == own {
+                continue;
+            }
+            match &b.geom {
+                Geom::Ball { c, rho } => {
+                    let d = (v - *c).length() - (rho - self.r);
+                    if d < -TOL {
+                        return false;
+                    }
+                    if d <= TOL {
+                        cones.push((angle((v - *c).perp()), PI));
+                    }
+                }
+                Geom::Poly { verts, normals } => {
+                    let d = polygon_signed_distance(verts, normals, v);
+                    if d < -TOL {
+                        return false;
+                    }
+                    if d > TOL {
+                        continue;
+                    }
+                    let n = verts.len();
+                    if let Some(k) = (0..n).find(|&k| (verts[k] - v).length() <= TOL) {
+                        let s = angle(verts[(k + 1) % n] - verts[k]);
+                        cones.push((s, wrap_positive(angle(verts[(k + n - 1) % n] - verts[k]) - s)));
+                    } else if let Some(k) =
+                        (0..n).find(|&k| point_segment_distance(v, verts[k], verts[(k + 1) % n]) <= TOL)
+                    {
+                        cones.push((angle(verts[(k + 1) % n] - verts[k]), PI));
+                    }
+                }
+            }
+        }
+        largest_gap(&cones) > PI + ANG_TOL
     }
 
     /// Whether a point is in the closed free space (touching allowed).
@@ -505,6 +575,29 @@ fn obstacle_circles(index: usize, shape: &ObstacleShape, r: Real, circles: &mut 
         };
         circles.push(Circle { c: v, rho: r, obstacle: Some(index), vertex: Some(vertex) });
     }
+}
+
+/// The widest angular gap (rad) that `cones`, each a (start angle, counter-clockwise span ≤ π)
+/// pair, leave uncovered round a point; 2π without cones.
+///
+/// The widest gap starts where some cone ends, and runs to the nearest start of another cone
+/// counter-clockwise (none at all when that end lies inside another cone).
+fn largest_gap(cones: &[(Real, Real)]) -> Real {
+    let mut widest: Real = if cones.is_empty() { TAU } else { 0.0 };
+    for (k, &(s, span)) in cones.iter().enumerate() {
+        let end = s + span;
+        let gap = cones.iter().enumerate().fold(TAU - span, |gap, (j, &(sj, spanj))| {
+            if j == k {
+                gap
+            } else if wrap_positive(end - sj) < spanj {
+                0.0
+            } else {
+                gap.min(wrap_positive(sj - end))
+            }
+        });
+        widest = widest.max(gap);
+    }
+    widest
 }
 
 /// The segment against a grown circle of `obstacle` (centre `c`, grown radius `rho`), by the

@@ -19,11 +19,12 @@
 use super::geom::{point_segment_distance, tangents, wrap_positive, MIN_SEGMENT, TOL};
 use super::graph::Graph;
 use super::scene::Scene;
-use super::{PathPiece, MAX_CIRCLES, MAX_CORRIDOR_CIRCLES};
+use super::PathPiece;
 use crate::geometry::{Point, Real};
 
-/// The search would need more than [`MAX_CIRCLES`] circles (or, for a corridor,
-/// [`MAX_CORRIDOR_CIRCLES`]).
+/// The search would need more circles than its cap ([`super::MAX_CIRCLES`] for the bound,
+/// [`super::MAX_SEED_CIRCLES`] for the planner's seeds, [`super::MAX_CORRIDOR_CIRCLES`] for a
+/// corridor).
 pub(super) struct TooLarge;
 
 /// Which circles and circle pairs one search round takes.
@@ -92,37 +93,39 @@ struct Tangents {
 impl Scene {
     /// One search round. With `limit`, only circles and circle pairs that a path of that length
     /// could visit; without, all. Returns the length and pieces of the shortest path in the
-    /// graph, if the goal is reachable.
-    pub(super) fn solve(&self, limit: Option<Real>) -> Result<Option<Found>, TooLarge> {
-        self.solve_in(match limit {
+    /// graph, if the goal is reachable; [`TooLarge`] when more than `cap` circles qualify.
+    pub(super) fn solve(&self, limit: Option<Real>, cap: usize) -> Result<Option<Found>, TooLarge> {
+        let region = match limit {
             Some(l) => Region::Ellipse(l),
             None => Region::All,
-        })
+        };
+        self.solve_in(region, cap)
     }
 
-    /// One search round over the circles and circle pairs of `region`.
-    pub(super) fn solve_in(&self, region: Region) -> Result<Option<Found>, TooLarge> {
-        let round = self.round(region)?;
+    /// One search round over the circles and circle pairs of `region`, at most `cap` of them
+    /// besides the start and goal.
+    pub(super) fn solve_in(&self, region: Region, cap: usize) -> Result<Option<Found>, TooLarge> {
+        let round = self.round(region, cap)?;
         let mut t = Tangents::new(self, &round);
         self.add_tangents(&round, &mut t);
         self.add_arcs(&mut t);
         Ok(self.route(&t))
     }
 
-    /// Selects the circles of `region`, refusing more than the region's cap.
+    /// Selects the circles of `region`, refusing more than `cap`.
     ///
     /// An ellipse keeps a circle when some path of the limit's length could touch it (its
     /// distance from the start plus its distance from the goal is within the limit); a corridor
     /// keeps the circles near the start–goal segment. The start and goal are always kept.
-    fn round(&self, region: Region) -> Result<Round, TooLarge> {
+    fn round(&self, region: Region, cap: usize) -> Result<Round, TooLarge> {
         let (s, g) = (self.circles[0].c, self.circles[1].c);
         let n = self.circles.len();
         let to_start: Vec<Real> = self.circles.iter().map(|c| ((c.c - s).length() - c.rho).max(0.0)).collect();
         let to_goal: Vec<Real> = self.circles.iter().map(|c| ((c.c - g).length() - c.rho).max(0.0)).collect();
-        let (limit, max_edge, cap) = match region {
-            Region::Ellipse(l) => (Some(l), None, MAX_CIRCLES),
-            Region::All => (None, None, MAX_CIRCLES),
-            Region::Corridor { max_edge, .. } => (None, Some(max_edge), MAX_CORRIDOR_CIRCLES),
+        let (limit, max_edge) = match region {
+            Region::Ellipse(l) => (Some(l), None),
+            Region::All => (None, None),
+            Region::Corridor { max_edge, .. } => (None, Some(max_edge)),
         };
         let within = |l: Real| l <= limit.unwrap_or(Real::INFINITY) + TOL;
         let mut selected: Vec<usize> = match region {
