@@ -54,7 +54,7 @@
 //! distance and grows until the path found is no longer than `L`, which makes the result exact
 //! (a shorter path could only touch circles in the ellipse). When more than [`MAX_CIRCLES`]
 //! circles lie in the ellipse, [`shortest_path`] gives up and returns `None` rather than run
-//! for minutes ([`seed_path`] gives up at [`MAX_SEED_CIRCLES`] and searches a corridor).
+//! for minutes ([`seed_path`] then searches a corridor).
 //!
 //! Only convex corners of the *union* of the obstacles get circles: a polygon vertex inside
 //! another obstacle, or where two obstacles meet so that no outward directions of positive angle
@@ -75,17 +75,12 @@ use scene::Scene;
 use search::{Region, TooLarge};
 
 /// Most tangent circles (grown circle obstacles plus the polygon vertices that are convex corners
-/// of the obstacles' union) that one exact search of [`shortest_path`] or [`search`] (the
-/// `slimepath bound` command) may consider; beyond it they give up rather than run for minutes.
-/// The graph grows with the square of this number: Nav2's warehouse map (2,231 corners, all in
-/// reach of its 67 m path) takes about 2.5 s on one core.
+/// of the obstacles' union) that one exact search may consider; beyond it [`shortest_path`]
+/// returns `None` and [`seed_path`] searches a corridor, rather than run for minutes. The graph
+/// grows with the square of this number: Nav2's warehouse map (2,231 corners, nearly all in reach
+/// of its 67 m path) takes about 2 s on one core, 500 random polygons (2,000 corners) about half
+/// a second.
 pub const MAX_CIRCLES: usize = 4000;
-
-/// Most tangent circles of the exact search that seeds the planner ([`seed_path`]); beyond it
-/// the planner's seed comes from a corridor. Lower than [`MAX_CIRCLES`] because a seed is
-/// needed in a fraction of the plan's time budget: 2,000 circles (about 500 random polygons)
-/// take about half a second on one core.
-pub const MAX_SEED_CIRCLES: usize = 2000;
 
 /// Most tangent circles one [`seed_path`] corridor round may take; its pairs are limited to
 /// [`CORRIDOR_MAX_EDGE`], so the work grows linearly with this number.
@@ -218,7 +213,7 @@ pub enum PathKind {
 
 /// A collision-free path for a disc of radius `robot_radius` from `start` to `goal`, ignoring
 /// curvature, also on maps too large for [`shortest_path`]: the exact shortest path when its
-/// search fits in [`MAX_SEED_CIRCLES`], and otherwise the shortest path in a *corridor* — the
+/// search fits in [`MAX_CIRCLES`], and otherwise the shortest path in a *corridor* — the
 /// tangent graph over the circles within [`CORRIDOR_HALF_WIDTH`] of the start–goal segment
 /// (doubling while no path is found, at most [`CORRIDOR_ROUNDS`] rounds of at most
 /// [`MAX_CORRIDOR_CIRCLES`] circles) with tangent edges at most [`CORRIDOR_MAX_EDGE`] long. A corridor path is exactly collision-free for the disc,
@@ -226,7 +221,7 @@ pub enum PathKind {
 /// edge. `None` as for [`shortest_path`], or when even the widest corridor that fits holds no
 /// path.
 pub fn seed_path(world: &World, start: Point, goal: Point, robot_radius: Real) -> Option<(ShortestPath, PathKind)> {
-    match search_capped(world, start, goal, robot_radius, MAX_SEED_CIRCLES) {
+    match search(world, start, goal, robot_radius) {
         Search::Found(p, kind) => Some((p, kind)),
         Search::NoneExists | Search::NoneFound => None,
     }
@@ -247,17 +242,8 @@ pub enum Search {
 
 /// [`seed_path`], telling "no path exists" (exhaustive search) apart from "none found" (the
 /// corridor search gave up), so that a caller never claims the first when only the second holds.
-///
-/// Unlike [`seed_path`], whose exact search stops at [`MAX_SEED_CIRCLES`], this one takes up to
-/// [`MAX_CIRCLES`] before it falls back on a corridor: it is the bound, not a seed, and a bound
-/// is worth a few seconds.
 pub fn search(world: &World, start: Point, goal: Point, robot_radius: Real) -> Search {
-    search_capped(world, start, goal, robot_radius, MAX_CIRCLES)
-}
-
-/// [`search`] with an exact search of at most `cap` circles.
-fn search_capped(world: &World, start: Point, goal: Point, robot_radius: Real, cap: usize) -> Search {
-    match exact(world, start, goal, robot_radius, cap) {
+    match exact(world, start, goal, robot_radius, MAX_CIRCLES) {
         Ok(Some(p)) => Search::Found(p, PathKind::Exact),
         Ok(None) => Search::NoneExists,
         Err(TooLarge) => {

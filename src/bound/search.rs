@@ -22,9 +22,8 @@ use super::scene::Scene;
 use super::PathPiece;
 use crate::geometry::{Point, Real};
 
-/// The search would need more circles than its cap ([`super::MAX_CIRCLES`] for the bound,
-/// [`super::MAX_SEED_CIRCLES`] for the planner's seeds, [`super::MAX_CORRIDOR_CIRCLES`] for a
-/// corridor).
+/// The search would need more circles than its cap ([`super::MAX_CIRCLES`], or
+/// [`super::MAX_CORRIDOR_CIRCLES`] for a corridor).
 pub(super) struct TooLarge;
 
 /// Which circles and circle pairs one search round takes.
