@@ -69,6 +69,7 @@
 //! # Ok::<(), slimepath::Error>(())
 //! ```
 
+use crate::geometry::curve::EndHeadings;
 use crate::geometry::{Point, Real};
 use crate::planner::{plan_along, plan_in, Method, Plan, PlannerConfig};
 use crate::robot::{Footprint, FootprintShape, Robot};
@@ -367,10 +368,68 @@ fn forward_route_first(robot: &Robot, endpoints: &Endpoints) -> bool {
 ///
 /// Deterministic for a given seed unless a time limit stops a search.
 pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<Maneuvers> {
+    let route_first = config.method == Method::Slimepath && forward_route_first(robot, &endpoints);
+    plan_route(world, robot, endpoints, config, route_first)
+}
+
+/// Start headings [`rescue_with_route`] tries when the start heading is free: turns off the
+/// start–goal chord, rad, in order (a tie in length keeps the earlier one).
+const RESCUE_START_TURNS: [Real; 7] = [0.0, 0.25, -0.25, 0.5, -0.5, 1.0, -1.0];
+
+/// The route search's arcs for a curvature-limited robot with free headings whose forward plan
+/// did not certify (for the default method): the shortest certified route-first plan over a few
+/// start headings ([`RESCUE_START_TURNS`] off the chord, since the search starts from one
+/// pose), or `None`. Whenever the search finds a route, `plan` then returns a certified path.
+///
+/// The forward planner's disc seeds ignore the turning radius; where they squeeze between
+/// obstacles with turns tighter than it (a 0.6 × 0.4 m diff-drive with R_min 1 m between the
+/// pillars of Nav2's turtlebot3 world), nothing certifies, while a route searched over position
+/// and heading does.
+///
+/// # Errors
+/// As [`plan_maneuvers`].
+pub fn rescue_with_route(
+    world: &World,
+    robot: &Robot,
+    endpoints: Endpoints,
+    config: &PlannerConfig,
+) -> Result<Option<ManeuverPlan>> {
+    let headings = endpoints.headings;
+    let free = headings.start.is_none() && headings.goal.is_none();
+    if robot.max_curvature.is_none() || config.method != Method::Slimepath || !free {
+        return Ok(None);
+    }
+    let started = Instant::now();
+    let (start, goal) = (endpoints.start, endpoints.goal);
+    let chord = (goal.y - start.y).atan2(goal.x - start.x);
+    let mut best: Option<ManeuverPlan> = None;
+    for turn in RESCUE_START_TURNS {
+        let config = config.with_time_spent(started.elapsed());
+        if config.time_limit.is_some_and(|t| t.is_zero()) {
+            break;
+        }
+        let fixed = Endpoints { headings: EndHeadings { start: Some(chord + turn), goal: None }, ..endpoints };
+        if let Maneuvers::Planned(plan) = plan_route(world, robot, fixed, &config, true)? {
+            if plan.feasible() && best.as_ref().is_none_or(|b| plan.length() < b.length()) {
+                best = Some(plan);
+            }
+        }
+    }
+    Ok(best.map(|plan| ManeuverPlan { planning_time: started.elapsed(), ..plan }))
+}
+
+/// [`plan_maneuvers`], with `route_first` saying whether a route that drives forward only is
+/// the answer (one run) rather than left to the forward planner.
+fn plan_route(
+    world: &World,
+    robot: &Robot,
+    endpoints: Endpoints,
+    config: &PlannerConfig,
+    route_first: bool,
+) -> Result<Maneuvers> {
     let capabilities = robot.capabilities;
     let started = Instant::now();
     let Some(kappa) = robot.max_curvature else { return Ok(Maneuvers::Forward) };
-    let route_first = config.method == Method::Slimepath && forward_route_first(robot, &endpoints);
     if !capabilities.any() && !route_first {
         return Ok(Maneuvers::Forward);
     }
@@ -467,7 +526,16 @@ pub fn plan_for(world: &World, robot: &Robot, endpoints: Endpoints, config: &Pla
             let forward = forward()?;
             Ok(if forward.feasible() { AnyPlan::Forward(Box::new(forward)) } else { AnyPlan::Maneuvers(m) })
         }
-        Maneuvers::Forward | Maneuvers::NoRoute(_) => Ok(AnyPlan::Forward(Box::new(forward()?))),
+        Maneuvers::Forward | Maneuvers::NoRoute(_) => {
+            let forward = forward()?;
+            if !forward.feasible() {
+                let left = config.with_time_spent(started.elapsed());
+                if let Some(rescued) = rescue_with_route(world, robot, endpoints, &left)? {
+                    return Ok(AnyPlan::Maneuvers(rescued));
+                }
+            }
+            Ok(AnyPlan::Forward(Box::new(forward)))
+        }
     }
 }
 

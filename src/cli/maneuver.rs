@@ -76,6 +76,38 @@ pub(super) fn plan(
     Ok(Some(0))
 }
 
+/// After a forward plan that did not certify: the route search's arcs when it finds a route
+/// ([`slimepath::maneuver::rescue_with_route`]), written as [`plan`] writes a plan (exit 0);
+/// `Ok(None)` when there is none, and the forward plan's outputs and verdict stand.
+pub(super) fn rescue(
+    m: &Map,
+    r: &Robot,
+    config: &PlannerConfig,
+    padding: f64,
+    outputs: &Outputs<'_>,
+    quiet: bool,
+) -> Result<Option<u8>, Failure> {
+    let Some(plan) = slimepath::maneuver::rescue_with_route(&m.world, r, m.endpoints(), config)? else {
+        return Ok(None);
+    };
+    if !quiet {
+        eprintln!("note: no smooth curve certified; the route search's arcs and lines did");
+    }
+    let report = ManeuverReport::new(
+        &plan,
+        r.capabilities,
+        r.max_curvature,
+        config.seed,
+        outputs.files.0,
+        outputs.files.1,
+        padding,
+        &m.endpoints(),
+    );
+    write(&report, m, r, outputs)?;
+    summarise(&plan, config.seed);
+    Ok(Some(0))
+}
+
 /// Writes `--out` in its format and `--svg`, each atomically (a failed write leaves no
 /// half-written file), and notes that `--profile` and `--history` were not drawn: their
 /// pictures are of one forward curve, which a plan with cusps is not.

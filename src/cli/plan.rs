@@ -218,22 +218,30 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
         eprintln!("method {}, seed {seed}", flags.method.name());
     }
     let planning_started = std::time::Instant::now();
+    let outputs = super::maneuver::Outputs {
+        out: args.out.as_deref().map(|o| (o, flags.out_format)),
+        svg: args.svg.as_deref(),
+        forward_only_pictures: args.profile.is_some() || args.history.is_some(),
+        frame_id: &args.frame_id,
+        files: (&args.map, &args.robot),
+    };
     if slimepath::maneuver::plans_route_first(&r, &m.endpoints(), &config.method) {
-        let outputs = super::maneuver::Outputs {
-            out: args.out.as_deref().map(|o| (o, flags.out_format)),
-            svg: args.svg.as_deref(),
-            forward_only_pictures: args.profile.is_some() || args.history.is_some(),
-            frame_id: &args.frame_id,
-            files: (&args.map, &args.robot),
-        };
         let planned = super::maneuver::plan(&m, &r, &config, padding, &outputs, args.quiet);
         if let Some(code) = planned.map_err(|f| endpoint_failure(f, &args, padding))? {
             return Ok(code);
         }
     }
     // After a route-first attempt, the forward planner gets what is left of --time-limit.
-    let config = config.with_time_spent(planning_started.elapsed());
-    let plan = plan_with_progress(&m, &r, &config, args.quiet).map_err(|e| endpoint_context(e, &args, padding))?;
+    let left = config.with_time_spent(planning_started.elapsed());
+    let plan = plan_with_progress(&m, &r, &left, args.quiet).map_err(|e| endpoint_context(e, &args, padding))?;
+    if !plan.feasible() {
+        // Nothing smooth certified: the route search's arcs, if it finds a route.
+        let left = config.with_time_spent(planning_started.elapsed());
+        let rescued = super::maneuver::rescue(&m, &r, &left, padding, &outputs, args.quiet);
+        if let Some(code) = rescued.map_err(|f| endpoint_failure(f, &args, padding))? {
+            return Ok(code);
+        }
+    }
     write_outputs(&args, flags.out_format, &plan, (&m, &r), padding)?;
     Ok(summarise(&plan, &r, &m, seed))
 }

@@ -307,7 +307,15 @@ pub fn plan_problem(map: &map::Map, robot: &crate::robot::Robot, config: &Planne
         })
     };
     if !crate::maneuver::plans_route_first(robot, &map.endpoints(), &config.method) {
-        return forward(PlannedBy::Forward, None);
+        let run = forward(PlannedBy::Forward, None)?;
+        if !run.feasible {
+            // As `plan_for`: nothing smooth certified, so the route search's arcs if it finds a route.
+            let left = config.with_time_spent(started.elapsed());
+            if let Some(rescued) = crate::maneuver::rescue_with_route(&map.world, robot, map.endpoints(), &left)? {
+                return Ok(maneuver_run(&rescued, config.seed, started.elapsed().as_secs_f64()));
+            }
+        }
+        return Ok(run);
     }
     match plan_maneuvers(&map.world, robot, map.endpoints(), config)? {
         Maneuvers::Forward => forward(PlannedBy::ForwardRoute, None),
