@@ -8,7 +8,7 @@ use super::reeds_shepp;
 use super::sweep::Sweeper;
 use super::{angle_between, motions_cost, SearchConfig};
 use crate::geometry::Real;
-use dubins_paths::f64::{DubinsPath, PosRot};
+use dubins_paths::f64::{DubinsPath, Intermediate, PosRot};
 use dubins_paths::SegmentType;
 use std::f64::consts::TAU;
 
@@ -53,9 +53,15 @@ pub(super) fn dubins(from: Pose2, to: Pose2, rho: Real) -> Option<DubinsPath> {
         }
         path
     };
+    // The quantities every word shares are computed once (`DubinsPath::new` would redo them
+    // for each of the six words): the same numbers, a sixth of the trigonometry. The heuristic
+    // calls this for every successor the search generates.
+    let shared = Intermediate::new(q0, q1, rho);
     PathType::ALL
         .iter()
-        .filter_map(|&word| DubinsPath::new(q0, q1, rho, word).ok().map(unloop))
+        .filter_map(|&word| {
+            shared.word(word).ok().map(|param| unloop(DubinsPath { qi: q0, rho, param, path_type: word }))
+        })
         .min_by(|a, b| a.length().total_cmp(&b.length()))
 }
 

@@ -47,20 +47,29 @@ impl Lattice {
     }
 
     /// The cell containing `p`, `None` off the grid.
+    ///
+    /// Truncation, not `floor`: `floor` is a libm call on targets without SSE4.1 and was a
+    /// tenth of the search's time, and for the non-negative coordinates truncated here the two
+    /// agree.
+    #[inline]
     fn index_inside(&self, p: Point) -> Option<usize> {
-        let fx = ((p.x - self.origin.x) / self.cell).floor();
-        let fy = ((p.y - self.origin.y) / self.cell).floor();
+        let fx = (p.x - self.origin.x) / self.cell;
+        let fy = (p.y - self.origin.y) / self.cell;
         (fx >= 0.0 && fy >= 0.0 && fx < self.nx as Real && fy < self.ny as Real)
             .then(|| fy as usize * self.nx + fx as usize)
     }
 
     /// The cell containing `p`, where the closed upper bound belongs to the last cell.
+    ///
+    /// Without `floor` (see [`Lattice::index_inside`]): `floor(f) > −1` is `f ≥ 0`, `floor(f) ≤ n`
+    /// is `f < n + 1`, and a cast truncates (and saturates negatives at 0) as `floor` would here.
+    #[inline]
     fn index_clamped(&self, p: Point) -> Option<usize> {
-        let fx = ((p.x - self.origin.x) / self.cell).floor();
-        let fy = ((p.y - self.origin.y) / self.cell).floor();
+        let fx = (p.x - self.origin.x) / self.cell;
+        let fy = (p.y - self.origin.y) / self.cell;
         let x = (fx.max(0.0) as usize).min(self.nx - 1);
         let y = (fy.max(0.0) as usize).min(self.ny - 1);
-        (fx > -1.0 && fy > -1.0 && fx <= self.nx as Real && fy <= self.ny as Real).then_some(y * self.nx + x)
+        (fx >= 0.0 && fy >= 0.0 && fx < (self.nx + 1) as Real && fy < (self.ny + 1) as Real).then_some(y * self.nx + x)
     }
 
     /// Cell `i` and its up to eight neighbours, row by row from the lower left.

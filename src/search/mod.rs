@@ -56,7 +56,7 @@ use crate::world::World;
 use analytic::{analytic_expansion, dubins};
 use grid::Ordered;
 use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::{BinaryHeap, HashMap, HashSet};
 use std::f64::consts::TAU;
 use std::time::{Duration, Instant};
 use sweep::Sweeper;
@@ -246,6 +246,8 @@ impl SearchOutcome {
 struct Node {
     pose: Pose2,
     g: Real,
+    /// The heuristic at `pose`, m (kept: the analytic expansions' interval needs it again).
+    h: Real,
     parent: u32,
     motion: Motion,
     /// The gear of the last driven piece on the way here (`None` before the first).
@@ -289,6 +291,33 @@ fn motions_cost(config: &SearchConfig, motions: &[Motion], mut last_gear: Option
     }
     total
 }
+
+/// Hashes a bin key with one multiplication (Fibonacci hashing). The search looks bins up two
+/// or three times per successor, and std's SipHash, built against adversarial keys, was a
+/// noticeable part of an expansion; the keys here are the search's own. Only lookups use it
+/// (the maps are never iterated), so it cannot change a result.
+#[derive(Default, Clone, Copy)]
+struct BinHasher(u64);
+
+impl std::hash::Hasher for BinHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0.rotate_left(8) ^ b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        }
+    }
+    fn write_u64(&mut self, key: u64) {
+        // The high bits of the product mix every bit of the key; hashbrown reads the top bits
+        // for its control bytes and the low ones for the bucket, so fold them together.
+        let m = (self.0 ^ key).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        self.0 = m ^ (m >> 32);
+    }
+}
+
+type BinMap<V> = HashMap<u64, V, std::hash::BuildHasherDefault<BinHasher>>;
+type BinSet = HashSet<u64, std::hash::BuildHasherDefault<BinHasher>>;
 
 /// The primitive length: the full-curvature arc turns a whole number of heading bins and the
 /// piece is at least one cell diagonal long (Smac's rule), so neighbours leave their cell.
@@ -422,7 +451,7 @@ pub fn hybrid_astar(
     // forward; the Reeds–Shepp length (never longer) for one that may reverse, cached per bin
     // because its 48 closed forms cost microseconds; and the straight line for a robot that
     // turns on the spot, or when the goal heading is free.
-    let rs_cache: std::cell::RefCell<HashMap<u64, Real>> = std::cell::RefCell::new(HashMap::new());
+    let rs_cache: std::cell::RefCell<BinMap<Real>> = std::cell::RefCell::new(BinMap::default());
     let heuristic = |p: Pose2| -> Real {
         let h2 = grid.distance(Point::new(p.x, p.y));
         let euclid = (p.x - goal.x).hypot(p.y - goal.y);
@@ -538,17 +567,17 @@ impl Pass<'_> {
         out.stop = SearchStop::Exhausted;
         let spent = out.expansions;
         let origin = Motion::Drive { arc: Arc { kappa: 0.0, length: 0.0 }, gear: Gear::Forward };
-        let mut nodes = vec![Node { pose: self.start, g: 0.0, parent: u32::MAX, motion: origin, gear: None }];
+        let mut nodes = vec![Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None }];
         // Best node per bin; a bin is expanded at most once.
-        let mut best: HashMap<u64, u32> = HashMap::new();
-        let mut closed: std::collections::HashSet<u64> = std::collections::HashSet::new();
+        let mut best: BinMap<u32> = BinMap::default();
+        let mut closed: BinSet = BinSet::default();
         best.insert(bin_of(self.start), 0);
         let mut open = BinaryHeap::new();
         // Ties broken by insertion order, which keeps the search deterministic.
         open.push(Reverse((Ordered(h0), 0u32)));
         let mut since_analytic = usize::MAX / 2;
         while let Some(Reverse((_, idx))) = open.pop() {
-            let pose = nodes[idx as usize].pose;
+            let (pose, h) = (nodes[idx as usize].pose, nodes[idx as usize].h);
             if !closed.insert(bin_of(pose)) {
                 continue;
             }
@@ -561,7 +590,7 @@ impl Pass<'_> {
                 out.stop = SearchStop::TimeLimit;
                 return None;
             }
-            let interval = (((self.heuristic)(pose) / (config.analytic_expansion_ratio * self.step)) as usize).max(1);
+            let interval = ((h / (config.analytic_expansion_ratio * self.step)) as usize).max(1);
             since_analytic += 1;
             if since_analytic >= interval {
                 since_analytic = 0;
@@ -610,8 +639,8 @@ impl Pass<'_> {
     fn expand(
         &self,
         nodes: &mut Vec<Node>,
-        best: &mut HashMap<u64, u32>,
-        closed: &std::collections::HashSet<u64>,
+        best: &mut BinMap<u32>,
+        closed: &BinSet,
         open: &mut BinaryHeap<Reverse<(Ordered, u32)>>,
         idx: u32,
     ) {
@@ -633,7 +662,7 @@ impl Pass<'_> {
             }
             let id = nodes.len() as u32;
             let gear = motion.gear().or(parent_gear);
-            nodes.push(Node { pose: next, g: ng, parent: idx, motion: *motion, gear });
+            nodes.push(Node { pose: next, g: ng, h, parent: idx, motion: *motion, gear });
             best.insert(key, id);
             open.push(Reverse((Ordered(ng + h), id)));
         }

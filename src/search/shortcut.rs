@@ -88,7 +88,7 @@ pub(super) fn shortcut(sweeper: &Sweeper, config: &SearchConfig, route: Route, k
                     .into_iter()
                     .take(CANDIDATES_PER_PAIR)
                     .map(|(_, c)| c)
-                    .find(|c| sweeper.motions_are_free(poses[i], c));
+                    .find(|c| !sweeper.surely_blocked(poses[i], c, 0.1) && sweeper.motions_are_free(poses[i], c));
                 if let Some(replacement) = found {
                     kept.extend(replacement);
                     i = j;

@@ -13,6 +13,10 @@ use crate::geometry::{Pose, Real, Vector};
 use crate::robot::Footprint;
 use crate::world::World;
 
+/// How far above the margin (m) the clearance field's bound must be for a pose to count as
+/// clear without an exact query.
+const FIELD_SLACK: Real = 0.005;
+
 /// What one swept check needs: the world, the footprint and the tolerances.
 pub(crate) struct Sweeper<'a> {
     pub world: &'a World,
@@ -93,13 +97,22 @@ impl<'a> Sweeper<'a> {
 
     /// A lower bound on the obstacle clearance at `pose` from the field and the cover discs
     /// (−∞ without a field).
-    fn field_bound(&self, pose: Pose2) -> Real {
+    ///
+    /// Stops at the first disc whose bound is at most `floor` m and returns that bound: the
+    /// callers only compare the result with `floor`, so below it any such value answers as
+    /// the minimum would.
+    fn field_bound(&self, pose: Pose2, floor: Real) -> Real {
         let Some(field) = self.field else { return Real::NEG_INFINITY };
         let (s, c) = pose.theta.sin_cos();
-        self.cover
-            .iter()
-            .map(|&([x, y], r)| field.lower_bound(Vector::new(pose.x + c * x - s * y, pose.y + s * x + c * y)) - r)
-            .fold(Real::INFINITY, Real::min)
+        let mut least = Real::INFINITY;
+        for &([x, y], r) in &self.cover {
+            let b = field.lower_bound(Vector::new(pose.x + c * x - s * y, pose.y + s * x + c * y)) - r;
+            if b <= floor {
+                return b;
+            }
+            least = least.min(b);
+        }
+        least
     }
 
     /// Clearance of the footprint at `pose` to obstacles (capped at the search radius) and its
@@ -140,8 +153,8 @@ impl<'a> Sweeper<'a> {
             let pose = arc.advance(from, s);
             // The field's bound is a true lower bound, so advancing by it is as sound as by
             // the exact clearance; the exact query is needed only where the bound is small.
-            let quick = self.field_bound(pose);
-            let (c, b) = if quick > self.margin + 0.005 {
+            let quick = self.field_bound(pose, self.margin + FIELD_SLACK);
+            let (c, b) = if quick > self.margin + FIELD_SLACK {
                 (quick, self.bounds_margin(pose))
             } else if self.exact.get() {
                 self.clearance(pose)
@@ -173,8 +186,8 @@ impl<'a> Sweeper<'a> {
         let mut smallest = Real::INFINITY;
         for _ in 0..self.max_steps {
             let pose = Pose2 { theta: at.theta + angle.signum() * phi, ..at };
-            let quick = self.field_bound(pose);
-            let (c, b) = if quick > self.margin + 0.005 {
+            let quick = self.field_bound(pose, self.margin + FIELD_SLACK);
+            let (c, b) = if quick > self.margin + FIELD_SLACK {
                 (quick, self.bounds_margin(pose))
             } else if self.exact.get() {
                 self.clearance(pose)
@@ -192,6 +205,54 @@ impl<'a> Sweeper<'a> {
             phi = (phi + room / rate).min(total);
         }
         None
+    }
+
+    /// Whether the footprint driven through `motions` from `from` surely hits an obstacle or
+    /// leaves the map: some pose at most `spacing` m apart along the motions (visited coarse to
+    /// fine, so a long blocked candidate is usually caught after a few) overlaps an obstacle by
+    /// an exact parry test, or sticks out of the bounds. `false` says nothing.
+    ///
+    /// Why: a candidate that cuts through a wall otherwise costs a whole conservative sweep up
+    /// to the contact, hundreds of exact distance queries as the steps shrink near the wall.
+    /// Any overlap at a pose of the motion makes [`Sweeper::motions_are_free`] fail too (it
+    /// proves every pose clear), so checking this first never changes an answer.
+    pub fn surely_blocked(&self, from: Pose2, motions: &[Motion], spacing: Real) -> bool {
+        let total: Real = motions.iter().map(|m| m.driven().max(self.circumradius * spin_of(m).abs())).sum();
+        let n = ((total / spacing).ceil() as usize).clamp(1, 4096);
+        // Poses at the middles of n equal parts, in bisection order: the middle part first,
+        // then the middles of each half, and so on.
+        let at = |k: usize| -> Pose2 {
+            let mut s = (k as Real + 0.5) / n as Real * total;
+            let mut pose = from;
+            for m in motions {
+                let extent = m.driven().max(self.circumradius * spin_of(m).abs());
+                if s <= extent && extent > 0.0 {
+                    return m.advance(pose, s / extent);
+                }
+                s -= extent;
+                pose = m.end(pose);
+            }
+            pose
+        };
+        // Bit-reversed indices over the next power of two visit the parts coarse to fine.
+        let bits = n.next_power_of_two().trailing_zeros();
+        (0..n.next_power_of_two())
+            .map(|k| if bits == 0 { 0 } else { k.reverse_bits() >> (usize::BITS - bits) })
+            .filter(|&k| k < n)
+            .any(|k| self.pose_surely_blocked(at(k)))
+    }
+
+    /// Whether the footprint at `pose` surely overlaps an obstacle or leaves the map (exact
+    /// tests, skipped where the clearance field already proves the pose clear).
+    fn pose_surely_blocked(&self, pose: Pose2) -> bool {
+        if self.bounds_margin(pose) < -self.bounds_tolerance {
+            return true;
+        }
+        if self.field_bound(pose, 0.0) > 0.0 {
+            return false;
+        }
+        let p = Pose::new(Vector::new(pose.x, pose.y), pose.theta);
+        self.world.intersects(self.footprint, &p)
     }
 
     /// Whether every motion of `motions`, driven one after another from `from`, keeps the
@@ -213,5 +274,13 @@ impl<'a> Sweeper<'a> {
             Motion::Drive { arc, gear: Gear::Reverse } => self.arc_is_free(motion.end(from), &arc),
             Motion::Spin { angle } => self.spin_is_free(from, angle),
         }
+    }
+}
+
+/// The angle a spin turns, rad (0 for a driven piece).
+fn spin_of(m: &Motion) -> Real {
+    match m {
+        Motion::Spin { angle } => *angle,
+        Motion::Drive { .. } => 0.0,
     }
 }
