@@ -140,6 +140,21 @@ pub(super) fn analytic_candidates(
     kappa_max: Real,
     fix_heading: bool,
 ) -> Vec<Vec<Motion>> {
+    raw_candidates(config, from, to, kappa_max, fix_heading)
+        .into_iter()
+        .filter_map(|c| polished(from, to, c, kappa_max, fix_heading))
+        .collect()
+}
+
+/// [`analytic_candidates`] before polishing: the closed forms' own lengths, which miss `to`
+/// by rounding (about 1e-8 m at worst).
+pub(super) fn raw_candidates(
+    config: &SearchConfig,
+    from: Pose2,
+    to: Pose2,
+    kappa_max: Real,
+    fix_heading: bool,
+) -> Vec<Vec<Motion>> {
     let mut candidates: Vec<Vec<Motion>> = Vec::new();
     if let Some(d) = dubins(from, to, 1.0 / kappa_max) {
         let arcs = dubins_arcs(&d, kappa_max);
@@ -151,15 +166,22 @@ pub(super) fn analytic_candidates(
     if config.rotate_in_place {
         candidates.push(spin_straight_spin(from, to, fix_heading));
     }
-    // A candidate that still misses after polishing (a closed form gone wrong) is dropped, so a
-    // route never claims to reach a goal it does not: 1e-9 of the turning radius, and 1e-9 rad.
-    let (reach, turn) = (1e-9 / kappa_max, 1e-9);
     candidates
-        .into_iter()
-        .map(|c| polish(from, to, c, fix_heading))
-        .filter(|(_, r)| r[0].hypot(r[1]) <= reach && r[2].abs() <= turn)
-        .map(|(c, _)| c)
-        .collect()
+}
+
+/// A raw candidate ([`raw_candidates`]) polished onto `to` ([`polish`]), or `None` when it
+/// still misses (a closed form gone wrong), so a route never claims to reach a goal it does
+/// not: by more than 1e-9 of the turning radius, or 1e-9 rad.
+pub(super) fn polished(
+    from: Pose2,
+    to: Pose2,
+    candidate: Vec<Motion>,
+    kappa_max: Real,
+    fix_heading: bool,
+) -> Option<Vec<Motion>> {
+    let (reach, turn) = (1e-9 / kappa_max, 1e-9);
+    let (c, r) = polish(from, to, candidate, fix_heading);
+    (r[0].hypot(r[1]) <= reach && r[2].abs() <= turn).then_some(c)
 }
 
 /// The end pose's miss of `to`: position (m) and, when `fix_heading`, heading (rad).

@@ -11,10 +11,10 @@
 //! sweep as the search's primitives, and the planner proves every piece again
 //! ([`super::prove_motion_clear`]) before it reports anything as clear.
 
-use super::analytic::analytic_candidates;
+use super::analytic::{polished, raw_candidates};
 use super::arc::{Arc, Motion, Route};
 use super::sweep::Sweeper;
-use super::{merge_motions, motions_cost, SearchConfig};
+use super::{merge_motions, motion_cost, motions_cost, Gear, SearchConfig};
 use crate::geometry::Real;
 
 /// Full passes over the route; each pass only ever lowers the cost, and on the reversing
@@ -23,6 +23,30 @@ const PASSES: usize = 2;
 
 /// How many of the cheapest analytic candidates between two poses get a collision check.
 const CANDIDATES_PER_PAIR: usize = 4;
+
+/// How much cheaper than the stretch (m) an unpolished candidate may look and still be passed
+/// over: polishing changes a length by the closed form's rounding, about 1e-8 m.
+const RAW_COST_SLACK: Real = 1e-6;
+
+/// [`motions_cost`] of `motions` followed by `next`, without building the joined list (the
+/// same sum in the same order).
+fn cost_then(
+    config: &SearchConfig,
+    motions: &[Motion],
+    next: Option<Motion>,
+    mut last_gear: Option<Gear>,
+    mut last_kappa: Real,
+) -> Real {
+    let mut total = 0.0;
+    for m in motions.iter().chain(next.as_ref()) {
+        total += motion_cost(config, m, last_gear, last_kappa);
+        if let Motion::Drive { arc, gear } = m {
+            last_gear = Some(*gear);
+            last_kappa = arc.kappa;
+        }
+    }
+    total
+}
 
 /// The motions of `route` cut into pieces at most `step` m long (spins at most `step_angle`
 /// rad), so that poses between primitives' ends can anchor a shortcut too.
@@ -68,20 +92,35 @@ pub(super) fn shortcut(sweeper: &Sweeper, config: &SearchConfig, route: Route, k
             // The cost of a stretch depends on the gear and curvature driven before it (cusp
             // and direction-change penalties) and on the piece after it (a cusp there).
             let (last_gear, last_kappa) = last_state(&kept);
+            // The cost of pieces[i..k] for every k, folded from i in driving order (the same
+            // sums, in the same order, as costing each stretch on its own), and the state
+            // after each: one pass per i instead of one per (i, j).
+            let mut acc = Vec::with_capacity(pieces.len() + 1 - i);
+            let mut state = (last_gear, last_kappa);
+            let mut total = 0.0;
+            acc.push((total, state));
+            for m in &pieces[i..] {
+                total += motion_cost(config, m, state.0, state.1);
+                if let Motion::Drive { arc, gear } = m {
+                    state = (Some(*gear), arc.kappa);
+                }
+                acc.push((total, state));
+            }
             let mut jumped = false;
             for j in (i + 2..=pieces.len()).rev() {
                 let next = pieces.get(j).copied();
-                let cost = |stretch: &[Motion]| {
-                    let with_next: Vec<Motion> = stretch.iter().copied().chain(next).collect();
-                    motions_cost(config, &with_next, last_gear, last_kappa)
-                };
-                let old = cost(&pieces[i..j]);
-                let mut cheaper: Vec<(Real, Vec<Motion>)> =
-                    analytic_candidates(config, poses[i], poses[j], kappa_max, true)
-                        .into_iter()
-                        .map(|c| (cost(&c), c))
-                        .filter(|(c, _)| *c < old - 1e-9)
-                        .collect();
+                let (stretch, (g, k)) = acc[j - i];
+                let old = next.map_or(stretch, |n| stretch + motion_cost(config, &n, g, k));
+                let cost = |c: &[Motion]| cost_then(config, c, next, last_gear, last_kappa);
+                // Cost first, on the closed forms' own lengths (polishing moves them by about
+                // 1e-8 m, far less than the slack), then polish the few that may pay.
+                let mut cheaper: Vec<(Real, Vec<Motion>)> = raw_candidates(config, poses[i], poses[j], kappa_max, true)
+                    .into_iter()
+                    .filter(|c| cost(c) < old - 1e-9 + RAW_COST_SLACK)
+                    .filter_map(|c| polished(poses[i], poses[j], c, kappa_max, true))
+                    .map(|c| (cost(&c), c))
+                    .filter(|(c, _)| *c < old - 1e-9)
+                    .collect();
                 // A stable sort on cost: ties keep the candidates' fixed order.
                 cheaper.sort_by(|a, b| a.0.total_cmp(&b.0));
                 let found = cheaper
@@ -113,7 +152,7 @@ pub(super) fn shortcut(sweeper: &Sweeper, config: &SearchConfig, route: Route, k
 
 /// The gear and steering curvature of the last driven piece of `motions` (what the cost of the
 /// next piece depends on).
-fn last_state(motions: &[Motion]) -> (Option<super::Gear>, Real) {
+fn last_state(motions: &[Motion]) -> (Option<Gear>, Real) {
     motions
         .iter()
         .rev()
