@@ -503,6 +503,11 @@ pub fn hybrid_astar(
     out
 }
 
+/// Most expansions of the first, field-only pass before the exact pass takes over. Every
+/// problem of the heading-constrained suite that the field-only pass solves at all, it solves
+/// within 53,000 expansions; the ones it cannot solve cost it the whole cap.
+const FIELD_PASS_EXPANSIONS: usize = 60_000;
+
 /// The grids [`hybrid_astar`] builds once per search.
 struct Fields {
     /// Fine clearance field for the primitives' sweeps.
@@ -582,7 +587,16 @@ impl Pass<'_> {
                 continue;
             }
             out.expansions += 1;
-            if out.expansions - spent > config.max_expansions {
+            // The field-only pass gets a share of the budget: where the route must pass
+            // closer to walls than the field's slack, it is blind to it and would spend the
+            // whole cap (racks-1-large-car: 150,000 expansions, then 565 with exact queries)
+            // or end on a long detour (racks-1-car: 46.9 m where the exact pass finds 24.3 m).
+            let cap = if self.sweeper.exact.get() {
+                config.max_expansions
+            } else {
+                config.max_expansions.min(FIELD_PASS_EXPANSIONS)
+            };
+            if out.expansions - spent > cap {
                 out.stop = SearchStop::ExpansionLimit;
                 return None;
             }
