@@ -74,7 +74,8 @@ use crate::geometry::{Point, Real};
 use crate::planner::{plan_along, plan_in, Method, Plan, PlannerConfig};
 use crate::robot::{Footprint, FootprintShape, Robot};
 use crate::search::{
-    hybrid_astar, prove_motion_clear, ArcPath, Gear, Motion, Pose2, Route, RouteSegment, SearchConfig, SearchSummary,
+    hybrid_astar, prove_motion_clear, ArcPath, Gear, Motion, Pose2, Route, RouteSegment, SearchConfig, SearchStop,
+    SearchSummary,
 };
 use crate::task::Endpoints;
 use crate::world::World;
@@ -334,9 +335,15 @@ pub enum Maneuvers {
 /// distance between its end poses) before the refinement is tried.
 const SMOOTHING_GAIN: Real = 0.01;
 
-/// Most expansions of the route-first search for a robot that only drives forward: the
-/// forward planner's own seed search has the same cap.
-const ROUTE_FIRST_EXPANSIONS: usize = 150_000;
+/// Most expansions of each pass of the route-first search for a robot that only drives
+/// forward. Every route of the heading-constrained suite found at κ_max took at most 60,415
+/// (`racks-1-car`); a search that needs more is better retried on the coarser lattice of
+/// [`RELAXED_CURVATURE`], and then left to the forward planner.
+const ROUTE_FIRST_EXPANSIONS: usize = 60_000;
+
+/// The fraction of κ_max of the retry after a forward route-first search ran out of expansions
+/// (the forward planner's own seed search turns at the same fraction).
+const RELAXED_CURVATURE: Real = 0.85;
 
 /// Whether [`plan_maneuvers`] plans for `robot` from a Hybrid-A* route first, rather than
 /// leaving it to the forward planner: a robot that may reverse or turn on the spot, and, for
@@ -465,8 +472,24 @@ fn plan_route(
     // for a smoothing step; at 0.85 κ_max (the forward planner's choice) the suite's U-turns
     // and parking manoeuvres came out 10-20 % longer.
     let began = Instant::now();
-    let out = hybrid_astar(world, &robot.footprint, kappa, start_pose, endpoints.headings.goal, goal_pose, &search);
-    let summary = out.summary(began.elapsed().as_secs_f64());
+    let mut out = hybrid_astar(world, &robot.footprint, kappa, start_pose, endpoints.headings.goal, goal_pose, &search);
+    let mut summary = out.summary(began.elapsed().as_secs_f64());
+    if out.route.is_none() && out.stop == SearchStop::ExpansionLimit && !capabilities.any() {
+        // The lattice at κ_max is the finest (its cells and primitives scale with the turning
+        // radius), so on a large map it can run out of expansions where a slightly wider
+        // turning radius finds the route at once (`blocks-2-rect`: none in 120,000 expansions
+        // at κ_max, a 42.14 m route in 28,396 at 0.85 κ_max). Its arcs are as certified.
+        let again = Instant::now();
+        let search = SearchConfig { time_limit: remaining(), ..search };
+        let relaxed = kappa * RELAXED_CURVATURE;
+        out = hybrid_astar(world, &robot.footprint, relaxed, start_pose, endpoints.headings.goal, goal_pose, &search);
+        let second = out.summary(again.elapsed().as_secs_f64());
+        summary = SearchSummary {
+            expansions: summary.expansions + second.expansions,
+            time_s: summary.time_s + second.time_s,
+            ..second
+        };
+    }
     let Some(route) = out.route else { return Ok(Maneuvers::NoRoute(summary)) };
     if route.as_forward().is_some() && !route_first {
         return Ok(Maneuvers::Forward);

@@ -643,7 +643,9 @@ impl Pass<'_> {
         let mut route = Route { start: self.start, motions: merge_motions(motions) };
         if config.shortcut {
             sweeper.exact.set(true);
-            route = shortcut::shortcut(sweeper, config, route, self.kappa_max, self.step);
+            // The search's time limit covers its shortcutting too.
+            let deadline = config.time_limit.map(|t| self.began + t);
+            route = shortcut::shortcut(sweeper, config, route, self.kappa_max, self.step, deadline);
         }
         Some(route)
     }

@@ -72,7 +72,17 @@ fn subdivide(motions: &[Motion], step: Real, step_angle: Real) -> Vec<Motion> {
 /// clear; the search's cost ([`motions_cost`]) decides what is cheaper, so penalties for
 /// reversing, cusps and spins count here as they do in the search. Deterministic: pairs are
 /// tried in a fixed order (each start pose against the farthest end pose first).
-pub(super) fn shortcut(sweeper: &Sweeper, config: &SearchConfig, route: Route, kappa_max: Real, step: Real) -> Route {
+///
+/// Past `deadline` the rest of the route is kept as it is (it is still a valid route), so the
+/// result is deterministic unless the time limit stops it.
+pub(super) fn shortcut(
+    sweeper: &Sweeper,
+    config: &SearchConfig,
+    route: Route,
+    kappa_max: Real,
+    step: Real,
+    deadline: Option<std::time::Instant>,
+) -> Route {
     let mut motions = merge_motions(route.motions.clone());
     let cost_of = |m: &[Motion]| motions_cost(config, m, None, 0.0);
     for _ in 0..PASSES {
@@ -89,6 +99,10 @@ pub(super) fn shortcut(sweeper: &Sweeper, config: &SearchConfig, route: Route, k
         let mut kept: Vec<Motion> = Vec::new();
         let mut i = 0;
         while i < pieces.len() {
+            if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+                kept.extend_from_slice(&pieces[i..]);
+                break;
+            }
             // The cost of a stretch depends on the gear and curvature driven before it (cusp
             // and direction-change penalties) and on the piece after it (a cusp there).
             let (last_gear, last_kappa) = last_state(&kept);
