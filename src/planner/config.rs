@@ -181,7 +181,7 @@ pub struct PlannerConfig {
     /// For a route-first plan that drives forward only ([`crate::maneuver::plans_route_first`]),
     /// also refine the route into a smooth curve and keep it when it certifies shorter than the
     /// route's arcs. Off by default: on the heading-constrained suite the smooth curve was
-    /// shorter on 2 of 32 problems, by at most 0.7 %, and cost 1–5 s per plan, because a curve
+    /// shorter on 3 of 32 problems, by at most 0.7 %, and cost 1–8 s per plan, because a curve
     /// with continuous curvature cannot turn at exactly κ_max where the arcs do. Turn it on for
     /// a controller that needs continuous curvature where it certifies. The runs of a plan with
     /// cusps or turns on the spot are always refined this way.
