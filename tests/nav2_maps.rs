@@ -82,3 +82,28 @@ fn nav2_depot_rect_diffdrive_certifies_within_3_percent_of_the_exact_bound() {
     assert!(cert.length >= bound - 1e-9, "{} m is shorter than the bound {bound} m", cert.length);
     assert!(cert.length <= 1.03 * bound, "{} m is more than 3 % over the bound {bound} m", cert.length);
 }
+
+/// The diff-drive (R_min 1 m) between the turtlebot3 world's pillars, free headings: no smooth
+/// curve certifies (the disc seeds squeeze through with turns tighter than R_min), so `plan_for`
+/// falls back on the route search's arcs (`maneuver::rescue_with_route`): certified, one forward
+/// run, no shorter than the exact bound and within 3 % of it; the smooth plan alone fails.
+#[test]
+fn nav2_turtlebot3_world_rect_diffdrive_is_rescued_by_the_route_within_3_percent() {
+    use slimepath::maneuver::{plan_for, AnyPlan, PlannedSegment, SegmentCurve};
+    let dir = TempDir::new("rescue");
+    let world = import(&dir, "nav2_turtlebot3_world.yaml", "-1.9,-0.5", "1.9,0.5");
+    let rect = robot("rect-diffdrive.urdf");
+    let bound = exact_bound(&world, &rect);
+    let config = PlannerConfig { seed: 1, ..Default::default() };
+    assert!(!plan(&world, &rect, &config).unwrap().feasible(), "the smooth planner alone now certifies");
+    let AnyPlan::Maneuvers(rescued) = plan_for(&world.world, &rect, world.endpoints(), &config).unwrap() else {
+        panic!("no route fallback")
+    };
+    assert!(rescued.feasible());
+    assert!(matches!(
+        rescued.segments.as_slice(),
+        [PlannedSegment::Drive { curve: SegmentCurve::Arcs { clear: true, .. }, .. }]
+    ));
+    let length = rescued.length();
+    assert!(length >= bound - 1e-9 && length <= 1.03 * bound, "{length} m against the bound {bound} m");
+}
