@@ -61,19 +61,7 @@ pub(super) fn plan(
         }
         Maneuvers::Forward | Maneuvers::NoRoute(_) => return Ok(None),
     };
-    let report = ManeuverReport::new(
-        &plan,
-        r.capabilities,
-        r.max_curvature,
-        config.seed,
-        outputs.files.0,
-        outputs.files.1,
-        padding,
-        &m.endpoints(),
-    );
-    write(&report, m, r, outputs)?;
-    summarise(&plan, config.seed);
-    Ok(Some(0))
+    finish(&plan, m, r, config.seed, padding, outputs)
 }
 
 /// After a forward plan that did not certify: the route search's arcs when it finds a route
@@ -93,18 +81,22 @@ pub(super) fn rescue(
     if !quiet {
         eprintln!("note: no smooth curve certified; the route search's arcs and lines did");
     }
-    let report = ManeuverReport::new(
-        &plan,
-        r.capabilities,
-        r.max_curvature,
-        config.seed,
-        outputs.files.0,
-        outputs.files.1,
-        padding,
-        &m.endpoints(),
-    );
+    finish(&plan, m, r, config.seed, padding, outputs)
+}
+
+/// The report of a certified `plan` written to the outputs and summarised: exit 0.
+fn finish(
+    plan: &ManeuverPlan,
+    m: &Map,
+    r: &Robot,
+    seed: u64,
+    padding: f64,
+    outputs: &Outputs<'_>,
+) -> Result<Option<u8>, Failure> {
+    let (map, robot) = outputs.files;
+    let report = ManeuverReport::new(plan, r.capabilities, r.max_curvature, seed, map, robot, padding, &m.endpoints());
     write(&report, m, r, outputs)?;
-    summarise(&plan, config.seed);
+    summarise(plan, seed);
     Ok(Some(0))
 }
 
