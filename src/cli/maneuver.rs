@@ -133,9 +133,7 @@ fn summarise(plan: &ManeuverPlan, seed: u64) {
         // search's arcs jump in curvature where an arc meets a line; the smooth curve is C1/C2).
         let (kind, kappa) = match curve {
             SegmentCurve::Smooth(p) => ("smooth curve", p.certificate.max_curvature),
-            SegmentCurve::Arcs { path, .. } => {
-                ("the route's arcs and lines", path.pieces.iter().map(|a| a.kappa.abs()).fold(0.0, f64::max))
-            }
+            SegmentCurve::Arcs { path, .. } => ("the route's arcs and lines", path.max_curvature()),
         };
         println!(
             "feasible: length {:.3} m, {kind}, max curvature {kappa:.4} 1/m, {:.1} ms, seed {seed}",

@@ -12,9 +12,9 @@
 //! ([`Capabilities::rotate_in_place`]), [`plan_maneuvers`] first runs the Hybrid-A* search
 //! ([`crate::search`]) with reverse primitives, Reeds–Shepp expansions and rotations, whose
 //! penalties (Smac's `reverse_penalty`, a cusp penalty, a cost per radian turned) make it
-//! reverse only when that pays. A route that never reverses or turns in place is left to the
-//! forward planner ([`Maneuvers::Forward`]), so such robots plan exactly as before wherever a
-//! forward path is the better one.
+//! reverse only when that pays. A route that never reverses or turns in place is one forward
+//! run when an end heading is fixed, and is left to the forward planner
+//! ([`Maneuvers::Forward`]) when both are free, so such robots plan as before there.
 //!
 //! Otherwise the route is cut at its cusps and turns ([`crate::search::Route::segments`]).
 //! Each run in one gear is planned and certified by the forward planner on its own, with both
@@ -357,19 +357,21 @@ const RELAXED_CURVATURE: Real = 0.85;
 /// enter an aisle) is decided by the turns at the robot's own κ_max, which a search over
 /// position and heading finds, and the search's arcs are a certified answer by themselves.
 /// Measured on the heading-constrained suite (`maps/suite`), that route was at or below OMPL's
-/// BIT* on Dubins curves on 31 of 32 problems, where the smooth curves, which cannot turn at
+/// BIT* on Dubins curves on all 32 problems, where the smooth curves, which cannot turn at
 /// exactly κ_max, came out up to 170 % longer in parking lots and rack aisles
 /// (`docs/quality.md`). Free headings (and robots without a limit) keep the forward planner:
 /// its exact disc seeds already find the route there.
 pub fn plans_route_first(robot: &Robot, endpoints: &Endpoints, method: &Method) -> bool {
-    robot.capabilities.any() || (*method == Method::Slimepath && forward_route_first(robot, endpoints))
+    robot.capabilities.any() || forward_route_first(robot, endpoints, method)
 }
 
-/// A curvature-limited robot with a fixed start or goal heading: its forward route is the
-/// answer (one run), not left to the forward planner.
-fn forward_route_first(robot: &Robot, endpoints: &Endpoints) -> bool {
+/// For the default method, a curvature-limited robot with a fixed start or goal heading: its
+/// forward route is the answer (one run), not left to the forward planner.
+fn forward_route_first(robot: &Robot, endpoints: &Endpoints, method: &Method) -> bool {
     let headings = endpoints.headings;
-    robot.max_curvature.is_some() && (headings.start.is_some() || headings.goal.is_some())
+    *method == Method::Slimepath
+        && robot.max_curvature.is_some()
+        && (headings.start.is_some() || headings.goal.is_some())
 }
 
 /// Plans from a Hybrid-A* route for a robot that may reverse or turn on the spot
@@ -378,8 +380,7 @@ fn forward_route_first(robot: &Robot, endpoints: &Endpoints) -> bool {
 ///
 /// Deterministic for a given seed unless a time limit stops a search.
 pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<Maneuvers> {
-    let route_first = config.method == Method::Slimepath && forward_route_first(robot, &endpoints);
-    plan_route(world, robot, endpoints, config, route_first)
+    plan_route(world, robot, endpoints, config, forward_route_first(robot, &endpoints, &config.method))
 }
 
 /// Start headings [`rescue_with_route`] tries when the start heading is free: turns off the

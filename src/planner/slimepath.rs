@@ -103,6 +103,8 @@ pub(super) fn run(ctx: &mut Context<'_, '_>) -> Result<Vec<RunResult>> {
 /// The refinement of a given route alone ([`super::plan_along`]): its node sets
 /// ([`route_node_sets`]) as the only starts, with repair; no draws from the generator.
 fn smooth_route(ctx: &Context<'_, '_>, route: &crate::search::ArcPath) -> RunResult {
+    // Nodes are spaced in turning radii; a robot without a limit (a caller's own route) gets
+    // the route's length as its radius, so the fewest nodes (3).
     let kappa = ctx.robot.max_curvature.unwrap_or(1.0 / route.length().max(1e-9));
     let node_sets = route_node_sets(std::slice::from_ref(route), kappa);
     let setup = Setup::new(ctx, &node_sets);
