@@ -193,7 +193,7 @@ fn arcs_through(run: &[DirectedPose], turn: Real) -> Option<ArcPath> {
             return None;
         }
         let (kappa, length) = if phi == 0.0 { (0.0, d) } else { (2.0 * phi.sin() / d, d * phi / phi.sin()) };
-        pieces.push(Arc { kappa, length });
+        pieces.push(Arc::new(kappa, length));
     }
     (!pieces.is_empty()).then(|| ArcPath { start: pose(&run[0]), pieces })
 }
@@ -210,7 +210,7 @@ mod tests {
         // curvature 0.5 /m exactly (to rounding), the line with 0.
         let path = ArcPath {
             start: Pose2::new(1.0, 2.0, 0.3),
-            pieces: vec![Arc { kappa: 0.5, length: 1.5 }, Arc { kappa: 0.0, length: 1.0 }],
+            pieces: vec![Arc::new(0.5, 1.5), Arc::new(0.0, 1.0)],
         };
         let run: Vec<DirectedPose> = arc_samples(&path, 0.05)
             .iter()

@@ -313,7 +313,7 @@ pub(crate) fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<(Real, Real, Rea
         for i in 1..=n {
             let d = arc.length * i as Real / n as Real;
             let p = arc.advance(at, d);
-            out.push((s + d, p.x, p.y, p.theta, arc.kappa));
+            out.push((s + d, p.x, p.y, p.theta, arc.kappa_at(d)));
         }
         at = arc.advance(at, arc.length);
         s += arc.length;

@@ -418,7 +418,7 @@ mod tests {
 
     fn outcome(route_length: Option<Real>, expansions: usize) -> SearchOutcome {
         let path = route_length
-            .map(|length| ArcPath { start: Pose2::new(0.0, 0.0, 0.0), pieces: vec![Arc { kappa: 0.0, length }] });
+            .map(|length| ArcPath { start: Pose2::new(0.0, 0.0, 0.0), pieces: vec![Arc::new(0.0, length)] });
         let stop = if path.is_some() { SearchStop::Found } else { SearchStop::Exhausted };
         SearchOutcome {
             path,

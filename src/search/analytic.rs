@@ -76,7 +76,7 @@ pub(super) fn dubins_arcs(path: &DubinsPath, kappa_max: Real) -> Vec<Arc> {
                 SegmentType::R => -kappa_max,
                 SegmentType::S => 0.0,
             };
-            (length > 1e-12).then_some(Arc { kappa, length })
+            (length > 1e-12).then_some(Arc::new(kappa, length))
         })
         .collect()
 }
@@ -287,7 +287,7 @@ pub(super) fn spin_straight_spin(from: Pose2, to: Pose2, fix_heading: bool) -> V
             out.push(Motion::Spin { angle: turn });
         }
         heading = face;
-        out.push(Motion::Drive { arc: Arc { kappa: 0.0, length: dist }, gear: Gear::Forward });
+        out.push(Motion::Drive { arc: Arc::new(0.0, dist), gear: Gear::Forward });
     }
     if fix_heading {
         let turn = angle_between(heading, to.theta);

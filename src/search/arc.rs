@@ -22,22 +22,81 @@ impl Pose2 {
     }
 }
 
-/// A piece of constant curvature driven forward: a straight segment when `kappa` is 0, else a
-/// circular arc of radius 1/|kappa| turning left for positive `kappa`.
+/// A piece of linearly varying curvature driven forward: κ(s) = `kappa` + `sharpness` · s for
+/// s ∈ [0, `length`]. With `sharpness` 0 (every piece of a robot without a sharpness limit) it
+/// is a straight segment when `kappa` is 0, else a circular arc of radius 1/|kappa| turning
+/// left for positive `kappa`; otherwise it is a piece of a clothoid (Euler spiral), the
+/// transition a car drives while it turns its steering wheel at a constant rate.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct Arc {
-    /// Signed curvature, 1/m (positive turns left).
+    /// Signed curvature at the start, 1/m (positive turns left).
     pub kappa: Real,
     /// Arc length, m (≥ 0).
     pub length: Real,
+    /// dκ/ds along the piece, 1/m² (0 for lines and arcs).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub sharpness: Real,
 }
 
+fn is_zero(v: &Real) -> bool {
+    *v == 0.0
+}
+
+/// Gauss–Legendre nodes and weights on [−1, 1], 10 points: exact for polynomials of degree 19,
+/// and for cos/sin of a heading that turns by at most 0.5 rad per subinterval (and bends by at
+/// most 0.5 rad through its quadratic term) accurate to rounding.
+const GAUSS_LEGENDRE_10: [(Real, Real); 5] = [
+    (0.148_874_338_981_631_2, 0.295_524_224_714_752_9),
+    (0.433_395_394_129_247_2, 0.269_266_719_309_996_4),
+    (0.679_409_568_299_024_4, 0.219_086_362_515_982_04),
+    (0.865_063_366_688_984_5, 0.149_451_349_150_580_6),
+    (0.973_906_528_517_171_7, 0.066_671_344_308_688_14),
+];
+
 impl Arc {
-    /// The pose reached after driving `s` m along this arc from `from`.
+    /// A line (`kappa` 0) or a circular arc: constant curvature `kappa` (1/m) for `length` m.
+    pub const fn new(kappa: Real, length: Real) -> Arc {
+        Arc { kappa, length, sharpness: 0.0 }
+    }
+
+    /// A clothoid piece: curvature `kappa` (1/m) at its start, changing by `sharpness` (1/m²)
+    /// per metre, for `length` m.
+    pub const fn clothoid(kappa: Real, sharpness: Real, length: Real) -> Arc {
+        Arc { kappa, length, sharpness }
+    }
+
+    /// Curvature `s` m into the piece, 1/m.
+    pub fn kappa_at(&self, s: Real) -> Real {
+        self.kappa + self.sharpness * s
+    }
+
+    /// Curvature at the end of the piece, 1/m.
+    pub fn kappa_end(&self) -> Real {
+        self.kappa_at(self.length)
+    }
+
+    /// Largest |κ| on the piece, 1/m: κ is linear in s, so at one of its ends.
+    pub fn max_abs_kappa(&self) -> Real {
+        self.kappa.abs().max(self.kappa_end().abs())
+    }
+
+    /// The piece cut into `n` equal consecutive pieces (the same curve).
+    pub fn split(&self, n: usize) -> impl Iterator<Item = Arc> + '_ {
+        let part = self.length / n as Real;
+        (0..n).map(move |k| Arc { kappa: self.kappa_at(part * k as Real), length: part, sharpness: self.sharpness })
+    }
+
+    /// The pose reached after driving `s` m along this arc from `from`; a negative `s` drives
+    /// it backwards (the body turns by −κ per metre reversed, as a car's does).
     ///
-    /// Uses the chord form (sin(Δθ/2) based), which stays accurate for tiny curvatures where
-    /// the textbook (sin(θ+Δθ) − sin θ)/κ loses all its digits.
+    /// Lines and arcs use the chord form (sin(Δθ/2) based), which stays accurate for tiny
+    /// curvatures where the textbook (sin(θ+Δθ) − sin θ)/κ loses all its digits. Clothoid
+    /// pieces integrate the heading θ(u) = θ₀ + g(κu + σu²/2) by Gauss–Legendre quadrature
+    /// (the Fresnel integrals in closed form lose digits for small σ, where this does not).
     pub fn advance(&self, from: Pose2, s: Real) -> Pose2 {
+        if self.sharpness != 0.0 {
+            return self.advance_clothoid(from, s);
+        }
         let dtheta = self.kappa * s;
         // Chord length 2 sin(Δθ/2)/κ, written as s·sinc(Δθ/2) so that κ → 0 is exact.
         let half = 0.5 * dtheta;
@@ -45,6 +104,32 @@ impl Arc {
         let chord = s * sinc;
         let dir = from.theta + half;
         Pose2 { x: from.x + chord * dir.cos(), y: from.y + chord * dir.sin(), theta: from.theta + dtheta }
+    }
+
+    fn advance_clothoid(&self, from: Pose2, s: Real) -> Pose2 {
+        let (g, u) = (s.signum(), s.abs());
+        let (k, sigma) = (self.kappa, self.sharpness);
+        let heading = |v: Real| from.theta + g * (k * v + 0.5 * sigma * v * v);
+        // Subintervals short enough that the heading turns by at most 0.5 rad in each, through
+        // either its linear or its quadratic part.
+        let k_most = k.abs().max((k + sigma * u).abs());
+        let parts = ((u * k_most / 0.5).max(u * (sigma.abs() / 1.0).sqrt() / 0.7).ceil() as usize).max(1);
+        let h = u / parts as Real;
+        let (mut x, mut y) = (0.0, 0.0);
+        for p in 0..parts {
+            let mid = (p as Real + 0.5) * h;
+            let (mut cx, mut cy) = (0.0, 0.0);
+            for &(node, weight) in &GAUSS_LEGENDRE_10 {
+                for v in [mid - 0.5 * h * node, mid + 0.5 * h * node] {
+                    let (sin, cos) = heading(v).sin_cos();
+                    cx += weight * cos;
+                    cy += weight * sin;
+                }
+            }
+            x += 0.5 * h * cx;
+            y += 0.5 * h * cy;
+        }
+        Pose2 { x: from.x + g * x, y: from.y + g * y, theta: heading(u) }
     }
 }
 
@@ -69,9 +154,37 @@ impl ArcPath {
         self.pieces.iter().fold(self.start, |p, a| a.advance(p, a.length))
     }
 
-    /// Largest |κ| of any piece, 1/m.
+    /// Largest |κ| of any piece, 1/m (exact: κ is linear along each piece).
     pub fn max_curvature(&self) -> Real {
-        self.pieces.iter().map(|a| a.kappa.abs()).fold(0.0, Real::max)
+        self.pieces.iter().map(Arc::max_abs_kappa).fold(0.0, Real::max)
+    }
+
+    /// Largest |dκ/ds| of any piece, 1/m² (exact; 0 for lines and arcs). Curvature jumps
+    /// between pieces are not counted here: see [`ArcPath::largest_curvature_jump`].
+    pub fn max_sharpness(&self) -> Real {
+        self.pieces.iter().filter(|a| a.length > 0.0).map(|a| a.sharpness.abs()).fold(0.0, Real::max)
+    }
+
+    /// The largest jump of curvature between consecutive pieces, 1/m, with the arc length (m)
+    /// where it happens; `None` for fewer than two pieces. A jump is where a car would have to
+    /// turn its wheels at once.
+    pub fn largest_curvature_jump(&self) -> Option<(Real, Real)> {
+        let mut s = 0.0;
+        let mut worst: Option<(Real, Real)> = None;
+        for w in self.pieces.windows(2) {
+            s += w[0].length;
+            let jump = (w[1].kappa - w[0].kappa_end()).abs();
+            if worst.is_none_or(|(j, _)| jump > j) {
+                worst = Some((jump, s));
+            }
+        }
+        worst
+    }
+
+    /// Whether curvature is continuous along the path: no jump between consecutive pieces
+    /// above `tolerance` (1/m).
+    pub fn curvature_continuous(&self, tolerance: Real) -> bool {
+        self.largest_curvature_jump().is_none_or(|(j, _)| j <= tolerance)
     }
 
     /// Poses at most `step` m apart along the path, both ends included.
@@ -306,7 +419,7 @@ impl Route {
                     // curvature: the body turns by κ·(−s) while the travel heading is body + π.
                     let piece = match gear {
                         Gear::Forward => arc,
-                        Gear::Reverse => Arc { kappa: -arc.kappa, length: arc.length },
+                        Gear::Reverse => Arc { kappa: -arc.kappa, length: arc.length, sharpness: -arc.sharpness },
                     };
                     match out.last_mut() {
                         Some(RouteSegment::Drive { gear: g, path }) if *g == gear => path.pieces.push(piece),
@@ -331,7 +444,7 @@ mod tests {
 
     #[test]
     fn a_half_circle_ends_opposite_at_twice_the_radius() {
-        let a = Arc { kappa: 0.5, length: PI * 2.0 };
+        let a = Arc::new(0.5, PI * 2.0);
         let p = a.advance(Pose2::new(1.0, 1.0, 0.0), a.length);
         assert!((p.x - 1.0).abs() < 1e-12 && (p.y - 5.0).abs() < 1e-12, "{p:?}");
         assert!((p.theta - PI).abs() < 1e-12);
@@ -339,8 +452,8 @@ mod tests {
 
     #[test]
     fn a_straight_piece_and_a_nearly_straight_arc_agree() {
-        let s = Arc { kappa: 0.0, length: 3.0 }.advance(Pose2::new(0.0, 0.0, 0.3), 3.0);
-        let k = Arc { kappa: 1e-12, length: 3.0 }.advance(Pose2::new(0.0, 0.0, 0.3), 3.0);
+        let s = Arc::new(0.0, 3.0).advance(Pose2::new(0.0, 0.0, 0.3), 3.0);
+        let k = Arc::new(1e-12, 3.0).advance(Pose2::new(0.0, 0.0, 0.3), 3.0);
         assert!((s.x - k.x).abs() < 1e-11 && (s.y - k.y).abs() < 1e-11);
         assert!((s.x - 3.0 * 0.3f64.cos()).abs() < 1e-15);
     }
@@ -351,11 +464,11 @@ mod tests {
         let route = Route {
             start,
             motions: vec![
-                Motion::Drive { arc: Arc { kappa: 0.5, length: 2.0 }, gear: Gear::Forward },
-                Motion::Drive { arc: Arc { kappa: 0.5, length: 1.5 }, gear: Gear::Reverse },
+                Motion::Drive { arc: Arc::new(0.5, 2.0), gear: Gear::Forward },
+                Motion::Drive { arc: Arc::new(0.5, 1.5), gear: Gear::Reverse },
                 Motion::Spin { angle: 0.3 },
                 Motion::Spin { angle: -0.1 },
-                Motion::Drive { arc: Arc { kappa: -0.25, length: 1.0 }, gear: Gear::Reverse },
+                Motion::Drive { arc: Arc::new(-0.25, 1.0), gear: Gear::Reverse },
             ],
         };
         assert_eq!(route.cusps(), 1);
@@ -374,7 +487,7 @@ mod tests {
         assert!((end.x - want.x).abs() < 1e-12 && (end.y - want.y).abs() < 1e-12);
         // The reverse run's travel-frame pose at 0.75 m is the body pose at 0.75 m, turned half.
         let RouteSegment::Drive { gear: Gear::Reverse, path } = &segs[1] else { panic!("{segs:?}") };
-        let body = Motion::Drive { arc: Arc { kappa: 0.5, length: 1.5 }, gear: Gear::Reverse }
+        let body = Motion::Drive { arc: Arc::new(0.5, 1.5), gear: Gear::Reverse }
             .advance(segs[0].end_body_pose(), 0.5);
         let travel = path.pieces[0].advance(path.start, 0.75);
         assert!((body.x - travel.x).abs() < 1e-12 && (body.y - travel.y).abs() < 1e-12);

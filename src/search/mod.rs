@@ -41,6 +41,7 @@
 
 mod analytic;
 pub mod arc;
+pub mod cc;
 pub mod grid;
 pub mod reeds_shepp;
 mod shortcut;
@@ -571,7 +572,7 @@ impl Pass<'_> {
         let (config, bin_of) = (self.config, self.bin_of);
         out.stop = SearchStop::Exhausted;
         let spent = out.expansions;
-        let origin = Motion::Drive { arc: Arc { kappa: 0.0, length: 0.0 }, gear: Gear::Forward };
+        let origin = Motion::Drive { arc: Arc::new(0.0, 0.0), gear: Gear::Forward };
         let mut nodes = vec![Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None }];
         // Best node per bin; a bin is expanded at most once.
         let mut best: BinMap<u32> = BinMap::default();
@@ -696,7 +697,7 @@ fn primitives(config: &SearchConfig, kappa_max: Real, step: Real, bins: usize) -
     }
     let mut out: Vec<Motion> = gears
         .iter()
-        .flat_map(|&gear| curvatures.iter().map(move |&kappa| Motion::Drive { arc: Arc { kappa, length: step }, gear }))
+        .flat_map(|&gear| curvatures.iter().map(move |&kappa| Motion::Drive { arc: Arc::new(kappa, step), gear }))
         .collect();
     if config.rotate_in_place {
         let bin = TAU / bins as Real;
@@ -730,7 +731,7 @@ fn merge_motions(motions: Vec<Motion>) -> Vec<Motion> {
     for m in motions {
         match (out.last_mut(), m) {
             (Some(Motion::Drive { arc: last, gear: lg }), Motion::Drive { arc, gear })
-                if *lg == gear && last.kappa == arc.kappa =>
+                if *lg == gear && last.kappa == arc.kappa && last.sharpness == 0.0 && arc.sharpness == 0.0 =>
             {
                 last.length += arc.length
             }

@@ -47,7 +47,7 @@ fn motion(e: &PathElement, kappa: Real) -> Motion {
     };
     // `param` is the turned angle (rad) on arcs and the distance in turning radii on straights:
     // either way, radii.
-    Motion::Drive { arc: Arc { kappa: k, length: e.param.abs() / kappa }, gear }
+    Motion::Drive { arc: Arc::new(k, e.param.abs() / kappa), gear }
 }
 
 fn ends_at(from: Pose2, motions: &[Motion], to: Pose2, kappa: Real) -> bool {

@@ -12,7 +12,7 @@
 //! ([`super::prove_motion_clear`]) before it reports anything as clear.
 
 use super::analytic::{polished, raw_candidates};
-use super::arc::{Arc, Motion, Route};
+use super::arc::{Motion, Route};
 use super::sweep::Sweeper;
 use super::{merge_motions, motion_cost, motions_cost, Gear, SearchConfig};
 use crate::geometry::Real;
@@ -56,8 +56,7 @@ fn subdivide(motions: &[Motion], step: Real, step_angle: Real) -> Vec<Motion> {
         match *m {
             Motion::Drive { arc, gear } => {
                 let n = (arc.length / step).ceil().max(1.0) as usize;
-                let piece = Arc { kappa: arc.kappa, length: arc.length / n as Real };
-                out.extend(std::iter::repeat_n(Motion::Drive { arc: piece, gear }, n));
+                out.extend(arc.split(n).map(|piece| Motion::Drive { arc: piece, gear }));
             }
             Motion::Spin { angle } => {
                 let n = (angle.abs() / step_angle).ceil().max(1.0) as usize;

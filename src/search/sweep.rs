@@ -146,7 +146,7 @@ impl<'a> Sweeper<'a> {
     /// Whether the footprint swept along `arc` from `from` stays clear and inside the bounds,
     /// with the smallest obstacle clearance seen (m) when it does.
     pub fn arc_is_free(&self, from: Pose2, arc: &Arc) -> Option<Real> {
-        let rate = 1.0 + self.circumradius * arc.kappa.abs();
+        let rate = 1.0 + self.circumradius * arc.max_abs_kappa();
         let mut s = 0.0;
         let mut smallest = Real::INFINITY;
         for _ in 0..self.max_steps {

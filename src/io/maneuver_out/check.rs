@@ -176,7 +176,7 @@ impl Checker<'_> {
             // In the travel frame every piece drives forward; the turned footprint makes it reverse.
             let m = Motion::Drive { arc: *arc, gear: Gear::Forward };
             let ok = arc.length >= 0.0
-                && arc.kappa.abs() <= limit
+                && arc.max_abs_kappa() <= limit
                 && prove_motion_clear(self.world, &who.footprint, at, &m, contact, bounds).is_some();
             at = m.end(at);
             ok
