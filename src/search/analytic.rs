@@ -140,6 +140,10 @@ pub(super) fn analytic_candidates(
     kappa_max: Real,
     fix_heading: bool,
 ) -> Vec<Vec<Motion>> {
+    if let Some(sharpness) = config.max_sharpness {
+        // Solved onto `to` already; a length polish would break their continuity.
+        return super::cc::candidates(config, from, to, &super::cc::CcLimits { kappa_max, sharpness }, fix_heading);
+    }
     raw_candidates(config, from, to, kappa_max, fix_heading)
         .into_iter()
         .filter_map(|c| polished(from, to, c, kappa_max, fix_heading))

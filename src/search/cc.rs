@@ -20,6 +20,7 @@
 
 use super::analytic::{miss, solve};
 use super::arc::{Arc, Gear, Motion, Pose2};
+use super::SearchConfig;
 use crate::geometry::Real;
 
 /// Continuous-curvature settings: the curvature limit (1/m) and the sharpness limit (1/m²).
@@ -216,6 +217,88 @@ pub(super) fn ramp_to_zero(kappa: Real, gear: Gear, limits: &CcLimits) -> Option
         arc: Arc::clothoid(kappa, -kappa.signum() * limits.sharpness, kappa.abs() / limits.sharpness),
         gear,
     })
+}
+
+/// The CC paths from `from` to `to` (its heading too when `fix_heading`) the robot can
+/// drive, unordered: the CC version of each Dubins word, and with [`SearchConfig::reverse`]
+/// of the cheapest Reeds–Shepp words (curvature 0 at their cusps), and with
+/// [`SearchConfig::rotate_in_place`] spin–straight–spin (a line between turns on the spot, so
+/// continuous too). Each reaches `to` ([`solve_word`]).
+///
+/// Words are solved in order of their arc length, and a word is skipped once the arc length
+/// alone exceeds the best CC path by more than two full ramps: a CC word is longer than its arc
+/// word by at most about that, so those rarely win, and each solve costs tens of microseconds.
+pub(super) fn candidates(
+    config: &SearchConfig,
+    from: Pose2,
+    to: Pose2,
+    limits: &CcLimits,
+    fix_heading: bool,
+) -> Vec<Vec<Motion>> {
+    let mut words: Vec<(Real, Vec<Motion>)> = dubins_words(from, to, limits.kappa_max)
+        .into_iter()
+        .map(|w| (driven(&w), w))
+        .collect();
+    if config.reverse {
+        words.extend(super::reeds_shepp::words(from, to, limits.kappa_max).into_iter().map(|w| (driven(&w), w)));
+    }
+    // A stable sort: ties keep the order above (Dubins first), so the result is deterministic.
+    words.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let slack = 4.0 * limits.kappa_max / limits.sharpness;
+    let mut best = Real::INFINITY;
+    let mut out = Vec::new();
+    for (arc_length, word) in words.into_iter().take(MAX_WORDS) {
+        if arc_length > best + slack {
+            break;
+        }
+        let Some((elements, values)) = word_of(&word) else { continue };
+        if let Some(cc) = solve_word(from, to, &elements, values, fix_heading, limits) {
+            best = best.min(driven(&cc));
+            out.push(cc);
+        }
+    }
+    if config.rotate_in_place {
+        out.push(super::analytic::spin_straight_spin(from, to, fix_heading));
+    }
+    out
+}
+
+/// Most arc words solved as CC words per call of [`candidates`].
+const MAX_WORDS: usize = 8;
+
+/// Every Dubins word from `from` to `to` at curvature `kappa_max` that the closed forms give,
+/// with all three pieces (a zero-length piece stays: it is an unknown of the CC word).
+fn dubins_words(from: Pose2, to: Pose2, kappa_max: Real) -> Vec<Vec<Motion>> {
+    use dubins_paths::f64::{Intermediate, PosRot};
+    use dubins_paths::{PathType, SegmentType};
+    let rho = 1.0 / kappa_max;
+    let (q0, q1) = (PosRot::from_floats(from.x, from.y, from.theta), PosRot::from_floats(to.x, to.y, to.theta));
+    let shared = Intermediate::new(q0, q1, rho);
+    PathType::ALL
+        .iter()
+        .filter_map(|&word| {
+            let param = shared.word(word).ok()?;
+            let types = word.to_segment_types();
+            Some(
+                (0..3)
+                    .map(|i| {
+                        // Turns within 1e-6 rad of a full circle are the closed form's rounding of 0.
+                        let p = if types[i] != SegmentType::S && (param[i] - std::f64::consts::TAU).abs() < 1e-6 {
+                            0.0
+                        } else {
+                            param[i]
+                        };
+                        let kappa = match types[i] {
+                            SegmentType::L => kappa_max,
+                            SegmentType::R => -kappa_max,
+                            SegmentType::S => 0.0,
+                        };
+                        Motion::Drive { arc: Arc::new(kappa, p * rho), gear: Gear::Forward }
+                    })
+                    .collect(),
+            )
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -100,6 +100,15 @@ pub struct SearchConfig {
     /// is clear and whose cost is lower (see `shortcut.rs`), as sampling planners' path
     /// simplifiers do. Off by default: the forward planner refines the route itself.
     pub shortcut: bool,
+    /// The sharpness limit σ_max (|dκ/ds|, 1/m²) for continuous-curvature routes; `None` (the
+    /// default) searches with arcs and lines, whose curvature jumps where they meet.
+    ///
+    /// With a limit, the lattice's states carry a curvature level as well as a pose, and its
+    /// primitives hold the curvature or ramp it by one level along a clothoid (|dκ/ds| ≤ σ_max);
+    /// the analytic expansions and the shortcut drive CC turns ([`cc`]). Every route then
+    /// starts and ends at κ = 0 and is curvature-continuous within each run of one gear; at a
+    /// cusp or a turn on the spot the robot stands, and its curvature is 0 there too.
+    pub max_sharpness: Option<Real>,
 }
 
 impl Default for SearchConfig {
@@ -119,6 +128,7 @@ impl Default for SearchConfig {
             cusp_penalty: ManeuverPenalties::default().cusp,
             spin_penalty: ManeuverPenalties::default().spin,
             shortcut: false,
+            max_sharpness: None,
         }
     }
 }
@@ -253,6 +263,25 @@ struct Node {
     motion: Motion,
     /// The gear of the last driven piece on the way here (`None` before the first).
     gear: Option<Gear>,
+    /// The curvature level at `pose` on a continuous-curvature lattice (κ = level · Δκ), 0
+    /// otherwise.
+    level: i32,
+}
+
+/// The curvature levels of a continuous-curvature lattice: κ_max split into `levels` steps of
+/// `dk` (1/m), each small enough that one primitive of `step` m ramps through it within σ_max.
+#[derive(Debug, Clone, Copy)]
+struct CurvatureLevels {
+    limits: cc::CcLimits,
+    levels: i32,
+    dk: Real,
+}
+
+impl CurvatureLevels {
+    fn new(limits: cc::CcLimits, step: Real) -> Self {
+        let levels = (limits.kappa_max / (limits.sharpness * step)).ceil().max(1.0) as i32;
+        CurvatureLevels { limits, levels, dk: limits.kappa_max / levels as Real }
+    }
 }
 
 /// What a motion costs the search, m: its length, times Smac's penalties for turning and
@@ -262,7 +291,7 @@ fn motion_cost(config: &SearchConfig, motion: &Motion, last_gear: Option<Gear>, 
     match *motion {
         Motion::Drive { arc, gear } => {
             let mut cost = arc.length;
-            if arc.kappa != 0.0 {
+            if arc.kappa != 0.0 || arc.sharpness != 0.0 {
                 cost *= config.non_straight_penalty;
             }
             if gear == Gear::Reverse {
@@ -287,7 +316,7 @@ fn motions_cost(config: &SearchConfig, motions: &[Motion], mut last_gear: Option
         total += motion_cost(config, m, last_gear, last_kappa);
         if let Motion::Drive { arc, gear } = m {
             last_gear = Some(*gear);
-            last_kappa = arc.kappa;
+            last_kappa = arc.kappa_end();
         }
     }
     total
@@ -473,6 +502,12 @@ pub fn hybrid_astar(
         return out;
     }
     let primitives = primitives(config, kappa_max, step, bins);
+    let cc_levels = config
+        .max_sharpness
+        .map(|sharpness| CurvatureLevels::new(cc::CcLimits { kappa_max, sharpness }, step));
+    let cc_primitives: Vec<Vec<Motion>> = cc_levels.map_or(Vec::new(), |cc| {
+        (-cc.levels..=cc.levels).map(|level| cc_primitives_at(config, &cc, step, level, &primitives)).collect()
+    });
     // Two passes: primitives proven clear by the clearance field alone (fast, but blind within
     // its slack of about 0.15 m from walls), then, if that finds nothing, with exact parry
     // queries where the field cannot decide (complete at the lattice's resolution).
@@ -488,6 +523,8 @@ pub fn hybrid_astar(
         heuristic: &heuristic,
         bin_of: &bin_of,
         began,
+        cc: cc_levels,
+        cc_primitives: &cc_primitives,
     };
     for exact in [false, true] {
         sweeper.exact.set(exact);
@@ -562,6 +599,11 @@ struct Pass<'a> {
     heuristic: &'a dyn Fn(Pose2) -> Real,
     bin_of: &'a dyn Fn(Pose2) -> u64,
     began: Instant,
+    /// The curvature levels, for a continuous-curvature search.
+    cc: Option<CurvatureLevels>,
+    /// The primitives from each curvature level (−levels..=levels), for a continuous-curvature
+    /// search; empty otherwise.
+    cc_primitives: &'a [Vec<Motion>],
 }
 
 impl Pass<'_> {
@@ -569,22 +611,23 @@ impl Pass<'_> {
     /// mode: the route when an analytic expansion reaches the goal, else `None` with
     /// `out.stop` saying why (the expansion cap, the time limit, or every bin expanded).
     fn run(&self, out: &mut SearchOutcome, h0: Real) -> Option<Route> {
-        let (config, bin_of) = (self.config, self.bin_of);
+        let config = self.config;
         out.stop = SearchStop::Exhausted;
         let spent = out.expansions;
         let origin = Motion::Drive { arc: Arc::new(0.0, 0.0), gear: Gear::Forward };
-        let mut nodes = vec![Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None }];
+        let mut nodes =
+            vec![Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None, level: 0 }];
         // Best node per bin; a bin is expanded at most once.
         let mut best: BinMap<u32> = BinMap::default();
         let mut closed: BinSet = BinSet::default();
-        best.insert(bin_of(self.start), 0);
+        best.insert(self.key(self.start, 0), 0);
         let mut open = BinaryHeap::new();
         // Ties broken by insertion order, which keeps the search deterministic.
         open.push(Reverse((Ordered(h0), 0u32)));
         let mut since_analytic = usize::MAX / 2;
         while let Some(Reverse((_, idx))) = open.pop() {
-            let (pose, h) = (nodes[idx as usize].pose, nodes[idx as usize].h);
-            if !closed.insert(bin_of(pose)) {
+            let (pose, h, level) = (nodes[idx as usize].pose, nodes[idx as usize].h, nodes[idx as usize].level);
+            if !closed.insert(self.key(pose, level)) {
                 continue;
             }
             out.expansions += 1;
@@ -625,16 +668,30 @@ impl Pass<'_> {
         let node = &nodes[idx as usize];
         let (last_gear, last_kappa) = (node.gear, kappa_of(&node.motion));
         let (sweeper, config) = (self.sweeper, self.config);
+        // On a continuous-curvature lattice a node may be mid-turn: the curvature first ramps
+        // back to 0, and the analytic path (which starts at 0) goes from there.
+        let lead_in = match self.cc {
+            Some(cc) if node.level != 0 => {
+                let ramp = cc::ramp_to_zero(node.level as Real * cc.dk, node.gear.unwrap_or(Gear::Forward), &cc.limits)?;
+                sweeper.motion_is_free(node.pose, &ramp)?;
+                Some(ramp)
+            }
+            _ => None,
+        };
+        let from = lead_in.map_or(node.pose, |m| m.end(node.pose));
         let mut motions = analytic_expansion(
             sweeper,
             config,
-            node.pose,
+            from,
             self.goal,
             self.goal_heading,
             self.kappa_max,
             last_gear,
             last_kappa,
         )?;
+        if let Some(ramp) = lead_in {
+            motions.insert(0, ramp);
+        }
         let mut at = idx;
         while at != 0 {
             let n = &nodes[at as usize];
@@ -663,9 +720,15 @@ impl Pass<'_> {
     ) {
         let (pose, g) = (nodes[idx as usize].pose, nodes[idx as usize].g);
         let (parent_gear, parent_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
-        for motion in self.primitives {
+        let level = nodes[idx as usize].level;
+        let primitives = match self.cc {
+            Some(cc) => &self.cc_primitives[(level + cc.levels) as usize][..],
+            None => self.primitives,
+        };
+        for motion in primitives {
+            let next_level = self.level_after(motion, level);
             let next = motion.end(pose);
-            let key = (self.bin_of)(next);
+            let key = self.key(next, next_level);
             if closed.contains(&key) {
                 continue;
             }
@@ -679,11 +742,64 @@ impl Pass<'_> {
             }
             let id = nodes.len() as u32;
             let gear = motion.gear().or(parent_gear);
-            nodes.push(Node { pose: next, g: ng, h, parent: idx, motion: *motion, gear });
+            nodes.push(Node { pose: next, g: ng, h, parent: idx, motion: *motion, gear, level: next_level });
             best.insert(key, id);
             open.push(Reverse((Ordered(ng + h), id)));
         }
     }
+}
+
+impl Pass<'_> {
+    /// The bin of a state: its pose's bin, and on a continuous-curvature lattice its
+    /// curvature level too (a pose reached mid-turn is another state than one reached
+    /// straight: what may follow it differs).
+    fn key(&self, pose: Pose2, level: i32) -> u64 {
+        let bin = (self.bin_of)(pose);
+        match self.cc {
+            Some(cc) => bin * (2 * cc.levels as u64 + 1) + (level + cc.levels) as u64,
+            None => bin,
+        }
+    }
+
+    /// The curvature level after `motion` from a state at `level`.
+    fn level_after(&self, motion: &Motion, level: i32) -> i32 {
+        match (self.cc, motion) {
+            (Some(cc), Motion::Drive { arc, .. }) => (arc.kappa_end() / cc.dk).round() as i32,
+            _ => level,
+        }
+    }
+}
+
+/// The primitives from a state at curvature level `level` of a continuous-curvature lattice:
+/// in each gear, hold the curvature for `step` m (an arc, or a line at level 0) or ramp it by
+/// one level along a clothoid; turns on the spot (from `arc_primitives`) only at level 0,
+/// where the robot may stop.
+fn cc_primitives_at(
+    config: &SearchConfig,
+    cc: &CurvatureLevels,
+    step: Real,
+    level: i32,
+    arc_primitives: &[Motion],
+) -> Vec<Motion> {
+    let mut gears = vec![Gear::Forward];
+    if config.reverse {
+        gears.push(Gear::Reverse);
+    }
+    let kappa = level as Real * cc.dk;
+    let mut out = Vec::with_capacity(7);
+    for gear in gears {
+        for change in [0, 1, -1] {
+            if (level + change).abs() > cc.levels {
+                continue;
+            }
+            let arc = Arc::clothoid(kappa, change as Real * cc.dk / step, step);
+            out.push(Motion::Drive { arc, gear });
+        }
+    }
+    if level == 0 {
+        out.extend(arc_primitives.iter().filter(|m| matches!(m, Motion::Spin { .. })));
+    }
+    out
 }
 
 /// The motion primitives: forward arcs at 0, ±κ_max and ±κ_max/2, all `step` m long; the same
@@ -710,7 +826,7 @@ fn primitives(config: &SearchConfig, kappa_max: Real, step: Real, bins: usize) -
 /// The steering curvature of a driven motion, 0 for a spin.
 fn kappa_of(m: &Motion) -> Real {
     match m {
-        Motion::Drive { arc, .. } => arc.kappa,
+        Motion::Drive { arc, .. } => arc.kappa_end(),
         Motion::Spin { .. } => 0.0,
     }
 }

@@ -42,7 +42,7 @@ fn cost_then(
         total += motion_cost(config, m, last_gear, last_kappa);
         if let Motion::Drive { arc, gear } = m {
             last_gear = Some(*gear);
-            last_kappa = arc.kappa;
+            last_kappa = arc.kappa_end();
         }
     }
     total
@@ -94,6 +94,13 @@ pub(super) fn shortcut(
             at = m.end(at);
             poses.push(at);
         }
+        // On a continuous-curvature route a shortcut (a CC word, from κ = 0 to κ = 0) may only
+        // replace a stretch that starts and ends at κ = 0, or the curvature would jump there.
+        let limits = config.max_sharpness.map(|sharpness| super::cc::CcLimits { kappa_max, sharpness });
+        let anchor = |k: usize| {
+            limits.is_none()
+                || pieces.get(k).map_or_else(|| pieces.last().map_or(0.0, |m| end_kappa(m)), start_kappa).abs() < 1e-12
+        };
         // kept: the new route's motions up to pose i.
         let mut kept: Vec<Motion> = Vec::new();
         let mut i = 0;
@@ -101,6 +108,11 @@ pub(super) fn shortcut(
             if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
                 kept.extend_from_slice(&pieces[i..]);
                 break;
+            }
+            if !anchor(i) {
+                kept.push(pieces[i]);
+                i += 1;
+                continue;
             }
             // The cost of a stretch depends on the gear and curvature driven before it (cusp
             // and direction-change penalties) and on the piece after it (a cusp there).
@@ -115,25 +127,44 @@ pub(super) fn shortcut(
             for m in &pieces[i..] {
                 total += motion_cost(config, m, state.0, state.1);
                 if let Motion::Drive { arc, gear } = m {
-                    state = (Some(*gear), arc.kappa);
+                    state = (Some(*gear), arc.kappa_end());
                 }
                 acc.push((total, state));
             }
             let mut jumped = false;
             for j in (i + 2..=pieces.len()).rev() {
+                if !anchor(j) {
+                    continue;
+                }
                 let next = pieces.get(j).copied();
                 let (stretch, (g, k)) = acc[j - i];
                 let old = next.map_or(stretch, |n| stretch + motion_cost(config, &n, g, k));
                 let cost = |c: &[Motion]| cost_then(config, c, next, last_gear, last_kappa);
                 // Cost first, on the closed forms' own lengths (polishing moves them by about
                 // 1e-8 m, far less than the slack), then polish the few that may pay.
-                let mut cheaper: Vec<(Real, Vec<Motion>)> = raw_candidates(config, poses[i], poses[j], kappa_max, true)
-                    .into_iter()
-                    .filter(|c| cost(c) < old - 1e-9 + RAW_COST_SLACK)
-                    .filter_map(|c| polished(poses[i], poses[j], c, kappa_max, true))
-                    .map(|c| (cost(&c), c))
-                    .filter(|(c, _)| *c < old - 1e-9)
-                    .collect();
+                let mut cheaper: Vec<(Real, Vec<Motion>)> = match limits {
+                    // CC words cost tens of microseconds each: solved only where the
+                    // obstacle-free lower bound leaves room to gain (no path is shorter, and
+                    // a cost is never below the length driven).
+                    Some(limits) => {
+                        if lower_bound(config, poses[i], poses[j], kappa_max) >= old - 1e-9 {
+                            Vec::new()
+                        } else {
+                            super::cc::candidates(config, poses[i], poses[j], &limits, true)
+                                .into_iter()
+                                .map(|c| (cost(&c), c))
+                                .filter(|(c, _)| *c < old - 1e-9)
+                                .collect()
+                        }
+                    }
+                    None => raw_candidates(config, poses[i], poses[j], kappa_max, true)
+                        .into_iter()
+                        .filter(|c| cost(c) < old - 1e-9 + RAW_COST_SLACK)
+                        .filter_map(|c| polished(poses[i], poses[j], c, kappa_max, true))
+                        .map(|c| (cost(&c), c))
+                        .filter(|(c, _)| *c < old - 1e-9)
+                        .collect(),
+                };
                 // A stable sort on cost: ties keep the candidates' fixed order.
                 cheaper.sort_by(|a, b| a.0.total_cmp(&b.0));
                 let found = cheaper
@@ -170,8 +201,37 @@ fn last_state(motions: &[Motion]) -> (Option<Gear>, Real) {
         .iter()
         .rev()
         .find_map(|m| match m {
-            Motion::Drive { arc, gear } => Some((Some(*gear), arc.kappa)),
+            Motion::Drive { arc, gear } => Some((Some(*gear), arc.kappa_end())),
             Motion::Spin { .. } => None,
         })
         .unwrap_or((None, 0.0))
+}
+
+/// Curvature where a motion starts, 1/m (0 for a spin).
+fn start_kappa(m: &Motion) -> Real {
+    match m {
+        Motion::Drive { arc, .. } => arc.kappa,
+        Motion::Spin { .. } => 0.0,
+    }
+}
+
+/// Curvature where a motion ends, 1/m (0 for a spin).
+fn end_kappa(m: &Motion) -> Real {
+    match m {
+        Motion::Drive { arc, .. } => arc.kappa_end(),
+        Motion::Spin { .. } => 0.0,
+    }
+}
+
+/// A length no path from `from` to `to` within the robot's motions undercuts, m: the
+/// straight line for a robot that turns on the spot, the Reeds–Shepp distance for one that
+/// reverses, the Dubins distance otherwise.
+fn lower_bound(config: &SearchConfig, from: super::Pose2, to: super::Pose2, kappa_max: Real) -> Real {
+    if config.rotate_in_place {
+        (to.x - from.x).hypot(to.y - from.y)
+    } else if config.reverse {
+        super::reeds_shepp::shortest_length(from, to, kappa_max)
+    } else {
+        super::dubins_length(from, to, kappa_max).unwrap_or(0.0)
+    }
 }
