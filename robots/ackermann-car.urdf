@@ -6,7 +6,8 @@
      are welded to it by fixed joints, so the footprint is the chassis rectangle plus the lidar
      disc. The wheels are on continuous joints and stay inside the chassis outline (|y| <= 0.26).
 
-     There is no <planner> element: the curvature limit is derived from the steering geometry.
+     The <planner> element gives only the sharpness limit: the curvature limit is derived from
+     the steering geometry.
      The steering joints are 0.9 m ahead of the rear wheels and turn at most 0.5 rad (the left
      one allows -0.55 rad, but the smaller bound counts), so
      kappa_max = tan(0.5) / 0.9 = 0.607 /m, R_min = 1.647 m.
@@ -131,6 +132,15 @@
     <origin rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
   </joint>
+
+  <!-- Sharpness limit sigma_max = 0.607 1/m^2, numerically kappa_max per metre: the curvature
+       may go from straight to full lock (kappa_max = 0.607 /m) over no less than 1 m of
+       driving, so the front wheels never have to turn at once. (It could also be derived from
+       the steering joints' velocity limit, 1.0 rad/s, with a <speed value=".."/> in m/s:
+       sigma = 1.0 / (0.9 * v).) -->
+  <planner>
+    <max_sharpness value="0.607"/>
+  </planner>
 
   <!-- Simulator extension blocks are ignored by slimepath (and dropped by urdf-rs). -->
   <gazebo>

@@ -7,7 +7,8 @@
      0.4 m ahead of it (mast and forks) and 1.0 m behind (counterweight), so the footprint is
      x in [-1.0, 0.4] m, y in [-0.4, 0.4] m, and the tail swings out in turns.
 
-     R_min = 2 m, kappa_max = 0.5 /m, given explicitly. -->
+     R_min = 2 m, kappa_max = 0.5 /m, given explicitly. The sharpness limit is kappa_max per
+     metre, sigma_max = 0.5 1/m^2: from straight to full lock over no less than 1 m. -->
 <robot name="forklift">
   <link name="base_link"/>
 
@@ -31,5 +32,7 @@
 
   <planner>
     <max_curvature value="0.5"/>
+    <!-- 1/m^2: |dkappa/ds| <= 0.5, a full-lock transition takes at least 1 m. -->
+    <max_sharpness value="0.5"/>
   </planner>
 </robot>

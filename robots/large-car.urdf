@@ -8,7 +8,10 @@
      have no collision geometry of their own, so the footprint is the one rectangle.
 
      The turning radius is given explicitly, not derived from steering joints:
-     R_min = 2.5 m, kappa_max = 0.4 /m. -->
+     R_min = 2.5 m, kappa_max = 0.4 /m.
+
+     The sharpness limit is kappa_max per metre, sigma_max = 0.4 1/m^2: from straight to full
+     lock over no less than 1 m of driving. -->
 <robot name="large_car">
   <link name="base_link"/>
 
@@ -32,5 +35,7 @@
 
   <planner>
     <min_turning_radius value="2.5"/>
+    <!-- 1/m^2: |dkappa/ds| <= 0.4, a full-lock transition takes at least 1 m. -->
+    <max_sharpness value="0.4"/>
   </planner>
 </robot>

@@ -716,3 +716,44 @@ fn batch_reports_success_rate_and_ordered_quantiles() {
     assert!(q[0] >= 29.695);
     assert!(d["median_time_s"].as_f64().unwrap() <= d["max_time_s"].as_f64().unwrap());
 }
+
+/// `--max-sharpness` outside 1e-9..1e9 1/m² is a usage error naming the flag; inside it replaces
+/// the robot's limit (said on stderr), and `info` / `export-nav2` print the shipped car's limit
+/// and where it came from.
+#[test]
+fn max_sharpness_is_range_checked_overrides_the_robot_and_info_prints_it() {
+    let map = root("tests/bad_inputs/ok-map.ron");
+    let car = root("robots/ackermann-car.urdf");
+    for bad in ["-1", "0", "inf"] {
+        let o = plan(&map, &car, &["--seed", "1", "--max-sharpness", bad]);
+        no_panic(&o);
+        assert_eq!(code(&o), 2, "{bad}: {}", stderr(&o));
+        assert!(stderr(&o).contains("--max-sharpness") && stderr(&o).contains("1e-9 to 1e9 1/m²"), "{}", stderr(&o));
+    }
+    let dir = tmpdir("max-sharpness");
+    let point = root("robots/point.urdf");
+    let out = dir.join("plan.json");
+    let o = plan(&map, &point, &["--seed", "1", "--max-sharpness", "0.25", "--out", out.to_str().unwrap()]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(stderr(&o).contains("max sharpness: 0.250 1/m² (set by override)"), "{}", stderr(&o));
+    // Without a limit the summary line is what it always was.
+    let o = plan(&map, &point, &["--seed", "1", "--out", out.to_str().unwrap()]);
+    assert!(!stderr(&o).contains("sharpness"), "{}", stderr(&o));
+
+    let info = run(&["info", "--robot", car.to_str().unwrap()]);
+    assert_eq!(code(&info), 0, "{}", stderr(&info));
+    let text = String::from_utf8_lossy(&info.stdout);
+    assert!(text.contains("\n  max sharpness: 0.607 1/m² (from <planner> in the URDF)\n"), "{text}");
+    // κ_max is still the Ackermann one: the <planner> element only adds the sharpness.
+    assert!(text.contains("κ_max 0.607 /m (R_min 1.647 m) from Ackermann steering"), "{text}");
+    let nav2 = run(&["export-nav2", "--robot", car.to_str().unwrap()]);
+    let yaml = String::from_utf8_lossy(&nav2.stdout);
+    assert!(yaml.contains("\n# max_sharpness: 0.607 1/m² (slimepath only"), "{yaml}");
+    // Every line is a comment or a key Nav2 reads: no extra key.
+    for line in yaml.lines().filter(|l| !l.starts_with('#')) {
+        assert!(
+            ["footprint:", "robot_radius:", "minimum_turning_radius:"].iter().any(|k| line.starts_with(k)),
+            "{line}"
+        );
+    }
+}

@@ -26,7 +26,7 @@ use slimepath::cost::Endpoints;
 use slimepath::geometry::curve::EndHeadings;
 use slimepath::geometry::{Point, Vector};
 use slimepath::planner::{self, Method, PlannerConfig};
-use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
+use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
 use slimepath::world::{Bounds, ObstacleShape, World};
 
 type P = (f64, f64);
@@ -147,6 +147,8 @@ fn robot() -> impl Strategy<Value = Robot> {
             footprint: Footprint::disc(r).unwrap(),
             max_curvature: Some(1.0),
             curvature_source: CurvatureSource::Explicit,
+            max_sharpness: None,
+            sharpness_source: SharpnessSource::Unconstrained,
             capabilities: Default::default()
         }),
         ((0.3..1.2f64, 0.2..0.6f64), -0.3..0.3f64).prop_map(|(s, off)| Robot {
@@ -159,6 +161,8 @@ fn robot() -> impl Strategy<Value = Robot> {
             .unwrap(),
             max_curvature: None,
             curvature_source: CurvatureSource::Unconstrained,
+            max_sharpness: None,
+            sharpness_source: SharpnessSource::Unconstrained,
             capabilities: Default::default()
         }),
     ]

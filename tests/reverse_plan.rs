@@ -6,7 +6,7 @@
 use slimepath::geometry::{curve::EndHeadings, Point, Pose, Vector};
 use slimepath::maneuver::{plan_maneuvers, Capabilities, ManeuverPlan, Maneuvers, PlannedSegment};
 use slimepath::planner::PlannerConfig;
-use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
+use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
 use slimepath::search::Gear;
 use slimepath::task::Endpoints;
 use slimepath::world::{Bounds, ObstacleShape, World};
@@ -36,6 +36,8 @@ fn robot_that(center_x: f64, size: [f64; 2], kappa: f64, capabilities: Capabilit
             .unwrap(),
         max_curvature: Some(kappa),
         curvature_source: CurvatureSource::Explicit,
+        max_sharpness: None,
+        sharpness_source: SharpnessSource::Unconstrained,
         capabilities,
     }
 }

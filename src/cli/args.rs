@@ -49,6 +49,10 @@ pub(super) mod limits {
     pub const MIN_CURVATURE: f64 = 1e-9;
     /// `--max-curvature`, 1/m: a turning radius of 1 nm.
     pub const MAX_CURVATURE: f64 = 1e9;
+    /// `--max-sharpness`, 1/m²: as the URDF's `<planner><max_sharpness>` range.
+    pub const MIN_SHARPNESS: f64 = slimepath::io::urdf::MIN_SHARPNESS;
+    /// `--max-sharpness`, 1/m².
+    pub const MAX_SHARPNESS: f64 = slimepath::io::urdf::MAX_SHARPNESS;
     /// `--padding`, m.
     pub const MAX_PADDING: f64 = 1000.0;
     /// `--reverse-penalty`, `--cusp-penalty` (m) and `--spin-penalty` (m/rad): beyond this a

@@ -2,9 +2,11 @@
 //!
 //! Both load and describe, and plan nothing. `info` is for checking an import: how many convex
 //! parts the obstacles became, which URDF links made the footprint and where the curvature limit
-//! came from (a `<planner>` tag, a steering joint's limits, or none). `export-nav2` prints the
-//! same robot in Nav2's terms, so a slimepath plan and a Nav2 controller agree on the footprint
-//! and the turning radius.
+//! came from (a `<planner>` tag, a steering joint's limits, or none), and the same for the
+//! sharpness limit (a `<planner>` tag, the steering joints' rate and a declared speed, or none).
+//! `export-nav2` prints the same robot in Nav2's terms, so a slimepath plan and a Nav2
+//! controller agree on the footprint and the turning radius; the sharpness limit, which no Nav2
+//! parameter takes, is a comment there.
 //!
 //! Both honour `--ignore-link` and `--package-path`, like every robot-loading subcommand.
 

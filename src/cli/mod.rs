@@ -108,10 +108,12 @@ enum Command {
     /// table with a row per problem of a suite manifest.
     Batch(batch::BatchArgs),
     /// Print the Nav2 parameters for a robot as YAML: `footprint` (its convex outline) or
-    /// `robot_radius` for a round robot, and Smac's `minimum_turning_radius`.
+    /// `robot_radius` for a round robot, and Smac's `minimum_turning_radius`; the sharpness
+    /// limit as a comment (Nav2 has no such parameter).
     #[command(name = "export-nav2")]
     ExportNav2(info::ExportNav2Args),
-    /// Describe a map and a robot: obstacles, footprint, curvature limit and where it came from.
+    /// Describe a map and a robot: obstacles, footprint, curvature and sharpness limits and where
+    /// they came from.
     Info(info::InfoArgs),
 }
 

@@ -42,7 +42,7 @@ use slimepath::cost::ObjectiveConfig;
 use slimepath::io::output::{self, PlanReport};
 use slimepath::io::{map, urdf};
 use slimepath::planner::{self, Method, Plan, PlannerConfig};
-use slimepath::robot::{CurvatureSource, Robot};
+use slimepath::robot::{CurvatureSource, Robot, SharpnessSource};
 use slimepath::search::{ManeuverPenalties, SearchStop};
 use slimepath::task::Map;
 use slimepath::Error;
@@ -96,6 +96,10 @@ pub(super) struct PlanArgs {
     /// Override the robot's curvature limit, 1/m.
     #[arg(long, allow_hyphen_values = true)]
     max_curvature: Option<f64>,
+    /// Override the robot's sharpness limit σ_max, 1/m²: the most the curvature may change per
+    /// metre driven, |dκ/ds| ≤ σ_max (as URDF <planner><max_sharpness value=".."/>).
+    #[arg(long, allow_hyphen_values = true)]
+    max_sharpness: Option<f64>,
     /// Start "x,y" or "x,y,yaw" (m, m, rad), instead of the map's (its heading is then free
     /// unless given).
     #[arg(long, allow_hyphen_values = true)]
@@ -214,7 +218,10 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
     let seed = args.seed.unwrap_or_else(clock_seed);
     let config = planner_config(&args, &flags, seed);
     if !args.quiet {
-        eprintln!("map {}: {} obstacles; robot {}", m.name, m.world.obstacles().len(), urdf::describe(&r));
+        // The sharpness only when there is one, so a robot without it prints what it always did.
+        let sharpness =
+            if r.max_sharpness.is_some() { format!("; {}", urdf::describe_sharpness(&r)) } else { String::new() };
+        eprintln!("map {}: {} obstacles; robot {}{sharpness}", m.name, m.world.obstacles().len(), urdf::describe(&r));
         eprintln!("method {}, seed {seed}", flags.method.name());
     }
     let planning_started = std::time::Instant::now();
@@ -279,6 +286,9 @@ fn check_ranges(a: &PlanArgs, method: Method) -> Result<(), Error> {
     if let Some(k) = a.max_curvature {
         float_in_range("--max-curvature", k, limits::MIN_CURVATURE, limits::MAX_CURVATURE, " 1/m")?;
     }
+    if let Some(s) = a.max_sharpness {
+        float_in_range("--max-sharpness", s, limits::MIN_SHARPNESS, limits::MAX_SHARPNESS, " 1/m²")?;
+    }
     if let Some(p) = a.padding {
         float_in_range("--padding", p, 0.0, limits::MAX_PADDING, " m")?;
     }
@@ -333,8 +343,8 @@ fn check_outputs(a: &PlanArgs) -> Result<OutFormat, Error> {
 }
 
 /// The map with `--start`/`--goal` in place of its endpoints, and the robot with
-/// `--max-curvature` and `--padding` applied (the padding is returned, m). A curvature limit
-/// from the command line is recorded as such, so the report says where the limit came from.
+/// `--max-curvature`, `--max-sharpness` and `--padding` applied (the padding is returned, m).
+/// A limit from the command line is recorded as such, so the report says where it came from.
 fn load_task(a: &PlanArgs, flags: &Flags, robot_options: &urdf::UrdfOptions) -> Result<(Map, Robot, f64), Error> {
     let mut m = map::load_map(&a.map)?;
     if let Some(pose) = flags.start {
@@ -347,6 +357,10 @@ fn load_task(a: &PlanArgs, flags: &Flags, robot_options: &urdf::UrdfOptions) -> 
     if let Some(k) = a.max_curvature {
         r.max_curvature = Some(k);
         r.curvature_source = CurvatureSource::Override;
+    }
+    if let Some(s) = a.max_sharpness {
+        r.max_sharpness = Some(s);
+        r.sharpness_source = SharpnessSource::Override;
     }
     let padding = apply_padding(&mut r, a.padding)?;
     r.capabilities.reverse |= a.reverse;

@@ -34,7 +34,7 @@
 //! ```
 //! use slimepath::maneuver::{plan_maneuvers, Capabilities, Maneuvers};
 //! use slimepath::planner::PlannerConfig;
-//! use slimepath::robot::{Footprint, FootprintShape, Robot, CurvatureSource};
+//! use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
 //! use slimepath::task::Endpoints;
 //! use slimepath::geometry::{curve::EndHeadings, Point, Vector};
 //! use slimepath::world::{Bounds, ObstacleShape, World};
@@ -53,6 +53,8 @@
 //!     footprint: Footprint::from_pieces(vec![body]).unwrap(),
 //!     max_curvature: Some(1.0 / 1.5),
 //!     curvature_source: CurvatureSource::Explicit,
+//!     max_sharpness: None,
+//!     sharpness_source: SharpnessSource::Unconstrained,
 //!     capabilities: Capabilities { reverse: true, rotate_in_place: false },
 //! };
 //! let endpoints = Endpoints {

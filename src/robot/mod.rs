@@ -1,4 +1,4 @@
-//! Robots: a footprint in the `base_link` frame and a curvature limit.
+//! Robots: a footprint in the `base_link` frame, a curvature limit and a sharpness limit.
 //!
 //! The pose that follows a path is the robot's root-link origin with its x axis along the path
 //! tangent (Nav2's convention: the footprint is given in `base_link`, which for a car-like robot
@@ -16,7 +16,7 @@
 //! lower bounds and the search use).
 //!
 //! ```
-//! use slimepath::robot::{Capabilities, CurvatureSource, Footprint, FootprintShape, Robot};
+//! use slimepath::robot::{Capabilities, CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
 //!
 //! // A 1.2 × 0.6 m chassis whose base_link is 0.3 m behind its centre, plus a round bumper.
 //! let footprint = Footprint::from_pieces(vec![
@@ -31,6 +31,8 @@
 //!     footprint,
 //!     max_curvature: Some(0.5),
 //!     curvature_source: CurvatureSource::Override,
+//!     max_sharpness: None, // curvature may jump (as on an arc-and-line route)
+//!     sharpness_source: SharpnessSource::Unconstrained,
 //!     capabilities: Capabilities::default(), // forward only
 //! };
 //! assert_eq!(robot.min_turning_radius(), Some(2.0)); // m
@@ -338,6 +340,29 @@ pub enum CurvatureSource {
     Unconstrained,
 }
 
+/// Where a robot's sharpness limit σ_max (1/m², the most |dκ/ds| may be) came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SharpnessSource {
+    /// `<planner><max_sharpness value=".."/></planner>` in the URDF.
+    Explicit,
+    /// Derived from the steering joints' rate limit and a declared driving speed:
+    /// σ_max = δ̇_max / (L · v). With κ = tan(δ) / L, dδ/dt = L cos²δ · dκ/ds · v ≤ L · σ_max · v
+    /// = δ̇_max, so a path within σ_max needs no faster steering than the joints allow at any
+    /// speed up to v.
+    SteeringRate {
+        /// The steering joints' `<limit velocity>`, the smallest of them, rad/s.
+        max_steering_rate: Real,
+        /// Wheelbase L, the one κ_max was derived with, m.
+        wheelbase: Real,
+        /// `<planner><speed value=".."/></planner>`, the fastest the robot drives, m/s.
+        speed: Real,
+    },
+    /// Set by the caller (e.g. a command-line override).
+    Override,
+    /// No limit: curvature may change abruptly (at a standstill, or by a controller's choice).
+    Unconstrained,
+}
+
 /// What a robot may do besides driving forward along a curvature-limited curve. Both default
 /// to false: such a robot plans exactly as a forward-only one.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -356,7 +381,7 @@ impl Capabilities {
     }
 }
 
-/// A robot: a footprint, a curvature limit and what else it may do.
+/// A robot: a footprint, a curvature limit, a sharpness limit and what else it may do.
 #[derive(Debug, Clone)]
 pub struct Robot {
     /// The URDF robot name.
@@ -367,18 +392,26 @@ pub struct Robot {
     pub max_curvature: Option<Real>,
     /// Where `max_curvature` came from.
     pub curvature_source: CurvatureSource,
+    /// Sharpness limit σ_max, 1/m²: the most the curvature may change per metre driven,
+    /// |dκ/ds| ≤ σ_max. `None` when unconstrained; a robot without one plans as if curvature
+    /// could jump (arcs joined to lines).
+    pub max_sharpness: Option<Real>,
+    /// Where `max_sharpness` came from.
+    pub sharpness_source: SharpnessSource,
     /// Reversing and turning on the spot.
     pub capabilities: Capabilities,
 }
 
 impl Robot {
-    /// The paper's robot: a point with κ ≤ 1 /m.
+    /// The paper's robot: a point with κ ≤ 1 /m and no sharpness limit.
     pub fn paper_point() -> Self {
         Robot {
             name: "point".into(),
             footprint: Footprint::point(),
             max_curvature: Some(1.0),
             curvature_source: CurvatureSource::Explicit,
+            max_sharpness: None,
+            sharpness_source: SharpnessSource::Unconstrained,
             capabilities: Capabilities::default(),
         }
     }

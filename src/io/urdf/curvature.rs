@@ -29,9 +29,12 @@
 //! ```
 //!
 //! The same `<planner>` element also lists links to leave out of the footprint
-//! (`<ignore_link name=".."/>`) and declares point robots (`<point/>`), so it is read here once.
+//! (`<ignore_link name=".."/>`), declares point robots (`<point/>`), the sharpness limit
+//! (`<max_sharpness value=".."/>`, 1/m²) and the driving speed that derives one (`<speed
+//! value=".."/>`, m/s, see [`super::sharpness`]), so it is read here once.
 
 use super::model::{Geom, JointKind, Model, Shape};
+use super::sharpness::{sharpness_value, speed_value};
 use super::tree::Tree;
 use super::xml::{element_children, Ctx};
 use super::{MAX_CURVATURE, MIN_CURVATURE};
@@ -56,12 +59,28 @@ const MAX_STEERING: Real = FRAC_PI_2 - 0.01;
 pub(super) struct Planner<'a, 'i> {
     /// κ, 1/m, from `max_curvature` or `min_turning_radius`.
     pub(super) limit: Option<Real>,
+    /// σ, 1/m², from `max_sharpness`.
+    pub(super) sharpness: Option<Real>,
+    /// The `<speed>` element and its value, m/s: the fastest the robot drives, which turns a
+    /// steering rate limit into a sharpness limit.
+    pub(super) speed: Option<(Node<'a, 'i>, Real)>,
     /// `<ignore_link name=".."/>` elements.
     pub(super) ignore_links: Vec<(Node<'a, 'i>, String)>,
     /// `<point/>`: a point robot.
     pub(super) point: bool,
     /// `<reverse value=".."/>` and `<rotate_in_place value=".."/>`.
     pub(super) capabilities: crate::robot::Capabilities,
+}
+
+/// A robot's curvature limit, where it came from, and the steering joints it was derived from.
+pub(super) struct CurvatureLimit {
+    /// κ_max, 1/m; `None` when unconstrained.
+    pub(super) max_curvature: Option<Real>,
+    /// Where it came from.
+    pub(super) source: CurvatureSource,
+    /// The steering joints (indices into the model's joints) of an Ackermann limit; empty for
+    /// any other source. Their `<limit velocity>` can derive the sharpness limit.
+    pub(super) steering: Vec<usize>,
 }
 
 /// The robot's limit and where it came from: the explicit one, else Ackermann's, else none.
@@ -76,24 +95,26 @@ pub(super) fn curvature_limit(
     model: &Model,
     tree: &Tree,
     warnings: &mut Vec<String>,
-) -> Result<(Option<Real>, CurvatureSource)> {
+) -> Result<CurvatureLimit> {
     if let Some(k) = planner.limit {
-        return Ok((Some(k), CurvatureSource::Explicit));
+        return Ok(CurvatureLimit { max_curvature: Some(k), source: CurvatureSource::Explicit, steering: Vec::new() });
     }
-    Ok(match ackermann(ctx, model, tree, warnings)? {
-        Some((k, wheelbase, max_steering_angle)) => {
-            (Some(k), CurvatureSource::Ackermann { wheelbase, max_steering_angle })
-        }
-        None => (None, CurvatureSource::Unconstrained),
-    })
+    Ok(ackermann(ctx, model, tree, warnings)?.unwrap_or(CurvatureLimit {
+        max_curvature: None,
+        source: CurvatureSource::Unconstrained,
+        steering: Vec::new(),
+    }))
 }
 
 /// Reads `<planner>`: `<max_curvature value=".."/>` (1/m) or `<min_turning_radius value=".."/>`
-/// (m), `<ignore_link name=".."/>` (repeatable) and `<point/>`.
+/// (m), `<max_sharpness value=".."/>` (1/m²), `<speed value=".."/>` (m/s), `<ignore_link
+/// name=".."/>` (repeatable), `<point/>`, `<reverse value=".."/>` and `<rotate_in_place
+/// value=".."/>`.
 ///
 /// # Errors
-/// [`crate::Error::Invalid`] for a second `<planner>`, an unknown or empty element, two limits,
-/// or a value that is not a positive number in the supported range.
+/// [`crate::Error::Invalid`] for a second `<planner>`, an unknown or empty element, two curvature
+/// limits, a second `<max_sharpness>` or `<speed>`, or a value that is not a positive number in
+/// the supported range.
 pub(super) fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<Planner<'a, 'i>> {
     let planners: Vec<Node> = element_children(root).filter(|n| n.has_tag_name("planner")).collect();
     let mut out = Planner::default();
@@ -120,6 +141,18 @@ pub(super) fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<P
                 out.point = true;
                 continue;
             }
+            "max_sharpness" | "speed" => {
+                let given = if name == "speed" { out.speed.is_some() } else { out.sharpness.is_some() };
+                if given {
+                    return Err(ctx.invalid(c, item, format!("<{name}> is already given; give it once")));
+                }
+                if name == "speed" {
+                    out.speed = Some((c, speed_value(ctx, c, &item)?));
+                } else {
+                    out.sharpness = Some(sharpness_value(ctx, c, &item)?);
+                }
+                continue;
+            }
             "reverse" | "rotate_in_place" => {
                 let flag = boolean_value(ctx, c, &item)?;
                 if name == "reverse" {
@@ -135,7 +168,7 @@ pub(super) fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<P
                     "planner",
                     format!(
                         "unknown element <{name}> (expected max_curvature, min_turning_radius, \
-                         ignore_link, point, reverse or rotate_in_place)"
+                         max_sharpness, speed, ignore_link, point, reverse or rotate_in_place)"
                     ),
                 ))
             }
@@ -151,7 +184,8 @@ pub(super) fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<P
             planner,
             "planner",
             "<planner> is empty: expected <max_curvature value=\"..\"/>, <min_turning_radius value=\"..\"/>, \
-             <ignore_link name=\"..\"/> or <point/>",
+             <max_sharpness value=\"..\"/>, <speed value=\"..\"/>, <ignore_link name=\"..\"/>, <point/>, \
+             <reverse value=\"..\"/> or <rotate_in_place value=\"..\"/>",
         ));
     }
     Ok(out)
@@ -160,15 +194,8 @@ pub(super) fn planner_element<'a, 'i>(ctx: &Ctx, root: Node<'a, 'i>) -> Result<P
 /// κ (1/m) from a `<max_curvature>` or `<min_turning_radius>` element `c` (`name` is its tag),
 /// checked to be positive, finite and within [[`MIN_CURVATURE`], [`MAX_CURVATURE`]].
 fn limit_value(ctx: &Ctx, c: Node, name: &str, item: &str) -> Result<Real> {
-    let Some(text) = c.attribute("value") else {
-        return Err(ctx.invalid(c, item, "missing value attribute"));
-    };
-    let value =
-        text.trim().parse::<Real>().map_err(|_| ctx.invalid(c, item, format!("value \"{text}\" is not a number")))?;
     let unit = if name == "max_curvature" { "1/m" } else { "m" };
-    if !(value.is_finite() && value > 0.0) {
-        return Err(ctx.invalid(c, item, format!("value {text} must be a positive finite number ({unit})")));
-    }
+    let (value, text) = positive_value(ctx, c, item, unit)?;
     let kappa = if name == "max_curvature" { value } else { 1.0 / value };
     if !(MIN_CURVATURE..=MAX_CURVATURE).contains(&kappa) {
         let range = if name == "max_curvature" {
@@ -186,6 +213,24 @@ fn limit_value(ctx: &Ctx, c: Node, name: &str, item: &str) -> Result<Real> {
         ));
     }
     Ok(kappa)
+}
+
+/// The `value` attribute of a `<planner>` element `c` as a positive finite number, with its text
+/// (for messages); `unit` is what the message says it is in.
+///
+/// # Errors
+/// [`crate::Error::Invalid`] at `c`, naming `item`: no `value`, not a number, or not positive and
+/// finite.
+pub(super) fn positive_value<'a>(ctx: &Ctx, c: Node<'a, '_>, item: &str, unit: &str) -> Result<(Real, &'a str)> {
+    let Some(text) = c.attribute("value") else {
+        return Err(ctx.invalid(c, item, "missing value attribute"));
+    };
+    let value =
+        text.trim().parse::<Real>().map_err(|_| ctx.invalid(c, item, format!("value \"{text}\" is not a number")))?;
+    if !(value.is_finite() && value > 0.0) {
+        return Err(ctx.invalid(c, item, format!("value {text} must be a positive finite number ({unit})")));
+    }
+    Ok((value, text))
 }
 
 /// Half the vertical extent of a shape placed at `frame`, m (exact for boxes, cylinders,
@@ -282,13 +327,14 @@ fn boolean_value(ctx: &Ctx, c: Node, item: &str) -> Result<bool> {
     }
 }
 
-/// Ackermann limit (κ, L, δ_max), or `None` without steering joints (see the module docs).
+/// The Ackermann limit κ_max = tan(δ_max) / L with its steering joints, or `None` without
+/// steering joints (see the module docs).
 /// Vertical revolute joints that carry no wheel are reported in `warnings` when no limit results.
 ///
 /// # Errors
 /// [`crate::Error::Invalid`] for a zero axis, a steering joint without a usable `<limit>` (see
 /// [`steering_limit`]), no fixed wheels, a zero wheelbase, or a κ out of range.
-fn ackermann(ctx: &Ctx, model: &Model, tree: &Tree, warnings: &mut Vec<String>) -> Result<Option<(Real, Real, Real)>> {
+fn ackermann(ctx: &Ctx, model: &Model, tree: &Tree, warnings: &mut Vec<String>) -> Result<Option<CurvatureLimit>> {
     let joints = &model.joints;
     let axes = root_axes(ctx, model, tree)?;
     let Roles { candidates, steering, rear } = roles(model, tree, &axes);
@@ -312,7 +358,12 @@ fn ackermann(ctx: &Ctx, model: &Model, tree: &Tree, warnings: &mut Vec<String>) 
     for &s in &steering {
         delta_max = delta_max.min(steering_limit(ctx, joints[s].node, joints[s].name)?);
     }
-    bicycle_limit(ctx, model, tree, &steering, &rear, delta_max).map(Some)
+    let (kappa, wheelbase, max_steering_angle) = bicycle_limit(ctx, model, tree, &steering, &rear, delta_max)?;
+    Ok(Some(CurvatureLimit {
+        max_curvature: Some(kappa),
+        source: CurvatureSource::Ackermann { wheelbase, max_steering_angle },
+        steering,
+    }))
 }
 
 /// κ = tan(δ_max) / L for the given steering joints and fixed wheels: (κ, L, δ_max).
@@ -618,6 +669,7 @@ mod tests {
         let typo = robot("<link name=\"base_link\"/><planner><max_curvture value=\"1\"/></planner>");
         let err = assert_invalid(parse(&typo), "planner");
         assert!(err.to_string().contains("max_curvture"));
+        assert!(err.to_string().contains("max_sharpness, speed, ignore_link"), "{err}");
         let empty = robot("<link name=\"base_link\"/><planner/>");
         assert_invalid(parse(&empty), "planner");
     }

@@ -29,7 +29,7 @@ use super::xml::{element_children, Ctx};
 use super::{RobotReport, UrdfOptions, SPIN_TOLERANCE};
 use crate::error::{Error, Result};
 use crate::geometry::Real;
-use crate::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
+use crate::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
@@ -319,7 +319,8 @@ fn reach_from(piece: &FootprintShape, pivot: [Real; 2]) -> Real {
     }
 }
 
-/// A report with this footprint and nothing else: no name, no curvature limit, no links.
+/// A report with this footprint and nothing else: no name, no curvature or sharpness limit, no
+/// links.
 fn bare_report(footprint: Footprint) -> RobotReport {
     RobotReport {
         robot: Robot {
@@ -327,6 +328,8 @@ fn bare_report(footprint: Footprint) -> RobotReport {
             footprint,
             max_curvature: None,
             curvature_source: CurvatureSource::Unconstrained,
+            max_sharpness: None,
+            sharpness_source: SharpnessSource::Unconstrained,
             capabilities: crate::robot::Capabilities::default(),
         },
         links: Vec::new(),

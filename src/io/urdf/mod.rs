@@ -1,4 +1,4 @@
-//! URDF robots: a footprint from collision geometry and a curvature limit.
+//! URDF robots: a footprint from collision geometry, a curvature limit and a sharpness limit.
 //!
 //! # Footprint
 //!
@@ -92,6 +92,27 @@
 //!    root link sits on the fixed axle (Nav2's convention for car-like robots); put it there.
 //! 3. Otherwise **unconstrained** (`max_curvature: None`), which [`describe`] says.
 //!
+//! # Sharpness limit
+//!
+//! σ_max, 1/m²: the most the curvature may change per metre driven, |dκ/ds| ≤ σ_max (a
+//! car cannot turn its wheels at once). In this order ([`crate::robot::SharpnessSource`]):
+//!
+//! 1. **Explicit**:
+//!    ```xml
+//!    <planner><max_sharpness value="0.6"/></planner>   <!-- 1/m², within [1e-9, 1e9] -->
+//!    ```
+//! 2. **Steering rate**: when κ_max comes from Ackermann steering and the file declares the
+//!    fastest the robot drives,
+//!    ```xml
+//!    <planner><speed value="1.5"/></planner>           <!-- m/s -->
+//!    ```
+//!    σ_max = δ̇_max / (L · v), with δ̇_max the smallest `<limit velocity>` (rad/s) of the
+//!    steering joints and L the wheelbase of κ_max. Since dδ/dt = L cos²δ · dκ/ds · v, a path
+//!    within σ_max needs no faster steering than δ̇_max at any speed up to v. A steering joint
+//!    without a velocity limit does not count; zero or negative is an error.
+//! 3. Otherwise **unconstrained**; a `<speed>` that derives nothing is reported in
+//!    [`RobotReport::warnings`].
+//!
 //! # Errors
 //!
 //! Loading never panics. Files over [`MAX_URDF_BYTES`] are refused before they are read. The XML
@@ -131,7 +152,8 @@
 //! 2. `validate`: every number, name and required element the later stages use;
 //! 3. `curvature` (its `<planner>` half): the explicit limit, ignored links, `<point/>`;
 //! 4. `model` and `tree`: links, joints, geometry, and every frame at zero joint positions;
-//! 5. `curvature` (its Ackermann half): the limit from the steering geometry;
+//! 5. `curvature` (its Ackermann half): the limit from the steering geometry, then `sharpness`:
+//!    the sharpness limit, explicit or from the steering joints' rate limits;
 //! 6. `footprint`, with `mesh`, `motion` and `project`: the footprint, link by link;
 //! 7. `summary`: the text [`describe`], [`describe_report`] and [`nav2_parameters`] print.
 //!
@@ -172,6 +194,7 @@ mod mesh;
 mod model;
 mod motion;
 mod project;
+mod sharpness;
 mod summary;
 #[cfg(test)]
 mod test_support;
@@ -179,7 +202,7 @@ mod tree;
 mod validate;
 mod xml;
 
-pub use summary::{convex_outline, describe, describe_report, extents, nav2_parameters};
+pub use summary::{convex_outline, describe, describe_report, describe_sharpness, extents, nav2_parameters};
 
 use crate::error::{Error, Result};
 use crate::geometry::Real;
@@ -196,6 +219,13 @@ pub const MIN_CURVATURE: Real = 1e-6;
 
 /// Largest accepted curvature limit, 1/m (a turning radius of 1 µm).
 pub const MAX_CURVATURE: Real = 1e6;
+
+/// Smallest accepted sharpness limit, 1/m² (curvature changes by 1 /m over 1e9 m: no limit in
+/// practice, so leave it out).
+pub const MIN_SHARPNESS: Real = 1e-9;
+
+/// Largest accepted sharpness limit, 1/m² (1 /m of curvature in a nanometre: a jump).
+pub const MAX_SHARPNESS: Real = 1e9;
 
 /// URDF files larger than this are refused before reading, bytes (16 MiB, as maps).
 pub const MAX_URDF_BYTES: u64 = 16 << 20;
@@ -254,7 +284,8 @@ pub struct RobotReport {
     pub excluded: Vec<(String, String)>,
     /// Whether the footprint comes from `<visual>` geometry (the robot has no collision geometry).
     pub from_visual: bool,
-    /// Things the user should know (visual geometry used, steering-like joints ignored).
+    /// Things the user should know (visual geometry used, steering-like joints ignored, a
+    /// `<planner><speed>` that derives no sharpness limit).
     pub warnings: Vec<String>,
 }
 
@@ -326,11 +357,15 @@ pub fn parse_robot_report(text: &str, path: &Path, options: &UrdfOptions) -> Res
     let ignore = ignored_links(&ctx, &tree, &planner, options)?;
     // The curvature limit first: its errors are about the joints, whatever the geometry.
     let mut warnings = Vec::new();
-    let (max_curvature, curvature_source) = curvature::curvature_limit(&ctx, &planner, &model, &tree, &mut warnings)?;
+    let curvature = curvature::curvature_limit(&ctx, &planner, &model, &tree, &mut warnings)?;
+    let (max_sharpness, sharpness_source) =
+        sharpness::sharpness_limit(&ctx, &planner, &model, &curvature, &mut warnings)?;
     let mut report = footprint::footprint(&ctx, &model, &tree, &ignore, options, planner.point)?;
     report.warnings.extend(warnings);
-    report.robot.max_curvature = max_curvature;
-    report.robot.curvature_source = curvature_source;
+    report.robot.max_curvature = curvature.max_curvature;
+    report.robot.curvature_source = curvature.source;
+    report.robot.max_sharpness = max_sharpness;
+    report.robot.sharpness_source = sharpness_source;
     report.robot.capabilities = planner.capabilities;
     report.robot.name = match root.attribute("name") {
         Some(n) if !n.trim().is_empty() => n.to_string(),

@@ -6,6 +6,7 @@
 //!
 //! ```text
 //! robot ackermann_car: footprint 6 pieces (3 rectangles, 1 disc, 2 polygons), circumradius 1.092 m; κ_max 0.607 /m (R_min 1.647 m) from Ackermann steering (wheelbase 0.900 m, δ_max 0.500 rad)
+//!   max sharpness: 0.607 1/m² (from <planner> in the URDF)
 //!   extents: x [-0.1500, 1.0558] m, y [-0.3270, 0.3325] m
 //!   nav2 footprint: "[[-0.15, -0.3], [0.788, -0.328], [1.013, -0.328], [1.05, -0.3], …, [-0.15, 0.3]]"
 //!   link chassis: fixed
@@ -21,7 +22,7 @@
 use super::RobotReport;
 use crate::geometry::polygon::convex_hull_xy;
 use crate::geometry::Real;
-use crate::robot::{CurvatureSource, Footprint, FootprintShape, Robot};
+use crate::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
 
 /// 0.900 m, δ_max 0.500 rad)`. Without a limit the second half reads `curvature unconstrained:
 /// no <planner> limit and no steering joints`.
@@ -64,6 +65,44 @@ pub fn describe(robot: &Robot) -> String {
         }
     };
     format!("{}: {footprint}; {curvature}", robot.name)
+}
+
+/// The sharpness limit and where it came from, as `info` prints it: `max sharpness: 0.741 1/m²
+/// (from steering rate 1.000 rad/s, wheelbase 0.900 m, speed 1.500 m/s)`, or `max sharpness:
+/// none (...)` without one.
+///
+/// ```
+/// use slimepath::io::urdf::describe_sharpness;
+/// use slimepath::robot::{Robot, SharpnessSource};
+///
+/// let mut r = Robot::paper_point();
+/// assert!(describe_sharpness(&r).starts_with("max sharpness: none"));
+/// r.max_sharpness = Some(0.4);
+/// r.sharpness_source = SharpnessSource::SteeringRate { max_steering_rate: 0.6, wheelbase: 1.0, speed: 1.5 };
+/// assert_eq!(
+///     describe_sharpness(&r),
+///     "max sharpness: 0.400 1/m² (from steering rate 0.600 rad/s, wheelbase 1.000 m, speed 1.500 m/s)"
+/// );
+/// ```
+pub fn describe_sharpness(robot: &Robot) -> String {
+    let Some(sigma) = robot.max_sharpness else {
+        return "max sharpness: none (curvature may change abruptly: no <planner><max_sharpness>, nor a \
+                steering velocity limit with a <planner><speed>)"
+            .to_string();
+    };
+    format!("max sharpness: {sigma:.3} 1/m² ({})", sharpness_origin(&robot.sharpness_source))
+}
+
+/// Where a sharpness limit came from, in words.
+fn sharpness_origin(source: &SharpnessSource) -> String {
+    match source {
+        SharpnessSource::Explicit => "from <planner> in the URDF".to_string(),
+        SharpnessSource::SteeringRate { max_steering_rate, wheelbase, speed } => {
+            format!("from steering rate {max_steering_rate:.3} rad/s, wheelbase {wheelbase:.3} m, speed {speed:.3} m/s")
+        }
+        SharpnessSource::Override => "set by override".to_string(),
+        SharpnessSource::Unconstrained => "source unknown".to_string(),
+    }
 }
 
 /// The footprint's extents in `base_link`, `[[x_min, x_max], [y_min, y_max]]` in m (exact for
@@ -117,8 +156,9 @@ fn nav2_polygon(footprint: &Footprint) -> String {
 
 /// The Nav2 parameters a user would otherwise type by hand, as YAML: `robot_radius` for a disc
 /// centred on `base_link` (or a point), else `footprint` (the convex outline, see
-/// [`convex_outline`]); and Smac's `minimum_turning_radius` (m) when the robot has a curvature
-/// limit.
+/// [`convex_outline`]); Smac's `minimum_turning_radius` (m) when the robot has a curvature
+/// limit; and the sharpness limit as a comment, since no Nav2 planner or smoother takes a
+/// curvature-rate limit (the YAML stays valid for Nav2).
 pub fn nav2_parameters(report: &RobotReport) -> String {
     let robot = &report.robot;
     let mut out = format!("# Nav2 parameters for robot '{}' (slimepath export-nav2)\n", robot.name);
@@ -133,15 +173,24 @@ pub fn nav2_parameters(report: &RobotReport) -> String {
         Some(r) => out.push_str(&format!("minimum_turning_radius: {r}\n")),
         None => out.push_str("# minimum_turning_radius: not set, the robot has no curvature limit\n"),
     }
+    // A comment, not a key: Nav2 has no sharpness parameter, and an unknown key would only be
+    // ignored (or refused by a strict parameter file check).
+    match robot.max_sharpness {
+        Some(s) => out.push_str(&format!(
+            "# max_sharpness: {s} 1/m² (slimepath only, no Nav2 parameter: the most |dκ/ds| may be; {})\n",
+            sharpness_origin(&robot.sharpness_source)
+        )),
+        None => out.push_str("# max_sharpness: not set, the robot has no sharpness limit\n"),
+    }
     out
 }
 
-/// The `info` text for a robot report: the one-line summary, the extents, the convex outline as
+/// The `info` text for a robot report: the one-line summary, the sharpness limit, the extents, the convex outline as
 /// a Nav2 `footprint` parameter (rounded outwards to the millimetre), the links that make it up
 /// and those excluded.
 pub fn describe_report(report: &RobotReport) -> String {
     let robot = &report.robot;
-    let mut out = format!("robot {}\n", describe(robot));
+    let mut out = format!("robot {}\n  {}\n", describe(robot), describe_sharpness(robot));
     match extents(&robot.footprint) {
         None => out.push_str("  footprint: a point\n"),
         Some([x, y]) => {
