@@ -99,6 +99,7 @@ pub(super) fn analytic_expansion(
     kappa_max: Real,
     last_gear: Option<Gear>,
     last_kappa: Real,
+    at_rest: bool,
 ) -> Option<Vec<Motion>> {
     let chord = (goal.y - from.y).atan2(goal.x - from.x);
     let headings: Vec<Real> = match goal_heading {
@@ -108,7 +109,7 @@ pub(super) fn analytic_expansion(
     let mut candidates: Vec<Vec<Motion>> = Vec::new();
     for &th in &headings {
         let to = Pose2 { theta: th, ..goal };
-        candidates.extend(analytic_candidates(config, from, to, kappa_max, goal_heading.is_some()));
+        candidates.extend(analytic_candidates(config, from, to, kappa_max, goal_heading.is_some(), at_rest));
     }
     // A forward-only robot takes the shortest Dubins path that is clear (as Smac does); with
     // more ways to move, the penalised cost decides, so that reversing must pay for itself.
@@ -133,16 +134,21 @@ pub(super) fn analytic_expansion(
 /// path, and every Reeds–Shepp word with [`SearchConfig::reverse`], and spin–straight–spin
 /// (ending at `to`'s heading when `fix_heading`) with [`SearchConfig::rotate_in_place`].
 /// Each is polished onto `to` ([`polish`]); one that still misses is left out.
+///
+/// With [`SearchConfig::max_sharpness`] they are the CC words instead ([`super::cc`]), which
+/// end where the robot stops (the goal) and start at rest when `at_rest` (the start).
 pub(super) fn analytic_candidates(
     config: &SearchConfig,
     from: Pose2,
     to: Pose2,
     kappa_max: Real,
     fix_heading: bool,
+    at_rest: bool,
 ) -> Vec<Vec<Motion>> {
     if let Some(sharpness) = config.max_sharpness {
         // Solved onto `to` already; a length polish would break their continuity.
-        return super::cc::candidates(config, from, to, &super::cc::CcLimits { kappa_max, sharpness }, fix_heading);
+        let limits = super::cc::CcLimits { kappa_max, sharpness };
+        return super::cc::candidates(config, from, to, &limits, fix_heading, (at_rest, true));
     }
     raw_candidates(config, from, to, kappa_max, fix_heading)
         .into_iter()
@@ -314,14 +320,14 @@ mod tests {
         // the goal to rounding.
         let (from, to) = (Pose2::new(0.0, 0.0, 0.0), Pose2::new(2.0, 2.0, std::f64::consts::FRAC_PI_2));
         let config = SearchConfig::default();
-        let best = analytic_candidates(&config, from, to, 0.5, true).remove(0);
+        let best = analytic_candidates(&config, from, to, 0.5, true, false).remove(0);
         let length: Real = best.iter().map(Motion::driven).sum();
         assert!((length - std::f64::consts::PI).abs() < 1e-9, "{best:?}");
         let r = miss(from, to, &best, true);
         assert!(r.iter().all(|v| v.abs() < 1e-12), "{r:?}");
         // Every Reeds–Shepp word lands too.
         let reversing = SearchConfig { reverse: true, ..SearchConfig::default() };
-        for word in analytic_candidates(&reversing, from, Pose2::new(-1.0, 0.8, 0.3), 0.5, true) {
+        for word in analytic_candidates(&reversing, from, Pose2::new(-1.0, 0.8, 0.3), 0.5, true, false) {
             let r = miss(from, Pose2::new(-1.0, 0.8, 0.3), &word, true);
             assert!(r.iter().all(|v| v.abs() < 1e-9), "{word:?}: {r:?}");
         }

@@ -44,8 +44,10 @@ impl CcLimits {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Element {
     /// A CC turn steering left (`steer` +1) or right (−1) in `gear`; its value is its
-    /// deflection, rad ≥ 0.
-    Turn { steer: Real, gear: Gear },
+    /// deflection, rad ≥ 0. A turn that starts where the robot stands (`ramp_in` false: the
+    /// start, or after a cusp) begins at its peak curvature, since the wheels may be turned at
+    /// rest; one that ends where it stops (`ramp_out` false) ends at its peak.
+    Turn { steer: Real, gear: Gear, ramp_in: bool, ramp_out: bool },
     /// A straight in `gear`; its value is its length, m ≥ 0.
     Straight { gear: Gear },
 }
@@ -54,22 +56,40 @@ pub(super) enum Element {
 /// steering-curvature convention of [`Motion::Drive`]: ramp up, arc (when δ reaches the full
 /// turn), ramp down. Empty for δ = 0.
 pub fn cc_turn(steer: Real, delta: Real, limits: &CcLimits) -> Vec<Arc> {
+    turn_pieces(steer, delta, true, true, limits)
+}
+
+/// The pieces of a turn of deflection `delta` (rad ≥ 0) steering `steer` (±1), with or
+/// without its ramp in and its ramp out: each ramp turns the heading by peak²/(2σ), and the
+/// arc at the peak (κ_max, once the ramps alone no longer reach `delta`) does the rest.
+fn turn_pieces(steer: Real, delta: Real, ramp_in: bool, ramp_out: bool, limits: &CcLimits) -> Vec<Arc> {
     let sigma = limits.sharpness;
     if !(delta > 0.0) {
         return Vec::new();
     }
-    let full = limits.full_turn_deflection();
-    let (peak, arc) = if delta >= full {
-        (limits.kappa_max, (delta - full) / limits.kappa_max)
+    let ramps = ramp_in as u8 + ramp_out as u8;
+    let (peak, arc) = if ramps == 0 {
+        (limits.kappa_max, delta / limits.kappa_max)
     } else {
-        ((delta * sigma).sqrt(), 0.0)
+        let per_ramp = limits.full_turn_deflection() / 2.0;
+        let full = per_ramp * ramps as Real;
+        if delta >= full {
+            (limits.kappa_max, (delta - full) / limits.kappa_max)
+        } else {
+            ((2.0 * delta * sigma / ramps as Real).sqrt(), 0.0)
+        }
     };
     let ramp = peak / sigma;
-    let mut out = vec![Arc::clothoid(0.0, steer * sigma, ramp)];
+    let mut out = Vec::with_capacity(3);
+    if ramp_in {
+        out.push(Arc::clothoid(0.0, steer * sigma, ramp));
+    }
     if arc > 0.0 {
         out.push(Arc::new(steer * peak, arc));
     }
-    out.push(Arc::clothoid(steer * peak, -steer * sigma, ramp));
+    if ramp_out {
+        out.push(Arc::clothoid(steer * peak, -steer * sigma, ramp));
+    }
     out
 }
 
@@ -83,9 +103,9 @@ pub(super) fn expand(elements: &[Element], values: &[Real], limits: &CcLimits) -
     let mut out = Vec::with_capacity(elements.len() * 3);
     for (e, &v) in elements.iter().zip(values) {
         match *e {
-            Element::Turn { steer, gear } => {
-                out.extend(cc_turn(steer, v, limits).into_iter().map(|arc| Motion::Drive { arc, gear }))
-            }
+            Element::Turn { steer, gear, ramp_in, ramp_out } => out.extend(
+                turn_pieces(steer, v, ramp_in, ramp_out, limits).into_iter().map(|arc| Motion::Drive { arc, gear }),
+            ),
             Element::Straight { gear } if v > 0.0 => out.push(Motion::Drive { arc: Arc::new(0.0, v), gear }),
             Element::Straight { .. } => {}
         }
@@ -95,11 +115,17 @@ pub(super) fn expand(elements: &[Element], values: &[Real], limits: &CcLimits) -
 
 /// An arc word (constant-curvature pieces: a Dubins or Reeds–Shepp word) as a CC word and its
 /// starting values: each arc a turn of the same deflection and steering, each line a straight.
-/// `None` when the word holds a spin, or a clothoid already.
-pub(super) fn word_of(motions: &[Motion]) -> Option<(Vec<Element>, Vec<Real>)> {
+/// A turn ramps in and out except where the robot stands: at a cusp, and at the word's start
+/// or end when `rest_at_start` or `rest_at_end` says it stands there. `None` when the word
+/// holds a spin, or a clothoid already.
+pub(super) fn word_of(motions: &[Motion], rest_at_start: bool, rest_at_end: bool) -> Option<(Vec<Element>, Vec<Real>)> {
     let mut elements = Vec::with_capacity(motions.len());
     let mut values = Vec::with_capacity(motions.len());
-    for m in motions {
+    let gear_at = |k: usize| match motions.get(k) {
+        Some(Motion::Drive { gear, .. }) => Some(*gear),
+        _ => None,
+    };
+    for (k, m) in motions.iter().enumerate() {
         let Motion::Drive { arc, gear } = *m else { return None };
         if arc.sharpness != 0.0 {
             return None;
@@ -108,7 +134,9 @@ pub(super) fn word_of(motions: &[Motion]) -> Option<(Vec<Element>, Vec<Real>)> {
             elements.push(Element::Straight { gear });
             values.push(arc.length);
         } else {
-            elements.push(Element::Turn { steer: arc.kappa.signum(), gear });
+            let ramp_in = if k == 0 { !rest_at_start } else { gear_at(k - 1) == Some(gear) };
+            let ramp_out = if k + 1 == motions.len() { !rest_at_end } else { gear_at(k + 1) == Some(gear) };
+            elements.push(Element::Turn { steer: arc.kappa.signum(), gear, ramp_in, ramp_out });
             values.push(arc.kappa.abs() * arc.length);
         }
     }
@@ -234,6 +262,7 @@ pub(super) fn candidates(
     to: Pose2,
     limits: &CcLimits,
     fix_heading: bool,
+    rest: (bool, bool),
 ) -> Vec<Vec<Motion>> {
     let mut words: Vec<(Real, Vec<Motion>)> = dubins_words(from, to, limits.kappa_max)
         .into_iter()
@@ -244,14 +273,14 @@ pub(super) fn candidates(
     }
     // A stable sort: ties keep the order above (Dubins first), so the result is deterministic.
     words.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let slack = 4.0 * limits.kappa_max / limits.sharpness;
+    let slack = 2.0 * limits.kappa_max / limits.sharpness;
     let mut best = Real::INFINITY;
     let mut out = Vec::new();
     for (arc_length, word) in words.into_iter().take(MAX_WORDS) {
         if arc_length > best + slack {
             break;
         }
-        let Some((elements, values)) = word_of(&word) else { continue };
+        let Some((elements, values)) = word_of(&word, rest.0, rest.1) else { continue };
         if let Some(cc) = solve_word(from, to, &elements, values, fix_heading, limits) {
             best = best.min(driven(&cc));
             out.push(cc);
@@ -264,7 +293,7 @@ pub(super) fn candidates(
 }
 
 /// Most arc words solved as CC words per call of [`candidates`].
-const MAX_WORDS: usize = 8;
+const MAX_WORDS: usize = 4;
 
 /// Every Dubins word from `from` to `to` at curvature `kappa_max` that the closed forms give,
 /// with all three pieces (a zero-length piece stays: it is an unknown of the CC word).
@@ -374,7 +403,7 @@ mod tests {
             Motion::Drive { arc: Arc::new(0.0, 6.0), gear: Gear::Forward },
             Motion::Drive { arc: Arc::new(0.4, 1.0), gear: Gear::Forward },
         ];
-        let (elements, values) = word_of(&arcs).unwrap();
+        let (elements, values) = word_of(&arcs, false, false).unwrap();
         let cc = solve_word(from, to, &elements, values, true, &limits).expect("converges");
         let r = miss(from, to, &cc, true);
         assert!(r[0].hypot(r[1]) < 1e-8 && r[2].abs() < 1e-9, "{r:?}");

@@ -615,15 +615,22 @@ impl Pass<'_> {
         out.stop = SearchStop::Exhausted;
         let spent = out.expansions;
         let origin = Motion::Drive { arc: Arc::new(0.0, 0.0), gear: Gear::Forward };
-        let mut nodes =
-            vec![Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None, level: 0 }];
+        // The robot stands at the start, so on a continuous-curvature lattice it may set off at
+        // any curvature level: one start state per level (level 0 first).
+        let levels = self.cc.map_or(0, |cc| cc.levels);
+        let start_levels = std::iter::once(0).chain((1..=levels).flat_map(|l| [l, -l]));
+        let mut nodes: Vec<Node> = start_levels
+            .map(|level| Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None, level })
+            .collect();
         // Best node per bin; a bin is expanded at most once.
         let mut best: BinMap<u32> = BinMap::default();
         let mut closed: BinSet = BinSet::default();
-        best.insert(self.key(self.start, 0), 0);
         let mut open = BinaryHeap::new();
-        // Ties broken by insertion order, which keeps the search deterministic.
-        open.push(Reverse((Ordered(h0), 0u32)));
+        for (id, node) in nodes.iter().enumerate() {
+            best.insert(self.key(self.start, node.level), id as u32);
+            // Ties broken by insertion order, which keeps the search deterministic.
+            open.push(Reverse((Ordered(h0), id as u32)));
+        }
         let mut since_analytic = usize::MAX / 2;
         while let Some(Reverse((_, idx))) = open.pop() {
             let (pose, h, level) = (nodes[idx as usize].pose, nodes[idx as usize].h, nodes[idx as usize].level);
@@ -671,7 +678,7 @@ impl Pass<'_> {
         // On a continuous-curvature lattice a node may be mid-turn: the curvature first ramps
         // back to 0, and the analytic path (which starts at 0) goes from there.
         let lead_in = match self.cc {
-            Some(cc) if node.level != 0 => {
+            Some(cc) if node.level != 0 && node.parent != u32::MAX => {
                 let ramp = cc::ramp_to_zero(node.level as Real * cc.dk, node.gear.unwrap_or(Gear::Forward), &cc.limits)?;
                 sweeper.motion_is_free(node.pose, &ramp)?;
                 Some(ramp)
@@ -688,12 +695,13 @@ impl Pass<'_> {
             self.kappa_max,
             last_gear,
             last_kappa,
+            node.parent == u32::MAX,
         )?;
         if let Some(ramp) = lead_in {
             motions.insert(0, ramp);
         }
         let mut at = idx;
-        while at != 0 {
+        while nodes[at as usize].parent != u32::MAX {
             let n = &nodes[at as usize];
             motions.insert(0, n.motion);
             at = n.parent;
