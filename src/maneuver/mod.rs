@@ -461,6 +461,9 @@ fn plan_route(
         cusp_penalty: penalties.cusp,
         spin_penalty: penalties.spin,
         shortcut: true,
+        // A robot with a sharpness limit gets a continuous-curvature route (clothoid turns):
+        // its runs are the answer as they are, with no curvature jump to smooth away.
+        max_sharpness: robot.max_sharpness,
         // A forward-only robot still has the forward planner (its own searches, the disc
         // seeds) when this search gives up, so a hopeless search should cost it seconds, not
         // the full budget; a robot that may reverse has no other way out.
@@ -502,7 +505,9 @@ fn plan_route(
     }
     // A route that drives forward only is one run; its smoothing is opt-in (see
     // `PlannerConfig::smooth_forward_routes` for the measurements behind that).
-    let smooth = route.as_forward().is_none() || config.smooth_forward_routes;
+    // A continuous-curvature route is not smoothed: the smooth curves' sharpness is not proven
+    // (the certifier bounds their curvature only), so they could not replace it.
+    let smooth = (route.as_forward().is_none() || config.smooth_forward_routes) && robot.max_sharpness.is_none();
     let mut segments = Vec::new();
     for seg in route.segments() {
         segments.push(plan_segment(world, robot, &seg, config, remaining(), smooth)?);
@@ -596,7 +601,8 @@ fn plan_segment(
                 Gear::Forward => robot.clone(),
                 Gear::Reverse => Robot { footprint: turned_half(&robot.footprint), ..robot.clone() },
             };
-            let clear = arcs_clear(world, &travel_robot.footprint, path, tolerance.0, tolerance.1);
+            let clear = arcs_clear(world, &travel_robot.footprint, path, tolerance.0, tolerance.1)
+                && arcs_within_limits(path, robot.max_curvature, robot.max_sharpness);
             let arcs = PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Arcs { path: path.clone(), clear } };
             let end = path.end();
             // A run already within SMOOTHING_GAIN of the Dubins distance between its end poses
@@ -638,6 +644,22 @@ pub(crate) fn arcs_clear(world: &World, footprint: &Footprint, path: &ArcPath, c
         at = motion.end(at);
         ok
     })
+}
+
+/// Relative slack on the proven curvature and sharpness bounds: rounding in κ = κ₀ + σ·s.
+const LIMIT_SLACK: Real = 1e-9;
+
+/// Whether `path` (one run in one gear) keeps within the robot's limits everywhere on the
+/// continuous curve: |κ| ≤ `kappa_max` (1/m) on every piece (exact: κ is linear along each), and,
+/// with a sharpness limit `sharpness` (1/m²), |dκ/ds| ≤ σ on every piece and no curvature jump
+/// between consecutive pieces (a jump is an infinite dκ/ds).
+pub(crate) fn arcs_within_limits(path: &ArcPath, kappa_max: Option<Real>, sharpness: Option<Real>) -> bool {
+    let kappa_ok = kappa_max.is_none_or(|k| path.max_curvature() <= k * (1.0 + LIMIT_SLACK));
+    let sharpness_ok = sharpness.is_none_or(|sigma| {
+        let scale = kappa_max.unwrap_or(1.0);
+        path.max_sharpness() <= sigma * (1.0 + LIMIT_SLACK) && path.curvature_continuous(scale * LIMIT_SLACK)
+    });
+    kappa_ok && sharpness_ok
 }
 
 #[cfg(test)]

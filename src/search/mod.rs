@@ -269,18 +269,27 @@ struct Node {
 }
 
 /// The curvature levels of a continuous-curvature lattice: κ_max split into `levels` steps of
-/// `dk` (1/m), each small enough that one primitive of `step` m ramps through it within σ_max.
+/// `dk` (1/m); a ramp primitive goes from one level to the next along a clothoid.
 #[derive(Debug, Clone, Copy)]
 struct CurvatureLevels {
     limits: cc::CcLimits,
     levels: i32,
     dk: Real,
+    /// |dκ/ds| of the ramp primitives, 1/m² (≤ σ_max).
+    ramp_sharpness: Real,
 }
 
 impl CurvatureLevels {
     fn new(limits: cc::CcLimits, step: Real) -> Self {
-        let levels = (limits.kappa_max / (limits.sharpness * step)).ceil().max(1.0) as i32;
-        CurvatureLevels { limits, levels, dk: limits.kappa_max / levels as Real }
+        // Three levels (−κ_max, 0, κ_max), joined by full ramps: measured on the suite against
+        // levels one primitive's ramp apart (9 for the car), whose lattice is three times as
+        // large: the tracks and two rack problems ran out of 180,000 expansions there and are
+        // found in 17,000-61,000 here, at lengths within 1-3 % of the arcs' route.
+        let levels = 1;
+        // A ramp at least one primitive long, so that it leaves its cell: at σ_max, or gentler
+        // when σ_max would ramp to κ_max within less than `step`.
+        let ramp_sharpness = limits.sharpness.min(limits.kappa_max / step);
+        CurvatureLevels { limits, levels, dk: limits.kappa_max / levels as Real, ramp_sharpness }
     }
 }
 
@@ -779,9 +788,8 @@ impl Pass<'_> {
 }
 
 /// The primitives from a state at curvature level `level` of a continuous-curvature lattice:
-/// in each gear, hold the curvature for `step` m (an arc, or a line at level 0) or ramp it by
-/// one level along a clothoid; turns on the spot (from `arc_primitives`) only at level 0,
-/// where the robot may stop.
+/// in each gear, hold the curvature for `step` m (an arc, or a line at level 0) or ramp it to
+/// the next level along a clothoid; turns on the spot (from `arc_primitives`) only at level 0.
 fn cc_primitives_at(
     config: &SearchConfig,
     cc: &CurvatureLevels,
@@ -800,7 +808,11 @@ fn cc_primitives_at(
             if (level + change).abs() > cc.levels {
                 continue;
             }
-            let arc = Arc::clothoid(kappa, change as Real * cc.dk / step, step);
+            let arc = if change == 0 {
+                Arc::new(kappa, step)
+            } else {
+                Arc::clothoid(kappa, change as Real * cc.ramp_sharpness, cc.dk / cc.ramp_sharpness)
+            };
             out.push(Motion::Drive { arc, gear });
         }
     }
