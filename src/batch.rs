@@ -4,7 +4,7 @@
 //! certified path (the success rate), and how long those paths are (median, quartiles, best,
 //! worst), in how much time. [`plan_seeds`] plans seeds `0..n` and summarises them in a
 //! [`BatchStats`]; `slimepath batch` prints that as JSON, and `docs/quality.md` was measured
-//! with it.
+//! with it. [`plan_batch`] also returns each seed's run ([`SeedRun`]: `batch --per-seed`).
 //!
 //! Quantiles are *nearest-rank* ([`quantile`]): always a value that occurred, never an
 //! interpolation between two runs, and the median of an even count is the upper middle one.
@@ -29,7 +29,7 @@
 //! ```
 
 use crate::geometry::Real;
-use crate::maneuver::plan_for;
+use crate::maneuver::{plan_pipeline, Stage};
 use crate::planner::PlannerConfig;
 use crate::robot::Robot;
 use crate::task::Map;
@@ -111,33 +111,79 @@ pub fn quantile(sorted: &[Real], q: Real) -> Option<Real> {
     Some(sorted[((sorted.len() as Real * q) as usize).min(last)])
 }
 
+/// One seed's run of [`plan_batch`], as `slimepath batch --per-seed` lists it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SeedRun {
+    /// The planner's seed.
+    pub seed: u64,
+    /// The plan was certified feasible.
+    pub feasible: bool,
+    /// Its length, m: the certified path's, or when no stage certified, the attempt's that
+    /// `slimepath plan` writes for this seed (the forward planner's, see
+    /// [`crate::maneuver::plan_pipeline`]).
+    pub length: Real,
+    /// Its planning time, s.
+    pub time_s: Real,
+    /// The stage that made the plan.
+    pub stage: Stage,
+}
+
+/// What [`plan_batch`] returns: the statistics and the runs they are of.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Batch {
+    /// The statistics of `runs`.
+    pub stats: BatchStats,
+    /// One run per seed, in seed order.
+    pub runs: Vec<SeedRun>,
+}
+
 /// Plans seeds `0..seeds` of `map` for `robot` with `config` (its `seed` replaced by each one in
 /// turn) and summarises them. `done(k)` is called after the k-th run, for progress output.
 ///
-/// Each run is planned as `slimepath plan` plans it ([`crate::maneuver::plan_for`]): route first
-/// for a robot that may reverse or has a fixed end heading, else the forward planner.
+/// Each run is planned as `slimepath plan` plans it ([`plan_pipeline`]): route first for a
+/// robot that may reverse or has a fixed end heading, then the forward planner, then the route
+/// fallback.
 ///
 /// The runs are independent and deterministic, so the statistics are too, timings aside.
 ///
 /// # Errors
 /// The first planning error (an invalid configuration, a start or goal in collision): every
 /// seed would fail the same way.
-pub fn plan_seeds(
+pub fn plan_batch(
     map: &Map,
     robot: &Robot,
     config: &PlannerConfig,
     seeds: u64,
     mut done: impl FnMut(u64),
-) -> Result<BatchStats> {
+) -> Result<Batch> {
     let mut runs = Vec::new();
     for seed in 0..seeds {
         let started = std::time::Instant::now();
-        let p = plan_for(&map.world, robot, map.endpoints(), &PlannerConfig { seed, ..config.clone() })?;
+        let outcome =
+            plan_pipeline(&map.world, robot, map.endpoints(), &PlannerConfig { seed, ..config.clone() }, None)?;
         let time_s = started.elapsed().as_secs_f64();
-        runs.push(BatchRun { feasible: p.feasible(), length: p.length(), time_s });
+        let (feasible, length) = (outcome.plan.feasible(), outcome.plan.length());
+        runs.push(SeedRun { seed, feasible, length, time_s, stage: outcome.provenance.stage });
         done(seed + 1);
     }
-    Ok(BatchStats::new(&runs))
+    let stats = BatchStats::new(
+        &runs.iter().map(|r| BatchRun { feasible: r.feasible, length: r.length, time_s: r.time_s }).collect::<Vec<_>>(),
+    );
+    Ok(Batch { stats, runs })
+}
+
+/// [`plan_batch`]'s statistics alone.
+///
+/// # Errors
+/// As [`plan_batch`].
+pub fn plan_seeds(
+    map: &Map,
+    robot: &Robot,
+    config: &PlannerConfig,
+    seeds: u64,
+    done: impl FnMut(u64),
+) -> Result<BatchStats> {
+    plan_batch(map, robot, config, seeds, done).map(|b| b.stats)
 }
 
 #[cfg(test)]

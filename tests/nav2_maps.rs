@@ -84,21 +84,32 @@ fn nav2_depot_rect_diffdrive_certifies_within_3_percent_of_the_exact_bound() {
 }
 
 /// The diff-drive (R_min 1 m) between the turtlebot3 world's pillars, free headings: no smooth
-/// curve certifies (the disc seeds squeeze through with turns tighter than R_min), so `plan_for`
-/// falls back on the route search's arcs (`maneuver::rescue_with_route`): certified, one forward
-/// run, no shorter than the exact bound and within 3 % of it; the smooth plan alone fails.
+/// curve certifies (the disc seeds squeeze through with turns tighter than R_min), so the
+/// pipeline falls back on the route search's arcs (`maneuver::rescue_with_route`): certified,
+/// one forward run, no shorter than the exact bound and within 3 % of it; the smooth plan alone
+/// fails, and the provenance says so.
 #[test]
 fn nav2_turtlebot3_world_rect_diffdrive_is_rescued_by_the_route_within_3_percent() {
-    use slimepath::maneuver::{plan_for, AnyPlan, PlannedSegment, SegmentCurve};
+    use slimepath::maneuver::{plan_pipeline, AnyPlan, PlannedSegment, SegmentCurve, Stage, StageResult};
     let dir = TempDir::new("rescue");
     let world = import(&dir, "nav2_turtlebot3_world.yaml", "-1.9,-0.5", "1.9,0.5");
     let rect = robot("rect-diffdrive.urdf");
     let bound = exact_bound(&world, &rect);
     let config = PlannerConfig { seed: 1, ..Default::default() };
-    assert!(!plan(&world, &rect, &config).unwrap().feasible(), "the smooth planner alone now certifies");
-    let AnyPlan::Maneuvers(rescued) = plan_for(&world.world, &rect, world.endpoints(), &config).unwrap() else {
-        panic!("no route fallback")
-    };
+    let alone = plan(&world, &rect, &config).unwrap();
+    assert!(!alone.feasible(), "the smooth planner alone now certifies");
+    let outcome = plan_pipeline(&world.world, &rect, world.endpoints(), &config, None).unwrap();
+    let p = &outcome.provenance;
+    assert_eq!(p.stage, Stage::RouteFallback);
+    let ran: Vec<(Stage, &StageResult)> = p.attempts.iter().map(|a| (a.stage, &a.result)).collect();
+    let AnyPlan::Maneuvers(rescued) = outcome.plan else { panic!("no route fallback") };
+    assert_eq!(
+        ran,
+        [
+            (Stage::ForwardPlanner, &StageResult::NotCertified { length: alone.certificate.length }),
+            (Stage::RouteFallback, &StageResult::Certified { length: rescued.length() }),
+        ]
+    );
     assert!(rescued.feasible());
     assert!(matches!(
         rescued.segments.as_slice(),
@@ -106,4 +117,26 @@ fn nav2_turtlebot3_world_rect_diffdrive_is_rescued_by_the_route_within_3_percent
     ));
     let length = rescued.length();
     assert!(length >= bound - 1e-9 && length <= 1.03 * bound, "{length} m against the bound {bound} m");
+}
+
+/// The same diff-drive allowed to reverse: route first's search finds that the best route drives
+/// forward only, so (both ends free) it leaves the plan to the forward planner, which certifies
+/// nothing; the suite then falls back on the route's arcs as `plan` does (it used to stop at
+/// the failed forward plan).
+#[test]
+fn nav2_turtlebot3_world_reversing_rect_diffdrive_is_rescued_in_the_suite_too() {
+    use slimepath::suite::{plan_problem, PlannedBy};
+    let dir = TempDir::new("suite-rescue");
+    let world = import(&dir, "nav2_turtlebot3_world.yaml", "-1.9,-0.5", "1.9,0.5");
+    let mut rect = robot("rect-diffdrive.urdf");
+    rect.capabilities.reverse = true;
+    let bound = exact_bound(&world, &rect);
+    let run = plan_problem(&world, &rect, &PlannerConfig { seed: 1, ..Default::default() }).unwrap();
+    assert!(run.feasible, "{run:?}");
+    assert_eq!(run.planned_by, PlannedBy::Route);
+    assert!(run.length >= bound - 1e-9, "{} m against the bound {bound} m", run.length);
+    let search = run.route_search.expect("the fallback's route search");
+    assert_eq!(search.stop, slimepath::search::SearchStop::Found);
+    let route = search.length.expect("a route");
+    assert!((route - run.length).abs() < 1e-9, "the plan is the route's arcs: {} m, route {route} m", run.length);
 }

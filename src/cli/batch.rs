@@ -8,6 +8,11 @@
 //! `best_length`, `q1_length`, `median_length`, `q3_length`, `worst_length` (m, certified runs
 //! only, `null` when there are none), `median_time_s` and `max_time_s` (every run). Seeds are
 //! `0..N`, so a batch is repeatable, and each run uses the method's default budget.
+//!
+//! With `--per-seed`, a `runs` array follows, one object per seed: `seed`, `feasible`,
+//! `length` (m; when no stage certified, the length of the attempt `slimepath plan --seed`
+//! writes), `time_s` and `stage` (`route-first`, `forward-planner` or `route-fallback`, the
+//! stage that made the plan). Each run is planned exactly as `slimepath plan` plans it.
 
 use super::args::{in_range, limits, load_robot, method_flag};
 use super::Failure;
@@ -37,12 +42,16 @@ pub(super) struct BatchArgs {
     /// method and print a markdown table.
     #[arg(long)]
     suite: Option<PathBuf>,
+    /// Also list each seed's run (seed, feasible, length, time, the stage that made it) under
+    /// "runs".
+    #[arg(long, conflicts_with = "suite")]
+    per_seed: bool,
 }
 
 /// `slimepath batch`: one JSON object (the statistics, plus `map`, `robot` and `method`). A
 /// counter of finished seeds is shown on a terminal.
 pub(super) fn run(
-    BatchArgs { map, robot, method, seeds, suite }: BatchArgs,
+    BatchArgs { map, robot, method, seeds, suite, per_seed }: BatchArgs,
     robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
     let method = method_flag(&method)?;
@@ -57,7 +66,7 @@ pub(super) fn run(
     let r = load_robot(&robot, robot_options)?;
     let bar = std::io::stderr().is_terminal();
     let config = PlannerConfig { method, ..Default::default() };
-    let stats = slimepath::batch::plan_seeds(&m, &r, &config, seeds, |done| {
+    let batch = slimepath::batch::plan_batch(&m, &r, &config, seeds, |done| {
         if bar {
             eprint!("\r{done}/{seeds}");
         }
@@ -65,11 +74,14 @@ pub(super) fn run(
     if bar {
         eprintln!();
     }
-    let mut doc = serde_json::to_value(&stats).context("serialising the statistics")?;
+    let mut doc = serde_json::to_value(&batch.stats).context("serialising the statistics")?;
     if let Some(d) = doc.as_object_mut() {
         d.insert("map".into(), map.display().to_string().into());
         d.insert("robot".into(), robot.display().to_string().into());
         d.insert("method".into(), method.name().into());
+        if per_seed {
+            d.insert("runs".into(), serde_json::to_value(&batch.runs).context("serialising the runs")?);
+        }
     }
     println!("{doc}");
     Ok(0)

@@ -10,8 +10,7 @@ use anyhow::Context as _;
 use slimepath::certify::CertifyConfig;
 use slimepath::io::maneuver_out::{self as out, DirectedFile, ManeuverReport};
 use slimepath::io::output;
-use slimepath::maneuver::{certify_directed, ManeuverPlan, Maneuvers};
-use slimepath::planner::PlannerConfig;
+use slimepath::maneuver::{certify_directed, ManeuverPlan};
 use slimepath::robot::Robot;
 use slimepath::task::{Endpoints, Map};
 use slimepath::Error;
@@ -31,73 +30,20 @@ pub(super) struct Outputs<'a> {
     pub files: (&'a Path, &'a Path),
 }
 
-/// Plans with reversing and turning on the spot. `Ok(Some(code))` when a plan with cusps or
-/// turns was written; `Ok(None)` when the forward planner should plan instead (the search's
-/// best route drives forward only, it found none, or its segments did not all certify: the
-/// forward planner then gives its own verdict).
-pub(super) fn plan(
-    m: &Map,
-    r: &Robot,
-    config: &PlannerConfig,
-    padding: f64,
-    outputs: &Outputs<'_>,
-    quiet: bool,
-) -> Result<Option<u8>, Failure> {
-    if !quiet {
-        let can = r.capabilities;
-        let what = match (can.reverse, can.rotate_in_place) {
-            (true, true) => " that may reverse and turn on the spot",
-            (true, false) => " that may reverse",
-            (false, true) => " that may turn on the spot",
-            (false, false) => " over position and heading",
-        };
-        eprintln!("searching for a route{what}");
-    }
-    let plan = match slimepath::maneuver::plan_maneuvers(&m.world, r, m.endpoints(), config)? {
-        Maneuvers::Planned(p) if p.feasible() => p,
-        Maneuvers::Planned(_) => {
-            eprintln!("note: the route with cusps did not certify segment by segment; planning forward instead");
-            return Ok(None);
-        }
-        Maneuvers::Forward | Maneuvers::NoRoute(_) => return Ok(None),
-    };
-    finish(&plan, m, r, config.seed, padding, outputs)
-}
-
-/// After a forward plan that did not certify: the route search's arcs when it finds a route
-/// ([`slimepath::maneuver::rescue_with_route`]), written as [`plan`] writes a plan (exit 0);
-/// `Ok(None)` when there is none, and the forward plan's outputs and verdict stand.
-pub(super) fn rescue(
-    m: &Map,
-    r: &Robot,
-    config: &PlannerConfig,
-    padding: f64,
-    outputs: &Outputs<'_>,
-    quiet: bool,
-) -> Result<Option<u8>, Failure> {
-    let Some(plan) = slimepath::maneuver::rescue_with_route(&m.world, r, m.endpoints(), config)? else {
-        return Ok(None);
-    };
-    if !quiet {
-        eprintln!("note: no smooth curve certified; the route search's arcs and lines did");
-    }
-    finish(&plan, m, r, config.seed, padding, outputs)
-}
-
 /// The report of a certified `plan` written to the outputs and summarised: exit 0.
-fn finish(
+pub(super) fn finish(
     plan: &ManeuverPlan,
     m: &Map,
     r: &Robot,
     seed: u64,
     padding: f64,
     outputs: &Outputs<'_>,
-) -> Result<Option<u8>, Failure> {
+) -> Result<u8, Failure> {
     let (map, robot) = outputs.files;
     let report = ManeuverReport::new(plan, r.capabilities, r.max_curvature, seed, map, robot, padding, &m.endpoints());
     write(&report, m, r, outputs)?;
     summarise(plan, seed);
-    Ok(Some(0))
+    Ok(0)
 }
 
 /// Writes `--out` in its format and `--svg`, each atomically (a failed write leaves no

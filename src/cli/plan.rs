@@ -2,8 +2,9 @@
 //!
 //! The order matters for the user: every flag is checked before any file is read, and every
 //! output path before any planning, so a typo costs nothing. Planning itself is
-//! [`planner::plan_observed`]; this module only watches it (a progress bar on a terminal) and
-//! writes what it returns: the JSON report or another format to `--out`, and pictures to
+//! [`slimepath::maneuver::plan_pipeline`] (route first, the forward planner, the route
+//! fallback), as for `batch` and the suite; this module only watches it (a progress bar on a
+//! terminal) and writes what it returns: the JSON report or another format to `--out`, and pictures to
 //! `--svg`, `--profile` and `--history`.
 //!
 //! # What is written
@@ -17,7 +18,9 @@
 //!
 //! Every file is written atomically (a temporary file renamed over the target), so an
 //! interrupted run never leaves half a file. The best attempt is written even when it is not
-//! feasible, with `"feasible": false`: it shows where the planner got stuck.
+//! feasible, with `"feasible": false`: it shows where the planner got stuck. When no stage
+//! certifies, that is the forward planner's attempt, for every robot (the pipeline's rule, so
+//! `batch --per-seed` reports the same length).
 //!
 //! # Seeds and threads
 //!
@@ -41,7 +44,8 @@ use clap::{Args, ValueEnum};
 use slimepath::cost::ObjectiveConfig;
 use slimepath::io::output::{self, PlanReport};
 use slimepath::io::{map, urdf};
-use slimepath::planner::{self, Method, Plan, PlannerConfig};
+use slimepath::maneuver::{AnyPlan, Attempt, PipelineEvent, PlanOutcome, Stage, StageResult};
+use slimepath::planner::{Method, Plan, PlannerConfig};
 use slimepath::robot::{CurvatureSource, Robot, SharpnessSource};
 use slimepath::search::{ManeuverPenalties, SearchStop};
 use slimepath::task::Map;
@@ -224,33 +228,23 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
         eprintln!("map {}: {} obstacles; robot {}{sharpness}", m.name, m.world.obstacles().len(), urdf::describe(&r));
         eprintln!("method {}, seed {seed}", flags.method.name());
     }
-    let planning_started = std::time::Instant::now();
-    let outputs = super::maneuver::Outputs {
-        out: args.out.as_deref().map(|o| (o, flags.out_format)),
-        svg: args.svg.as_deref(),
-        forward_only_pictures: args.profile.is_some() || args.history.is_some(),
-        frame_id: &args.frame_id,
-        files: (&args.map, &args.robot),
-    };
-    if slimepath::maneuver::plans_route_first(&r, &m.endpoints(), &config.method) {
-        let planned = super::maneuver::plan(&m, &r, &config, padding, &outputs, args.quiet);
-        if let Some(code) = planned.map_err(|f| endpoint_failure(f, &args, padding))? {
-            return Ok(code);
+    let outcome = plan_with_progress(&m, &r, &config, args.quiet).map_err(|e| endpoint_context(e, &args, padding))?;
+    match outcome.plan {
+        AnyPlan::Maneuvers(plan) => {
+            let outputs = super::maneuver::Outputs {
+                out: args.out.as_deref().map(|o| (o, flags.out_format)),
+                svg: args.svg.as_deref(),
+                forward_only_pictures: args.profile.is_some() || args.history.is_some(),
+                frame_id: &args.frame_id,
+                files: (&args.map, &args.robot),
+            };
+            super::maneuver::finish(&plan, &m, &r, seed, padding, &outputs)
+        }
+        AnyPlan::Forward(plan) => {
+            write_outputs(&args, flags.out_format, &plan, (&m, &r), padding)?;
+            Ok(summarise(&plan, &r, &m, seed))
         }
     }
-    // After a route-first attempt, the forward planner gets what is left of --time-limit.
-    let left = config.with_time_spent(planning_started.elapsed());
-    let plan = plan_with_progress(&m, &r, &left, args.quiet).map_err(|e| endpoint_context(e, &args, padding))?;
-    if !plan.feasible() {
-        // Nothing smooth certified: the route search's arcs, if it finds a route.
-        let left = config.with_time_spent(planning_started.elapsed());
-        let rescued = super::maneuver::rescue(&m, &r, &left, padding, &outputs, args.quiet);
-        if let Some(code) = rescued.map_err(|f| endpoint_failure(f, &args, padding))? {
-            return Ok(code);
-        }
-    }
-    write_outputs(&args, flags.out_format, &plan, (&m, &r), padding)?;
-    Ok(summarise(&plan, &r, &m, seed))
 }
 
 /// Every flag, in the order the user reads them, then the outputs: nothing is read or
@@ -403,30 +397,51 @@ fn planner_config(a: &PlanArgs, flags: &Flags, seed: u64) -> PlannerConfig {
     }
 }
 
-/// Plans, drawing a progress bar on a terminal unless `quiet`: the run's name, its iterations,
-/// the best objective so far and the node count, redrawn after every iteration. Nothing is
-/// drawn when stderr is not a terminal, so logs stay clean.
-fn plan_with_progress(m: &Map, r: &Robot, config: &PlannerConfig, quiet: bool) -> Result<Plan, Error> {
+/// Plans ([`slimepath::maneuver::plan_pipeline`]), telling the user what it does on stderr
+/// unless `quiet`: that a route is searched for, when the forward planner takes over or the
+/// route fallback certifies, and on a terminal a progress bar of the forward planner's runs
+/// (the run's name, its iterations, the best objective so far and the node count, redrawn
+/// after every iteration). No bar is drawn when stderr is not a terminal, so logs stay clean.
+fn plan_with_progress(m: &Map, r: &Robot, config: &PlannerConfig, quiet: bool) -> Result<PlanOutcome, Error> {
     let bar = !quiet && std::io::stderr().is_terminal();
-    let mut progress = |run: &str, s: &slimepath::optimizer::State| {
-        let width = 30;
-        let done = (s.iteration * width / s.max_iterations.max(1)).min(width);
-        eprint!(
-            "\r{run:>10} [{}{}] {:>4}/{:<4} best {:>10.3}  nodes {}   ",
-            "#".repeat(done),
-            "-".repeat(width - done),
-            s.iteration,
-            s.max_iterations,
-            s.best.eval.cost,
-            s.dim() / 2
-        );
+    let mut observe = |event: PipelineEvent<'_>| match event {
+        PipelineEvent::Started(Stage::RouteFirst) if !quiet => {
+            let can = r.capabilities;
+            let what = match (can.reverse, can.rotate_in_place) {
+                (true, true) => " that may reverse and turn on the spot",
+                (true, false) => " that may reverse",
+                (false, true) => " that may turn on the spot",
+                (false, false) => " over position and heading",
+            };
+            eprintln!("searching for a route{what}");
+        }
+        PipelineEvent::Ended(Attempt {
+            stage: Stage::RouteFirst, result: StageResult::NotCertified { .. }, ..
+        }) => {
+            eprintln!("note: the route with cusps did not certify segment by segment; planning forward instead");
+        }
+        PipelineEvent::Iteration { run, state: s } if bar => {
+            let width = 30;
+            let done = (s.iteration * width / s.max_iterations.max(1)).min(width);
+            eprint!(
+                "\r{run:>10} [{}{}] {:>4}/{:<4} best {:>10.3}  nodes {}   ",
+                "#".repeat(done),
+                "-".repeat(width - done),
+                s.iteration,
+                s.max_iterations,
+                s.best.eval.cost,
+                s.dim() / 2
+            );
+        }
+        PipelineEvent::Ended(Attempt { stage: Stage::ForwardPlanner, .. }) if bar => eprintln!(),
+        PipelineEvent::Ended(Attempt {
+            stage: Stage::RouteFallback, result: StageResult::Certified { .. }, ..
+        }) if !quiet => {
+            eprintln!("note: no smooth curve certified; the route search's arcs and lines did");
+        }
+        _ => {}
     };
-    let progress_fn: Option<planner::ProgressFn<'_>> = if bar { Some(&mut progress) } else { None };
-    let plan = planner::plan_observed(&m.world, r, m.endpoints(), config, progress_fn);
-    if bar {
-        eprintln!();
-    }
-    plan
+    slimepath::maneuver::plan_pipeline(&m.world, r, m.endpoints(), config, Some(&mut observe))
 }
 
 /// A planning error as the user should read it: a bad start or goal is about the map file (and
@@ -440,14 +455,6 @@ fn endpoint_context(e: Error, a: &PlanArgs, padding: f64) -> Failure {
     let padded = if padding > 0.0 { format!(" (footprint padded by {padding} m)") } else { String::new() };
     let given = if a.start.is_none() && a.goal.is_none() { "" } else { " with --start/--goal" };
     Failure { code, error: anyhow::Error::from(e).context(format!("{}{given}{padded}", a.map.display())) }
-}
-
-/// [`endpoint_context`] for a failure that is already one (from the maneuver planner).
-fn endpoint_failure(f: Failure, a: &PlanArgs, padding: f64) -> Failure {
-    match f.error.downcast::<Error>() {
-        Ok(e) => endpoint_context(e, a, padding),
-        Err(error) => Failure { code: f.code, error },
-    }
 }
 
 /// Writes `--out` in its format, and the pictures asked for. The report records the padding,

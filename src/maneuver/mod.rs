@@ -73,7 +73,7 @@
 
 use crate::geometry::curve::EndHeadings;
 use crate::geometry::{Point, Real};
-use crate::planner::{plan_along, plan_in, Method, Plan, PlannerConfig};
+use crate::planner::{plan_along, Method, Plan, PlannerConfig};
 use crate::robot::{Footprint, FootprintShape, Robot};
 use crate::search::{
     hybrid_astar, prove_motion_clear, ArcPath, Gear, Motion, Pose2, Route, RouteSegment, SearchConfig, SearchStop,
@@ -87,8 +87,13 @@ use std::time::{Duration, Instant};
 
 pub use crate::robot::Capabilities;
 pub use directed::{certify_directed, DirectedPose, DirectedSegmentCheck};
+pub use pipeline::{
+    plan_for, plan_pipeline, AnyPlan, Attempt, PipelineEvent, PipelineObserver, PlanOutcome, Provenance, Stage,
+    StageResult,
+};
 
 mod directed;
+mod pipeline;
 
 /// The same footprint turned half round about `base_link`: a point `b` goes to `−b`. Driving
 /// it forward along a curve sweeps what the real footprint sweeps reversing along that curve.
@@ -407,9 +412,7 @@ pub fn rescue_with_route(
     endpoints: Endpoints,
     config: &PlannerConfig,
 ) -> Result<Option<ManeuverPlan>> {
-    let headings = endpoints.headings;
-    let free = headings.start.is_none() && headings.goal.is_none();
-    if robot.max_curvature.is_none() || config.method != Method::Slimepath || !free {
+    if !route_fallback_applies(robot, &endpoints, &config.method) {
         return Ok(None);
     }
     let started = Instant::now();
@@ -429,6 +432,14 @@ pub fn rescue_with_route(
         }
     }
     Ok(best.map(|plan| ManeuverPlan { planning_time: started.elapsed(), ..plan }))
+}
+
+/// Whether [`rescue_with_route`] can plan for `robot` at all: the default method, a curvature
+/// limit and both end headings free (with a fixed heading the route-first plan already ran).
+pub(crate) fn route_fallback_applies(robot: &Robot, endpoints: &Endpoints, method: &Method) -> bool {
+    let headings = endpoints.headings;
+    let free = headings.start.is_none() && headings.goal.is_none();
+    robot.max_curvature.is_some() && *method == Method::Slimepath && free
 }
 
 /// [`plan_maneuvers`], with `route_first` saying whether a route that drives forward only is
@@ -509,63 +520,6 @@ fn plan_route(
     }
     let plan = ManeuverPlan { segments, route, route_search: summary, planning_time: started.elapsed() };
     Ok(Maneuvers::Planned(plan))
-}
-
-/// A plan of either kind: what [`plan_for`] returns.
-#[derive(Debug, Clone)]
-pub enum AnyPlan {
-    /// One forward curve (every robot that need not reverse or turn on the spot).
-    Forward(Box<Plan>),
-    /// Segments with cusps or turns on the spot.
-    Maneuvers(ManeuverPlan),
-}
-
-impl AnyPlan {
-    /// Certified feasible.
-    pub fn feasible(&self) -> bool {
-        match self {
-            AnyPlan::Forward(p) => p.feasible(),
-            AnyPlan::Maneuvers(m) => m.feasible(),
-        }
-    }
-
-    /// Length driven, m, forward and reverse (certified only when [`AnyPlan::feasible`]).
-    pub fn length(&self) -> Real {
-        match self {
-            AnyPlan::Forward(p) => p.certificate.length,
-            AnyPlan::Maneuvers(m) => m.length(),
-        }
-    }
-}
-
-/// Plans for any robot: [`plan_maneuvers`] for one that plans route first
-/// ([`plans_route_first`]), and the forward planner ([`plan_in`]) for the others, and whenever
-/// the route search finds nothing (the forward planner has seeds and searches of its own and
-/// reports its own verdict), its best route drives forward only with free ends, or its segments
-/// do not all certify while a forward plan does. A robot without capabilities and without a
-/// fixed end heading plans exactly as with [`plan_in`].
-///
-/// A time limit covers the whole call: the forward planner gets what the route search left.
-pub fn plan_for(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<AnyPlan> {
-    let started = Instant::now();
-    let forward = || plan_in(world, robot, endpoints, &config.with_time_spent(started.elapsed()));
-    match plan_maneuvers(world, robot, endpoints, config)? {
-        Maneuvers::Planned(m) if m.feasible() => Ok(AnyPlan::Maneuvers(m)),
-        Maneuvers::Planned(m) => {
-            let forward = forward()?;
-            Ok(if forward.feasible() { AnyPlan::Forward(Box::new(forward)) } else { AnyPlan::Maneuvers(m) })
-        }
-        Maneuvers::Forward | Maneuvers::NoRoute(_) => {
-            let forward = forward()?;
-            if !forward.feasible() {
-                let left = config.with_time_spent(started.elapsed());
-                if let Some(rescued) = rescue_with_route(world, robot, endpoints, &left)? {
-                    return Ok(AnyPlan::Maneuvers(rescued));
-                }
-            }
-            Ok(AnyPlan::Forward(Box::new(forward)))
-        }
-    }
 }
 
 /// Plans and certifies one segment of the route (see the module docs).

@@ -29,9 +29,9 @@
 //! `slimepath batch --suite` prints and `docs/quality.md` and `docs/performance.md` quote.
 //! A problem whose robot plans route first ([`crate::maneuver::plans_route_first`]: it may
 //! reverse or turn on the spot ([`Problem::capabilities`]), or it has a curvature limit and a
-//! fixed end heading, as every problem of both suites does) is planned by
-//! [`crate::maneuver::plan_maneuvers`] first, and by the forward planner when that leaves it to
-//! it ([`plan_problem`]); issue 12's suite, `maps/reverse/suite.ron`, is made of robots that
+//! fixed end heading, as every problem of both suites does) is planned route first, then by
+//! the forward planner when that leaves it to it, as `slimepath plan` plans it ([`plan_problem`]
+//! calls the same [`crate::maneuver::plan_pipeline`]); issue 12's suite, `maps/reverse/suite.ron`, is made of robots that
 //! may reverse.
 //! A problem's map and its `generate` entry must agree: [`map_text`] of the entry is the map
 //! file, byte for byte (the suite's tests check every one), so the manifest alone regenerates
@@ -40,8 +40,8 @@
 use crate::error::{Error, Result};
 use crate::geometry::Real;
 use crate::io::{map, urdf};
-use crate::maneuver::{plan_maneuvers, Capabilities, Maneuvers, PlannedSegment};
-use crate::planner::{self, PlannerConfig};
+use crate::maneuver::{plan_pipeline, AnyPlan, Capabilities, PlannedSegment, Stage, StageResult};
+use crate::planner::PlannerConfig;
 use crate::search::{SearchStop, SearchSummary};
 use crate::world::generate::{self, MapKind, MapSpec};
 use serde::Deserialize;
@@ -219,19 +219,23 @@ pub fn load_suite(path: &Path) -> Result<Suite> {
 pub enum PlannedBy {
     /// The forward planner, for a robot that can only drive forward.
     Forward,
-    /// [`plan_maneuvers`]: segments with cusps or turns on the spot.
+    /// Route first ([`crate::maneuver::plan_maneuvers`]) or the route fallback
+    /// ([`crate::maneuver::rescue_with_route`]): segments with cusps or turns on the spot.
     Maneuvers,
-    /// The forward planner, because the best route [`plan_maneuvers`]' search found needs no
-    /// reversing or turning ([`Maneuvers::Forward`]).
+    /// The forward planner, because the best route route first's search found needs no
+    /// reversing or turning ([`crate::maneuver::Maneuvers::Forward`]).
     ForwardRoute,
-    /// The forward planner, because [`plan_maneuvers`]' search found no route at all
-    /// ([`Maneuvers::NoRoute`]); the run's `route_search` is that search's.
+    /// The forward planner, because route first's search found no route at all
+    /// ([`crate::maneuver::Maneuvers::NoRoute`]); the run's `route_search` is that search's.
     NoRoute,
-    /// [`plan_maneuvers`], for a route that drives forward only: one run, the search's arcs or
-    /// the smooth curve that certifies shorter ([`crate::maneuver::plans_route_first`]).
+    /// Route first or the route fallback, for a route that drives forward only: one run, the
+    /// search's arcs or the smooth curve that certifies shorter
+    /// ([`crate::maneuver::plans_route_first`]).
     Route,
-    /// The forward planner, because not every segment of [`plan_maneuvers`]' plan certified
-    /// and the forward planner's path did; the run's `route_search` is the maneuver search's.
+    /// The forward planner, because not every segment of route first's plan certified; the
+    /// run's `route_search` is route first's search. When the forward path does not certify
+    /// either (nor the route fallback), it is still the run's path
+    /// ([`crate::maneuver::plan_pipeline`] says why).
     ForwardRescue,
 }
 
@@ -275,60 +279,42 @@ pub struct Run {
     pub reverse_length: Real,
 }
 
-/// Plans one problem for one seed as `slimepath plan` does, deciding as
-/// [`crate::maneuver::plan_for`] does: for a robot that plans route first,
-/// [`plan_maneuvers`] first, and the forward planner when its search's best route drives only
-/// forward with free ends, when it finds none, or when its segments do not all certify (the
-/// forward path is then taken if it certifies); otherwise the forward planner. Unlike `plan_for` it records
-/// which of these happened ([`PlannedBy`]) and the maneuver search's summary.
+/// Plans one problem for one seed as `slimepath plan` does: [`plan_pipeline`] (route first,
+/// then the forward planner, then the route fallback), recording which stage gave the path
+/// ([`PlannedBy`]) and the route search behind it
+/// ([`crate::maneuver::PlanOutcome::route_search`]). When no stage
+/// certifies, the run is the forward planner's attempt, as for `plan`.
 ///
 /// # Errors
-/// As [`planner::plan`] and [`plan_maneuvers`] (an endpoint the robot does not fit at).
+/// As [`plan_pipeline`] (an invalid configuration, an endpoint the robot does not fit at).
 pub fn plan_problem(map: &map::Map, robot: &crate::robot::Robot, config: &PlannerConfig) -> Result<Run> {
-    let started = std::time::Instant::now();
-    let forward = |planned_by: PlannedBy, route_search: Option<SearchSummary>| -> Result<Run> {
-        // The fallback gets what the route search left of a time limit, as in `plan_for`.
-        let plan = planner::plan(map, robot, &config.with_time_spent(started.elapsed()))?;
-        Ok(Run {
-            seed: config.seed,
-            feasible: plan.feasible(),
-            length: plan.certificate.length,
-            // A forward-only robot's time is the plan's own, as before maneuvers existed.
-            time_s: if planned_by == PlannedBy::Forward {
-                plan.planning_time.as_secs_f64()
-            } else {
-                started.elapsed().as_secs_f64()
-            },
-            route_search: route_search.or_else(|| plan.route_search.clone()),
-            planned_by,
-            cusps: 0,
-            spins: 0,
-            reverse_length: 0.0,
-        })
+    let outcome = plan_pipeline(&map.world, robot, map.endpoints(), config, None)?;
+    let time_s = outcome.provenance.time.as_secs_f64();
+    let route_search = outcome.route_search().cloned();
+    let plan = match outcome.plan {
+        AnyPlan::Maneuvers(plan) => return Ok(maneuver_run(&plan, config.seed, time_s)),
+        AnyPlan::Forward(plan) => plan,
     };
-    if !crate::maneuver::plans_route_first(robot, &map.endpoints(), &config.method) {
-        let run = forward(PlannedBy::Forward, None)?;
-        if !run.feasible {
-            // As `plan_for`: nothing smooth certified, so the route search's arcs if it finds a route.
-            let left = config.with_time_spent(started.elapsed());
-            if let Some(rescued) = crate::maneuver::rescue_with_route(&map.world, robot, map.endpoints(), &left)? {
-                return Ok(maneuver_run(&rescued, config.seed, started.elapsed().as_secs_f64()));
-            }
-        }
-        return Ok(run);
-    }
-    match plan_maneuvers(&map.world, robot, map.endpoints(), config)? {
-        Maneuvers::Forward => forward(PlannedBy::ForwardRoute, None),
-        Maneuvers::NoRoute(summary) => forward(PlannedBy::NoRoute, Some(summary)),
-        Maneuvers::Planned(plan) if !plan.feasible() => {
-            let rescue = forward(PlannedBy::ForwardRescue, Some(plan.route_search.clone()))?;
-            if rescue.feasible {
-                return Ok(rescue);
-            }
-            Ok(Run { time_s: rescue.time_s, ..maneuver_run(&plan, config.seed, 0.0) })
-        }
-        Maneuvers::Planned(plan) => Ok(maneuver_run(&plan, config.seed, started.elapsed().as_secs_f64())),
-    }
+    // Why the forward planner planned: what route first gave, if it ran.
+    let route_first = outcome.provenance.attempt(Stage::RouteFirst).map(|a| &a.result);
+    let planned_by = match route_first {
+        None => PlannedBy::Forward,
+        Some(StageResult::LeftToForward) => PlannedBy::ForwardRoute,
+        Some(StageResult::NoRoute) => PlannedBy::NoRoute,
+        Some(_) => PlannedBy::ForwardRescue,
+    };
+    Ok(Run {
+        seed: config.seed,
+        feasible: plan.feasible(),
+        length: plan.certificate.length,
+        // A forward-only robot's time is the plan's own, as before maneuvers existed.
+        time_s: if planned_by == PlannedBy::Forward { plan.planning_time.as_secs_f64() } else { time_s },
+        route_search,
+        planned_by,
+        cusps: 0,
+        spins: 0,
+        reverse_length: 0.0,
+    })
 }
 
 /// The [`Run`] of a maneuver plan that took `time_s` s.

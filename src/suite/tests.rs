@@ -3,6 +3,7 @@
 //! documented.
 
 use super::*;
+use crate::planner;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).to_path_buf()
