@@ -66,13 +66,14 @@ fn a_walled_off_goal_is_not_feasible_and_the_report_says_why() {
 /// `maps/suite/parking-1-car.ron`: the car drives out of one stall and into another, both poses
 /// fixed. The smooth refinement certified 35.67 m here (a detour: a curve with continuous
 /// curvature cannot follow the turns at exactly κ_max that the short way needs); the
-/// route-first plan is the search's Dubins path itself, proven clear, at the Dubins distance.
+/// route-first plan of a car without a sharpness limit is the search's Dubins path itself,
+/// proven clear, at the Dubins distance.
 #[test]
 fn a_parking_car_gets_the_searchs_own_arcs_at_the_dubins_distance() {
     use slimepath::maneuver::{plan_for, plans_route_first, AnyPlan, PlannedSegment, SegmentCurve};
     use slimepath::search::{dubins_length, Gear, Pose2};
     let map = load_map("suite/parking-1-car.ron");
-    let robot = load_robot("ackermann-car.urdf");
+    let robot = slimepath::robot::Robot { max_sharpness: None, ..load_robot("ackermann-car.urdf") };
     let endpoints = map.endpoints();
     assert!(plans_route_first(&robot, &endpoints, &slimepath::planner::Method::Slimepath));
     let config = PlannerConfig { seed: 3, ..Default::default() };
@@ -86,7 +87,7 @@ fn a_parking_car_gets_the_searchs_own_arcs_at_the_dubins_distance() {
         panic!("one forward run of proven arcs: {:?}", plan.segments)
     };
     let kappa = robot.max_curvature.unwrap();
-    assert!(path.pieces.iter().all(|a| a.kappa.abs() <= kappa * (1.0 + 1e-12)));
+    assert!(path.pieces.iter().all(|a| a.kappa.abs() <= kappa * (1.0 + 1e-12) && a.sharpness == 0.0));
     let (s, g) = (map.start, map.goal);
     let from = Pose2::new(s.x, s.y, map.start_heading.unwrap());
     let to = Pose2::new(g.x, g.y, map.goal_heading.unwrap());
@@ -105,6 +106,43 @@ fn a_parking_car_gets_the_searchs_own_arcs_at_the_dubins_distance() {
     assert_eq!(checks.len(), 1);
     assert!(checks[0].feasible, "{:?}", checks[0]);
     assert_eq!(checks[0].certified, "arcs-through-samples");
+}
+
+/// The same stalls for the shipped car, which declares a sharpness limit (σ_max = κ_max per
+/// metre): its route is continuous-curvature, so its Dubins path's jumps from 0 to full lock
+/// become clothoid ramps. It is then longer than the arcs, though by little (the car sets off
+/// and arrives at full lock, where it stands), keeps |κ| ≤ κ_max and |dκ/ds| ≤ σ_max on every
+/// piece, has no curvature jump, and ends on the goal pose.
+#[test]
+fn the_shipped_car_parks_along_a_continuous_curvature_route() {
+    use slimepath::maneuver::{plan_for, AnyPlan, PlannedSegment, SegmentCurve};
+    use slimepath::search::{dubins_length, Gear, Pose2};
+    let map = load_map("suite/parking-1-car.ron");
+    let robot = load_robot("ackermann-car.urdf");
+    let (kappa, sigma) = (robot.max_curvature.unwrap(), robot.max_sharpness.expect("the shipped car declares one"));
+    let config = PlannerConfig { seed: 3, ..Default::default() };
+    let AnyPlan::Maneuvers(plan) = plan_for(&map.world, &robot, map.endpoints(), &config).unwrap() else {
+        panic!("a car with fixed headings plans route first")
+    };
+    assert!(plan.feasible());
+    let [PlannedSegment::Drive { gear: Gear::Forward, curve: SegmentCurve::Arcs { path, clear: true } }] =
+        plan.segments.as_slice()
+    else {
+        panic!("one forward run of proven pieces: {:?}", plan.segments)
+    };
+    assert!(path.max_curvature() <= kappa * (1.0 + 1e-12), "{}", path.max_curvature());
+    assert!(path.max_sharpness() <= sigma * (1.0 + 1e-12) && path.max_sharpness() > 0.0, "{}", path.max_sharpness());
+    let (jump, at) = path.largest_curvature_jump().unwrap();
+    assert!(jump < 1e-9, "κ jumps by {jump} 1/m at s = {at} m");
+    assert!(path.pieces.iter().any(|a| a.sharpness != 0.0), "clothoid ramps: {:?}", path.pieces);
+    let (s, g) = (map.start, map.goal);
+    let from = Pose2::new(s.x, s.y, map.start_heading.unwrap());
+    let to = Pose2::new(g.x, g.y, map.goal_heading.unwrap());
+    let end = path.end();
+    assert!((end.x - to.x).hypot(end.y - to.y) < 1e-8 && (end.theta - to.theta).sin().abs() < 1e-9, "{end:?}");
+    let dubins = dubins_length(from, to, kappa).unwrap();
+    assert!(plan.length() > dubins + 1e-4, "{} is not longer than the arcs' {dubins}", plan.length());
+    assert!(plan.length() < 1.01 * dubins, "{} against the Dubins distance {dubins}", plan.length());
 }
 
 /// With `smooth_forward_routes`, the route is also refined into a smooth curve; the plan keeps
