@@ -8,9 +8,11 @@
 //! Every run's seed derives from `--seed`, and runs are independent, so the report does not
 //! depend on `--threads` (the timings aside). The output:
 //!
-//! - `DIR/report.md`: Tables 2–5 of the paper next to the measured values, and the notes on
-//!   where and why they differ;
-//! - `DIR/figures/*.svg`: Figures 3–5 (best paths per method, convergence curves).
+//! - `DIR/report.md`: Tables 2–5 of the paper as compact tables next to the measured values,
+//!   the best paths of each scenario, every column, and the notes on where and why they differ;
+//! - `DIR/table-2.csv` … `DIR/table-5.csv`, `DIR/spline.csv`: every column of each table, one
+//!   line per row, under the report's column names;
+//! - `DIR/figures/*.svg`: Figures 3–5 (best paths per method and per scenario, convergence curves).
 //!
 //! Inputs are checked before anything is created, so a typo in `--maps` leaves no empty
 //! directory behind.
@@ -68,7 +70,8 @@ pub(super) struct ReproduceArgs {
     quiet: bool,
 }
 
-/// `slimepath reproduce`: writes DIR/report.md and DIR/figures/*.svg and prints the report.
+/// `slimepath reproduce`: writes DIR/report.md, DIR/*.csv and DIR/figures/*.svg and prints the
+/// report.
 pub(super) fn run(
     ReproduceArgs { runs, scenario, out, threads, seed, collision, maps, robot, quiet }: ReproduceArgs,
 ) -> Result<u8, Failure> {
@@ -95,6 +98,9 @@ pub(super) fn run(
     let argv: Vec<String> = std::iter::once("slimepath".to_string()).chain(std::env::args().skip(1)).collect();
     let markdown = report.to_markdown(&shell_join(&argv));
     output::write_atomic(&out.join("report.md"), markdown.as_bytes())?;
+    for (file, text) in report.csv_tables() {
+        output::write_atomic(&out.join(file), text.as_bytes())?;
+    }
     for f in &report.figures {
         output::write_atomic(&figures.join(&f.file), f.svg.as_bytes())?;
     }

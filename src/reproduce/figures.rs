@@ -1,16 +1,19 @@
 //! The figures: Figures 3–4 (the best path of every row, drawn on its map) and Figure 5 (the
 //! adaptive method's convergence with its node insertions).
 //!
-//! Figures are SVG documents ([`crate::io::output::plan_svg`], [`crate::io::output::history_svg`])
-//! kept in memory with a file name and a caption; the caller writes them under `figures/` and
-//! the report lists them. Which run a figure shows follows the tables' rules: the row's
-//! [`Row::best`](super::Row::best) path, and, when that one is not certified feasible, the
-//! shortest feasible one as well (`-feasible`).
+//! Figures are SVG documents ([`crate::io::output::plan_svg`], [`crate::io::output::paths_svg`],
+//! [`crate::io::output::history_svg`]) kept in memory with a file name and a caption; the caller
+//! writes them under `figures/` and the report lists them. Which run a figure shows follows the
+//! tables' rules: the row's [`Row::best`](super::Row::best) path, and, when that one is not
+//! certified feasible, the shortest feasible one as well (`-feasible`). One picture per scenario
+//! ([`best_paths_figure`]) draws the best path of every method together, with the paper's best
+//! length beside each in the legend; the report shows it as an image.
 
+use super::paper::TableId;
 use super::runs::{Done, RunOutcome};
-use super::table::{fmt_kappa, shortest};
+use super::table::{fmt_kappa, shortest, Row};
 use crate::io::map::Map;
-use crate::io::output::{history_svg, plan_svg};
+use crate::io::output::{history_svg, paths_svg, plan_svg, LabelledPath};
 use crate::optimizer::ConvergenceHistory;
 use crate::planner::Plan;
 use crate::robot::Robot;
@@ -27,6 +30,8 @@ pub struct Figure {
     pub caption: String,
     /// The SVG document.
     pub svg: String,
+    /// Shown in the report itself as an image, not only listed (the best paths of a scenario).
+    pub embedded: bool,
 }
 
 /// The figure of `plan`, run `run` of row `label` on `scenario`, saved as `s{scenario}-{file}.svg`;
@@ -64,6 +69,46 @@ pub(super) fn path_figure(
         file: format!("s{scenario}-{file}.svg"),
         caption: format!("{title}; {:.2} m, κ_max {}, {status}", run.length, fmt_kappa(run.max_curvature)),
         svg: plan_svg(&map.world, robot, plan, &title),
+        embedded: false,
+    }
+}
+
+/// The picture of `scenario` with the best path ([`Row::best`](super::Row::best)) of each of
+/// `rows` (one per method, in [`super::METHODS`] order; `plans(row)` gives the row's plans in
+/// run order), saved as `paper-scenario-{scenario}-best-paths.svg`. Each legend line gives the
+/// path's length, κ_max and verdict, and the paper's best length for the method, so the
+/// picture answers "does the paper hold" on its own. Spline rows are dashed.
+pub(super) fn best_paths_figure<'a>(
+    map: &Map,
+    scenario: u8,
+    rows: &[&Row],
+    plans: impl Fn(&Row) -> &'a [Done],
+) -> Figure {
+    let paths: Vec<LabelledPath<'_>> = rows
+        .iter()
+        .map(|row| {
+            let best = row.best();
+            let verdict = if best.feasible() { "certified feasible" } else { "NOT feasible" };
+            let paper = row.paper.map_or("paper: no number".to_string(), |p| format!("paper {:.2} m", p.min_length));
+            LabelledPath {
+                plan: &plans(row)[best.run].plan,
+                legend: format!(
+                    "{} (run {}): {:.2} m, κ_max {}, {verdict} · {paper}",
+                    row.label,
+                    best.run,
+                    best.length,
+                    fmt_kappa(best.max_curvature)
+                ),
+                dashed: row.table == TableId::Spline,
+            }
+        })
+        .collect();
+    let title = format!("Scenario {scenario}: the best path of every method, against the paper's best lengths");
+    Figure {
+        file: format!("paper-scenario-{scenario}-best-paths.svg"),
+        caption: title.clone(),
+        svg: paths_svg(&map.world, &paths, &title),
+        embedded: true,
     }
 }
 
@@ -97,6 +142,7 @@ pub(super) fn convergence_figures(scenario: u8, adaptive: &[Done]) -> Vec<Figure
             if d.outcome.inserted { "a node was inserted" } else { "no run inserted a node" }
         ),
         svg: history_svg(&d.plan.history, &title),
+        embedded: false,
     }];
     let several: Vec<(String, ConvergenceHistory)> = inserted
         .iter()
@@ -110,6 +156,7 @@ pub(super) fn convergence_figures(scenario: u8, adaptive: &[Done]) -> Vec<Figure
             file: format!("s{scenario}-adaptive-convergence-runs.svg"),
             caption: title.clone(),
             svg: history_svg(&several, &title),
+            embedded: false,
         });
     }
     out

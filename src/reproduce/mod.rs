@@ -38,8 +38,9 @@
 //! |---|---|
 //! | `runs` | the seed of each run ([`run_seed`]), running the grid in parallel, and the [`RunOutcome`] measured of each run |
 //! | `paper` | the paper's tables ([`TableId`]) and its reported numbers ([`paper_row`]) |
-//! | `table` | a [`Row`] of runs and its statistics, the columns, and [`Report::to_markdown`] |
-//! | `figures` | Figures 3–5 as SVG ([`Figure`]) |
+//! | `table` | a [`Row`] of runs and its statistics, and the columns of each table (compact and full) |
+//! | `markdown` | [`Report::to_markdown`] (compact tables, best-path pictures, full columns) and [`Report::csv_tables`] |
+//! | `figures` | Figures 3–5 and the best paths of each scenario as SVG ([`Figure`]) |
 //!
 //! # Example
 //!
@@ -65,11 +66,13 @@
 //! ```
 
 mod figures;
+mod markdown;
 mod paper;
 mod runs;
 mod table;
 
 pub use figures::Figure;
+pub use markdown::MAX_TABLE_WIDTH;
 pub use paper::{paper_row, PaperRow, TableId, FINAL_ADAPTIVE, FINAL_BASELINE};
 pub use runs::{run_seed, splitmix64, RunOutcome};
 pub use table::Row;
@@ -79,7 +82,7 @@ use crate::io::map::{load_map, Map};
 use crate::io::urdf::load_robot;
 use crate::robot::Robot;
 use crate::{Error, Result};
-use figures::{convergence_figures, path_figure};
+use figures::{best_paths_figure, convergence_figures, path_figure};
 use runs::{run_all, select, Done};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -212,7 +215,11 @@ pub fn reproduce(config: &ReproduceConfig, progress: &(dyn Fn(usize, usize) + Sy
     let mut figures = Vec::new();
     for (si, &s) in scenarios.iter().enumerate() {
         let scene = Scenario { grid: &grid, si, s, map: &maps[si], robot: &robot };
+        let first_figure = figures.len();
         let mut scenario_rows = scene.method_rows(&mut figures);
+        // One picture of every method's best path, ahead of the scenario's per-row ones.
+        let methods: Vec<&Row> = scenario_rows.iter().collect();
+        figures.insert(first_figure, best_paths_figure(&maps[si], s, &methods, |r| grid.block(si, &r.label)));
         // The components before `first` count for the time only (the baseline's m = 3 run,
         // paper-spec §9.4).
         for (label, file, components, first) in [

@@ -4,7 +4,7 @@
 //! |---|---|
 //! | `report` | [`PlanReport`], the `plan --out FILE.json` contract, with its [`Metrics`], and the words ([`failure_kind`]) and sentences ([`failure_message`]) that say why a path is not feasible |
 //! | `formats` | [`samples_csv`], [`nav_path_yaml`] (ROS `nav_msgs/Path`), [`geojson`] |
-//! | `svg` | [`plan_svg`], [`profile_svg`], [`history_svg`] |
+//! | `svg` | [`plan_svg`], [`paths_svg`] (several paths on one map), [`profile_svg`], [`history_svg`] |
 //! | `files` | [`write_atomic`], and the checks made before planning: [`check_writable`], [`check_distinct`] |
 //!
 //! Everything is written atomically ([`write_atomic`]): to a temporary file in the target's
@@ -41,7 +41,7 @@ pub use crate::io::path_input::{agree, read_path, waypoints, PathFile, PathInput
 pub use files::{check_distinct, check_writable, same_file, write_atomic};
 pub use formats::{geojson, nav_path_yaml, samples_csv};
 pub use report::{failure_kind, failure_message, output_samples, Metrics, PlanReport};
-pub use svg::{history_svg, plan_svg, profile_svg, sample_clearances};
+pub use svg::{history_svg, paths_svg, plan_svg, profile_svg, sample_clearances, LabelledPath, FONT_FAMILY};
 
 use crate::geometry::Real;
 

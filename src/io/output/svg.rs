@@ -1,12 +1,12 @@
-//! SVG pictures of a plan: the map with the path and the swept footprint ([`plan_svg`]), the
-//! curvature and clearance along the path ([`profile_svg`]), and the optimizer's convergence
-//! ([`history_svg`]).
+//! SVG pictures of a plan: the map with the path and the swept footprint ([`plan_svg`]), several
+//! paths on one map ([`paths_svg`]), the curvature and clearance along the path
+//! ([`profile_svg`]), and the optimizer's convergence ([`history_svg`]).
 //!
 //! The pictures are plain SVG 1.1 text with stable ids and classes (`#path`, `.obstacle`,
 //! `.footprint`, `#collision`, `.kappa`, `.clearance`, `.insertion`), so tests and scripts can
 //! pick elements out of them, and the figures in `docs/` are written by exactly these functions
 //! (`slimepath reproduce`). Coordinates are printed with two decimals: the same plan gives the
-//! same bytes.
+//! same bytes. Text uses a plain font list ([`FONT_FAMILY`]), no embedded fonts.
 //!
 //! ```
 //! use slimepath::io::{map::load_map, output::plan_svg, urdf::load_robot};
@@ -34,6 +34,10 @@ use crate::planner::Plan;
 use crate::robot::Robot;
 use crate::world::{ObstacleShape, World};
 use std::fmt::Write as _;
+
+/// The `font-family` of every picture: a plain list of fonts found on common systems, ending in
+/// the generic family, so any viewer renders the text without embedded fonts.
+pub const FONT_FAMILY: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// Escapes text for XML.
 pub(in crate::io) fn esc(s: &str) -> String {
@@ -110,6 +114,91 @@ pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> Strin
     s
 }
 
+/// One path of a [`paths_svg`] picture: the plan whose certified curve is drawn and its line
+/// in the legend.
+#[derive(Debug, Clone)]
+pub struct LabelledPath<'a> {
+    /// The plan; its curve is drawn.
+    pub plan: &'a Plan,
+    /// The path's legend line (plain text).
+    pub legend: String,
+    /// Dashed rather than solid, to tell one family of paths from another.
+    pub dashed: bool,
+}
+
+/// The colours of [`paths_svg`]'s paths, in order (Okabe–Ito's colour-blind-safe palette, its
+/// yellow replaced by a brown that shows on white); the ninth path takes the first again.
+const PATH_COLOURS: [&str; 8] =
+    ["#E69F00", "#0072B2", "#009E73", "#D55E00", "#56B4E9", "#CC79A7", "#000000", "#8C510A"];
+
+/// An SVG picture of the map with several paths over it (`.path`, ids `path-INDEX`), each in
+/// its own colour, the start and goal of the first, and under the map the title and one legend
+/// line per path with a swatch of its line. Nodes and footprints are left out: with several
+/// paths they would hide the routes the picture compares.
+///
+/// ```
+/// use slimepath::io::{map::load_map, output::{paths_svg, LabelledPath}, urdf::load_robot};
+/// use slimepath::planner::{plan, PlannerConfig};
+/// use std::path::Path;
+///
+/// let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+/// let map = load_map(&root.join("maps/u-trap.ron"))?;
+/// let robot = load_robot(&root.join("robots/disc-agv.urdf"))?;
+/// let a = plan(&map, &robot, &PlannerConfig { seed: 1, ..Default::default() })?;
+/// let b = plan(&map, &robot, &PlannerConfig { seed: 2, ..Default::default() })?;
+/// let paths = [
+///     LabelledPath { plan: &a, legend: "seed 1".into(), dashed: false },
+///     LabelledPath { plan: &b, legend: "seed 2".into(), dashed: true },
+/// ];
+/// let svg = paths_svg(&map.world, &paths, "u-trap, two seeds");
+/// assert_eq!(svg.matches(r#"class="path""#).count(), 2);
+/// assert!(svg.contains("seed 2") && svg.contains("stroke-dasharray"));
+/// # Ok::<(), slimepath::Error>(())
+/// ```
+pub fn paths_svg(world: &World, paths: &[LabelledPath<'_>], title: &str) -> String {
+    let f = Frame::new(world, 800.0);
+    let mut s = String::new();
+    let line_px = 20.0;
+    let bottom = open_picture(&mut s, &f, 24.0 + line_px * paths.len() as Real);
+    draw_obstacles(&mut s, &f, world);
+    for (i, p) in paths.iter().enumerate() {
+        let colour = PATH_COLOURS[i % PATH_COLOURS.len()];
+        let dash = if p.dashed { r#" stroke-dasharray="8 5""# } else { "" };
+        let pts = f.points(output_samples(&p.plan.curve, SAMPLE_SPACING).iter().map(|q| Point::new(q.x, q.y)));
+        let _ = writeln!(
+            s,
+            r#"<polyline class="path" id="path-{i}" points="{pts}" fill="none" stroke="{colour}" stroke-width="2.2" stroke-opacity="0.9"{dash}/>"#
+        );
+    }
+    if let Some(first) = paths.first() {
+        for (id, q, fill) in
+            [("start", first.plan.endpoints.start, "#0a7d32"), ("goal", first.plan.endpoints.goal, "#c62828")]
+        {
+            let (cx, cy) = f.px(q);
+            let _ = writeln!(s, r#"<circle id="{id}" cx="{cx:.2}" cy="{cy:.2}" r="6" fill="{fill}"/>"#);
+        }
+    }
+    let ly = bottom + 24.0;
+    let _ = writeln!(s, r#"<text x="{:.1}" y="{ly:.1}" font-size="14">{}</text>"#, f.margin, esc(title));
+    for (i, p) in paths.iter().enumerate() {
+        let y = ly + line_px * (i + 1) as Real;
+        let colour = PATH_COLOURS[i % PATH_COLOURS.len()];
+        let dash = if p.dashed { r#" stroke-dasharray="8 5""# } else { "" };
+        let _ = writeln!(
+            s,
+            r#"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{colour}" stroke-width="3"{dash}/><text x="{:.1}" y="{y:.1}" font-size="13">{}</text>"#,
+            f.margin,
+            y - 4.5,
+            f.margin + 34.0,
+            y - 4.5,
+            f.margin + 42.0,
+            esc(&p.legend)
+        );
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
 /// Opens a picture of `f`'s map with `legend_px` of room below it for the legend: the `<svg>`
 /// element, a white background and the map's bounds (`#bounds`). Returns the y of the map's
 /// lower edge, px, from which the caller writes its legend. The caller closes the `<svg>`.
@@ -117,7 +206,7 @@ pub(in crate::io) fn open_picture(s: &mut String, f: &Frame, legend_px: Real) ->
     let (w, h) = f.size(legend_px);
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="{FONT_FAMILY}">"#
     );
     let _ = writeln!(s, r#"<rect x="0" y="0" width="{w:.0}" height="{h:.0}" fill="white"/>"#);
     let (x0, y0) = f.px(Point::new(f.min.x, f.max.y));
@@ -318,7 +407,7 @@ pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &st
     let mut out = String::new();
     let _ = writeln!(
         out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}">"#
     );
     let _ = writeln!(out, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
     let _ = writeln!(out, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
@@ -488,7 +577,7 @@ pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> Str
     let mut s = String::new();
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}">"#
     );
     let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
     let _ = writeln!(s, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
