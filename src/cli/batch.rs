@@ -46,18 +46,26 @@ pub(super) struct BatchArgs {
     /// "runs".
     #[arg(long, conflicts_with = "suite")]
     per_seed: bool,
+    /// With --suite: every curvature-limited robot without a sharpness limit of its own gets
+    /// σ_max = κ_max / L (m), a full-lock steering transition in L metres (issue 21's targets
+    /// use 1).
+    #[arg(long, value_name = "L", requires = "suite")]
+    full_lock_length: Option<f64>,
 }
 
 /// `slimepath batch`: one JSON object (the statistics, plus `map`, `robot` and `method`). A
 /// counter of finished seeds is shown on a terminal.
 pub(super) fn run(
-    BatchArgs { map, robot, method, seeds, suite, per_seed }: BatchArgs,
+    BatchArgs { map, robot, method, seeds, suite, per_seed, full_lock_length }: BatchArgs,
     robot_options: &urdf::UrdfOptions,
 ) -> Result<u8, Failure> {
     let method = method_flag(&method)?;
     let seeds = in_range("--seeds", seeds.unwrap_or(if suite.is_some() { 3 } else { 20 }), 1, limits::MAX_RUNS, "")?;
     if let Some(path) = suite {
-        return run_suite(&path, method, seeds, robot_options);
+        let full_lock_length = full_lock_length
+            .map(|l| in_range("--full-lock-length", l, 1e-6, 1e6, " m"))
+            .transpose()?;
+        return run_suite(&path, method, seeds, robot_options, full_lock_length);
     }
     let (Some(map), Some(robot)) = (map, robot) else {
         return Err(slimepath::Error::config("--map", "give --map and --robot, or --suite").into());
@@ -93,6 +101,7 @@ fn run_suite(
     method: slimepath::planner::Method,
     seeds: u64,
     robot_options: &urdf::UrdfOptions,
+    full_lock_length: Option<f64>,
 ) -> Result<u8, Failure> {
     if method != slimepath::planner::Method::Slimepath {
         return Err(slimepath::Error::config("--method", "a suite is planned with the default method only").into());
@@ -102,6 +111,6 @@ fn run_suite(
             eprintln!("{}: {}/{} certified", p.name, p.certified(), p.runs.len());
         }
     };
-    print!("{}", slimepath::suite::run_suite_table(path, seeds, robot_options, &mut progress)?);
+    print!("{}", slimepath::suite::run_suite_table(path, seeds, robot_options, full_lock_length, &mut progress)?);
     Ok(0)
 }

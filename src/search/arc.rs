@@ -106,10 +106,50 @@ impl Arc {
         Pose2 { x: from.x + chord * dir.cos(), y: from.y + chord * dir.sin(), theta: from.theta + dtheta }
     }
 
+    /// The clothoid's end in the frame of its start: the displacement (x, y) in metres along
+    /// and to the left of the start heading. Cached per thread: CC turns reuse a handful of
+    /// ramps (0 to ±κ_max at σ_max, and back) thousands of times while the words are solved
+    /// and swept. It is a pure function of its arguments, so a cached value is the value.
+    fn clothoid_displacement(k: Real, sigma: Real, s: Real) -> (Real, Real) {
+        use std::cell::RefCell;
+        use std::collections::HashMap;
+        thread_local! {
+            static CACHE: RefCell<HashMap<(u64, u64, u64), (Real, Real)>> = RefCell::new(HashMap::new());
+        }
+        let key = (k.to_bits(), sigma.to_bits(), s.to_bits());
+        if let Some(hit) = CACHE.with(|c| c.borrow().get(&key).copied()) {
+            return hit;
+        }
+        let local = Arc::clothoid(k, sigma, s.abs()).integrate_clothoid(s);
+        CACHE.with(|c| {
+            let mut c = c.borrow_mut();
+            // Bounded: partial advances along swept pieces are rarely asked twice.
+            if c.len() >= 1 << 14 {
+                c.clear();
+            }
+            c.insert(key, local);
+        });
+        local
+    }
+
     fn advance_clothoid(&self, from: Pose2, s: Real) -> Pose2 {
         let (g, u) = (s.signum(), s.abs());
         let (k, sigma) = (self.kappa, self.sharpness);
-        let heading = |v: Real| from.theta + g * (k * v + 0.5 * sigma * v * v);
+        let (dx, dy) = Arc::clothoid_displacement(k, sigma, s);
+        let (sin, cos) = from.theta.sin_cos();
+        Pose2 {
+            x: from.x + cos * dx - sin * dy,
+            y: from.y + sin * dx + cos * dy,
+            theta: from.theta + g * (k * u + 0.5 * sigma * u * u),
+        }
+    }
+
+    /// [`Arc::clothoid_displacement`] by Gauss–Legendre quadrature of the heading, from
+    /// heading 0.
+    fn integrate_clothoid(&self, s: Real) -> (Real, Real) {
+        let (g, u) = (s.signum(), s.abs());
+        let (k, sigma) = (self.kappa, self.sharpness);
+        let heading = |v: Real| g * (k * v + 0.5 * sigma * v * v);
         // Subintervals short enough that the heading turns by at most 0.5 rad in each, through
         // either its linear or its quadratic part.
         let k_most = k.abs().max((k + sigma * u).abs());
@@ -129,7 +169,7 @@ impl Arc {
             x += 0.5 * h * cx;
             y += 0.5 * h * cy;
         }
-        Pose2 { x: from.x + g * x, y: from.y + g * y, theta: heading(u) }
+        (g * x, g * y)
     }
 }
 

@@ -456,9 +456,22 @@ pub fn load_problem_robot(problem: &Problem, options: &urdf::UrdfOptions) -> Res
 /// # Errors
 /// Errors loading the map or robot, and [`Error::Endpoint`] when the robot does not fit at the
 /// start or goal, each with the problem's name in the message.
-pub fn run_problem(problem: &Problem, seeds: u64, options: &urdf::UrdfOptions) -> Result<ProblemReport> {
+///
+/// With `full_lock_length` (m), a curvature-limited robot without a sharpness limit of its own
+/// gets σ_max = κ_max / `full_lock_length` (a full-lock transition in that many metres), as
+/// issue 21's targets set it for every robot of the suite.
+pub fn run_problem(
+    problem: &Problem,
+    seeds: u64,
+    options: &urdf::UrdfOptions,
+    full_lock_length: Option<Real>,
+) -> Result<ProblemReport> {
     let m = map::load_map(&problem.map)?;
-    let robot = load_problem_robot(problem, options)?;
+    let mut robot = load_problem_robot(problem, options)?;
+    if let (None, Some(kappa), Some(length)) = (robot.max_sharpness, robot.max_curvature, full_lock_length) {
+        robot.max_sharpness = Some(kappa / length);
+        robot.sharpness_source = crate::robot::SharpnessSource::Override;
+    }
     let mut runs = Vec::with_capacity(seeds as usize);
     for seed in 0..seeds {
         let config = PlannerConfig { seed, ..Default::default() };
@@ -499,11 +512,12 @@ pub fn run_suite(
     suite: &Suite,
     seeds: u64,
     options: &urdf::UrdfOptions,
+    full_lock_length: Option<Real>,
     progress: &mut dyn FnMut(&ProblemReport),
 ) -> Result<SuiteReport> {
     let mut problems = Vec::with_capacity(suite.problems.len());
     for p in &suite.problems {
-        let report = run_problem(p, seeds, options)?;
+        let report = run_problem(p, seeds, options, full_lock_length)?;
         progress(&report);
         problems.push(report);
     }
@@ -520,10 +534,11 @@ pub fn run_suite_table(
     path: &Path,
     seeds: u64,
     options: &urdf::UrdfOptions,
+    full_lock_length: Option<Real>,
     progress: &mut dyn FnMut(&ProblemReport),
 ) -> Result<String> {
     let suite = load_suite(path)?;
-    let report = run_suite(&suite, seeds, options, progress)?;
+    let report = run_suite(&suite, seeds, options, full_lock_length, progress)?;
     // Read after planning, so a reference run that finishes meanwhile is included.
     let reference = match &suite.reference {
         Some(r) if r.exists() => Some(load_reference(r)?),
