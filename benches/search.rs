@@ -1,6 +1,8 @@
 //! The global search alone ([`slimepath::search::hybrid_astar`]) and whole plans that need it:
 //! - `search/warehouse-car/{east,west}`: Hybrid-A* for `robots/ackermann-car.urdf` on
-//!   `maps/warehouse.ron` from (2, 1, 0) to (20, 13.8) heading east (0) and west (π);
+//!   `maps/warehouse.ron` from (2, 1, 0) to (20, 13.8) heading east (0) and west (π), on arcs
+//!   and lines; `search/warehouse-car-cc/{east,west}` the same with the car's sharpness limit
+//!   (continuous-curvature routes);
 //! - `plan/warehouse-car/{east,west}`: `slimepath plan` on the same problems (search seed,
 //!   refinement, certification);
 //! - `plan/clutter-100-car`: the car on `maps/clutter-100.ron`, free headings;
@@ -27,22 +29,26 @@ fn bench_search(c: &mut Criterion) {
     let map = common::map("warehouse.ron");
     let car = common::robot("ackermann-car.urdf");
     let kappa = car.max_curvature.expect("the car has a limit");
-    let mut g = c.benchmark_group("search/warehouse-car");
-    g.sample_size(10);
-    for (name, heading) in [("east", 0.0), ("west", PI)] {
-        let (start, goal) = (Pose2::new(2.0, 1.0, 0.0), Pose2::new(20.0, 13.8, heading));
-        let run =
-            || hybrid_astar(&map.world, &car.footprint, kappa, start, Some(heading), goal, &SearchConfig::default());
-        let out = run();
-        eprintln!(
-            "search/warehouse-car/{name}: {:?}, {:.2} m, {} expansions",
-            out.stop,
-            out.path.as_ref().map_or(f64::NAN, |p| p.length()),
-            out.expansions
-        );
-        g.bench_function(name, |b| b.iter(run));
+    // The arcs-and-lines lattice, and the continuous-curvature one at the car's own sharpness
+    // limit (`cc`: curvature levels, clothoid ramps, CC analytic expansions; issue 21).
+    for (group, sharpness) in [("search/warehouse-car", None), ("search/warehouse-car-cc", car.max_sharpness)] {
+        let mut g = c.benchmark_group(group);
+        g.sample_size(10);
+        let config = SearchConfig { max_sharpness: sharpness, ..SearchConfig::default() };
+        for (name, heading) in [("east", 0.0), ("west", PI)] {
+            let (start, goal) = (Pose2::new(2.0, 1.0, 0.0), Pose2::new(20.0, 13.8, heading));
+            let run = || hybrid_astar(&map.world, &car.footprint, kappa, start, Some(heading), goal, &config);
+            let out = run();
+            eprintln!(
+                "{group}/{name}: {:?}, {:.2} m, {} expansions",
+                out.stop,
+                out.path.as_ref().map_or(f64::NAN, |p| p.length()),
+                out.expansions
+            );
+            g.bench_function(name, |b| b.iter(run));
+        }
+        g.finish();
     }
-    g.finish();
 }
 
 fn bench_plans(c: &mut Criterion) {

@@ -738,30 +738,41 @@ impl Pass<'_> {
         let (pose, g) = (nodes[idx as usize].pose, nodes[idx as usize].g);
         let (parent_gear, parent_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
         let level = nodes[idx as usize].level;
-        let primitives = match self.cc {
-            Some(cc) => &self.cc_primitives[(level + cc.levels) as usize][..],
-            None => self.primitives,
-        };
-        for motion in primitives {
+        let mut successor = |motion: &Motion| {
             let next_level = self.level_after(motion, level);
             let next = motion.end(pose);
             let key = self.key(next, next_level);
             if closed.contains(&key) {
-                continue;
+                return;
             }
             let ng = g + motion_cost(self.config, motion, parent_gear, parent_kappa);
             if best.get(&key).is_some_and(|&b| nodes[b as usize].g <= ng) {
-                continue;
+                return;
             }
             let h = (self.heuristic)(next);
             if !h.is_finite() || self.sweeper.motion_is_free(pose, motion).is_none() {
-                continue;
+                return;
             }
             let id = nodes.len() as u32;
             let gear = motion.gear().or(parent_gear);
             nodes.push(Node { pose: next, g: ng, h, parent: idx, motion: *motion, gear, level: next_level });
             best.insert(key, id);
             open.push(Reverse((Ordered(ng + h), id)));
+        };
+        let Some(cc) = self.cc else {
+            self.primitives.iter().for_each(successor);
+            return;
+        };
+        self.cc_primitives[(level + cc.levels) as usize].iter().for_each(&mut successor);
+        // A change of gear is a cusp: the robot stands there, so it may set off in the other
+        // gear at any curvature level (as HC-Reeds–Shepp paths do), not only at this one.
+        if let Some(last) = parent_gear {
+            for other in (-cc.levels..=cc.levels).filter(|&l| l != level) {
+                self.cc_primitives[(other + cc.levels) as usize]
+                    .iter()
+                    .filter(|m| m.gear().is_some_and(|g| g != last))
+                    .for_each(&mut successor);
+            }
         }
     }
 }

@@ -97,11 +97,12 @@ pub(super) fn shortcut(
         // On a continuous-curvature route a shortcut (a CC word, from κ = 0 to κ = 0) may only
         // replace a stretch that starts and ends at κ = 0, or the curvature would jump there.
         let limits = config.max_sharpness.map(|sharpness| super::cc::CcLimits { kappa_max, sharpness });
-        // The route's ends are where the robot stands, so any curvature will do there.
+        // The route's ends and its cusps and spins are where the robot stands, so any
+        // curvature will do there.
+        let stands = |k: usize| k == 0 || k == pieces.len() || pieces[k - 1].gear() != pieces[k].gear();
         let anchor = |k: usize| {
             limits.is_none()
-                || k == 0
-                || k == pieces.len()
+                || stands(k)
                 || pieces.get(k).map_or_else(|| pieces.last().map_or(0.0, |m| end_kappa(m)), start_kappa).abs() < 1e-12
         };
         // kept: the new route's motions up to pose i.
@@ -153,7 +154,7 @@ pub(super) fn shortcut(
                         if lower_bound(config, poses[i], poses[j], kappa_max) >= old - 1e-9 {
                             Vec::new()
                         } else {
-                            super::cc::candidates(config, poses[i], poses[j], &limits, true, (i == 0, j == pieces.len()))
+                            super::cc::candidates(config, poses[i], poses[j], &limits, true, (stands(i), stands(j)))
                                 .into_iter()
                                 .map(|c| (cost(&c), c))
                                 .filter(|(c, _)| *c < old - 1e-9)
