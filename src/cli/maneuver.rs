@@ -79,10 +79,19 @@ fn summarise(plan: &ManeuverPlan, seed: u64) {
         // search's arcs jump in curvature where an arc meets a line; the smooth curve is C1/C2).
         let (kind, kappa) = match curve {
             SegmentCurve::Smooth(p) => ("smooth curve", p.certificate.max_curvature),
+            SegmentCurve::Arcs { path, .. } if path.max_sharpness() > 0.0 => {
+                ("the route's clothoid turns and lines (continuous curvature)", path.max_curvature())
+            }
             SegmentCurve::Arcs { path, .. } => ("the route's arcs and lines", path.max_curvature()),
         };
+        let sharpness = match curve {
+            SegmentCurve::Arcs { path, .. } if path.max_sharpness() > 0.0 => {
+                format!(", max sharpness {:.4} 1/m²", path.max_sharpness())
+            }
+            _ => String::new(),
+        };
         println!(
-            "feasible: length {:.3} m, {kind}, max curvature {kappa:.4} 1/m, {:.1} ms, seed {seed}",
+            "feasible: length {:.3} m, {kind}, max curvature {kappa:.4} 1/m{sharpness}, {:.1} ms, seed {seed}",
             plan.length(),
             plan.planning_time.as_secs_f64() * 1e3
         );
