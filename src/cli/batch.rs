@@ -62,9 +62,8 @@ pub(super) fn run(
     let method = method_flag(&method)?;
     let seeds = in_range("--seeds", seeds.unwrap_or(if suite.is_some() { 3 } else { 20 }), 1, limits::MAX_RUNS, "")?;
     if let Some(path) = suite {
-        let full_lock_length = full_lock_length
-            .map(|l| in_range("--full-lock-length", l, 1e-6, 1e6, " m"))
-            .transpose()?;
+        let full_lock_length =
+            full_lock_length.map(|l| in_range("--full-lock-length", l, 1e-6, 1e6, " m")).transpose()?;
         return run_suite(&path, method, seeds, robot_options, full_lock_length);
     }
     let (Some(map), Some(robot)) = (map, robot) else {

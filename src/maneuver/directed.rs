@@ -208,10 +208,7 @@ mod tests {
         use crate::search::Arc;
         // A left arc of radius 2 m then a line, sampled every 5 cm: the arcs come back with
         // curvature 0.5 /m exactly (to rounding), the line with 0.
-        let path = ArcPath {
-            start: Pose2::new(1.0, 2.0, 0.3),
-            pieces: vec![Arc::new(0.5, 1.5), Arc::new(0.0, 1.0)],
-        };
+        let path = ArcPath { start: Pose2::new(1.0, 2.0, 0.3), pieces: vec![Arc::new(0.5, 1.5), Arc::new(0.0, 1.0)] };
         let run: Vec<DirectedPose> = arc_samples(&path, 0.05)
             .iter()
             .map(|&(_, x, y, theta, _)| DirectedPose { x, y, theta, direction: 1 })

@@ -113,8 +113,10 @@ impl Arc {
     fn clothoid_displacement(k: Real, sigma: Real, s: Real) -> (Real, Real) {
         use std::cell::RefCell;
         use std::collections::HashMap;
+        /// (κ₀, σ, s) as bits → the displacement (x, y), m.
+        type Displacements = HashMap<(u64, u64, u64), (Real, Real)>;
         thread_local! {
-            static CACHE: RefCell<HashMap<(u64, u64, u64), (Real, Real)>> = RefCell::new(HashMap::new());
+            static CACHE: RefCell<Displacements> = RefCell::new(HashMap::new());
         }
         let key = (k.to_bits(), sigma.to_bits(), s.to_bits());
         if let Some(hit) = CACHE.with(|c| c.borrow().get(&key).copied()) {
@@ -527,8 +529,7 @@ mod tests {
         assert!((end.x - want.x).abs() < 1e-12 && (end.y - want.y).abs() < 1e-12);
         // The reverse run's travel-frame pose at 0.75 m is the body pose at 0.75 m, turned half.
         let RouteSegment::Drive { gear: Gear::Reverse, path } = &segs[1] else { panic!("{segs:?}") };
-        let body = Motion::Drive { arc: Arc::new(0.5, 1.5), gear: Gear::Reverse }
-            .advance(segs[0].end_body_pose(), 0.5);
+        let body = Motion::Drive { arc: Arc::new(0.5, 1.5), gear: Gear::Reverse }.advance(segs[0].end_body_pose(), 0.5);
         let travel = path.pieces[0].advance(path.start, 0.75);
         assert!((body.x - travel.x).abs() < 1e-12 && (body.y - travel.y).abs() < 1e-12);
         assert!((body.theta + std::f64::consts::PI - travel.theta).abs() < 1e-12);

@@ -181,10 +181,11 @@ pub(super) fn solve_word(
         // Jacobian by forward differences, scaled like the residual.
         let mut jac = vec![[0.0; 3]; n];
         for k in 0..n {
-            let h = 1e-7 * values[k].abs().max(match elements[k] {
-                Element::Turn { .. } => 1.0,
-                Element::Straight { .. } => rho,
-            });
+            let h = 1e-7
+                * values[k].abs().max(match elements[k] {
+                    Element::Turn { .. } => 1.0,
+                    Element::Straight { .. } => rho,
+                });
             let mut probe = values.clone();
             probe[k] += h;
             let rk = residual(&probe);
@@ -207,8 +208,8 @@ pub(super) fn solve_word(
             let mut a = vec![vec![0.0; n + 1]; n];
             for i in 0..n {
                 for j in 0..n {
-                    a[i][j] = (0..rows).map(|row| jac[i][row] * jac[j][row]).sum::<Real>()
-                        + if i == j { 1e-12 } else { 0.0 };
+                    a[i][j] =
+                        (0..rows).map(|row| jac[i][row] * jac[j][row]).sum::<Real>() + if i == j { 1e-12 } else { 0.0 };
                 }
                 a[i][n] = -(0..rows).map(|row| jac[i][row] * r[row]).sum::<Real>();
             }
@@ -264,10 +265,8 @@ pub(super) fn candidates(
     fix_heading: bool,
     rest: (bool, bool),
 ) -> Vec<Vec<Motion>> {
-    let mut words: Vec<(Real, Vec<Motion>)> = dubins_words(from, to, limits.kappa_max)
-        .into_iter()
-        .map(|w| (driven(&w), w))
-        .collect();
+    let mut words: Vec<(Real, Vec<Motion>)> =
+        dubins_words(from, to, limits.kappa_max).into_iter().map(|w| (driven(&w), w)).collect();
     if config.reverse {
         words.extend(super::reeds_shepp::words(from, to, limits.kappa_max).into_iter().map(|w| (driven(&w), w)));
     }

@@ -511,9 +511,8 @@ pub fn hybrid_astar(
         return out;
     }
     let primitives = primitives(config, kappa_max, step, bins);
-    let cc_levels = config
-        .max_sharpness
-        .map(|sharpness| CurvatureLevels::new(cc::CcLimits { kappa_max, sharpness }, step));
+    let cc_levels =
+        config.max_sharpness.map(|sharpness| CurvatureLevels::new(cc::CcLimits { kappa_max, sharpness }, step));
     let cc_primitives: Vec<Vec<Motion>> = cc_levels.map_or(Vec::new(), |cc| {
         (-cc.levels..=cc.levels).map(|level| cc_primitives_at(config, &cc, step, level, &primitives)).collect()
     });
@@ -688,7 +687,8 @@ impl Pass<'_> {
         // back to 0, and the analytic path (which starts at 0) goes from there.
         let lead_in = match self.cc {
             Some(cc) if node.level != 0 && node.parent != u32::MAX => {
-                let ramp = cc::ramp_to_zero(node.level as Real * cc.dk, node.gear.unwrap_or(Gear::Forward), &cc.limits)?;
+                let ramp =
+                    cc::ramp_to_zero(node.level as Real * cc.dk, node.gear.unwrap_or(Gear::Forward), &cc.limits)?;
                 sweeper.motion_is_free(node.pose, &ramp)?;
                 Some(ramp)
             }

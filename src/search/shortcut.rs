@@ -103,7 +103,7 @@ pub(super) fn shortcut(
         let anchor = |k: usize| {
             limits.is_none()
                 || stands(k)
-                || pieces.get(k).map_or_else(|| pieces.last().map_or(0.0, |m| end_kappa(m)), start_kappa).abs() < 1e-12
+                || pieces.get(k).map_or_else(|| pieces.last().map_or(0.0, end_kappa), start_kappa).abs() < 1e-12
         };
         // kept: the new route's motions up to pose i.
         let mut kept: Vec<Motion> = Vec::new();

@@ -112,7 +112,9 @@ fn draw_legend(s: &mut String, f: &Frame, report: &ManeuverReport, title: &str, 
     let forward_only = report.cusps == 0 && report.rotation == 0.0 && report.reverse_length <= 0.0;
     let lines = if forward_only {
         let kind = match report.segments.as_slice() {
-            [crate::io::maneuver_out::SegmentReport::Arcs { pieces, .. }] if pieces.iter().any(|a| a.sharpness != 0.0) => {
+            [crate::io::maneuver_out::SegmentReport::Arcs { pieces, .. }]
+                if pieces.iter().any(|a| a.sharpness != 0.0) =>
+            {
                 "the route's clothoid turns and lines"
             }
             [crate::io::maneuver_out::SegmentReport::Arcs { .. }] => "the route's arcs and lines",
