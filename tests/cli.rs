@@ -164,7 +164,7 @@ fn plan_writes_a_certified_json_csv_and_svg() {
     let o = bin().args(args(&csv)).output().unwrap();
     assert_eq!(code(&o), 0);
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("s,x,y,theta,kappa\n"));
+    assert!(text.starts_with("s,x,y,theta,kappa,dkappa\n"));
     assert_eq!(text.lines().count() - 1, samples.len());
     let second: Vec<f64> = text.lines().nth(10).unwrap().split(',').map(|f| f.parse().unwrap()).collect();
     assert_eq!(second[1], samples[9]["x"].as_f64().unwrap());
@@ -501,7 +501,7 @@ fn plan_writes_nav_path_yaml_and_geojson_with_the_same_samples_as_the_json() {
     assert!(!txt.exists());
     // --format overrides the extension.
     assert!(plan(&map, &robot, &["--seed", "2", "--out", txt.to_str().unwrap(), "--format", "csv"]).status.success());
-    assert!(std::fs::read_to_string(&txt).unwrap().starts_with("s,x,y,theta,kappa\n"));
+    assert!(std::fs::read_to_string(&txt).unwrap().starts_with("s,x,y,theta,kappa,dkappa\n"));
 }
 
 /// `import-ros` turns the office map_server map into a map with the image's bounds that plans;

@@ -157,7 +157,7 @@ fn reversing_west(post_x: f64) -> (World, Vec<slimepath::maneuver::DirectedPose>
     // Body facing east, driving west from x = 10 to x = 4 with samples 3 m apart.
     let poses = [10.0, 7.0, 4.0]
         .iter()
-        .map(|&x| slimepath::maneuver::DirectedPose { x, y: 5.0, theta: 0.0, direction: -1 })
+        .map(|&x| slimepath::maneuver::DirectedPose { x, y: 5.0, theta: 0.0, direction: -1, kappa: None })
         .collect();
     (world, poses)
 }
@@ -194,7 +194,13 @@ fn a_planned_maneuver_checks_from_its_own_samples() {
     let poses: Vec<_> = plan
         .samples(0.05)
         .iter()
-        .map(|s| slimepath::maneuver::DirectedPose { x: s.x, y: s.y, theta: s.theta, direction: s.direction })
+        .map(|s| slimepath::maneuver::DirectedPose {
+            x: s.x,
+            y: s.y,
+            theta: s.theta,
+            direction: s.direction,
+            kappa: Some(s.kappa),
+        })
         .collect();
     let checks =
         slimepath::maneuver::certify_directed(&poses, &world, &car, &slimepath::certify::CertifyConfig::default());

@@ -99,7 +99,13 @@ fn a_parking_car_gets_the_searchs_own_arcs_at_the_dubins_distance() {
     let poses: Vec<_> = plan
         .samples(0.05)
         .iter()
-        .map(|p| slimepath::maneuver::DirectedPose { x: p.x, y: p.y, theta: p.theta, direction: p.direction })
+        .map(|p| slimepath::maneuver::DirectedPose {
+            x: p.x,
+            y: p.y,
+            theta: p.theta,
+            direction: p.direction,
+            kappa: Some(p.kappa),
+        })
         .collect();
     let checks = slimepath::maneuver::certify_directed(&poses, &map.world, &robot, &CertifyConfig::default());
     assert_eq!(checks.len(), 1);

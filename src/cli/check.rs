@@ -14,6 +14,11 @@
 //!   (`by`), or `unproven` with `why`;
 //! - `length`, `min_clearance` (proven lower bound), `min_clearance_sampled` (m);
 //!   `max_curvature`, `max_curvature_bound`, `curvature_limit` (1/m);
+//! - `sharpness_limit` (the robot's σ_max, 1/m²) and `sharpness_proof`: always `unproven` for a
+//!   forward curve, whose certificate bounds κ but not dκ/ds, so the sharpness limit is not
+//!   part of this verdict (as it is not part of `plan`'s for a forward curve). A segmented
+//!   plan's report, and samples with directions, are certified against it (see
+//!   [`slimepath::io::maneuver_out::check_report`]);
 //! - `padding` (m), `start`, `goal`, `start_heading`, `goal_heading`: what was certified for;
 //! - `failure`: one word for why it is not feasible, `null` when it is;
 //! - for samples: `deviation_bound` (m) and `polyline`, the polyline's own verdict.
@@ -75,7 +80,7 @@ pub(super) fn run(
     let padding = apply_padding(&mut r, padding.or(file.padding))?;
     let path = path_to_check(path, file, knots);
     let checked = check_path(&path, &task, &m.world, &r, &CertifyConfig::default().reporting())?;
-    println!("{}", report(&checked, r.max_curvature, padding));
+    println!("{}", report(&checked, (r.max_curvature, r.max_sharpness), padding));
     let cert = &checked.certificate;
     if cert.feasible() {
         Ok(0)
@@ -124,7 +129,11 @@ fn path_to_check(source: PathBuf, file: output::PathFile, knots: Option<KnotsArg
 /// The JSON `check` prints: the verdicts of what was certified, between which endpoints, and
 /// for samples the polyline's own verdict (see the module docs for the fields). Keys print in
 /// alphabetical order, as `serde_json` keeps them.
-fn report(checked: &CheckedPath, curvature_limit: Option<f64>, padding: f64) -> serde_json::Value {
+fn report(
+    checked: &CheckedPath,
+    (curvature_limit, sharpness_limit): (Option<f64>, Option<f64>),
+    padding: f64,
+) -> serde_json::Value {
     let (cert, ends) = (&checked.certificate, &checked.endpoints);
     let mut doc = serde_json::json!({
         "certified": checked.certified.name(),
@@ -135,6 +144,8 @@ fn report(checked: &CheckedPath, curvature_limit: Option<f64>, padding: f64) -> 
         "max_curvature": cert.max_curvature,
         "max_curvature_bound": cert.max_curvature_bound,
         "curvature_limit": curvature_limit,
+        "sharpness_limit": sharpness_limit,
+        "sharpness_proof": slimepath::maneuver::SharpnessProof::Unproven,
         "min_clearance": cert.min_clearance,
         "min_clearance_sampled": cert.min_clearance_sampled,
         "padding": padding,

@@ -23,8 +23,11 @@ pub(super) struct Outputs<'a> {
     pub out: Option<(&'a Path, super::plan::OutFormat)>,
     /// `--svg`.
     pub svg: Option<&'a Path>,
-    /// `--profile` or `--history`, which are drawn for forward plans only.
-    pub forward_only_pictures: bool,
+    /// `--profile`.
+    pub profile: Option<&'a Path>,
+    /// `--history` was asked for: drawn for forward plans only (a route-first plan runs no
+    /// optimizer).
+    pub history: bool,
     /// `--frame-id`.
     pub frame_id: &'a str,
     /// `--map` and `--robot`, for the report.
@@ -94,15 +97,16 @@ fn finish(
     outputs: &Outputs<'_>,
 ) -> Result<Option<u8>, Failure> {
     let (map, robot) = outputs.files;
-    let report = ManeuverReport::new(plan, r.capabilities, r.max_curvature, seed, map, robot, padding, &m.endpoints());
+    let report = ManeuverReport::new(plan, r.capabilities, r.max_curvature, seed, map, robot, padding, &m.endpoints())
+        .with_sharpness_limit(r.max_sharpness);
     write(&report, m, r, outputs)?;
     summarise(plan, seed);
     Ok(Some(0))
 }
 
-/// Writes `--out` in its format and `--svg`, each atomically (a failed write leaves no
-/// half-written file), and notes that `--profile` and `--history` were not drawn: their
-/// pictures are of one forward curve, which a plan with cusps is not.
+/// Writes `--out` in its format, `--svg` and `--profile`, each atomically (a failed write leaves
+/// no half-written file), and notes that `--history` was not drawn: it is the convergence of
+/// the optimizer's runs, which a route-first plan does not have.
 fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> Result<(), Failure> {
     use super::plan::OutFormat;
     if let Some((path, format)) = outputs.out {
@@ -117,8 +121,14 @@ fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> 
     if let Some(path) = outputs.svg {
         output::write_atomic(path, out::maneuver_svg(&m.world, r, report, &m.name).as_bytes())?;
     }
-    if outputs.forward_only_pictures {
-        eprintln!("note: --profile and --history are drawn for forward plans only; not written");
+    if let Some(path) = outputs.profile {
+        let title = format!("{} — {} (seed {}): κ, dκ/ds and clearance", m.name, report.method, report.seed);
+        output::write_atomic(path, out::maneuver_profile_svg(&m.world, r, report, &title).as_bytes())?;
+    }
+    if outputs.history {
+        eprintln!(
+            "note: --history is drawn for forward plans only (a route-first plan runs no optimizer); not written"
+        );
     }
     Ok(())
 }
@@ -191,6 +201,7 @@ pub(super) fn check(
         "feasible": feasible,
         "padding": padding,
         "curvature_limit": r.max_curvature,
+        "sharpness_limit": r.max_sharpness,
         "segments": verdicts,
     });
     println!("{doc}");
@@ -198,6 +209,11 @@ pub(super) fn check(
         Ok(Some(0))
     } else {
         eprintln!("not feasible: a segment is not certified (see \"segments\")");
+        // Each failing segment's own sentence: which one, what failed, where and by how much.
+        let failures = doc["segments"].as_array().into_iter().flatten().filter_map(|v| v["failure"].as_str());
+        for why in failures {
+            eprintln!("  {why}");
+        }
         Ok(Some(5))
     }
 }

@@ -10,10 +10,13 @@
 //!
 //! - `--out FILE`: the format from `--format`, else from the extension. `.json` is the full
 //!   report ([`PlanReport`]: verdict, length, curvature, clearance, the runs, the nodes and 5 cm
-//!   samples), which `check` reads back bit for bit; `.csv` the samples `s,x,y,theta,kappa`;
-//!   `.yaml` a nav_msgs/Path in `--frame-id`; `.geojson` a LineString feature.
-//! - `--svg`: the map, the path and the footprint along it; `--profile`: curvature against the
-//!   limit and clearance along the path; `--history`: each run's convergence.
+//!   samples), which `check` reads back bit for bit; `.csv` the samples
+//!   `s,x,y,theta,kappa,dkappa`; `.yaml` a nav_msgs/Path in `--frame-id`; `.geojson` a
+//!   LineString feature.
+//! - `--svg`: the map, the path and the footprint along it; `--profile`: curvature against
+//!   ±κ_max, its rate dκ/ds against ±σ_max and clearance along the path (for every plan,
+//!   segmented and route-first ones included); `--history`: each run's convergence (forward
+//!   plans only: a route-first plan has no optimizer runs).
 //!
 //! Every file is written atomically (a temporary file renamed over the target), so an
 //! interrupted run never leaves half a file. The best attempt is written even when it is not
@@ -129,7 +132,7 @@ pub(super) struct PlanArgs {
     /// Draw the convergence history to FILE.svg.
     #[arg(long)]
     history: Option<PathBuf>,
-    /// Draw curvature and clearance along the path to FILE.svg.
+    /// Draw curvature, its rate dκ/ds and clearance along the path to FILE.svg.
     #[arg(long)]
     profile: Option<PathBuf>,
     /// The robot may drive backwards (as URDF <planner><reverse value="true"/>): the plan may
@@ -228,7 +231,8 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
     let outputs = super::maneuver::Outputs {
         out: args.out.as_deref().map(|o| (o, flags.out_format)),
         svg: args.svg.as_deref(),
-        forward_only_pictures: args.profile.is_some() || args.history.is_some(),
+        profile: args.profile.as_deref(),
+        history: args.history.is_some(),
         frame_id: &args.frame_id,
         files: (&args.map, &args.robot),
     };
@@ -459,7 +463,7 @@ fn write_outputs(
     (m, r): (&Map, &Robot),
     padding: f64,
 ) -> Result<(), Failure> {
-    let mut report = PlanReport::new(plan, &a.map, &a.robot);
+    let mut report = PlanReport::new(plan, &a.map, &a.robot).with_sharpness_limit(r.max_sharpness);
     report.padding = padding;
     if let Some(o) = &a.out {
         let bytes = match format {
@@ -474,8 +478,7 @@ fn write_outputs(
         output::write_atomic(p, output::plan_svg(&m.world, r, plan, &m.name).as_bytes())?;
     }
     if let Some(p) = &a.profile {
-        let title =
-            format!("{} — {} (seed {}): curvature and clearance along the path", m.name, plan.method, plan.seed);
+        let title = format!("{} — {} (seed {}): κ, dκ/ds and clearance", m.name, plan.method, plan.seed);
         output::write_atomic(p, output::profile_svg(&m.world, r, &report, &title).as_bytes())?;
     }
     if let Some(p) = &a.history {

@@ -87,8 +87,13 @@ use std::time::{Duration, Instant};
 
 pub use crate::robot::Capabilities;
 pub use directed::{certify_directed, DirectedPose, DirectedSegmentCheck};
+pub use sharpness::{
+    arc_run_sharpness, curvature_rates, first_sharpness_violation, jump_tolerance, segment_curvature_rate,
+    smooth_run_sharpness, CurvatureJump, RunSharpness, SharpnessProof, SharpnessViolation, SHARPNESS_SLACK,
+};
 
 mod directed;
+mod sharpness;
 
 /// The same footprint turned half round about `base_link`: a point `b` goes to `−b`. Driving
 /// it forward along a curve sweeps what the real footprint sweeps reversing along that curve.
@@ -197,6 +202,12 @@ pub struct ManeuverSample {
     pub direction: i8,
     /// Index of the segment, from 0.
     pub segment: usize,
+    /// dκ/ds, 1/m², along the direction of travel: on arcs, lines and clothoid pieces the
+    /// piece's `sharpness` (at a boundary between pieces, the piece that ends there, as for
+    /// `kappa`); on a smooth curve its analytic value ([`curvature_rates`]); 0 turning on the
+    /// spot. Absent in reports written before it existed, and read as 0.
+    #[serde(default)]
+    pub dkappa: Real,
 }
 
 /// A plan that may reverse and turn on the spot.
@@ -254,27 +265,38 @@ impl ManeuverPlan {
         for (segment, seg) in self.segments.iter().enumerate() {
             match seg {
                 PlannedSegment::Drive { gear, curve } => {
-                    let travel: Vec<(Real, Real, Real, Real, Real)> = match curve {
-                        SegmentCurve::Smooth(plan) => plan
-                            .curve
-                            .sample_by_arc_length(spacing)
-                            .iter()
-                            .map(|a| (a.s, a.x, a.y, a.theta, a.kappa))
-                            .collect(),
+                    let travel: Vec<ArcPoint> = match curve {
+                        SegmentCurve::Smooth(plan) => {
+                            let samples = plan.curve.sample_by_arc_length(spacing);
+                            let rates = curvature_rates(&plan.curve, &samples);
+                            samples
+                                .iter()
+                                .zip(rates)
+                                .map(|(a, dkappa)| ArcPoint {
+                                    s: a.s,
+                                    x: a.x,
+                                    y: a.y,
+                                    theta: a.theta,
+                                    kappa: a.kappa,
+                                    dkappa,
+                                })
+                                .collect()
+                        }
                         SegmentCurve::Arcs { path, .. } => arc_samples(path, spacing),
                     };
                     let (turn, direction) = match gear {
                         Gear::Forward => (0.0, 1),
                         Gear::Reverse => (std::f64::consts::PI, -1),
                     };
-                    out.extend(travel.iter().map(|&(s, x, y, theta, kappa)| ManeuverSample {
-                        s: s0 + s,
-                        x,
-                        y,
-                        theta: wrap_pi(theta + turn),
-                        kappa,
+                    out.extend(travel.iter().map(|p| ManeuverSample {
+                        s: s0 + p.s,
+                        x: p.x,
+                        y: p.y,
+                        theta: wrap_pi(p.theta + turn),
+                        kappa: p.kappa,
                         direction,
                         segment,
+                        dkappa: p.dkappa,
                     }));
                     s0 += seg.length();
                 }
@@ -288,6 +310,7 @@ impl ManeuverPlan {
                         kappa: 0.0,
                         direction: 0,
                         segment,
+                        dkappa: 0.0,
                     }));
                 }
             }
@@ -305,17 +328,44 @@ fn wrap_pi(theta: Real) -> Real {
     }
 }
 
-/// (s, x, y, θ, κ) along an arc path, at most `spacing` m apart, both ends included.
-pub(crate) fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<(Real, Real, Real, Real, Real)> {
-    let mut out =
-        vec![(0.0, path.start.x, path.start.y, path.start.theta, path.pieces.first().map_or(0.0, |a| a.kappa))];
+/// A pose along a run in its travel frame: arc length s (m), position (m), heading θ (rad),
+/// curvature κ (1/m) and its rate dκ/ds (1/m²).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ArcPoint {
+    pub s: Real,
+    pub x: Real,
+    pub y: Real,
+    pub theta: Real,
+    pub kappa: Real,
+    pub dkappa: Real,
+}
+
+/// Poses along an arc path, at most `spacing` m apart, both ends of every piece included; κ and
+/// dκ/ds at a piece's end are that piece's (the first sample takes the first piece's).
+pub(crate) fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<ArcPoint> {
+    let first = path.pieces.first();
+    let mut out = vec![ArcPoint {
+        s: 0.0,
+        x: path.start.x,
+        y: path.start.y,
+        theta: path.start.theta,
+        kappa: first.map_or(0.0, |a| a.kappa),
+        dkappa: first.map_or(0.0, |a| a.sharpness),
+    }];
     let (mut at, mut s) = (path.start, 0.0);
     for arc in &path.pieces {
         let n = (arc.length / spacing).ceil().max(1.0) as usize;
         for i in 1..=n {
             let d = arc.length * i as Real / n as Real;
             let p = arc.advance(at, d);
-            out.push((s + d, p.x, p.y, p.theta, arc.kappa_at(d)));
+            out.push(ArcPoint {
+                s: s + d,
+                x: p.x,
+                y: p.y,
+                theta: p.theta,
+                kappa: arc.kappa_at(d),
+                dkappa: arc.sharpness,
+            });
         }
         at = arc.advance(at, arc.length);
         s += arc.length;

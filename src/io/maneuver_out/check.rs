@@ -7,12 +7,20 @@
 //! motion at a time with [`prove_motion_clear`]; a turn on the spot is proven clear over its
 //! whole swept angle. A reverse run is certified with the footprint turned half round, because
 //! a curve is written in the direction of travel and the body then faces the other way.
+//!
+//! For a robot with a sharpness limit σ_max, every run must also keep |dκ/ds| ≤ σ_max with no
+//! curvature jump: exact on the search's arcs, lines and clothoid pieces
+//! ([`first_sharpness_violation`], which names the piece, the place and the amount), and not
+//! proven on a smooth curve (so such a run is not certified for that robot, as the planner does
+//! not offer one). At a stop, a cusp or a turn on the spot, κ may change.
 
 use super::{ManeuverReport, SegmentReport};
 use crate::certify::{certify, CertifyConfig};
 use crate::geometry::curve::{EndHeadings, PathCurve};
 use crate::geometry::{Point, Real};
-use crate::maneuver::turned_half;
+use crate::maneuver::{
+    arc_run_sharpness, first_sharpness_violation, jump_tolerance, turned_half, SharpnessProof, SharpnessViolation,
+};
 use crate::robot::Robot;
 use crate::search::{prove_motion_clear, ArcPath, Gear, Motion, Pose2};
 use crate::world::World;
@@ -31,6 +39,37 @@ pub struct SegmentVerdict {
     pub length: Real,
     /// Largest |κ|, 1/m.
     pub max_curvature: Real,
+    /// Arc length driven before the segment, m.
+    pub s: Real,
+    /// Proven largest |dκ/ds|, 1/m²: exact on arcs, lines and clothoid pieces with no
+    /// curvature jump, 0 for a rotation, `null` otherwise (see `sharpness_proof`).
+    pub max_sharpness: Option<Real>,
+    /// `exact`, `curvature-jump` or `unproven` (a smooth curve).
+    pub sharpness_proof: SharpnessProof,
+    /// For a robot with a sharpness limit, where the segment first breaks it: the piece, the
+    /// arc length from the start of the plan (m) and the amount.
+    pub sharpness_violation: Option<SharpnessViolation>,
+    /// Why the segment is not feasible, in a sentence naming the segment (and the piece, the
+    /// place and the amount where there is one); `null` when it is feasible.
+    pub failure: Option<String>,
+}
+
+impl SegmentVerdict {
+    /// A verdict with nothing proven yet about the sharpness (filled in by the checks).
+    fn new(direction: i8, certified: &'static str, feasible: bool, length: Real, max_curvature: Real) -> Self {
+        SegmentVerdict {
+            direction,
+            certified,
+            feasible,
+            length,
+            max_curvature,
+            s: 0.0,
+            max_sharpness: None,
+            sharpness_proof: SharpnessProof::Unproven,
+            sharpness_violation: None,
+            failure: None,
+        }
+    }
 }
 
 /// Rebuilds every segment of a report exactly and certifies it for `robot` (reverse runs with
@@ -48,21 +87,46 @@ pub fn check_report(
     let checker = Checker { world, robot, turned: &turned, config };
     let mut out = Vec::new();
     let mut at: Option<Pose2> = None;
+    let mut s = 0.0;
     let start_pose = Pose2::new(report.start[0], report.start[1], report.start_heading.unwrap_or(Real::NAN));
-    for seg in &report.segments {
-        let (verdict, begin, end) = checker.segment(seg);
+    for (i, seg) in report.segments.iter().enumerate() {
+        let (mut verdict, mut reasons, begin, end) = checker.segment(seg);
         let joins = match at {
             None => same_place(begin, start_pose, report.start_heading.is_some()),
             Some(prev) => same_place(begin, prev, true),
         };
-        out.push(SegmentVerdict { feasible: verdict.feasible && joins, ..verdict });
+        if !joins {
+            reasons.push(match at {
+                None => "it does not start at the plan's start pose".to_string(),
+                Some(_) => "it does not start where the segment before it ends".to_string(),
+            });
+        }
+        verdict.feasible &= joins;
+        verdict.s = s;
+        verdict.sharpness_violation = verdict.sharpness_violation.map(|v| v.shifted(s));
+        if let (Some(v), Some(sigma)) = (verdict.sharpness_violation, robot.max_sharpness) {
+            reasons.insert(0, v.describe(sigma));
+        }
+        s += verdict.length;
+        out.push((i, verdict, reasons));
         at = Some(end);
     }
     let goal_pose = Pose2::new(report.goal[0], report.goal[1], report.goal_heading.unwrap_or(Real::NAN));
-    if let (Some(end), Some(last)) = (at, out.last_mut()) {
-        last.feasible &= same_place(end, goal_pose, report.goal_heading.is_some());
+    if let (Some(end), Some((_, last, reasons))) = (at, out.last_mut()) {
+        if !same_place(end, goal_pose, report.goal_heading.is_some()) {
+            last.feasible = false;
+            reasons.push("it does not end at the plan's goal pose".into());
+        }
     }
-    out
+    out.into_iter()
+        .map(|(i, mut verdict, reasons)| {
+            if !verdict.feasible {
+                let why = if reasons.is_empty() { "it is not certified".to_string() } else { reasons.join("; ") };
+                verdict.failure = Some(format!("segment {i} ({}): {why}", verdict.certified));
+            }
+            verdict
+        })
+        .collect()
 }
 
 /// Whether two body poses are one: within 1e-6 m, and, when `heading` is asked for, facing the
@@ -106,8 +170,9 @@ impl Checker<'_> {
         }
     }
 
-    /// The verdict on one segment and its body poses at both ends.
-    fn segment(&self, seg: &SegmentReport) -> (SegmentVerdict, Pose2, Pose2) {
+    /// The verdict on one segment, why it fails (sentences, without the sharpness violation,
+    /// which the caller places), and its body poses at both ends.
+    fn segment(&self, seg: &SegmentReport) -> (SegmentVerdict, Vec<String>, Pose2, Pose2) {
         match seg {
             SegmentReport::Curve {
                 direction,
@@ -127,75 +192,114 @@ impl Checker<'_> {
                 let curve = PathCurve::new(&pts, *knots, *interpolation, headings);
                 let begin = Pose2::new(start[0], start[1], start_heading + half_turn(*direction));
                 let end = Pose2::new(goal[0], goal[1], goal_heading + half_turn(*direction));
-                (self.curve(*direction, curve.ok()), begin, end)
+                let (verdict, reasons) = self.curve(*direction, curve.ok());
+                (verdict, reasons, begin, end)
             }
             SegmentReport::Arcs { direction, start, pieces, .. } => {
                 let path = ArcPath { start: Pose2::new(start[0], start[1], start[2]), pieces: pieces.clone() };
                 let (begin, end, flip) = (path.start, path.end(), half_turn(*direction));
-                let verdict = self.arcs(*direction, &path);
-                (verdict, Pose2 { theta: begin.theta + flip, ..begin }, Pose2 { theta: end.theta + flip, ..end })
+                let (verdict, reasons) = self.arcs(*direction, &path);
+                (
+                    verdict,
+                    reasons,
+                    Pose2 { theta: begin.theta + flip, ..begin },
+                    Pose2 { theta: end.theta + flip, ..end },
+                )
             }
             SegmentReport::Rotation { at, angle, .. } => {
                 let pose = Pose2::new(at[0], at[1], at[2]);
-                (self.rotation(pose, *angle), pose, Pose2 { theta: pose.theta + angle, ..pose })
+                let (verdict, reasons) = self.rotation(pose, *angle);
+                (verdict, reasons, pose, Pose2 { theta: pose.theta + angle, ..pose })
             }
         }
     }
 
     /// A smooth curve's verdict: certified on the continuous curve, or not feasible (length 0,
-    /// κ infinite) when the recorded nodes do not make a curve.
-    fn curve(&self, direction: i8, curve: Option<PathCurve>) -> SegmentVerdict {
+    /// κ infinite) when the recorded nodes do not make a curve. Its dκ/ds is not proven, so for
+    /// a robot with a sharpness limit it is not feasible.
+    fn curve(&self, direction: i8, curve: Option<PathCurve>) -> (SegmentVerdict, Vec<String>) {
         let Some(curve) = curve else {
-            return SegmentVerdict {
-                direction,
-                certified: "hermite-nodes",
-                feasible: false,
-                length: 0.0,
-                max_curvature: Real::INFINITY,
-            };
+            let verdict = SegmentVerdict::new(direction, "hermite-nodes", false, 0.0, Real::INFINITY);
+            return (verdict, vec!["its nodes do not make a curve".into()]);
         };
         let c = certify(&curve, self.world, self.body(direction), self.config);
-        SegmentVerdict {
-            direction,
-            certified: "hermite-nodes",
-            feasible: c.feasible() && drives(direction),
-            length: c.length,
-            max_curvature: c.max_curvature,
+        let mut reasons = Vec::new();
+        if !c.feasible() {
+            let limit = self.robot.max_curvature;
+            reasons.push(crate::io::output::failure_message(&c, limit, self.world));
         }
+        if let Some(sigma) = self.robot.max_sharpness {
+            reasons.push(format!(
+                "the sharpness of a smooth curve is not proven, and the robot's limit is {sigma:.4} 1/m²"
+            ));
+        }
+        let feasible = c.feasible() && drives(direction) && self.robot.max_sharpness.is_none();
+        (SegmentVerdict::new(direction, "hermite-nodes", feasible, c.length, c.max_curvature), reasons)
     }
 
-    /// The search's arcs and lines: each piece must have a length that is not negative, a
-    /// curvature within the robot's limit, and a footprint proven clear along it (the first
-    /// piece that fails ends the check).
-    fn arcs(&self, direction: i8, path: &ArcPath) -> SegmentVerdict {
+    /// The search's arcs, lines and clothoid pieces: each piece must have a length that is not
+    /// negative, a curvature within the robot's limit, and a footprint proven clear along it
+    /// (the first piece that fails ends the check); for a robot with a sharpness limit, every
+    /// piece's |dκ/ds| must be within it and κ continuous between pieces.
+    fn arcs(&self, direction: i8, path: &ArcPath) -> (SegmentVerdict, Vec<String>) {
         let who = self.body(direction);
         let limit = self.robot.max_curvature.unwrap_or(Real::INFINITY);
         let (contact, bounds) = (self.config.contact_tolerance, self.config.bounds_tolerance);
         let mut at = path.start;
-        let clear = path.pieces.iter().all(|arc| {
+        let mut reasons = Vec::new();
+        let mut s = 0.0;
+        for (k, arc) in path.pieces.iter().enumerate() {
             // In the travel frame every piece drives forward; the turned footprint makes it reverse.
             let m = Motion::Drive { arc: *arc, gear: Gear::Forward };
-            let ok = arc.length >= 0.0
-                && arc.max_abs_kappa() <= limit
-                && prove_motion_clear(self.world, &who.footprint, at, &m, contact, bounds).is_some();
+            if !(arc.length >= 0.0) {
+                reasons.push(format!("piece {k} at s = {s:.3} m has a negative length {}", arc.length));
+            } else if !(arc.max_abs_kappa() <= limit) {
+                reasons.push(format!(
+                    "piece {k} at s = {s:.3} m reaches |κ| = {:.4} 1/m, above the limit {limit:.4} 1/m by {:.4} 1/m",
+                    arc.max_abs_kappa(),
+                    arc.max_abs_kappa() - limit
+                ));
+            } else if prove_motion_clear(self.world, &who.footprint, at, &m, contact, bounds).is_none() {
+                reasons.push(format!(
+                    "piece {k} at s = {s:.3} m: its swept footprint is not proven clear of obstacles and inside the map"
+                ));
+            }
+            if !reasons.is_empty() {
+                break;
+            }
             at = m.end(at);
-            ok
-        });
-        SegmentVerdict {
-            direction,
-            certified: "arcs",
-            feasible: clear && drives(direction),
-            length: path.length(),
-            max_curvature: path.max_curvature(),
+            s += arc.length;
         }
+        let tolerance = jump_tolerance(self.robot.max_curvature);
+        let sharpness = arc_run_sharpness(path, tolerance);
+        let violation = self.robot.max_sharpness.and_then(|sigma| first_sharpness_violation(path, sigma, tolerance));
+        let feasible = reasons.is_empty() && violation.is_none() && drives(direction);
+        if !drives(direction) {
+            reasons.push(format!("a driven segment has direction {direction}, not 1 or -1"));
+        }
+        let verdict = SegmentVerdict {
+            max_sharpness: sharpness.max_sharpness,
+            sharpness_proof: sharpness.proof,
+            sharpness_violation: violation,
+            ..SegmentVerdict::new(direction, "arcs", feasible, path.length(), path.max_curvature())
+        };
+        (verdict, reasons)
     }
 
     /// A turn on the spot at `pose` by `angle` (rad): proven clear over the whole swept angle.
-    fn rotation(&self, pose: Pose2, angle: Real) -> SegmentVerdict {
+    fn rotation(&self, pose: Pose2, angle: Real) -> (SegmentVerdict, Vec<String>) {
         let (contact, bounds) = (self.config.contact_tolerance, self.config.bounds_tolerance);
         let spin = Motion::Spin { angle };
         let clear = angle.is_finite()
             && prove_motion_clear(self.world, &self.robot.footprint, pose, &spin, contact, bounds).is_some();
-        SegmentVerdict { direction: 0, certified: "rotation", feasible: clear, length: 0.0, max_curvature: 0.0 }
+        let reasons =
+            if clear { Vec::new() } else { vec!["its swept footprint is not proven clear and inside the map".into()] };
+        // A turn on the spot drives no path: no curvature, nothing to change it along.
+        let verdict = SegmentVerdict {
+            max_sharpness: Some(0.0),
+            sharpness_proof: SharpnessProof::Exact,
+            ..SegmentVerdict::new(0, "rotation", clear, 0.0, 0.0)
+        };
+        (verdict, reasons)
     }
 }

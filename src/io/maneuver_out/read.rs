@@ -70,7 +70,8 @@ fn direction_of(v: Real) -> Option<i8> {
 }
 
 /// The poses of a CSV with a `direction` column, found by name in `header` (the column order
-/// is free; `x`, `y` and `theta` must be there too). Blank lines and `#` comments are skipped;
+/// is free; `x`, `y` and `theta` must be there too; `kappa`, when there, is read too, so runs on
+/// arcs and clothoid pieces are read back as those pieces). Blank lines and `#` comments are skipped;
 /// every cell must be a finite number, and a bad one is named by its row (1-based, the header
 /// being row 1) and column.
 fn csv_poses(
@@ -82,6 +83,7 @@ fn csv_poses(
     let (Some(x), Some(y), Some(theta), Some(dir)) = (col("x"), col("y"), col("theta"), col("direction")) else {
         return Err(invalid("header", "a CSV with `direction` needs x, y and theta columns too".into()));
     };
+    let kappa = col("kappa");
     let mut out = Vec::new();
     for (row, line) in text.lines().enumerate().skip(1) {
         if line.trim().is_empty() || line.trim_start().starts_with('#') {
@@ -103,14 +105,15 @@ fn csv_poses(
             y: num(y, "y")?,
             theta: num(theta, "theta")?,
             direction,
+            kappa: kappa.map(|k| num(k, "kappa")).transpose()?,
         });
     }
     Ok(out)
 }
 
 /// The poses of a GeoJSON `Feature` whose properties carry `heading_rad` and `direction` per
-/// vertex of its `LineString`, as [`super::maneuver_geojson`] writes them; the three arrays
-/// must be the same length.
+/// vertex of its `LineString`, as [`super::maneuver_geojson`] writes them, and, when there,
+/// `curvature_per_m`; the arrays must be the same length.
 fn geojson_poses(
     value: &serde_json::Value,
     props: &serde_json::Value,
@@ -128,6 +131,17 @@ fn geojson_poses(
             format!("{} coordinates, {} headings and {} directions differ", coords.len(), headings.len(), dirs.len()),
         ));
     }
+    let curvatures = match props.get("curvature_per_m") {
+        None => None,
+        Some(v) => {
+            let k = array(Some(v), "properties.curvature_per_m")?;
+            if k.len() != coords.len() {
+                let why = format!("{} coordinates and {} curvatures differ", coords.len(), k.len());
+                return Err(invalid("properties.curvature_per_m", why));
+            }
+            Some(k)
+        }
+    };
     let mut out = Vec::with_capacity(coords.len());
     for (i, ((c, h), d)) in coords.iter().zip(&headings).zip(&dirs).enumerate() {
         let xy = c.as_array().filter(|a| a.len() >= 2).and_then(|a| Some((a[0].as_f64()?, a[1].as_f64()?)));
@@ -138,7 +152,13 @@ fn geojson_poses(
             .as_f64()
             .and_then(direction_of)
             .ok_or_else(|| invalid(&format!("properties.direction[{i}]"), format!("{d} is not -1, 0 or 1")))?;
-        out.push(crate::maneuver::DirectedPose { x, y, theta, direction });
+        let kappa = match &curvatures {
+            None => None,
+            Some(k) => Some(k[i].as_f64().filter(|v| v.is_finite()).ok_or_else(|| {
+                invalid(&format!("properties.curvature_per_m[{i}]"), format!("{} is not a finite number", k[i]))
+            })?),
+        };
+        out.push(crate::maneuver::DirectedPose { x, y, theta, direction, kappa });
     }
     Ok(out)
 }
@@ -191,7 +211,8 @@ fn nav_path_poses(text: &str, invalid: &dyn Fn(&str, String) -> crate::Error) ->
             (q.x - x).hypot(q.y - y) <= 1e-9 && (q.theta - theta).sin().abs() <= 1e-9 && (q.theta - theta).cos() > 0.0
         });
         if !repeat {
-            poses.push(crate::maneuver::DirectedPose { x, y, theta, direction: 1 });
+            // A nav_msgs/Path carries no curvature.
+            poses.push(crate::maneuver::DirectedPose { x, y, theta, direction: 1, kappa: None });
         }
     }
     // Each pose takes the direction of the step that leaves it (the last, of the step into it).

@@ -7,8 +7,9 @@
 //! `.reverse` (dashed), `.rotation` (a turn on the spot), `.cusp` (a change of gear), `.obstacle`
 //! and `.footprint`.
 
-use super::ManeuverReport;
+use super::{ManeuverReport, SegmentReport, StopKind};
 use crate::geometry::{Point, Real};
+use crate::io::output::profile::{draw_profile, ProfileInput, ProfileRun};
 use crate::io::output::svg::{draw_footprint_at, draw_obstacles, esc, open_picture, Frame};
 use crate::maneuver::ManeuverSample;
 use crate::robot::Robot;
@@ -134,4 +135,54 @@ fn draw_legend(s: &mut String, f: &Frame, report: &ManeuverReport, title: &str, 
         let y = bottom + 22.0 + 19.0 * i as Real;
         let _ = writeln!(s, r#"<text x="{:.1}" y="{y:.1}" font-size="14">{l}</text>"#, f.margin);
     }
+}
+
+/// The plan's profile along the arc length driven, as [`crate::io::output::profile_svg`] draws
+/// a forward plan's: κ(s) against ±κ_max, dκ/ds against ±σ_max (when the report records the
+/// robot's), and the body's clearance. The search's arcs, lines and clothoid pieces are drawn
+/// exactly from the segments (κ piecewise linear, dκ/ds piecewise constant), a smooth curve
+/// through its samples; a curvature jump within a run is red, and every stop (a cusp or a turn
+/// on the spot, where κ may change standing still) a dotted line.
+pub fn maneuver_profile_svg(world: &World, robot: &Robot, report: &ManeuverReport, title: &str) -> String {
+    let tolerance = crate::maneuver::jump_tolerance(report.curvature_limit);
+    let mut runs = Vec::new();
+    let mut s0 = 0.0;
+    for (i, seg) in report.segments.iter().enumerate() {
+        match seg {
+            SegmentReport::Arcs { pieces, .. } => {
+                runs.push(ProfileRun::from_pieces(s0, pieces, tolerance));
+                s0 += pieces.iter().map(|a| a.length).sum::<Real>();
+            }
+            SegmentReport::Curve { length, .. } => {
+                let samples: Vec<(Real, Real, Real)> =
+                    report.samples.iter().filter(|p| p.segment == i).map(|p| (p.s, p.kappa, p.dkappa)).collect();
+                let jumps: Vec<_> = report.curvature_jumps.iter().filter(|j| j.segment == Some(i)).copied().collect();
+                runs.push(ProfileRun::from_samples(&samples, &jumps));
+                s0 += length;
+            }
+            SegmentReport::Rotation { .. } => {}
+        }
+    }
+    let stops = report
+        .stops
+        .iter()
+        .map(|stop| {
+            let what = match stop.kind {
+                StopKind::Cusp => "cusp",
+                StopKind::Rotation => "turn on the spot",
+            };
+            (stop.s, what)
+        })
+        .collect();
+    let input = ProfileInput {
+        poses: report.samples.iter().map(|p| (p.s, p.x, p.y, p.theta)).collect(),
+        runs,
+        stops,
+        kappa_limit: report.curvature_limit,
+        sharpness_limit: report.sharpness_limit,
+        feasible: report.feasible,
+        max_sharpness: (report.max_sharpness, report.sharpness_proof),
+        curvature_continuous: report.curvature_continuous,
+    };
+    draw_profile(world, robot, &input, title)
 }

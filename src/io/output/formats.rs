@@ -4,28 +4,27 @@
 //!
 //! | format | `--format` | what a sample carries | read back by `check` |
 //! |---|---|---|---|
-//! | [`samples_csv`] | `csv` | s, x, y, θ, κ | yes (x, y) |
+//! | [`samples_csv`] | `csv` | s, x, y, θ, κ, dκ/ds | yes (x, y) |
 //! | [`nav_path_yaml`] | `nav-path` | x, y, quaternion of θ | yes (x, y) |
-//! | [`geojson`] | `geojson` | x, y (θ and κ in `properties`) | yes (x, y, endpoints) |
+//! | [`geojson`] | `geojson` | x, y (θ, κ and dκ/ds in `properties`) | yes (x, y, endpoints) |
 //!
 //! ```
-//! use slimepath::io::output::samples_csv;
-//! use slimepath::geometry::curve::ArcSample;
+//! use slimepath::io::output::{samples_csv, PlanSample};
 //!
-//! let samples = [ArcSample { s: 0.0, x: 1.0, y: 2.0, theta: 0.5, kappa: 0.0 }];
-//! assert_eq!(samples_csv(&samples), "s,x,y,theta,kappa\n0,1,2,0.5,0\n");
+//! let samples = [PlanSample { s: 0.0, x: 1.0, y: 2.0, theta: 0.5, kappa: 0.0, dkappa: 0.25 }];
+//! assert_eq!(samples_csv(&samples), "s,x,y,theta,kappa,dkappa\n0,1,2,0.5,0,0.25\n");
 //! ```
 
-use super::report::PlanReport;
-use crate::geometry::curve::ArcSample;
+use super::report::{PlanReport, PlanSample};
 use crate::geometry::Real;
 use std::fmt::Write as _;
 
-/// Samples as CSV with the header `s,x,y,theta,kappa` (SI units, radians).
-pub fn samples_csv(samples: &[ArcSample]) -> String {
-    let mut out = String::from("s,x,y,theta,kappa\n");
+/// Samples as CSV with the header `s,x,y,theta,kappa,dkappa` (m, rad, 1/m, 1/m²). `dkappa`
+/// came last, so the columns that were there before it kept their places.
+pub fn samples_csv(samples: &[PlanSample]) -> String {
+    let mut out = String::from("s,x,y,theta,kappa,dkappa\n");
     for s in samples {
-        let _ = writeln!(out, "{},{},{},{},{}", s.s, s.x, s.y, s.theta, s.kappa);
+        let _ = writeln!(out, "{},{},{},{},{},{}", s.s, s.x, s.y, s.theta, s.kappa, s.dkappa);
     }
     out
 }
@@ -96,6 +95,10 @@ pub fn geojson(report: &PlanReport) -> serde_json::Value {
             "length_m": report.length,
             "max_curvature_per_m": report.max_curvature,
             "curvature_limit_per_m": report.curvature_limit,
+            "max_sharpness_per_m2": report.max_sharpness,
+            "sharpness_proof": report.sharpness_proof,
+            "sharpness_limit_per_m2": report.sharpness_limit,
+            "curvature_continuous": report.curvature_continuous,
             "min_clearance_m": report.min_clearance,
             "failure": report.failure,
             "method": report.method,
@@ -109,6 +112,7 @@ pub fn geojson(report: &PlanReport) -> serde_json::Value {
             "robot": report.robot,
             "heading_rad": report.samples.iter().map(|s| s.theta).collect::<Vec<_>>(),
             "curvature_per_m": report.samples.iter().map(|s| s.kappa).collect::<Vec<_>>(),
+            "curvature_rate_per_m2": report.samples.iter().map(|s| s.dkappa).collect::<Vec<_>>(),
         }
     })
 }

@@ -4,7 +4,8 @@
 //! |---|---|
 //! | `report` | [`PlanReport`], the `plan --out FILE.json` contract, with its [`Metrics`], and the words ([`failure_kind`]) and sentences ([`failure_message`]) that say why a path is not feasible |
 //! | `formats` | [`samples_csv`], [`nav_path_yaml`] (ROS `nav_msgs/Path`), [`geojson`] |
-//! | `svg` | [`plan_svg`], [`profile_svg`], [`history_svg`] |
+//! | `svg` | [`plan_svg`], [`history_svg`] |
+//! | `profile` | [`profile_svg`]: κ, dκ/ds and clearance along the path (for every kind of plan) |
 //! | `files` | [`write_atomic`], and the checks made before planning: [`check_writable`], [`check_distinct`] |
 //!
 //! Everything is written atomically ([`write_atomic`]): to a temporary file in the target's
@@ -25,7 +26,7 @@
 //! let p = plan(&load_map(&map_file)?, &load_robot(&robot_file)?, &PlannerConfig { seed: 3, ..Default::default() })?;
 //! let report = PlanReport::new(&p, &map_file, &robot_file);
 //! let csv = samples_csv(&report.samples);
-//! assert!(csv.starts_with("s,x,y,theta,kappa\n0,-10,10,"));
+//! assert!(csv.starts_with("s,x,y,theta,kappa,dkappa\n0,-10,10,"));
 //! assert_eq!(csv.lines().count(), report.samples.len() + 1);
 //! let yaml = nav_path_yaml(&report, "map");
 //! assert!(yaml.contains("header:\n  frame_id: map\nposes:\n"));
@@ -34,14 +35,16 @@
 
 mod files;
 pub(crate) mod formats;
-mod report;
+pub(super) mod profile;
+pub(crate) mod report;
 pub(super) mod svg;
 
 pub use crate::io::path_input::{agree, read_path, waypoints, PathFile, PathInput, StoredEndpoints, MAX_PATH_BYTES};
 pub use files::{check_distinct, check_writable, same_file, write_atomic};
 pub use formats::{geojson, nav_path_yaml, samples_csv};
-pub use report::{failure_kind, failure_message, output_samples, Metrics, PlanReport};
-pub use svg::{history_svg, plan_svg, profile_svg, sample_clearances};
+pub use profile::profile_svg;
+pub use report::{failure_kind, failure_message, output_samples, Metrics, PlanReport, PlanSample};
+pub use svg::{history_svg, plan_svg, sample_clearances};
 
 use crate::geometry::Real;
 

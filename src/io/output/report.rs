@@ -27,6 +27,7 @@ use super::{MAX_SAMPLES, SAMPLE_SPACING};
 use crate::certify::Certificate;
 use crate::geometry::curve::{ArcSample, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Real};
+use crate::maneuver::{curvature_rates, jump_tolerance, smooth_run_sharpness, CurvatureJump, SharpnessProof};
 use crate::planner::{Plan, RunSummary};
 use crate::world::World;
 use serde::{Deserialize, Serialize};
@@ -111,6 +112,29 @@ pub struct PlanReport {
     pub max_curvature: Real,
     /// 1/m; null when unconstrained.
     pub curvature_limit: Option<Real>,
+    /// Proven upper bound on |dκ/ds| over the whole curve, 1/m²; null when none is proven (see
+    /// `sharpness_proof`). A smooth curve's is never proven yet: the certifier bounds κ, not
+    /// its rate.
+    #[serde(default)]
+    pub max_sharpness: Option<Real>,
+    /// How `max_sharpness` is known: `exact`, `curvature-jump` (κ jumps at a knot, listed in
+    /// `curvature_jumps`: dκ/ds is infinite there) or `unproven`.
+    #[serde(default)]
+    pub sharpness_proof: SharpnessProof,
+    /// The largest |dκ/ds| at the samples, 1/m²: not a bound (between samples it may be more),
+    /// and blind to the jumps.
+    #[serde(default)]
+    pub max_sharpness_sampled: Real,
+    /// The robot's sharpness limit σ_max, 1/m²; null when it has none.
+    #[serde(default)]
+    pub sharpness_limit: Option<Real>,
+    /// κ is continuous along the whole curve: no jump at a knot (a C2 spline's never jumps; a
+    /// PCHIP curve, only C1, generally jumps at every inner node).
+    #[serde(default)]
+    pub curvature_continuous: bool,
+    /// Where κ jumps (arc length `s`, m) and by how much (`jump`, 1/m), in order.
+    #[serde(default)]
+    pub curvature_jumps: Vec<CurvatureJump>,
     /// Proven lower bound on the footprint-to-obstacle distance over the whole continuous path,
     /// m (capped at 2 m; within about 1 % of the true minimum).
     pub min_clearance: Real,
@@ -171,8 +195,38 @@ pub struct PlanReport {
     pub knots: Knots,
     /// Slope rule of the curve (`pchip` or `cubic_spline`).
     pub interpolation: Interpolation,
-    /// Poses from start to goal, at most 0.05 m apart in arc length.
-    pub samples: Vec<ArcSample>,
+    /// Poses from start to goal, at most 0.05 m apart in arc length, with κ and dκ/ds.
+    pub samples: Vec<PlanSample>,
+}
+
+/// A pose of a plan's output, sampled by arc length: what the JSON report, the CSV and the
+/// other formats write, one per at most 5 cm.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PlanSample {
+    /// Arc length from the start, m.
+    pub s: Real,
+    /// Position, m.
+    pub x: Real,
+    /// Position, m.
+    pub y: Real,
+    /// Heading, rad.
+    pub theta: Real,
+    /// Signed curvature, 1/m.
+    pub kappa: Real,
+    /// dκ/ds, 1/m²: analytic, from the cubic segment's first three derivatives
+    /// ([`crate::maneuver::segment_curvature_rate`]), not a difference of samples. Where κ
+    /// jumps (at a knot of a C1 curve) it is the one-sided value of the segment the sample is
+    /// on; the jump itself is listed in the report's `curvature_jumps`. Absent in reports
+    /// written before it existed, and read as 0.
+    #[serde(default)]
+    pub dkappa: Real,
+}
+
+impl PlanSample {
+    /// The sample of `a` with the curvature rate `dkappa` (1/m²).
+    pub fn new(a: &ArcSample, dkappa: Real) -> Self {
+        PlanSample { s: a.s, x: a.x, y: a.y, theta: a.theta, kappa: a.kappa, dkappa }
+    }
 }
 
 /// Bench-MR / OMPL metric names (see `docs/ecosystem.md` §4.2).
@@ -198,11 +252,50 @@ pub struct Metrics {
     pub min_clearing_distance: Real,
     /// Cusps (always 0: paths are forward-only curves).
     pub cusps: usize,
+    /// Largest |dκ/ds|, 1/m²: the proven bound when there is one (exact on arcs and clothoid
+    /// pieces), infinite (`null`) when κ jumps, else the largest at the samples. Not a
+    /// Bench-MR statistic; named after the curvature ones.
+    #[serde(default)]
+    pub max_curvature_rate: Option<Real>,
+    /// Σ |Δκ| over consecutive samples (the total steering travel, 1/m, jumps counted by their
+    /// size) divided by the length, 1/m²: the mean |dκ/ds| along the path.
+    #[serde(default)]
+    pub mean_curvature_rate: Real,
+}
+
+/// The curvature-rate metrics of a path: the maximum from its sharpness proof (`proven`, the
+/// bound when there is one; `jumps`, whether κ jumps; `sampled`, the largest |dκ/ds| at the
+/// samples), and the mean |dκ/ds|: the total variation of the samples' κ within each run (`(κ,
+/// run)` in order; a change of run, at a cusp or a turn on the spot, is not driven and not
+/// counted) over the length driven (m).
+pub(crate) fn curvature_rate_metrics(
+    proven: Option<Real>,
+    jumps: bool,
+    sampled: Real,
+    samples: impl Iterator<Item = (Real, usize)>,
+    length: Real,
+) -> (Option<Real>, Real) {
+    let mut variation = 0.0;
+    let mut last: Option<(Real, usize)> = None;
+    for (kappa, run) in samples {
+        if let Some((k, r)) = last {
+            if r == run {
+                variation += (kappa - k).abs();
+            }
+        }
+        last = Some((kappa, run));
+    }
+    let max = match (proven, jumps) {
+        (Some(bound), _) => Some(bound),
+        (None, true) => None,
+        (None, false) => Some(sampled),
+    };
+    (max, if length > 0.0 { variation / length } else { 0.0 })
 }
 
 /// The metrics of a path from its output samples and certificate; `time` is the planning time,
 /// s. Curvature-based metrics use the samples' analytic κ, turning metrics their headings.
-fn metrics(samples: &[ArcSample], cert: &Certificate, time: Real) -> Metrics {
+fn metrics(samples: &[PlanSample], cert: &Certificate, time: Real, rate: (Option<Real>, Real)) -> Metrics {
     let mut nc = 0.0;
     let mut turn = 0.0;
     let mut smooth = 0.0;
@@ -233,6 +326,8 @@ fn metrics(samples: &[ArcSample], cert: &Certificate, time: Real) -> Metrics {
         smoothness: smooth,
         min_clearing_distance: cert.min_clearance,
         cusps: 0,
+        max_curvature_rate: rate.0,
+        mean_curvature_rate: rate.1,
     }
 }
 
@@ -241,9 +336,19 @@ impl PlanReport {
     /// given so that the report says where it came from; the samples are taken 0.1 % closer
     /// than [`SAMPLE_SPACING`] so rounding never puts two of them more than 5 cm apart.
     pub fn new(plan: &Plan, map: &Path, robot: &Path) -> Self {
-        let samples = output_samples(&plan.curve, SAMPLE_SPACING * 0.999);
+        let arc_samples = output_samples(&plan.curve, SAMPLE_SPACING * 0.999);
+        let rates = curvature_rates(&plan.curve, &arc_samples);
+        let samples: Vec<PlanSample> = arc_samples.iter().zip(&rates).map(|(a, r)| PlanSample::new(a, *r)).collect();
+        let sharpness = smooth_run_sharpness(&plan.curve, &rates, jump_tolerance(plan.curvature_limit));
         let c = &plan.certificate;
         let time = plan.planning_time.as_secs_f64();
+        let rate = curvature_rate_metrics(
+            sharpness.max_sharpness,
+            !sharpness.jumps.is_empty(),
+            sharpness.largest_found,
+            samples.iter().map(|s| (s.kappa, 0)),
+            c.length,
+        );
         PlanReport {
             feasible: c.feasible(),
             collision_free: c.collision_free(),
@@ -251,6 +356,12 @@ impl PlanReport {
             length: c.length,
             max_curvature: c.max_curvature,
             curvature_limit: plan.curvature_limit,
+            max_sharpness: sharpness.max_sharpness,
+            sharpness_proof: sharpness.proof,
+            max_sharpness_sampled: sharpness.largest_found,
+            sharpness_limit: None,
+            curvature_continuous: sharpness.jumps.is_empty(),
+            curvature_jumps: sharpness.jumps,
             min_clearance: c.min_clearance,
             min_clearance_sampled: c.min_clearance_sampled,
             failure: failure_kind(c).map(str::to_string),
@@ -267,7 +378,7 @@ impl PlanReport {
             goal: Some([plan.endpoints.goal.x, plan.endpoints.goal.y]),
             start_heading: plan.endpoints.headings.start,
             goal_heading: plan.endpoints.headings.goal,
-            metrics: metrics(&samples, c, time),
+            metrics: metrics(&samples, c, time, rate),
             runs: plan.runs.clone(),
             route_search: plan.route_search.clone(),
             nodes: plan.nodes.iter().map(|p| [p.x, p.y]).collect(),
@@ -275,6 +386,12 @@ impl PlanReport {
             interpolation: plan.interpolation,
             samples,
         }
+    }
+
+    /// The report with the robot's sharpness limit σ_max (1/m²) recorded: the plan itself does
+    /// not know it (its certificate does not cover dκ/ds).
+    pub fn with_sharpness_limit(self, limit: Option<Real>) -> Self {
+        PlanReport { sharpness_limit: limit, ..self }
     }
 }
 

@@ -1,6 +1,6 @@
-//! SVG pictures of a plan: the map with the path and the swept footprint ([`plan_svg`]), the
-//! curvature and clearance along the path ([`profile_svg`]), and the optimizer's convergence
-//! ([`history_svg`]).
+//! SVG pictures of a plan: the map with the path and the swept footprint ([`plan_svg`]) and the
+//! optimizer's convergence ([`history_svg`]); the curvature, its rate and the clearance along
+//! the path are [`super::profile_svg`]'s.
 //!
 //! The pictures are plain SVG 1.1 text with stable ids and classes (`#path`, `.obstacle`,
 //! `.footprint`, `#collision`, `.kappa`, `.clearance`, `.insertion`), so tests and scripts can
@@ -24,7 +24,7 @@
 //! # Ok::<(), slimepath::Error>(())
 //! ```
 
-use super::report::{failure_kind, output_samples, PlanReport};
+use super::report::{failure_kind, output_samples};
 use super::SAMPLE_SPACING;
 use crate::geometry::curve::ArcSample;
 use crate::geometry::polygon::rectangle_corners;
@@ -249,197 +249,6 @@ pub fn sample_clearances(world: &World, robot: &Robot, samples: &[ArcSample], ca
             world.clearance(&robot.footprint, &crate::geometry::Pose::new(Point::new(s.x, s.y), s.theta), cap).distance
         })
         .collect()
-}
-
-/// The layout of [`profile_svg`]: two panels over arc length, curvature on top, clearance
-/// below, all sizes in px.
-struct Profile {
-    /// Picture width.
-    w: Real,
-    /// Left margin (axis labels).
-    ml: Real,
-    /// Right margin.
-    mr: Real,
-    /// Top of the curvature panel.
-    mt: Real,
-    /// Panel height.
-    panel: Real,
-    /// Top of the clearance panel.
-    top2: Real,
-    /// Path length, m (the s axis spans it).
-    length: Real,
-    /// |κ| at the curvature panel's edge, 1/m.
-    kscale: Real,
-    /// Clearance at the clearance panel's top, m.
-    cmax: Real,
-}
-
-impl Profile {
-    /// x of arc length `s` (m).
-    fn xs(&self, s: Real) -> Real {
-        self.ml + (self.w - self.ml - self.mr) * s / self.length
-    }
-
-    /// y of curvature `k` (1/m) in the top panel.
-    fn y_k(&self, k: Real) -> Real {
-        self.mt + self.panel / 2.0 - (self.panel / 2.0) * (k / self.kscale)
-    }
-
-    /// y of clearance `c` (m) in the bottom panel.
-    fn y_c(&self, c: Real) -> Real {
-        self.top2 + self.panel - self.panel * (c / self.cmax)
-    }
-
-    /// A vertical axis title, centred on `y`, left of the panel.
-    fn y_label(&self, out: &mut String, label: &str, y: Real) {
-        let x = self.ml - 40.0;
-        let _ = writeln!(
-            out,
-            r#"<text x="{x:.1}" y="{y:.1}" font-size="12" transform="rotate(-90 {x:.1} {y:.1})" text-anchor="middle">{label}</text>"#
-        );
-    }
-}
-
-/// The path's profile along its arc length, as an SVG: signed curvature κ(s) with the limit
-/// ±κ_max as dashed lines (the parts above it drawn red), and the footprint's clearance to the
-/// nearest obstacle at each sample (capped at 2 m) with the smallest marked. The picture a
-/// controls engineer checks before driving a path.
-pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &str) -> String {
-    const CAP: Real = 2.0;
-    let samples = &report.samples;
-    let clear = sample_clearances(world, robot, samples, CAP);
-    let (w, ml, mr, mt, panel, gap) = (820.0, 70.0, 20.0, 40.0, 200.0, 50.0);
-    let h = mt + 2.0 * panel + gap + 50.0;
-    let length = samples.last().map_or(1.0, |s| s.s).max(1e-9);
-    let kmax_seen = samples.iter().map(|s| s.kappa.abs()).fold(0.0, Real::max);
-    let kscale = (report.curvature_limit.unwrap_or(0.0) * 1.25).max(kmax_seen * 1.05).max(1e-6);
-    let cmax = clear.iter().copied().fold(0.0, Real::max).max(0.05);
-    let lay = Profile { w, ml, mr, mt, panel, top2: mt + panel + gap, length, kscale, cmax };
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
-    );
-    let _ = writeln!(out, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
-    let _ = writeln!(out, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
-    for top in [mt, lay.top2] {
-        let _ = writeln!(
-            out,
-            r##"<rect x="{ml}" y="{top}" width="{}" height="{panel}" fill="none" stroke="#333"/>"##,
-            w - ml - mr
-        );
-    }
-    curvature_panel(&mut out, &lay, samples, report.curvature_limit);
-    clearance_panel(&mut out, &lay, samples, &clear);
-    // The s axis, under both panels.
-    let top2 = lay.top2;
-    for k in 0..=5 {
-        let s = length * k as Real / 5.0;
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="middle">{s:.1}</text>"#,
-            lay.xs(s),
-            top2 + panel + 16.0
-        );
-    }
-    let _ = writeln!(
-        out,
-        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">arc length s (m) · {} · clearance of the footprint to obstacles, samples every ≤ 5 cm, capped at {CAP} m</text>"#,
-        (ml + w - mr) / 2.0,
-        top2 + panel + 36.0,
-        if report.feasible { "certified feasible" } else { "NOT feasible" }
-    );
-    out.push_str("</svg>\n");
-    out
-}
-
-/// The top panel of [`profile_svg`]: κ(s), the zero line, the ±`limit` lines and the samples
-/// above the limit in red.
-fn curvature_panel(out: &mut String, lay: &Profile, samples: &[ArcSample], limit: Option<Real>) {
-    let (ml, mr, w, mt, panel) = (lay.ml, lay.mr, lay.w, lay.mt, lay.panel);
-    let _ = writeln!(
-        out,
-        r##"<line x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#bbb"/>"##,
-        w - mr,
-        lay.y_k(0.0),
-        lay.y_k(0.0)
-    );
-    if let Some(l) = limit {
-        for k in [l, -l] {
-            let _ = writeln!(
-                out,
-                r##"<line class="limit" x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#c62828" stroke-dasharray="6 4"/>"##,
-                w - mr,
-                lay.y_k(k),
-                lay.y_k(k)
-            );
-        }
-        let _ = writeln!(
-            out,
-            r##"<text x="{:.1}" y="{:.1}" font-size="11" fill="#c62828" text-anchor="end">±{l:.3} 1/m limit</text>"##,
-            w - mr - 4.0,
-            lay.y_k(l) - 4.0
-        );
-    }
-    let pts: Vec<String> = samples.iter().map(|s| format!("{:.2},{:.2}", lay.xs(s.s), lay.y_k(s.kappa))).collect();
-    let _ = writeln!(
-        out,
-        r##"<polyline class="kappa" points="{}" fill="none" stroke="#1f6feb" stroke-width="1.5"/>"##,
-        pts.join(" ")
-    );
-    if let Some(l) = limit {
-        for s in samples.iter().filter(|s| s.kappa.abs() > l) {
-            let _ = writeln!(
-                out,
-                r##"<circle class="over" cx="{:.2}" cy="{:.2}" r="2" fill="#c62828"/>"##,
-                lay.xs(s.s),
-                lay.y_k(s.kappa)
-            );
-        }
-    }
-    lay.y_label(out, "κ (1/m)", mt + panel / 2.0);
-    for k in [lay.kscale, 0.0, -lay.kscale] {
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{k:.2}</text>"#,
-            ml - 6.0,
-            lay.y_k(k) + 4.0
-        );
-    }
-}
-
-/// The bottom panel of [`profile_svg`]: the clearance at each sample, its minimum marked.
-fn clearance_panel(out: &mut String, lay: &Profile, samples: &[ArcSample], clear: &[Real]) {
-    let (ml, mr, w, top2, panel) = (lay.ml, lay.mr, lay.w, lay.top2, lay.panel);
-    let pts: Vec<String> =
-        samples.iter().zip(clear).map(|(s, c)| format!("{:.2},{:.2}", lay.xs(s.s), lay.y_c(*c))).collect();
-    let _ = writeln!(
-        out,
-        r##"<polyline class="clearance" points="{}" fill="none" stroke="#0a7d32" stroke-width="1.5"/>"##,
-        pts.join(" ")
-    );
-    if let Some((j, c)) = clear.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)) {
-        let s = samples[j].s;
-        // The label goes left of the mark in the right third, so it stays inside the picture.
-        let (dx, anchor) = if lay.xs(s) > ml + (w - ml - mr) * 2.0 / 3.0 { (-6.0, "end") } else { (6.0, "start") };
-        let _ = writeln!(
-            out,
-            r##"<circle class="min-clearance" cx="{:.2}" cy="{:.2}" r="4" fill="none" stroke="#c62828" stroke-width="2"/><text x="{:.2}" y="{:.2}" font-size="11" fill="#c62828" text-anchor="{anchor}">min {c:.3} m at s = {s:.2} m</text>"##,
-            lay.xs(s),
-            lay.y_c(*c),
-            lay.xs(s) + dx,
-            (lay.y_c(*c) - 6.0).max(top2 + 12.0)
-        );
-    }
-    lay.y_label(out, "clearance (m)", top2 + panel / 2.0);
-    for c in [lay.cmax, 0.0] {
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{c:.2}</text>"#,
-            ml - 6.0,
-            lay.y_c(c) + 4.0
-        );
-    }
 }
 
 /// The layout of [`history_svg`]: iterations along x (runs one after another), best fitness on
