@@ -6,9 +6,11 @@
 //! a circular arc at the peak, and a clothoid back to 0, all at |dκ/ds| = σ_max. When δ is at
 //! least κ_max²/σ_max the peak is κ_max and the arc takes the rest of the deflection; below it
 //! the turn is *elementary*: two clothoids meeting at the peak √(δ·σ_max) < κ_max. Either way
-//! the turn starts and ends at κ = 0, so turns, straights and cusps join with continuous
-//! curvature within each run of one gear, and the curvature bound and the sharpness bound hold
-//! on every piece by construction (the certifier still proves them, piece by piece).
+//! the turn starts and ends at κ = 0, so turns and straights join with continuous curvature
+//! within each run of one gear, and the curvature bound and the sharpness bound hold on every
+//! piece by construction (the certifier still proves them, piece by piece). Where the robot
+//! stands (the start, the goal, a cusp) it may turn its wheels at rest, so a turn there starts
+//! (or ends) at its peak instead of ramping, as in HC-Reeds–Shepp paths.
 //!
 //! A *CC word* is a sequence of turns and straights (each in a gear) from a Dubins or
 //! Reeds–Shepp word: its unknowns are the turns' deflections and the straights' lengths. They
@@ -143,8 +145,9 @@ pub(super) fn word_of(motions: &[Motion], rest_at_start: bool, rest_at_end: bool
     Some((elements, values))
 }
 
-/// Most Gauss–Newton iterations per word; words that converge at all do so in under 15 on the
-/// suite's analytic expansions.
+/// Most Gauss–Newton iterations per word; a word still off its goal after them is dropped
+/// (near a solution the steps shrink the miss by orders of magnitude each, so the cap only
+/// ends hopeless starts).
 const ITERATIONS: usize = 40;
 
 /// The CC word `elements` from `from` to `to` (its heading too when `fix_heading`), starting
