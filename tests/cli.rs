@@ -317,6 +317,19 @@ fn an_unwritable_output_is_an_error_before_planning() {
     assert!(!stderr(&o).contains("method"), "no planning was started: {}", stderr(&o));
 }
 
+/// A map that does not exist exits 3, naming the file and the operating system's reason once
+/// (the message quotes its cause; printing the chain as well said it twice).
+#[test]
+fn a_missing_map_names_the_file_and_its_cause_once() {
+    let robot = root("robots/point.urdf");
+    let o = plan(Path::new("no-such-map.ron"), &robot, &[]);
+    no_panic(&o);
+    assert_eq!(code(&o), 3, "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("no-such-map.ron: cannot read"), "{err}");
+    assert_eq!(err.matches("os error 2").count(), 1, "{err}");
+}
+
 /// Path files that are not a path for this map (empty, one point, NaN, ending away from the
 /// map's start) exit 3, naming the file and what is wrong.
 #[test]

@@ -162,10 +162,29 @@ pub fn main() -> ExitCode {
     match run(cli) {
         Ok(code) => ExitCode::from(code),
         Err(f) => {
-            eprintln!("error: {:#}", f.error);
+            eprintln!("error: {}", each_cause_once(&f.error));
             ExitCode::from(f.code)
         }
     }
+}
+
+/// The error and its causes joined by ": ", each once. The library's messages quote their
+/// source (`cannot read: No such file or directory`), so printing the whole chain as anyhow's
+/// `{:#}` does said the operating system's reason twice; a cause whose text the message
+/// already carries is left out.
+fn each_cause_once(error: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in error.chain() {
+        let text = cause.to_string();
+        if out.contains(&text) {
+            continue;
+        }
+        if !out.is_empty() {
+            out.push_str(": ");
+        }
+        out.push_str(&text);
+    }
+    out
 }
 
 /// Dispatches to the subcommand's `run`, with the URDF options built once.
