@@ -395,3 +395,33 @@ fn files_over_16_mib_are_refused() {
     std::fs::remove_dir_all(&dir).unwrap();
     assert!(matches!(err, Error::Invalid { .. }) && err.to_string().contains("larger than 16 MiB"), "{err}");
 }
+
+/// A fixed chain of 100,000 links under `base_link` (a valid URDF of about 6 MB) loads: the
+/// footprint walk is depth first on a heap stack, where the recursion it replaced overflowed
+/// the main thread's stack at about 45,000 links (issue 23). The chain's last link carries a box
+/// 1 m ahead, so the walk must reach the bottom to find it.
+#[test]
+fn a_chain_of_100000_links_loads_without_overflowing_the_stack() {
+    let n = 100_000;
+    let mut text = String::from(
+        "<?xml version=\"1.0\"?>\n<robot name=\"deep\">\n<link name=\"base_link\"><collision><geometry>\
+         <box size=\"0.4 0.2 0.1\"/></geometry></collision></link>\n",
+    );
+    for i in 1..n {
+        let parent = if i == 1 { "base_link".to_string() } else { format!("l{}", i - 1) };
+        let body = if i == n - 1 {
+            "<collision><origin xyz=\"1 0 0\"/><geometry><box size=\"0.2 0.2 0.1\"/></geometry></collision>"
+        } else {
+            ""
+        };
+        text.push_str(&format!(
+            "<link name=\"l{i}\">{body}</link>\n<joint name=\"j{i}\" type=\"fixed\"><parent link=\"{parent}\"/>\
+             <child link=\"l{i}\"/></joint>\n"
+        ));
+    }
+    text.push_str("</robot>\n");
+    let robot = slimepath::io::urdf::parse_robot(&text, Path::new("deep.urdf"), &Default::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(robot.footprint.parts().len(), 2, "the root's box and the last link's");
+    assert!(close(robot.footprint.circumradius(), (1.1f64).hypot(0.1), 1e-9), "{}", robot.footprint.circumradius());
+}

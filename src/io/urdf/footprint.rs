@@ -106,8 +106,57 @@ impl Builder<'_, '_, '_, '_, '_> {
         }
     }
 
-    /// What link `l` and everything below it contribute (see the module docs).
-    pub(super) fn collect(&mut self, l: usize) -> Result<Collected> {
+    /// What link `root` and everything below it contribute (see the module docs).
+    ///
+    /// Depth first, in the order of the URDF's joints, with the pending links on a
+    /// heap-allocated stack: a chain of 100,000 links is as deep as a tree gets, and the
+    /// recursive walk this replaces overflowed the thread's stack at about 45,000. Every link's
+    /// pieces go onto one list in that order (what the recursion's concatenations gave), and a
+    /// subtree that hangs from a vertical joint is the list's tail when its walk ends, so it is
+    /// swept there in place: a chain of fixed joints costs linear time, not the quadratic
+    /// copying of each subtree into its parent.
+    pub(super) fn collect(&mut self, root: usize) -> Result<Collected> {
+        let mut all = self.collect_own(root)?;
+        // (link, how many of its child joints are started, where its subtree begins in `all`).
+        let mut stack: Vec<(usize, usize, (usize, usize))> = vec![(root, 0, (0, 0))];
+        while let Some(&(link, started, _)) = stack.last() {
+            if let Some(&j) = self.tree.child_joints[link].get(started) {
+                stack.last_mut().expect("non-empty").1 += 1;
+                let c = self.tree.joint_child[j];
+                if let Some((_, why)) = self.ignore.iter().find(|(i, _)| *i == c) {
+                    self.excluded.push((self.model.links[c].name.to_string(), why.clone()));
+                    continue;
+                }
+                let begins = (all.solids.len(), all.flat.len());
+                let own = self.collect_own(c)?;
+                all.solids.extend(own.solids);
+                all.flat.extend(own.flat);
+                stack.push((c, 0, begins));
+                continue;
+            }
+            let (_, _, (solids, flat)) = stack.pop().expect("non-empty");
+            let Some(&(parent, parent_started, _)) = stack.last() else { break };
+            // The subtree hangs from the parent's joint started last.
+            let j = self.tree.child_joints[parent][parent_started - 1];
+            if all.solids.len() == solids && all.flat.len() == flat {
+                continue;
+            }
+            match self.model.joints[j].kind {
+                JointKind::Fixed => {}
+                JointKind::Revolute | JointKind::Continuous => {
+                    let sub = Collected { solids: all.solids.split_off(solids), flat: all.flat.split_off(flat) };
+                    let swept = self.rotate(j, sub)?;
+                    all.solids.extend(swept.solids);
+                    all.flat.extend(swept.flat);
+                }
+                other => return Err(self.moves(j, &format!("{other:?}").to_lowercase(), "")),
+            }
+        }
+        Ok(all)
+    }
+
+    /// What link `l` itself contributes: its own geometry, placed in the root frame.
+    fn collect_own(&mut self, l: usize) -> Result<Collected> {
         let mut out = Collected::default();
         for g in self.geoms(l) {
             let shape = match &g.shape {
@@ -131,24 +180,6 @@ impl Builder<'_, '_, '_, '_, '_> {
         }
         if !out.solids.is_empty() && self.how[l].is_none() {
             self.how[l] = Some("fixed".into());
-        }
-        for &j in &self.tree.child_joints[l].clone() {
-            let c = self.tree.joint_child[j];
-            if let Some((_, why)) = self.ignore.iter().find(|(i, _)| *i == c) {
-                self.excluded.push((self.model.links[c].name.to_string(), why.clone()));
-                continue;
-            }
-            let sub = self.collect(c)?;
-            if sub.solids.is_empty() && sub.flat.is_empty() {
-                continue;
-            }
-            let sub = match self.model.joints[j].kind {
-                JointKind::Fixed => sub,
-                JointKind::Revolute | JointKind::Continuous => self.rotate(j, sub)?,
-                other => return Err(self.moves(j, &format!("{other:?}").to_lowercase(), "")),
-            };
-            out.solids.extend(sub.solids);
-            out.flat.extend(sub.flat);
         }
         Ok(out)
     }
