@@ -16,10 +16,14 @@
 //!
 //! The same polynomials give the speed bound the collision sweep needs
 //! ([`SegmentPolys::speed_bound`]): how fast the root link can move per unit u.
+//!
+//! For a robot with a sharpness limit, the same branch and bound proves |dκ/ds| on each segment
+//! ([`SharpnessPolys`], [`segment_max_sharpness`]): its numerator has degree ≤ 5 and its
+//! denominator (speed²)³ degree 12, and the ratios of their Bernstein coefficients bound it.
 
 use super::verdict::{max_or_nan, At, Verdict, Why};
 use crate::geometry::curve::Segment;
-use crate::geometry::poly::{self, Poly4};
+use crate::geometry::poly::{self, Poly12, Poly4, Poly5};
 use crate::geometry::Real;
 
 /// Derivative polynomials of one segment, in its local parameter u.
@@ -77,14 +81,14 @@ impl SegmentPolys {
     }
 }
 
-/// The largest |κ| on one segment.
+/// The largest |κ| (or |dκ/ds|) on one segment.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct SegmentMax {
-    /// Largest |κ| found, 1/m (NaN when a value was NaN).
+    /// Largest value found, 1/m (1/m² for the sharpness; NaN when a value was NaN).
     pub attained: Real,
     /// Local parameter where it was found.
     pub u: Real,
-    /// Proven upper bound on |κ| over the segment, 1/m (NaN when a bound was NaN).
+    /// Proven upper bound over the segment, 1/m (1/m²; NaN when a bound was NaN).
     pub bound: Real,
 }
 
@@ -97,10 +101,17 @@ pub(super) struct SegmentMax {
 /// its bound cannot beat it by more than the tolerance (plus 1e-12 1/m, so a straight segment,
 /// whose bound and value are both 0, is settled at once).
 pub(super) fn segment_max_curvature(p: &SegmentPolys, rel_tol: Real) -> SegmentMax {
-    let (mut best, mut best_u) = (p.curvature(0.0), 0.0);
+    branch_and_bound(|u| p.curvature(u), |a, b| p.curvature_bound(a, b), rel_tol)
+}
+
+/// Branch and bound for the largest `value(u)` on u ∈ [0, 1], where `bound(a, b)` is a proven
+/// upper bound of it on [a, b]: the largest value found, where, and a proven bound on all of
+/// them (see [`segment_max_curvature`] for the stopping rules, which are the same).
+fn branch_and_bound(value: impl Fn(Real) -> Real, bound: impl Fn(Real, Real) -> Real, rel_tol: Real) -> SegmentMax {
+    let (mut best, mut best_u) = (value(0.0), 0.0);
     let mut nan = best.is_nan();
     let mut consider = |u: Real, best: &mut Real, best_u: &mut Real| {
-        let k = p.curvature(u);
+        let k = value(u);
         nan |= k.is_nan();
         if k > *best {
             (*best, *best_u) = (k, u);
@@ -112,7 +123,7 @@ pub(super) fn segment_max_curvature(p: &SegmentPolys, rel_tol: Real) -> SegmentM
     let mut stack = vec![(0.0, 1.0)];
     let mut budget: u32 = 20_000;
     while let Some((a, b)) = stack.pop() {
-        let ub = p.curvature_bound(a, b);
+        let ub = bound(a, b);
         budget = budget.saturating_sub(1);
         if ub.is_nan() {
             // Splitting cannot help arithmetic that overflows; the verdict will say so.
@@ -130,6 +141,76 @@ pub(super) fn segment_max_curvature(p: &SegmentPolys, rel_tol: Real) -> SegmentM
     }
     let attained = if nan { Real::NAN } else { best };
     SegmentMax { attained, u: best_u, bound: max_or_nan(upper, attained) }
+}
+
+/// The polynomials of the sharpness |dκ/ds| on one segment, in its local parameter u.
+///
+/// With cross = x'y'' − y'x'' and speed² = x'² + y'² (derivatives in u),
+///
+/// ```text
+/// κ      = cross / speed²^{3/2}
+/// dκ/du  = cross' / speed²^{3/2} − (3/2) cross · (speed²)' / speed²^{5/2}
+/// dκ/ds  = (dκ/du) / speed = (cross' · speed² − 1.5 · cross · (speed²)') / speed²³
+/// ```
+///
+/// The numerator N has degree ≤ 5 (cross' is linear, speed² quartic, cross quadratic and
+/// (speed²)' cubic) and the denominator D = speed²³ degree ≤ 12. On a sub-interval, with both
+/// written in the Bernstein basis of degree 12 (N_i, D_i) and every D_i > 0, N/D is a weighted
+/// mean of the ratios N_i / D_i (weights D_i B_i ≥ 0), so `max |N_i| / D_i` bounds |dκ/ds|
+/// there. The ratios are within O(w²) of values of N/D on an interval of width w, so the bound
+/// closes in on the maximum quadratically; `max |N| / min D` would mix the numerator's value at
+/// one end with the denominator's at the other and close only linearly. Only robots with a
+/// sharpness limit pay for this.
+pub(super) struct SharpnessPolys {
+    /// cross' · speed² − 1.5 · cross · (speed²)' (degree ≤ 5), m⁴ per u⁶, widened to degree 12.
+    num: Poly12,
+    /// speed²³ (degree ≤ 12), m⁶ per u⁶.
+    den: Poly12,
+}
+
+impl SharpnessPolys {
+    /// The sharpness polynomials of a segment whose curvature polynomials are `p`.
+    pub(super) fn new(p: &SegmentPolys) -> Self {
+        let a: Poly5 = poly::product(&poly::derivative(&p.cross), &p.speed2);
+        let b: Poly5 = poly::product(&p.cross, &poly::derivative(&p.speed2));
+        let num: Poly5 = std::array::from_fn(|i| a[i] - 1.5 * b[i]);
+        let speed4: [Real; 9] = poly::product(&p.speed2, &p.speed2);
+        SharpnessPolys { num: poly::widen(&num), den: poly::product(&speed4, &p.speed2) }
+    }
+
+    /// |dκ/ds| at u, 1/m²: infinite where the speed vanishes.
+    pub(super) fn sharpness(&self, u: Real) -> Real {
+        let d = poly::eval_n(&self.den, u);
+        if d <= 1e-72 {
+            return Real::INFINITY;
+        }
+        poly::eval_n(&self.num, u).abs() / d
+    }
+
+    /// Proven upper bound of |dκ/ds| on [a, b], 1/m² (see the type's docs): infinite when a
+    /// Bernstein coefficient of the denominator is not positive (the speed may vanish there, or
+    /// the interval is too wide to show it does not), NaN when the coefficients overflow.
+    fn sharpness_bound(&self, a: Real, b: Real) -> Real {
+        let n = poly::bernstein(&self.num, a, b);
+        let d = poly::bernstein(&self.den, a, b);
+        let mut bound: Real = 0.0;
+        for (n, d) in n.iter().zip(&d) {
+            if n.is_nan() || d.is_nan() {
+                return Real::NAN;
+            }
+            if *d <= 0.0 {
+                return Real::INFINITY;
+            }
+            bound = bound.max(n.abs() / d);
+        }
+        bound
+    }
+}
+
+/// Branch and bound for the largest |dκ/ds| on a segment, to `rel_tol`, as
+/// [`segment_max_curvature`] does for |κ| (the same stopping rules; values in 1/m²).
+pub(super) fn segment_max_sharpness(p: &SharpnessPolys, rel_tol: Real) -> SegmentMax {
+    branch_and_bound(|u| p.sharpness(u), |a, b| p.sharpness_bound(a, b), rel_tol)
 }
 
 /// The curvature verdict for a path whose largest |κ| found is `attained` (at `at`) and whose
@@ -202,5 +283,87 @@ mod tests {
             curvature_verdict(0.99, at, 1.2, Some(1.0), 1e-9),
             Verdict::Unproven { why: Why::LooseBound { bound: 1.2 } }
         );
+    }
+
+    /// dκ/ds with its sign, 1/m², from the closed form (the test's view of the numerator).
+    fn signed_sharpness(p: &SharpnessPolys, u: Real) -> Real {
+        poly::eval_n(&p.num, u) / poly::eval_n(&p.den, u)
+    }
+
+    /// dκ/ds by a central difference of κ over the arc length between u − h and u + h.
+    fn finite_difference(s: &Segment, u: Real, h: Real) -> Real {
+        let ds = crate::geometry::curve::segment_arc_length(s, u - h, u + h, 4);
+        (s.curvature(u + h) - s.curvature(u - h)) / ds
+    }
+
+    /// The closed form of dκ/ds (the algebra of [`SharpnessPolys`]) is the derivative of the
+    /// curvature along the arc: a central difference agrees to 1e-6 relative on an S-shaped
+    /// cubic, both where κ rises and where it falls.
+    #[test]
+    fn the_sharpness_is_the_derivative_of_the_curvature_along_the_arc() {
+        let s = segment([0.0, 3.0, -4.0, 2.0], [0.0, 0.5, 6.0, -5.0]);
+        let p = SharpnessPolys::new(&SegmentPolys::new(&s));
+        let (mut rising, mut falling) = (false, false);
+        for i in 1..100 {
+            let u = i as Real / 100.0;
+            let exact = signed_sharpness(&p, u);
+            let fd = finite_difference(&s, u, 1e-5);
+            assert!((exact - fd).abs() <= 1e-6 * exact.abs().max(1.0), "u = {u}: {exact} vs {fd}");
+            assert_eq!(p.sharpness(u), exact.abs());
+            rising |= exact > 0.1;
+            falling |= exact < -0.1;
+        }
+        assert!(rising && falling);
+    }
+
+    /// Tight on a curve whose largest |dκ/ds| is known: on the parabola y = x², x ∈ [0, 1],
+    /// dκ/ds = −24x / (1 + 4x²)³, largest at x = 1/(2√5), where it is 12 / (√5 · 1.2³). The
+    /// attained value is within 1e-6 of it, the proven bound within 1e-5, and at the reported
+    /// parameter.
+    #[test]
+    fn the_sharpness_bound_is_tight_on_a_parabola() {
+        let s = segment([0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]);
+        let m = segment_max_sharpness(&SharpnessPolys::new(&SegmentPolys::new(&s)), 1e-6);
+        let exact = 12.0 / (5.0_f64.sqrt() * 1.2_f64.powi(3));
+        assert!(m.attained <= exact * (1.0 + 1e-12) && m.attained >= exact * (1.0 - 1e-6), "{m:?} vs {exact}");
+        assert!(m.bound >= exact && m.bound <= exact * (1.0 + 1e-5), "{m:?} vs {exact}");
+        assert!((m.u - 1.0 / (2.0 * 5.0_f64.sqrt())).abs() < 1e-3, "{m:?}");
+        // A straight segment has no sharpness, proven at once.
+        let line = segment([1.0, 2.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]);
+        let m = segment_max_sharpness(&SharpnessPolys::new(&SegmentPolys::new(&line)), 1e-6);
+        assert_eq!((m.attained, m.bound), (0.0, 0.0));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig { cases: 200, failure_persistence: None, ..Default::default() })]
+
+        /// On random cubic segments (away from a vanishing speed, where |dκ/ds| is unbounded)
+        /// the proven bound is at or above |dκ/ds| at 2,001 parameters, by the closed form and by
+        /// finite differences of κ along the arc, and the attained value is within the
+        /// tolerance of the densest sample.
+        #[test]
+        fn the_sharpness_bound_is_above_every_sampled_value(
+            cx in proptest::array::uniform3(-5.0..5.0f64),
+            cy in proptest::array::uniform3(-5.0..5.0f64),
+        ) {
+            let s = segment([0.0, cx[0], cx[1], cx[2]], [0.0, cy[0], cy[1], cy[2]]);
+            let min_speed = (0..=200).map(|i| s.du(i as Real / 200.0).length()).fold(Real::INFINITY, Real::min);
+            proptest::prop_assume!(min_speed > 0.2);
+            let p = SharpnessPolys::new(&SegmentPolys::new(&s));
+            let m = segment_max_sharpness(&p, 1e-6);
+            let mut dense: Real = 0.0;
+            for i in 0..=2000 {
+                let u = i as Real / 2000.0;
+                let v = p.sharpness(u);
+                dense = dense.max(v);
+                proptest::prop_assert!(v <= m.bound * (1.0 + 1e-12), "u = {}: {} > {}", u, v, m.bound);
+                if (1e-3..=1.0 - 1e-3).contains(&u) {
+                    let fd = finite_difference(&s, u, 1e-5).abs();
+                    proptest::prop_assert!(fd <= m.bound * (1.0 + 1e-6) + 1e-6, "u = {}: {} > {}", u, fd, m.bound);
+                }
+            }
+            proptest::prop_assert!(m.attained >= dense * (1.0 - 1e-6), "{} vs {}", m.attained, dense);
+            proptest::prop_assert!(m.bound <= m.attained * (1.0 + 2e-6) + 1e-9, "{:?}", m);
+        }
     }
 }

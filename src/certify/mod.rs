@@ -8,11 +8,14 @@
 //! | **collision**: the swept footprint never touches an obstacle | conservative advancement | `sweep` |
 //! | **bounds**: the swept footprint stays inside the map bounds | branch and bound | `bounds` |
 //! | **curvature**: \|κ\| stays within the robot's limit | branch and bound | `curvature` |
+//! | **sharpness**: \|dκ/ds\| stays within the robot's σ_max, κ never jumps | branch and bound, knots | `curvature` |
 //!
 //! Each property gets a [`Verdict`]: [`Verdict::Proven`], [`Verdict::Violated`] (where, by how
-//! much) or [`Verdict::Unproven`] (why not). Only three proofs make a path feasible
+//! much) or [`Verdict::Unproven`] (why not). Only proofs of all of them make a path feasible
 //! ([`Certificate::feasible`]); a violation and an unfinished proof are told apart, so a caller
-//! knows whether to move the path or raise a budget.
+//! knows whether to move the path or raise a budget. The sharpness is checked only for a robot
+//! with a sharpness limit ([`Robot::max_sharpness`]); for the others it is proven by definition
+//! and costs nothing, so they certify exactly as before it existed.
 //!
 //! # How the proofs work
 //!
@@ -21,6 +24,12 @@
 //!   bounds bound |κ| on any sub-interval; branch and bound refines them where the bound is
 //!   above the best value found. The result is the largest |κ| attained (to 1e-6 relative) and
 //!   a proven upper bound; the path complies only when the *bound* is within the limit.
+//! - **Sharpness.** dκ/ds = (cross'·speed² − 1.5·cross·(speed²)') / (speed²)³ on every segment:
+//!   a degree-5 numerator over a degree-12 denominator, bounded on a sub-interval by the largest
+//!   ratio of their Bernstein coefficients, with the same branch and bound. Between segments the
+//!   curvature must not jump: a C1 curve (PCHIP) has |dκ/ds| unbounded at its knots, and is
+//!   violated at the first one; a C2 spline's curvature is continuous. The path's two ends are
+//!   not checked, as the robot stands there and may steer in place.
 //! - **Collision.** At parameter u the footprint has clearance c (a parry distance query,
 //!   through the world's BVH). No footprint point moves faster than |p'(u)| (1 + R |κ(u)|) per
 //!   unit u, where R is the footprint's circumradius about `base_link` (translation plus
@@ -86,12 +95,12 @@ pub use polyline::{
 };
 pub use verdict::{At, Verdict, Why};
 
-use crate::geometry::curve::{segment_arc_length, PathCurve};
+use crate::geometry::curve::{segment_arc_length, PathCurve, Segment};
 use crate::geometry::Real;
 use crate::robot::Robot;
 use crate::world::World;
 use bounds::{bounds_check, BoundsOutcome};
-use curvature::{curvature_verdict, segment_max_curvature, SegmentPolys};
+use curvature::{curvature_verdict, segment_max_curvature, segment_max_sharpness, SegmentPolys, SharpnessPolys};
 use serde::Serialize;
 use sweep::{advance, Piece};
 use verdict::max_or_nan;
@@ -113,8 +122,14 @@ pub struct CertifyConfig {
     pub search_radius: Real,
     /// Budget of clearance queries; past it the collision verdict is unproven (never "clear").
     pub max_steps: usize,
-    /// Relative tolerance of the curvature maximum.
+    /// Relative tolerance of the curvature maximum (and of the sharpness maximum).
     pub curvature_rel_tol: Real,
+    /// Largest difference of the curvature across an interior knot, 1/m, that the sharpness
+    /// proof reads as rounding rather than a jump. A C2 spline's curvature is continuous in
+    /// exact arithmetic and differs across its knots by about 1e-13 1/m in floating point; a
+    /// C1 curve's (PCHIP's) jumps by a visible amount, where |dκ/ds| is unbounded. Only robots
+    /// with a sharpness limit are checked.
+    pub curvature_jump_tolerance: Real,
     /// Relative tolerance of the proven clearance bound: steps near the smallest clearance are
     /// refined until the bound is within this fraction of the smallest clearance seen (or the
     /// refinement budget runs out: the bound is then looser, never wrong).
@@ -141,6 +156,7 @@ impl Default for CertifyConfig {
             search_radius: 2.0,
             max_steps: 2_000_000,
             curvature_rel_tol: 1e-6,
+            curvature_jump_tolerance: 1e-9,
             clearance_rel_tol: 1e-2,
             clearance_refine_factor: 0,
             sample_end_tolerance: 1e-3,
@@ -194,6 +210,18 @@ pub struct Certificate {
     pub max_curvature: Real,
     /// Proven upper bound on |κ|, 1/m (NaN when the arithmetic overflowed).
     pub max_curvature_bound: Real,
+    /// Sharpness: for a robot with a sharpness limit σ_max ([`Robot::max_sharpness`]), proven
+    /// |dκ/ds| ≤ σ_max on every segment and no curvature jump at an interior knot; violated
+    /// where the largest |dκ/ds| was found (by its excess, 1/m²) or at the first knot where the
+    /// curvature jumps (by an infinite amount, as the curvature changes over no length); or
+    /// unproven. Always proven, and not checked, for a robot without a sharpness limit.
+    pub sharpness: Verdict,
+    /// Largest |dκ/ds| attained, 1/m² (infinite at a curvature jump); `None` when the robot has
+    /// no sharpness limit, so nothing was computed.
+    pub max_sharpness: Option<Real>,
+    /// Proven upper bound on |dκ/ds| over the whole curve, 1/m² (infinite at a curvature jump,
+    /// NaN when the arithmetic overflowed); `None` without a sharpness limit.
+    pub max_sharpness_bound: Option<Real>,
     /// Proven lower bound on the footprint-to-obstacle distance over the whole continuous path,
     /// m (capped at the search radius; 0 when a contact was found or nothing was proven). With
     /// [`CertifyConfig::reporting`] it is within 1 % of the true minimum unless the refinement
@@ -216,9 +244,10 @@ pub struct Certificate {
 }
 
 impl Certificate {
-    /// Collision-free, inside the bounds and within the curvature limit: all three proven.
+    /// Collision-free, inside the bounds and within the curvature limit, and (for a robot with
+    /// a sharpness limit) within it: all proven.
     pub fn feasible(&self) -> bool {
-        self.collision_free() && self.in_bounds() && self.curvature_ok()
+        self.collision_free() && self.in_bounds() && self.curvature_ok() && self.sharpness_ok()
     }
 
     /// The swept footprint is proven never to touch an obstacle.
@@ -234,6 +263,12 @@ impl Certificate {
     /// The curvature's proven upper bound is within the robot's limit (true when unconstrained).
     pub fn curvature_ok(&self) -> bool {
         self.curvature.is_proven()
+    }
+
+    /// The sharpness's proven upper bound is within the robot's limit and the curvature has no
+    /// jump (true when the robot has no sharpness limit).
+    pub fn sharpness_ok(&self) -> bool {
+        self.sharpness.is_proven()
     }
 
     /// The collision or the bounds proof stopped short (budget, cusp, NaN): neither clear nor
@@ -252,6 +287,9 @@ impl Certificate {
             curvature: Verdict::Proven,
             max_curvature: 0.0,
             max_curvature_bound: 0.0,
+            sharpness: Verdict::Proven,
+            max_sharpness: None,
+            max_sharpness_bound: None,
             min_clearance: config.search_radius,
             min_clearance_sampled: config.search_radius,
             min_clearance_obstacle: None,
@@ -280,11 +318,13 @@ impl Certificate {
     }
 }
 
-/// Certifies `curve` for `robot` in `world`: the three proofs of the module docs, one after the
+/// Certifies `curve` for `robot` in `world`: the proofs of the module docs, one after the
 /// other, on the continuous curve.
 ///
 /// 1. **Curvature**, segment by segment: the largest |κ| attained and its proven bound, and the
-///    verdict against `robot.max_curvature` (with [`CertifyConfig::curvature_tolerance`]).
+///    verdict against `robot.max_curvature` (with [`CertifyConfig::curvature_tolerance`]); for
+///    a robot with a sharpness limit also the sharpness (the knots first, then |dκ/ds| segment by
+///    segment), against `robot.max_sharpness`.
 /// 2. **Bounds**, segment by segment, stopping at the first violation.
 /// 3. **Collision**, by conservative advancement along the whole curve, stopping at the first
 ///    contact; then, with [`CertifyConfig::reporting`], the clearance bound is tightened.
@@ -330,6 +370,9 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
         segments.iter().zip(&polys).zip(&starts).map(|((seg, polys), &s0)| Piece::Curve { seg, polys, s0 }).collect();
     let mut cert = Certificate::unchecked(curve.length(), config);
     certify_curvature(&pieces, robot.max_curvature, config, &mut cert);
+    if let Some(limit) = robot.max_sharpness {
+        certify_sharpness(&pieces, limit, config, &mut cert);
+    }
     for ((seg, p), &s0) in segments.iter().zip(&polys).zip(&starts) {
         if cert.record_bounds(bounds_check((seg, p, s0), world, &robot.footprint, config)) {
             break;
@@ -354,6 +397,54 @@ fn certify_curvature(pieces: &[Piece<'_>], limit: Option<Real>, config: &Certify
     }
     cert.curvature =
         curvature_verdict(cert.max_curvature, at, cert.max_curvature_bound, limit, config.curvature_tolerance);
+}
+
+/// The sharpness proof over the curve's pieces, against `limit` (1/m²): sets `max_sharpness`,
+/// `max_sharpness_bound` and the sharpness verdict of `cert`.
+///
+/// First the interior knots, in order: where the curvature differs across one by more than
+/// [`CertifyConfig::curvature_jump_tolerance`], |dκ/ds| is unbounded, and the verdict is
+/// violated there (the first such knot along the path). Otherwise each segment's largest
+/// |dκ/ds| and its proven bound, by branch and bound ([`segment_max_sharpness`]). The ends of
+/// the curve are not knots between segments: the robot stands there, and may steer while it
+/// does. Turns in place carry no curvature and are skipped.
+fn certify_sharpness(pieces: &[Piece<'_>], limit: Real, config: &CertifyConfig, cert: &mut Certificate) {
+    let curves: Vec<(&Segment, &SegmentPolys, Real)> = pieces
+        .iter()
+        .filter_map(|p| match p {
+            Piece::Curve { seg, polys, s0 } => Some((*seg, *polys, *s0)),
+            Piece::Turn { .. } => None,
+        })
+        .collect();
+    for w in curves.windows(2) {
+        let (before, after) = (w[0].0.curvature(1.0), w[1].0.curvature(0.0));
+        let jump = (after - before).abs();
+        // NaN is no proof of continuity either.
+        if !(jump <= config.curvature_jump_tolerance) {
+            cert.max_sharpness = Some(Real::INFINITY);
+            cert.max_sharpness_bound = Some(Real::INFINITY);
+            cert.sharpness = if jump.is_nan() {
+                Verdict::Unproven { why: Why::NotANumber }
+            } else {
+                Verdict::Violated { at: At::Arc { s: w[1].2 }, by: Real::INFINITY }
+            };
+            return;
+        }
+    }
+    let (mut attained, mut bound): (Real, Real) = (0.0, 0.0);
+    let mut at = At::Arc { s: 0.0 };
+    for piece in pieces {
+        let Piece::Curve { polys, .. } = piece else { continue };
+        let m = segment_max_sharpness(&SharpnessPolys::new(polys), config.curvature_rel_tol);
+        if m.attained > attained {
+            at = At::Arc { s: piece.s(m.u) };
+        }
+        attained = max_or_nan(attained, m.attained);
+        bound = max_or_nan(bound, m.bound);
+    }
+    cert.max_sharpness = Some(attained);
+    cert.max_sharpness_bound = Some(bound);
+    cert.sharpness = curvature_verdict(attained, at, bound, Some(limit), config.curvature_tolerance);
 }
 
 #[cfg(test)]
@@ -523,5 +614,76 @@ mod tests {
         // The sweep's speed bound overflows too: nothing is claimed, and no step is wasted.
         assert_eq!(cert.collision, Verdict::Unproven { why: Why::NotANumber });
         assert!(cert.steps == 0 && !cert.feasible());
+    }
+
+    /// A point robot with these limits (1/m and 1/m²).
+    fn limited_point(kappa: Option<Real>, sigma: Option<Real>) -> Robot {
+        Robot { max_curvature: kappa, max_sharpness: sigma, ..Robot::paper_point() }
+    }
+
+    /// |dκ/ds| of `c` by central differences of κ over the arc length, at `n` arc-length samples
+    /// (the test's oracle, independent of the polynomials the proof uses).
+    fn sampled_sharpness(c: &PathCurve, spacing: Real) -> Vec<(Real, Real)> {
+        let a = c.sample_by_arc_length(spacing);
+        a.windows(2).map(|w| (0.5 * (w[0].s + w[1].s), (w[1].kappa - w[0].kappa).abs() / (w[1].s - w[0].s))).collect()
+    }
+
+    /// PCHIP's curvature jumps at its interior knots: for a robot with a sharpness limit the
+    /// certificate refuses it at the first knot, 1 segment's arc length from the start, by an
+    /// unbounded amount, however high the limit; for the same robot without one it is feasible
+    /// and nothing about sharpness is computed.
+    #[test]
+    fn a_curvature_jump_at_a_pchip_knot_is_refused_for_a_robot_with_a_sharpness_limit() {
+        let c = curve(&[(-6.0, 0.0), (-2.0, 1.0), (2.0, -1.0), (6.0, 0.0)]);
+        let segs = c.segments();
+        let first_jump = (segs[1].curvature(0.0) - segs[0].curvature(1.0)).abs();
+        assert!(first_jump > 1e-2, "test geometry: κ must jump at the first knot ({first_jump})");
+        let cert = certify(&c, &world(vec![]), &limited_point(Some(10.0), Some(1e6)), &CertifyConfig::default());
+        let knot = segment_arc_length(&segs[0], 0.0, 1.0, 8);
+        assert_eq!(cert.sharpness, Verdict::Violated { at: At::Arc { s: knot }, by: Real::INFINITY });
+        assert_eq!((cert.max_sharpness, cert.max_sharpness_bound), (Some(Real::INFINITY), Some(Real::INFINITY)));
+        assert!(cert.curvature_ok() && cert.collision_free() && !cert.sharpness_ok() && !cert.feasible());
+        let free = certify(&c, &world(vec![]), &limited_point(Some(10.0), None), &CertifyConfig::default());
+        assert!(free.feasible() && free.sharpness_ok());
+        assert_eq!((free.max_sharpness, free.max_sharpness_bound), (None, None));
+        // Apart from the sharpness, the two certificates are the same.
+        let unchecked =
+            Certificate { sharpness: Verdict::Proven, max_sharpness: None, max_sharpness_bound: None, ..cert };
+        assert_eq!(unchecked, free);
+    }
+
+    /// A C2 spline (clamped to fixed headings) whose curvature changes by up to about
+    /// 0.8 1/m² per metre: within a limit of 1 1/m² it is proven, with a bound at or above every
+    /// sampled |dκ/ds| and within 1e-5 of the largest value found; below its maximum it is
+    /// refused where |dκ/ds| is largest, by the excess, and the curvature there really changes
+    /// that fast.
+    #[test]
+    fn a_curve_that_breaks_the_sharpness_limit_is_refused_with_the_place_and_amount() {
+        let pts: Vec<Point> = [(-6.0, 0.0), (-3.0, 0.5), (0.0, -0.5), (3.0, 0.8), (6.0, 0.0)]
+            .iter()
+            .map(|&(x, y)| Point::new(x, y))
+            .collect();
+        let headings = EndHeadings { start: Some(0.0), goal: Some(0.0) };
+        let c = PathCurve::new(&pts, Knots::ChordLength, Interpolation::ClampedSpline, headings).unwrap();
+        let sampled = sampled_sharpness(&c, 1e-3);
+        let (s_max, dense) = sampled.iter().copied().fold((0.0, 0.0), |m, x| if x.1 > m.1 { x } else { m });
+        assert!(dense > 0.3 && dense < 1.0, "test geometry: {dense}");
+        let w = world(vec![]);
+        let ok = certify(&c, &w, &limited_point(Some(2.0), Some(1.0)), &CertifyConfig::default());
+        assert!(ok.feasible(), "{ok:?}");
+        let (max, bound) = (ok.max_sharpness.unwrap(), ok.max_sharpness_bound.unwrap());
+        assert!(bound >= dense && bound <= max * (1.0 + 1e-5), "bound {bound}, max {max}, sampled {dense}");
+        assert!(max >= dense * (1.0 - 1e-3), "{max} vs {dense}");
+        let limit = 0.8 * dense;
+        let cert = certify(&c, &w, &limited_point(Some(2.0), Some(limit)), &CertifyConfig::default());
+        let Verdict::Violated { at: At::Arc { s }, by } = cert.sharpness else { panic!("{:?}", cert.sharpness) };
+        assert_eq!(by, cert.max_sharpness.unwrap() - limit);
+        assert!((by - 0.2 * dense).abs() <= 1e-3 * dense, "{by}");
+        assert!((s - s_max).abs() < 0.05, "at {s}, the largest sampled |dκ/ds| at {s_max}");
+        assert!(cert.curvature_ok() && !cert.feasible());
+        // The not-a-knot spline with the same headings jumps where they overwrite its end slopes.
+        let jumpy = PathCurve::new(&pts, Knots::ChordLength, Interpolation::CubicSpline, headings).unwrap();
+        let cert = certify(&jumpy, &w, &limited_point(Some(2.0), Some(1.0)), &CertifyConfig::default());
+        assert!(matches!(cert.sharpness, Verdict::Violated { by, .. } if by.is_infinite()), "{:?}", cert.sharpness);
     }
 }

@@ -26,7 +26,7 @@ use super::bounds::{bounds_check, bounds_turn};
 use super::curvature::SegmentPolys;
 use super::sweep::{advance, Piece};
 use super::verdict::{At, Verdict};
-use super::{certify, Certificate, CertifyConfig};
+use super::{certify, certify_sharpness, Certificate, CertifyConfig};
 use crate::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve, Segment};
 use crate::geometry::poly::{self, Poly4};
 use crate::geometry::{Point, Real};
@@ -164,6 +164,16 @@ pub fn certify_polyline(
             let s = first_corner.map_or(0.0, |p| p.s(0.0));
             cert.curvature = Verdict::Violated { at: At::Arc { s }, by: Real::INFINITY };
         }
+        if robot.max_sharpness.is_some() {
+            // A corner is a curvature jump, over no length: |dκ/ds| is unbounded there.
+            cert.max_sharpness = Some(Real::INFINITY);
+            cert.max_sharpness_bound = Some(Real::INFINITY);
+            let first_corner = pieces.iter().find(|p| matches!(p, Piece::Turn { turn, .. } if *turn != 0.0));
+            let s = first_corner.map_or(0.0, |p| p.s(0.0));
+            cert.sharpness = Verdict::Violated { at: At::Arc { s }, by: Real::INFINITY };
+        }
+    } else if let Some(limit) = robot.max_sharpness {
+        certify_sharpness(&pieces, limit, config, &mut cert);
     }
     for piece in &pieces {
         let outcome = match piece {
@@ -249,10 +259,15 @@ pub fn certify_samples(
         polyline,
         deviation_bound: None,
     };
-    if polyline.certificate.curvature_ok() {
+    if polyline.certificate.curvature_ok() && polyline.certificate.sharpness_ok() {
         return fallback(polyline);
     }
-    let Ok(curve) = PathCurve::new(points, Knots::ChordLength, Interpolation::CubicSpline, headings) else {
+    // For a robot with a sharpness limit, the spline is clamped to fixed end headings, so its
+    // curvature stays continuous at every interior knot (the not-a-knot spline's end slopes are
+    // overwritten by the headings, which breaks C2 at the second and second-to-last knots).
+    let interpolation =
+        if robot.max_sharpness.is_some() { Interpolation::ClampedSpline } else { Interpolation::CubicSpline };
+    let Ok(curve) = PathCurve::new(points, Knots::ChordLength, interpolation, headings) else {
         return fallback(polyline);
     };
     let radius = if robot.footprint.centered_disc_radius().is_some() { 0.0 } else { robot.footprint.circumradius() };
@@ -403,6 +418,30 @@ mod tests {
         assert_eq!(s.certificate.first_collision, s.polyline.certificate.first_collision);
         assert!(s.certificate.curvature_ok(), "the spline is within 1 /m: {:?}", s.certificate.curvature);
         assert!(s.deviation_bound.unwrap() > 0.3);
+    }
+
+    /// Samples every 5 cm of a quarter circle of radius 2 m, with both end headings fixed, for a
+    /// robot with κ_max = 1 1/m and σ_max = 1 1/m²: the spline through them is clamped to the
+    /// headings, so its curvature stays continuous and its sharpness is proven (the not-a-knot
+    /// spline, whose end slopes the headings overwrite, jumps at its second knot).
+    #[test]
+    fn samples_for_a_robot_with_a_sharpness_limit_get_the_spline_clamped_to_the_headings() {
+        let pts: Vec<Point> = (0..=63)
+            .map(|i| {
+                let a = FRAC_PI_2 * i as Real / 63.0;
+                Point::new(2.0 * a.sin(), 2.0 - 2.0 * a.cos())
+            })
+            .collect();
+        let headings = EndHeadings { start: Some(0.0), goal: Some(FRAC_PI_2) };
+        let robot = Robot { max_curvature: Some(1.0), max_sharpness: Some(1.0), ..Robot::paper_point() };
+        let s = certify_samples(&pts, headings, &world(vec![]), &robot, &CertifyConfig::default());
+        assert_eq!(s.certified, Certified::SplineThroughSamples);
+        assert!(s.certificate.feasible(), "{:?}", s.certificate);
+        assert!(s.certificate.max_sharpness_bound.unwrap() < 0.05, "{:?}", s.certificate.max_sharpness_bound);
+        assert!((s.certificate.max_curvature - 0.5).abs() < 1e-3);
+        let not_a_knot = PathCurve::new(&pts, Knots::ChordLength, Interpolation::CubicSpline, headings).unwrap();
+        let cert = certify(&not_a_knot, &world(vec![]), &robot, &CertifyConfig::default());
+        assert!(matches!(cert.sharpness, Verdict::Violated { by, .. } if by.is_infinite()), "{:?}", cert.sharpness);
     }
 
     /// The proven deviation of a cubic from its chord bounds a dense measurement, within 20 %.

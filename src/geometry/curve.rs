@@ -75,8 +75,16 @@ pub enum Interpolation {
     /// Piecewise cubic Hermite with PCHIP slopes (the paper's curve).
     #[default]
     Pchip,
-    /// C2 cubic spline, not-a-knot ends (the paper's "B-spline" baseline).
+    /// C2 cubic spline, not-a-knot ends (the paper's "B-spline" baseline). A fixed end heading
+    /// overwrites the end slope after the solve, so with one the curve is only C1 at the second
+    /// (or second-to-last) knot, where its curvature jumps.
     CubicSpline,
+    /// C2 cubic spline whose end with a fixed heading is *clamped* to it (the end slope, of the
+    /// end chord's magnitude along the heading, is a condition of the solve) and whose free end
+    /// is not-a-knot: its curvature is continuous at every interior knot, with fixed headings
+    /// too. With both ends free it is [`Interpolation::CubicSpline`]. The encoding of the
+    /// smooth curves for robots with a sharpness limit, whose curvature may not jump.
+    ClampedSpline,
 }
 
 /// One cubic segment: x(u) = Σ cx_i u^i, y(u) = Σ cy_i u^i for u in [0, 1].
@@ -269,6 +277,11 @@ impl PathCurve {
             Interpolation::CubicSpline => {
                 spline_slopes(t, points, |p| p.x, dx, scratch);
                 spline_slopes(t, points, |p| p.y, dy, scratch);
+            }
+            Interpolation::ClampedSpline => {
+                let [x_ends, y_ends] = heading_slopes(points, t, headings);
+                clamped_spline_slopes(t, points, |p| p.x, dx, scratch, x_ends);
+                clamped_spline_slopes(t, points, |p| p.y, dy, scratch, y_ends);
             }
         }
         fix_end_headings(points, t, dx, dy, headings);
@@ -497,6 +510,87 @@ impl PathCurve {
             out.push(ArcSample { s, x: p.x, y: p.y, theta: d.y.atan2(d.x), kappa: seg.curvature(u) });
         }
         out
+    }
+}
+
+/// The end slopes (dx/dt, dy/dt) that fixed end headings give, at the start and at the goal:
+/// along the heading, with the end chord's length per unit t (as [`fix_end_headings`] sets
+/// them, to the bit).
+fn heading_slopes(points: &[Point], t: &[Real], headings: EndHeadings) -> [(Option<Real>, Option<Real>); 2] {
+    let k = points.len();
+    let slope = |h: Option<Real>, a: usize, b: usize| {
+        h.map(|h| {
+            let speed = (points[b] - points[a]).length() / (t[b] - t[a]);
+            (speed * h.cos(), speed * h.sin())
+        })
+    };
+    let start = slope(headings.start, 0, 1);
+    let goal = slope(headings.goal, k - 2, k - 1);
+    [(start.map(|s| s.0), goal.map(|s| s.0)), (start.map(|s| s.1), goal.map(|s| s.1))]
+}
+
+/// C2 cubic-spline slopes of the coordinate `v` of `p` at knots `t`, into `d`, with each end
+/// either clamped to the given slope or not-a-knot (`None`): [`spline_slopes`] when both are
+/// free. Two points with one clamped end give the parabola with that end slope.
+fn clamped_spline_slopes(
+    t: &[Real],
+    p: &[Point],
+    v: impl Fn(&Point) -> Real,
+    d: &mut [Real],
+    scratch: &mut Vec<Real>,
+    (start, end): (Option<Real>, Option<Real>),
+) {
+    if start.is_none() && end.is_none() {
+        spline_slopes(t, p, v, d, scratch);
+        return;
+    }
+    let k = t.len();
+    let h = |i: usize| t[i + 1] - t[i];
+    let delta = |i: usize| (v(&p[i + 1]) - v(&p[i])) / h(i);
+    if k == 2 {
+        // The parabola through both points with the clamped slope (a cubic if both are).
+        let d0 = delta(0);
+        d[0] = start.unwrap_or_else(|| 2.0 * d0 - end.unwrap_or(d0));
+        d[1] = end.unwrap_or_else(|| 2.0 * d0 - d[0]);
+        return;
+    }
+    scratch.clear();
+    scratch.resize(4 * k, 0.0);
+    let (a, rest) = scratch.split_at_mut(k);
+    let (b, rest) = rest.split_at_mut(k);
+    let (c, r) = rest.split_at_mut(k);
+    if let Some(s) = start {
+        b[0] = 1.0;
+        r[0] = s;
+    } else {
+        let span0 = t[2] - t[0];
+        b[0] = h(1);
+        c[0] = span0;
+        r[0] = ((h(0) + 2.0 * span0) * h(1) * delta(0) + h(0) * h(0) * delta(1)) / span0;
+    }
+    for i in 1..k - 1 {
+        a[i] = h(i);
+        b[i] = 2.0 * (h(i - 1) + h(i));
+        c[i] = h(i - 1);
+        r[i] = 3.0 * (h(i) * delta(i - 1) + h(i - 1) * delta(i));
+    }
+    if let Some(s) = end {
+        b[k - 1] = 1.0;
+        r[k - 1] = s;
+    } else {
+        let spann = t[k - 1] - t[k - 3];
+        a[k - 1] = spann;
+        b[k - 1] = h(k - 3);
+        r[k - 1] = (h(k - 2) * h(k - 2) * delta(k - 3) + (2.0 * spann + h(k - 2)) * h(k - 3) * delta(k - 2)) / spann;
+    }
+    for i in 1..k {
+        let m = a[i] / b[i - 1];
+        b[i] -= m * c[i - 1];
+        r[i] -= m * r[i - 1];
+    }
+    d[k - 1] = r[k - 1] / b[k - 1];
+    for i in (0..k - 1).rev() {
+        d[i] = (r[i] - c[i] * d[i + 1]) / b[i];
     }
 }
 
@@ -782,5 +876,52 @@ mod tests {
             .unwrap_err(),
             CurveError::NonFinite { index: 1 }
         );
+    }
+
+    /// The clamped spline is C2 at every interior knot with fixed end headings (its curvature
+    /// differs across a knot by rounding only), where the not-a-knot spline, whose end slopes
+    /// the headings overwrite, jumps at the second and second-to-last knot; it keeps the
+    /// headings and passes through the points; with free ends it is the not-a-knot spline bit
+    /// for bit.
+    #[test]
+    fn the_clamped_spline_is_c2_with_fixed_headings_and_the_not_a_knot_spline_is_not() {
+        let p = pts(&[(0.0, 0.0), (1.0, 0.2), (2.5, 1.0), (3.0, 2.5), (3.2, 4.0), (4.0, 5.0)]);
+        let jumps = |c: &PathCurve| -> Vec<Real> {
+            c.segments().windows(2).map(|w| (w[1].curvature(0.0) - w[0].curvature(1.0)).abs()).collect()
+        };
+        let fixed = [
+            EndHeadings { start: Some(0.3), goal: Some(1.0) },
+            EndHeadings { start: Some(-0.4), goal: None },
+            EndHeadings { start: None, goal: Some(2.0) },
+        ];
+        for knots in [Knots::Uniform, Knots::ChordLength] {
+            for headings in fixed {
+                let c = PathCurve::new(&p, knots, Interpolation::ClampedSpline, headings).unwrap();
+                assert!(jumps(&c).iter().all(|j| *j < 1e-12), "{knots:?} {headings:?}: {:?}", jumps(&c));
+                for (i, &tk) in c.knots().iter().enumerate() {
+                    assert!((c.position(tk) - p[i]).length() < 1e-12);
+                }
+                for (h, t) in [(headings.start, 0.0), (headings.goal, 1.0)] {
+                    if let Some(h) = h {
+                        assert!((c.heading(t) - h).abs() < 1e-12, "{knots:?} {headings:?}");
+                    }
+                }
+                let not_a_knot = PathCurve::new(&p, knots, Interpolation::CubicSpline, headings).unwrap();
+                let j = jumps(&not_a_knot);
+                assert!(j[0] > 1e-3 || j[j.len() - 1] > 1e-3, "{knots:?} {headings:?}: {j:?}");
+            }
+            let free = PathCurve::new(&p, knots, Interpolation::ClampedSpline, EndHeadings::default()).unwrap();
+            let spline = PathCurve::new(&p, knots, Interpolation::CubicSpline, EndHeadings::default()).unwrap();
+            assert_eq!(free.segments(), spline.segments());
+        }
+        // Two and three points: one clamped end gives the parabola with that slope, still
+        // through the points and along the heading.
+        for q in [pts(&[(0.0, 0.0), (2.0, 1.0)]), pts(&[(0.0, 0.0), (2.0, 1.0), (3.0, 3.0)])] {
+            let h = EndHeadings { start: Some(0.0), goal: None };
+            let c = PathCurve::new(&q, Knots::ChordLength, Interpolation::ClampedSpline, h).unwrap();
+            assert!(c.heading(0.0).abs() < 1e-12);
+            assert!((c.position(1.0) - q[q.len() - 1]).length() < 1e-12);
+            assert!(jumps(&c).iter().all(|j| *j < 1e-12), "{:?}", jumps(&c));
+        }
     }
 }

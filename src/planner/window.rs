@@ -197,7 +197,7 @@ impl Windows<'_> {
     fn segments(&self, first: usize, m: usize) -> Range<usize> {
         let reach = match self.objective.config.interpolation {
             Interpolation::Pchip => 0,
-            Interpolation::CubicSpline => 3,
+            Interpolation::CubicSpline | Interpolation::ClampedSpline => 3,
         };
         let (p_lo, p_hi) = (first + 1, first + self.window_nodes);
         p_lo.saturating_sub(2 + reach)..(p_hi + 2 + reach).min(m + 1)

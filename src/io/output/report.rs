@@ -24,7 +24,7 @@
 //! ```
 
 use super::{MAX_SAMPLES, SAMPLE_SPACING};
-use crate::certify::Certificate;
+use crate::certify::{At, Certificate, Verdict};
 use crate::geometry::curve::{ArcSample, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Real};
 use crate::planner::{Plan, RunSummary};
@@ -36,7 +36,8 @@ use std::path::Path;
 /// SVG legend; `None` when it is feasible. An inconclusive certificate says so rather than
 /// claim a collision it did not find.
 pub fn failure_kind(cert: &Certificate) -> Option<&'static str> {
-    match (cert.collision_free(), cert.curvature_ok(), cert.in_bounds()) {
+    // A sharpness violation is a curvature failure: both are limits of the steering.
+    match (cert.collision_free(), cert.curvature_ok() && cert.sharpness_ok(), cert.in_bounds()) {
         (true, true, true) => None,
         _ if cert.inconclusive() => Some("inconclusive"),
         (false, false, _) => Some("collision_and_curvature"),
@@ -82,6 +83,25 @@ pub fn failure_message(cert: &Certificate, limit: Option<Real>, world: &World) -
                 cert.max_curvature_bound, cert.max_curvature
             ));
         }
+    }
+    let (max, bound) = (cert.max_sharpness.unwrap_or(Real::NAN), cert.max_sharpness_bound.unwrap_or(Real::NAN));
+    match cert.sharpness {
+        Verdict::Proven => {}
+        Verdict::Violated { at, by } => {
+            let at = match at {
+                At::Arc { s } => format!("{s:.3} m from the start"),
+                At::Sample { index } => format!("at sample {index}"),
+            };
+            parts.push(if by.is_infinite() {
+                format!("the curvature jumps {at} (unbounded sharpness |dκ/ds|)")
+            } else {
+                format!("sharpness |dκ/ds| reaches {max:.4} 1/m² {at} (proven bound {bound:.4}), {by:.4} 1/m² above the limit")
+            });
+        }
+        Verdict::Unproven { .. } => parts.push(format!(
+            "the sharpness |dκ/ds| could not be proven within the limit (proven bound {bound:.4} 1/m², largest value \
+             found {max:.4} 1/m²)"
+        )),
     }
     if let Some(v) = cert.first_out_of_bounds {
         parts.push(format!("the footprint leaves the map bounds at ({:.3}, {:.3}) by {:.3} m", v.x, v.y, v.depth));
@@ -328,6 +348,19 @@ mod tests {
         let bound_only = Certificate { curvature, max_curvature: 0.5, max_curvature_bound: 1.2, ..cert.clone() };
         let m = failure_message(&bound_only, Some(1.0), &world);
         assert!(m.contains("proven upper bound 1.2000 1/m is above the limit 1.0000"), "{m}");
+        // A sharpness failure alone: a curvature failure by kind, with its own sentence.
+        let at = crate::certify::At::Arc { s: 2.5 };
+        let jump = Certificate { sharpness: Verdict::Violated { at, by: Real::INFINITY }, ..cert.clone() };
+        assert_eq!(failure_kind(&jump), Some("curvature"));
+        assert!(failure_message(&jump, limit, &world).contains("curvature jumps 2.500 m from the start"));
+        let fast = Certificate {
+            sharpness: Verdict::Violated { at, by: 0.25 },
+            max_sharpness: Some(0.75),
+            max_sharpness_bound: Some(0.75),
+            ..cert.clone()
+        };
+        let m = failure_message(&fast, limit, &world);
+        assert!(m.contains("reaches 0.7500 1/m² 2.500 m from the start") && m.contains("0.2500 1/m² above"), "{m}");
     }
 
     /// Output samples keep the 5 cm spacing on short paths and are capped on long ones.
