@@ -13,7 +13,9 @@
 //!   point robot among circles the paper's term is exactly its
 //!   `Σ_k (1/n) Σ_j max(0, 1 − |q_j − c_k|/r_k)`.
 //! - **f3**: the curvature excess `max(0, κ_max − κ_limit)`, 1/m, with κ_max over the samples
-//!   (and both sides of every knot, where PCHIP's curvature jumps).
+//!   (and both sides of every knot, where PCHIP's curvature jumps). For a robot with a
+//!   sharpness limit σ_max, plus the excess of the sampled |dκ/ds| over σ_max, times the ramp
+//!   length κ_max / σ_max (so in 1/m too); robots without one score exactly as before.
 //! - Form 1 = η1 f1 + η2 f2; form 2 = form 1 + η3 f3. The weights η2 = η3 = 1000 make a
 //!   centimetre of penetration cost about as much as ten metres of length: the penalties act
 //!   as near-hard constraints.
@@ -409,8 +411,19 @@ impl<'a> Objective<'a> {
 
     /// f3, 1/m: the excess of `kmax` over `curvature_safety × limit`, plus, with
     /// [`CurvaturePenalty::Integral`], the excess integrated over the samples' arc length.
-    /// Zero for a robot without a limit.
+    /// Zero for a robot without a limit. For a robot with a sharpness limit, its excess
+    /// ([`Objective::sharpness_excess`]) is added.
     fn f3(&self, samples: &[Sample], kmax: Real) -> Real {
+        let f3 = self.curvature_excess(samples, kmax);
+        match self.robot.max_sharpness {
+            // Only robots with a sharpness limit: every other objective stays bit for bit.
+            Some(sigma) => f3 + self.sharpness_excess(samples, sigma),
+            None => f3,
+        }
+    }
+
+    /// The curvature part of f3 (all of it for a robot without a sharpness limit), 1/m.
+    fn curvature_excess(&self, samples: &[Sample], kmax: Real) -> Real {
         let Some(limit) = self.robot.max_curvature else { return 0.0 };
         let limit = limit * self.config.curvature_safety;
         let f3 = (kmax - limit).max(0.0);
@@ -419,6 +432,37 @@ impl<'a> Objective<'a> {
         } else {
             f3
         }
+    }
+
+    /// The sharpness part of f3, 1/m: the excess of the largest sampled |dκ/ds| over
+    /// `curvature_safety × sigma` (σ_max in 1/m²), plus with [`CurvaturePenalty::Integral`] the
+    /// excess integrated over arc length, converted to 1/m by the length of a full-lock ramp
+    /// κ_max / σ_max (1 m without a curvature limit), so a sharpness excess weighs what the
+    /// curvature excess it causes over that ramp would.
+    ///
+    /// |dκ/ds| between two samples is the finite difference |κ_{j+1} − κ_j| / ℓ_j over their
+    /// chord ℓ_j. Across a knot where the curvature jumps (PCHIP's) that is the jump over the
+    /// sample spacing: large, and smaller for a smaller jump, so the optimizer sees a slope
+    /// towards continuity. The certificate proves the real bound ([`crate::certify`]).
+    fn sharpness_excess(&self, samples: &[Sample], sigma: Real) -> Real {
+        let limit = sigma * self.config.curvature_safety;
+        let ramp = self.robot.max_curvature.map_or(1.0, |k| k / sigma);
+        let integral = self.config.curvature_penalty == CurvaturePenalty::Integral;
+        let (mut worst, mut area): (Real, Real) = (0.0, 0.0);
+        for w in samples.windows(2) {
+            let l = (w[1].0 - w[0].0).length();
+            if l <= 0.0 {
+                continue;
+            }
+            let excess = (w[1].2 - w[0].2).abs() / l - limit;
+            if excess > 0.0 {
+                worst = worst.max(excess);
+                if integral {
+                    area += excess * l;
+                }
+            }
+        }
+        ramp * (worst + area)
     }
 }
 
@@ -719,5 +763,44 @@ mod tests {
             let got = [b.f1, b.f2, b.f3, b.max_curvature, b.form1, b.form2].map(Real::to_bits);
             assert_eq!(got, PINNED[i], "{name} on S{s}: {b:?}");
         }
+    }
+
+    /// The sharpness term: only a robot with a sharpness limit pays it. On a PCHIP curve,
+    /// whose curvature jumps at its knots, it adds the sampled |dκ/ds| excess times the ramp
+    /// length κ_max / σ_max; on the C2 spline through the same nodes it adds less (no jumps),
+    /// and nothing under a limit above its sampled sharpness.
+    #[test]
+    fn the_sharpness_term_penalises_curvature_jumps_only_for_robots_with_a_limit() {
+        let world =
+            World::new(Bounds { min: Vector::new(-10.0, -10.0), max: Vector::new(10.0, 10.0) }, vec![]).unwrap();
+        let endpoints =
+            Endpoints { start: Point::new(-8.0, 0.0), goal: Point::new(8.0, 0.0), headings: EndHeadings::default() };
+        let nodes = [-4.0, 1.5, 0.0, -1.5, 4.0, 1.5];
+        let plain = Robot { max_curvature: Some(2.0), ..Robot::paper_point() };
+        let sharp = Robot { max_sharpness: Some(0.05), ..plain.clone() };
+        let config = ObjectiveConfig { samples: 400, knots: Knots::ChordLength, ..Default::default() };
+        let eval = |robot: &Robot, interpolation| {
+            let config = ObjectiveConfig { interpolation, ..config };
+            Objective { world: &world, robot, endpoints, config }.evaluate(&nodes, &mut Scratch::default())
+        };
+        let (pchip, spline) = (eval(&plain, Interpolation::Pchip), eval(&plain, Interpolation::CubicSpline));
+        assert_eq!((pchip.f3, spline.f3), (0.0, 0.0), "within κ_max: no curvature excess");
+        let (pchip_s, spline_s) = (eval(&sharp, Interpolation::Pchip), eval(&sharp, Interpolation::CubicSpline));
+        assert!(pchip_s.f3 > spline_s.f3 && spline_s.f3 > 0.0, "{} vs {}", pchip_s.f3, spline_s.f3);
+        // The rest of the evaluation is untouched.
+        assert_eq!((pchip_s.f1, pchip_s.f2, pchip_s.max_curvature), (pchip.f1, pchip.f2, pchip.max_curvature));
+        assert_eq!(pchip_s.form2, pchip.form2 + 1000.0 * pchip_s.f3);
+        // The term is the largest sampled excess, converted by the ramp κ_max / σ_max = 40 m.
+        let mut scratch = Scratch::default();
+        let objective = Objective { world: &world, robot: &sharp, endpoints, config };
+        objective.evaluate(&nodes, &mut scratch);
+        let worst = scratch
+            .samples
+            .windows(2)
+            .map(|w| (w[1].2 - w[0].2).abs() / (w[1].0 - w[0].0).length())
+            .fold(0.0, Real::max);
+        assert!((pchip_s.f3 - 40.0 * (worst - 0.05 * 0.995)).abs() < 1e-9 * pchip_s.f3, "{} vs {worst}", pchip_s.f3);
+        let relaxed = Robot { max_sharpness: Some(10.0 * worst), ..plain.clone() };
+        assert_eq!(eval(&relaxed, Interpolation::Pchip).f3, 0.0);
     }
 }

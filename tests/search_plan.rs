@@ -149,3 +149,55 @@ fn the_cli_writes_a_route_first_plan_that_check_certifies() {
     let o = common::check_cli(&map, &robot, &out);
     assert_eq!(common::code(&o), 0, "{}", common::stderr(&o));
 }
+
+/// `maps/suite/blocks-1-car.ron`, the car with its sharpness limit (σ_max = 0.607 1/m²): by
+/// default the answer is the search's continuous-curvature route itself; with
+/// `smooth_forward_routes` the route is refined into a C2 spline clamped to its end poses,
+/// which is kept because it certifies shorter. Certified again here, independently: collision,
+/// κ_max and σ_max proven on the continuous curve, a proven |dκ/ds| bound above every sampled
+/// value, no curvature jump, and the route's end poses.
+#[test]
+fn blocks_1_car_keeps_the_refined_cc_route_which_certifies_its_sharpness() {
+    use slimepath::geometry::curve::Interpolation;
+    use slimepath::maneuver::{plan_for, AnyPlan, ManeuverPlan, PlannedSegment, SegmentCurve};
+    let map = load_map("suite/blocks-1-car.ron");
+    let robot = load_robot("ackermann-car.urdf");
+    let sigma = robot.max_sharpness.expect("the car declares a sharpness limit");
+    let plan_with = |smooth| -> ManeuverPlan {
+        let config = PlannerConfig { seed: 1, smooth_forward_routes: smooth, ..Default::default() };
+        match plan_for(&map.world, &robot, map.endpoints(), &config).unwrap() {
+            AnyPlan::Maneuvers(m) => m,
+            AnyPlan::Forward(_) => panic!("a car with a fixed start heading plans route first"),
+        }
+    };
+    let route = plan_with(false);
+    assert!(route.feasible());
+    assert!(matches!(
+        route.segments.as_slice(),
+        [PlannedSegment::Drive { curve: SegmentCurve::Arcs { clear: true, .. }, .. }]
+    ));
+    let plan = plan_with(true);
+    assert!(plan.feasible());
+    let [PlannedSegment::Drive { curve: SegmentCurve::Smooth(smooth), .. }] = plan.segments.as_slice() else {
+        panic!("one refined run: {:?}", plan.segments)
+    };
+    assert_eq!(smooth.interpolation, Interpolation::ClampedSpline);
+    assert!(
+        smooth.certificate.length < route.length(),
+        "{} against the route's {}",
+        smooth.certificate.length,
+        route.length()
+    );
+    let cert = certify(&smooth.curve, &map.world, &robot, &CertifyConfig::default());
+    assert!(cert.feasible() && cert.sharpness_ok(), "{cert:?}");
+    let bound = cert.max_sharpness_bound.unwrap();
+    assert!(bound <= sigma * (1.0 + 1e-9), "{bound}");
+    let samples = smooth.curve.sample_by_arc_length(0.01);
+    for w in samples.windows(2) {
+        let sharpness = (w[1].kappa - w[0].kappa).abs() / (w[1].s - w[0].s);
+        assert!(sharpness <= bound * (1.0 + 1e-6), "|dκ/ds| {sharpness} at s = {} above {bound}", w[0].s);
+    }
+    let (start, goal) = (map.start_heading.unwrap(), map.goal_heading.unwrap());
+    assert!((smooth.curve.heading(0.0) - start).sin().abs() < 1e-9);
+    assert!((smooth.curve.heading(1.0) - goal).sin().abs() < 1e-9);
+}

@@ -5,7 +5,10 @@
 //! an aisle; a search over position and heading finds them, and its arcs are a certified answer
 //! by themselves. For such a robot that only drives forward, [`plan_maneuvers`] runs the search
 //! forward only and returns its shortened route as one forward run of arcs and lines (smoothed
-//! only with [`PlannerConfig::smooth_forward_routes`]).
+//! only with [`PlannerConfig::smooth_forward_routes`]). For a robot with a sharpness limit the
+//! route's turns are clothoid ramps and arcs (continuous curvature), and with that flag each
+//! run is refined on a small budget into a C2 spline clamped to its end poses, kept where it
+//! certifies κ_max, σ_max and collision-freedom and is shorter.
 //!
 //! A car that starts facing a wall, or a forklift backing out of a dead-end aisle, has no
 //! forward path. For a robot that may reverse ([`Capabilities::reverse`]) or turn on the spot
@@ -504,10 +507,11 @@ fn plan_route(
         return Ok(Maneuvers::Forward);
     }
     // A route that drives forward only is one run; its smoothing is opt-in (see
-    // `PlannerConfig::smooth_forward_routes` for the measurements behind that).
-    // A continuous-curvature route is not smoothed: the smooth curves' sharpness is not proven
-    // (the certifier bounds their curvature only), so they could not replace it.
-    let smooth = (route.as_forward().is_none() || config.smooth_forward_routes) && robot.max_sharpness.is_none();
+    // `PlannerConfig::smooth_forward_routes` for the measurements behind that). So is every
+    // run's of a continuous-curvature route (a robot with a sharpness limit): such a route
+    // needs no smoothing to be drivable, and its refinement, on a small budget, shortened 5 of
+    // the suite's 24 by 0.2-1.8 % at +0.12 s on the median plan.
+    let smooth = (route.as_forward().is_none() && robot.max_sharpness.is_none()) || config.smooth_forward_routes;
     let mut segments = Vec::new();
     for seg in route.segments() {
         segments.push(plan_segment(world, robot, &seg, config, remaining(), smooth)?);

@@ -185,6 +185,15 @@ pub struct PlannerConfig {
     /// with continuous curvature cannot turn at exactly κ_max where the arcs do. Turn it on for
     /// a controller that needs continuous curvature where it certifies. The runs of a plan with
     /// cusps or turns on the spot are always refined this way.
+    ///
+    /// A robot with a sharpness limit ([`crate::robot::Robot::max_sharpness`]) gets a
+    /// continuous-curvature route (clothoid turns), drivable as it is. With this flag every run
+    /// of it, reversing ones included, is refined on a small budget of evaluations into a C2
+    /// spline clamped to the run's end poses
+    /// ([`crate::geometry::curve::Interpolation::ClampedSpline`]) and kept where it certifies
+    /// (collision, κ_max and σ_max) shorter. Off by default: on the suite it shortened 5 of the
+    /// 24 such routes, by 0.2–1.8 %, and added 0.05–0.21 s to a plan (the median plan went from
+    /// 0.35 s to 0.47 s, above the 0.3 s the suite's time target allows).
     pub smooth_forward_routes: bool,
 }
 

@@ -45,6 +45,25 @@ pub(super) struct Target<'w> {
     pub certify: &'w CertifyConfig,
     /// When to stop refining: checked between rounds, and by the pattern search itself.
     pub deadline: Option<Instant>,
+    /// Most evaluations of each round's pattern search ([`ROUND_EVALUATIONS`], or the smaller
+    /// budget of a quick route refinement, [`quick_round_evaluations`]). A count, not a time,
+    /// so the result is the same on any machine.
+    pub round_evaluations: usize,
+}
+
+/// Most evaluations of a round's pattern search, by default.
+pub(super) const ROUND_EVALUATIONS: usize = 3000;
+
+/// Samples evaluated (evaluations × samples per evaluation) per round of a quick refinement
+/// (the refinement of a continuous-curvature route): about 40 ms of one core for the suite's
+/// car-like footprints, so three rounds from two starts on two cores cost about 0.1 s.
+const QUICK_ROUND_SAMPLES: usize = 300_000;
+
+/// The pattern search's budget per round of a quick refinement with `samples` samples per
+/// evaluation: [`QUICK_ROUND_SAMPLES`] samples' worth, at least 100 and at most
+/// [`ROUND_EVALUATIONS`] evaluations (300 at the 1,000 samples of a 50 m path).
+pub(super) fn quick_round_evaluations(samples: usize) -> usize {
+    (QUICK_ROUND_SAMPLES / samples.max(1)).clamp(100, ROUND_EVALUATIONS)
 }
 
 impl Target<'_> {
@@ -96,7 +115,7 @@ pub(super) fn refine_and_repair(mut objective: Objective<'_>, x0: Vec<Real>, tar
     let mut last_f3 = Real::INFINITY;
     for round in 0..rounds {
         let problem = PathProblem { objective, initial_nodes: best_x.len() / 2, form: Form::Two };
-        let (refined, used) = refine_round(&problem, &best_x, long, round, target.deadline);
+        let (refined, used) = refine_round(&problem, &best_x, long, round, target);
         // `used` plus the one whole evaluation of the round's start or result.
         out.evaluations += used + 1;
         best_x = refined.x.clone();
@@ -132,8 +151,9 @@ fn refine_round(
     x: &[Real],
     long: bool,
     round: usize,
-    deadline: Option<Instant>,
+    target: &Target<'_>,
 ) -> (Individual, usize) {
+    let deadline = target.deadline;
     if long {
         // Windows of 6 and 10 nodes in turn, so the window borders move between rounds.
         let window_nodes = if round.is_multiple_of(2) { 6 } else { 10 };
@@ -145,7 +165,7 @@ fn refine_round(
         let ps = PatternSearchConfig {
             initial_step: if round == 0 { 0.01 } else { 0.002 },
             min_step: 2e-5,
-            max_evaluations: 3000,
+            max_evaluations: target.round_evaluations,
         };
         pattern_search(problem, &start, &ps, deadline)
     }
@@ -153,14 +173,16 @@ fn refine_round(
 
 /// `config` tightened where `cert` failed: the clearance margin grows by the contact's depth
 /// plus 1 cm (2 cm when the certificate found no contact but could not prove clearance), and
-/// for a short path the curvature target drops by 2 % (a long path gets nodes instead).
+/// for a short path the curvature (and sharpness) target drops by 2 % (a long path gets nodes
+/// instead).
 fn tightened(mut config: ObjectiveConfig, cert: &Certificate, long: bool) -> ObjectiveConfig {
     if let Some(v) = cert.first_collision {
         config.clearance_margin += v.depth + 0.01;
     } else if !cert.collision_free() {
         config.clearance_margin += 0.02;
     }
-    if !cert.curvature_ok() && !long {
+    // A sharpness violation lowers the same target: it scales the sampled σ limit too.
+    if (!cert.curvature_ok() || !cert.sharpness_ok()) && !long {
         config.curvature_safety *= 0.98;
     }
     config

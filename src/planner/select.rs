@@ -47,12 +47,14 @@ impl Standing {
         Standing { violations, length }
     }
 
-    /// The standing a certificate gives.
+    /// The standing a certificate gives. The curvature property holds when both the curvature
+    /// and (for a robot with one) the sharpness limit are proven: one count, as both are limits
+    /// of the steering.
     pub fn of(certificate: &Certificate) -> Self {
         Standing::new(
             certificate.collision_free(),
             certificate.in_bounds(),
-            certificate.curvature_ok(),
+            certificate.curvature_ok() && certificate.sharpness_ok(),
             certificate.length,
         )
     }
