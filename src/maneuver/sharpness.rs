@@ -27,6 +27,9 @@ pub enum SharpnessProof {
     /// Exact: every piece has a constant dκ/ds and κ is continuous between pieces, so the
     /// largest |dκ/ds| is the largest |sharpness| of the pieces.
     Exact,
+    /// A proven upper bound on a smooth curve: the certifier's Bernstein branch and bound of
+    /// dκ/ds on every segment, for a robot with a sharpness limit (`Certificate::sharpness`).
+    Bound,
     /// κ jumps somewhere within a run: dκ/ds is infinite there, so no finite bound holds.
     CurvatureJump,
     /// A smooth cubic curve with continuous κ: no bound on |dκ/ds| is proven between its samples.
@@ -42,6 +45,7 @@ impl SharpnessProof {
         match (self, other) {
             (CurvatureJump, _) | (_, CurvatureJump) => CurvatureJump,
             (Unproven, _) | (_, Unproven) => Unproven,
+            (Bound, _) | (_, Bound) => Bound,
             _ => Exact,
         }
     }
@@ -269,8 +273,10 @@ fn segment_ends(segments: &[Segment]) -> Vec<Real> {
 /// What is known about the dκ/ds of a smooth curve: its curvature jumps at the knots (the
 /// difference between the two segments' κ where they meet, above `tolerance` in 1/m), and the
 /// largest |dκ/ds| among `rates` (its samples' values). With a jump, dκ/ds is infinite there;
-/// without one, nothing between the samples is proven.
-pub fn smooth_run_sharpness(curve: &PathCurve, rates: &[Real], tolerance: Real) -> RunSharpness {
+/// without one, `proven` is the certifier's bound on |dκ/ds| (`Certificate::max_sharpness_bound`,
+/// computed for a robot with a sharpness limit), and without that nothing between the samples
+/// is proven.
+pub fn smooth_run_sharpness(curve: &PathCurve, rates: &[Real], tolerance: Real, proven: Option<Real>) -> RunSharpness {
     let segments = curve.segments();
     let ends = segment_ends(segments);
     let jumps: Vec<CurvatureJump> = segments
@@ -282,8 +288,13 @@ pub fn smooth_run_sharpness(curve: &PathCurve, rates: &[Real], tolerance: Real) 
         })
         .collect();
     let largest_found = rates.iter().map(|r| r.abs()).fold(0.0, Real::max);
-    let proof = if jumps.is_empty() { SharpnessProof::Unproven } else { SharpnessProof::CurvatureJump };
-    RunSharpness { proof, max_sharpness: None, largest_found, jumps }
+    let bound = proven.filter(|b| b.is_finite() && jumps.is_empty());
+    let proof = match (jumps.is_empty(), bound) {
+        (false, _) => SharpnessProof::CurvatureJump,
+        (true, Some(_)) => SharpnessProof::Bound,
+        (true, None) => SharpnessProof::Unproven,
+    };
+    RunSharpness { proof, max_sharpness: bound, largest_found, jumps }
 }
 
 #[cfg(test)]
@@ -319,11 +330,11 @@ mod tests {
         }
         assert!(compared > samples.len() / 2, "{compared} of {}", samples.len());
         // A C2 spline has no curvature jump at its knots; a PCHIP curve through a zigzag does.
-        let c2 = smooth_run_sharpness(&curve, &rates, 1e-9);
+        let c2 = smooth_run_sharpness(&curve, &rates, 1e-9, None);
         assert_eq!(c2.proof, SharpnessProof::Unproven);
         assert!(c2.jumps.is_empty() && c2.max_sharpness.is_none());
         let pchip = PathCurve::new(&points, Knots::ChordLength, Interpolation::Pchip, EndHeadings::default()).unwrap();
-        let c1 = smooth_run_sharpness(&pchip, &[], 1e-9);
+        let c1 = smooth_run_sharpness(&pchip, &[], 1e-9, None);
         assert_eq!(c1.proof, SharpnessProof::CurvatureJump);
         assert_eq!(c1.jumps.len(), 2, "{:?}", c1.jumps);
         let left = pchip.segments()[0].curvature(1.0);

@@ -216,8 +216,9 @@ struct Sharpness {
     stops: Vec<Stop>,
 }
 
-/// Every run's dκ/ds (exact on arcs, unproven on smooth curves, jumps placed by their arc
-/// length from the start of the plan), and the stops between runs.
+/// Every run's dκ/ds (exact on arcs, the certifier's bound on smooth curves of a robot with a
+/// sharpness limit, else unproven; jumps placed by their arc length from the start of the
+/// plan), and the stops between runs.
 fn sharpness_of(plan: &ManeuverPlan, tolerance: Real) -> Sharpness {
     let mut out = Sharpness { max: Some(0.0), proof: SharpnessProof::Exact, jumps: Vec::new(), stops: Vec::new() };
     let mut s0 = 0.0;
@@ -230,7 +231,7 @@ fn sharpness_of(plan: &ManeuverPlan, tolerance: Real) -> Sharpness {
             }
             PlannedSegment::Drive { curve: SegmentCurve::Arcs { path, .. }, .. } => arc_run_sharpness(path, tolerance),
             PlannedSegment::Drive { curve: SegmentCurve::Smooth(p), .. } => {
-                smooth_run_sharpness(&p.curve, &[], tolerance)
+                smooth_run_sharpness(&p.curve, &[], tolerance, p.certificate.max_sharpness_bound)
             }
         };
         // A change of gear right after another run (not after a turn, which is its own stop).
@@ -311,7 +312,9 @@ impl ManeuverReport {
             cusps: plan.cusps(),
             rotation: plan.spin_angle(),
             curvature_limit,
-            max_sharpness: sharpness.max.filter(|_| sharpness.proof == SharpnessProof::Exact),
+            max_sharpness: sharpness
+                .max
+                .filter(|_| matches!(sharpness.proof, SharpnessProof::Exact | SharpnessProof::Bound)),
             sharpness_proof: sharpness.proof,
             max_sharpness_sampled: samples.iter().map(|s| s.dkappa.abs()).fold(0.0, Real::max),
             sharpness_limit: None,

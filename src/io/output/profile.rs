@@ -446,6 +446,7 @@ fn footer(out: &mut String, lay: &Layout, input: &ProfileInput) {
     }
     let verdict = if input.feasible { "certified feasible" } else { "NOT feasible" };
     let bound = match input.max_sharpness {
+        (Some(b), SharpnessProof::Bound) => format!("max |dκ/ds| ≤ {b:.3} 1/m² (proven bound)"),
         (Some(b), _) => format!("max |dκ/ds| {b:.3} 1/m² (exact)"),
         (None, SharpnessProof::CurvatureJump) => "max |dκ/ds| infinite (κ jumps: red)".to_string(),
         (None, _) => "max |dκ/ds| not proven (analytic at the samples)".to_string(),

@@ -359,7 +359,12 @@ impl PlanReport {
         let arc_samples = output_samples(&plan.curve, SAMPLE_SPACING * 0.999);
         let rates = curvature_rates(&plan.curve, &arc_samples);
         let samples: Vec<PlanSample> = arc_samples.iter().zip(&rates).map(|(a, r)| PlanSample::new(a, *r)).collect();
-        let sharpness = smooth_run_sharpness(&plan.curve, &rates, jump_tolerance(plan.curvature_limit));
+        let sharpness = smooth_run_sharpness(
+            &plan.curve,
+            &rates,
+            jump_tolerance(plan.curvature_limit),
+            plan.certificate.max_sharpness_bound,
+        );
         let c = &plan.certificate;
         let time = plan.planning_time.as_secs_f64();
         let rate = curvature_rate_metrics(
