@@ -156,8 +156,10 @@ pub(super) struct PlanArgs {
     #[arg(long, value_name = "M_PER_RAD", default_value_t = ManeuverPenalties::default().spin)]
     spin_penalty: f64,
     /// For a curvature-limited robot with a fixed start or goal heading, whose answer is the
-    /// route search's arcs and lines: also refine the route into a smooth curve (continuous
-    /// curvature with the C2 spline) and keep it when it certifies shorter. Costs seconds.
+    /// route search's own pieces: also refine the route into a smooth curve (the C2 spline) and
+    /// keep it when it certifies shorter (with a sharpness limit: its |dκ/ds| too). About
+    /// 0.1-0.2 s more for a robot with a sharpness limit (a budget of evaluations), seconds for
+    /// one without.
     #[arg(long)]
     smooth_route: bool,
     /// No progress bar.
