@@ -164,7 +164,7 @@ fn plan_writes_a_certified_json_csv_and_svg() {
     let o = bin().args(args(&csv)).output().unwrap();
     assert_eq!(code(&o), 0);
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("s,x,y,theta,kappa\n"));
+    assert!(text.starts_with("s,x,y,theta,kappa,dkappa\n"));
     assert_eq!(text.lines().count() - 1, samples.len());
     let second: Vec<f64> = text.lines().nth(10).unwrap().split(',').map(|f| f.parse().unwrap()).collect();
     assert_eq!(second[1], samples[9]["x"].as_f64().unwrap());
@@ -315,6 +315,19 @@ fn an_unwritable_output_is_an_error_before_planning() {
     assert_eq!(code(&o), 1, "{}", stderr(&o));
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
     assert!(!stderr(&o).contains("method"), "no planning was started: {}", stderr(&o));
+}
+
+/// A map that does not exist exits 3, naming the file and the operating system's reason once
+/// (the message quotes its cause; printing the chain as well said it twice).
+#[test]
+fn a_missing_map_names_the_file_and_its_cause_once() {
+    let robot = root("robots/point.urdf");
+    let o = plan(Path::new("no-such-map.ron"), &robot, &[]);
+    no_panic(&o);
+    assert_eq!(code(&o), 3, "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("no-such-map.ron: cannot read"), "{err}");
+    assert_eq!(err.matches("os error 2").count(), 1, "{err}");
 }
 
 /// Path files that are not a path for this map (empty, one point, NaN, ending away from the
@@ -501,7 +514,7 @@ fn plan_writes_nav_path_yaml_and_geojson_with_the_same_samples_as_the_json() {
     assert!(!txt.exists());
     // --format overrides the extension.
     assert!(plan(&map, &robot, &["--seed", "2", "--out", txt.to_str().unwrap(), "--format", "csv"]).status.success());
-    assert!(std::fs::read_to_string(&txt).unwrap().starts_with("s,x,y,theta,kappa\n"));
+    assert!(std::fs::read_to_string(&txt).unwrap().starts_with("s,x,y,theta,kappa,dkappa\n"));
 }
 
 /// `import-ros` turns the office map_server map into a map with the image's bounds that plans;

@@ -10,8 +10,7 @@ use anyhow::Context as _;
 use slimepath::certify::CertifyConfig;
 use slimepath::io::maneuver_out::{self as out, DirectedFile, ManeuverReport};
 use slimepath::io::output;
-use slimepath::maneuver::{certify_directed, ManeuverPlan, Maneuvers};
-use slimepath::planner::PlannerConfig;
+use slimepath::maneuver::{certify_directed, ManeuverPlan};
 use slimepath::robot::Robot;
 use slimepath::task::{Endpoints, Map};
 use slimepath::Error;
@@ -23,86 +22,37 @@ pub(super) struct Outputs<'a> {
     pub out: Option<(&'a Path, super::plan::OutFormat)>,
     /// `--svg`.
     pub svg: Option<&'a Path>,
-    /// `--profile` or `--history`, which are drawn for forward plans only.
-    pub forward_only_pictures: bool,
+    /// `--profile`.
+    pub profile: Option<&'a Path>,
+    /// `--history` was asked for: drawn for forward plans only (a route-first plan runs no
+    /// optimizer).
+    pub history: bool,
     /// `--frame-id`.
     pub frame_id: &'a str,
     /// `--map` and `--robot`, for the report.
     pub files: (&'a Path, &'a Path),
 }
 
-/// Plans with reversing and turning on the spot. `Ok(Some(code))` when a plan with cusps or
-/// turns was written; `Ok(None)` when the forward planner should plan instead (the search's
-/// best route drives forward only, it found none, or its segments did not all certify: the
-/// forward planner then gives its own verdict).
-pub(super) fn plan(
-    m: &Map,
-    r: &Robot,
-    config: &PlannerConfig,
-    padding: f64,
-    outputs: &Outputs<'_>,
-    quiet: bool,
-) -> Result<Option<u8>, Failure> {
-    if !quiet {
-        let can = r.capabilities;
-        let what = match (can.reverse, can.rotate_in_place) {
-            (true, true) => " that may reverse and turn on the spot",
-            (true, false) => " that may reverse",
-            (false, true) => " that may turn on the spot",
-            (false, false) => " over position and heading",
-        };
-        eprintln!("searching for a route{what}");
-    }
-    let plan = match slimepath::maneuver::plan_maneuvers(&m.world, r, m.endpoints(), config)? {
-        Maneuvers::Planned(p) if p.feasible() => p,
-        Maneuvers::Planned(_) => {
-            eprintln!("note: the route with cusps did not certify segment by segment; planning forward instead");
-            return Ok(None);
-        }
-        Maneuvers::Forward | Maneuvers::NoRoute(_) => return Ok(None),
-    };
-    finish(&plan, m, r, config.seed, padding, outputs)
-}
-
-/// After a forward plan that did not certify: the route search's arcs when it finds a route
-/// ([`slimepath::maneuver::rescue_with_route`]), written as [`plan`] writes a plan (exit 0);
-/// `Ok(None)` when there is none, and the forward plan's outputs and verdict stand.
-pub(super) fn rescue(
-    m: &Map,
-    r: &Robot,
-    config: &PlannerConfig,
-    padding: f64,
-    outputs: &Outputs<'_>,
-    quiet: bool,
-) -> Result<Option<u8>, Failure> {
-    let Some(plan) = slimepath::maneuver::rescue_with_route(&m.world, r, m.endpoints(), config)? else {
-        return Ok(None);
-    };
-    if !quiet {
-        eprintln!("note: no smooth curve certified; the route search's arcs and lines did");
-    }
-    finish(&plan, m, r, config.seed, padding, outputs)
-}
-
 /// The report of a certified `plan` written to the outputs and summarised: exit 0.
-fn finish(
+pub(super) fn finish(
     plan: &ManeuverPlan,
     m: &Map,
     r: &Robot,
     seed: u64,
     padding: f64,
     outputs: &Outputs<'_>,
-) -> Result<Option<u8>, Failure> {
+) -> Result<u8, Failure> {
     let (map, robot) = outputs.files;
-    let report = ManeuverReport::new(plan, r.capabilities, r.max_curvature, seed, map, robot, padding, &m.endpoints());
+    let report = ManeuverReport::new(plan, r.capabilities, r.max_curvature, seed, map, robot, padding, &m.endpoints())
+        .with_sharpness_limit(r.max_sharpness);
     write(&report, m, r, outputs)?;
     summarise(plan, seed);
-    Ok(Some(0))
+    Ok(0)
 }
 
-/// Writes `--out` in its format and `--svg`, each atomically (a failed write leaves no
-/// half-written file), and notes that `--profile` and `--history` were not drawn: their
-/// pictures are of one forward curve, which a plan with cusps is not.
+/// Writes `--out` in its format, `--svg` and `--profile`, each atomically (a failed write leaves
+/// no half-written file), and notes that `--history` was not drawn: it is the convergence of
+/// the optimizer's runs, which a route-first plan does not have.
 fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> Result<(), Failure> {
     use super::plan::OutFormat;
     if let Some((path, format)) = outputs.out {
@@ -117,8 +67,14 @@ fn write(report: &ManeuverReport, m: &Map, r: &Robot, outputs: &Outputs<'_>) -> 
     if let Some(path) = outputs.svg {
         output::write_atomic(path, out::maneuver_svg(&m.world, r, report, &m.name).as_bytes())?;
     }
-    if outputs.forward_only_pictures {
-        eprintln!("note: --profile and --history are drawn for forward plans only; not written");
+    if let Some(path) = outputs.profile {
+        let title = format!("{} — {} (seed {}): κ, dκ/ds and clearance", m.name, report.method, report.seed);
+        output::write_atomic(path, out::maneuver_profile_svg(&m.world, r, report, &title).as_bytes())?;
+    }
+    if outputs.history {
+        eprintln!(
+            "note: --history is drawn for forward plans only (a route-first plan runs no optimizer); not written"
+        );
     }
     Ok(())
 }
@@ -133,10 +89,19 @@ fn summarise(plan: &ManeuverPlan, seed: u64) {
         // search's arcs jump in curvature where an arc meets a line; the smooth curve is C1/C2).
         let (kind, kappa) = match curve {
             SegmentCurve::Smooth(p) => ("smooth curve", p.certificate.max_curvature),
+            SegmentCurve::Arcs { path, .. } if path.max_sharpness() > 0.0 => {
+                ("the route's clothoid turns and lines (continuous curvature)", path.max_curvature())
+            }
             SegmentCurve::Arcs { path, .. } => ("the route's arcs and lines", path.max_curvature()),
         };
+        let sharpness = match curve {
+            SegmentCurve::Arcs { path, .. } if path.max_sharpness() > 0.0 => {
+                format!(", max sharpness {:.4} 1/m²", path.max_sharpness())
+            }
+            _ => String::new(),
+        };
         println!(
-            "feasible: length {:.3} m, {kind}, max curvature {kappa:.4} 1/m, {:.1} ms, seed {seed}",
+            "feasible: length {:.3} m, {kind}, max curvature {kappa:.4} 1/m{sharpness}, {:.1} ms, seed {seed}",
             plan.length(),
             plan.planning_time.as_secs_f64() * 1e3
         );
@@ -191,6 +156,7 @@ pub(super) fn check(
         "feasible": feasible,
         "padding": padding,
         "curvature_limit": r.max_curvature,
+        "sharpness_limit": r.max_sharpness,
         "segments": verdicts,
     });
     println!("{doc}");
@@ -198,6 +164,11 @@ pub(super) fn check(
         Ok(Some(0))
     } else {
         eprintln!("not feasible: a segment is not certified (see \"segments\")");
+        // Each failing segment's own sentence: which one, what failed, where and by how much.
+        let failures = doc["segments"].as_array().into_iter().flatten().filter_map(|v| v["failure"].as_str());
+        for why in failures {
+            eprintln!("  {why}");
+        }
         Ok(Some(5))
     }
 }

@@ -5,7 +5,10 @@
 //! an aisle; a search over position and heading finds them, and its arcs are a certified answer
 //! by themselves. For such a robot that only drives forward, [`plan_maneuvers`] runs the search
 //! forward only and returns its shortened route as one forward run of arcs and lines (smoothed
-//! only with [`PlannerConfig::smooth_forward_routes`]).
+//! only with [`PlannerConfig::smooth_forward_routes`]). For a robot with a sharpness limit the
+//! route's turns are clothoid ramps and arcs (continuous curvature), and with that flag each
+//! run is refined on a small budget into a C2 spline clamped to its end poses, kept where it
+//! certifies κ_max, σ_max and collision-freedom and is shorter.
 //!
 //! A car that starts facing a wall, or a forklift backing out of a dead-end aisle, has no
 //! forward path. For a robot that may reverse ([`Capabilities::reverse`]) or turn on the spot
@@ -73,7 +76,7 @@
 
 use crate::geometry::curve::EndHeadings;
 use crate::geometry::{Point, Real};
-use crate::planner::{plan_along, plan_in, Method, Plan, PlannerConfig};
+use crate::planner::{plan_along, Method, Plan, PlannerConfig};
 use crate::robot::{Footprint, FootprintShape, Robot};
 use crate::search::{
     hybrid_astar, prove_motion_clear, ArcPath, Gear, Motion, Pose2, Route, RouteSegment, SearchConfig, SearchStop,
@@ -87,8 +90,18 @@ use std::time::{Duration, Instant};
 
 pub use crate::robot::Capabilities;
 pub use directed::{certify_directed, DirectedPose, DirectedSegmentCheck};
+pub use pipeline::{
+    plan_for, plan_pipeline, AnyPlan, Attempt, PipelineEvent, PipelineObserver, PlanOutcome, Provenance, Stage,
+    StageResult,
+};
+pub use sharpness::{
+    arc_run_sharpness, curvature_rates, first_sharpness_violation, jump_tolerance, segment_curvature_rate,
+    smooth_run_sharpness, CurvatureJump, RunSharpness, SharpnessProof, SharpnessViolation, SHARPNESS_SLACK,
+};
 
 mod directed;
+mod pipeline;
+mod sharpness;
 
 /// The same footprint turned half round about `base_link`: a point `b` goes to `−b`. Driving
 /// it forward along a curve sweeps what the real footprint sweeps reversing along that curve.
@@ -197,6 +210,12 @@ pub struct ManeuverSample {
     pub direction: i8,
     /// Index of the segment, from 0.
     pub segment: usize,
+    /// dκ/ds, 1/m², along the direction of travel: on arcs, lines and clothoid pieces the
+    /// piece's `sharpness` (at a boundary between pieces, the piece that ends there, as for
+    /// `kappa`); on a smooth curve its analytic value ([`curvature_rates`]); 0 turning on the
+    /// spot. Absent in reports written before it existed, and read as 0.
+    #[serde(default)]
+    pub dkappa: Real,
 }
 
 /// A plan that may reverse and turn on the spot.
@@ -254,27 +273,38 @@ impl ManeuverPlan {
         for (segment, seg) in self.segments.iter().enumerate() {
             match seg {
                 PlannedSegment::Drive { gear, curve } => {
-                    let travel: Vec<(Real, Real, Real, Real, Real)> = match curve {
-                        SegmentCurve::Smooth(plan) => plan
-                            .curve
-                            .sample_by_arc_length(spacing)
-                            .iter()
-                            .map(|a| (a.s, a.x, a.y, a.theta, a.kappa))
-                            .collect(),
+                    let travel: Vec<ArcPoint> = match curve {
+                        SegmentCurve::Smooth(plan) => {
+                            let samples = plan.curve.sample_by_arc_length(spacing);
+                            let rates = curvature_rates(&plan.curve, &samples);
+                            samples
+                                .iter()
+                                .zip(rates)
+                                .map(|(a, dkappa)| ArcPoint {
+                                    s: a.s,
+                                    x: a.x,
+                                    y: a.y,
+                                    theta: a.theta,
+                                    kappa: a.kappa,
+                                    dkappa,
+                                })
+                                .collect()
+                        }
                         SegmentCurve::Arcs { path, .. } => arc_samples(path, spacing),
                     };
                     let (turn, direction) = match gear {
                         Gear::Forward => (0.0, 1),
                         Gear::Reverse => (std::f64::consts::PI, -1),
                     };
-                    out.extend(travel.iter().map(|&(s, x, y, theta, kappa)| ManeuverSample {
-                        s: s0 + s,
-                        x,
-                        y,
-                        theta: wrap_pi(theta + turn),
-                        kappa,
+                    out.extend(travel.iter().map(|p| ManeuverSample {
+                        s: s0 + p.s,
+                        x: p.x,
+                        y: p.y,
+                        theta: wrap_pi(p.theta + turn),
+                        kappa: p.kappa,
                         direction,
                         segment,
+                        dkappa: p.dkappa,
                     }));
                     s0 += seg.length();
                 }
@@ -288,6 +318,7 @@ impl ManeuverPlan {
                         kappa: 0.0,
                         direction: 0,
                         segment,
+                        dkappa: 0.0,
                     }));
                 }
             }
@@ -305,17 +336,44 @@ fn wrap_pi(theta: Real) -> Real {
     }
 }
 
-/// (s, x, y, θ, κ) along an arc path, at most `spacing` m apart, both ends included.
-pub(crate) fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<(Real, Real, Real, Real, Real)> {
-    let mut out =
-        vec![(0.0, path.start.x, path.start.y, path.start.theta, path.pieces.first().map_or(0.0, |a| a.kappa))];
+/// A pose along a run in its travel frame: arc length s (m), position (m), heading θ (rad),
+/// curvature κ (1/m) and its rate dκ/ds (1/m²).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ArcPoint {
+    pub s: Real,
+    pub x: Real,
+    pub y: Real,
+    pub theta: Real,
+    pub kappa: Real,
+    pub dkappa: Real,
+}
+
+/// Poses along an arc path, at most `spacing` m apart, both ends of every piece included; κ and
+/// dκ/ds at a piece's end are that piece's (the first sample takes the first piece's).
+pub(crate) fn arc_samples(path: &ArcPath, spacing: Real) -> Vec<ArcPoint> {
+    let first = path.pieces.first();
+    let mut out = vec![ArcPoint {
+        s: 0.0,
+        x: path.start.x,
+        y: path.start.y,
+        theta: path.start.theta,
+        kappa: first.map_or(0.0, |a| a.kappa),
+        dkappa: first.map_or(0.0, |a| a.sharpness),
+    }];
     let (mut at, mut s) = (path.start, 0.0);
     for arc in &path.pieces {
         let n = (arc.length / spacing).ceil().max(1.0) as usize;
         for i in 1..=n {
             let d = arc.length * i as Real / n as Real;
             let p = arc.advance(at, d);
-            out.push((s + d, p.x, p.y, p.theta, arc.kappa));
+            out.push(ArcPoint {
+                s: s + d,
+                x: p.x,
+                y: p.y,
+                theta: p.theta,
+                kappa: arc.kappa_at(d),
+                dkappa: arc.sharpness,
+            });
         }
         at = arc.advance(at, arc.length);
         s += arc.length;
@@ -407,9 +465,7 @@ pub fn rescue_with_route(
     endpoints: Endpoints,
     config: &PlannerConfig,
 ) -> Result<Option<ManeuverPlan>> {
-    let headings = endpoints.headings;
-    let free = headings.start.is_none() && headings.goal.is_none();
-    if robot.max_curvature.is_none() || config.method != Method::Slimepath || !free {
+    if !route_fallback_applies(robot, &endpoints, &config.method) {
         return Ok(None);
     }
     let started = Instant::now();
@@ -429,6 +485,14 @@ pub fn rescue_with_route(
         }
     }
     Ok(best.map(|plan| ManeuverPlan { planning_time: started.elapsed(), ..plan }))
+}
+
+/// Whether [`rescue_with_route`] can plan for `robot` at all: the default method, a curvature
+/// limit and both end headings free (with a fixed heading the route-first plan already ran).
+pub(crate) fn route_fallback_applies(robot: &Robot, endpoints: &Endpoints, method: &Method) -> bool {
+    let headings = endpoints.headings;
+    let free = headings.start.is_none() && headings.goal.is_none();
+    robot.max_curvature.is_some() && *method == Method::Slimepath && free
 }
 
 /// [`plan_maneuvers`], with `route_first` saying whether a route that drives forward only is
@@ -461,6 +525,9 @@ fn plan_route(
         cusp_penalty: penalties.cusp,
         spin_penalty: penalties.spin,
         shortcut: true,
+        // A robot with a sharpness limit gets a continuous-curvature route (clothoid turns):
+        // its runs are the answer as they are, with no curvature jump to smooth away.
+        max_sharpness: robot.max_sharpness,
         // A forward-only robot still has the forward planner (its own searches, the disc
         // seeds) when this search gives up, so a hopeless search should cost it seconds, not
         // the full budget; a robot that may reverse has no other way out.
@@ -501,71 +568,17 @@ fn plan_route(
         return Ok(Maneuvers::Forward);
     }
     // A route that drives forward only is one run; its smoothing is opt-in (see
-    // `PlannerConfig::smooth_forward_routes` for the measurements behind that).
-    let smooth = route.as_forward().is_none() || config.smooth_forward_routes;
+    // `PlannerConfig::smooth_forward_routes` for the measurements behind that). So is every
+    // run's of a continuous-curvature route (a robot with a sharpness limit): such a route
+    // needs no smoothing to be drivable, and its refinement, on a small budget, shortened 5 of
+    // the suite's 24 by 0.2-1.8 % at +0.12 s on the median plan.
+    let smooth = (route.as_forward().is_none() && robot.max_sharpness.is_none()) || config.smooth_forward_routes;
     let mut segments = Vec::new();
     for seg in route.segments() {
         segments.push(plan_segment(world, robot, &seg, config, remaining(), smooth)?);
     }
     let plan = ManeuverPlan { segments, route, route_search: summary, planning_time: started.elapsed() };
     Ok(Maneuvers::Planned(plan))
-}
-
-/// A plan of either kind: what [`plan_for`] returns.
-#[derive(Debug, Clone)]
-pub enum AnyPlan {
-    /// One forward curve (every robot that need not reverse or turn on the spot).
-    Forward(Box<Plan>),
-    /// Segments with cusps or turns on the spot.
-    Maneuvers(ManeuverPlan),
-}
-
-impl AnyPlan {
-    /// Certified feasible.
-    pub fn feasible(&self) -> bool {
-        match self {
-            AnyPlan::Forward(p) => p.feasible(),
-            AnyPlan::Maneuvers(m) => m.feasible(),
-        }
-    }
-
-    /// Length driven, m, forward and reverse (certified only when [`AnyPlan::feasible`]).
-    pub fn length(&self) -> Real {
-        match self {
-            AnyPlan::Forward(p) => p.certificate.length,
-            AnyPlan::Maneuvers(m) => m.length(),
-        }
-    }
-}
-
-/// Plans for any robot: [`plan_maneuvers`] for one that plans route first
-/// ([`plans_route_first`]), and the forward planner ([`plan_in`]) for the others, and whenever
-/// the route search finds nothing (the forward planner has seeds and searches of its own and
-/// reports its own verdict), its best route drives forward only with free ends, or its segments
-/// do not all certify while a forward plan does. A robot without capabilities and without a
-/// fixed end heading plans exactly as with [`plan_in`].
-///
-/// A time limit covers the whole call: the forward planner gets what the route search left.
-pub fn plan_for(world: &World, robot: &Robot, endpoints: Endpoints, config: &PlannerConfig) -> Result<AnyPlan> {
-    let started = Instant::now();
-    let forward = || plan_in(world, robot, endpoints, &config.with_time_spent(started.elapsed()));
-    match plan_maneuvers(world, robot, endpoints, config)? {
-        Maneuvers::Planned(m) if m.feasible() => Ok(AnyPlan::Maneuvers(m)),
-        Maneuvers::Planned(m) => {
-            let forward = forward()?;
-            Ok(if forward.feasible() { AnyPlan::Forward(Box::new(forward)) } else { AnyPlan::Maneuvers(m) })
-        }
-        Maneuvers::Forward | Maneuvers::NoRoute(_) => {
-            let forward = forward()?;
-            if !forward.feasible() {
-                let left = config.with_time_spent(started.elapsed());
-                if let Some(rescued) = rescue_with_route(world, robot, endpoints, &left)? {
-                    return Ok(AnyPlan::Maneuvers(rescued));
-                }
-            }
-            Ok(AnyPlan::Forward(Box::new(forward)))
-        }
-    }
 }
 
 /// Plans and certifies one segment of the route (see the module docs).
@@ -596,7 +609,8 @@ fn plan_segment(
                 Gear::Forward => robot.clone(),
                 Gear::Reverse => Robot { footprint: turned_half(&robot.footprint), ..robot.clone() },
             };
-            let clear = arcs_clear(world, &travel_robot.footprint, path, tolerance.0, tolerance.1);
+            let clear = arcs_clear(world, &travel_robot.footprint, path, tolerance.0, tolerance.1)
+                && arcs_within_limits(path, robot.max_curvature, robot.max_sharpness);
             let arcs = PlannedSegment::Drive { gear: *gear, curve: SegmentCurve::Arcs { path: path.clone(), clear } };
             let end = path.end();
             // A run already within SMOOTHING_GAIN of the Dubins distance between its end poses
@@ -638,6 +652,22 @@ pub(crate) fn arcs_clear(world: &World, footprint: &Footprint, path: &ArcPath, c
         at = motion.end(at);
         ok
     })
+}
+
+/// Relative slack on the proven curvature and sharpness bounds: rounding in κ = κ₀ + σ·s.
+const LIMIT_SLACK: Real = 1e-9;
+
+/// Whether `path` (one run in one gear) keeps within the robot's limits everywhere on the
+/// continuous curve: |κ| ≤ `kappa_max` (1/m) on every piece (exact: κ is linear along each), and,
+/// with a sharpness limit `sharpness` (1/m²), |dκ/ds| ≤ σ on every piece and no curvature jump
+/// between consecutive pieces (a jump is an infinite dκ/ds).
+pub(crate) fn arcs_within_limits(path: &ArcPath, kappa_max: Option<Real>, sharpness: Option<Real>) -> bool {
+    let kappa_ok = kappa_max.is_none_or(|k| path.max_curvature() <= k * (1.0 + LIMIT_SLACK));
+    let sharpness_ok = sharpness.is_none_or(|sigma| {
+        let scale = kappa_max.unwrap_or(1.0);
+        path.max_sharpness() <= sigma * (1.0 + LIMIT_SLACK) && path.curvature_continuous(scale * LIMIT_SLACK)
+    });
+    kappa_ok && sharpness_ok
 }
 
 #[cfg(test)]

@@ -41,6 +41,7 @@
 
 mod analytic;
 pub mod arc;
+pub mod cc;
 pub mod grid;
 pub mod reeds_shepp;
 mod shortcut;
@@ -99,6 +100,15 @@ pub struct SearchConfig {
     /// is clear and whose cost is lower (see `shortcut.rs`), as sampling planners' path
     /// simplifiers do. Off by default: the forward planner refines the route itself.
     pub shortcut: bool,
+    /// The sharpness limit σ_max (|dκ/ds|, 1/m²) for continuous-curvature routes; `None` (the
+    /// default) searches with arcs and lines, whose curvature jumps where they meet.
+    ///
+    /// With a limit, the lattice's states carry a curvature level as well as a pose, and its
+    /// primitives hold the curvature or ramp it by one level along a clothoid (|dκ/ds| ≤ σ_max);
+    /// the analytic expansions and the shortcut drive CC turns ([`cc`]). Every route then
+    /// starts and ends at κ = 0 and is curvature-continuous within each run of one gear; at a
+    /// cusp or a turn on the spot the robot stands, and its curvature is 0 there too.
+    pub max_sharpness: Option<Real>,
 }
 
 impl Default for SearchConfig {
@@ -118,6 +128,7 @@ impl Default for SearchConfig {
             cusp_penalty: ManeuverPenalties::default().cusp,
             spin_penalty: ManeuverPenalties::default().spin,
             shortcut: false,
+            max_sharpness: None,
         }
     }
 }
@@ -252,6 +263,34 @@ struct Node {
     motion: Motion,
     /// The gear of the last driven piece on the way here (`None` before the first).
     gear: Option<Gear>,
+    /// The curvature level at `pose` on a continuous-curvature lattice (κ = level · Δκ), 0
+    /// otherwise.
+    level: i32,
+}
+
+/// The curvature levels of a continuous-curvature lattice: κ_max split into `levels` steps of
+/// `dk` (1/m); a ramp primitive goes from one level to the next along a clothoid.
+#[derive(Debug, Clone, Copy)]
+struct CurvatureLevels {
+    limits: cc::CcLimits,
+    levels: i32,
+    dk: Real,
+    /// |dκ/ds| of the ramp primitives, 1/m² (≤ σ_max).
+    ramp_sharpness: Real,
+}
+
+impl CurvatureLevels {
+    fn new(limits: cc::CcLimits, step: Real) -> Self {
+        // Three levels (−κ_max, 0, κ_max), joined by full ramps: measured on the suite against
+        // levels one primitive's ramp apart (9 for the car), whose lattice is three times as
+        // large: the tracks and two rack problems ran out of 180,000 expansions there and are
+        // found in 17,000-61,000 here, at lengths within 1-3 % of the arcs' route.
+        let levels = 1;
+        // A ramp at least one primitive long, so that it leaves its cell: at σ_max, or gentler
+        // when σ_max would ramp to κ_max within less than `step`.
+        let ramp_sharpness = limits.sharpness.min(limits.kappa_max / step);
+        CurvatureLevels { limits, levels, dk: limits.kappa_max / levels as Real, ramp_sharpness }
+    }
 }
 
 /// What a motion costs the search, m: its length, times Smac's penalties for turning and
@@ -261,7 +300,7 @@ fn motion_cost(config: &SearchConfig, motion: &Motion, last_gear: Option<Gear>, 
     match *motion {
         Motion::Drive { arc, gear } => {
             let mut cost = arc.length;
-            if arc.kappa != 0.0 {
+            if arc.kappa != 0.0 || arc.sharpness != 0.0 {
                 cost *= config.non_straight_penalty;
             }
             if gear == Gear::Reverse {
@@ -286,7 +325,7 @@ fn motions_cost(config: &SearchConfig, motions: &[Motion], mut last_gear: Option
         total += motion_cost(config, m, last_gear, last_kappa);
         if let Motion::Drive { arc, gear } = m {
             last_gear = Some(*gear);
-            last_kappa = arc.kappa;
+            last_kappa = arc.kappa_end();
         }
     }
     total
@@ -472,6 +511,11 @@ pub fn hybrid_astar(
         return out;
     }
     let primitives = primitives(config, kappa_max, step, bins);
+    let cc_levels =
+        config.max_sharpness.map(|sharpness| CurvatureLevels::new(cc::CcLimits { kappa_max, sharpness }, step));
+    let cc_primitives: Vec<Vec<Motion>> = cc_levels.map_or(Vec::new(), |cc| {
+        (-cc.levels..=cc.levels).map(|level| cc_primitives_at(config, &cc, step, level, &primitives)).collect()
+    });
     // Two passes: primitives proven clear by the clearance field alone (fast, but blind within
     // its slack of about 0.15 m from walls), then, if that finds nothing, with exact parry
     // queries where the field cannot decide (complete at the lattice's resolution).
@@ -487,6 +531,8 @@ pub fn hybrid_astar(
         heuristic: &heuristic,
         bin_of: &bin_of,
         began,
+        cc: cc_levels,
+        cc_primitives: &cc_primitives,
     };
     for exact in [false, true] {
         sweeper.exact.set(exact);
@@ -561,6 +607,11 @@ struct Pass<'a> {
     heuristic: &'a dyn Fn(Pose2) -> Real,
     bin_of: &'a dyn Fn(Pose2) -> u64,
     began: Instant,
+    /// The curvature levels, for a continuous-curvature search.
+    cc: Option<CurvatureLevels>,
+    /// The primitives from each curvature level (−levels..=levels), for a continuous-curvature
+    /// search; empty otherwise.
+    cc_primitives: &'a [Vec<Motion>],
 }
 
 impl Pass<'_> {
@@ -568,22 +619,30 @@ impl Pass<'_> {
     /// mode: the route when an analytic expansion reaches the goal, else `None` with
     /// `out.stop` saying why (the expansion cap, the time limit, or every bin expanded).
     fn run(&self, out: &mut SearchOutcome, h0: Real) -> Option<Route> {
-        let (config, bin_of) = (self.config, self.bin_of);
+        let config = self.config;
         out.stop = SearchStop::Exhausted;
         let spent = out.expansions;
-        let origin = Motion::Drive { arc: Arc { kappa: 0.0, length: 0.0 }, gear: Gear::Forward };
-        let mut nodes = vec![Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None }];
+        let origin = Motion::Drive { arc: Arc::new(0.0, 0.0), gear: Gear::Forward };
+        // The robot stands at the start, so on a continuous-curvature lattice it may set off at
+        // any curvature level: one start state per level (level 0 first).
+        let levels = self.cc.map_or(0, |cc| cc.levels);
+        let start_levels = std::iter::once(0).chain((1..=levels).flat_map(|l| [l, -l]));
+        let mut nodes: Vec<Node> = start_levels
+            .map(|level| Node { pose: self.start, g: 0.0, h: h0, parent: u32::MAX, motion: origin, gear: None, level })
+            .collect();
         // Best node per bin; a bin is expanded at most once.
         let mut best: BinMap<u32> = BinMap::default();
         let mut closed: BinSet = BinSet::default();
-        best.insert(bin_of(self.start), 0);
         let mut open = BinaryHeap::new();
-        // Ties broken by insertion order, which keeps the search deterministic.
-        open.push(Reverse((Ordered(h0), 0u32)));
+        for (id, node) in nodes.iter().enumerate() {
+            best.insert(self.key(self.start, node.level), id as u32);
+            // Ties broken by insertion order, which keeps the search deterministic.
+            open.push(Reverse((Ordered(h0), id as u32)));
+        }
         let mut since_analytic = usize::MAX / 2;
         while let Some(Reverse((_, idx))) = open.pop() {
-            let (pose, h) = (nodes[idx as usize].pose, nodes[idx as usize].h);
-            if !closed.insert(bin_of(pose)) {
+            let (pose, h, level) = (nodes[idx as usize].pose, nodes[idx as usize].h, nodes[idx as usize].level);
+            if !closed.insert(self.key(pose, level)) {
                 continue;
             }
             out.expansions += 1;
@@ -624,18 +683,34 @@ impl Pass<'_> {
         let node = &nodes[idx as usize];
         let (last_gear, last_kappa) = (node.gear, kappa_of(&node.motion));
         let (sweeper, config) = (self.sweeper, self.config);
+        // On a continuous-curvature lattice a node may be mid-turn: the curvature first ramps
+        // back to 0, and the analytic path (which starts at 0) goes from there.
+        let lead_in = match self.cc {
+            Some(cc) if node.level != 0 && node.parent != u32::MAX => {
+                let ramp =
+                    cc::ramp_to_zero(node.level as Real * cc.dk, node.gear.unwrap_or(Gear::Forward), &cc.limits)?;
+                sweeper.motion_is_free(node.pose, &ramp)?;
+                Some(ramp)
+            }
+            _ => None,
+        };
+        let from = lead_in.map_or(node.pose, |m| m.end(node.pose));
         let mut motions = analytic_expansion(
             sweeper,
             config,
-            node.pose,
+            from,
             self.goal,
             self.goal_heading,
             self.kappa_max,
             last_gear,
             last_kappa,
+            node.parent == u32::MAX,
         )?;
+        if let Some(ramp) = lead_in {
+            motions.insert(0, ramp);
+        }
         let mut at = idx;
-        while at != 0 {
+        while nodes[at as usize].parent != u32::MAX {
             let n = &nodes[at as usize];
             motions.insert(0, n.motion);
             at = n.parent;
@@ -662,27 +737,100 @@ impl Pass<'_> {
     ) {
         let (pose, g) = (nodes[idx as usize].pose, nodes[idx as usize].g);
         let (parent_gear, parent_kappa) = (nodes[idx as usize].gear, kappa_of(&nodes[idx as usize].motion));
-        for motion in self.primitives {
+        let level = nodes[idx as usize].level;
+        let mut successor = |motion: &Motion| {
+            let next_level = self.level_after(motion, level);
             let next = motion.end(pose);
-            let key = (self.bin_of)(next);
+            let key = self.key(next, next_level);
             if closed.contains(&key) {
-                continue;
+                return;
             }
             let ng = g + motion_cost(self.config, motion, parent_gear, parent_kappa);
             if best.get(&key).is_some_and(|&b| nodes[b as usize].g <= ng) {
-                continue;
+                return;
             }
             let h = (self.heuristic)(next);
             if !h.is_finite() || self.sweeper.motion_is_free(pose, motion).is_none() {
-                continue;
+                return;
             }
             let id = nodes.len() as u32;
             let gear = motion.gear().or(parent_gear);
-            nodes.push(Node { pose: next, g: ng, h, parent: idx, motion: *motion, gear });
+            nodes.push(Node { pose: next, g: ng, h, parent: idx, motion: *motion, gear, level: next_level });
             best.insert(key, id);
             open.push(Reverse((Ordered(ng + h), id)));
+        };
+        let Some(cc) = self.cc else {
+            self.primitives.iter().for_each(successor);
+            return;
+        };
+        self.cc_primitives[(level + cc.levels) as usize].iter().for_each(&mut successor);
+        // A change of gear is a cusp: the robot stands there, so it may set off in the other
+        // gear at any curvature level (as HC-Reeds–Shepp paths do), not only at this one.
+        if let Some(last) = parent_gear {
+            for other in (-cc.levels..=cc.levels).filter(|&l| l != level) {
+                self.cc_primitives[(other + cc.levels) as usize]
+                    .iter()
+                    .filter(|m| m.gear().is_some_and(|g| g != last))
+                    .for_each(&mut successor);
+            }
         }
     }
+}
+
+impl Pass<'_> {
+    /// The bin of a state: its pose's bin, and on a continuous-curvature lattice its
+    /// curvature level too (a pose reached mid-turn is another state than one reached
+    /// straight: what may follow it differs).
+    fn key(&self, pose: Pose2, level: i32) -> u64 {
+        let bin = (self.bin_of)(pose);
+        match self.cc {
+            Some(cc) => bin * (2 * cc.levels as u64 + 1) + (level + cc.levels) as u64,
+            None => bin,
+        }
+    }
+
+    /// The curvature level after `motion` from a state at `level`.
+    fn level_after(&self, motion: &Motion, level: i32) -> i32 {
+        match (self.cc, motion) {
+            (Some(cc), Motion::Drive { arc, .. }) => (arc.kappa_end() / cc.dk).round() as i32,
+            _ => level,
+        }
+    }
+}
+
+/// The primitives from a state at curvature level `level` of a continuous-curvature lattice:
+/// in each gear, hold the curvature for `step` m (an arc, or a line at level 0) or ramp it to
+/// the next level along a clothoid; turns on the spot (from `arc_primitives`) only at level 0.
+fn cc_primitives_at(
+    config: &SearchConfig,
+    cc: &CurvatureLevels,
+    step: Real,
+    level: i32,
+    arc_primitives: &[Motion],
+) -> Vec<Motion> {
+    let mut gears = vec![Gear::Forward];
+    if config.reverse {
+        gears.push(Gear::Reverse);
+    }
+    let kappa = level as Real * cc.dk;
+    let mut out = Vec::with_capacity(7);
+    for gear in gears {
+        for change in [0, 1, -1] {
+            if (level + change).abs() > cc.levels {
+                continue;
+            }
+            let arc = if change == 0 {
+                Arc::new(kappa, step)
+            } else {
+                Arc::clothoid(kappa, change as Real * cc.ramp_sharpness, cc.dk / cc.ramp_sharpness)
+            };
+            out.push(Motion::Drive { arc, gear });
+        }
+    }
+    if level == 0 {
+        out.extend(arc_primitives.iter().filter(|m| matches!(m, Motion::Spin { .. })));
+    }
+    out
 }
 
 /// The motion primitives: forward arcs at 0, ±κ_max and ±κ_max/2, all `step` m long; the same
@@ -696,7 +844,7 @@ fn primitives(config: &SearchConfig, kappa_max: Real, step: Real, bins: usize) -
     }
     let mut out: Vec<Motion> = gears
         .iter()
-        .flat_map(|&gear| curvatures.iter().map(move |&kappa| Motion::Drive { arc: Arc { kappa, length: step }, gear }))
+        .flat_map(|&gear| curvatures.iter().map(move |&kappa| Motion::Drive { arc: Arc::new(kappa, step), gear }))
         .collect();
     if config.rotate_in_place {
         let bin = TAU / bins as Real;
@@ -709,7 +857,7 @@ fn primitives(config: &SearchConfig, kappa_max: Real, step: Real, bins: usize) -
 /// The steering curvature of a driven motion, 0 for a spin.
 fn kappa_of(m: &Motion) -> Real {
     match m {
-        Motion::Drive { arc, .. } => arc.kappa,
+        Motion::Drive { arc, .. } => arc.kappa_end(),
         Motion::Spin { .. } => 0.0,
     }
 }
@@ -730,7 +878,7 @@ fn merge_motions(motions: Vec<Motion>) -> Vec<Motion> {
     for m in motions {
         match (out.last_mut(), m) {
             (Some(Motion::Drive { arc: last, gear: lg }), Motion::Drive { arc, gear })
-                if *lg == gear && last.kappa == arc.kappa =>
+                if *lg == gear && last.kappa == arc.kappa && last.sharpness == 0.0 && arc.sharpness == 0.0 =>
             {
                 last.length += arc.length
             }

@@ -1,12 +1,12 @@
-//! SVG pictures of a plan: the map with the path and the swept footprint ([`plan_svg`]), the
-//! curvature and clearance along the path ([`profile_svg`]), and the optimizer's convergence
-//! ([`history_svg`]).
+//! SVG pictures of a plan: the map with the path and the swept footprint ([`plan_svg`]), several
+//! paths on one map ([`paths_svg`]) and the optimizer's convergence ([`history_svg`]); the
+//! curvature, its rate and the clearance along the path are [`super::profile_svg`]'s.
 //!
 //! The pictures are plain SVG 1.1 text with stable ids and classes (`#path`, `.obstacle`,
 //! `.footprint`, `#collision`, `.kappa`, `.clearance`, `.insertion`), so tests and scripts can
 //! pick elements out of them, and the figures in `docs/` are written by exactly these functions
 //! (`slimepath reproduce`). Coordinates are printed with two decimals: the same plan gives the
-//! same bytes.
+//! same bytes. Text uses a plain font list ([`FONT_FAMILY`]), no embedded fonts.
 //!
 //! ```
 //! use slimepath::io::{map::load_map, output::plan_svg, urdf::load_robot};
@@ -24,7 +24,7 @@
 //! # Ok::<(), slimepath::Error>(())
 //! ```
 
-use super::report::{failure_kind, output_samples, PlanReport};
+use super::report::{failure_kind, output_samples};
 use super::SAMPLE_SPACING;
 use crate::geometry::curve::ArcSample;
 use crate::geometry::polygon::rectangle_corners;
@@ -34,6 +34,10 @@ use crate::planner::Plan;
 use crate::robot::Robot;
 use crate::world::{ObstacleShape, World};
 use std::fmt::Write as _;
+
+/// The `font-family` of every picture: a plain list of fonts found on common systems, ending in
+/// the generic family, so any viewer renders the text without embedded fonts.
+pub const FONT_FAMILY: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// Escapes text for XML.
 pub(in crate::io) fn esc(s: &str) -> String {
@@ -110,6 +114,91 @@ pub fn plan_svg(world: &World, robot: &Robot, plan: &Plan, title: &str) -> Strin
     s
 }
 
+/// One path of a [`paths_svg`] picture: the plan whose certified curve is drawn and its line
+/// in the legend.
+#[derive(Debug, Clone)]
+pub struct LabelledPath<'a> {
+    /// The plan; its curve is drawn.
+    pub plan: &'a Plan,
+    /// The path's legend line (plain text).
+    pub legend: String,
+    /// Dashed rather than solid, to tell one family of paths from another.
+    pub dashed: bool,
+}
+
+/// The colours of [`paths_svg`]'s paths, in order (Okabe–Ito's colour-blind-safe palette, its
+/// yellow replaced by a brown that shows on white); the ninth path takes the first again.
+const PATH_COLOURS: [&str; 8] =
+    ["#E69F00", "#0072B2", "#009E73", "#D55E00", "#56B4E9", "#CC79A7", "#000000", "#8C510A"];
+
+/// An SVG picture of the map with several paths over it (`.path`, ids `path-INDEX`), each in
+/// its own colour, the start and goal of the first, and under the map the title and one legend
+/// line per path with a swatch of its line. Nodes and footprints are left out: with several
+/// paths they would hide the routes the picture compares.
+///
+/// ```
+/// use slimepath::io::{map::load_map, output::{paths_svg, LabelledPath}, urdf::load_robot};
+/// use slimepath::planner::{plan, PlannerConfig};
+/// use std::path::Path;
+///
+/// let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+/// let map = load_map(&root.join("maps/u-trap.ron"))?;
+/// let robot = load_robot(&root.join("robots/disc-agv.urdf"))?;
+/// let a = plan(&map, &robot, &PlannerConfig { seed: 1, ..Default::default() })?;
+/// let b = plan(&map, &robot, &PlannerConfig { seed: 2, ..Default::default() })?;
+/// let paths = [
+///     LabelledPath { plan: &a, legend: "seed 1".into(), dashed: false },
+///     LabelledPath { plan: &b, legend: "seed 2".into(), dashed: true },
+/// ];
+/// let svg = paths_svg(&map.world, &paths, "u-trap, two seeds");
+/// assert_eq!(svg.matches(r#"class="path""#).count(), 2);
+/// assert!(svg.contains("seed 2") && svg.contains("stroke-dasharray"));
+/// # Ok::<(), slimepath::Error>(())
+/// ```
+pub fn paths_svg(world: &World, paths: &[LabelledPath<'_>], title: &str) -> String {
+    let f = Frame::new(world, 800.0);
+    let mut s = String::new();
+    let line_px = 20.0;
+    let bottom = open_picture(&mut s, &f, 24.0 + line_px * paths.len() as Real);
+    draw_obstacles(&mut s, &f, world);
+    for (i, p) in paths.iter().enumerate() {
+        let colour = PATH_COLOURS[i % PATH_COLOURS.len()];
+        let dash = if p.dashed { r#" stroke-dasharray="8 5""# } else { "" };
+        let pts = f.points(output_samples(&p.plan.curve, SAMPLE_SPACING).iter().map(|q| Point::new(q.x, q.y)));
+        let _ = writeln!(
+            s,
+            r#"<polyline class="path" id="path-{i}" points="{pts}" fill="none" stroke="{colour}" stroke-width="2.2" stroke-opacity="0.9"{dash}/>"#
+        );
+    }
+    if let Some(first) = paths.first() {
+        for (id, q, fill) in
+            [("start", first.plan.endpoints.start, "#0a7d32"), ("goal", first.plan.endpoints.goal, "#c62828")]
+        {
+            let (cx, cy) = f.px(q);
+            let _ = writeln!(s, r#"<circle id="{id}" cx="{cx:.2}" cy="{cy:.2}" r="6" fill="{fill}"/>"#);
+        }
+    }
+    let ly = bottom + 24.0;
+    let _ = writeln!(s, r#"<text x="{:.1}" y="{ly:.1}" font-size="14">{}</text>"#, f.margin, esc(title));
+    for (i, p) in paths.iter().enumerate() {
+        let y = ly + line_px * (i + 1) as Real;
+        let colour = PATH_COLOURS[i % PATH_COLOURS.len()];
+        let dash = if p.dashed { r#" stroke-dasharray="8 5""# } else { "" };
+        let _ = writeln!(
+            s,
+            r#"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="{colour}" stroke-width="3"{dash}/><text x="{:.1}" y="{y:.1}" font-size="13">{}</text>"#,
+            f.margin,
+            y - 4.5,
+            f.margin + 34.0,
+            y - 4.5,
+            f.margin + 42.0,
+            esc(&p.legend)
+        );
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
 /// Opens a picture of `f`'s map with `legend_px` of room below it for the legend: the `<svg>`
 /// element, a white background and the map's bounds (`#bounds`). Returns the y of the map's
 /// lower edge, px, from which the caller writes its legend. The caller closes the `<svg>`.
@@ -117,7 +206,7 @@ pub(in crate::io) fn open_picture(s: &mut String, f: &Frame, legend_px: Real) ->
     let (w, h) = f.size(legend_px);
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="sans-serif">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.0} {h:.0}" font-family="{FONT_FAMILY}">"#
     );
     let _ = writeln!(s, r#"<rect x="0" y="0" width="{w:.0}" height="{h:.0}" fill="white"/>"#);
     let (x0, y0) = f.px(Point::new(f.min.x, f.max.y));
@@ -251,197 +340,6 @@ pub fn sample_clearances(world: &World, robot: &Robot, samples: &[ArcSample], ca
         .collect()
 }
 
-/// The layout of [`profile_svg`]: two panels over arc length, curvature on top, clearance
-/// below, all sizes in px.
-struct Profile {
-    /// Picture width.
-    w: Real,
-    /// Left margin (axis labels).
-    ml: Real,
-    /// Right margin.
-    mr: Real,
-    /// Top of the curvature panel.
-    mt: Real,
-    /// Panel height.
-    panel: Real,
-    /// Top of the clearance panel.
-    top2: Real,
-    /// Path length, m (the s axis spans it).
-    length: Real,
-    /// |κ| at the curvature panel's edge, 1/m.
-    kscale: Real,
-    /// Clearance at the clearance panel's top, m.
-    cmax: Real,
-}
-
-impl Profile {
-    /// x of arc length `s` (m).
-    fn xs(&self, s: Real) -> Real {
-        self.ml + (self.w - self.ml - self.mr) * s / self.length
-    }
-
-    /// y of curvature `k` (1/m) in the top panel.
-    fn y_k(&self, k: Real) -> Real {
-        self.mt + self.panel / 2.0 - (self.panel / 2.0) * (k / self.kscale)
-    }
-
-    /// y of clearance `c` (m) in the bottom panel.
-    fn y_c(&self, c: Real) -> Real {
-        self.top2 + self.panel - self.panel * (c / self.cmax)
-    }
-
-    /// A vertical axis title, centred on `y`, left of the panel.
-    fn y_label(&self, out: &mut String, label: &str, y: Real) {
-        let x = self.ml - 40.0;
-        let _ = writeln!(
-            out,
-            r#"<text x="{x:.1}" y="{y:.1}" font-size="12" transform="rotate(-90 {x:.1} {y:.1})" text-anchor="middle">{label}</text>"#
-        );
-    }
-}
-
-/// The path's profile along its arc length, as an SVG: signed curvature κ(s) with the limit
-/// ±κ_max as dashed lines (the parts above it drawn red), and the footprint's clearance to the
-/// nearest obstacle at each sample (capped at 2 m) with the smallest marked. The picture a
-/// controls engineer checks before driving a path.
-pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &str) -> String {
-    const CAP: Real = 2.0;
-    let samples = &report.samples;
-    let clear = sample_clearances(world, robot, samples, CAP);
-    let (w, ml, mr, mt, panel, gap) = (820.0, 70.0, 20.0, 40.0, 200.0, 50.0);
-    let h = mt + 2.0 * panel + gap + 50.0;
-    let length = samples.last().map_or(1.0, |s| s.s).max(1e-9);
-    let kmax_seen = samples.iter().map(|s| s.kappa.abs()).fold(0.0, Real::max);
-    let kscale = (report.curvature_limit.unwrap_or(0.0) * 1.25).max(kmax_seen * 1.05).max(1e-6);
-    let cmax = clear.iter().copied().fold(0.0, Real::max).max(0.05);
-    let lay = Profile { w, ml, mr, mt, panel, top2: mt + panel + gap, length, kscale, cmax };
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
-    );
-    let _ = writeln!(out, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
-    let _ = writeln!(out, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
-    for top in [mt, lay.top2] {
-        let _ = writeln!(
-            out,
-            r##"<rect x="{ml}" y="{top}" width="{}" height="{panel}" fill="none" stroke="#333"/>"##,
-            w - ml - mr
-        );
-    }
-    curvature_panel(&mut out, &lay, samples, report.curvature_limit);
-    clearance_panel(&mut out, &lay, samples, &clear);
-    // The s axis, under both panels.
-    let top2 = lay.top2;
-    for k in 0..=5 {
-        let s = length * k as Real / 5.0;
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="middle">{s:.1}</text>"#,
-            lay.xs(s),
-            top2 + panel + 16.0
-        );
-    }
-    let _ = writeln!(
-        out,
-        r#"<text x="{:.1}" y="{:.1}" font-size="12" text-anchor="middle">arc length s (m) · {} · clearance of the footprint to obstacles, samples every ≤ 5 cm, capped at {CAP} m</text>"#,
-        (ml + w - mr) / 2.0,
-        top2 + panel + 36.0,
-        if report.feasible { "certified feasible" } else { "NOT feasible" }
-    );
-    out.push_str("</svg>\n");
-    out
-}
-
-/// The top panel of [`profile_svg`]: κ(s), the zero line, the ±`limit` lines and the samples
-/// above the limit in red.
-fn curvature_panel(out: &mut String, lay: &Profile, samples: &[ArcSample], limit: Option<Real>) {
-    let (ml, mr, w, mt, panel) = (lay.ml, lay.mr, lay.w, lay.mt, lay.panel);
-    let _ = writeln!(
-        out,
-        r##"<line x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#bbb"/>"##,
-        w - mr,
-        lay.y_k(0.0),
-        lay.y_k(0.0)
-    );
-    if let Some(l) = limit {
-        for k in [l, -l] {
-            let _ = writeln!(
-                out,
-                r##"<line class="limit" x1="{ml}" x2="{}" y1="{:.2}" y2="{:.2}" stroke="#c62828" stroke-dasharray="6 4"/>"##,
-                w - mr,
-                lay.y_k(k),
-                lay.y_k(k)
-            );
-        }
-        let _ = writeln!(
-            out,
-            r##"<text x="{:.1}" y="{:.1}" font-size="11" fill="#c62828" text-anchor="end">±{l:.3} 1/m limit</text>"##,
-            w - mr - 4.0,
-            lay.y_k(l) - 4.0
-        );
-    }
-    let pts: Vec<String> = samples.iter().map(|s| format!("{:.2},{:.2}", lay.xs(s.s), lay.y_k(s.kappa))).collect();
-    let _ = writeln!(
-        out,
-        r##"<polyline class="kappa" points="{}" fill="none" stroke="#1f6feb" stroke-width="1.5"/>"##,
-        pts.join(" ")
-    );
-    if let Some(l) = limit {
-        for s in samples.iter().filter(|s| s.kappa.abs() > l) {
-            let _ = writeln!(
-                out,
-                r##"<circle class="over" cx="{:.2}" cy="{:.2}" r="2" fill="#c62828"/>"##,
-                lay.xs(s.s),
-                lay.y_k(s.kappa)
-            );
-        }
-    }
-    lay.y_label(out, "κ (1/m)", mt + panel / 2.0);
-    for k in [lay.kscale, 0.0, -lay.kscale] {
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{k:.2}</text>"#,
-            ml - 6.0,
-            lay.y_k(k) + 4.0
-        );
-    }
-}
-
-/// The bottom panel of [`profile_svg`]: the clearance at each sample, its minimum marked.
-fn clearance_panel(out: &mut String, lay: &Profile, samples: &[ArcSample], clear: &[Real]) {
-    let (ml, mr, w, top2, panel) = (lay.ml, lay.mr, lay.w, lay.top2, lay.panel);
-    let pts: Vec<String> =
-        samples.iter().zip(clear).map(|(s, c)| format!("{:.2},{:.2}", lay.xs(s.s), lay.y_c(*c))).collect();
-    let _ = writeln!(
-        out,
-        r##"<polyline class="clearance" points="{}" fill="none" stroke="#0a7d32" stroke-width="1.5"/>"##,
-        pts.join(" ")
-    );
-    if let Some((j, c)) = clear.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)) {
-        let s = samples[j].s;
-        // The label goes left of the mark in the right third, so it stays inside the picture.
-        let (dx, anchor) = if lay.xs(s) > ml + (w - ml - mr) * 2.0 / 3.0 { (-6.0, "end") } else { (6.0, "start") };
-        let _ = writeln!(
-            out,
-            r##"<circle class="min-clearance" cx="{:.2}" cy="{:.2}" r="4" fill="none" stroke="#c62828" stroke-width="2"/><text x="{:.2}" y="{:.2}" font-size="11" fill="#c62828" text-anchor="{anchor}">min {c:.3} m at s = {s:.2} m</text>"##,
-            lay.xs(s),
-            lay.y_c(*c),
-            lay.xs(s) + dx,
-            (lay.y_c(*c) - 6.0).max(top2 + 12.0)
-        );
-    }
-    lay.y_label(out, "clearance (m)", top2 + panel / 2.0);
-    for c in [lay.cmax, 0.0] {
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.1}" y="{:.1}" font-size="11" text-anchor="end">{c:.2}</text>"#,
-            ml - 6.0,
-            lay.y_c(c) + 4.0
-        );
-    }
-}
-
 /// The layout of [`history_svg`]: iterations along x (runs one after another), best fitness on
 /// a log scale along y, sizes in px.
 struct Chart {
@@ -488,7 +386,7 @@ pub fn history_svg(history: &[(String, ConvergenceHistory)], title: &str) -> Str
     let mut s = String::new();
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}">"#
     );
     let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
     let _ = writeln!(s, r#"<text x="{ml}" y="24" font-size="15">{}</text>"#, esc(title));
