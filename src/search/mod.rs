@@ -42,13 +42,16 @@
 mod analytic;
 pub mod arc;
 pub mod cc;
+mod config;
 pub mod grid;
+mod primitives;
 pub mod reeds_shepp;
 mod shortcut;
 mod sweep;
 
 pub use analytic::dubins_length;
 pub use arc::{Arc, ArcPath, Gear, Motion, Pose2, Route, RouteSegment};
+pub use config::{ManeuverPenalties, SearchConfig};
 pub use grid::{ClearanceField, DistanceGrid};
 
 use crate::geometry::{Point, Real};
@@ -56,132 +59,12 @@ use crate::robot::Footprint;
 use crate::world::World;
 use analytic::{analytic_expansion, dubins};
 use grid::Ordered;
+use primitives::{cc_primitives_at, primitives, CurvatureLevels};
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap, HashSet};
 use std::f64::consts::TAU;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 use sweep::Sweeper;
-
-/// Settings of [`hybrid_astar`]. The defaults follow Nav2's Smac Hybrid-A* where they apply.
-#[derive(Debug, Clone)]
-pub struct SearchConfig {
-    /// Heading bins over 2π (Smac: 72, i.e. 5°).
-    pub heading_bins: usize,
-    /// Cell size, m; `None` picks one from the turning radius, the footprint and the map size.
-    pub cell_size: Option<Real>,
-    /// Multiplier on the length of turning primitives (Smac's `non_straight_penalty`), ≥ 1.
-    pub non_straight_penalty: Real,
-    /// Added per change of turning direction, times the primitive length (Smac's
-    /// `change_penalty`).
-    pub change_penalty: Real,
-    /// Analytic expansions are tried every `max(1, h / (ratio · primitive length))`
-    /// expansions, where h is the node's heuristic (Smac's `analytic_expansion_ratio`).
-    pub analytic_expansion_ratio: Real,
-    /// Stop after this many expansions.
-    pub max_expansions: usize,
-    /// Stop after this much wall-clock time (checked every 256 expansions; the result is then
-    /// still deterministic only when the expansion cap is reached first).
-    pub time_limit: Option<Duration>,
-    /// Clearance (m) a primitive must keep from every obstacle.
-    pub margin: Real,
-    /// Whether the robot may drive backwards: reverse primitives and Reeds–Shepp analytic
-    /// expansions (Smac's `REEDS_SHEPP` motion model).
-    pub reverse: bool,
-    /// Whether the robot may turn on the spot: rotation primitives of one heading bin and
-    /// spin–straight–spin analytic expansions.
-    pub rotate_in_place: bool,
-    /// Multiplier on the length of reverse primitives (Smac's `reverse_penalty`), ≥ 1.
-    pub reverse_penalty: Real,
-    /// Added per change of gear (a cusp: stopping and driving the other way), m.
-    pub cusp_penalty: Real,
-    /// Cost of turning on the spot, m per rad.
-    pub spin_penalty: Real,
-    /// Shorten the found route by replacing stretches of it with analytic paths whose sweep
-    /// is clear and whose cost is lower (see `shortcut.rs`), as sampling planners' path
-    /// simplifiers do. Off by default: the forward planner refines the route itself.
-    pub shortcut: bool,
-    /// The sharpness limit σ_max (|dκ/ds|, 1/m²) for continuous-curvature routes; `None` (the
-    /// default) searches with arcs and lines, whose curvature jumps where they meet.
-    ///
-    /// With a limit, the lattice's states carry a curvature level as well as a pose, and its
-    /// primitives hold the curvature or ramp it by one level along a clothoid (|dκ/ds| ≤ σ_max);
-    /// the analytic expansions and the shortcut drive CC turns ([`cc`]). Every route then
-    /// starts and ends at κ = 0 and is curvature-continuous within each run of one gear; at a
-    /// cusp or a turn on the spot the robot stands, and its curvature is 0 there too.
-    pub max_sharpness: Option<Real>,
-}
-
-impl Default for SearchConfig {
-    fn default() -> Self {
-        SearchConfig {
-            heading_bins: 72,
-            cell_size: None,
-            non_straight_penalty: 1.05,
-            change_penalty: 0.0,
-            analytic_expansion_ratio: 3.5,
-            max_expansions: 500_000,
-            time_limit: None,
-            margin: 1e-6,
-            reverse: false,
-            rotate_in_place: false,
-            reverse_penalty: ManeuverPenalties::default().reverse,
-            cusp_penalty: ManeuverPenalties::default().cusp,
-            spin_penalty: ManeuverPenalties::default().spin,
-            shortcut: false,
-            max_sharpness: None,
-        }
-    }
-}
-
-/// What reversing and turning on the spot cost the search beyond their length: the weights a
-/// Nav2 user sets on Smac's Reeds–Shepp model (`reverse_penalty`, and a penalty per change of
-/// direction) plus a cost per radian turned on the spot.
-///
-/// The defaults keep the search after the *shortest* route while still making every cusp and
-/// every turn on the spot pay: a cusp costs as much as driving 0.5 m, a half turn on the spot
-/// as much as 0.31 m. Reverse length costs the same as forward length (multiplier 1.0): on the
-/// reversing suite (`maps/reverse/`) Smac's multiplier of 2 made routes up to 21 % longer than
-/// OMPL's Reeds–Shepp BIT* by avoiding reversing that would have shortened them. A robot that
-/// should avoid reversing (a tricycle AGV with one rear sensor, say) raises `reverse`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ManeuverPenalties {
-    /// Multiplier on reverse length, ≥ 1.
-    pub reverse: Real,
-    /// Cost of each change of gear (cusp), m ≥ 0.
-    pub cusp: Real,
-    /// Cost per radian turned on the spot, m/rad ≥ 0.
-    pub spin: Real,
-}
-
-impl Default for ManeuverPenalties {
-    fn default() -> Self {
-        ManeuverPenalties { reverse: 1.0, cusp: 0.5, spin: 0.1 }
-    }
-}
-
-impl ManeuverPenalties {
-    /// Checks the ranges: `reverse` at least 1 (below 1 reversing would be cheaper than driving
-    /// forward, and the Reeds–Shepp heuristic would overestimate), the others finite and ≥ 0.
-    ///
-    /// # Errors
-    /// [`crate::Error::InvalidConfig`] naming the weight (`reverse_penalty`, `cusp_penalty`,
-    /// `spin_penalty`).
-    pub fn validate(&self) -> crate::Result<()> {
-        let bad = |field: &str, v: Real, lo: Real| {
-            crate::Error::config(field, format!("{v} is out of range: allowed a finite number of at least {lo}"))
-        };
-        if !(self.reverse.is_finite() && self.reverse >= 1.0) {
-            return Err(bad("reverse_penalty", self.reverse, 1.0));
-        }
-        if !(self.cusp.is_finite() && self.cusp >= 0.0) {
-            return Err(bad("cusp_penalty", self.cusp, 0.0));
-        }
-        if !(self.spin.is_finite() && self.spin >= 0.0) {
-            return Err(bad("spin_penalty", self.spin, 0.0));
-        }
-        Ok(())
-    }
-}
 
 /// Why [`hybrid_astar`] stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -266,31 +149,6 @@ struct Node {
     /// The curvature level at `pose` on a continuous-curvature lattice (κ = level · Δκ), 0
     /// otherwise.
     level: i32,
-}
-
-/// The curvature levels of a continuous-curvature lattice: κ_max split into `levels` steps of
-/// `dk` (1/m); a ramp primitive goes from one level to the next along a clothoid.
-#[derive(Debug, Clone, Copy)]
-struct CurvatureLevels {
-    limits: cc::CcLimits,
-    levels: i32,
-    dk: Real,
-    /// |dκ/ds| of the ramp primitives, 1/m² (≤ σ_max).
-    ramp_sharpness: Real,
-}
-
-impl CurvatureLevels {
-    fn new(limits: cc::CcLimits, step: Real) -> Self {
-        // Three levels (−κ_max, 0, κ_max), joined by full ramps: measured on the suite against
-        // levels one primitive's ramp apart (9 for the car), whose lattice is three times as
-        // large: the tracks and two rack problems ran out of 180,000 expansions there and are
-        // found in 17,000-61,000 here, at lengths within 1-3 % of the arcs' route.
-        let levels = 1;
-        // A ramp at least one primitive long, so that it leaves its cell: at σ_max, or gentler
-        // when σ_max would ramp to κ_max within less than `step`.
-        let ramp_sharpness = limits.sharpness.min(limits.kappa_max / step);
-        CurvatureLevels { limits, levels, dk: limits.kappa_max / levels as Real, ramp_sharpness }
-    }
 }
 
 /// What a motion costs the search, m: its length, times Smac's penalties for turning and
@@ -796,62 +654,6 @@ impl Pass<'_> {
             _ => level,
         }
     }
-}
-
-/// The primitives from a state at curvature level `level` of a continuous-curvature lattice:
-/// in each gear, hold the curvature for `step` m (an arc, or a line at level 0) or ramp it to
-/// the next level along a clothoid; turns on the spot (from `arc_primitives`) only at level 0.
-fn cc_primitives_at(
-    config: &SearchConfig,
-    cc: &CurvatureLevels,
-    step: Real,
-    level: i32,
-    arc_primitives: &[Motion],
-) -> Vec<Motion> {
-    let mut gears = vec![Gear::Forward];
-    if config.reverse {
-        gears.push(Gear::Reverse);
-    }
-    let kappa = level as Real * cc.dk;
-    let mut out = Vec::with_capacity(7);
-    for gear in gears {
-        for change in [0, 1, -1] {
-            if (level + change).abs() > cc.levels {
-                continue;
-            }
-            let arc = if change == 0 {
-                Arc::new(kappa, step)
-            } else {
-                Arc::clothoid(kappa, change as Real * cc.ramp_sharpness, cc.dk / cc.ramp_sharpness)
-            };
-            out.push(Motion::Drive { arc, gear });
-        }
-    }
-    if level == 0 {
-        out.extend(arc_primitives.iter().filter(|m| matches!(m, Motion::Spin { .. })));
-    }
-    out
-}
-
-/// The motion primitives: forward arcs at 0, ±κ_max and ±κ_max/2, all `step` m long; the same
-/// in reverse when the robot may reverse; and turns of one heading bin each way on the spot
-/// when it may turn in place.
-fn primitives(config: &SearchConfig, kappa_max: Real, step: Real, bins: usize) -> Vec<Motion> {
-    let curvatures = [0.0, kappa_max, -kappa_max, 0.5 * kappa_max, -0.5 * kappa_max];
-    let mut gears = vec![Gear::Forward];
-    if config.reverse {
-        gears.push(Gear::Reverse);
-    }
-    let mut out: Vec<Motion> = gears
-        .iter()
-        .flat_map(|&gear| curvatures.iter().map(move |&kappa| Motion::Drive { arc: Arc::new(kappa, step), gear }))
-        .collect();
-    if config.rotate_in_place {
-        let bin = TAU / bins as Real;
-        out.push(Motion::Spin { angle: bin });
-        out.push(Motion::Spin { angle: -bin });
-    }
-    out
 }
 
 /// The steering curvature of a driven motion, 0 for a spin.
