@@ -554,6 +554,23 @@ fn clamped_spline_slopes(
         d[1] = end.unwrap_or_else(|| 2.0 * d0 - d[0]);
         return;
     }
+    spline_rows(t, p, v, d, scratch, (start, end));
+}
+
+/// The tridiagonal system of C2 cubic-spline slopes for K ≥ 3 knots, each end clamped to its
+/// slope or not-a-knot (`None`), solved by the Thomas algorithm into `d` with `scratch` as the
+/// work rows. Rows: a[i] d[i-1] + b[i] d[i] + c[i] d[i+1] = r[i].
+fn spline_rows(
+    t: &[Real],
+    p: &[Point],
+    v: impl Fn(&Point) -> Real,
+    d: &mut [Real],
+    scratch: &mut Vec<Real>,
+    (start, end): (Option<Real>, Option<Real>),
+) {
+    let k = t.len();
+    let h = |i: usize| t[i + 1] - t[i];
+    let delta = |i: usize| (v(&p[i + 1]) - v(&p[i])) / h(i);
     scratch.clear();
     scratch.resize(4 * k, 0.0);
     let (a, rest) = scratch.split_at_mut(k);
@@ -723,36 +740,8 @@ fn spline_slopes(t: &[Real], p: &[Point], v: impl Fn(&Point) -> Real, d: &mut [R
         d[2] = d1 + c * h1;
         return;
     }
-    // Rows: a[i] d[i-1] + b[i] d[i] + c[i] d[i+1] = r[i].
-    scratch.clear();
-    scratch.resize(4 * k, 0.0);
-    let (a, rest) = scratch.split_at_mut(k);
-    let (b, rest) = rest.split_at_mut(k);
-    let (c, r) = rest.split_at_mut(k);
-    let span0 = t[2] - t[0];
-    b[0] = h(1);
-    c[0] = span0;
-    r[0] = ((h(0) + 2.0 * span0) * h(1) * delta(0) + h(0) * h(0) * delta(1)) / span0;
-    for i in 1..k - 1 {
-        a[i] = h(i);
-        b[i] = 2.0 * (h(i - 1) + h(i));
-        c[i] = h(i - 1);
-        r[i] = 3.0 * (h(i) * delta(i - 1) + h(i - 1) * delta(i));
-    }
-    let spann = t[k - 1] - t[k - 3];
-    a[k - 1] = spann;
-    b[k - 1] = h(k - 3);
-    r[k - 1] = (h(k - 2) * h(k - 2) * delta(k - 3) + (2.0 * spann + h(k - 2)) * h(k - 3) * delta(k - 2)) / spann;
-    // Forward sweep.
-    for i in 1..k {
-        let m = a[i] / b[i - 1];
-        b[i] -= m * c[i - 1];
-        r[i] -= m * r[i - 1];
-    }
-    d[k - 1] = r[k - 1] / b[k - 1];
-    for i in (0..k - 1).rev() {
-        d[i] = (r[i] - c[i] * d[i + 1]) / b[i];
-    }
+    // Both ends not-a-knot: the same rows and sweep as a clamped spline with neither clamped.
+    spline_rows(t, p, v, d, scratch, (None, None));
 }
 
 #[cfg(test)]
