@@ -73,6 +73,30 @@ fn a_cc_plan_round_trips_through_check_as_json_csv_and_geojson() {
     }
 }
 
+/// With `--smooth-route` the car's route on `blocks-1-car` is refined into a smooth curve whose
+/// |dκ/ds| the certifier bounds within σ_max; `check` re-certifies that report with the same
+/// proof and agrees (exit 0, the segment's bound the report's), where it used to refuse every
+/// smooth segment of a robot with a sharpness limit.
+#[test]
+fn check_agrees_with_plan_on_a_smooth_refined_route() {
+    let d = tmpdir("cc-smooth-check");
+    let (map, robot) = (map_path("suite/blocks-1-car.ron"), robot_path(CAR));
+    let out = d.join("plan.json");
+    let o = plan_cli(&map, &robot, &["--seed", "1", "--smooth-route", "--out", s(&out), "-q"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(report["segments"][0]["kind"], "curve", "the refined curve is kept here");
+    assert_eq!(report["sharpness_proof"], "bound");
+    let bound = report["max_sharpness"].as_f64().unwrap();
+    assert!(bound <= sigma(), "{bound}");
+    let o = check_cli(&map, &robot, &out);
+    assert_eq!(code(&o), 0, "{}\n{}", stderr(&o), common::stdout(&o));
+    let seg = &common::json(&o)["segments"][0];
+    assert_eq!(seg["certified"], "hermite-nodes");
+    assert_eq!(seg["sharpness_proof"], "bound");
+    assert!((seg["max_sharpness"].as_f64().unwrap() - bound).abs() < 1e-9, "{seg}");
+}
+
 /// Every sample of a CC plan, forward only or with a cusp, has |dκ/ds| ≤ σ_max, and within each
 /// run κ changes between consecutive samples by at most σ_max times the distance between them
 /// (no jump), the rate the samples carry being the finite difference of their curvature. The

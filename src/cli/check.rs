@@ -14,11 +14,12 @@
 //!   (`by`), or `unproven` with `why`;
 //! - `length`, `min_clearance` (proven lower bound), `min_clearance_sampled` (m);
 //!   `max_curvature`, `max_curvature_bound`, `curvature_limit` (1/m);
-//! - `sharpness_limit` (the robot's σ_max, 1/m²) and `sharpness_proof`: always `unproven` for a
-//!   forward curve, whose certificate bounds κ but not dκ/ds, so the sharpness limit is not
-//!   part of this verdict (as it is not part of `plan`'s for a forward curve). A segmented
-//!   plan's report, and samples with directions, are certified against it (see
-//!   [`slimepath::io::maneuver_out::check_report`]);
+//! - `sharpness_limit` (the robot's σ_max, 1/m²), `sharpness_proof` and `max_sharpness`: for a
+//!   robot with σ_max the certificate proves |dκ/ds| on the forward curve (`bound`, with the
+//!   bound in 1/m²; `curvature-jump` where κ jumps at a knot) and `verdicts` gains `sharpness`,
+//!   part of `feasible` as it is in `plan`'s; `unproven` (and no bound) for a robot without
+//!   one. A segmented plan's report, and samples with directions, are certified against it
+//!   too (see [`slimepath::io::maneuver_out::check_report`]);
 //! - `padding` (m), `start`, `goal`, `start_heading`, `goal_heading`: what was certified for;
 //! - `failure`: one word for why it is not feasible, `null` when it is;
 //! - for samples: `deviation_bound` (m) and `polyline`, the polyline's own verdict.
@@ -135,6 +136,18 @@ fn report(
     padding: f64,
 ) -> serde_json::Value {
     let (cert, ends) = (&checked.certificate, &checked.endpoints);
+    // For a robot with a sharpness limit the certificate proves dκ/ds (or finds a κ jump, an
+    // infinite bound); for one without, nothing is proven about it.
+    let sharpness_proof = match cert.max_sharpness_bound {
+        Some(b) if b.is_finite() => slimepath::maneuver::SharpnessProof::Bound,
+        Some(_) => slimepath::maneuver::SharpnessProof::CurvatureJump,
+        None => slimepath::maneuver::SharpnessProof::Unproven,
+    };
+    let mut verdicts =
+        serde_json::json!({"collision": cert.collision, "bounds": cert.bounds, "curvature": cert.curvature});
+    if sharpness_limit.is_some() {
+        verdicts["sharpness"] = serde_json::json!(cert.sharpness);
+    }
     let mut doc = serde_json::json!({
         "certified": checked.certified.name(),
         "feasible": cert.feasible(),
@@ -145,7 +158,8 @@ fn report(
         "max_curvature_bound": cert.max_curvature_bound,
         "curvature_limit": curvature_limit,
         "sharpness_limit": sharpness_limit,
-        "sharpness_proof": slimepath::maneuver::SharpnessProof::Unproven,
+        "sharpness_proof": sharpness_proof,
+        "max_sharpness": cert.max_sharpness_bound.filter(|b| b.is_finite()),
         "min_clearance": cert.min_clearance,
         "min_clearance_sampled": cert.min_clearance_sampled,
         "padding": padding,
@@ -154,7 +168,7 @@ fn report(
         "start_heading": ends.headings.start,
         "goal_heading": ends.headings.goal,
         "failure": output::failure_kind(cert),
-        "verdicts": {"collision": cert.collision, "bounds": cert.bounds, "curvature": cert.curvature},
+        "verdicts": verdicts,
     });
     if let (Some(d), Some(p)) = (doc.as_object_mut(), &checked.polyline) {
         let c = &p.certificate;

@@ -10,9 +10,11 @@
 //!   ([`segment_curvature_rate`], from the first three derivatives of the cubic), which the
 //!   samples carry. Where two segments meet, κ may jump: a PCHIP curve is only C1, so its κ
 //!   generally jumps at every inner knot; a C2 spline's does not ([`smooth_run_sharpness`]
-//!   finds the jumps exactly, from both segments' values at the knot). Without a jump, no bound
-//!   on |dκ/ds| between the samples is proven (the certifier bounds κ, not dκ/ds), so the
-//!   verdict is [`SharpnessProof::Unproven`]: the largest sampled value is not a bound.
+//!   finds the jumps exactly, from both segments' values at the knot). Without a jump, the bound
+//!   is the certifier's (`Certificate::max_sharpness_bound`, Bernstein bounds of dκ/ds, computed
+//!   for a robot with a sharpness limit: [`SharpnessProof::Bound`]); without that, nothing
+//!   between the samples is proven ([`SharpnessProof::Unproven`]: the largest sampled value is
+//!   not a bound).
 
 use crate::geometry::curve::{segment_arc_length, ArcSample, PathCurve, Segment};
 use crate::geometry::{Point, Real};

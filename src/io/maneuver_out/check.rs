@@ -19,7 +19,8 @@ use crate::certify::{certify, CertifyConfig};
 use crate::geometry::curve::{EndHeadings, PathCurve};
 use crate::geometry::{Point, Real};
 use crate::maneuver::{
-    arc_run_sharpness, first_sharpness_violation, jump_tolerance, turned_half, SharpnessProof, SharpnessViolation,
+    arc_run_sharpness, first_sharpness_violation, jump_tolerance, smooth_run_sharpness, turned_half, SharpnessProof,
+    SharpnessViolation,
 };
 use crate::robot::Robot;
 use crate::search::{prove_motion_clear, ArcPath, Gear, Motion, Pose2};
@@ -44,7 +45,8 @@ pub struct SegmentVerdict {
     /// Proven largest |dκ/ds|, 1/m²: exact on arcs, lines and clothoid pieces with no
     /// curvature jump, 0 for a rotation, `null` otherwise (see `sharpness_proof`).
     pub max_sharpness: Option<Real>,
-    /// `exact`, `curvature-jump` or `unproven` (a smooth curve).
+    /// `exact`, `bound` (a smooth curve's proven bound, for a robot with a sharpness limit),
+    /// `curvature-jump` or `unproven` (a smooth curve of a robot without one).
     pub sharpness_proof: SharpnessProof,
     /// For a robot with a sharpness limit, where the segment first breaks it: the piece, the
     /// arc length from the start of the plan (m) and the amount.
@@ -215,8 +217,9 @@ impl Checker<'_> {
     }
 
     /// A smooth curve's verdict: certified on the continuous curve, or not feasible (length 0,
-    /// κ infinite) when the recorded nodes do not make a curve. Its dκ/ds is not proven, so for
-    /// a robot with a sharpness limit it is not feasible.
+    /// κ infinite) when the recorded nodes do not make a curve. For a robot with a sharpness
+    /// limit the certificate also proves |dκ/ds| ≤ σ_max (Bernstein bounds, no κ jump at a
+    /// knot), the same proof `plan` kept the curve by.
     fn curve(&self, direction: i8, curve: Option<PathCurve>) -> (SegmentVerdict, Vec<String>) {
         let Some(curve) = curve else {
             let verdict = SegmentVerdict::new(direction, "hermite-nodes", false, 0.0, Real::INFINITY);
@@ -228,13 +231,16 @@ impl Checker<'_> {
             let limit = self.robot.max_curvature;
             reasons.push(crate::io::output::failure_message(&c, limit, self.world));
         }
-        if let Some(sigma) = self.robot.max_sharpness {
-            reasons.push(format!(
-                "the sharpness of a smooth curve is not proven, and the robot's limit is {sigma:.4} 1/m²"
-            ));
-        }
-        let feasible = c.feasible() && drives(direction) && self.robot.max_sharpness.is_none();
-        (SegmentVerdict::new(direction, "hermite-nodes", feasible, c.length, c.max_curvature), reasons)
+        let feasible = c.feasible() && drives(direction);
+        // What the report writer says of the same curve: the certificate's bound, or the jump.
+        let tolerance = jump_tolerance(self.robot.max_curvature);
+        let sharpness = smooth_run_sharpness(&curve, &[], tolerance, c.max_sharpness_bound);
+        let verdict = SegmentVerdict {
+            max_sharpness: sharpness.max_sharpness,
+            sharpness_proof: sharpness.proof,
+            ..SegmentVerdict::new(direction, "hermite-nodes", feasible, c.length, c.max_curvature)
+        };
+        (verdict, reasons)
     }
 
     /// The search's arcs, lines and clothoid pieces: each piece must have a length that is not

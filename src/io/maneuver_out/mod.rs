@@ -96,12 +96,13 @@ pub struct ManeuverReport {
     /// 1/m.
     pub curvature_limit: Option<Real>,
     /// Proven upper bound on |dκ/ds| within the runs, 1/m²: exact on arcs, lines and clothoid
-    /// pieces (the largest |sharpness| of a piece); null when a run's κ jumps (dκ/ds is
-    /// infinite there: see `curvature_jumps`) or a run is a smooth curve (not proven). A
+    /// pieces (the largest |sharpness| of a piece), the certifier's bound on a smooth curve of a
+    /// robot with a sharpness limit; null when a run's κ jumps (dκ/ds is infinite there: see
+    /// `curvature_jumps`) or a smooth curve's rate is not proven (no limit to prove it for). A
     /// change of κ at a stop is not driven and not counted.
     #[serde(default)]
     pub max_sharpness: Option<Real>,
-    /// How `max_sharpness` is known: `exact`, `curvature-jump` or `unproven`.
+    /// How `max_sharpness` is known: `exact`, `bound`, `curvature-jump` or `unproven`.
     #[serde(default)]
     pub sharpness_proof: SharpnessProof,
     /// The largest |dκ/ds| at the samples, 1/m²: not a bound on a smooth curve, and blind to

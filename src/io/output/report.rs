@@ -133,12 +133,12 @@ pub struct PlanReport {
     /// 1/m; null when unconstrained.
     pub curvature_limit: Option<Real>,
     /// Proven upper bound on |dκ/ds| over the whole curve, 1/m²; null when none is proven (see
-    /// `sharpness_proof`). A smooth curve's is never proven yet: the certifier bounds κ, not
-    /// its rate.
+    /// `sharpness_proof`): the certifier bounds it only for a robot with a sharpness limit.
     #[serde(default)]
     pub max_sharpness: Option<Real>,
-    /// How `max_sharpness` is known: `exact`, `curvature-jump` (κ jumps at a knot, listed in
-    /// `curvature_jumps`: dκ/ds is infinite there) or `unproven`.
+    /// How `max_sharpness` is known: `bound` (the certifier's Bernstein bound), `curvature-jump`
+    /// (κ jumps at a knot, listed in `curvature_jumps`: dκ/ds is infinite there) or `unproven`
+    /// (a robot without a sharpness limit).
     #[serde(default)]
     pub sharpness_proof: SharpnessProof,
     /// The largest |dκ/ds| at the samples, 1/m²: not a bound (between samples it may be more),
@@ -414,7 +414,7 @@ impl PlanReport {
     }
 
     /// The report with the robot's sharpness limit σ_max (1/m²) recorded: the plan itself does
-    /// not know it (its certificate does not cover dκ/ds).
+    /// not carry the robot's limit, only what its certificate proved.
     pub fn with_sharpness_limit(self, limit: Option<Real>) -> Self {
         PlanReport { sharpness_limit: limit, ..self }
     }
