@@ -113,10 +113,11 @@ impl Arc {
     fn clothoid_displacement(k: Real, sigma: Real, s: Real) -> (Real, Real) {
         use std::cell::RefCell;
         use std::collections::HashMap;
-        /// (κ₀, σ, s) as bits → the displacement (x, y), m.
-        type Displacements = HashMap<(u64, u64, u64), (Real, Real)>;
+        /// (κ₀, σ, s) as bits → the displacement (x, y), m. Hashed with the search's own
+        /// multiplicative hasher: SipHash was a fifth of a CC search's time.
+        type Displacements = HashMap<(u64, u64, u64), (Real, Real), std::hash::BuildHasherDefault<super::BinHasher>>;
         thread_local! {
-            static CACHE: RefCell<Displacements> = RefCell::new(HashMap::new());
+            static CACHE: RefCell<Displacements> = RefCell::new(HashMap::default());
         }
         let key = (k.to_bits(), sigma.to_bits(), s.to_bits());
         if let Some(hit) = CACHE.with(|c| c.borrow().get(&key).copied()) {

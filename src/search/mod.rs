@@ -47,7 +47,7 @@ pub mod grid;
 mod primitives;
 pub mod reeds_shepp;
 mod shortcut;
-mod sweep;
+pub(crate) mod sweep;
 
 pub use analytic::dubins_length;
 pub use arc::{Arc, ArcPath, Gear, Motion, Pose2, Route, RouteSegment};
@@ -194,7 +194,7 @@ fn motions_cost(config: &SearchConfig, motions: &[Motion], mut last_gear: Option
 /// noticeable part of an expansion; the keys here are the search's own. Only lookups use it
 /// (the maps are never iterated), so it cannot change a result.
 #[derive(Default, Clone, Copy)]
-struct BinHasher(u64);
+pub(super) struct BinHasher(u64);
 
 impl std::hash::Hasher for BinHasher {
     fn finish(&self) -> u64 {
@@ -330,7 +330,7 @@ pub fn hybrid_astar(
         out.stop = SearchStop::TimeLimit;
         return out;
     };
-    let sweeper = Sweeper::new(world, footprint, config.margin, search_radius).with_field(&sweep_field, cover);
+    let sweeper = Sweeper::new(world, footprint, config.margin, search_radius).with_field(&sweep_field, &cover);
     if !sweeper.pose_is_free(start) {
         out.stop = SearchStop::StartBlocked;
         return out;
@@ -392,19 +392,67 @@ pub fn hybrid_astar(
         cc: cc_levels,
         cc_primitives: &cc_primitives,
     };
+    // A continuous-curvature search first finds the route on the arcs-and-lines lattice, which
+    // has a third of the states, and re-drives it with CC turns between its poses
+    // ([`shortcut::to_continuous_curvature`]); only where that fails does the CC lattice run.
+    // Measured on the heading-constrained suite's tracks: the CC lattice took 123,000-146,000
+    // expansions and 10-16 s where the arcs lattice took 36,000-44,000 and 0.7-1.1 s.
+    if let Some(sharpness) = config.max_sharpness {
+        let arcs_config = SearchConfig { max_sharpness: None, shortcut: false, ..config.clone() };
+        let arcs_pass = Pass { config: &arcs_config, cc: None, cc_primitives: &[], ..pass };
+        let Some(route) = run_passes(&arcs_pass, &sweeper, &mut out, h0) else {
+            // No route of arcs and lines at this resolution: the CC lattice, whose turns are
+            // wider, is not expected to find one either, and a failure should come fast.
+            return out;
+        };
+        let limits = cc::CcLimits { kappa_max, sharpness };
+        let deadline = config.time_limit.map(|t| began + t);
+        sweeper.exact.set(true);
+        if let Some(cc_route) = shortcut::to_continuous_curvature(&sweeper, config, &route, &limits, step, deadline) {
+            let route = if config.shortcut {
+                shortcut::shortcut_within(&sweeper, config, cc_route, kappa_max, step, deadline, CC_SHORTCUT_SOLVES)
+            } else {
+                cc_route
+            };
+            return found(out, route);
+        }
+    }
+    match run_passes(&pass, &sweeper, &mut out, h0) {
+        Some(route) => found(out, route),
+        None => out,
+    }
+}
+
+/// Most CC word solves of the shortcut after [`shortcut::to_continuous_curvature`], a budget
+/// of work (so deterministic) rather than time. That route is already the farthest-reaching CC
+/// words along the arcs route, and its shortcut tries every pair of its κ = 0 poses: unbounded,
+/// it was 70 % of the plan on `blocks-3-car-free` (0.8 s against 0.2 s). Measured on the suite
+/// (`batch --suite`, against the CC lattice's routes): with no shortcut the routes were up to
+/// 2.0 % longer (`blocks-1-forklift`); with 2,000 solves up to 1.8 % at +0.05-0.3 s; with 8,000
+/// none longer, at +0.3-0.6 s.
+const CC_SHORTCUT_SOLVES: usize = 2_000;
+
+/// `out` with `route` as its answer.
+fn found(mut out: SearchOutcome, route: Route) -> SearchOutcome {
+    out.path = route.as_forward();
+    out.route = Some(route);
+    out.stop = SearchStop::Found;
+    out
+}
+
+/// Runs `pass` field-only, then, if that finds nothing, with exact queries (see
+/// [`FIELD_PASS_EXPANSIONS`]).
+fn run_passes(pass: &Pass, sweeper: &Sweeper, out: &mut SearchOutcome, h0: Real) -> Option<Route> {
     for exact in [false, true] {
         sweeper.exact.set(exact);
-        if let Some(route) = pass.run(&mut out, h0) {
-            out.path = route.as_forward();
-            out.route = Some(route);
-            out.stop = SearchStop::Found;
-            return out;
+        if let Some(route) = pass.run(out, h0) {
+            return Some(route);
         }
         if out.stop == SearchStop::TimeLimit {
             break;
         }
     }
-    out
+    None
 }
 
 /// Most expansions of the first, field-only pass before the exact pass takes over. Every
@@ -418,8 +466,8 @@ struct Fields {
     sweep_field: grid::ClearanceField,
     /// Clearance at the search's cell size, for the 2-D distance heuristic.
     field: grid::ClearanceField,
-    /// The footprint's cover discs (centre in `base_link`, radius), m.
-    cover: Vec<([Real; 2], Real)>,
+    /// The footprint's cover discs, coarse to fine.
+    cover: sweep::CoverTree,
     /// Radius of the exact queries, m.
     search_radius: Real,
 }
@@ -444,9 +492,9 @@ impl Fields {
         // The sweeps' field is finer than the search cells (its half diagonal is slack in every
         // bound), and the footprint's cover discs are small where the robot is small.
         let fine = cell.min(0.075).max((area / 4e6).sqrt());
-        let cover = sweep::cover_discs(footprint, (0.5 * footprint.half_width()).clamp(0.05, 0.15));
-        let cover_radius = cover.iter().map(|c| c.1).fold(0.0, Real::max);
-        let sweep_field = grid::ClearanceField::new(world, fine, cover_radius + search_radius + fine, deadline)?;
+        let cover = sweep::CoverTree::new(footprint, (0.5 * footprint.half_width()).clamp(0.05, 0.15));
+        // Capped where the cover's root disc alone proves a whole primitive clear.
+        let sweep_field = grid::ClearanceField::new(world, fine, cover.root_radius() + search_radius + fine, deadline)?;
         let field = grid::ClearanceField::new(world, cell, r_in + 1.5 * cell, deadline)?;
         Some(Fields { sweep_field, field, cover, search_radius })
     }

@@ -82,6 +82,21 @@ pub(super) fn shortcut(
     step: Real,
     deadline: Option<std::time::Instant>,
 ) -> Route {
+    shortcut_within(sweeper, config, route, kappa_max, step, deadline, usize::MAX)
+}
+
+/// [`shortcut`] with at most `solves` calls of the CC word solver ([`super::cc::candidates`]);
+/// past them the rest of the route is kept as it is, as past the deadline.
+pub(super) fn shortcut_within(
+    sweeper: &Sweeper,
+    config: &SearchConfig,
+    route: Route,
+    kappa_max: Real,
+    step: Real,
+    deadline: Option<std::time::Instant>,
+    solves: usize,
+) -> Route {
+    let mut solves_left = solves;
     let mut motions = merge_motions(route.motions.clone());
     let cost_of = |m: &[Motion]| motions_cost(config, m, None, 0.0);
     for _ in 0..PASSES {
@@ -109,7 +124,7 @@ pub(super) fn shortcut(
         let mut kept: Vec<Motion> = Vec::new();
         let mut i = 0;
         while i < pieces.len() {
-            if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+            if solves_left == 0 || deadline.is_some_and(|d| std::time::Instant::now() >= d) {
                 kept.extend_from_slice(&pieces[i..]);
                 break;
             }
@@ -151,9 +166,10 @@ pub(super) fn shortcut(
                     // obstacle-free lower bound leaves room to gain (no path is shorter, and
                     // a cost is never below the length driven).
                     Some(limits) => {
-                        if lower_bound(config, poses[i], poses[j], kappa_max) >= old - 1e-9 {
+                        if solves_left == 0 || lower_bound(config, poses[i], poses[j], kappa_max) >= old - 1e-9 {
                             Vec::new()
                         } else {
+                            solves_left -= 1;
                             super::cc::candidates(config, poses[i], poses[j], &limits, true, (stands(i), stands(j)))
                                 .into_iter()
                                 .map(|c| (cost(&c), c))
@@ -196,6 +212,88 @@ pub(super) fn shortcut(
         }
     }
     Route { start: route.start, motions }
+}
+
+/// How much costlier than the stretch of arcs it replaces a CC word may be, as a fraction of
+/// the stretch's cost, on top of two full ramps (κ_max/σ_max each): a CC turn is longer than
+/// its arc turn by less than one ramp, so this admits every word that follows the route and
+/// refuses detours (a loop around a wall the arcs pass by).
+const CC_DETOUR: Real = 0.05;
+
+/// `route` (arcs and lines, as the arcs lattice finds them) re-driven by CC words between its
+/// poses, so that the curvature is continuous within every run: from each pose, the farthest
+/// pose of the route that a CC word reaches with a clear sweep, at most [`CC_DETOUR`] costlier
+/// than the arcs between them. `None` when some pose reaches no later one (a turn too tight
+/// for clothoids next to a wall); the caller then searches the CC lattice. Deterministic:
+/// poses and words are tried in a fixed order.
+pub(super) fn to_continuous_curvature(
+    sweeper: &Sweeper,
+    config: &SearchConfig,
+    route: &Route,
+    limits: &super::cc::CcLimits,
+    step: Real,
+    deadline: Option<std::time::Instant>,
+) -> Option<Route> {
+    let pieces = subdivide(&merge_motions(route.motions.clone()), step, step * limits.kappa_max);
+    let mut poses = Vec::with_capacity(pieces.len() + 1);
+    let mut at = route.start;
+    poses.push(at);
+    for m in &pieces {
+        at = m.end(at);
+        poses.push(at);
+    }
+    let n = pieces.len();
+    let stands = |k: usize| k == 0 || k == n || pieces[k - 1].gear() != pieces[k].gear();
+    let ramps = 2.0 * limits.kappa_max / limits.sharpness;
+    let mut out: Vec<Motion> = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+            return None;
+        }
+        // The cost of pieces[i..j] for every j, folded from i.
+        let mut acc = Vec::with_capacity(n + 1 - i);
+        let mut state = last_state(&out);
+        let mut total = 0.0;
+        acc.push(total);
+        for m in &pieces[i..] {
+            total += motion_cost(config, m, state.0, state.1);
+            if let Motion::Drive { arc, gear } = m {
+                state = (Some(*gear), arc.kappa_end());
+            }
+            acc.push(total);
+        }
+        let (last_gear, last_kappa) = last_state(&out);
+        let mut next = None;
+        for j in (i + 1..=n).rev() {
+            let allowed = acc[j - i] * (1.0 + CC_DETOUR) + ramps;
+            // The obstacle-free lower bound first: a word cannot beat it, and it costs a
+            // closed form where a CC word costs a Gauss–Newton solve.
+            if lower_bound(config, poses[i], poses[j], limits.kappa_max) > allowed {
+                continue;
+            }
+            let mut words: Vec<(Real, Vec<Motion>)> =
+                super::cc::candidates(config, poses[i], poses[j], limits, true, (stands(i), stands(j)))
+                    .into_iter()
+                    .map(|c| (cost_then(config, &c, None, last_gear, last_kappa), c))
+                    .filter(|(c, _)| *c <= allowed)
+                    .collect();
+            words.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let clear = words
+                .into_iter()
+                .take(CANDIDATES_PER_PAIR)
+                .map(|(_, c)| c)
+                .find(|c| !sweeper.surely_blocked(poses[i], c, 0.1) && sweeper.motions_are_free(poses[i], c));
+            if let Some(word) = clear {
+                next = Some((j, word));
+                break;
+            }
+        }
+        let (j, word) = next?;
+        out.extend(word);
+        i = j;
+    }
+    Some(Route { start: route.start, motions: merge_motions(out) })
 }
 
 /// The gear and steering curvature of the last driven piece of `motions` (what the cost of the
