@@ -73,14 +73,14 @@ fn a_cc_plan_round_trips_through_check_as_json_csv_and_geojson() {
     }
 }
 
-/// With `--smooth-route` the car's route on `blocks-1-car` is refined into a smooth curve whose
+/// With `--smooth-route` the car's route on `track-1-car` is refined into a smooth curve whose
 /// |dκ/ds| the certifier bounds within σ_max; `check` re-certifies that report with the same
 /// proof and agrees (exit 0, the segment's bound the report's), where it used to refuse every
 /// smooth segment of a robot with a sharpness limit.
 #[test]
 fn check_agrees_with_plan_on_a_smooth_refined_route() {
     let d = tmpdir("cc-smooth-check");
-    let (map, robot) = (map_path("suite/blocks-1-car.ron"), robot_path(CAR));
+    let (map, robot) = (map_path("suite/track-1-car.ron"), robot_path(CAR));
     let out = d.join("plan.json");
     let o = plan_cli(&map, &robot, &["--seed", "1", "--smooth-route", "--out", s(&out), "-q"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));

@@ -134,6 +134,52 @@ impl ClearanceField {
     }
 }
 
+/// [`ClearanceField`]'s values computed where they are first asked for, and kept.
+///
+/// Why: the sweeps' field is fine (7.5 cm cells), and building it eagerly was 80 % of a plan
+/// whose search ends at its first analytic expansion (`parking-1-large-car`: 0.09 of 0.11 s),
+/// while a search looks at the cells along its primitives only. Each value is the same pure
+/// function of its cell as the eager field's, so the order of the queries cannot change one.
+#[derive(Debug)]
+pub(crate) struct LazyClearanceField<'a> {
+    world: &'a World,
+    lattice: Lattice,
+    cap: Real,
+    /// NaN where not yet computed; negative inside an obstacle.
+    values: Vec<std::cell::Cell<Real>>,
+}
+
+impl<'a> LazyClearanceField<'a> {
+    /// The field over `world` with cells of `cell` m, capped at `cap` m; nothing is computed yet.
+    pub fn new(world: &'a World, cell: Real, cap: Real) -> LazyClearanceField<'a> {
+        let lattice = Lattice::over(world, cell);
+        let values = std::iter::repeat_with(|| std::cell::Cell::new(Real::NAN)).take(lattice.len()).collect();
+        LazyClearanceField { world, lattice, cap, values }
+    }
+
+    /// As [`ClearanceField::lower_bound`].
+    #[inline]
+    pub fn lower_bound(&self, p: Point) -> Real {
+        let Some(i) = self.lattice.index_inside(p) else { return Real::NEG_INFINITY };
+        let mut v = self.values[i].get();
+        if v.is_nan() {
+            let pose = Pose::new(self.lattice.centre(i), 0.0);
+            let point = Footprint::point();
+            v = if self.world.intersects(&point, &pose) {
+                -1.0
+            } else {
+                self.world.clearance(&point, &pose, self.cap).distance
+            };
+            self.values[i].set(v);
+        }
+        if v >= 0.0 {
+            v - self.lattice.cell * std::f64::consts::FRAC_1_SQRT_2
+        } else {
+            Real::NEG_INFINITY
+        }
+    }
+}
+
 /// Grid distances to the goal, m (`INFINITY` where the goal cannot be reached).
 #[derive(Debug, Clone)]
 pub struct DistanceGrid {

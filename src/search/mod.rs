@@ -461,9 +461,9 @@ fn run_passes(pass: &Pass, sweeper: &Sweeper, out: &mut SearchOutcome, h0: Real)
 const FIELD_PASS_EXPANSIONS: usize = 60_000;
 
 /// The grids [`hybrid_astar`] builds once per search.
-struct Fields {
+struct Fields<'a> {
     /// Fine clearance field for the primitives' sweeps.
-    sweep_field: grid::ClearanceField,
+    sweep_field: grid::LazyClearanceField<'a>,
     /// Clearance at the search's cell size, for the 2-D distance heuristic.
     field: grid::ClearanceField,
     /// The footprint's cover discs, coarse to fine.
@@ -472,17 +472,17 @@ struct Fields {
     search_radius: Real,
 }
 
-impl Fields {
+impl<'a> Fields<'a> {
     /// `None` when the deadline passes while the fields are built.
     fn new(
-        world: &World,
+        world: &'a World,
         footprint: &Footprint,
         kappa_max: Real,
         cell: Real,
         step: Real,
         margin: Real,
         deadline: Option<Instant>,
-    ) -> Option<Fields> {
+    ) -> Option<Fields<'a>> {
         // One query proves a whole primitive clear when the clearance covers its sweep; a larger
         // radius only makes each query slower (more BVH candidates).
         let search_radius = step * (1.0 + footprint.circumradius() * kappa_max) * 1.01 + margin;
@@ -494,7 +494,7 @@ impl Fields {
         let fine = cell.min(0.075).max((area / 4e6).sqrt());
         let cover = sweep::CoverTree::new(footprint, (0.5 * footprint.half_width()).clamp(0.05, 0.15));
         // Capped where the cover's root disc alone proves a whole primitive clear.
-        let sweep_field = grid::ClearanceField::new(world, fine, cover.root_radius() + search_radius + fine, deadline)?;
+        let sweep_field = grid::LazyClearanceField::new(world, fine, cover.root_radius() + search_radius + fine);
         let field = grid::ClearanceField::new(world, cell, r_in + 1.5 * cell, deadline)?;
         Some(Fields { sweep_field, field, cover, search_radius })
     }

@@ -8,7 +8,7 @@
 //! start exactly on the boundary (the steps then grow geometrically away from it).
 
 use super::arc::{Arc, Gear, Motion, Pose2};
-use super::grid::ClearanceField;
+use super::grid::LazyClearanceField;
 use crate::geometry::{Pose, Real, Vector};
 use crate::robot::Footprint;
 use crate::world::World;
@@ -33,7 +33,7 @@ pub(crate) struct Sweeper<'a> {
     /// Discs (centre in `base_link`, radius) whose union covers the footprint, and a clearance
     /// field: together a cheap lower bound on the clearance that spares most parry queries.
     cover: Option<&'a CoverTree>,
-    field: Option<&'a ClearanceField>,
+    field: Option<&'a LazyClearanceField<'a>>,
     /// Whether an exact parry query decides where the field's bound cannot (else such a pose
     /// counts as blocked).
     pub exact: std::cell::Cell<bool>,
@@ -149,7 +149,7 @@ impl<'a> Sweeper<'a> {
     }
 
     /// Uses `field` and the discs of `cover` for cheap lower bounds before any exact query.
-    pub fn with_field(mut self, field: &'a ClearanceField, cover: &'a CoverTree) -> Self {
+    pub fn with_field(mut self, field: &'a LazyClearanceField<'a>, cover: &'a CoverTree) -> Self {
         self.field = Some(field);
         self.cover = Some(cover);
         self
@@ -404,7 +404,7 @@ mod tests {
         let world = World::new(bounds, obstacles).unwrap();
         let fp = forklift();
         let tree = CoverTree::new(&fp, 0.15);
-        let field = ClearanceField::new(&world, 0.075, tree.root_radius() + 2.0, None).unwrap();
+        let field = LazyClearanceField::new(&world, 0.075, tree.root_radius() + 2.0);
         let sweeper = Sweeper::new(&world, &fp, 1e-6, 3.0).with_field(&field, &tree);
         let mut rng = rand_pcg::Pcg64::seed_from_u64(11);
         let mut decided = 0;
