@@ -194,17 +194,17 @@ fn the_cli_writes_a_route_first_plan_that_check_certifies() {
     assert_eq!(common::code(&o), 0, "{}", common::stderr(&o));
 }
 
-/// `maps/suite/blocks-1-car.ron`, the car with its sharpness limit (σ_max = 0.607 1/m²): by
+/// `maps/suite/track-1-car.ron`, the car with its sharpness limit (σ_max = 0.607 1/m²): by
 /// default the answer is the search's continuous-curvature route itself; with
 /// `smooth_forward_routes` the route is refined into a C2 spline clamped to its end poses,
 /// which is kept because it certifies shorter. Certified again here, independently: collision,
 /// κ_max and σ_max proven on the continuous curve, a proven |dκ/ds| bound above every sampled
 /// value, no curvature jump, and the route's end poses.
 #[test]
-fn blocks_1_car_keeps_the_refined_cc_route_which_certifies_its_sharpness() {
+fn track_1_car_keeps_the_refined_cc_route_which_certifies_its_sharpness() {
     use slimepath::geometry::curve::Interpolation;
     use slimepath::maneuver::{plan_for, AnyPlan, ManeuverPlan, PlannedSegment, SegmentCurve};
-    let map = load_map("suite/blocks-1-car.ron");
+    let map = load_map("suite/track-1-car.ron");
     let robot = load_robot("ackermann-car.urdf");
     let sigma = robot.max_sharpness.expect("the car declares a sharpness limit");
     let plan_with = |smooth| -> ManeuverPlan {

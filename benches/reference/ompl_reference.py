@@ -395,6 +395,9 @@ def plan_once(a):
     else:
         ss.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
     planner = og.BITstar(si) if a.planner == "bitstar" else og.RRTstar(si)
+    if a.first and a.planner == "bitstar":
+        # BIT*'s own switch: stop at its first exact solution (the time a user waits for a path).
+        planner.setStopOnSolnImprovement(True)
     ss.setPlanner(planner)
     ss.setup()
 
@@ -405,7 +408,7 @@ def plan_once(a):
         t = time.perf_counter() - t0
         if t_first[0] is None and math.isfinite(planner.bestCost().value()):
             t_first[0] = t
-        return t >= a.time
+        return t >= a.time or (a.first and t_first[0] is not None)
 
     status = ss.solve(ob.PlannerTerminationCondition(stop))
     t_final = time.perf_counter() - t0
@@ -512,6 +515,8 @@ def run_problem(a, name, map_path, footprint, radius, space, out_runs):
                 "--turning-radius", repr(radius), "--space", space, "--planner", a.planner,
                 "--time", repr(a.time), "--seed", str(a.seed + i), "--runs", "1",
                 "--resolution", repr(a.resolution), "--mem-gb", repr(a.mem_gb), "--spin-cost", repr(a.spin_cost)]
+        if a.first:
+            argv.append("--first")
         out = subprocess.run(argv, capture_output=True, text=True, env=dict(os.environ, **ONE_THREAD))
         line = out.stdout.strip().splitlines()[-1] if out.stdout.strip() else ""
         try:
@@ -666,6 +671,9 @@ def main():
                         "spin; no curvature limit); auto (--suite only, the default there): from each problem's "
                         "reverse / rotate_in_place; default dubins without --suite")
     p.add_argument("--planner", choices=["bitstar", "rrtstar"], default="bitstar")
+    p.add_argument("--first", action="store_true",
+                   help="stop at the first exact solution (BIT*: setStopOnSolnImprovement(True)); "
+                        "time_first_s is then the time to any path, as first_solution.py compares")
     p.add_argument("--time", type=float, default=10.0, help="planning time per run, s")
     p.add_argument("--runs", type=int, help="runs (default 1; 3 with --suite)")
     p.add_argument("--seed", type=int, default=1, help="run i uses seed + i")

@@ -378,9 +378,25 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
             break;
         }
     }
+    // A curve that already breaks its curvature (or sharpness) limit cannot be feasible, and at
+    // its kinks the sweep's steps shrink as 1/κ: `facing-wall-1-car` for a car that may not
+    // reverse spent 10 of its 12 s sweeping forward attempts with κ up to 463 1/m. Such a
+    // curve's collision proof gets a smaller budget; past it, collision is unproven, never
+    // called clear.
+    let limited;
+    let config = if cert.curvature.is_violated() || cert.sharpness.is_violated() {
+        limited = CertifyConfig { max_steps: config.max_steps.min(INFEASIBLE_CURVE_STEPS), ..*config };
+        &limited
+    } else {
+        config
+    };
     advance(&pieces, world, &robot.footprint, config, &mut cert);
     cert
 }
+
+/// Most sweep steps of the collision proof of a curve whose curvature or sharpness is already
+/// violated (see [`certify`]); a feasible one keeps [`CertifyConfig::max_steps`].
+const INFEASIBLE_CURVE_STEPS: usize = 50_000;
 
 /// The curvature proof over the curve's pieces: sets `max_curvature`, `max_curvature_bound`
 /// and the curvature verdict of `cert` against `limit` (1/m).

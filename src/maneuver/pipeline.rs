@@ -40,7 +40,7 @@ use crate::geometry::Real;
 use crate::optimizer::State;
 use crate::planner::{plan_observed, Plan, PlannerConfig};
 use crate::robot::Robot;
-use crate::search::SearchSummary;
+use crate::search::{SearchStop, SearchSummary};
 use crate::task::Endpoints;
 use crate::world::World;
 use crate::Result;
@@ -230,11 +230,16 @@ pub fn plan_pipeline(
         }
     };
 
+    // The route-first search's summary when it expanded every reachable pose and found no route.
+    let mut exhausted: Option<SearchSummary> = None;
     if plans_route_first(robot, &endpoints, &config.method) {
         notify(&mut observer, PipelineEvent::Started(Stage::RouteFirst));
         let (result, route_search, plan) = match plan_maneuvers(world, robot, endpoints, config)? {
             Maneuvers::Forward => (StageResult::LeftToForward, None, None),
-            Maneuvers::NoRoute(summary) => (StageResult::NoRoute, Some(summary), None),
+            Maneuvers::NoRoute(summary) => {
+                exhausted = (summary.stop == SearchStop::Exhausted).then(|| summary.clone());
+                (StageResult::NoRoute, Some(summary), None)
+            }
             Maneuvers::Planned(m) => (graded(m.feasible(), m.length()), Some(m.route_search.clone()), Some(m)),
         };
         ended(Attempt { stage: Stage::RouteFirst, result, route_search }, &mut observer);
@@ -244,7 +249,14 @@ pub fn plan_pipeline(
     }
 
     notify(&mut observer, PipelineEvent::Started(Stage::ForwardPlanner));
-    let left = config.with_time_spent(started.elapsed());
+    let mut left = config.with_time_spent(started.elapsed());
+    // A route-first search that expanded every reachable pose has shown there is no forward
+    // route at its resolution; the forward planner need not search again
+    // ([`PlannerConfig::search_seeds`]).
+    let skip_search = exhausted.is_some() && !robot.capabilities.any();
+    if skip_search {
+        left.search_seeds = false;
+    }
     let forward = match observer.as_mut() {
         Some(o) => {
             let mut iteration = |run: &str, state: &State| o(PipelineEvent::Iteration { run, state });
@@ -252,6 +264,11 @@ pub fn plan_pipeline(
         }
         None => plan_observed(world, robot, endpoints, &left, None)?,
     };
+    let mut forward = forward;
+    if skip_search {
+        // The report's route search is then the one that ran: the route-first search's.
+        forward.route_search = exhausted;
+    }
     let result = graded(forward.feasible(), forward.certificate.length);
     ended(Attempt { stage: Stage::ForwardPlanner, result, route_search: forward.route_search.clone() }, &mut observer);
     if forward.feasible() {

@@ -195,6 +195,13 @@ pub struct PlannerConfig {
     /// 24 such routes, by 0.2–1.8 %, and added 0.05–0.21 s to a plan (the median plan went from
     /// 0.35 s to 0.47 s, above the 0.3 s the suite's time target allows).
     pub smooth_forward_routes: bool,
+    /// Whether the default method seeds its refinement from its own Hybrid-A* searches
+    /// (on by default). [`crate::maneuver::plan_pipeline`] turns it off for the forward
+    /// planner after a route-first search at the robot's own κ_max expanded every pose it could
+    /// reach without finding the goal: searching again, on a coarser lattice at 0.85 κ_max, was
+    /// most of a "no route" answer's time (`perpendicular-parking-1-car` for a car that may not
+    /// reverse: 7.5 of 20 s) and found no route on any problem of `maps/suite` or `maps/reverse`.
+    pub search_seeds: bool,
 }
 
 impl Default for PlannerConfig {
@@ -214,6 +221,7 @@ impl Default for PlannerConfig {
             certify: CertifyConfig::default(),
             maneuver_penalties: crate::search::ManeuverPenalties::default(),
             smooth_forward_routes: false,
+            search_seeds: true,
         }
     }
 }

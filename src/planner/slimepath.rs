@@ -237,7 +237,14 @@ fn search_beside_route<'a>(
     let config = ctx.config;
     let (world, robot, endpoints, deadline) = (ctx.world, ctx.robot, ctx.endpoints, ctx.deadline);
     let ((route, summary), search) = std::thread::scope(|scope| -> Result<_> {
-        let route = scope.spawn(move || search_seed(world, robot, &endpoints, deadline, disc));
+        let seeded = config.search_seeds;
+        let route = scope.spawn(move || {
+            if seeded {
+                search_seed(world, robot, &endpoints, deadline, disc)
+            } else {
+                (Vec::new(), None)
+            }
+        });
         let search = if disc.long {
             None
         } else {

@@ -127,7 +127,15 @@ pub(super) fn analytic_expansion(
         .collect();
     // A stable sort keeps the order above (Dubins first) among equal costs: deterministic.
     costed.sort_by(|a, b| a.0.total_cmp(&b.0));
-    costed.into_iter().take(ANALYTIC_CANDIDATES).map(|(_, m)| m).find(|motions| sweeper.motions_are_free(from, motions))
+    // The coarse-to-fine overlap test first: a candidate through a wall is refused after a few
+    // exact tests instead of a sweep that creeps up to the wall (it never changes an answer).
+    // An exhausted search for a car whose goal needs reversing (`perpendicular-parking-1-car`)
+    // spent half its time sweeping such candidates.
+    costed
+        .into_iter()
+        .take(ANALYTIC_CANDIDATES)
+        .map(|(_, m)| m)
+        .find(|motions| !sweeper.surely_blocked(from, motions, 0.1) && sweeper.motions_are_free(from, motions))
 }
 
 /// The analytic paths from `from` to `to` the robot can drive, unordered: the shortest Dubins

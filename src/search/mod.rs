@@ -656,7 +656,18 @@ impl Pass<'_> {
                 return;
             }
             let h = (self.heuristic)(next);
-            if !h.is_finite() || self.sweeper.motion_is_free(pose, motion).is_none() {
+            if !h.is_finite() {
+                return;
+            }
+            // In the exact pass, a primitive whose end overlaps an obstacle is refused by one
+            // exact test instead of a sweep that creeps up to the wall in ever shorter steps
+            // (the sweep would refuse it too). An exhausted search for a car whose goal needs
+            // reversing spent most of its time there.
+            let exact = self.sweeper.exact.get();
+            if exact && self.sweeper.end_surely_blocked(pose, motion) {
+                return;
+            }
+            if self.sweeper.motion_is_free(pose, motion).is_none() {
                 return;
             }
             let id = nodes.len() as u32;

@@ -316,6 +316,12 @@ impl<'a> Sweeper<'a> {
             .any(|k| self.pose_surely_blocked(at(k)))
     }
 
+    /// Whether the footprint where `motion` from `from` ends surely overlaps an obstacle or
+    /// leaves the map (see [`Sweeper::surely_blocked`]: `false` says nothing).
+    pub fn end_surely_blocked(&self, from: Pose2, motion: &Motion) -> bool {
+        self.pose_surely_blocked(motion.end(from))
+    }
+
     /// Whether the footprint at `pose` surely overlaps an obstacle or leaves the map (exact
     /// tests, skipped where the clearance field already proves the pose clear).
     fn pose_surely_blocked(&self, pose: Pose2) -> bool {
