@@ -1133,11 +1133,13 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
         2,
         &["--goal", "yaw 7"],
     ),
-    // Size caps on every file read: an endless file is refused after the cap, a directory at once.
+    // Every file read is capped: an endless stream of NULs is not text and is refused at its
+    // first byte (an endless text stream is cut at the cap: `io`'s unit tests), a directory at
+    // once.
     (
         &["check", "--map", "BAD/ok-map.ron", "--robot", "ROOT/robots/point.urdf", "--path", "/dev/zero"],
         3,
-        &["/dev/zero: file: file too large", "16 MiB a path file"],
+        &["/dev/zero:1:1", "a NUL byte at byte 0; a path file must be UTF-8 text"],
     ),
     (
         &["check", "--map", "BAD/ok-map.ron", "--robot", "ROOT/robots/point.urdf", "--path", "ROOT/tests"],
@@ -1147,7 +1149,7 @@ const ARG_CASES: &[(&[&str], i32, &[&str])] = &[
     (
         &["import-ros", "--yaml", "/dev/zero", "--start", "1,1", "--goal", "2,2", "--out", "OUT"],
         3,
-        &["/dev/zero: file: file too large", "1 MiB a map_server YAML file"],
+        &["/dev/zero:1:1", "a NUL byte at byte 0; a map_server YAML file must be UTF-8 text"],
     ),
     (
         &["import-ros", "--yaml", "ROOT/tests", "--start", "1,1", "--goal", "2,2", "--out", "OUT"],

@@ -304,6 +304,6 @@ fn oversized_meshes_and_too_many_vertices_are_refused() {
         |p: &Path| parse(&one_mesh("", &format!("<mesh filename=\"{}\"/>", p.display())), &Default::default());
     let big_err = try_mesh(&big).unwrap_err().to_string();
     let many_err = try_mesh(&many).unwrap_err().to_string();
-    assert!(big_err.contains("larger than 64 MiB"), "{big_err}");
+    assert!(big_err.contains("more than the 64 MiB a mesh may have"), "{big_err}");
     assert!(many_err.contains("has 2000001 vertices, more than the 2000000"), "{many_err}");
 }

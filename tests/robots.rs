@@ -393,7 +393,10 @@ fn files_over_16_mib_are_refused() {
     std::fs::write(&file, &text).unwrap();
     let err = load_robot(&file).unwrap_err();
     std::fs::remove_dir_all(&dir).unwrap();
-    assert!(matches!(err, Error::Invalid { .. }) && err.to_string().contains("larger than 16 MiB"), "{err}");
+    assert!(
+        matches!(err, Error::Invalid { .. }) && err.to_string().contains("more than the 16 MiB a URDF may have"),
+        "{err}"
+    );
 }
 
 /// A fixed chain of 100,000 links under `base_link` (a valid URDF of about 6 MB) loads: the

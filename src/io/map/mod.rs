@@ -55,9 +55,7 @@ pub use write::to_ron_string;
 use crate::error::{Error, Result};
 use crate::geometry::Point;
 use crate::world::{Bounds, ObstacleShape, World};
-use locate::location_at;
 use schema::{ron_error, MapFile};
-use std::io::Read as _;
 use std::path::Path;
 use validate::{Checker, F, I};
 
@@ -102,41 +100,11 @@ impl Map {
 ///
 /// # Errors
 /// [`Error::Read`] when the file cannot be read; [`Error::Invalid`] when it is larger than
-/// [`MAX_FILE_BYTES`] (checked before reading); otherwise whatever [`parse_map`] returns.
+/// [`MAX_FILE_BYTES`] (checked before reading and while reading); [`Error::Syntax`] when it is
+/// not UTF-8 text (see [`crate::io::read_capped_text`]); otherwise whatever [`parse_map`]
+/// returns.
 pub fn load_map(path: &Path) -> Result<Map> {
-    let read_err = |source| Error::Read { path: path.to_path_buf(), source };
-    let too_large = |bytes: u64| Error::Invalid {
-        path: path.to_path_buf(),
-        location: None,
-        item: "file".into(),
-        message: format!("file too large: {bytes} bytes, more than the {} MiB a map may have", MAX_FILE_BYTES >> 20),
-    };
-    let meta = std::fs::metadata(path).map_err(read_err)?;
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(too_large(meta.len()));
-    }
-    // The metadata can understate the size (a file still being written, a FIFO, /dev/zero), so
-    // the read itself is capped as well.
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
-    std::fs::File::open(path).map_err(read_err)?.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(read_err)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(too_large(bytes.len() as u64));
-    }
-    let text = match String::from_utf8(bytes) {
-        Ok(text) => text,
-        Err(e) => {
-            let good = e.utf8_error().valid_up_to();
-            let bad = e.as_bytes()[good];
-            // The valid prefix is text, so its line and column are meaningful.
-            let prefix = std::str::from_utf8(&e.as_bytes()[..good]).unwrap_or_default();
-            return Err(Error::Syntax {
-                path: path.to_path_buf(),
-                location: Some(location_at(prefix, good)),
-                message: format!("not UTF-8 text (byte 0x{bad:02x} at offset {good}); a map must be a RON text file"),
-            });
-        }
-    };
-    parse_map(&text, path)
+    parse_map(&crate::io::read_capped_text(path, MAX_FILE_BYTES, "map")?, path)
 }
 
 /// Parses and validates map text; `path` is used for messages and for the default name.

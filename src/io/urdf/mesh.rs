@@ -28,7 +28,6 @@ use super::{UrdfOptions, MAX_MESH_BYTES, MAX_MESH_VERTICES};
 use crate::error::{Error, Location, Result};
 use crate::geometry::Real;
 use nalgebra::Point3;
-use std::io::Read as _;
 use std::path::{Path, PathBuf};
 
 impl Builder<'_, '_, '_, '_, '_> {
@@ -84,17 +83,13 @@ impl Builder<'_, '_, '_, '_, '_> {
     /// again after, since a FIFO or a growing file understates its size.
     fn read_vertices(&self, file: &Path, error: &dyn Fn(String) -> Error) -> Result<Vec<Point3<Real>>> {
         let shown = file.display();
-        let read_error = |e: std::io::Error| error(format!("cannot read {shown}: {e}"));
-        let handle = std::fs::File::open(file).map_err(read_error)?;
-        let too_big = || error(format!("{shown} is larger than {} MiB: refused", MAX_MESH_BYTES >> 20));
-        if handle.metadata().map_err(read_error)?.len() > MAX_MESH_BYTES {
-            return Err(too_big());
-        }
-        let mut bytes = Vec::new();
-        handle.take(MAX_MESH_BYTES + 1).read_to_end(&mut bytes).map_err(read_error)?;
-        if bytes.len() as u64 > MAX_MESH_BYTES {
-            return Err(too_big());
-        }
+        // The capped read's own errors name the file, but a mesh error also names the link and
+        // the <mesh> element, so only their reason is kept.
+        let bytes = crate::io::read_capped(file, MAX_MESH_BYTES, "mesh").map_err(|e| match e {
+            Error::Read { source, .. } => error(format!("cannot read {shown}: {source}")),
+            Error::Invalid { message, .. } => error(format!("{shown}: {message}")),
+            other => other,
+        })?;
         // An OBJ's material library is not needed for the outline, so nothing but the mesh is read.
         let loader = mesh_loader::Loader::default()
             .custom_reader(|_| Err(std::io::Error::new(std::io::ErrorKind::Unsupported, "materials are not read")));

@@ -20,7 +20,6 @@ use super::MAX_URDF_BYTES;
 use crate::error::{Error, Location, Result};
 use roxmltree::Node;
 use std::borrow::Cow;
-use std::io::Read as _;
 use std::path::Path;
 
 /// The file being read and its XML tree: what every error needs to say where it is.
@@ -53,73 +52,15 @@ impl Ctx<'_, '_> {
     }
 }
 
-/// Reads a URDF file as UTF-8 text, refusing it without reading more than [`MAX_URDF_BYTES`]
-/// (+ one chunk) of it.
-///
-/// The file is read in 64 KiB chunks and reading stops at the first NUL byte, which never occurs
-/// in XML text: binary input such as `/dev/zero` or an ELF file is refused after its first chunk
-/// instead of after 16 MiB.
+/// Reads a URDF file as UTF-8 text with [`crate::io::read_capped_text`]: refused without reading
+/// more than [`MAX_URDF_BYTES`] (+ one chunk) of it, and at its first NUL byte, so binary input
+/// such as `/dev/zero` or an ELF file is refused after its first chunk.
 ///
 /// # Errors
 /// [`Error::Read`] when the file cannot be opened or read; [`Error::Invalid`] (item `file`) when it
 /// is too large; [`Error::Syntax`] at the first NUL byte or invalid UTF-8 sequence.
 pub(super) fn read_text(path: &Path) -> Result<String> {
-    let read_error = |source| Error::Read { path: path.to_path_buf(), source };
-    let file = std::fs::File::open(path).map_err(read_error)?;
-    // Devices such as /dev/zero report size 0, so the read itself is limited too.
-    if file.metadata().map_err(read_error)?.len() > MAX_URDF_BYTES {
-        return Err(too_big(path));
-    }
-    let mut bytes = Vec::new();
-    let mut reader = file.take(MAX_URDF_BYTES + 1);
-    let mut chunk = vec![0u8; 64 << 10];
-    loop {
-        let n = match reader.read(&mut chunk) {
-            Ok(0) => break,
-            Ok(n) => n,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-            Err(e) => return Err(read_error(e)),
-        };
-        if let Some(i) = chunk[..n].iter().position(|&b| b == 0) {
-            let at = bytes.len() + i;
-            bytes.extend_from_slice(&chunk[..i]);
-            // Invalid UTF-8 before the NUL is reported as such, below.
-            if let Ok(prefix) = std::str::from_utf8(&bytes) {
-                return Err(not_text(path, prefix, format!("a NUL byte at byte {at}")));
-            }
-            bytes.push(0);
-            break;
-        }
-        bytes.extend_from_slice(&chunk[..n]);
-        if bytes.len() as u64 > MAX_URDF_BYTES {
-            return Err(too_big(path));
-        }
-    }
-    String::from_utf8(bytes).map_err(|e| {
-        let valid = e.utf8_error().valid_up_to();
-        // The prefix is valid UTF-8 by definition; the fallback only avoids an unwrap.
-        let prefix = std::str::from_utf8(&e.as_bytes()[..valid]).unwrap_or_default();
-        not_text(path, prefix, format!("invalid UTF-8 at byte {valid}"))
-    })
-}
-
-/// The refusal of a file over [`MAX_URDF_BYTES`].
-fn too_big(path: &Path) -> Error {
-    Error::Invalid {
-        path: path.to_path_buf(),
-        location: None,
-        item: "file".into(),
-        message: format!("larger than {} MiB: not a robot description", MAX_URDF_BYTES >> 20),
-    }
-}
-
-/// The refusal of bytes that are not text, located at the end of the valid `prefix`.
-fn not_text(path: &Path, prefix: &str, what: String) -> Error {
-    Error::Syntax {
-        path: path.to_path_buf(),
-        location: Some(location_at(prefix, prefix.len())),
-        message: format!("not a text file: {what} (a URDF is UTF-8 XML)"),
-    }
+    crate::io::read_capped_text(path, MAX_URDF_BYTES, "URDF")
 }
 
 /// The text that roxmltree will parse: without a byte-order mark, and with a late XML
