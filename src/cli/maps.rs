@@ -1,8 +1,9 @@
 //! `slimepath import-ros` and `slimepath generate`: write map files.
 //!
 //! Both build a map's text with [`map::to_ron_string`] and write it only once it is known to
-//! load: within the file-size cap [`map::MAX_FILE_BYTES`], and for `import-ros` parsed back and
-//! its start and goal in free space, so no command writes a map another command would refuse.
+//! load: within the file-size cap [`map::MAX_FILE_BYTES`], and for `import-ros` validated (as a
+//! [`MapDraft`], with the checks every format's loader runs) and its start and goal in free
+//! space, so no command writes a map another command would refuse.
 //!
 //! A map_server map is a grid: every occupied cell (and every unknown one, unless
 //! `--unknown-free`) becomes part of a rectangle, and rows of cells merge into as few
@@ -20,6 +21,7 @@ use slimepath::io::ros_map::{self, Grid};
 use slimepath::io::{map, output};
 use slimepath::planner;
 use slimepath::robot::Robot;
+use slimepath::task::{Map, MapDraft};
 use slimepath::world::ObstacleShape;
 use slimepath::Error;
 use std::path::{Path, PathBuf};
@@ -87,19 +89,29 @@ pub(super) fn import_ros(ImportRosArgs { yaml, start, goal, unknown_free, out }:
     let obstacles = rectangles(&grid, unknown_free)?;
     let name = yaml.file_stem().map_or_else(|| "ros map".to_string(), |s| s.to_string_lossy().into_owned());
     let text = map::to_ron_string(&name, &grid.bounds(), start.0, goal.0, (start.1, goal.1), &obstacles);
+    let draft = MapDraft {
+        name,
+        bounds: grid.bounds(),
+        start: start.0,
+        goal: goal.0,
+        start_heading: start.1,
+        goal_heading: goal.1,
+        obstacles,
+    };
     if text.len() as u64 > map::MAX_FILE_BYTES {
         let message = format!(
             "{} rectangles make a {} MiB map, more than the {} MiB a map may have; \
              clean up isolated cells or downsample the image",
-            obstacles.len(),
+            draft.obstacles.len(),
             text.len() >> 20,
             map::MAX_FILE_BYTES >> 20
         );
         return Err(Error::invalid(&yaml, "map", message).into());
     }
-    validate(&text, &yaml)?;
+    let n = draft.obstacles.len();
+    validate(draft, &yaml)?;
     output::write_atomic(&out, text.as_bytes())?;
-    let (w, h, res, n) = (grid.width, grid.height, grid.meta.resolution, obstacles.len());
+    let (w, h, res) = (grid.width, grid.height, grid.meta.resolution);
     eprintln!("wrote {}: {w} × {h} cells at {res} m, {n} rectangles", out.display());
     Ok(0)
 }
@@ -118,18 +130,13 @@ fn rectangles(grid: &Grid, unknown_free: bool) -> Result<Vec<ObstacleShape>, Err
     })
 }
 
-/// Parses the generated map as `plan` reads it (with [`map::parse_map`], the loader's own
-/// parser), and checks start and goal are in free space
-/// (for a point; the robot's footprint is checked when it plans). Errors name the YAML file, the
-/// input, not `--out`, which is never written; a line and column in the generated text would
-/// mean nothing there, so they are dropped.
-fn validate(text: &str, yaml: &Path) -> Result<(), Failure> {
-    let parsed = map::parse_map(text, yaml).map_err(|e| match e {
-        Error::Invalid { item, message, .. } => Error::invalid(yaml, item, message),
-        Error::Syntax { message, .. } => Error::invalid(yaml, "map", message),
-        e => e,
-    })?;
-    planner::check_endpoints(&parsed.world, &Robot::paper_point(), &parsed.endpoints()).map_err(|e| Failure {
+/// Validates the map as `plan`'s loader does (with [`Map::from_draft`], the checks of every
+/// format), and checks start and goal are in free space (for a point; the robot's footprint is
+/// checked when it plans). Errors name the YAML file, the input, not `--out`, which is never
+/// written; there is no text to point into, so they carry no line and column.
+fn validate(draft: MapDraft, yaml: &Path) -> Result<(), Failure> {
+    let map = Map::from_draft(draft, yaml)?;
+    planner::check_endpoints(&map.world, &Robot::paper_point(), &map.endpoints()).map_err(|e| Failure {
         code: code_of(&e),
         error: anyhow::Error::from(e).context(format!("{} with --start/--goal", yaml.display())),
     })

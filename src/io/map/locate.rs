@@ -20,8 +20,8 @@
 //! `#![enable(...)]` attributes are skipped, and nesting deeper than [`MAX_DEPTH`] stops it
 //! rather than overflow the stack on hostile input.
 
-use super::validate::Step;
 use crate::error::Location;
+use crate::task::Step;
 
 /// 1-based line and column (in characters, as ron counts them) of a byte offset.
 pub(super) fn location_at(text: &str, offset: usize) -> Location {
@@ -268,8 +268,8 @@ fn skip_atom(s: &[u8], mut i: usize) -> Option<usize> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::validate::Step::{F, I};
     use super::*;
+    use crate::task::{F, I};
 
     /// The scan finds fields past comments and tricky strings, lands on the obstacle itself
     /// for a defaulted field, and names the obstacle an offset falls in.

@@ -30,9 +30,10 @@
 //! 1. `schema`: ron deserialises the text into the file types; ron's errors about the schema
 //!    (unknown, missing or duplicate fields, unknown obstacle kinds) become [`Error::Invalid`]
 //!    naming the field, the rest [`Error::Syntax`];
-//! 2. `validate`: the values, with their place in the file found by `locate`;
-//! 3. [`World::new`]: the obstacles' convex parts and the BVH (its rare refusals, such as a
-//!    concave polygon with too many vertices, are located like the rest).
+//! 2. [`Map::from_draft`]'s validation (the same for every format, in `task`): the values,
+//!    with their place in the file found by `locate`;
+//! 3. [`crate::world::World::new`]: the obstacles' convex parts and the BVH (its rare
+//!    refusals, such as a concave polygon with too many vertices, are located like the rest).
 //!
 //! `write` goes the other way, from a map to text that loads back exactly ([`to_ron_string`]).
 //!
@@ -43,21 +44,18 @@
 mod locate;
 mod schema;
 #[cfg(test)]
-mod test_support;
-mod validate;
+pub(crate) mod test_support;
 mod write;
 
-// The generator's tests check every polygon they write with the loader's own rule.
-#[cfg(test)]
-pub(crate) use validate::polygon_problem;
 pub use write::to_ron_string;
 
 use crate::error::{Error, Result};
 use crate::geometry::Point;
-use crate::world::{Bounds, ObstacleShape, World};
+use crate::task::MapDraft;
+use crate::world::{Bounds, ObstacleShape};
+use locate::{location_at, Skeleton};
 use schema::{ron_error, MapFile};
 use std::path::Path;
-use validate::{Checker, F, I};
 
 /// Largest map file accepted, bytes. Far above any hand-written or generated map (10,000
 /// obstacles take about 1 MiB); it stops a wrong path (a log, a disk image) from being read
@@ -144,35 +142,25 @@ pub fn parse_map(text: &str, path: &Path) -> Result<Map> {
         });
     }
     let file: MapFile = ron::from_str(text).map_err(|e| ron_error(e, text, path))?;
-    let checker = Checker { path, text, skeleton: std::cell::OnceCell::new() };
-    checker.check(&file)?;
-
-    let bounds = Bounds {
-        min: Point::new(file.bounds.min[0], file.bounds.min[1]),
-        max: Point::new(file.bounds.max[0], file.bounds.max[1]),
-    };
-    let start = Point::new(file.start[0], file.start[1]);
-    let goal = Point::new(file.goal[0], file.goal[1]);
-    let shapes: Vec<ObstacleShape> = file.obstacles.into_iter().map(ObstacleShape::from).collect();
-    let kinds: Vec<&'static str> = shapes.iter().map(ObstacleShape::kind).collect();
-    let world = World::new(bounds, shapes).map_err(|e| {
-        let kind = kinds.get(e.index).copied().unwrap_or("?");
-        checker.invalid(format!("obstacle {} ({kind})", e.index), e.message, &[F("obstacles"), I(e.index)])
-    })?;
-    let name = if file.name.trim().is_empty() {
-        path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
-    } else {
-        file.name
-    };
-    Ok(Map {
-        name,
-        path: path.to_path_buf(),
-        world,
-        start,
-        goal,
+    let draft = MapDraft {
+        name: file.name,
+        bounds: Bounds {
+            min: Point::new(file.bounds.min[0], file.bounds.min[1]),
+            max: Point::new(file.bounds.max[0], file.bounds.max[1]),
+        },
+        start: Point::new(file.start[0], file.start[1]),
+        goal: Point::new(file.goal[0], file.goal[1]),
         start_heading: file.start_heading,
         goal_heading: file.goal_heading,
-    })
+        obstacles: file.obstacles.into_iter().map(ObstacleShape::from).collect(),
+    };
+    // The bracket scan of the text runs on the first error only: valid maps never pay for it.
+    let skeleton = std::cell::OnceCell::new();
+    let locate = |at: &[crate::task::Step]| {
+        let skeleton = skeleton.get_or_init(|| Skeleton::parse(text));
+        skeleton.as_ref().and_then(|s| s.find(at)).map(|offset| location_at(text, offset))
+    };
+    Map::validated(draft, path, &locate)
 }
 
 #[cfg(test)]

@@ -3,9 +3,9 @@
 //!
 //! These types mirror the text one to one (`MapFile` is the outer tuple, `ObstacleFile` one
 //! obstacle); nothing is checked here beyond what serde checks (names, types, unknown and
-//! missing fields). The values are validated by [`super::validate`] and then turned into the
-//! domain types of [`crate::world`]. Serde's names (`Map`, `Bounds`, `Obstacle`) are what appear
-//! in ron's messages, hence the renames.
+//! missing fields). They become a [`crate::task::MapDraft`] of the domain types, which
+//! [`crate::task::Map::from_draft`]'s checks validate as they do any format's. Serde's names
+//! (`Map`, `Bounds`, `Obstacle`) are what appear in ron's messages, hence the renames.
 //!
 //! | field | type | default |
 //! |---|---|---|
@@ -83,17 +83,6 @@ pub(super) enum ObstacleFile {
         #[serde(default)]
         angle: Real,
     },
-}
-
-impl ObstacleFile {
-    /// The schema name: `Circle`, `Polygon` or `Rectangle`.
-    pub(super) fn kind(&self) -> &'static str {
-        match self {
-            ObstacleFile::Circle { .. } => "Circle",
-            ObstacleFile::Polygon { .. } => "Polygon",
-            ObstacleFile::Rectangle { .. } => "Rectangle",
-        }
-    }
 }
 
 /// The file's obstacle as the world's: the same fields, without serde's names. (The two enums

@@ -10,11 +10,11 @@ use std::path::Path;
 
 /// The first four lines of a valid map (bounds ±10 m, start and goal inside), to which a test
 /// adds `obstacles` and the closing parenthesis.
-pub(super) const HEADER: &str =
+pub(crate) const HEADER: &str =
     "(\n    bounds: (min: (-10.0, -10.0), max: (10.0, 10.0)),\n    start: (-9.0, 9.0),\n    goal: (9.0, -9.0),\n";
 
 /// A map with the given obstacle lines; obstacle `k` is on line `6 + k`.
-pub(super) fn with_obstacles(obstacles: &[&str]) -> String {
+pub(crate) fn with_obstacles(obstacles: &[&str]) -> String {
     let mut s = format!("{HEADER}    obstacles: [\n");
     for o in obstacles {
         s.push_str(&format!("        {o},\n"));
@@ -24,12 +24,12 @@ pub(super) fn with_obstacles(obstacles: &[&str]) -> String {
 }
 
 /// Parses `text` as `maps/test-map.ron`.
-pub(super) fn parse(text: &str) -> Result<Map> {
+pub(crate) fn parse(text: &str) -> Result<Map> {
     parse_map(text, Path::new("maps/test-map.ron"))
 }
 
 /// The `(item, line, message)` of an `Error::Invalid`, or a panic naming what came instead.
-pub(super) fn invalid(text: &str) -> (String, Option<usize>, String) {
+pub(crate) fn invalid(text: &str) -> (String, Option<usize>, String) {
     match parse(text) {
         Err(Error::Invalid { item, location, message, path }) => {
             assert_eq!(path, Path::new("maps/test-map.ron"));

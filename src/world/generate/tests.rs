@@ -35,7 +35,7 @@ fn polygons_are_small_convex_disjoint_and_inside() {
     for o in &obstacles {
         let v = vertices(o);
         kinds[v.len()] += 1;
-        assert!(crate::io::map::polygon_problem(v).is_ok(), "{v:?}");
+        assert!(crate::task::polygon_problem(v).is_ok(), "{v:?}");
         let n = v.len();
         for i in 0..n {
             let (a, b, c) = (v[i], v[(i + 1) % n], v[(i + 2) % n]);

@@ -1,8 +1,9 @@
-//! Semantic validation: everything the planner relies on, checked once, with the place in
-//! the file.
+//! Semantic validation of a map, whatever its format: everything the planner relies on,
+//! checked once, on the model types of a [`MapDraft`], with the place in the file when the
+//! reader can find it.
 //!
-//! ron checks the syntax and the schema; this checks the values, in file order, and stops at
-//! the first problem:
+//! A reader checks the syntax and the schema of its format; this checks the values, in the
+//! draft's order, and stops at the first problem:
 //!
 //! 1. the bounds: finite, `min < max` on both axes (a non-empty box);
 //! 2. the start and goal: finite; the headings, when given: finite (rad);
@@ -13,53 +14,59 @@
 //!    much): a file that is itself broken is reported as such first.
 //!
 //! Errors are [`Error::Invalid`] naming the item (`obstacle 3 (Polygon)`, `bounds`, `goal`)
-//! and, found with [`super::locate`], the line and column of the offending value. The locator
-//! scan runs only when there is an error, so valid maps never pay for it.
+//! and the line and column of the offending value, which the reader's [`Locate`] finds from a
+//! path of [`Step`]s (the RON loader scans its text, see `io::map::locate`; a draft built in
+//! memory, as `import-ros` builds one, has no text and no locations). The locator runs only
+//! when there is an error, so valid maps never pay for it.
 
-use super::locate::{location_at, Skeleton};
-use super::schema::{MapFile, ObstacleFile};
-use crate::error::{Endpoint, Error, Result};
+use super::MapDraft;
+use crate::error::{Endpoint, Error, Location, Result};
 use crate::geometry::polygon::signed_area;
 use crate::geometry::{Point, Real};
-use crate::world::Bounds;
+use crate::world::ObstacleShape;
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use std::path::Path;
 
-/// One step of a path into the file's structure, for locating an error.
+/// One step of a path into the map's structure, for locating an error: the same names and
+/// indices in every format (the fields of [`MapDraft`], the obstacles' fields).
 #[derive(Clone, Copy)]
-pub(super) enum Step<'a> {
+pub(crate) enum Step<'a> {
     /// A named field.
     F(&'a str),
     /// An element of a list or tuple.
     I(usize),
 }
-pub(super) use Step::{F, I};
+pub(crate) use Step::{F, I};
 
-/// The checks of one file: its path and text for messages, and the locator, built lazily.
-pub(super) struct Checker<'a> {
+/// Where the value a path of [`Step`]s leads to is in the file, if the reader knows.
+pub(crate) type Locate<'a> = dyn Fn(&[Step]) -> Option<Location> + 'a;
+
+/// The checks of one map: its path for messages, and the reader's locator.
+pub(crate) struct Checker<'a> {
     /// The file, for messages.
-    pub(super) path: &'a Path,
-    /// Its text, for locations.
-    pub(super) text: &'a str,
-    /// Built on the first error only: valid maps, the common case, never pay for the scan.
-    pub(super) skeleton: std::cell::OnceCell<Option<Skeleton>>,
+    pub(crate) path: &'a Path,
+    /// Finds the line and column of a value; called on errors only.
+    pub(crate) locate: &'a Locate<'a>,
 }
 
 impl Checker<'_> {
     /// An [`Error::Invalid`] about `item`, located at the value the path `at` leads to (or as
-    /// near to it as the scan gets).
-    pub(super) fn invalid(&self, item: impl Into<String>, message: impl Into<String>, at: &[Step]) -> Error {
-        let skeleton = self.skeleton.get_or_init(|| Skeleton::parse(self.text));
-        let location = skeleton.as_ref().and_then(|s| s.find(at)).map(|offset| location_at(self.text, offset));
-        Error::Invalid { path: self.path.to_path_buf(), location, item: item.into(), message: message.into() }
+    /// near to it as the locator gets).
+    pub(crate) fn invalid(&self, item: impl Into<String>, message: impl Into<String>, at: &[Step]) -> Error {
+        Error::Invalid {
+            path: self.path.to_path_buf(),
+            location: (self.locate)(at),
+            item: item.into(),
+            message: message.into(),
+        }
     }
 
-    /// Checks a whole file (see the module docs for the order).
-    pub(super) fn check(&self, f: &MapFile) -> Result<()> {
+    /// Checks a whole draft (see the module docs for the order).
+    pub(crate) fn check(&self, f: &MapDraft) -> Result<()> {
         let b = &f.bounds;
         for (field, p) in [("min", b.min), ("max", b.max)] {
-            self.finite_pair("bounds", field, p, &[F("bounds"), F(field)])?;
+            self.finite_pair("bounds", field, [p.x, p.y], &[F("bounds"), F(field)])?;
         }
         for (axis, i) in [("x", 0), ("y", 1)] {
             if b.min[i] >= b.max[i] {
@@ -73,8 +80,8 @@ impl Checker<'_> {
                 ));
             }
         }
-        self.finite_pair("start", "start", f.start, &[F("start")])?;
-        self.finite_pair("goal", "goal", f.goal, &[F("goal")])?;
+        self.finite_pair("start", "start", [f.start.x, f.start.y], &[F("start")])?;
+        self.finite_pair("goal", "goal", [f.goal.x, f.goal.y], &[F("goal")])?;
         for (field, h) in [("start_heading", f.start_heading), ("goal_heading", f.goal_heading)] {
             if let Some(h) = h.filter(|h| !h.is_finite()) {
                 return Err(self.invalid(
@@ -92,23 +99,22 @@ impl Checker<'_> {
     }
 
     /// That the start and goal lie in the (already checked) bounds.
-    fn check_endpoints(&self, f: &MapFile) -> Result<()> {
+    fn check_endpoints(&self, f: &MapDraft) -> Result<()> {
         let b = &f.bounds;
-        let bounds = Bounds { min: Point::new(b.min[0], b.min[1]), max: Point::new(b.max[0], b.max[1]) };
         for (which, p) in [(Endpoint::Start, f.start), (Endpoint::Goal, f.goal)] {
-            let dx = (b.min[0] - p[0]).max(p[0] - b.max[0]).max(0.0);
-            let dy = (b.min[1] - p[1]).max(p[1] - b.max[1]).max(0.0);
-            if !bounds.contains(Point::new(p[0], p[1]), 0.0) {
+            let dx = (b.min.x - p.x).max(p.x - b.max.x).max(0.0);
+            let dy = (b.min.y - p.y).max(p.y - b.max.y).max(0.0);
+            if !b.contains(p, 0.0) {
                 return Err(Error::Endpoint {
                     which,
-                    x: p[0],
-                    y: p[1],
+                    x: p.x,
+                    y: p.y,
                     message: format!(
                         "outside the bounds [{}, {}] × [{}, {}] of {} by {:.3} m",
-                        b.min[0],
-                        b.max[0],
-                        b.min[1],
-                        b.max[1],
+                        b.min.x,
+                        b.max.x,
+                        b.min.y,
+                        b.max.y,
                         self.path.display(),
                         dx.hypot(dy)
                     ),
@@ -135,7 +141,7 @@ impl Checker<'_> {
     }
 
     /// Checks obstacle `index`: finite numbers, positive sizes, and a simple polygon.
-    fn check_obstacle(&self, index: usize, o: &ObstacleFile) -> Result<()> {
+    fn check_obstacle(&self, index: usize, o: &ObstacleShape) -> Result<()> {
         let item = format!("obstacle {index} ({})", o.kind());
         let here = |rest: &[Step<'static>]| {
             let mut v = vec![F("obstacles"), I(index)];
@@ -152,11 +158,11 @@ impl Checker<'_> {
             }
         };
         match o {
-            ObstacleFile::Circle { center, radius } => {
+            ObstacleShape::Circle { center, radius } => {
                 self.finite_pair(&item, "center", *center, &here(&[F("center")]))?;
                 positive("radius", *radius, &here(&[F("radius")]))?;
             }
-            ObstacleFile::Rectangle { center, size, angle } => {
+            ObstacleShape::Rectangle { center, size, angle } => {
                 self.finite_pair(&item, "center", *center, &here(&[F("center")]))?;
                 positive("size.x (width)", size[0], &here(&[F("size"), I(0)]))?;
                 positive("size.y (height)", size[1], &here(&[F("size"), I(1)]))?;
@@ -168,7 +174,7 @@ impl Checker<'_> {
                     ));
                 }
             }
-            ObstacleFile::Polygon { vertices } => {
+            ObstacleShape::Polygon { vertices } => {
                 for (j, v) in vertices.iter().enumerate() {
                     self.finite_pair(&item, &format!("vertex {j}"), *v, &here(&[F("vertices"), I(j)]))?;
                 }
@@ -327,9 +333,10 @@ fn segments_meet((p1, p2): ([Real; 2], [Real; 2]), (q1, q2): ([Real; 2], [Real; 
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::*;
     use super::*;
+    // These tests write maps as RON text, so that an error's line can be checked too.
     use crate::error::Error;
+    use crate::io::map::test_support::*;
 
     /// Each polygon defect has its own message, at the obstacle's line; either winding,
     /// concave shapes and a collinear vertex mid-edge are fine.
@@ -473,5 +480,49 @@ mod tests {
             }
         }
         assert!(simple > 50 && not > 50, "{simple} {not}");
+    }
+
+    /// A draft built in memory (as `import-ros` builds one) is refused with the RON file's
+    /// item and message, only without a line; a valid one builds the same map as its text.
+    #[test]
+    fn a_draft_is_checked_as_a_file_is_but_without_locations() {
+        use crate::task::{Map, MapDraft};
+        let draft = |obstacle: ObstacleShape, start: Point| MapDraft {
+            name: String::new(),
+            bounds: crate::world::Bounds { min: Point::new(-10.0, -10.0), max: Point::new(10.0, 10.0) },
+            start,
+            goal: Point::new(9.0, -9.0),
+            start_heading: None,
+            goal_heading: None,
+            obstacles: vec![ObstacleShape::Circle { center: [5.0, 5.0], radius: 1.0 }, obstacle],
+        };
+        let path = std::path::Path::new("maps/test-map.ron");
+        let spike = ObstacleShape::Polygon { vertices: vec![[0.0, 0.0], [2.0, 0.0], [1.0, 0.0], [1.0, 2.0]] };
+        let text = with_obstacles(&[
+            "Circle(center: (5.0, 5.0), radius: 1.0)",
+            "Polygon(vertices: [(0.0, 0.0), (2.0, 0.0), (1.0, 0.0), (1.0, 2.0)])",
+        ]);
+        let (file_item, file_line, file_message) = invalid(&text);
+        assert_eq!(file_line, Some(7)); // the file has a line: obstacle 1 is on line 7
+        match Map::from_draft(draft(spike, Point::new(-9.0, 9.0)), path) {
+            Err(Error::Invalid { item, location: None, message, .. }) => {
+                assert_eq!((item, message), (file_item, file_message));
+            }
+            other => panic!("{other:?}"),
+        }
+        let ok = ObstacleShape::Rectangle { center: [0.0, 0.0], size: [1.0, 2.0], angle: 0.5 };
+        match Map::from_draft(draft(ok.clone(), Point::new(-10.5, 9.0)), path) {
+            Err(Error::Endpoint { which: Endpoint::Start, message, .. }) => {
+                assert!(message.contains("of maps/test-map.ron by 0.500 m"), "{message}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let map = Map::from_draft(draft(ok, Point::new(-9.0, 9.0)), path).unwrap();
+        let text = with_obstacles(&[
+            "Circle(center: (5.0, 5.0), radius: 1.0)",
+            "Rectangle(center: (0.0, 0.0), size: (1.0, 2.0), angle: 0.5)",
+        ]);
+        assert_eq!(map.name, "test-map"); // no name: the file stem, as for a file
+        assert_eq!(map.to_ron_string(), parse(&text).unwrap().to_ron_string());
     }
 }
