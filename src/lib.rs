@@ -46,7 +46,7 @@
 //!        │
 //!        ▼
 //!  planner::Plan: the curve, its Certificate, the runs, the convergence history
-//!        │ io::output
+//!        │ output
 //!        ▼
 //!  JSON report, CSV, nav_msgs/Path, GeoJSON, SVG
 //! ```
@@ -65,11 +65,11 @@
 //! - **Certification**: every candidate curve is certified on the continuous curve
 //!   ([`certify::certify`]): a typed [`certify::Verdict`] for collision, bounds and curvature.
 //!   Only a curve with three proofs is feasible.
-//! - **Result**: [`planner::plan`] returns a [`planner::Plan`]; [`io::output`] writes it.
+//! - **Result**: [`planner::plan`] returns a [`planner::Plan`]; [`output`] writes it.
 //! - **Reversing and turning on the spot**: for a robot whose [`robot::Capabilities`] allow
 //!   them, [`maneuver::plan_for`] searches with reverse and rotation primitives, cuts the route
 //!   at its cusps and plans and certifies each run with the planner above (a reverse run in its
-//!   travel frame); [`io::maneuver_out`] writes the segments and `check` reads them back.
+//!   travel frame); [`output::maneuver`] writes the segments and `check` reads them back.
 //!
 //! Paths from elsewhere enter at certification: [`certify::check_path`] certifies a node list
 //! or a list of waypoints against a task (what `slimepath check` runs). Many seeds at once:
@@ -78,14 +78,20 @@
 //!
 //! # Modules
 //!
-//! [`geometry`] (curves, polynomial bounds, rigid bodies), [`world`] (parry2d obstacles and
-//! BVH), [`robot`] (footprints), [`task`] (the validated map and endpoints), [`io`] (maps, URDF,
-//! output), [`cost`] (the objective), [`certify`] (continuous certification and typed
-//! verdicts), [`optimizer`] (SMA, LRSMA, adaptive LRSMA; path-agnostic), [`planner`] (the
-//! procedures and [`planner::Plan`]), [`search`] (Hybrid-A* over position and heading),
-//! [`bound`] (exact lower bounds), [`batch`] (statistics over seeds), [`maneuver`] (plans
-//! with cusps and turns on the spot), [`suite`] (benchmark manifests), [`reproduce`] (the
-//! paper's tables), [`error`] (the one error type).
+//! In layers, each importing only from the ones above it in this list (the whole map, with
+//! where each kind of change goes, is `docs/architecture.md`):
+//!
+//! - the model: [`geometry`] (curves, polynomial bounds, rigid bodies), [`world`] (parry2d
+//!   obstacles and BVH), [`robot`] (footprints), [`task`] (the validated map and endpoints,
+//!   and the map checks every format runs), [`error`] (the one error type);
+//! - input: [`io`] (maps, URDF, ROS maps, path files; readers only);
+//! - planning: [`cost`] (the objective), [`certify`] (continuous certification and typed
+//!   verdicts), [`optimizer`] (SMA, LRSMA, adaptive LRSMA; path-agnostic), [`search`]
+//!   (Hybrid-A* over position and heading), [`bound`] (exact lower bounds), [`planner`] (the
+//!   procedures and [`planner::Plan`]), [`maneuver`] (plans with cusps and turns on the spot,
+//!   and the re-certification of their reports), [`batch`] (statistics over seeds);
+//! - output: [`output`] (JSON, CSV, `nav_msgs/Path`, GeoJSON, SVG; atomic writes);
+//! - experiments: [`suite`] (benchmark manifests), [`reproduce`] (the paper's tables).
 #![warn(missing_docs)]
 
 pub mod batch;
@@ -97,6 +103,7 @@ pub mod geometry;
 pub mod io;
 pub mod maneuver;
 pub mod optimizer;
+pub mod output;
 pub mod planner;
 pub mod reproduce;
 pub mod robot;

@@ -2,7 +2,7 @@
 //! whenever slimepath is killed, finds either the complete old content or the complete new
 //! content, never a prefix of it (README, "Outputs are written atomically").
 //!
-//! - `io::output::write_atomic` directly: a reader thread reads the file in a loop while a writer
+//! - `output::write_atomic` directly: a reader thread reads the file in a loop while a writer
 //!   thread replaces it, and every read must be byte for byte one of the two documents. The same
 //!   harness with `std::fs::write` in its place must catch a partial read, so the check is known
 //!   to be able to fail.
@@ -19,7 +19,7 @@
 mod common;
 
 use common::{bin, robot_path, s, tmpdir};
-use slimepath::io::output::write_atomic;
+use slimepath::output::write_atomic;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};

@@ -8,8 +8,8 @@
 mod common;
 
 use common::{check_cli, code, load_map, load_robot, map_path, plan_cli, robot_path, s, stderr, tmpdir};
-use slimepath::io::maneuver_out::ManeuverReport;
 use slimepath::maneuver::{plan_for, AnyPlan, SharpnessProof};
+use slimepath::output::maneuver::ManeuverReport;
 use slimepath::planner::PlannerConfig;
 
 const CAR: &str = "ackermann-car.urdf";

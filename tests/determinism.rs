@@ -28,7 +28,7 @@ mod common;
 use slimepath::cost::Endpoints;
 use slimepath::geometry::curve::EndHeadings;
 use slimepath::geometry::Point;
-use slimepath::io::output::PlanReport;
+use slimepath::output::PlanReport;
 use slimepath::planner::{plan_in, Method, Plan, PlannerConfig};
 use std::path::Path;
 

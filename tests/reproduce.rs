@@ -3,7 +3,7 @@
 //! `docs/reproduction.md` too) carry the paper's numbers in at most ten columns.
 
 use slimepath::cost::CollisionTerm;
-use slimepath::io::output::FONT_FAMILY;
+use slimepath::output::FONT_FAMILY;
 use slimepath::reproduce::{
     reproduce, Report, ReproduceConfig, TableId, FINAL_ADAPTIVE, FINAL_BASELINE, MAX_TABLE_WIDTH, METHODS,
 };

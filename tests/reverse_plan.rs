@@ -217,7 +217,7 @@ fn a_planned_maneuver_checks_from_its_own_samples() {
 
 #[test]
 fn the_json_report_rebuilds_every_segment_exactly_and_a_tampered_one_fails() {
-    use slimepath::io::maneuver_out::{check_report, ManeuverReport};
+    use slimepath::output::maneuver::{check_report, ManeuverReport};
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
@@ -287,8 +287,8 @@ fn urdf_planner_flags_set_the_capabilities_and_bad_values_are_refused() {
 
 #[test]
 fn every_output_format_round_trips_through_check_with_its_directions() {
-    use slimepath::io::maneuver_out::*;
     use slimepath::maneuver::certify_directed;
+    use slimepath::output::maneuver::*;
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5).able(Capabilities { reverse: true, rotate_in_place: false });
     let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };

@@ -58,7 +58,7 @@ fn a_walled_off_goal_is_not_feasible_and_the_report_says_why() {
     assert_eq!(search.stop, slimepath::search::SearchStop::GoalUnreachable);
     assert_eq!(search.expansions, 0);
     assert!(search.length.is_none());
-    let report = slimepath::io::output::PlanReport::new(&plan, Path::new("walled-off.ron"), Path::new("point.urdf"));
+    let report = slimepath::output::PlanReport::new(&plan, Path::new("walled-off.ron"), Path::new("point.urdf"));
     let json = serde_json::to_value(&report).unwrap();
     assert_eq!(json["route_search"]["stop"], "goal-unreachable");
 }

@@ -85,11 +85,13 @@
 mod bounds;
 mod check;
 mod curvature;
+mod explain;
 mod polyline;
 mod sweep;
 mod verdict;
 
 pub use check::{check_path, CheckedPath, PathShape, PathToCheck, TaskEnds};
+pub use explain::{failure_kind, failure_message};
 pub use polyline::{
     certify_polyline, certify_samples, chord_deviation, Certified, PolylineCertificate, SamplesCertificate,
 };

@@ -21,7 +21,8 @@ use super::args::load_robot;
 use super::Failure;
 use clap::Args;
 use slimepath::bound::{self, PathKind, Search, ShortestPath};
-use slimepath::io::{map, output, urdf};
+use slimepath::io::{map, urdf};
+use slimepath::output;
 use slimepath::Error;
 use std::path::{Path, PathBuf};
 

@@ -19,7 +19,7 @@
 //!   bound in 1/m²; `curvature-jump` where κ jumps at a knot) and `verdicts` gains `sharpness`,
 //!   part of `feasible` as it is in `plan`'s; `unproven` (and no bound) for a robot without
 //!   one. A segmented plan's report, and samples with directions, are certified against it
-//!   too (see [`slimepath::io::maneuver_out::check_report`]);
+//!   too (see [`slimepath::output::maneuver::check_report`]);
 //! - `padding` (m), `start`, `goal`, `start_heading`, `goal_heading`: what was certified for;
 //! - `failure`: one word for why it is not feasible, `null` when it is;
 //! - for samples: `deviation_bound` (m) and `polyline`, the polyline's own verdict.
@@ -31,8 +31,8 @@ use super::Failure;
 use clap::Args;
 use slimepath::certify::{check_path, CertifyConfig, CheckedPath, PathShape, PathToCheck, TaskEnds};
 use slimepath::geometry::curve::{EndHeadings, Knots};
-use slimepath::io::output::{self, PathInput};
 use slimepath::io::{map, urdf};
+use slimepath::output::{self, PathInput};
 use slimepath::task::{Endpoints, Map};
 use std::path::PathBuf;
 

@@ -2,15 +2,15 @@
 //! [`ManeuverPlan`] and the certification of a path file that records directions.
 //!
 //! The planning and the certification are the library's ([`slimepath::maneuver`],
-//! [`slimepath::io::maneuver_out`]); this module writes the files, prints the summary and
+//! [`slimepath::output::maneuver`]); this module writes the files, prints the summary and
 //! returns the exit code, as `plan` and `check` do for forward paths.
 
 use super::Failure;
 use anyhow::Context as _;
 use slimepath::certify::CertifyConfig;
-use slimepath::io::maneuver_out::{self as out, DirectedFile, ManeuverReport};
-use slimepath::io::output;
 use slimepath::maneuver::{certify_directed, ManeuverPlan};
+use slimepath::output;
+use slimepath::output::maneuver::{self as out, DirectedFile, ManeuverReport};
 use slimepath::robot::Robot;
 use slimepath::task::{Endpoints, Map};
 use slimepath::Error;

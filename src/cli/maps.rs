@@ -17,8 +17,9 @@
 use super::args::parse_pose;
 use super::{code_of, Failure};
 use clap::Args;
+use slimepath::io::map;
 use slimepath::io::ros_map::{self, Grid};
-use slimepath::io::{map, output};
+use slimepath::output;
 use slimepath::planner;
 use slimepath::robot::Robot;
 use slimepath::task::{Map, MapDraft};

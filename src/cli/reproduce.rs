@@ -20,7 +20,7 @@
 use super::args::{in_range, limits, thread_count, CollisionArg};
 use super::Failure;
 use clap::{Args, ValueEnum};
-use slimepath::io::output;
+use slimepath::output;
 use slimepath::Error;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};

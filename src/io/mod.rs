@@ -1,23 +1,21 @@
-//! File formats: RON maps, ROS map_server maps (YAML + PGM/PNG, import), URDF robots (with
-//! their meshes), path output. The only module that knows about serde schemas and file syntax;
-//! it parses into [`crate::task`] and the other domain types.
+//! Input file formats: RON maps, ROS map_server maps (YAML + PGM/PNG, import), URDF robots
+//! (with their meshes), path files for `check`. It parses into [`crate::task`] and the other
+//! domain types and sits below them and the planners: nothing here imports a planner, a
+//! certifier or a writer. Output (the JSON report, the other path formats, SVG) is
+//! [`crate::output`], a layer above the planners.
 //!
 //! | module | reads or writes |
 //! |---|---|
 //! | [`map`] | RON maps → [`crate::task::Map`], and back |
 //! | [`ros_map`] | map_server YAML + PGM/PNG → obstacles (`slimepath import-ros`) |
 //! | [`urdf`] | URDF (+ meshes) → [`crate::robot::Robot`] |
-//! | [`output`] | a plan → JSON, CSV, nav_msgs/Path YAML, GeoJSON, SVG |
-//! | [`maneuver_out`] | a plan that reverses or turns on the spot → the same formats, with directions and segments |
-//! | [`path_input`] | a path file (any of those formats, or another planner's) → points for `check` |
+//! | [`path_input`] | a path file (a JSON report, CSV, `nav_msgs/Path` YAML, GeoJSON, or another planner's) → points for `check` |
 //!
 //! Every reader refuses bad input with an [`Error`] that names the file, the line and column
 //! where it can, and the item; none panics. Every file is read with a size cap, so a wrong
 //! path (a disk image, `/dev/zero`) costs at most the cap in memory.
 
-pub mod maneuver_out;
 pub mod map;
-pub mod output;
 pub mod path_input;
 pub mod ros_map;
 pub mod urdf;

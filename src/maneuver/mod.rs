@@ -89,6 +89,7 @@ use serde::Serialize;
 use std::time::{Duration, Instant};
 
 pub use crate::robot::Capabilities;
+pub use check::{check_segments, SegmentReport, SegmentVerdict};
 pub use directed::{certify_directed, DirectedPose, DirectedSegmentCheck};
 pub use pipeline::{
     plan_for, plan_pipeline, AnyPlan, Attempt, PipelineEvent, PipelineObserver, PlanOutcome, Provenance, Stage,
@@ -99,6 +100,7 @@ pub use sharpness::{
     smooth_run_sharpness, CurvatureJump, RunSharpness, SharpnessProof, SharpnessViolation, SHARPNESS_SLACK,
 };
 
+mod check;
 mod directed;
 mod pipeline;
 mod sharpness;

@@ -1,8 +1,8 @@
 //! The figures: Figures 3–4 (the best path of every row, drawn on its map) and Figure 5 (the
 //! adaptive method's convergence with its node insertions).
 //!
-//! Figures are SVG documents ([`crate::io::output::plan_svg`], [`crate::io::output::paths_svg`],
-//! [`crate::io::output::history_svg`]) kept in memory with a file name and a caption; the caller
+//! Figures are SVG documents ([`crate::output::plan_svg`], [`crate::output::paths_svg`],
+//! [`crate::output::history_svg`]) kept in memory with a file name and a caption; the caller
 //! writes them under `figures/` and the report lists them. Which run a figure shows follows the
 //! tables' rules: the row's [`Row::best`](super::Row::best) path, and, when that one is not
 //! certified feasible, the shortest feasible one as well (`-feasible`). One picture per scenario
@@ -13,8 +13,8 @@ use super::paper::TableId;
 use super::runs::{Done, RunOutcome};
 use super::table::{fmt_kappa, shortest, Row};
 use crate::io::map::Map;
-use crate::io::output::{history_svg, paths_svg, plan_svg, LabelledPath};
 use crate::optimizer::ConvergenceHistory;
+use crate::output::{history_svg, paths_svg, plan_svg, LabelledPath};
 use crate::planner::Plan;
 use crate::robot::Robot;
 

@@ -30,7 +30,7 @@
 //!
 //! This is an *application* of the library, not part of it: it plans through the public
 //! [`crate::planner`] API like any user would, reads its inputs with [`crate::io`] and draws
-//! with [`crate::io::output`], and nothing in the library depends on it. It stays in the library
+//! with [`crate::output`], and nothing in the library depends on it. It stays in the library
 //! crate (rather than the binary) so that the integration tests can check the tables through
 //! [`reproduce`] and [`Report`] without parsing Markdown. The modules follow the report:
 //!

@@ -1,5 +1,9 @@
 //! Plan output: the JSON report, the other path formats, SVG pictures, and safe file writing.
 //!
+//! The layer above the planners: it reads a [`crate::planner::Plan`] or a
+//! [`crate::maneuver::ManeuverPlan`] and their certificates and writes them; nothing below it
+//! imports it. The inputs are [`crate::io`], below the task.
+//!
 //! | module | what it writes |
 //! |---|---|
 //! | `report` | [`PlanReport`], the `plan --out FILE.json` contract, with its [`Metrics`], and the words ([`failure_kind`]) and sentences ([`failure_message`]) that say why a path is not feasible |
@@ -7,6 +11,7 @@
 //! | `svg` | [`plan_svg`], [`paths_svg`] (several paths on one map), [`history_svg`] |
 //! | `profile` | [`profile_svg`]: κ, dκ/ds and clearance along the path (for every kind of plan) |
 //! | `files` | [`write_atomic`], and the checks made before planning: [`check_writable`], [`check_distinct`] |
+//! | [`maneuver`] | a plan that reverses or turns on the spot → the same formats, with directions and segments, and reading such a file back for `check` |
 //!
 //! Everything is written atomically ([`write_atomic`]): to a temporary file in the target's
 //! directory, then renamed over it, so a failed or interrupted run never leaves a half-written
@@ -17,7 +22,7 @@
 //!
 //! ```
 //! use slimepath::io::{map::load_map, urdf::load_robot};
-//! use slimepath::io::output::{nav_path_yaml, samples_csv, PlanReport};
+//! use slimepath::output::{nav_path_yaml, samples_csv, PlanReport};
 //! use slimepath::planner::{plan, PlannerConfig};
 //! use std::path::Path;
 //!
@@ -35,6 +40,7 @@
 
 mod files;
 pub(crate) mod formats;
+pub mod maneuver;
 pub(super) mod profile;
 pub(crate) mod report;
 pub(super) mod svg;
@@ -43,7 +49,9 @@ pub use crate::io::path_input::{agree, read_path, waypoints, PathFile, PathInput
 pub use files::{check_distinct, check_writable, same_file, write_atomic};
 pub use formats::{geojson, nav_path_yaml, samples_csv};
 pub use profile::profile_svg;
-pub use report::{failure_kind, failure_message, output_samples, Metrics, PlanReport, PlanSample};
+// The words and sentences on a certificate are the certifier's; re-exported for the writers' callers.
+pub use crate::certify::{failure_kind, failure_message};
+pub use report::{output_samples, Metrics, PlanReport, PlanSample};
 pub use svg::{history_svg, paths_svg, plan_svg, sample_clearances, LabelledPath, FONT_FAMILY};
 
 use crate::geometry::Real;

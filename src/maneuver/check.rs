@@ -1,5 +1,7 @@
-//! `check` of a maneuver report: every segment rebuilt from what the report records and
-//! certified again, and the segments' ends checked to meet.
+//! `check` of a maneuver report's segments: every segment rebuilt from what the report records
+//! and certified again, and the segments' ends checked to meet. Beside [`super::certify_directed`],
+//! which certifies the directed poses of the sample formats; the report itself is written and
+//! read by [`crate::output::maneuver`], which calls [`check_segments`] from `check_report`.
 //!
 //! A report records each segment exactly (see [`SegmentReport`]), so nothing is re-planned or
 //! interpolated here: a smooth curve is rebuilt from its nodes, knots and slope rule with
@@ -14,20 +16,76 @@
 //! proven on a smooth curve (so such a run is not certified for that robot, as the planner does
 //! not offer one). At a stop, a cusp or a turn on the spot, κ may change.
 
-use super::{ManeuverReport, SegmentReport};
-use crate::certify::{certify, CertifyConfig};
-use crate::geometry::curve::{EndHeadings, PathCurve};
+use crate::certify::{certify, failure_message, CertifyConfig};
+use crate::geometry::curve::{EndHeadings, Interpolation, Knots, PathCurve};
 use crate::geometry::{Point, Real};
 use crate::maneuver::{
     arc_run_sharpness, first_sharpness_violation, jump_tolerance, smooth_run_sharpness, turned_half, SharpnessProof,
     SharpnessViolation,
 };
 use crate::robot::Robot;
-use crate::search::{prove_motion_clear, ArcPath, Gear, Motion, Pose2};
+use crate::search::{prove_motion_clear, Arc, ArcPath, Gear, Motion, Pose2};
+use crate::task::Endpoints;
 use crate::world::World;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-/// The verdict of [`check_report`] on one segment.
+/// One segment as a maneuver report records it (`segments` of
+/// [`crate::output::maneuver::ManeuverReport`]), enough to rebuild it exactly: what
+/// [`check_segments`] certifies.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum SegmentReport {
+    /// A smooth curve through `start`, `nodes` and `goal` in the run's travel frame (poses face
+    /// the direction of travel; for `direction` −1 the body faces the other way).
+    Curve {
+        /// +1 forward, −1 reverse.
+        direction: i8,
+        /// Certified.
+        feasible: bool,
+        /// Length, m.
+        length: Real,
+        /// Largest |κ|, 1/m.
+        max_curvature: Real,
+        /// Start position, m.
+        start: [Real; 2],
+        /// Goal position, m.
+        goal: [Real; 2],
+        /// Travel heading at the start, rad.
+        start_heading: Real,
+        /// Travel heading at the goal, rad.
+        goal_heading: Real,
+        /// Inner nodes, m.
+        nodes: Vec<[Real; 2]>,
+        /// Knot spacing.
+        knots: Knots,
+        /// Slope rule.
+        interpolation: Interpolation,
+    },
+    /// The search's own arcs and lines, from `start` (travel frame).
+    Arcs {
+        /// +1 forward, −1 reverse.
+        direction: i8,
+        /// Certified.
+        feasible: bool,
+        /// Length, m.
+        length: Real,
+        /// Start pose in the travel frame: x, y (m), heading (rad).
+        start: [Real; 3],
+        /// Pieces: curvature (1/m) and length (m).
+        pieces: Vec<Arc>,
+    },
+    /// A turn on the spot.
+    Rotation {
+        /// Certified.
+        feasible: bool,
+        /// Body pose before the turn: x, y (m), heading (rad).
+        at: [Real; 3],
+        /// Signed angle, rad.
+        angle: Real,
+    },
+}
+
+/// The verdict of [`check_segments`] on one segment.
 #[derive(Debug, Clone, Serialize)]
 pub struct SegmentVerdict {
     /// +1, −1 or 0.
@@ -74,13 +132,14 @@ impl SegmentVerdict {
     }
 }
 
-/// Rebuilds every segment of a report exactly and certifies it for `robot` (reverse runs with
-/// the footprint turned half round, see [`crate::maneuver`]); also checks that consecutive
-/// segments meet at one pose (a cusp or a turn), the first starts at the report's start and the
-/// last ends at its goal (within 1e-6 m and 1e-6 rad). A segment that cannot be rebuilt, or a
-/// gap, is reported as not feasible.
-pub fn check_report(
-    report: &ManeuverReport,
+/// Rebuilds every segment exactly and certifies it for `robot` (reverse runs with the footprint
+/// turned half round, see [`crate::maneuver`]); also checks that consecutive segments meet at
+/// one pose (a cusp or a turn), the first starts at `ends.start` and the last ends at
+/// `ends.goal`, with their fixed body headings if any (within 1e-6 m and 1e-6 rad). A segment
+/// that cannot be rebuilt, or a gap, is reported as not feasible.
+pub fn check_segments(
+    segments: &[SegmentReport],
+    ends: &Endpoints,
     world: &World,
     robot: &Robot,
     config: &CertifyConfig,
@@ -90,11 +149,12 @@ pub fn check_report(
     let mut out = Vec::new();
     let mut at: Option<Pose2> = None;
     let mut s = 0.0;
-    let start_pose = Pose2::new(report.start[0], report.start[1], report.start_heading.unwrap_or(Real::NAN));
-    for (i, seg) in report.segments.iter().enumerate() {
+    let (start_heading, goal_heading) = (ends.headings.start, ends.headings.goal);
+    let start_pose = Pose2::new(ends.start.x, ends.start.y, start_heading.unwrap_or(Real::NAN));
+    for (i, seg) in segments.iter().enumerate() {
         let (mut verdict, mut reasons, begin, end) = checker.segment(seg);
         let joins = match at {
-            None => same_place(begin, start_pose, report.start_heading.is_some()),
+            None => same_place(begin, start_pose, start_heading.is_some()),
             Some(prev) => same_place(begin, prev, true),
         };
         if !joins {
@@ -113,9 +173,9 @@ pub fn check_report(
         out.push((i, verdict, reasons));
         at = Some(end);
     }
-    let goal_pose = Pose2::new(report.goal[0], report.goal[1], report.goal_heading.unwrap_or(Real::NAN));
+    let goal_pose = Pose2::new(ends.goal.x, ends.goal.y, goal_heading.unwrap_or(Real::NAN));
     if let (Some(end), Some((_, last, reasons))) = (at, out.last_mut()) {
-        if !same_place(end, goal_pose, report.goal_heading.is_some()) {
+        if !same_place(end, goal_pose, goal_heading.is_some()) {
             last.feasible = false;
             reasons.push("it does not end at the plan's goal pose".into());
         }
@@ -229,7 +289,7 @@ impl Checker<'_> {
         let mut reasons = Vec::new();
         if !c.feasible() {
             let limit = self.robot.max_curvature;
-            reasons.push(crate::io::output::failure_message(&c, limit, self.world));
+            reasons.push(failure_message(&c, limit, self.world));
         }
         let feasible = c.feasible() && drives(direction);
         // What the report writer says of the same curve: the certificate's bound, or the jump.

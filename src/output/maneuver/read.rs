@@ -3,7 +3,7 @@
 //! poses carry or imply a direction.
 //!
 //! A file that records no reversing or turning on the spot is left to the ordinary forward
-//! reader ([`crate::io::output::read_path`]), which also reports malformed JSON and YAML with
+//! reader ([`crate::output::read_path`]), which also reports malformed JSON and YAML with
 //! their line and column: this reader only claims the files it understands.
 
 use super::ManeuverReport;
@@ -24,7 +24,7 @@ pub enum DirectedFile {
 
 /// Reads `text` (the contents of `path`) as a directed path file, or `None` when it records no
 /// reversing or turning on the spot (then it is an ordinary forward path file, read by
-/// [`crate::io::output::read_path`]).
+/// [`crate::output::read_path`]).
 ///
 /// # Errors
 /// [`crate::Error::Invalid`] naming the file and the row, pose or field when a direction is

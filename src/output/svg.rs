@@ -9,7 +9,8 @@
 //! same bytes. Text uses a plain font list ([`FONT_FAMILY`]), no embedded fonts.
 //!
 //! ```
-//! use slimepath::io::{map::load_map, output::plan_svg, urdf::load_robot};
+//! use slimepath::io::{map::load_map, urdf::load_robot};
+//! use slimepath::output::plan_svg;
 //! use slimepath::planner::{plan, PlannerConfig};
 //! use std::path::Path;
 //!
@@ -24,8 +25,9 @@
 //! # Ok::<(), slimepath::Error>(())
 //! ```
 
-use super::report::{failure_kind, output_samples};
+use super::report::output_samples;
 use super::SAMPLE_SPACING;
+use crate::certify::failure_kind;
 use crate::geometry::curve::ArcSample;
 use crate::geometry::polygon::rectangle_corners;
 use crate::geometry::{Point, Real};
@@ -40,13 +42,13 @@ use std::fmt::Write as _;
 pub const FONT_FAMILY: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// Escapes text for XML.
-pub(in crate::io) fn esc(s: &str) -> String {
+pub(in crate::output) fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
 /// The map-to-pixel transform of the map pictures ([`plan_svg`] and
-/// [`crate::io::maneuver_out::maneuver_svg`]): the map's bounds scaled to a width, y flipped.
-pub(in crate::io) struct Frame {
+/// [`crate::output::maneuver::maneuver_svg`]): the map's bounds scaled to a width, y flipped.
+pub(in crate::output) struct Frame {
     /// The map's lower-left corner, m.
     min: Point,
     /// The map's upper-right corner, m.
@@ -58,12 +60,12 @@ pub(in crate::io) struct Frame {
     /// ordinary maps are unchanged bit for bit.
     half_scale: Real,
     /// Blank border around the map, px.
-    pub(in crate::io) margin: Real,
+    pub(in crate::output) margin: Real,
 }
 
 impl Frame {
     /// The frame that draws `world`'s bounds `width_px` pixels wide.
-    pub(in crate::io) fn new(world: &World, width_px: Real) -> Self {
+    pub(in crate::output) fn new(world: &World, width_px: Real) -> Self {
         let b = world.bounds();
         let half = |hi: Real, lo: Real| 0.5 * hi - 0.5 * lo;
         let mut half_scale = width_px / half(b.max.x, b.min.x);
@@ -74,7 +76,7 @@ impl Frame {
         Frame { min: b.min, max: b.max, scale: 0.5 * half_scale, half_scale, margin: 20.0 }
     }
     /// World to pixel (y up in the world, down on screen).
-    pub(in crate::io) fn px(&self, p: Point) -> (Real, Real) {
+    pub(in crate::output) fn px(&self, p: Point) -> (Real, Real) {
         (
             self.margin + (0.5 * p.x - 0.5 * self.min.x) * self.half_scale,
             self.margin + (0.5 * self.max.y - 0.5 * p.y) * self.half_scale,
@@ -89,7 +91,7 @@ impl Frame {
         (w + 2.0 * self.margin, h + 2.0 * self.margin + legend_px)
     }
     /// Points as an SVG `points` attribute value, in pixels with two decimals.
-    pub(in crate::io) fn points(&self, pts: impl IntoIterator<Item = Point>) -> String {
+    pub(in crate::output) fn points(&self, pts: impl IntoIterator<Item = Point>) -> String {
         pts.into_iter()
             .map(|p| {
                 let (x, y) = self.px(p);
@@ -137,7 +139,8 @@ const PATH_COLOURS: [&str; 8] =
 /// paths they would hide the routes the picture compares.
 ///
 /// ```
-/// use slimepath::io::{map::load_map, output::{paths_svg, LabelledPath}, urdf::load_robot};
+/// use slimepath::io::{map::load_map, urdf::load_robot};
+/// use slimepath::output::{paths_svg, LabelledPath};
 /// use slimepath::planner::{plan, PlannerConfig};
 /// use std::path::Path;
 ///
@@ -202,7 +205,7 @@ pub fn paths_svg(world: &World, paths: &[LabelledPath<'_>], title: &str) -> Stri
 /// Opens a picture of `f`'s map with `legend_px` of room below it for the legend: the `<svg>`
 /// element, a white background and the map's bounds (`#bounds`). Returns the y of the map's
 /// lower edge, px, from which the caller writes its legend. The caller closes the `<svg>`.
-pub(in crate::io) fn open_picture(s: &mut String, f: &Frame, legend_px: Real) -> Real {
+pub(in crate::output) fn open_picture(s: &mut String, f: &Frame, legend_px: Real) -> Real {
     let (w, h) = f.size(legend_px);
     let _ = writeln!(
         s,
@@ -221,7 +224,7 @@ pub(in crate::io) fn open_picture(s: &mut String, f: &Frame, legend_px: Real) ->
 }
 
 /// Every obstacle as a `circle` or `polygon` of class `obstacle`, with id `obstacle-INDEX`.
-pub(in crate::io) fn draw_obstacles(s: &mut String, f: &Frame, world: &World) {
+pub(in crate::output) fn draw_obstacles(s: &mut String, f: &Frame, world: &World) {
     for (i, o) in world.obstacles().iter().enumerate() {
         let style = r##"fill="#9aa5b1" stroke="#52606d" stroke-width="1""##;
         match &o.shape {
@@ -260,7 +263,7 @@ fn draw_footprints(s: &mut String, f: &Frame, robot: &Robot, samples: &[ArcSampl
 
 /// The footprint's pieces at the body pose `(x, y, theta)` (m, m, rad), each a `polygon` of
 /// class `footprint` drawn with the SVG attributes `style`.
-pub(in crate::io) fn draw_footprint_at(
+pub(in crate::output) fn draw_footprint_at(
     s: &mut String,
     f: &Frame,
     robot: &Robot,

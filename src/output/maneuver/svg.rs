@@ -1,5 +1,5 @@
 //! The SVG picture of a maneuver plan ([`maneuver_svg`]), drawn on the same frame, bounds and
-//! obstacles as a forward plan's picture ([`crate::io::output::plan_svg`]), so the two kinds
+//! obstacles as a forward plan's picture ([`crate::output::plan_svg`]), so the two kinds
 //! of plan on one map line up pixel for pixel.
 //!
 //! What differs is the path: it is drawn run by run, because a run's direction is the point of
@@ -9,9 +9,9 @@
 
 use super::{ManeuverReport, SegmentReport, StopKind};
 use crate::geometry::{Point, Real};
-use crate::io::output::profile::{draw_profile, ProfileInput, ProfileRun};
-use crate::io::output::svg::{draw_footprint_at, draw_obstacles, esc, open_picture, Frame};
 use crate::maneuver::ManeuverSample;
+use crate::output::profile::{draw_profile, ProfileInput, ProfileRun};
+use crate::output::svg::{draw_footprint_at, draw_obstacles, esc, open_picture, Frame};
 use crate::robot::Robot;
 use crate::world::World;
 use std::fmt::Write as _;
@@ -113,12 +113,12 @@ fn draw_legend(s: &mut String, f: &Frame, report: &ManeuverReport, title: &str, 
     let forward_only = report.cusps == 0 && report.rotation == 0.0 && report.reverse_length <= 0.0;
     let lines = if forward_only {
         let kind = match report.segments.as_slice() {
-            [crate::io::maneuver_out::SegmentReport::Arcs { pieces, .. }]
+            [crate::output::maneuver::SegmentReport::Arcs { pieces, .. }]
                 if pieces.iter().any(|a| a.sharpness != 0.0) =>
             {
                 "the route's clothoid turns and lines"
             }
-            [crate::io::maneuver_out::SegmentReport::Arcs { .. }] => "the route's arcs and lines",
+            [crate::output::maneuver::SegmentReport::Arcs { .. }] => "the route's arcs and lines",
             _ => "smooth curve",
         };
         [
@@ -142,7 +142,7 @@ fn draw_legend(s: &mut String, f: &Frame, report: &ManeuverReport, title: &str, 
     }
 }
 
-/// The plan's profile along the arc length driven, as [`crate::io::output::profile_svg`] draws
+/// The plan's profile along the arc length driven, as [`crate::output::profile_svg`] draws
 /// a forward plan's: κ(s) against ±κ_max, dκ/ds against ±σ_max (when the report records the
 /// robot's), and the body's clearance. The search's arcs, lines and clothoid pieces are drawn
 /// exactly from the segments (κ piecewise linear, dκ/ds piecewise constant), a smooth curve

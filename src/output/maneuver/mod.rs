@@ -7,78 +7,23 @@
 //! very curves that were planned ([`check_report`]). The sample formats are certified as the
 //! directed poses they list ([`crate::maneuver::certify_directed`]).
 
-mod check;
 mod read;
 mod svg;
 
-pub use check::{check_report, SegmentVerdict};
+// The segment record and its re-certification live beside `certify_directed`, below this layer.
+pub use crate::maneuver::{check_segments, SegmentReport, SegmentVerdict};
 pub use read::{read_directed, DirectedFile};
 pub use svg::{maneuver_profile_svg, maneuver_svg};
 
-use crate::geometry::curve::{Interpolation, Knots};
 use crate::geometry::Real;
 use crate::maneuver::{
     arc_run_sharpness, jump_tolerance, smooth_run_sharpness, Capabilities, CurvatureJump, ManeuverPlan, ManeuverSample,
     PlannedSegment, SegmentCurve, SharpnessProof,
 };
-use crate::search::{Arc, SearchSummary};
+use crate::search::SearchSummary;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
-
-/// One segment of a [`ManeuverReport`], enough to rebuild it exactly.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
-pub enum SegmentReport {
-    /// A smooth curve through `start`, `nodes` and `goal` in the run's travel frame (poses face
-    /// the direction of travel; for `direction` −1 the body faces the other way).
-    Curve {
-        /// +1 forward, −1 reverse.
-        direction: i8,
-        /// Certified.
-        feasible: bool,
-        /// Length, m.
-        length: Real,
-        /// Largest |κ|, 1/m.
-        max_curvature: Real,
-        /// Start position, m.
-        start: [Real; 2],
-        /// Goal position, m.
-        goal: [Real; 2],
-        /// Travel heading at the start, rad.
-        start_heading: Real,
-        /// Travel heading at the goal, rad.
-        goal_heading: Real,
-        /// Inner nodes, m.
-        nodes: Vec<[Real; 2]>,
-        /// Knot spacing.
-        knots: Knots,
-        /// Slope rule.
-        interpolation: Interpolation,
-    },
-    /// The search's own arcs and lines, from `start` (travel frame).
-    Arcs {
-        /// +1 forward, −1 reverse.
-        direction: i8,
-        /// Certified.
-        feasible: bool,
-        /// Length, m.
-        length: Real,
-        /// Start pose in the travel frame: x, y (m), heading (rad).
-        start: [Real; 3],
-        /// Pieces: curvature (1/m) and length (m).
-        pieces: Vec<Arc>,
-    },
-    /// A turn on the spot.
-    Rotation {
-        /// Certified.
-        feasible: bool,
-        /// Body pose before the turn: x, y (m), heading (rad).
-        at: [Real; 3],
-        /// Signed angle, rad.
-        angle: Real,
-    },
-}
 
 /// The `--out FILE.json` document of a plan with cusps or turns on the spot.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -262,7 +207,7 @@ fn maneuver_metrics(plan: &ManeuverPlan, samples: &[ManeuverSample], sharpness: 
     }
     let length = plan.length();
     let sampled = samples.iter().map(|s| s.dkappa.abs()).fold(0.0, Real::max);
-    let (max_curvature_rate, mean_curvature_rate) = crate::io::output::report::curvature_rate_metrics(
+    let (max_curvature_rate, mean_curvature_rate) = crate::output::report::curvature_rate_metrics(
         sharpness.max,
         !sharpness.jumps.is_empty(),
         sampled,
@@ -289,6 +234,22 @@ fn maneuver_metrics(plan: &ManeuverPlan, samples: &[ManeuverSample], sharpness: 
         max_curvature_rate,
         mean_curvature_rate,
     }
+}
+
+/// `check` of a report: its segments rebuilt exactly and certified for `robot` between the
+/// report's own start and goal, with [`check_segments`] (see there).
+pub fn check_report(
+    report: &ManeuverReport,
+    world: &crate::world::World,
+    robot: &crate::robot::Robot,
+    config: &crate::certify::CertifyConfig,
+) -> Vec<SegmentVerdict> {
+    let ends = crate::task::Endpoints {
+        start: crate::geometry::Point::new(report.start[0], report.start[1]),
+        goal: crate::geometry::Point::new(report.goal[0], report.goal[1]),
+        headings: crate::geometry::curve::EndHeadings { start: report.start_heading, goal: report.goal_heading },
+    };
+    check_segments(&report.segments, &ends, world, robot, config)
 }
 
 impl ManeuverReport {
@@ -389,7 +350,7 @@ pub fn maneuver_csv(samples: &[ManeuverSample]) -> String {
     out
 }
 
-/// The plan as a `nav_msgs/Path` (see [`crate::io::output::nav_path_yaml`]), every pose
+/// The plan as a `nav_msgs/Path` (see [`crate::output::nav_path_yaml`]), every pose
 /// carrying the *body* orientation: reversing poses face against the direction of travel, as
 /// Nav2's controllers expect from a Smac plan that reverses.
 pub fn maneuver_nav_path_yaml(report: &ManeuverReport, frame_id: &str) -> String {
@@ -399,11 +360,11 @@ pub fn maneuver_nav_path_yaml(report: &ManeuverReport, frame_id: &str) -> String
         "# slimepath {}: feasible {}, length {:.3} m ({:.3} m reversing), {} cusps, {:.3} rad turned on the spot",
         report.version, report.feasible, report.length, report.reverse_length, report.cusps, report.rotation
     );
-    crate::io::output::formats::write_nav_poses(&mut out, frame_id, report.samples.iter().map(|s| (s.x, s.y, s.theta)));
+    crate::output::formats::write_nav_poses(&mut out, frame_id, report.samples.iter().map(|s| (s.x, s.y, s.theta)));
     out
 }
 
-/// The plan as a GeoJSON `Feature` (map-frame metres, see [`crate::io::output::geojson`]) whose
+/// The plan as a GeoJSON `Feature` (map-frame metres, see [`crate::output::geojson`]) whose
 /// properties carry the verdict and, per vertex, the body heading, the direction and the
 /// segment.
 pub fn maneuver_geojson(report: &ManeuverReport) -> serde_json::Value {

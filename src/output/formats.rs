@@ -9,7 +9,7 @@
 //! | [`geojson`] | `geojson` | x, y (θ, κ and dκ/ds in `properties`) | yes (x, y, endpoints) |
 //!
 //! ```
-//! use slimepath::io::output::{samples_csv, PlanSample};
+//! use slimepath::output::{samples_csv, PlanSample};
 //!
 //! let samples = [PlanSample { s: 0.0, x: 1.0, y: 2.0, theta: 0.5, kappa: 0.0, dkappa: 0.25 }];
 //! assert_eq!(samples_csv(&samples), "s,x,y,theta,kappa,dkappa\n0,1,2,0.5,0,0.25\n");

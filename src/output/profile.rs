@@ -1,5 +1,5 @@
 //! The profile of a plan along its arc length ([`profile_svg`] for a forward plan,
-//! [`crate::io::maneuver_out::maneuver_profile_svg`] for a segmented or route-first one): the
+//! [`crate::output::maneuver::maneuver_profile_svg`] for a segmented or route-first one): the
 //! picture a controls engineer checks before driving a path.
 //!
 //! Three panels over the arc length driven: the signed curvature κ(s) against ±κ_max, its rate
@@ -35,7 +35,7 @@ const MAX_JUMP_LABELS: usize = 12;
 
 /// One run of a plan, as the profile draws it; arc lengths from the start of the plan, m.
 #[derive(Debug, Clone, Default)]
-pub(in crate::io) struct ProfileRun {
+pub(in crate::output) struct ProfileRun {
     /// Vertices (s, κ) of κ(s), 1/m: the pieces' ends, or the samples.
     pub kappa: Vec<(Real, Real)>,
     /// Vertices (s, dκ/ds) of the rate, 1/m²: a step per piece, or the samples.
@@ -91,7 +91,7 @@ impl ProfileRun {
 }
 
 /// What [`draw_profile`] draws: the same for every kind of plan.
-pub(in crate::io) struct ProfileInput {
+pub(in crate::output) struct ProfileInput {
     /// Body poses (s, x, y, heading; m, rad) at which the clearance is measured.
     pub poses: Vec<(Real, Real, Real, Real)>,
     /// The runs, in driving order.
@@ -208,7 +208,7 @@ pub fn profile_svg(world: &World, robot: &Robot, report: &PlanReport, title: &st
 }
 
 /// The picture of `input` (see the module docs).
-pub(in crate::io) fn draw_profile(world: &World, robot: &Robot, input: &ProfileInput, title: &str) -> String {
+pub(in crate::output) fn draw_profile(world: &World, robot: &Robot, input: &ProfileInput, title: &str) -> String {
     let clear: Vec<Real> = input
         .poses
         .iter()

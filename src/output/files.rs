@@ -12,7 +12,7 @@
 //!   /dev/null` used to replace the device node).
 //!
 //! ```
-//! use slimepath::io::output::{check_distinct, write_atomic};
+//! use slimepath::output::{check_distinct, write_atomic};
 //!
 //! let dir = std::env::temp_dir().join(format!("slimepath-doc-{}", std::process::id()));
 //! std::fs::create_dir_all(&dir).unwrap();
