@@ -48,22 +48,17 @@ fn bench_time_limits(c: &mut Criterion) {
     let map = common::map("paper-scenario-1.ron");
     let point = common::robot("point.urdf");
     let ends = Endpoints { start: map.start, goal: map.goal, headings: Default::default() };
-    let config = PlannerConfig {
-        method: Method::Paper,
-        iterations: Some(100_000),
-        time_limit: Some(Duration::from_millis(200)),
-        ..PlannerConfig::default()
-    };
+    let config = PlannerConfig::default()
+        .with_method(Method::Paper)
+        .with_iterations(Some(100_000))
+        .with_time_limit(Some(Duration::from_millis(200)));
     report("limits/paper-s1/200ms", &map.world, &point, ends, &config);
     g.bench_function("paper-s1/200ms", |b| b.iter(|| plan_in(&map.world, &point, ends, &config).expect("plans")));
 
     let (world, ends) = common::generated(10_000);
     let rect = common::robot("rect-diffdrive.urdf");
-    let config = PlannerConfig {
-        time_limit: Some(Duration::from_millis(400)),
-        iterations: Some(1_000_000),
-        ..PlannerConfig::default()
-    };
+    let config =
+        PlannerConfig::default().with_time_limit(Some(Duration::from_millis(400))).with_iterations(Some(1_000_000));
     report("limits/rect-generated-10000/400ms", &world, &rect, ends, &config);
     g.bench_function("rect-generated-10000/400ms", |b| {
         b.iter(|| plan_in(&world, &rect, ends, &config).expect("plans"))

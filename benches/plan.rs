@@ -35,7 +35,7 @@ fn report(id: &str, p: &Plan) {
 
 fn bench_paper_scenarios(c: &mut Criterion) {
     let robot = common::robot("point.urdf");
-    let paper = PlannerConfig { method: Method::Paper, ..PlannerConfig::default() };
+    let paper = PlannerConfig::default().with_method(Method::Paper);
     assert_eq!(PlannerConfig::default().method, Method::Slimepath, "plan/default/* is meant to time slimepath");
     let mut g = c.benchmark_group("plan");
     g.sample_size(10);
@@ -48,7 +48,7 @@ fn bench_paper_scenarios(c: &mut Criterion) {
         }
     }
     // The paper's adaptive run alone (its Table 2-3 time is for this procedure).
-    let adaptive = PlannerConfig { method: Method::Adaptive, ..PlannerConfig::default() };
+    let adaptive = PlannerConfig::default().with_method(Method::Adaptive);
     let map = common::map("paper-scenario-1.ron");
     report("plan/adaptive/s1", &plan(&map, &robot, &adaptive).expect("plans"));
     g.bench_function("adaptive/s1", |b| b.iter(|| plan(&map, &robot, &adaptive).expect("plans")));
@@ -78,12 +78,12 @@ fn bench_rect_generated(c: &mut Criterion) {
         let mut g = c.benchmark_group(group);
         g.sample_size(10);
         let (world, ends) = &large;
-        let config = PlannerConfig { method, ..PlannerConfig::default() };
+        let config = PlannerConfig::default().with_method(method);
         report(&format!("{group}/10000"), &plan_in(world, &robot, *ends, &config).expect("plans"));
         g.bench_function("10000", |b| b.iter(|| plan_in(world, &robot, *ends, &config).expect("plans")));
         let (world, ends) = &small;
         for parallel in [false, true] {
-            let config = PlannerConfig { parallel, method, ..PlannerConfig::default() };
+            let config = PlannerConfig::default().with_parallel(parallel).with_method(method);
             let name = if parallel { "1000/parallel" } else { "1000/serial" };
             report(&format!("{group}/{name}"), &plan_in(world, &robot, *ends, &config).expect("plans"));
             g.bench_function(name, |b| b.iter(|| plan_in(world, &robot, *ends, &config).expect("plans")));

@@ -34,7 +34,7 @@ fn bench_search(c: &mut Criterion) {
     for (group, sharpness) in [("search/warehouse-car", None), ("search/warehouse-car-cc", car.max_sharpness)] {
         let mut g = c.benchmark_group(group);
         g.sample_size(10);
-        let config = SearchConfig { max_sharpness: sharpness, ..SearchConfig::default() };
+        let config = SearchConfig::default().with_max_sharpness(sharpness);
         for (name, heading) in [("east", 0.0), ("west", PI)] {
             let (start, goal) = (Pose2::new(2.0, 1.0, 0.0), Pose2::new(20.0, 13.8, heading));
             let run = || hybrid_astar(&map.world, &car.footprint, kappa, start, Some(heading), goal, &config);

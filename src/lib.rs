@@ -13,7 +13,7 @@
 //! let root = Path::new(env!("CARGO_MANIFEST_DIR"));
 //! let map = load_map(&root.join("maps/paper-scenario-2.ron"))?;
 //! let robot = load_robot(&root.join("robots/point.urdf"))?; // a point, κ ≤ 1 /m
-//! let plan = plan(&map, &robot, &PlannerConfig { seed: 1, ..Default::default() })?;
+//! let plan = plan(&map, &robot, &PlannerConfig::default().with_seed(1))?;
 //! assert!(plan.feasible()); // certified on the continuous curve
 //! // The exact shortest collision-free path is 29.70 m; the curvature limit costs a little.
 //! assert!(plan.certificate.length > 29.69 && plan.certificate.length < 30.2);
@@ -93,6 +93,23 @@
 //! - output: [`output`] (JSON, CSV, `nav_msgs/Path`, GeoJSON, SVG; atomic writes);
 //! - experiments: [`suite`] (benchmark manifests), [`reproduce`] (the paper's tables).
 #![warn(missing_docs)]
+
+/// `with_FIELD(value)` methods that return `self` with one field set: the builder of the public
+/// `#[non_exhaustive]` settings structs, which other crates cannot write as struct literals
+/// (so that a new field is not a breaking change). Use as
+/// `PlannerConfig::default().with_seed(1).with_parallel(true)`.
+macro_rules! with_setters {
+    ($($setter:ident => $field:ident: $ty:ty),* $(,)?) => {
+        $(
+            #[doc = concat!("`self` with [`", stringify!($field), "`](Self::", stringify!($field), ") set to `value`.")]
+            #[must_use]
+            pub fn $setter(mut self, value: $ty) -> Self {
+                self.$field = value;
+                self
+            }
+        )*
+    };
+}
 
 pub mod batch;
 pub mod bound;

@@ -23,7 +23,7 @@ fn sigma() -> f64 {
 fn cc_report(map: &str, reverse: bool) -> ManeuverReport {
     let (m, mut car) = (load_map(map), load_robot(CAR));
     car.capabilities.reverse |= reverse;
-    let config = PlannerConfig { seed: 1, ..PlannerConfig::default() };
+    let config = PlannerConfig::default().with_seed(1);
     let AnyPlan::Maneuvers(plan) = plan_for(&m.world, &car, m.endpoints(), &config).unwrap() else {
         panic!("{map}: a car with fixed headings plans route first")
     };

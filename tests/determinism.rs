@@ -113,7 +113,7 @@ fn plan_on(p: &Problem, threads: usize) -> Plan {
             headings: EndHeadings { start: Some(s[2]), goal: Some(g[2]) },
         },
     };
-    let config = PlannerConfig { method: p.method, seed: p.seed, parallel: threads > 1, ..Default::default() };
+    let config = PlannerConfig::default().with_method(p.method).with_seed(p.seed).with_parallel(threads > 1);
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool");
     pool.install(|| plan_in(&map.world, &robot, endpoints, &config)).unwrap_or_else(|e| panic!("{}: {e}", p.name))
 }

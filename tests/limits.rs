@@ -21,7 +21,7 @@ fn the_time_limit_cuts_the_10000_obstacle_crossing_short_and_the_verdict_stays_h
     // exact seed, so the seed is a corridor path, refined window by window with node insertion
     // where the curvature limit breaks (287.13 m in docs/quality.md; it takes about 2.2 s on the
     // 2-core CI machine, five times the budget below).
-    let full = plan_in(&world, &robot, endpoints, &PlannerConfig { seed: 0, ..Default::default() }).unwrap();
+    let full = plan_in(&world, &robot, endpoints, &PlannerConfig::default().with_seed(0)).unwrap();
     assert!(full.feasible(), "{:?}", full.certificate);
     let direct = (endpoints.goal - endpoints.start).length();
     let length = full.certificate.length;
@@ -29,12 +29,10 @@ fn the_time_limit_cuts_the_10000_obstacle_crossing_short_and_the_verdict_stays_h
 
     // With 400 ms and an iteration budget that cannot bind: the deadline is what stops it, so
     // fewer objective evaluations are done than without it (a slower machine only does fewer).
-    let config = PlannerConfig {
-        seed: 0,
-        time_limit: Some(Duration::from_millis(400)),
-        iterations: Some(1_000_000),
-        ..Default::default()
-    };
+    let config = PlannerConfig::default()
+        .with_seed(0)
+        .with_time_limit(Some(Duration::from_millis(400)))
+        .with_iterations(Some(1_000_000));
     let cut = plan_in(&world, &robot, endpoints, &config).unwrap();
     assert!(
         cut.evaluations < full.evaluations,

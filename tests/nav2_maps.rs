@@ -75,7 +75,7 @@ fn nav2_depot_rect_diffdrive_certifies_within_3_percent_of_the_exact_bound() {
     let depot = import(&dir, "nav2_depot.yaml", "1.5,1.5", "28,13.5");
     let rect = robot("rect-diffdrive.urdf");
     let bound = exact_bound(&depot, &rect);
-    let config = PlannerConfig { seed: 1, ..Default::default() };
+    let config = PlannerConfig::default().with_seed(1);
     let plan = plan(&depot, &rect, &config).unwrap();
     let cert = &plan.certificate;
     assert!(cert.feasible(), "not certified: {cert:?}");
@@ -95,7 +95,7 @@ fn nav2_turtlebot3_world_rect_diffdrive_is_rescued_by_the_route_within_3_percent
     let world = import(&dir, "nav2_turtlebot3_world.yaml", "-1.9,-0.5", "1.9,0.5");
     let rect = robot("rect-diffdrive.urdf");
     let bound = exact_bound(&world, &rect);
-    let config = PlannerConfig { seed: 1, ..Default::default() };
+    let config = PlannerConfig::default().with_seed(1);
     let alone = plan(&world, &rect, &config).unwrap();
     assert!(!alone.feasible(), "the smooth planner alone now certifies");
     let outcome = plan_pipeline(&world.world, &rect, world.endpoints(), &config, None).unwrap();
@@ -131,7 +131,7 @@ fn nav2_turtlebot3_world_reversing_rect_diffdrive_is_rescued_in_the_suite_too() 
     let mut rect = robot("rect-diffdrive.urdf");
     rect.capabilities.reverse = true;
     let bound = exact_bound(&world, &rect);
-    let run = plan_problem(&world, &rect, &PlannerConfig { seed: 1, ..Default::default() }).unwrap();
+    let run = plan_problem(&world, &rect, &PlannerConfig::default().with_seed(1)).unwrap();
     assert!(run.feasible, "{run:?}");
     assert_eq!(run.planned_by, PlannedBy::Route);
     assert!(run.length >= bound - 1e-9, "{} m against the bound {bound} m", run.length);

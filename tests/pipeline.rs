@@ -57,7 +57,7 @@ fn observed(map: &str, robot: &str, config: PlannerConfig) -> (PlanOutcome, Vec<
 /// else runs, and the route search behind it is the plan's own.
 #[test]
 fn a_route_first_plan_says_route_first() {
-    let config = PlannerConfig { seed: 3, ..Default::default() };
+    let config = PlannerConfig::default().with_seed(3);
     let (outcome, events) = observed("suite/parking-1-car.ron", "ackermann-car.urdf", config);
     assert_eq!(outcome.provenance.stage, Stage::RouteFirst);
     assert_eq!(stages(&outcome), [(Stage::RouteFirst, "certified")]);
@@ -74,7 +74,7 @@ fn a_route_first_plan_says_route_first() {
 /// plan, its iterations seen by the observer, and the same plan bit for bit without one.
 #[test]
 fn a_forward_plan_says_forward_planner_and_observing_changes_nothing() {
-    let config = PlannerConfig { seed: 0, ..Default::default() };
+    let config = PlannerConfig::default().with_seed(0);
     let (outcome, events) = observed("u-trap.ron", "point.urdf", config.clone());
     assert_eq!(outcome.provenance.stage, Stage::ForwardPlanner);
     assert_eq!(stages(&outcome), [(Stage::ForwardPlanner, "certified")]);
@@ -93,7 +93,7 @@ fn a_forward_plan_says_forward_planner_and_observing_changes_nothing() {
 /// forward planner's own, which says the goal is unreachable.
 #[test]
 fn when_every_stage_fails_the_forward_attempt_is_the_answer() {
-    let config = PlannerConfig { seed: 1, ..Default::default() };
+    let config = PlannerConfig::default().with_seed(1);
     let (outcome, events) = observed("walled-off.ron", "point.urdf", config);
     assert_eq!(outcome.provenance.stage, Stage::ForwardPlanner);
     assert_eq!(
@@ -117,7 +117,7 @@ fn when_every_stage_fails_the_forward_attempt_is_the_answer() {
 #[test]
 fn a_failed_route_first_plan_gives_way_to_the_forward_attempt_everywhere() {
     let (m, car) = load("suite/parking-1-car.ron", "ackermann-car.urdf");
-    let mut config = PlannerConfig { seed: 0, ..Default::default() };
+    let mut config = PlannerConfig::default().with_seed(0);
     config.certify.contact_tolerance = 0.3;
     let outcome = plan_pipeline(&m.world, &car, m.endpoints(), &config, None).unwrap();
     // Both headings are fixed, so the fallback does not apply.
@@ -151,7 +151,7 @@ fn a_failed_route_first_plan_gives_way_to_the_forward_attempt_everywhere() {
 fn no_route_then_a_failed_forward_plan_has_no_fallback_with_fixed_headings() {
     let (m, mut car) = load("reverse/facing-wall-2-car.ron", "ackermann-car.urdf");
     car.capabilities = Default::default();
-    let config = PlannerConfig { seed: 0, time_limit: Some(std::time::Duration::from_secs(2)), ..Default::default() };
+    let config = PlannerConfig::default().with_seed(0).with_time_limit(Some(std::time::Duration::from_secs(2)));
     let outcome = plan_pipeline(&m.world, &car, m.endpoints(), &config, None).unwrap();
     assert_eq!(stages(&outcome), [(Stage::RouteFirst, "no route"), (Stage::ForwardPlanner, "not certified")]);
     assert_eq!(outcome.provenance.stage, Stage::ForwardPlanner);

@@ -12,7 +12,7 @@ fn same_seed_same_plan_different_seed_different_plan_any_thread_count() {
     let (m, r) = load("paper-scenario-1.ron", "point.urdf");
     for method in ["paper", "slimepath"] {
         let method = Method::from_name(method).unwrap();
-        let cfg = |seed, parallel| PlannerConfig { method, seed, parallel, ..Default::default() };
+        let cfg = |seed, parallel| PlannerConfig::default().with_method(method).with_seed(seed).with_parallel(parallel);
         let a = planner::plan(&m, &r, &cfg(7, false)).unwrap();
         let b = planner::plan(&m, &r, &cfg(7, false)).unwrap();
         let c = planner::plan(&m, &r, &cfg(7, true)).unwrap();
@@ -37,7 +37,7 @@ fn every_paper_procedure_runs_by_name_and_reports_honestly() {
     for name in Method::NAMES {
         let method = Method::from_name(name).unwrap();
         assert_eq!(method.name(), *name);
-        let p = planner::plan(&m, &r, &PlannerConfig { method, seed: 1, ..Default::default() }).unwrap();
+        let p = planner::plan(&m, &r, &PlannerConfig::default().with_method(method).with_seed(1)).unwrap();
         // A plan is feasible exactly when its continuous certificate says so.
         let c = &p.certificate;
         assert_eq!(p.feasible(), c.collision_free() && c.in_bounds() && c.max_curvature_bound <= 1.0 + 1e-9, "{name}");
@@ -53,7 +53,7 @@ fn the_paper_full_method_is_certified_on_both_scenarios_over_20_seeds() {
     for scenario in ["paper-scenario-1.ron", "paper-scenario-2.ron"] {
         let (m, r) = load(scenario, "point.urdf");
         let stats = SeedStats::new((0..20).map(|seed| {
-            let cfg = PlannerConfig { method: Method::Paper, seed, ..Default::default() };
+            let cfg = PlannerConfig::default().with_method(Method::Paper).with_seed(seed);
             let p = planner::plan(&m, &r, &cfg).unwrap();
             // Feasible means certified within the limit, on every seed that is.
             assert_eq!(p.feasible(), p.certificate.feasible());
@@ -78,12 +78,10 @@ fn the_paper_full_method_is_certified_on_both_scenarios_over_20_seeds() {
 fn a_time_limit_ends_the_runs_before_their_iteration_budget() {
     let (m, r) = load("paper-scenario-1.ron", "point.urdf");
     let iterations = 100_000;
-    let cfg = PlannerConfig {
-        method: Method::Paper,
-        iterations: Some(iterations),
-        time_limit: Some(std::time::Duration::from_millis(200)),
-        ..Default::default()
-    };
+    let cfg = PlannerConfig::default()
+        .with_method(Method::Paper)
+        .with_iterations(Some(iterations))
+        .with_time_limit(Some(std::time::Duration::from_millis(200)));
     let p = planner::plan(&m, &r, &cfg).unwrap();
     // 100,000 iterations of the adaptive run alone would take about 7 s (70 µs each:
     // `optimizer_step/adaptive/s1` in docs/performance.md), 35 times the limit.

@@ -26,7 +26,7 @@ use slimepath::cost::Endpoints;
 use slimepath::geometry::curve::EndHeadings;
 use slimepath::geometry::{Point, Vector};
 use slimepath::planner::{self, Method, PlannerConfig};
-use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
+use slimepath::robot::{Footprint, FootprintShape, Robot};
 use slimepath::world::{Bounds, ObstacleShape, World};
 
 type P = (f64, f64);
@@ -142,28 +142,10 @@ fn obstacle() -> impl Strategy<Value = ObstacleShape> {
 fn robot() -> impl Strategy<Value = Robot> {
     prop_oneof![
         Just(Robot::paper_point()),
-        (0.1..0.5f64).prop_map(|r| Robot {
-            name: "disc".into(),
-            footprint: Footprint::disc(r).unwrap(),
-            max_curvature: Some(1.0),
-            curvature_source: CurvatureSource::Explicit,
-            max_sharpness: None,
-            sharpness_source: SharpnessSource::Unconstrained,
-            capabilities: Default::default()
-        }),
-        ((0.3..1.2f64, 0.2..0.6f64), -0.3..0.3f64).prop_map(|(s, off)| Robot {
-            name: "rect".into(),
-            footprint: Footprint::from_pieces(vec![FootprintShape::Rectangle {
-                center: [off, 0.0],
-                size: [s.0, s.1],
-                yaw: 0.0
-            }])
-            .unwrap(),
-            max_curvature: None,
-            curvature_source: CurvatureSource::Unconstrained,
-            max_sharpness: None,
-            sharpness_source: SharpnessSource::Unconstrained,
-            capabilities: Default::default()
+        (0.1..0.5f64).prop_map(|r| Robot::new("disc", Footprint::disc(r).unwrap()).with_max_curvature(1.0)),
+        ((0.3..1.2f64, 0.2..0.6f64), -0.3..0.3f64).prop_map(|(s, off)| {
+            let body = FootprintShape::Rectangle { center: [off, 0.0], size: [s.0, s.1], yaw: 0.0 };
+            Robot::new("rect", Footprint::from_pieces(vec![body]).unwrap())
         }),
     ]
 }
@@ -341,7 +323,7 @@ proptest! {
         let world = World::new(bounds, obstacles.clone()).unwrap_or_else(|e| panic!("{e:?}: {obstacles:?}"));
         let endpoints = Endpoints { start: Point::new(start.0, start.1), goal: Point::new(goal.0, goal.1), headings: EndHeadings::default() };
         let method = if slimepath_method { Method::Slimepath } else { Method::Paper };
-        let config = PlannerConfig { method, seed, iterations: Some(6), form2_iterations: 6, ..Default::default() };
+        let config = PlannerConfig::default().with_method(method).with_seed(seed).with_iterations(Some(6)).with_form2_iterations(6);
         match planner::plan_in(&world, &robot, endpoints, &config) {
             Err(slimepath::Error::Endpoint { .. }) => {}
             Err(e) => prop_assert!(false, "unexpected error: {e}"),
@@ -407,8 +389,7 @@ fn the_independent_check_itself_catches_a_collision() {
     let robot = Robot::paper_point();
     let endpoints =
         Endpoints { start: Point::new(-5.0, 0.1), goal: Point::new(5.0, 0.1), headings: EndHeadings::default() };
-    let config =
-        PlannerConfig { method: Method::from_name("lrsma-m3").unwrap(), iterations: Some(1), ..Default::default() };
+    let config = PlannerConfig::default().with_method(Method::from_name("lrsma-m3").unwrap()).with_iterations(Some(1));
     let mut plan = planner::plan_in(&world, &robot, endpoints, &config).unwrap();
     plan.curve = slimepath::geometry::curve::PathCurve::new(
         &[Point::new(-5.0, 0.1), Point::new(0.0, 0.1), Point::new(5.0, 0.1)],
@@ -457,13 +438,11 @@ fn a_path_across_a_wall_1e_8_m_thick_is_not_certified() {
         goal: Point::new(-8.812079084449262, -7.7573625806579125),
         headings: EndHeadings::default(),
     };
-    let config = PlannerConfig {
-        method: Method::Slimepath,
-        seed: 0,
-        iterations: Some(6),
-        form2_iterations: 6,
-        ..Default::default()
-    };
+    let config = PlannerConfig::default()
+        .with_method(Method::Slimepath)
+        .with_seed(0)
+        .with_iterations(Some(6))
+        .with_form2_iterations(6);
     let plan = planner::plan_in(&world, &robot, endpoints, &config).unwrap();
     if plan.certificate.collision_free() {
         assert_eq!(dense_check_collides(&plan, &robot, &obstacles), None);

@@ -36,7 +36,7 @@ fn plan_seeds(map: &str, robot: &str, method: Method, seeds: u64, bound_radius: 
         .unwrap_or_else(|| panic!("{map}: no path for a disc of {bound_radius} m"))
         .length;
     let stats = SeedStats::new((0..seeds).map(|seed| {
-        let plan = planner::plan(&m, &r, &PlannerConfig { method, seed, ..Default::default() }).unwrap();
+        let plan = planner::plan(&m, &r, &PlannerConfig::default().with_method(method).with_seed(seed)).unwrap();
         let c = &plan.certificate;
         if plan.feasible() {
             assert!(c.length >= bound - 1e-6, "{map} {robot} seed {seed}: {} below the lower bound {bound}", c.length);

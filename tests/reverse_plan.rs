@@ -6,7 +6,7 @@
 use slimepath::geometry::{curve::EndHeadings, Point, Pose, Vector};
 use slimepath::maneuver::{plan_maneuvers, Capabilities, ManeuverPlan, Maneuvers, PlannedSegment};
 use slimepath::planner::PlannerConfig;
-use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
+use slimepath::robot::{Footprint, FootprintShape, Robot};
 use slimepath::search::Gear;
 use slimepath::task::Endpoints;
 use slimepath::world::{Bounds, ObstacleShape, World};
@@ -30,16 +30,10 @@ fn robot(center_x: f64, size: [f64; 2], kappa: f64) -> Robot {
 }
 
 fn robot_that(center_x: f64, size: [f64; 2], kappa: f64, capabilities: Capabilities) -> Robot {
-    Robot {
-        name: "test".into(),
-        footprint: Footprint::from_pieces(vec![FootprintShape::Rectangle { center: [center_x, 0.0], size, yaw: 0.0 }])
-            .unwrap(),
-        max_curvature: Some(kappa),
-        curvature_source: CurvatureSource::Explicit,
-        max_sharpness: None,
-        sharpness_source: SharpnessSource::Unconstrained,
-        capabilities,
-    }
+    let body = FootprintShape::Rectangle { center: [center_x, 0.0], size, yaw: 0.0 };
+    Robot::new("test", Footprint::from_pieces(vec![body]).unwrap())
+        .with_max_curvature(kappa)
+        .with_capabilities(capabilities)
 }
 
 fn endpoints(start: (f64, f64, f64), goal: (f64, f64, f64)) -> Endpoints {
@@ -66,7 +60,7 @@ trait Able {
 
 impl Able for Robot {
     fn able(&self, capabilities: Capabilities) -> Robot {
-        Robot { capabilities, ..self.clone() }
+        self.clone().with_capabilities(capabilities)
     }
 }
 
@@ -82,7 +76,7 @@ fn a_start_facing_a_wall_certifies_with_a_cusp() {
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
-    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let config = PlannerConfig::default().with_seed(7);
     let plan =
         planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     assert!(plan.feasible(), "{:?}", plan.segments.iter().map(PlannedSegment::feasible).collect::<Vec<_>>());
@@ -109,7 +103,7 @@ fn a_rotate_in_place_robot_turns_on_the_spot_at_a_dead_end() {
     let world = dead_end();
     let diff = robot(0.0, [0.6, 0.4], 1.0);
     let can = Capabilities { reverse: false, rotate_in_place: true };
-    let config = PlannerConfig { seed: 3, ..PlannerConfig::default() };
+    let config = PlannerConfig::default().with_seed(3);
     let plan =
         planned(plan_maneuvers(&world, &diff.able(can), endpoints((19.5, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     assert!(plan.feasible());
@@ -188,7 +182,7 @@ fn a_planned_maneuver_checks_from_its_own_samples() {
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
-    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let config = PlannerConfig::default().with_seed(7);
     let plan =
         planned(plan_maneuvers(&world, &car.able(can), endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI)), &config).unwrap());
     let poses: Vec<_> = plan
@@ -221,7 +215,7 @@ fn the_json_report_rebuilds_every_segment_exactly_and_a_tampered_one_fails() {
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5);
     let can = Capabilities { reverse: true, rotate_in_place: false };
-    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let config = PlannerConfig::default().with_seed(7);
     let task = endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI));
     let plan = planned(plan_maneuvers(&world, &car.able(can), task, &config).unwrap());
     let report = ManeuverReport::new(&plan, can, car.max_curvature, 7, "m.ron".as_ref(), "r.urdf".as_ref(), 0.0, &task);
@@ -247,7 +241,7 @@ fn the_json_report_rebuilds_every_segment_exactly_and_a_tampered_one_fails() {
     obstacles.push(post);
     let with_post = World::new(world.bounds(), obstacles).unwrap();
     assert!(check_report(&back, &with_post, &car, &cfg)[0].feasible);
-    let wrong = Robot { footprint: slimepath::maneuver::turned_half(&car.footprint), ..car.clone() };
+    let wrong = car.clone().with_footprint(slimepath::maneuver::turned_half(&car.footprint));
     assert!(!check_report(&back, &with_post, &wrong, &cfg)[0].feasible);
     // A report whose first segment no longer starts at the start is refused.
     let mut moved = back.clone();
@@ -291,7 +285,7 @@ fn every_output_format_round_trips_through_check_with_its_directions() {
     use slimepath::output::maneuver::*;
     let world = dead_end();
     let car = robot(0.5, [1.6, 0.8], 1.0 / 1.5).able(Capabilities { reverse: true, rotate_in_place: false });
-    let config = PlannerConfig { seed: 7, ..PlannerConfig::default() };
+    let config = PlannerConfig::default().with_seed(7);
     let task = endpoints((17.0, 5.0, 0.0), (4.0, 5.0, PI));
     let plan = planned(plan_maneuvers(&world, &car, task, &config).unwrap());
     let report = ManeuverReport::new(

@@ -48,7 +48,7 @@ fn a_car_facing_the_end_of_a_dead_end_backs_out_with_a_cusp() {
     let (start, goal) = (Pose2::new(17.0, 5.0, 0.0), Pose2::new(4.0, 5.0, PI));
     let forward = hybrid_astar(&world, &car(), kappa, start, Some(goal.theta), goal, &SearchConfig::default());
     assert!(forward.path.is_none(), "forward only, there is no way out: {:?}", forward.stop);
-    let config = SearchConfig { reverse: true, ..SearchConfig::default() };
+    let config = SearchConfig::default().with_reverse(true);
     let out = hybrid_astar(&world, &car(), kappa, start, Some(goal.theta), goal, &config);
     assert_eq!(out.stop, SearchStop::Found);
     let route = out.route.expect("a route that reverses");
@@ -84,7 +84,7 @@ fn a_differential_drive_turns_on_the_spot_at_a_dead_end() {
     // which it may not).
     let kappa = 1.0;
     let (start, goal) = (Pose2::new(19.5, 5.0, 0.0), Pose2::new(4.0, 5.0, PI));
-    let config = SearchConfig { rotate_in_place: true, ..SearchConfig::default() };
+    let config = SearchConfig::default().with_rotate_in_place(true);
     let out = hybrid_astar(&world, &robot, kappa, start, Some(goal.theta), goal, &config);
     assert_eq!(out.stop, SearchStop::Found, "{:?}", out.stop);
     let route = out.route.unwrap();
@@ -109,7 +109,7 @@ fn reversing_is_used_only_when_it_pays() {
     // In the open the forward route is short; the reverse penalty keeps the search on it.
     let world = World::new(Bounds { min: Vector::new(0.0, 0.0), max: Vector::new(40.0, 40.0) }, vec![]).unwrap();
     let (start, goal) = (Pose2::new(5.0, 20.0, 0.0), Pose2::new(30.0, 22.0, 0.0));
-    let config = SearchConfig { reverse: true, ..SearchConfig::default() };
+    let config = SearchConfig::default().with_reverse(true);
     let out = hybrid_astar(&world, &car(), 0.5, start, Some(goal.theta), goal, &config);
     let route = out.route.unwrap();
     assert_eq!(route.cusps(), 0, "{route:?}");
@@ -125,9 +125,9 @@ fn shortcutting_a_route_keeps_its_ends_shortens_it_and_stays_clear() {
     let world = dead_end();
     let kappa = 1.0 / 1.5;
     let (start, goal) = (Pose2::new(17.0, 5.0, 0.0), Pose2::new(4.0, 5.0, PI));
-    let plain = SearchConfig { reverse: true, reverse_penalty: 1.0, cusp_penalty: 0.0, ..SearchConfig::default() };
+    let plain = SearchConfig::default().with_reverse(true).with_reverse_penalty(1.0).with_cusp_penalty(0.0);
     let lattice = hybrid_astar(&world, &car(), kappa, start, Some(goal.theta), goal, &plain).route.unwrap();
-    let config = SearchConfig { shortcut: true, ..plain };
+    let config = plain.with_shortcut(true);
     let short = hybrid_astar(&world, &car(), kappa, start, Some(goal.theta), goal, &config).route.unwrap();
     assert!(same_pose(short.start, start) && same_pose(short.end(), goal), "{:?}", short.end());
     assert!(dense_clear(&world, &car(), &short), "{short:?}");

@@ -22,7 +22,7 @@ fn the_car_enters_the_warehouse_aisle_with_both_headings_fixed() {
         goal: Point::new(20.0, 13.8),
         headings: EndHeadings { start: Some(0.0), goal: Some(0.0) },
     };
-    let plan = plan_in(&map.world, &robot, endpoints, &PlannerConfig { seed: 1, ..Default::default() }).unwrap();
+    let plan = plan_in(&map.world, &robot, endpoints, &PlannerConfig::default().with_seed(1)).unwrap();
     assert!(plan.feasible(), "{:?}", plan.certificate);
     // Re-certify independently of the planner's own bookkeeping, and check the end headings.
     let cert = certify(&plan.curve, &map.world, &robot, &CertifyConfig::default());
@@ -40,7 +40,7 @@ fn the_car_crosses_clutter_100_on_several_seeds() {
     let robot = load_robot("ackermann-car.urdf");
     let endpoints = Endpoints { start: map.start, goal: map.goal, headings: EndHeadings::default() };
     for seed in [0, 1, 2] {
-        let plan = plan_in(&map.world, &robot, endpoints, &PlannerConfig { seed, ..Default::default() }).unwrap();
+        let plan = plan_in(&map.world, &robot, endpoints, &PlannerConfig::default().with_seed(seed)).unwrap();
         assert!(plan.feasible(), "seed {seed}: {:?}", plan.certificate);
     }
 }
@@ -51,7 +51,7 @@ fn the_car_crosses_clutter_100_on_several_seeds() {
 fn a_walled_off_goal_is_not_feasible_and_the_report_says_why() {
     let map = load_map("walled-off.ron");
     let robot = load_robot("point.urdf");
-    let config = PlannerConfig { seed: 1, iterations: Some(5), ..Default::default() };
+    let config = PlannerConfig::default().with_seed(1).with_iterations(Some(5));
     let plan = plan_in(&map.world, &robot, map.endpoints(), &config).unwrap();
     assert!(!plan.feasible());
     let search = plan.route_search.clone().expect("the route search runs when no disc seed exists");
@@ -73,10 +73,11 @@ fn a_parking_car_gets_the_searchs_own_arcs_at_the_dubins_distance() {
     use slimepath::maneuver::{plan_for, plans_route_first, AnyPlan, PlannedSegment, SegmentCurve};
     use slimepath::search::{dubins_length, Gear, Pose2};
     let map = load_map("suite/parking-1-car.ron");
-    let robot = slimepath::robot::Robot { max_sharpness: None, ..load_robot("ackermann-car.urdf") };
+    let mut robot = load_robot("ackermann-car.urdf");
+    robot.max_sharpness = None;
     let endpoints = map.endpoints();
     assert!(plans_route_first(&robot, &endpoints, &slimepath::planner::Method::Slimepath));
-    let config = PlannerConfig { seed: 3, ..Default::default() };
+    let config = PlannerConfig::default().with_seed(3);
     let AnyPlan::Maneuvers(plan) = plan_for(&map.world, &robot, endpoints, &config).unwrap() else {
         panic!("a car with fixed headings plans route first")
     };
@@ -126,7 +127,7 @@ fn the_shipped_car_parks_along_a_continuous_curvature_route() {
     let map = load_map("suite/parking-1-car.ron");
     let robot = load_robot("ackermann-car.urdf");
     let (kappa, sigma) = (robot.max_curvature.unwrap(), robot.max_sharpness.expect("the shipped car declares one"));
-    let config = PlannerConfig { seed: 3, ..Default::default() };
+    let config = PlannerConfig::default().with_seed(3);
     let AnyPlan::Maneuvers(plan) = plan_for(&map.world, &robot, map.endpoints(), &config).unwrap() else {
         panic!("a car with fixed headings plans route first")
     };
@@ -160,7 +161,7 @@ fn smoothing_a_forward_route_never_lengthens_it() {
     let map = load_map("suite/racks-1-rect.ron");
     let robot = load_robot("rect-diffdrive.urdf");
     let plan_with = |smooth| {
-        let config = PlannerConfig { seed: 1, smooth_forward_routes: smooth, ..Default::default() };
+        let config = PlannerConfig::default().with_seed(1).with_smooth_forward_routes(smooth);
         match plan_for(&map.world, &robot, map.endpoints(), &config).unwrap() {
             AnyPlan::Maneuvers(m) => m,
             AnyPlan::Forward(_) => panic!("route first"),
@@ -208,7 +209,7 @@ fn blocks_1_car_keeps_the_refined_cc_route_which_certifies_its_sharpness() {
     let robot = load_robot("ackermann-car.urdf");
     let sigma = robot.max_sharpness.expect("the car declares a sharpness limit");
     let plan_with = |smooth| -> ManeuverPlan {
-        let config = PlannerConfig { seed: 1, smooth_forward_routes: smooth, ..Default::default() };
+        let config = PlannerConfig::default().with_seed(1).with_smooth_forward_routes(smooth);
         match plan_for(&map.world, &robot, map.endpoints(), &config).unwrap() {
             AnyPlan::Maneuvers(m) => m,
             AnyPlan::Forward(_) => panic!("a car with a fixed start heading plans route first"),

@@ -299,7 +299,7 @@ fn the_real_footprint_clears_obstacles_by_min_clearance_plus_padding_on_the_cont
     let padding = 0.2;
     let mut padded = robot.clone();
     padded.footprint = robot.footprint.padded(padding).unwrap();
-    let config = slimepath::planner::PlannerConfig { seed: 1, ..Default::default() };
+    let config = slimepath::planner::PlannerConfig::default().with_seed(1);
     let plan = slimepath::planner::plan(&map, &padded, &config).unwrap();
     assert!(plan.feasible());
     let c = &plan.certificate;
@@ -404,7 +404,7 @@ fn clearance_bound_cost_and_tightness() {
         let robot = slimepath::io::urdf::load_robot(&root(&format!("robots/{r}.urdf"))).unwrap();
         let mut padded = robot.clone();
         padded.footprint = robot.footprint.padded(pad).unwrap();
-        let config = slimepath::planner::PlannerConfig { seed: 1, ..Default::default() };
+        let config = slimepath::planner::PlannerConfig::default().with_seed(1);
         let plan = slimepath::planner::plan(&map, &padded, &config).unwrap();
         let t = std::time::Instant::now();
         let plain = certify(&plan.curve, &map.world, &padded, &CertifyConfig::default());

@@ -195,7 +195,11 @@ pub struct Violation {
 }
 
 /// The outcome of [`certify`]: a verdict per property, and what the proofs measured.
+///
+/// `#[non_exhaustive]`: only the certifier makes certificates ([`certify`],
+/// [`check_path`]); other crates read them, and a new proof (a new field) does not break them.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[non_exhaustive]
 pub struct Certificate {
     /// Collision: proven clear, violated at the first contact found (by its penetration depth,
     /// m; [`Certificate::first_collision`] has the obstacle), or unproven (step budget, cusp,

@@ -72,7 +72,7 @@ pub(super) fn run(
     let m = map::load_map(&map)?;
     let r = load_robot(&robot, robot_options)?;
     let bar = std::io::stderr().is_terminal();
-    let config = PlannerConfig { method, ..Default::default() };
+    let config = PlannerConfig::default().with_method(method);
     let batch = slimepath::batch::plan_batch(&m, &r, &config, seeds, |done| {
         if bar {
             eprint!("\r{done}/{seeds}");

@@ -379,28 +379,26 @@ fn clock_seed() -> u64 {
 /// The planner's configuration from the flags; everything not given keeps the method's
 /// defaults (the paper's iterations per procedure, 20 agents, 100 objective samples).
 fn planner_config(a: &PlanArgs, flags: &Flags, seed: u64) -> PlannerConfig {
-    PlannerConfig {
-        method: flags.method,
-        seed,
-        population: a.population,
-        iterations: a.iterations,
-        max_nodes: a.max_nodes,
-        time_limit: flags.time_limit,
-        parallel: flags.parallel,
-        objective: ObjectiveConfig {
+    PlannerConfig::default()
+        .with_method(flags.method)
+        .with_seed(seed)
+        .with_population(a.population)
+        .with_iterations(a.iterations)
+        .with_max_nodes(a.max_nodes)
+        .with_time_limit(flags.time_limit)
+        .with_parallel(flags.parallel)
+        .with_objective(ObjectiveConfig {
             samples: a.samples,
             knots: a.knots.into(),
             collision: a.collision.into(),
             ..Default::default()
-        },
-        maneuver_penalties: ManeuverPenalties {
+        })
+        .with_maneuver_penalties(ManeuverPenalties {
             reverse: a.reverse_penalty,
             cusp: a.cusp_penalty,
             spin: a.spin_penalty,
-        },
-        smooth_forward_routes: a.smooth_route,
-        ..Default::default()
-    }
+        })
+        .with_smooth_forward_routes(a.smooth_route)
 }
 
 /// Plans ([`slimepath::maneuver::plan_pipeline`]), telling the user what it does on stderr

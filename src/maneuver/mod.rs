@@ -37,7 +37,7 @@
 //! ```
 //! use slimepath::maneuver::{plan_maneuvers, Capabilities, Maneuvers};
 //! use slimepath::planner::PlannerConfig;
-//! use slimepath::robot::{CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
+//! use slimepath::robot::{Footprint, FootprintShape, Robot};
 //! use slimepath::task::Endpoints;
 //! use slimepath::geometry::{curve::EndHeadings, Point, Vector};
 //! use slimepath::world::{Bounds, ObstacleShape, World};
@@ -51,21 +51,15 @@
 //! ];
 //! let world = World::new(bounds, walls).unwrap();
 //! let body = FootprintShape::Rectangle { center: [0.5, 0.0], size: [1.6, 0.8], yaw: 0.0 };
-//! let car = Robot {
-//!     name: "car".into(),
-//!     footprint: Footprint::from_pieces(vec![body]).unwrap(),
-//!     max_curvature: Some(1.0 / 1.5),
-//!     curvature_source: CurvatureSource::Explicit,
-//!     max_sharpness: None,
-//!     sharpness_source: SharpnessSource::Unconstrained,
-//!     capabilities: Capabilities { reverse: true, rotate_in_place: false },
-//! };
+//! let car = Robot::new("car", Footprint::from_pieces(vec![body]).unwrap())
+//!     .with_max_curvature(1.0 / 1.5)
+//!     .with_capabilities(Capabilities { reverse: true, rotate_in_place: false });
 //! let endpoints = Endpoints {
 //!     start: Point::new(17.0, 5.0),
 //!     goal: Point::new(4.0, 5.0),
 //!     headings: EndHeadings { start: Some(0.0), goal: Some(std::f64::consts::PI) },
 //! };
-//! let config = PlannerConfig { seed: 1, ..PlannerConfig::default() };
+//! let config = PlannerConfig::default().with_seed(1);
 //! let Maneuvers::Planned(plan) = plan_maneuvers(&world, &car, endpoints, &config)? else {
 //!     panic!("the car has to back out")
 //! };

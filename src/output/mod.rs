@@ -28,7 +28,7 @@
 //!
 //! let root = Path::new(env!("CARGO_MANIFEST_DIR"));
 //! let (map_file, robot_file) = (root.join("maps/paper-scenario-1.ron"), root.join("robots/point.urdf"));
-//! let p = plan(&load_map(&map_file)?, &load_robot(&robot_file)?, &PlannerConfig { seed: 3, ..Default::default() })?;
+//! let p = plan(&load_map(&map_file)?, &load_robot(&robot_file)?, &PlannerConfig::default().with_seed(3))?;
 //! let report = PlanReport::new(&p, &map_file, &robot_file);
 //! let csv = samples_csv(&report.samples);
 //! assert!(csv.starts_with("s,x,y,theta,kappa,dkappa\n0,-10,10,"));

@@ -13,7 +13,7 @@
 //!
 //! let root = Path::new(env!("CARGO_MANIFEST_DIR"));
 //! let (map_file, robot_file) = (root.join("maps/paper-scenario-2.ron"), root.join("robots/point.urdf"));
-//! let p = plan(&load_map(&map_file)?, &load_robot(&robot_file)?, &PlannerConfig { seed: 1, ..Default::default() })?;
+//! let p = plan(&load_map(&map_file)?, &load_robot(&robot_file)?, &PlannerConfig::default().with_seed(1))?;
 //! let report = PlanReport::new(&p, &map_file, &robot_file);
 //! assert!(report.feasible && report.failure.is_none());
 //! // Samples at most 5 cm apart in arc length, from the start to the goal.

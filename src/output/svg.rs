@@ -17,7 +17,7 @@
 //! let root = Path::new(env!("CARGO_MANIFEST_DIR"));
 //! let map = load_map(&root.join("maps/u-trap.ron"))?;
 //! let robot = load_robot(&root.join("robots/disc-agv.urdf"))?;
-//! let p = plan(&map, &robot, &PlannerConfig { seed: 1, ..Default::default() })?;
+//! let p = plan(&map, &robot, &PlannerConfig::default().with_seed(1))?;
 //! let svg = plan_svg(&map.world, &robot, &p, "u-trap, disc AGV");
 //! assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
 //! assert!(svg.contains(r#"<polyline id="path""#));
@@ -147,8 +147,8 @@ const PATH_COLOURS: [&str; 8] =
 /// let root = Path::new(env!("CARGO_MANIFEST_DIR"));
 /// let map = load_map(&root.join("maps/u-trap.ron"))?;
 /// let robot = load_robot(&root.join("robots/disc-agv.urdf"))?;
-/// let a = plan(&map, &robot, &PlannerConfig { seed: 1, ..Default::default() })?;
-/// let b = plan(&map, &robot, &PlannerConfig { seed: 2, ..Default::default() })?;
+/// let a = plan(&map, &robot, &PlannerConfig::default().with_seed(1))?;
+/// let b = plan(&map, &robot, &PlannerConfig::default().with_seed(2))?;
 /// let paths = [
 ///     LabelledPath { plan: &a, legend: "seed 1".into(), dashed: false },
 ///     LabelledPath { plan: &b, legend: "seed 2".into(), dashed: true },

@@ -149,7 +149,11 @@ impl Method {
 /// is [`CollisionTerm::Swept`](crate::cost::CollisionTerm::Swept): the paper's sample-only term
 /// lets optimizers tunnel between samples, so its "best" paths are rarely collision-free on the
 /// continuous curve.
+///
+/// `#[non_exhaustive]`: other crates start from [`PlannerConfig::default`] and set fields with
+/// the `with_*` methods (or by assignment), so a new setting does not break them.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct PlannerConfig {
     /// The procedure.
     pub method: Method,
@@ -237,5 +241,24 @@ impl PlannerConfig {
             return Err(Error::config("samples", "must be at least 2"));
         }
         Ok(())
+    }
+}
+
+impl PlannerConfig {
+    with_setters! {
+        with_method => method: Method,
+        with_seed => seed: u64,
+        with_population => population: usize,
+        with_iterations => iterations: Option<usize>,
+        with_form2_iterations => form2_iterations: usize,
+        with_max_nodes => max_nodes: usize,
+        with_objective => objective: ObjectiveConfig,
+        with_lrsma => lrsma: LrsmaConfig,
+        with_rho => rho: Real,
+        with_time_limit => time_limit: Option<Duration>,
+        with_parallel => parallel: bool,
+        with_certify => certify: CertifyConfig,
+        with_maneuver_penalties => maneuver_penalties: crate::search::ManeuverPenalties,
+        with_smooth_forward_routes => smooth_forward_routes: bool,
     }
 }

@@ -157,7 +157,7 @@ pub fn endpoints_of(map: &Map) -> Endpoints {
 /// let map = load_map(&root.join("maps/paper-scenario-1.ron"))?;
 /// let robot = load_robot(&root.join("robots/point.urdf"))?;
 /// // The paper's full method: an adaptive LRSMA run and a form-2 run, the better one wins.
-/// let config = PlannerConfig { method: Method::Paper, seed: 2, ..Default::default() };
+/// let config = PlannerConfig::default().with_method(Method::Paper).with_seed(2);
 /// let plan = plan(&map, &robot, &config)?;
 /// let names: Vec<&str> = plan.runs.iter().map(|r| r.name.as_str()).collect();
 /// assert_eq!(names, ["adaptive", "form2"]);
@@ -192,7 +192,7 @@ pub fn plan(map: &Map, robot: &Robot, config: &PlannerConfig) -> Result<Plan> {
 /// let world = World::new(bounds, vec![pillar]).expect("a valid world");
 /// let endpoints = Endpoints { start: Point::new(1.0, 3.0), goal: Point::new(9.0, 3.0), headings: Default::default() };
 /// let robot = Robot::paper_point(); // a point, κ ≤ 1 /m
-/// let plan = plan_in(&world, &robot, endpoints, &PlannerConfig { seed: 7, ..Default::default() })?;
+/// let plan = plan_in(&world, &robot, endpoints, &PlannerConfig::default().with_seed(7))?;
 /// assert!(plan.feasible());
 /// // Around the pillar: longer than the 8 m straight line, shorter than half its circle.
 /// let length = plan.certificate.length;
@@ -352,7 +352,7 @@ mod tests {
         let robot = load_robot(&root.join("robots/point.urdf")).unwrap();
         let mut only_m3_feasible = 0;
         for seed in 1..=20 {
-            let config = PlannerConfig { method: Method::PaperBaseline, seed, ..Default::default() };
+            let config = PlannerConfig::default().with_method(Method::PaperBaseline).with_seed(seed);
             let p = plan(&map, &robot, &config).unwrap();
             let names: Vec<&str> = p.runs.iter().map(|r| r.name.as_str()).collect();
             assert_eq!(names, ["lrsma-m3", "lrsma-m4", "form2"]);

@@ -16,7 +16,7 @@
 //! lower bounds and the search use).
 //!
 //! ```
-//! use slimepath::robot::{Capabilities, CurvatureSource, Footprint, FootprintShape, Robot, SharpnessSource};
+//! use slimepath::robot::{Capabilities, CurvatureSource, Footprint, FootprintShape, Robot};
 //!
 //! // A 1.2 × 0.6 m chassis whose base_link is 0.3 m behind its centre, plus a round bumper.
 //! let footprint = Footprint::from_pieces(vec![
@@ -26,15 +26,9 @@
 //! .expect("valid pieces");
 //! assert!((footprint.circumradius() - 1.2).abs() < 1e-12); // the bumper's tip, 0.9 + 0.3 m
 //! assert!((footprint.half_width() - 0.3).abs() < 1e-12);
-//! let robot = Robot {
-//!     name: "cart".into(),
-//!     footprint,
-//!     max_curvature: Some(0.5),
-//!     curvature_source: CurvatureSource::Override,
-//!     max_sharpness: None, // curvature may jump (as on an arc-and-line route)
-//!     sharpness_source: SharpnessSource::Unconstrained,
-//!     capabilities: Capabilities::default(), // forward only
-//! };
+//! // No sharpness limit: curvature may jump (as on an arc-and-line route); forward only.
+//! let robot = Robot::new("cart", footprint).with_curvature(Some(0.5), CurvatureSource::Override);
+//! assert_eq!((robot.max_sharpness, robot.capabilities), (None, Capabilities::default()));
 //! assert_eq!(robot.min_turning_radius(), Some(2.0)); // m
 //! // Padding grows every piece: Nav2's footprint_padding.
 //! let padded = robot.footprint.padded(0.05).unwrap();
@@ -382,7 +376,11 @@ impl Capabilities {
 }
 
 /// A robot: a footprint, a curvature limit, a sharpness limit and what else it may do.
+///
+/// `#[non_exhaustive]`: other crates build one with [`Robot::new`] and the `with_*` methods
+/// (or load it, [`crate::io::urdf::load_robot`]), so a new property does not break them.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Robot {
     /// The URDF robot name.
     pub name: String,
@@ -403,6 +401,56 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// A robot with `footprint` and nothing else: no curvature or sharpness limit, forward
+    /// only. Add limits with [`Robot::with_max_curvature`], [`Robot::with_max_sharpness`] (or
+    /// [`Robot::with_curvature`] and [`Robot::with_sharpness`] to name their source) and
+    /// capabilities with [`Robot::with_capabilities`].
+    pub fn new(name: impl Into<String>, footprint: Footprint) -> Self {
+        Robot {
+            name: name.into(),
+            footprint,
+            max_curvature: None,
+            curvature_source: CurvatureSource::Unconstrained,
+            max_sharpness: None,
+            sharpness_source: SharpnessSource::Unconstrained,
+            capabilities: Capabilities::default(),
+        }
+    }
+
+    /// `self` with the curvature limit `kappa` (1/m), given explicitly.
+    #[must_use]
+    pub fn with_max_curvature(self, kappa: Real) -> Self {
+        self.with_curvature(Some(kappa), CurvatureSource::Explicit)
+    }
+
+    /// `self` with the curvature limit `max` (1/m, `None` for none) and where it came from.
+    #[must_use]
+    pub fn with_curvature(mut self, max: Option<Real>, source: CurvatureSource) -> Self {
+        self.max_curvature = max;
+        self.curvature_source = source;
+        self
+    }
+
+    /// `self` with the sharpness limit `sigma` (|dκ/ds| ≤ σ, 1/m²), given explicitly.
+    #[must_use]
+    pub fn with_max_sharpness(self, sigma: Real) -> Self {
+        self.with_sharpness(Some(sigma), SharpnessSource::Explicit)
+    }
+
+    /// `self` with the sharpness limit `max` (1/m², `None` for none) and where it came from.
+    #[must_use]
+    pub fn with_sharpness(mut self, max: Option<Real>, source: SharpnessSource) -> Self {
+        self.max_sharpness = max;
+        self.sharpness_source = source;
+        self
+    }
+
+    with_setters! {
+        with_name => name: String,
+        with_footprint => footprint: Footprint,
+        with_capabilities => capabilities: Capabilities,
+    }
+
     /// The paper's robot: a point with κ ≤ 1 /m and no sharpness limit.
     pub fn paper_point() -> Self {
         Robot {

@@ -5,7 +5,11 @@ use crate::geometry::Real;
 use std::time::Duration;
 
 /// Settings of [`super::hybrid_astar`]. The defaults follow Nav2's Smac Hybrid-A* where they apply.
+///
+/// `#[non_exhaustive]`: other crates start from [`SearchConfig::default`] and set fields with
+/// the `with_*` methods (or by assignment), so a new setting does not break them.
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct SearchConfig {
     /// Heading bins over 2π (Smac: 72, i.e. 5°).
     pub heading_bins: usize,
@@ -122,5 +126,25 @@ impl ManeuverPenalties {
             return Err(bad("spin_penalty", self.spin, 0.0));
         }
         Ok(())
+    }
+}
+
+impl SearchConfig {
+    with_setters! {
+        with_heading_bins => heading_bins: usize,
+        with_cell_size => cell_size: Option<Real>,
+        with_non_straight_penalty => non_straight_penalty: Real,
+        with_change_penalty => change_penalty: Real,
+        with_analytic_expansion_ratio => analytic_expansion_ratio: Real,
+        with_max_expansions => max_expansions: usize,
+        with_time_limit => time_limit: Option<Duration>,
+        with_margin => margin: Real,
+        with_reverse => reverse: bool,
+        with_rotate_in_place => rotate_in_place: bool,
+        with_reverse_penalty => reverse_penalty: Real,
+        with_cusp_penalty => cusp_penalty: Real,
+        with_spin_penalty => spin_penalty: Real,
+        with_shortcut => shortcut: bool,
+        with_max_sharpness => max_sharpness: Option<Real>,
     }
 }
