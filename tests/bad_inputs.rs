@@ -214,6 +214,9 @@ fn every_bad_input_gives_its_exit_code_and_message() {
         if err.contains("panicked") || err.contains("RUST_BACKTRACE") {
             failures.push(format!("{file}: panicked: {err}"));
         }
+        if let Some(cause) = repeated_cause(&err) {
+            failures.push(format!("{file}: the cause `{cause}` is printed twice: {err}"));
+        }
         for t in texts.iter() {
             let t = t.replace("FILE", file);
             if !err.contains(&t) {
@@ -2044,6 +2047,9 @@ fn every_bad_command_line_gives_its_exit_code_and_message() {
         if err.contains("panicked") || err.contains("RUST_BACKTRACE") {
             failures.push(format!("`{name}`: panicked: {err}"));
         }
+        if let Some(cause) = repeated_cause(&err) {
+            failures.push(format!("`{name}`: the cause `{cause}` is printed twice: {err}"));
+        }
         for t in texts.iter() {
             let t = expand(t, &out);
             if !err.contains(&t) {
@@ -2092,4 +2098,119 @@ fn a_50_megabyte_map_is_refused_before_it_is_read() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(3), "{err}");
     assert!(err.contains("too large"), "{err}");
+}
+
+/// A part of an `error:` line that the line says twice (issue 23 item 7: a missing map said
+/// `cannot read: No such file or directory (os error 2): No such file or directory (os error
+/// 2)`), or `None`. The line's parts are what lies between `": "` separators; short ones (a
+/// line number, a word such as `map`) may repeat by chance and are not counted.
+fn repeated_cause(stderr: &str) -> Option<String> {
+    for line in stderr.lines().filter(|l| l.starts_with("error:")) {
+        let parts: Vec<&str> = line.split(": ").map(str::trim).filter(|p| p.len() >= 16).collect();
+        for (i, p) in parts.iter().enumerate() {
+            if parts[i + 1..].contains(p) {
+                return Some(p.to_string());
+            }
+        }
+    }
+    None
+}
+
+/// The check above can fail: the message of issue 23 is caught, its fix is not.
+#[test]
+fn a_cause_printed_twice_is_caught() {
+    let twice =
+        "error: nope.ron: cannot read: No such file or directory (os error 2): No such file or directory (os error 2)";
+    assert_eq!(repeated_cause(twice).as_deref(), Some("No such file or directory (os error 2)"));
+    assert_eq!(repeated_cause("error: nope.ron: cannot read: No such file or directory (os error 2)"), None);
+}
+
+/// 100,000-deep nesting in every text format a command reads (issue 23 item 1): a URDF of
+/// nested elements, a RON map with a nested value, a map_server YAML with a nested list and a
+/// JSON path file with nested arrays. Each is refused with a clear error naming the file (exit
+/// 3) or loads; none aborts, overflows the stack or says its cause twice.
+#[test]
+fn a_100000_deep_nesting_is_refused_or_loads_in_every_format() {
+    let d = tmpdir("deep");
+    let n = 100_000;
+    let ok_map = dir().join("ok-map.ron");
+    let point = robot_path("point.urdf");
+    let urdf = common::write(
+        &d,
+        "deep.urdf",
+        format!(
+            "<robot name=\"deep\"><link name=\"base_link\">{}{}</link></robot>",
+            "<collision>".repeat(n),
+            "</collision>".repeat(n)
+        ),
+    );
+    let ron = common::write(
+        &d,
+        "deep.ron",
+        format!(
+            "(bounds: (min: (-10.0, -10.0), max: (10.0, 10.0)), start: (-9.0, 0.0), goal: (9.0, 0.0), \
+             name: {}\"x\"{}, obstacles: [])",
+            "[".repeat(n),
+            "]".repeat(n)
+        ),
+    );
+    let yaml = common::write(
+        &d,
+        "deep.yaml",
+        format!("image: office.pgm\nresolution: 0.05\norigin: {}0{}\n", "[".repeat(n), "]".repeat(n)),
+    );
+    let json = common::write(&d, "deep.json", format!("{{\"samples\": {}{}}}", "[".repeat(n), "]".repeat(n)));
+    let out = d.join("out.json");
+    let out_map = d.join("out.ron");
+    let runs: [(&Path, Vec<&std::ffi::OsStr>); 4] = [
+        (&urdf, vec!["info".as_ref(), "--robot".as_ref(), urdf.as_os_str()]),
+        (&ron, vec!["info".as_ref(), "--map".as_ref(), ron.as_os_str()]),
+        (
+            &yaml,
+            vec![
+                "import-ros".as_ref(),
+                "--yaml".as_ref(),
+                yaml.as_os_str(),
+                "--start".as_ref(),
+                "1,1".as_ref(),
+                "--goal".as_ref(),
+                "2,2".as_ref(),
+                "--out".as_ref(),
+                out_map.as_os_str(),
+            ],
+        ),
+        (
+            &json,
+            vec![
+                "check".as_ref(),
+                "--map".as_ref(),
+                ok_map.as_os_str(),
+                "--robot".as_ref(),
+                point.as_os_str(),
+                "--path".as_ref(),
+                json.as_os_str(),
+            ],
+        ),
+    ];
+    let mut failures = Vec::new();
+    for (file, args) in runs {
+        let o = bin().args(&args).output().expect("the binary runs");
+        let err = String::from_utf8_lossy(&o.stderr);
+        let name = file.file_name().unwrap().to_string_lossy();
+        match o.status.code() {
+            Some(0) => {}
+            Some(3) if err.contains(&*name) => {}
+            code => {
+                failures.push(format!("{name}: exit {code:?} (a signal if None), not 0 or 3 naming the file: {err}"))
+            }
+        }
+        if err.contains("overflow") || err.contains("panicked") {
+            failures.push(format!("{name}: {err}"));
+        }
+        if let Some(cause) = repeated_cause(&err) {
+            failures.push(format!("{name}: the cause `{cause}` is printed twice: {err}"));
+        }
+    }
+    assert!(!out.exists() && !out_map.exists(), "an output was written for a refused input");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -114,6 +114,64 @@ fn blank_late_declaration(text: &str) -> Option<String> {
     }
 }
 
+/// Deepest element nesting accepted. roxmltree parses an element's content recursively, two
+/// stack frames per level, and 100,000 nested elements overflow the main thread's 8 MiB stack
+/// (issue 23); a URDF is some five levels deep (`robot`, `link`, `collision`, `geometry`,
+/// `box`), so 1,000 refuses nothing real and stays far from any thread's stack.
+const MAX_XML_DEPTH: usize = 1_000;
+
+/// The byte offset of the first start tag nested deeper than [`MAX_XML_DEPTH`], or `None`. A
+/// linear scan of the tags (comments, CDATA, processing instructions and declarations skipped,
+/// quoted attribute values honoured): exact on well-formed XML, and on anything else only an
+/// estimate, which roxmltree then refuses with its own message.
+fn too_deep(text: &str) -> Option<usize> {
+    let b = text.as_bytes();
+    let skip_to = |from: usize, end: &[u8]| {
+        text[from..].find(std::str::from_utf8(end).unwrap_or(">")).map_or(b.len(), |k| from + k + end.len())
+    };
+    let (mut i, mut depth) = (0, 0usize);
+    while let Some(k) = text[i..].find('<') {
+        i += k;
+        let rest = &b[i..];
+        if rest.starts_with(b"<!--") {
+            i = skip_to(i + 4, b"-->");
+        } else if rest.starts_with(b"<![CDATA[") {
+            i = skip_to(i + 9, b"]]>");
+        } else if rest.starts_with(b"<?") {
+            i = skip_to(i + 2, b"?>");
+        } else if rest.starts_with(b"<!") {
+            i = skip_to(i + 2, b">");
+        } else if rest.starts_with(b"</") {
+            depth = depth.saturating_sub(1);
+            i = skip_to(i + 2, b">");
+        } else {
+            let start = i;
+            let mut quote = None;
+            let mut j = i + 1;
+            while j < b.len() {
+                match (quote, b[j]) {
+                    (None, q @ (b'"' | b'\'')) => quote = Some(q),
+                    (Some(q), c) if c == q => quote = None,
+                    (None, b'>') => break,
+                    _ => {}
+                }
+                j += 1;
+            }
+            if j < b.len() && b[j - 1] != b'/' {
+                depth += 1;
+                if depth > MAX_XML_DEPTH {
+                    return Some(start);
+                }
+            }
+            i = j + 1;
+        }
+        if i >= b.len() {
+            break;
+        }
+    }
+    None
+}
+
 /// Parses prepared text (see [`prepare`]) into an XML tree.
 ///
 /// # Errors
@@ -121,6 +179,16 @@ fn blank_late_declaration(text: &str) -> Option<String> {
 /// `xacro:` element whose namespace is not declared, which roxmltree sees as a syntax error but
 /// which is really unexpanded xacro.
 pub(super) fn parse_document<'t>(text: &'t str, path: &Path) -> Result<roxmltree::Document<'t>> {
+    if let Some(at) = too_deep(text) {
+        return Err(Error::Syntax {
+            path: path.to_path_buf(),
+            location: Some(location_at(text, at)),
+            message: format!(
+                "elements nested more than {MAX_XML_DEPTH} deep (a URDF needs fewer than ten levels): not a robot \
+                 description"
+            ),
+        });
+    }
     roxmltree::Document::parse(text).map_err(|e| match e {
         // `<xacro:macro>` without the namespace declaration.
         roxmltree::Error::UnknownNamespace(ref prefix, pos) if prefix == "xacro" => Error::Invalid {
@@ -222,6 +290,7 @@ fn syntax_error(text: &str, path: &Path, e: &roxmltree::Error) -> Error {
 mod tests {
     use super::super::test_support::*;
     use super::super::{load_robot, parse_robot, UrdfOptions};
+    use super::{too_deep, MAX_XML_DEPTH};
     use crate::error::{Error, Location};
     use crate::robot::FootprintShape;
     use std::path::Path;
@@ -239,6 +308,23 @@ mod tests {
         let err = parse("<robot name=\"r\">\n  <link name=\"a\"/>\n").unwrap_err();
         let Error::Syntax { location: Some(l), .. } = &err else { panic!("{err:?}") };
         assert_eq!(l.line, 2, "{err}");
+    }
+
+    /// Nesting past the limit is refused at the first start tag too deep, before roxmltree's
+    /// recursive parser sees it; the limit itself, comments, CDATA and quoted `>` are fine.
+    #[test]
+    fn deep_nesting_is_refused_before_parsing() {
+        let nest = |n: usize, inner: &str| {
+            format!("<robot name=\"r\">{}{inner}{}</robot>", "<a>".repeat(n - 1), "</a>".repeat(n - 1))
+        };
+        assert_eq!(too_deep(&nest(MAX_XML_DEPTH, "")), None);
+        let at = too_deep(&nest(MAX_XML_DEPTH + 1, "")).unwrap();
+        assert_eq!(at, "<robot name=\"r\">".len() + 3 * (MAX_XML_DEPTH - 1));
+        let tricky = "<!-- <a><a> --><![CDATA[<a><a>]]><?pi <a> ?><a b=\"x>y\"/><a/>";
+        assert_eq!(too_deep(&nest(MAX_XML_DEPTH, tricky)), None);
+        let err = parse(&nest(100_000, "")).unwrap_err();
+        assert!(matches!(err, Error::Syntax { location: Some(Location { line: 1, .. }), .. }), "{err:?}");
+        assert!(err.to_string().contains("nested more than 1000 deep"), "{err}");
     }
 
     /// Windows editors' byte-order mark and line ends are not errors.
