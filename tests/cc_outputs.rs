@@ -8,8 +8,8 @@
 mod common;
 
 use common::{check_cli, code, load_map, load_robot, map_path, plan_cli, robot_path, s, stderr, tmpdir};
-use slimepath::io::maneuver_out::ManeuverReport;
 use slimepath::maneuver::{plan_for, AnyPlan, SharpnessProof};
+use slimepath::output::maneuver::ManeuverReport;
 use slimepath::planner::PlannerConfig;
 
 const CAR: &str = "ackermann-car.urdf";
@@ -23,7 +23,7 @@ fn sigma() -> f64 {
 fn cc_report(map: &str, reverse: bool) -> ManeuverReport {
     let (m, mut car) = (load_map(map), load_robot(CAR));
     car.capabilities.reverse |= reverse;
-    let config = PlannerConfig { seed: 1, ..PlannerConfig::default() };
+    let config = PlannerConfig::default().with_seed(1);
     let AnyPlan::Maneuvers(plan) = plan_for(&m.world, &car, m.endpoints(), &config).unwrap() else {
         panic!("{map}: a car with fixed headings plans route first")
     };

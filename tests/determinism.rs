@@ -28,7 +28,7 @@ mod common;
 use slimepath::cost::Endpoints;
 use slimepath::geometry::curve::EndHeadings;
 use slimepath::geometry::Point;
-use slimepath::io::output::PlanReport;
+use slimepath::output::PlanReport;
 use slimepath::planner::{plan_in, Method, Plan, PlannerConfig};
 use std::path::Path;
 
@@ -113,7 +113,7 @@ fn plan_on(p: &Problem, threads: usize) -> Plan {
             headings: EndHeadings { start: Some(s[2]), goal: Some(g[2]) },
         },
     };
-    let config = PlannerConfig { method: p.method, seed: p.seed, parallel: threads > 1, ..Default::default() };
+    let config = PlannerConfig::default().with_method(p.method).with_seed(p.seed).with_parallel(threads > 1);
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("a thread pool");
     pool.install(|| plan_in(&map.world, &robot, endpoints, &config)).unwrap_or_else(|e| panic!("{}: {e}", p.name))
 }

@@ -30,9 +30,10 @@
 //! 1. `schema`: ron deserialises the text into the file types; ron's errors about the schema
 //!    (unknown, missing or duplicate fields, unknown obstacle kinds) become [`Error::Invalid`]
 //!    naming the field, the rest [`Error::Syntax`];
-//! 2. `validate`: the values, with their place in the file found by `locate`;
-//! 3. [`World::new`]: the obstacles' convex parts and the BVH (its rare refusals, such as a
-//!    concave polygon with too many vertices, are located like the rest).
+//! 2. [`Map::from_draft`]'s validation (the same for every format, in `task`): the values,
+//!    with their place in the file found by `locate`;
+//! 3. [`crate::world::World::new`]: the obstacles' convex parts and the BVH (its rare
+//!    refusals, such as a concave polygon with too many vertices, are located like the rest).
 //!
 //! `write` goes the other way, from a map to text that loads back exactly ([`to_ron_string`]).
 //!
@@ -43,23 +44,18 @@
 mod locate;
 mod schema;
 #[cfg(test)]
-mod test_support;
-mod validate;
+pub(crate) mod test_support;
 mod write;
 
-// The generator's tests check every polygon they write with the loader's own rule.
-#[cfg(test)]
-pub(crate) use validate::polygon_problem;
 pub use write::to_ron_string;
 
 use crate::error::{Error, Result};
 use crate::geometry::Point;
-use crate::world::{Bounds, ObstacleShape, World};
-use locate::location_at;
+use crate::task::MapDraft;
+use crate::world::{Bounds, ObstacleShape};
+use locate::{location_at, Skeleton};
 use schema::{ron_error, MapFile};
-use std::io::Read as _;
 use std::path::Path;
-use validate::{Checker, F, I};
 
 /// Largest map file accepted, bytes. Far above any hand-written or generated map (10,000
 /// obstacles take about 1 MiB); it stops a wrong path (a log, a disk image) from being read
@@ -102,41 +98,11 @@ impl Map {
 ///
 /// # Errors
 /// [`Error::Read`] when the file cannot be read; [`Error::Invalid`] when it is larger than
-/// [`MAX_FILE_BYTES`] (checked before reading); otherwise whatever [`parse_map`] returns.
+/// [`MAX_FILE_BYTES`] (checked before reading and while reading); [`Error::Syntax`] when it is
+/// not UTF-8 text (see [`crate::io::read_capped_text`]); otherwise whatever [`parse_map`]
+/// returns.
 pub fn load_map(path: &Path) -> Result<Map> {
-    let read_err = |source| Error::Read { path: path.to_path_buf(), source };
-    let too_large = |bytes: u64| Error::Invalid {
-        path: path.to_path_buf(),
-        location: None,
-        item: "file".into(),
-        message: format!("file too large: {bytes} bytes, more than the {} MiB a map may have", MAX_FILE_BYTES >> 20),
-    };
-    let meta = std::fs::metadata(path).map_err(read_err)?;
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(too_large(meta.len()));
-    }
-    // The metadata can understate the size (a file still being written, a FIFO, /dev/zero), so
-    // the read itself is capped as well.
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
-    std::fs::File::open(path).map_err(read_err)?.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(read_err)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(too_large(bytes.len() as u64));
-    }
-    let text = match String::from_utf8(bytes) {
-        Ok(text) => text,
-        Err(e) => {
-            let good = e.utf8_error().valid_up_to();
-            let bad = e.as_bytes()[good];
-            // The valid prefix is text, so its line and column are meaningful.
-            let prefix = std::str::from_utf8(&e.as_bytes()[..good]).unwrap_or_default();
-            return Err(Error::Syntax {
-                path: path.to_path_buf(),
-                location: Some(location_at(prefix, good)),
-                message: format!("not UTF-8 text (byte 0x{bad:02x} at offset {good}); a map must be a RON text file"),
-            });
-        }
-    };
-    parse_map(&text, path)
+    parse_map(&crate::io::read_capped_text(path, MAX_FILE_BYTES, "map")?, path)
 }
 
 /// Parses and validates map text; `path` is used for messages and for the default name.
@@ -176,35 +142,25 @@ pub fn parse_map(text: &str, path: &Path) -> Result<Map> {
         });
     }
     let file: MapFile = ron::from_str(text).map_err(|e| ron_error(e, text, path))?;
-    let checker = Checker { path, text, skeleton: std::cell::OnceCell::new() };
-    checker.check(&file)?;
-
-    let bounds = Bounds {
-        min: Point::new(file.bounds.min[0], file.bounds.min[1]),
-        max: Point::new(file.bounds.max[0], file.bounds.max[1]),
-    };
-    let start = Point::new(file.start[0], file.start[1]);
-    let goal = Point::new(file.goal[0], file.goal[1]);
-    let shapes: Vec<ObstacleShape> = file.obstacles.into_iter().map(ObstacleShape::from).collect();
-    let kinds: Vec<&'static str> = shapes.iter().map(ObstacleShape::kind).collect();
-    let world = World::new(bounds, shapes).map_err(|e| {
-        let kind = kinds.get(e.index).copied().unwrap_or("?");
-        checker.invalid(format!("obstacle {} ({kind})", e.index), e.message, &[F("obstacles"), I(e.index)])
-    })?;
-    let name = if file.name.trim().is_empty() {
-        path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
-    } else {
-        file.name
-    };
-    Ok(Map {
-        name,
-        path: path.to_path_buf(),
-        world,
-        start,
-        goal,
+    let draft = MapDraft {
+        name: file.name,
+        bounds: Bounds {
+            min: Point::new(file.bounds.min[0], file.bounds.min[1]),
+            max: Point::new(file.bounds.max[0], file.bounds.max[1]),
+        },
+        start: Point::new(file.start[0], file.start[1]),
+        goal: Point::new(file.goal[0], file.goal[1]),
         start_heading: file.start_heading,
         goal_heading: file.goal_heading,
-    })
+        obstacles: file.obstacles.into_iter().map(ObstacleShape::from).collect(),
+    };
+    // The bracket scan of the text runs on the first error only: valid maps never pay for it.
+    let skeleton = std::cell::OnceCell::new();
+    let locate = |at: &[crate::task::Step]| {
+        let skeleton = skeleton.get_or_init(|| Skeleton::parse(text));
+        skeleton.as_ref().and_then(|s| s.find(at)).map(|offset| location_at(text, offset))
+    };
+    Map::validated(draft, path, &locate)
 }
 
 #[cfg(test)]

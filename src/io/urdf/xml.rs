@@ -20,7 +20,6 @@ use super::MAX_URDF_BYTES;
 use crate::error::{Error, Location, Result};
 use roxmltree::Node;
 use std::borrow::Cow;
-use std::io::Read as _;
 use std::path::Path;
 
 /// The file being read and its XML tree: what every error needs to say where it is.
@@ -53,73 +52,15 @@ impl Ctx<'_, '_> {
     }
 }
 
-/// Reads a URDF file as UTF-8 text, refusing it without reading more than [`MAX_URDF_BYTES`]
-/// (+ one chunk) of it.
-///
-/// The file is read in 64 KiB chunks and reading stops at the first NUL byte, which never occurs
-/// in XML text: binary input such as `/dev/zero` or an ELF file is refused after its first chunk
-/// instead of after 16 MiB.
+/// Reads a URDF file as UTF-8 text with [`crate::io::read_capped_text`]: refused without reading
+/// more than [`MAX_URDF_BYTES`] (+ one chunk) of it, and at its first NUL byte, so binary input
+/// such as `/dev/zero` or an ELF file is refused after its first chunk.
 ///
 /// # Errors
 /// [`Error::Read`] when the file cannot be opened or read; [`Error::Invalid`] (item `file`) when it
 /// is too large; [`Error::Syntax`] at the first NUL byte or invalid UTF-8 sequence.
 pub(super) fn read_text(path: &Path) -> Result<String> {
-    let read_error = |source| Error::Read { path: path.to_path_buf(), source };
-    let file = std::fs::File::open(path).map_err(read_error)?;
-    // Devices such as /dev/zero report size 0, so the read itself is limited too.
-    if file.metadata().map_err(read_error)?.len() > MAX_URDF_BYTES {
-        return Err(too_big(path));
-    }
-    let mut bytes = Vec::new();
-    let mut reader = file.take(MAX_URDF_BYTES + 1);
-    let mut chunk = vec![0u8; 64 << 10];
-    loop {
-        let n = match reader.read(&mut chunk) {
-            Ok(0) => break,
-            Ok(n) => n,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-            Err(e) => return Err(read_error(e)),
-        };
-        if let Some(i) = chunk[..n].iter().position(|&b| b == 0) {
-            let at = bytes.len() + i;
-            bytes.extend_from_slice(&chunk[..i]);
-            // Invalid UTF-8 before the NUL is reported as such, below.
-            if let Ok(prefix) = std::str::from_utf8(&bytes) {
-                return Err(not_text(path, prefix, format!("a NUL byte at byte {at}")));
-            }
-            bytes.push(0);
-            break;
-        }
-        bytes.extend_from_slice(&chunk[..n]);
-        if bytes.len() as u64 > MAX_URDF_BYTES {
-            return Err(too_big(path));
-        }
-    }
-    String::from_utf8(bytes).map_err(|e| {
-        let valid = e.utf8_error().valid_up_to();
-        // The prefix is valid UTF-8 by definition; the fallback only avoids an unwrap.
-        let prefix = std::str::from_utf8(&e.as_bytes()[..valid]).unwrap_or_default();
-        not_text(path, prefix, format!("invalid UTF-8 at byte {valid}"))
-    })
-}
-
-/// The refusal of a file over [`MAX_URDF_BYTES`].
-fn too_big(path: &Path) -> Error {
-    Error::Invalid {
-        path: path.to_path_buf(),
-        location: None,
-        item: "file".into(),
-        message: format!("larger than {} MiB: not a robot description", MAX_URDF_BYTES >> 20),
-    }
-}
-
-/// The refusal of bytes that are not text, located at the end of the valid `prefix`.
-fn not_text(path: &Path, prefix: &str, what: String) -> Error {
-    Error::Syntax {
-        path: path.to_path_buf(),
-        location: Some(location_at(prefix, prefix.len())),
-        message: format!("not a text file: {what} (a URDF is UTF-8 XML)"),
-    }
+    crate::io::read_capped_text(path, MAX_URDF_BYTES, "URDF")
 }
 
 /// The text that roxmltree will parse: without a byte-order mark, and with a late XML
@@ -173,6 +114,64 @@ fn blank_late_declaration(text: &str) -> Option<String> {
     }
 }
 
+/// Deepest element nesting accepted. roxmltree parses an element's content recursively, two
+/// stack frames per level, and 100,000 nested elements overflow the main thread's 8 MiB stack
+/// (issue 23); a URDF is some five levels deep (`robot`, `link`, `collision`, `geometry`,
+/// `box`), so 1,000 refuses nothing real and stays far from any thread's stack.
+const MAX_XML_DEPTH: usize = 1_000;
+
+/// The byte offset of the first start tag nested deeper than [`MAX_XML_DEPTH`], or `None`. A
+/// linear scan of the tags (comments, CDATA, processing instructions and declarations skipped,
+/// quoted attribute values honoured): exact on well-formed XML, and on anything else only an
+/// estimate, which roxmltree then refuses with its own message.
+fn too_deep(text: &str) -> Option<usize> {
+    let b = text.as_bytes();
+    let skip_to = |from: usize, end: &[u8]| {
+        text[from..].find(std::str::from_utf8(end).unwrap_or(">")).map_or(b.len(), |k| from + k + end.len())
+    };
+    let (mut i, mut depth) = (0, 0usize);
+    while let Some(k) = text[i..].find('<') {
+        i += k;
+        let rest = &b[i..];
+        if rest.starts_with(b"<!--") {
+            i = skip_to(i + 4, b"-->");
+        } else if rest.starts_with(b"<![CDATA[") {
+            i = skip_to(i + 9, b"]]>");
+        } else if rest.starts_with(b"<?") {
+            i = skip_to(i + 2, b"?>");
+        } else if rest.starts_with(b"<!") {
+            i = skip_to(i + 2, b">");
+        } else if rest.starts_with(b"</") {
+            depth = depth.saturating_sub(1);
+            i = skip_to(i + 2, b">");
+        } else {
+            let start = i;
+            let mut quote = None;
+            let mut j = i + 1;
+            while j < b.len() {
+                match (quote, b[j]) {
+                    (None, q @ (b'"' | b'\'')) => quote = Some(q),
+                    (Some(q), c) if c == q => quote = None,
+                    (None, b'>') => break,
+                    _ => {}
+                }
+                j += 1;
+            }
+            if j < b.len() && b[j - 1] != b'/' {
+                depth += 1;
+                if depth > MAX_XML_DEPTH {
+                    return Some(start);
+                }
+            }
+            i = j + 1;
+        }
+        if i >= b.len() {
+            break;
+        }
+    }
+    None
+}
+
 /// Parses prepared text (see [`prepare`]) into an XML tree.
 ///
 /// # Errors
@@ -180,6 +179,16 @@ fn blank_late_declaration(text: &str) -> Option<String> {
 /// `xacro:` element whose namespace is not declared, which roxmltree sees as a syntax error but
 /// which is really unexpanded xacro.
 pub(super) fn parse_document<'t>(text: &'t str, path: &Path) -> Result<roxmltree::Document<'t>> {
+    if let Some(at) = too_deep(text) {
+        return Err(Error::Syntax {
+            path: path.to_path_buf(),
+            location: Some(location_at(text, at)),
+            message: format!(
+                "elements nested more than {MAX_XML_DEPTH} deep (a URDF needs fewer than ten levels): not a robot \
+                 description"
+            ),
+        });
+    }
     roxmltree::Document::parse(text).map_err(|e| match e {
         // `<xacro:macro>` without the namespace declaration.
         roxmltree::Error::UnknownNamespace(ref prefix, pos) if prefix == "xacro" => Error::Invalid {
@@ -281,6 +290,7 @@ fn syntax_error(text: &str, path: &Path, e: &roxmltree::Error) -> Error {
 mod tests {
     use super::super::test_support::*;
     use super::super::{load_robot, parse_robot, UrdfOptions};
+    use super::{too_deep, MAX_XML_DEPTH};
     use crate::error::{Error, Location};
     use crate::robot::FootprintShape;
     use std::path::Path;
@@ -298,6 +308,23 @@ mod tests {
         let err = parse("<robot name=\"r\">\n  <link name=\"a\"/>\n").unwrap_err();
         let Error::Syntax { location: Some(l), .. } = &err else { panic!("{err:?}") };
         assert_eq!(l.line, 2, "{err}");
+    }
+
+    /// Nesting past the limit is refused at the first start tag too deep, before roxmltree's
+    /// recursive parser sees it; the limit itself, comments, CDATA and quoted `>` are fine.
+    #[test]
+    fn deep_nesting_is_refused_before_parsing() {
+        let nest = |n: usize, inner: &str| {
+            format!("<robot name=\"r\">{}{inner}{}</robot>", "<a>".repeat(n - 1), "</a>".repeat(n - 1))
+        };
+        assert_eq!(too_deep(&nest(MAX_XML_DEPTH, "")), None);
+        let at = too_deep(&nest(MAX_XML_DEPTH + 1, "")).unwrap();
+        assert_eq!(at, "<robot name=\"r\">".len() + 3 * (MAX_XML_DEPTH - 1));
+        let tricky = "<!-- <a><a> --><![CDATA[<a><a>]]><?pi <a> ?><a b=\"x>y\"/><a/>";
+        assert_eq!(too_deep(&nest(MAX_XML_DEPTH, tricky)), None);
+        let err = parse(&nest(100_000, "")).unwrap_err();
+        assert!(matches!(err, Error::Syntax { location: Some(Location { line: 1, .. }), .. }), "{err:?}");
+        assert!(err.to_string().contains("nested more than 1000 deep"), "{err}");
     }
 
     /// Windows editors' byte-order mark and line ends are not errors.
