@@ -3,6 +3,7 @@
 //! | module | what |
 //! |---|---|
 //! | [`curve`] | [`curve::PathCurve`]: the piecewise cubic a plan is, its sampling by t and by arc length |
+//! | [`decompose`] | a simple polygon's exact convex pieces in O(n log n), and their exact certificate |
 //! | [`poly`] | polynomial range bounds (Bernstein), which make certification a proof |
 //! | [`polygon`] | exact polygon helpers: hulls, areas, rectangle corners, regular polygons |
 //!
@@ -12,6 +13,7 @@
 
 pub mod body;
 pub mod curve;
+pub mod decompose;
 pub mod poly;
 pub mod polygon;
 

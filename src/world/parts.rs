@@ -32,9 +32,10 @@
 //! so a 10 km wall gets 156 m cells rather than millions of 2 m ones.
 
 use super::{signed_area, Part, BROAD_PHASE_CELL, MAX_CONCAVE_VERTICES};
+use crate::geometry::decompose::convex_pieces;
 use crate::geometry::polygon::{clean_ring, exact_convex_polygon, is_strictly_convex_ccw};
 use crate::geometry::{Pose, Real, Vector};
-use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, SharedShape, TriMesh};
+use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, SharedShape};
 
 /// Width of a convex ring, m: the least, over its edges, of the farthest vertex from that
 /// edge's line (the narrowest slot the ring would pass through). A part narrower than
@@ -199,12 +200,13 @@ fn clip(poly: Vec<Vector>, axis: usize, at: Real, keep_above: bool) -> Vec<Vecto
 }
 
 /// Splits a simple polygon (either winding) into convex counter-clockwise rings: exact, not
-/// approximate (ear clipping, then Hertel–Mehlhorn merging, both on the input vertices). A
+/// approximate (a constrained Delaunay triangulation merged by Hertel–Mehlhorn, both on the
+/// input vertices, and the exact cover certificate of [`crate::geometry::decompose`]). A
 /// polygon that is already strictly convex is returned as it is.
 ///
 /// # Errors
 /// No area (collinear or repeated vertices), more than [`MAX_CONCAVE_VERTICES`] vertices when
-/// concave, or a ring parry cannot triangulate (it crosses itself).
+/// concave, or a ring that cannot be triangulated (it crosses itself).
 pub(super) fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<Vec<Vector>>, String> {
     let mut pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
     if signed_area(vertices) < 0.0 {
@@ -219,18 +221,13 @@ pub(super) fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<Vec<Vec
     }
     if pts.len() > MAX_CONCAVE_VERTICES {
         return Err(format!(
-            "a concave polygon may have at most {MAX_CONCAVE_VERTICES} vertices (its convex decomposition is \
-             super-linear), this one has {}; split it into several polygons",
+            "a concave polygon may have at most {MAX_CONCAVE_VERTICES} vertices, this one has {}; split it into \
+             several polygons",
             pts.len()
         ));
     }
-    let mesh = TriMesh::from_polygon(pts)
-        .ok_or_else(|| "the polygon could not be triangulated (is it simple?)".to_string())?;
-    let pieces = parry2d_f64::transformation::hertel_mehlhorn(mesh.vertices(), mesh.indices());
-    if pieces.is_empty() {
-        return Err("the polygon has no area".into());
-    }
-    Ok(pieces)
+    let pieces = convex_pieces(&pts)?;
+    Ok(pieces.into_iter().map(|piece| piece.into_iter().map(|i| pts[i as usize]).collect()).collect())
 }
 
 #[cfg(test)]
