@@ -131,13 +131,21 @@ pub fn triangulate(ring: &[Vector]) -> Result<Vec<[u32; 3]>, String> {
     Ok(triangles)
 }
 
+/// Most vertices a merged piece may have. parry answers GJK's support queries on a convex
+/// polygon by scanning its vertices, so one piece of 50,000 (a digitised round pillar with a
+/// notch merges into two such) would make every query near it that slow; past this count a
+/// diagonal stays, at the price of a few more pieces.
+pub const MAX_PIECE_VERTICES: usize = 64;
+
 /// Merges the triangles of a counter-clockwise ring into convex pieces (Hertel–Mehlhorn),
-/// each a counter-clockwise list of ring indices.
+/// each a counter-clockwise list of ring indices, of at most [`MAX_PIECE_VERTICES`] vertices.
 ///
 /// Around each vertex `u`, its neighbours in the triangulation are listed counter-clockwise
 /// from `u`'s successor to its predecessor (the interior wedge). A diagonal `u`–`x` is removed
 /// when, at both ends, the two edges still beside it span at most 180° (exact orientation), so
-/// both pieces it joins merge into a convex one. Each diagonal is decided once, in ring order.
+/// both pieces it joins merge into a convex one, and the merged piece is not too large (a
+/// union-find over the triangles counts each piece's vertices). Each diagonal is decided once,
+/// in ring order.
 ///
 /// # Errors
 /// Triangles that are not a triangulation of the ring (an edge used twice the same way, a ring
@@ -193,6 +201,16 @@ pub fn merge_convex(ring: &[Vector], triangles: &[[u32; 3]]) -> Result<Vec<Vec<u
     let mut left: Vec<usize> = (0..nbr.len()).map(|j| j.wrapping_sub(1)).collect();
     let mut right: Vec<usize> = (0..nbr.len()).map(|j| j + 1).collect();
     let at = |i: u32| ring[i as usize];
+    // The pieces so far, as a union-find over triangles with each root's vertex count.
+    let mut parent: Vec<u32> = (0..triangles.len() as u32).collect();
+    let mut size = vec![3usize; triangles.len()];
+    fn root(parent: &mut [u32], mut t: usize) -> usize {
+        while parent[t] as usize != t {
+            parent[t] = parent[parent[t] as usize];
+            t = parent[t] as usize;
+        }
+        t
+    }
     for u in 0..n {
         for j in start[u] + 1..start[u + 1] - 1 {
             let x = nbr[j] as usize;
@@ -204,11 +222,21 @@ pub fn merge_convex(ring: &[Vector], triangles: &[[u32; 3]]) -> Result<Vec<Vec<u
             // right neighbour: convex when that turn is counter-clockwise or straight.
             let keeps_convex =
                 |j: usize| orient(at(owner[j]), at(nbr[left[j]]), at(nbr[right[j]])) >= 0.0;
-            if keeps_convex(j) && keeps_convex(i) {
+            let side = |a: usize, b: usize| half.get(&key(a as u32, b as u32)).map(|h| h / 3);
+            let (Some(s), Some(t)) = (side(u, x), side(x, u)) else {
+                return Err(bad("a diagonal beside one triangle"));
+            };
+            let (s, t) = (root(&mut parent, s), root(&mut parent, t));
+            if s == t {
+                return Err(bad("a diagonal inside one piece"));
+            }
+            if size[s] + size[t] - 2 <= MAX_PIECE_VERTICES && keeps_convex(j) && keeps_convex(i) {
                 for k in [j, i] {
                     right[left[k]] = right[k];
                     left[right[k]] = left[k];
                 }
+                parent[t] = s as u32;
+                size[s] += size[t] - 2;
             }
         }
     }

@@ -40,16 +40,32 @@ use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, SharedShape};
 /// Width of a convex ring, m: the least, over its edges, of the farthest vertex from that
 /// edge's line (the narrowest slot the ring would pass through). A part narrower than
 /// [`super::THIN_PART`] also gets its edges as segment parts.
+///
+/// All pairs up to 64 vertices; above, rotating calipers: the farthest vertex from edge k
+/// only moves forward as k does, so one sweep of O(n) finds every edge's. (All pairs on a
+/// convex polygon of 100,000 vertices took seconds.) Rounding can stop the sweep on a vertex a
+/// few ulps short of the farthest, which only errs towards calling a part thin.
 pub(super) fn convex_width(ring: &[Vector]) -> Real {
     let n = ring.len();
-    (0..n)
-        .map(|k| {
-            let (a, b) = (ring[k], ring[(k + 1) % n]);
-            let e = b - a;
-            let l = e.length();
-            ring.iter().map(|p| e.perp_dot(*p - a).abs() / l).fold(0.0, Real::max)
-        })
-        .fold(Real::INFINITY, Real::min)
+    let dist = |k: usize, j: usize| {
+        let (a, b) = (ring[k], ring[(k + 1) % n]);
+        let e = b - a;
+        e.perp_dot(ring[j % n] - a).abs() / e.length()
+    };
+    if n <= 64 {
+        return (0..n).map(|k| (0..n).map(|j| dist(k, j)).fold(0.0, Real::max)).fold(Real::INFINITY, Real::min);
+    }
+    let mut j = 1;
+    let mut width = Real::INFINITY;
+    for k in 0..n {
+        // At most one turn around per edge, so a plateau cannot loop.
+        let stop = j + n;
+        while j + 1 < stop && dist(k, j + 1) >= dist(k, j) {
+            j += 1;
+        }
+        width = width.min(dist(k, j));
+    }
+    width
 }
 
 /// Largest extent of a ring along either axis, m: a crumb smaller than 1e-9 m needs no extra
@@ -240,6 +256,30 @@ mod tests {
 
     /// The query body of a point robot: no parts.
     const POINT: &[(Pose, SharedShape)] = &[];
+
+    /// Rotating calipers give the all-pairs width on random convex rings of 65 to 2,000
+    /// vertices (ellipses at random angles, which have no parallel edges to tie on).
+    #[test]
+    fn calipers_width_matches_all_pairs() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
+        for _ in 0..40 {
+            let n = rng.random_range(65..2000);
+            let (a, b, t) = (rng.random_range(0.1..5.0), rng.random_range(1e-7..5.0), rng.random_range(0.0..3.0));
+            let mut angles: Vec<Real> = (0..n).map(|_| rng.random_range(0.0..std::f64::consts::TAU)).collect();
+            angles.sort_by(Real::total_cmp);
+            let ring: Vec<Vector> = angles.iter().map(|&u| Vector::new(a * u.cos(), b * u.sin()).rotate(Vector::from_angle(t))).collect();
+            let ring = clean_ring(&ring);
+            let brute = (0..ring.len())
+                .map(|k| {
+                    let (p, q) = (ring[k], ring[(k + 1) % ring.len()]);
+                    ring.iter().map(|r| (q - p).perp_dot(*r - p).abs() / (q - p).length()).fold(0.0, Real::max)
+                })
+                .fold(Real::INFINITY, Real::min);
+            let fast = convex_width(&ring);
+            assert!((fast - brute).abs() <= 1e-12 * brute.max(1.0), "{fast} vs {brute} ({n} vertices)");
+        }
+    }
 
     /// An L shape becomes at least two convex parts whose union is the L: the notch is free,
     /// both arms are blocked, whichever way the vertices wind.

@@ -6,8 +6,9 @@
 //! code that built the parts:
 //!
 //! - **area**: the parts' areas add up to the obstacle's, to rounding;
-//! - **vertices**: every vertex of the obstacle lies on one of its parts, measured with an exact
-//!   distance ([`exact_distance`]), not with GJK.
+//! - **vertices**: every vertex of the obstacle lies on one of its parts: it is a corner of one,
+//!   bit for bit (a hash look-up), or within rounding of one by an exact distance
+//!   ([`exact_distance`]), not by GJK.
 //!
 //! Together they catch a dropped vertex, a dropped part and a duplicated one. Debug builds run
 //! it after every `World::new`.
@@ -30,6 +31,7 @@ use super::{ObstacleShape, Part, World};
 use crate::geometry::polygon::{rectangle_corners, ring_area_about};
 use crate::geometry::{Point, Real, Vector};
 use parry2d_f64::bounding_volume::{Aabb, BoundingVolume};
+use std::collections::HashSet;
 
 impl World {
     /// Checks that the convex parts are exactly the obstacles, as [`World::new`] does in debug
@@ -46,10 +48,31 @@ impl World {
         for part in &self.parts {
             area[part.obstacle] += self.part_area(part)?;
         }
+        let corners = self.part_corners();
         for (i, covered) in area.into_iter().enumerate() {
-            self.verify_obstacle(i, covered)?;
+            self.verify_obstacle(i, covered, &corners)?;
         }
         Ok(())
+    }
+
+    /// Every corner of every polygon and segment part, with its obstacle: a vertex of the
+    /// obstacle found here lies on a part exactly, with no distance to compute. The
+    /// decomposition keeps the input vertices bit for bit, so this answers almost every vertex
+    /// in O(1); the rest (points [`clean_ring`](crate::geometry::polygon::clean_ring) dropped as
+    /// collinear, rectangle corners) take the measured path. Without it, a vertex of a
+    /// 100,000-vertex polygon met every part whose box holds it, at O(part size) each.
+    fn part_corners(&self) -> HashSet<(usize, [u64; 2])> {
+        let mut corners = HashSet::new();
+        for part in &self.parts {
+            let mut add = |p: Vector| corners.insert((part.obstacle, bits(p)));
+            if let Some(c) = part.shape.as_convex_polygon() {
+                c.points().iter().for_each(|q| _ = add(part.pose.transform_point(*q)));
+            } else if let Some(s) = part.shape.as_segment() {
+                add(part.pose.transform_point(s.a));
+                add(part.pose.transform_point(s.b));
+            }
+        }
+        corners
     }
 
     /// The area of one part, m² (0 for a segment).
@@ -84,7 +107,7 @@ impl World {
 
     /// Checks obstacle `i` against the area `covered` (m²) by its parts, and its vertices
     /// against the parts themselves.
-    fn verify_obstacle(&self, i: usize, covered: Real) -> Result<(), String> {
+    fn verify_obstacle(&self, i: usize, covered: Real, corners: &HashSet<(usize, [u64; 2])>) -> Result<(), String> {
         let obstacle = &self.obstacles[i];
         let (outline, expected): (Vec<Vector>, Real) = match &obstacle.shape {
             ObstacleShape::Circle { radius, .. } => (Vec::new(), std::f64::consts::PI * radius * radius),
@@ -107,6 +130,9 @@ impl World {
             ));
         }
         for v in &outline {
+            if corners.contains(&(i, bits(*v))) {
+                continue;
+            }
             let mut best = Real::INFINITY;
             self.for_each_candidate(&Aabb::new(*v, *v).loosened(ulps), |part| {
                 if part.obstacle == i {
@@ -123,6 +149,11 @@ impl World {
         }
         Ok(())
     }
+}
+
+/// A point's coordinates as bits, with −0 read as +0 so equal points get equal keys.
+fn bits(p: Vector) -> [u64; 2] {
+    [(p.x + 0.0).to_bits(), (p.y + 0.0).to_bits()]
 }
 
 /// The perimeter of a closed ring, m (0 for no points).

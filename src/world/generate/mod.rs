@@ -19,6 +19,7 @@
 //! | `polygons` | [`MapKind::Polygons`] ([`generate_polygon_map`]) |
 //! | `forward` | parking, racks, clutter, corridor, track: forward driving with fixed headings |
 //! | `streets` | blocks: a street grid, some streets barred, never cut in two |
+//! | `concave` | [`comb`] and [`random_star`]: single concave polygons of any size, for the decomposition's tests |
 //! | `maneuvers` | dead end, parallel and perpendicular parking, U-turn, facing wall: reversing or turning on the spot needed |
 //!
 //! ```
@@ -34,6 +35,7 @@
 //! assert!(generate(&bad).unwrap_err().to_string().contains("--obstacles"));
 //! ```
 
+mod concave;
 mod forward;
 mod maneuvers;
 mod polygons;
@@ -41,6 +43,7 @@ mod streets;
 #[cfg(test)]
 mod tests;
 
+pub use concave::{comb, random_star};
 pub use polygons::{
     generate_polygon_map, CLEAR_RADIUS, CORNER_OFFSET, GAP, MAX_OBSTACLES, MIN_SIDE, RADIUS, SIDE_PER_100,
 };
