@@ -51,6 +51,37 @@ fn key(a: u32, b: u32) -> u64 {
     (u64::from(a) << 32) | u64::from(b)
 }
 
+/// The hasher of the edge maps: a multiply-xorshift of the 64-bit edge key. Keys are pairs of
+/// vertex indices, not attacker-chosen in a way that matters here (a map is refused long before
+/// collisions could cost what the file already did), and SipHash was a third of the merge.
+#[derive(Clone, Copy, Default)]
+struct EdgeHash;
+
+impl std::hash::BuildHasher for EdgeHash {
+    type Hasher = EdgeHasher;
+    fn build_hasher(&self) -> EdgeHasher {
+        EdgeHasher(0)
+    }
+}
+
+/// See [`EdgeHash`].
+struct EdgeHasher(u64);
+
+impl std::hash::Hasher for EdgeHasher {
+    fn finish(&self) -> u64 {
+        let h = self.0.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        h ^ (h >> 29)
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 << 8 | u64::from(b)).rotate_left(5);
+        }
+    }
+    fn write_u64(&mut self, k: u64) {
+        self.0 = k;
+    }
+}
+
 /// A ring vertex as spade stores it: its position and its index in the ring.
 struct Vertex {
     at: Point2<Real>,
@@ -157,31 +188,41 @@ pub fn merge_convex(ring: &[Vector], triangles: &[[u32; 3]]) -> Result<Vec<Vec<u
         return Err(bad("wrong triangle count"));
     }
     let (next, prev) = (|u: usize| (u + 1) % n, |u: usize| (u + n - 1) % n);
-    // Edge → half-edge 3t + k (corner k to corner k + 1 of triangle t).
-    let mut half: HashMap<u64, usize> = HashMap::with_capacity(3 * triangles.len());
+    const NONE: u32 = u32::MAX;
+    // Half-edge 3t + k runs from corner k to corner k + 1 of triangle t; its twin runs back
+    // (NONE on the ring, whose other side is outside). The one hash map of the merge.
+    let mut half: HashMap<u64, u32, EdgeHash> = HashMap::with_capacity_and_hasher(3 * triangles.len(), EdgeHash);
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
-            if tri[k] as usize >= n || half.insert(key(tri[k], tri[(k + 1) % 3]), 3 * t + k).is_some() {
+            if tri[k] as usize >= n || half.insert(key(tri[k], tri[(k + 1) % 3]), (3 * t + k) as u32).is_some() {
                 return Err(bad("an edge used twice"));
             }
         }
     }
-    // The angular lists, flattened: neighbours of u are nbr[start[u]..start[u + 1]].
+    let from = |h: usize| triangles[h / 3][h % 3];
+    let to = |h: usize| triangles[h / 3][(h + 1) % 3];
+    let twin_half: Vec<u32> = (0..3 * triangles.len()).map(|h| *half.get(&key(to(h), from(h))).unwrap_or(&NONE)).collect();
+    // The angular lists, flattened: neighbours of u are nbr[start[u]..start[u + 1]]; every
+    // entry but the last (u → prev(u), whose left is outside) has its half-edge.
     let mut start = Vec::with_capacity(n + 1);
     let mut nbr: Vec<u32> = Vec::with_capacity(2 * n + 2 * triangles.len());
+    let mut entry_of_half = vec![NONE; 3 * triangles.len()];
     for u in 0..n {
         start.push(nbr.len());
-        let mut h = *half.get(&key(u as u32, next(u) as u32)).ok_or_else(|| bad("a ring edge missing"))?;
-        nbr.push(next(u) as u32);
+        let mut h = *half.get(&key(u as u32, next(u) as u32)).ok_or_else(|| bad("a ring edge missing"))? as usize;
         for _ in 0..=triangles.len() {
+            entry_of_half[h] = nbr.len() as u32;
+            nbr.push(to(h));
             // The edge into u in h's triangle; its twin is u's next edge counter-clockwise.
-            let (t, k) = (h / 3, h % 3);
-            let w = triangles[t][(k + 2) % 3];
-            nbr.push(w);
-            if w as usize == prev(u) {
+            let into = 3 * (h / 3) + (h + 2) % 3;
+            if from(into) as usize == prev(u) {
+                nbr.push(prev(u) as u32);
                 break;
             }
-            h = *half.get(&key(u as u32, w)).ok_or_else(|| bad("a wedge that does not close"))?;
+            h = twin_half[into] as usize;
+            if h == NONE as usize {
+                return Err(bad("a wedge that does not close"));
+            }
         }
         if *nbr.last().unwrap() as usize != prev(u) {
             return Err(bad("a wedge that does not close"));
@@ -189,13 +230,20 @@ pub fn merge_convex(ring: &[Vector], triangles: &[[u32; 3]]) -> Result<Vec<Vec<u
     }
     start.push(nbr.len());
     let owner: Vec<u32> = (0..n).flat_map(|u| std::iter::repeat_n(u as u32, start[u + 1] - start[u])).collect();
-    // Position of u → x in u's list, for every entry.
-    let mut pos: HashMap<u64, usize> = HashMap::with_capacity(nbr.len());
-    for (j, &x) in nbr.iter().enumerate() {
-        pos.insert(key(owner[j], x), j);
+    let mut half_of_entry = vec![NONE; nbr.len()];
+    for (h, &j) in entry_of_half.iter().enumerate() {
+        if j != NONE {
+            half_of_entry[j as usize] = h as u32;
+        }
     }
+    // x → u's entry for a diagonal entry u → x.
     let twin = |j: usize| -> Result<usize, String> {
-        pos.get(&key(nbr[j], owner[j])).copied().ok_or_else(|| bad("a diagonal seen from one side"))
+        let h = half_of_entry[j];
+        let back = if h == NONE { NONE } else { twin_half[h as usize] };
+        match if back == NONE { NONE } else { entry_of_half[back as usize] } {
+            NONE => Err(bad("a diagonal seen from one side")),
+            i => Ok(i as usize),
+        }
     };
     // Live neighbours: the first and last entry of each list are ring edges, never removed.
     let mut left: Vec<usize> = (0..nbr.len()).map(|j| j.wrapping_sub(1)).collect();
@@ -222,10 +270,8 @@ pub fn merge_convex(ring: &[Vector], triangles: &[[u32; 3]]) -> Result<Vec<Vec<u
             // right neighbour: convex when that turn is counter-clockwise or straight.
             let keeps_convex =
                 |j: usize| orient(at(owner[j]), at(nbr[left[j]]), at(nbr[right[j]])) >= 0.0;
-            let side = |a: usize, b: usize| half.get(&key(a as u32, b as u32)).map(|h| h / 3);
-            let (Some(s), Some(t)) = (side(u, x), side(x, u)) else {
-                return Err(bad("a diagonal beside one triangle"));
-            };
+            // The triangles on either side: left of u → x and left of x → u.
+            let (s, t) = (half_of_entry[j] as usize / 3, half_of_entry[i] as usize / 3);
             let (s, t) = (root(&mut parent, s), root(&mut parent, t));
             if s == t {
                 return Err(bad("a diagonal inside one piece"));
@@ -292,7 +338,7 @@ pub fn certify_cover(ring: &[Vector], pieces: &[Vec<u32>]) -> Result<(), String>
     let n = ring.len();
     let edge_count: usize = pieces.iter().map(Vec::len).sum();
     let mut ring_edge_used = vec![false; n];
-    let mut inner: HashSet<u64> = HashSet::with_capacity(edge_count);
+    let mut inner: HashSet<u64, EdgeHash> = HashSet::with_capacity_and_hasher(edge_count, EdgeHash);
     for (p, piece) in pieces.iter().enumerate() {
         let m = piece.len();
         if m < 3 || piece.iter().any(|&i| i as usize >= n) {

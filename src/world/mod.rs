@@ -267,7 +267,7 @@ pub const THIN_PART: Real = 1e-6;
 /// Largest vertex count of a concave polygon. Ear clipping and Hertel–Mehlhorn merging are
 /// quadratic or worse in it (a 10,000-vertex comb takes about 17 s); convex polygons skip both and are
 /// limited only by the map's file size.
-pub const MAX_CONCAVE_VERTICES: usize = 1_000_000;
+pub const MAX_CONCAVE_VERTICES: usize = 200_000;
 
 /// The convex parts of obstacle `index`: its pieces (a ball, a cuboid, or the grid-split pieces
 /// of a large rectangle or of a polygon's convex decomposition), then the edges of any piece
