@@ -173,13 +173,9 @@ const CASES: &[(&str, i32, &[&str])] = &[
     ("path-missing-value.csv", 3, &["FILE:3:", "column y", "\"5\""]),
     ("path-no-x-column.csv", 3, &["FILE:1:1", "header", "needs `x` and `y` columns, found \"y\""]),
     ("path-json-unquoted-key.json", 3, &["FILE:1:2", "key must be a string"]),
-    // The exact world model (issue 13): a concave polygon over the decomposition's cap, and a
-    // convex part whose edge is too short for f64 to give its normal (never silently skipped).
-    (
-        "map-concave-polygon-too-many-vertices.ron",
-        3,
-        &["FILE:7:", "obstacle 0 (Polygon)", "at most 2000 vertices", "this one has 2002"],
-    ),
+    // The exact world model (issue 13): a convex part whose edge is too short for f64 to give
+    // its normal (never silently skipped). A concave polygon over the decomposition's cap is
+    // written by `a_concave_polygon_over_the_cap_is_refused_by_name` (a 2.6 MB file).
     ("map-polygon-edge-too-short.ron", 3, &["FILE:8:", "obstacle 1 (Polygon)", "edge too short"]),
 ];
 
@@ -2090,4 +2086,39 @@ fn a_50_megabyte_map_is_refused_before_it_is_read() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(3), "{err}");
     assert!(err.contains("too large"), "{err}");
+}
+
+/// A 200,002-vertex comb, two over `MAX_CONCAVE_VERTICES`, is refused with the obstacle's line
+/// and both counts (exit 3), after the map's own checks found it valid. (Until issue 23 the cap
+/// was 2,000, and the catalogue's file had 2,002 vertices; such polygons now load.)
+#[test]
+fn a_concave_polygon_over_the_cap_is_refused_by_name() {
+    use slimepath::geometry::Point;
+    use slimepath::world::generate::comb;
+    use slimepath::world::{Bounds, ObstacleShape, MAX_CONCAVE_VERTICES};
+    assert_eq!(MAX_CONCAVE_VERTICES, 200_000, "update this case's counts with the cap");
+    let d = tmpdir("over-cap");
+    let p = d.join("comb.ron");
+    let bounds = Bounds { min: Point::new(-20.0, -20.0), max: Point::new(20.0, 20.0) };
+    // Teeth on a 1/2048 m pitch: every coordinate is exact in the file.
+    let vertices = comb(50_000, -12.20703125, 12.20703125, 4.0);
+    assert_eq!(vertices.len(), MAX_CONCAVE_VERTICES + 2);
+    let shapes = [ObstacleShape::Polygon { vertices }];
+    let text = slimepath::io::map::to_ron_string(
+        "over the cap",
+        &bounds,
+        Point::new(-19.0, -19.0),
+        Point::new(19.0, -19.0),
+        (None, None),
+        &shapes,
+    );
+    std::fs::write(&p, text).unwrap();
+    let point = robot_path("point.urdf");
+    let o = bin().args(["plan", "--map"]).arg(&p).arg("--robot").arg(point).args(["--iterations", "2"]).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).replace(&*p.to_string_lossy(), "FILE");
+    assert_eq!(o.status.code(), Some(3), "{err}");
+    for needle in ["FILE:", "obstacle 0 (Polygon)", "at most 200000 vertices", "this one has 200002"] {
+        assert!(err.contains(needle), "{needle:?} not in {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
 }

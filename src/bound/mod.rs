@@ -86,6 +86,13 @@ pub const MAX_CIRCLES: usize = 4000;
 /// [`CORRIDOR_MAX_EDGE`], so the work grows linearly with this number.
 pub const MAX_CORRIDOR_CIRCLES: usize = 12_000;
 
+/// Most circle pairs one [`seed_path`] corridor round may test for tangents; beyond it the
+/// round gives up (as past [`MAX_CORRIDOR_CIRCLES`]) and the planner goes without this seed.
+/// [`CORRIDOR_MAX_EDGE`] keeps the pairs linear in the circles only where corners are sparse:
+/// a concave polygon with thousands of corners within 4 m of each other (a comb with 3 mm
+/// teeth) would otherwise ask for tens of millions of collision sweeps.
+pub const MAX_CORRIDOR_PAIRS: usize = 2_000_000;
+
 /// Corridor rounds of [`seed_path`]: the half-width starts at [`CORRIDOR_HALF_WIDTH`] and
 /// doubles after each round without a path, so the last round is 2^(rounds−1) times as wide.
 pub const CORRIDOR_ROUNDS: usize = 3;

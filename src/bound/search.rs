@@ -19,7 +19,7 @@
 use super::geom::{point_segment_distance, tangents, wrap_positive, MIN_SEGMENT, TOL};
 use super::graph::Graph;
 use super::scene::Scene;
-use super::PathPiece;
+use super::{PathPiece, MAX_CORRIDOR_PAIRS};
 use crate::geometry::{Point, Real};
 
 /// The search would need more circles than its cap ([`super::MAX_CIRCLES`], or
@@ -146,7 +146,33 @@ impl Scene {
             selected[2..].sort_by(|&a, &b| self.circles[a].c.x.total_cmp(&self.circles[b].c.x));
         }
         let rho_max = selected.iter().map(|&i| self.circles[i].rho).fold(0.0, Real::max);
-        Ok(Round { to_start, to_goal, limit, selected, max_edge, rho_max })
+        let round = Round { to_start, to_goal, limit, selected, max_edge, rho_max };
+        if max_edge.is_some() && self.corridor_pairs_exceed(&round, MAX_CORRIDOR_PAIRS) {
+            return Err(TooLarge);
+        }
+        Ok(round)
+    }
+
+    /// Whether a corridor round would test more than `cap` pairs for tangents. Counting costs
+    /// a distance per pair in reach; testing one costs a collision sweep. The reach bounds the
+    /// pairs per circle only while circles are sparse: along a 100,000-vertex comb with
+    /// 3 mm teeth, 7,800 corners in a corridor had 6,000 neighbours each, and the tangent graph
+    /// ran for more than 15 minutes.
+    fn corridor_pairs_exceed(&self, round: &Round, cap: usize) -> bool {
+        let mut pairs = 0usize;
+        for (k, &i) in round.selected.iter().enumerate() {
+            for &j in &round.selected[k + 1..] {
+                match self.pair(round, k, i, j) {
+                    Pair::Take => pairs += 1,
+                    Pair::Skip => continue,
+                    Pair::Stop => break,
+                }
+                if pairs > cap {
+                    return true;
+                }
+            }
+        }
+        false
     }
 
     /// Whether the pair (`i` at position `k` of the selection, `j` after it) can carry a path
