@@ -70,9 +70,7 @@ fn bench_concave(c: &mut Criterion) {
         );
         g.bench_function(format!("load/{name}"), |b| b.iter(|| parse_map(&text, path).expect("loads")));
         let (bounds, shapes) = (map.world.bounds(), vec![map.world.obstacles()[0].shape.clone()]);
-        g.bench_function(format!("world/{name}"), |b| {
-            b.iter(|| World::new(bounds, shapes.clone()).expect("builds"))
-        });
+        g.bench_function(format!("world/{name}"), |b| b.iter(|| World::new(bounds, shapes.clone()).expect("builds")));
         g.bench_function(format!("verify/{name}"), |b| b.iter(|| map.world.verify_parts().expect("exact")));
     }
     g.finish();

@@ -2114,7 +2114,8 @@ fn a_concave_polygon_over_the_cap_is_refused_by_name() {
     );
     std::fs::write(&p, text).unwrap();
     let point = robot_path("point.urdf");
-    let o = bin().args(["plan", "--map"]).arg(&p).arg("--robot").arg(point).args(["--iterations", "2"]).output().unwrap();
+    let o =
+        bin().args(["plan", "--map"]).arg(&p).arg("--robot").arg(point).args(["--iterations", "2"]).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr).replace(&*p.to_string_lossy(), "FILE");
     assert_eq!(o.status.code(), Some(3), "{err}");
     for needle in ["FILE:", "obstacle 0 (Polygon)", "at most 200000 vertices", "this one has 200002"] {

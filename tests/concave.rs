@@ -5,10 +5,10 @@
 mod common;
 
 use common::{bin, code, robot_path, stderr, tmpdir};
+use parry2d_f64::shape::SharedShape;
 use rand::{RngExt, SeedableRng};
 use serde_json::Value;
 use slimepath::geometry::decompose::MAX_PIECE_VERTICES;
-use parry2d_f64::shape::SharedShape;
 use slimepath::geometry::{Point, Pose, Real};
 use slimepath::io::map::to_ron_string;
 use slimepath::world::generate::{comb, random_star};
@@ -87,7 +87,8 @@ fn a_map_with_a_100000_vertex_comb_plans_and_certifies() {
     let text = to_ron_string("comb", &bounds, Point::new(0.0, -10.0), Point::new(0.0, 15.0), (None, None), &shapes);
     std::fs::write(&map, text).unwrap();
     let (out, point) = (d.join("plan.json"), robot_path("point.urdf"));
-    let o = bin().arg("plan").arg("--map").arg(&map).arg("--robot").arg(&point).arg("--out").arg(&out).output().unwrap();
+    let o =
+        bin().arg("plan").arg("--map").arg(&map).arg("--robot").arg(&point).arg("--out").arg(&out).output().unwrap();
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(v["feasible"], Value::Bool(true));
@@ -95,6 +96,7 @@ fn a_map_with_a_100000_vertex_comb_plans_and_certifies() {
     // Around an end of the comb: the path reaches past x = ±16 m.
     let xs: Vec<Real> = v["samples"].as_array().unwrap().iter().map(|s| s["x"].as_f64().unwrap()).collect();
     assert!(xs.iter().any(|x| x.abs() > 16.0), "{:?}", (xs.iter().cloned().fold(0.0, Real::max)));
-    let o = bin().arg("check").arg("--map").arg(&map).arg("--robot").arg(&point).arg("--path").arg(&out).output().unwrap();
+    let o =
+        bin().arg("check").arg("--map").arg(&map).arg("--robot").arg(&point).arg("--path").arg(&out).output().unwrap();
     assert_eq!(code(&o), 0, "{}", stderr(&o));
 }

@@ -151,11 +151,8 @@ pub fn triangulate(ring: &[Vector]) -> Result<Vec<[u32; 3]>, String> {
             }
         }
     }
-    let triangles: Vec<[u32; 3]> = cdt
-        .inner_faces()
-        .filter(|f| inside[f.fix().index()])
-        .map(|f| f.vertices().map(|v| v.data().index))
-        .collect();
+    let triangles: Vec<[u32; 3]> =
+        cdt.inner_faces().filter(|f| inside[f.fix().index()]).map(|f| f.vertices().map(|v| v.data().index)).collect();
     if triangles.len() != n - 2 {
         return Err(not_simple());
     }
@@ -201,7 +198,8 @@ pub fn merge_convex(ring: &[Vector], triangles: &[[u32; 3]]) -> Result<Vec<Vec<u
     }
     let from = |h: usize| triangles[h / 3][h % 3];
     let to = |h: usize| triangles[h / 3][(h + 1) % 3];
-    let twin_half: Vec<u32> = (0..3 * triangles.len()).map(|h| *half.get(&key(to(h), from(h))).unwrap_or(&NONE)).collect();
+    let twin_half: Vec<u32> =
+        (0..3 * triangles.len()).map(|h| *half.get(&key(to(h), from(h))).unwrap_or(&NONE)).collect();
     // The angular lists, flattened: neighbours of u are nbr[start[u]..start[u + 1]]; every
     // entry but the last (u → prev(u), whose left is outside) has its half-edge.
     let mut start = Vec::with_capacity(n + 1);
@@ -268,8 +266,7 @@ pub fn merge_convex(ring: &[Vector], triangles: &[[u32; 3]]) -> Result<Vec<Vec<u
             let i = twin(j)?;
             // Without the diagonal, the wedge at each end runs from its live left to its live
             // right neighbour: convex when that turn is counter-clockwise or straight.
-            let keeps_convex =
-                |j: usize| orient(at(owner[j]), at(nbr[left[j]]), at(nbr[right[j]])) >= 0.0;
+            let keeps_convex = |j: usize| orient(at(owner[j]), at(nbr[left[j]]), at(nbr[right[j]])) >= 0.0;
             // The triangles on either side: left of u → x and left of x → u.
             let (s, t) = (half_of_entry[j] as usize / 3, half_of_entry[i] as usize / 3);
             let (s, t) = (root(&mut parent, s), root(&mut parent, t));
@@ -423,7 +420,16 @@ mod tests {
     /// Every piece is convex, every ring vertex is used, and the U's notch is in no piece.
     #[test]
     fn a_u_becomes_convex_pieces_that_cover_it() {
-        let u = ring(&[[-6.0, -6.0], [6.0, -6.0], [6.0, 6.0], [4.0, 6.0], [4.0, -4.0], [-4.0, -4.0], [-4.0, 6.0], [-6.0, 6.0]]);
+        let u = ring(&[
+            [-6.0, -6.0],
+            [6.0, -6.0],
+            [6.0, 6.0],
+            [4.0, 6.0],
+            [4.0, -4.0],
+            [-4.0, -4.0],
+            [-4.0, 6.0],
+            [-6.0, 6.0],
+        ]);
         let t = triangulate(&u).unwrap();
         assert_eq!(t.len(), 6);
         let pieces = merge_convex(&u, &t).unwrap();
@@ -457,8 +463,7 @@ mod tests {
         let hull = vec![vec![0, 1, 2, 3, 4, 5]];
         assert!(certify_cover(&sq, &hull).unwrap_err().contains("not convex"));
         // A pentagram's vertex order turns left everywhere but winds twice.
-        let star: Vec<Vector> =
-            (0..5).map(|k| Vector::from_angle(k as Real * std::f64::consts::TAU / 5.0)).collect();
+        let star: Vec<Vector> = (0..5).map(|k| Vector::from_angle(k as Real * std::f64::consts::TAU / 5.0)).collect();
         let twice_around = vec![vec![0, 2, 4, 1, 3]];
         assert!(certify_cover(&star, &twice_around).unwrap_err().contains("winds 2 times"));
     }

@@ -4,9 +4,9 @@
 //! without changing the union of what is blocked by a single point:
 //!
 //! 1. **Convex decomposition** ([`convex_decomposition`]). A convex polygon is kept as it is.
-//!    A concave one is triangulated by ear clipping and the triangles merged back into convex
-//!    pieces (Hertel–Mehlhorn), on the input vertices only, so the pieces' union is the polygon
-//!    exactly.
+//!    A concave one is triangulated (constrained Delaunay) and the triangles merged back into
+//!    convex pieces (Hertel–Mehlhorn), on the input vertices only, and the pieces are certified
+//!    to tile the polygon exactly ([`crate::geometry::decompose`]).
 //! 2. **Grid split** ([`split_into_cells`]). A piece larger than [`BROAD_PHASE_CELL`] is
 //!    clipped against a grid (Sutherland–Hodgman, [`clip`]), so a long thin wall does not put
 //!    one huge box in the BVH that every query overlaps. Clipped points are the exact crossings
@@ -27,8 +27,8 @@
 //!
 //! # Cost
 //!
-//! Ear clipping and Hertel–Mehlhorn merging are super-linear in the vertex count, hence
-//! [`MAX_CONCAVE_VERTICES`]; convex polygons skip both. The grid has at most 64 cells a side,
+//! The decomposition is O(n log n) (about 0.5 s for 100,000 vertices), hence the generous
+//! [`MAX_CONCAVE_VERTICES`]; convex polygons skip it. The grid has at most 64 cells a side,
 //! so a 10 km wall gets 156 m cells rather than millions of 2 m ones.
 
 use super::{signed_area, Part, BROAD_PHASE_CELL, MAX_CONCAVE_VERTICES};
@@ -268,7 +268,8 @@ mod tests {
             let (a, b, t) = (rng.random_range(0.1..5.0), rng.random_range(1e-7..5.0), rng.random_range(0.0..3.0));
             let mut angles: Vec<Real> = (0..n).map(|_| rng.random_range(0.0..std::f64::consts::TAU)).collect();
             angles.sort_by(Real::total_cmp);
-            let ring: Vec<Vector> = angles.iter().map(|&u| Vector::new(a * u.cos(), b * u.sin()).rotate(Vector::from_angle(t))).collect();
+            let ring: Vec<Vector> =
+                angles.iter().map(|&u| Vector::new(a * u.cos(), b * u.sin()).rotate(Vector::from_angle(t))).collect();
             let ring = clean_ring(&ring);
             let brute = (0..ring.len())
                 .map(|k| {
