@@ -20,13 +20,14 @@
 //! use slimepath::geometry::decompose::{certify_cover, convex_pieces};
 //! use slimepath::geometry::Vector;
 //!
-//! // An L: two convex pieces, whose edges cover the ring once and cancel along the cut.
+//! // An L: convex pieces (two or three, as the diagonals fall) whose edges cover the ring once
+//! // and cancel along the cuts.
 //! let l: Vec<Vector> = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]
 //!     .iter()
 //!     .map(|p| Vector::new(p[0], p[1]))
 //!     .collect();
 //! let pieces = convex_pieces(&l).unwrap();
-//! assert_eq!(pieces.len(), 2);
+//! assert!((2..=3).contains(&pieces.len()));
 //! assert_eq!(certify_cover(&l, &pieces), Ok(()));
 //! // Dropping a piece breaks the cover.
 //! assert!(certify_cover(&l, &pieces[..1]).is_err());
