@@ -268,5 +268,6 @@ impl PlannerConfig {
         with_certify => certify: CertifyConfig,
         with_maneuver_penalties => maneuver_penalties: crate::search::ManeuverPenalties,
         with_smooth_forward_routes => smooth_forward_routes: bool,
+        with_search_seeds => search_seeds: bool,
     }
 }

@@ -4,9 +4,9 @@
 //! without changing the union of what is blocked by a single point:
 //!
 //! 1. **Convex decomposition** ([`convex_decomposition`]). A convex polygon is kept as it is.
-//!    A concave one is triangulated by ear clipping and the triangles merged back into convex
-//!    pieces (Hertel–Mehlhorn), on the input vertices only, so the pieces' union is the polygon
-//!    exactly.
+//!    A concave one is triangulated (constrained Delaunay) and the triangles merged back into
+//!    convex pieces (Hertel–Mehlhorn), on the input vertices only, and the pieces are certified
+//!    to tile the polygon exactly ([`crate::geometry::decompose`]).
 //! 2. **Grid split** ([`split_into_cells`]). A piece larger than [`BROAD_PHASE_CELL`] is
 //!    clipped against a grid (Sutherland–Hodgman, [`clip`]), so a long thin wall does not put
 //!    one huge box in the BVH that every query overlaps. Clipped points are the exact crossings
@@ -27,28 +27,45 @@
 //!
 //! # Cost
 //!
-//! Ear clipping and Hertel–Mehlhorn merging are super-linear in the vertex count, hence
-//! [`MAX_CONCAVE_VERTICES`]; convex polygons skip both. The grid has at most 64 cells a side,
+//! The decomposition is O(n log n) (about 0.5 s for 100,000 vertices), hence the generous
+//! [`MAX_CONCAVE_VERTICES`]; convex polygons skip it. The grid has at most 64 cells a side,
 //! so a 10 km wall gets 156 m cells rather than millions of 2 m ones.
 
 use super::{signed_area, Part, BROAD_PHASE_CELL, MAX_CONCAVE_VERTICES};
+use crate::geometry::decompose::convex_pieces;
 use crate::geometry::polygon::{clean_ring, exact_convex_polygon, is_strictly_convex_ccw};
 use crate::geometry::{Pose, Real, Vector};
-use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, SharedShape, TriMesh};
+use parry2d_f64::shape::{Ball, ConvexPolygon, Segment, SharedShape};
 
 /// Width of a convex ring, m: the least, over its edges, of the farthest vertex from that
 /// edge's line (the narrowest slot the ring would pass through). A part narrower than
 /// [`super::THIN_PART`] also gets its edges as segment parts.
+///
+/// All pairs up to 64 vertices; above, rotating calipers: the farthest vertex from edge k
+/// only moves forward as k does, so one sweep of O(n) finds every edge's. (All pairs on a
+/// convex polygon of 100,000 vertices took seconds.) Rounding can stop the sweep on a vertex a
+/// few ulps short of the farthest, which only errs towards calling a part thin.
 pub(super) fn convex_width(ring: &[Vector]) -> Real {
     let n = ring.len();
-    (0..n)
-        .map(|k| {
-            let (a, b) = (ring[k], ring[(k + 1) % n]);
-            let e = b - a;
-            let l = e.length();
-            ring.iter().map(|p| e.perp_dot(*p - a).abs() / l).fold(0.0, Real::max)
-        })
-        .fold(Real::INFINITY, Real::min)
+    let dist = |k: usize, j: usize| {
+        let (a, b) = (ring[k], ring[(k + 1) % n]);
+        let e = b - a;
+        e.perp_dot(ring[j % n] - a).abs() / e.length()
+    };
+    if n <= 64 {
+        return (0..n).map(|k| (0..n).map(|j| dist(k, j)).fold(0.0, Real::max)).fold(Real::INFINITY, Real::min);
+    }
+    let mut j = 1;
+    let mut width = Real::INFINITY;
+    for k in 0..n {
+        // At most one turn around per edge, so a plateau cannot loop.
+        let stop = j + n;
+        while j + 1 < stop && dist(k, j + 1) >= dist(k, j) {
+            j += 1;
+        }
+        width = width.min(dist(k, j));
+    }
+    width
 }
 
 /// Largest extent of a ring along either axis, m: a crumb smaller than 1e-9 m needs no extra
@@ -199,12 +216,13 @@ fn clip(poly: Vec<Vector>, axis: usize, at: Real, keep_above: bool) -> Vec<Vecto
 }
 
 /// Splits a simple polygon (either winding) into convex counter-clockwise rings: exact, not
-/// approximate (ear clipping, then Hertel–Mehlhorn merging, both on the input vertices). A
+/// approximate (a constrained Delaunay triangulation merged by Hertel–Mehlhorn, both on the
+/// input vertices, and the exact cover certificate of [`crate::geometry::decompose`]). A
 /// polygon that is already strictly convex is returned as it is.
 ///
 /// # Errors
 /// No area (collinear or repeated vertices), more than [`MAX_CONCAVE_VERTICES`] vertices when
-/// concave, or a ring parry cannot triangulate (it crosses itself).
+/// concave, or a ring that cannot be triangulated (it crosses itself).
 pub(super) fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<Vec<Vector>>, String> {
     let mut pts: Vec<Vector> = vertices.iter().map(|v| Vector::new(v[0], v[1])).collect();
     if signed_area(vertices) < 0.0 {
@@ -219,18 +237,13 @@ pub(super) fn convex_decomposition(vertices: &[[Real; 2]]) -> Result<Vec<Vec<Vec
     }
     if pts.len() > MAX_CONCAVE_VERTICES {
         return Err(format!(
-            "a concave polygon may have at most {MAX_CONCAVE_VERTICES} vertices (its convex decomposition is \
-             super-linear), this one has {}; split it into several polygons",
+            "a concave polygon may have at most {MAX_CONCAVE_VERTICES} vertices, this one has {}; split it into \
+             several polygons",
             pts.len()
         ));
     }
-    let mesh = TriMesh::from_polygon(pts)
-        .ok_or_else(|| "the polygon could not be triangulated (is it simple?)".to_string())?;
-    let pieces = parry2d_f64::transformation::hertel_mehlhorn(mesh.vertices(), mesh.indices());
-    if pieces.is_empty() {
-        return Err("the polygon has no area".into());
-    }
-    Ok(pieces)
+    let pieces = convex_pieces(&pts)?;
+    Ok(pieces.into_iter().map(|piece| piece.into_iter().map(|i| pts[i as usize]).collect()).collect())
 }
 
 #[cfg(test)]
@@ -243,6 +256,31 @@ mod tests {
 
     /// The query body of a point robot: no parts.
     const POINT: &[(Pose, SharedShape)] = &[];
+
+    /// Rotating calipers give the all-pairs width on random convex rings of 65 to 2,000
+    /// vertices (ellipses at random angles, which have no parallel edges to tie on).
+    #[test]
+    fn calipers_width_matches_all_pairs() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
+        for _ in 0..40 {
+            let n = rng.random_range(65..2000);
+            let (a, b, t) = (rng.random_range(0.1..5.0), rng.random_range(1e-7..5.0), rng.random_range(0.0..3.0));
+            let mut angles: Vec<Real> = (0..n).map(|_| rng.random_range(0.0..std::f64::consts::TAU)).collect();
+            angles.sort_by(Real::total_cmp);
+            let ring: Vec<Vector> =
+                angles.iter().map(|&u| Vector::new(a * u.cos(), b * u.sin()).rotate(Vector::from_angle(t))).collect();
+            let ring = clean_ring(&ring);
+            let brute = (0..ring.len())
+                .map(|k| {
+                    let (p, q) = (ring[k], ring[(k + 1) % ring.len()]);
+                    ring.iter().map(|r| (q - p).perp_dot(*r - p).abs() / (q - p).length()).fold(0.0, Real::max)
+                })
+                .fold(Real::INFINITY, Real::min);
+            let fast = convex_width(&ring);
+            assert!((fast - brute).abs() <= 1e-12 * brute.max(1.0), "{fast} vs {brute} ({n} vertices)");
+        }
+    }
 
     /// An L shape becomes at least two convex parts whose union is the L: the notch is free,
     /// both arms are blocked, whichever way the vertices wind.
