@@ -79,6 +79,8 @@ def _pose(p: Optional[Pose], what: str) -> Optional[list]:
     """A pose as the list of 2 or 3 floats the extension takes (it checks the values)."""
     if p is None:
         return None
+    if len(p) == 3 and p[2] is None:  # (x, y, None), as Map.start gives it: heading free
+        p = (p[0], p[1])
     try:
         values = [float(v) for v in p]
     except (TypeError, ValueError) as e:
