@@ -76,7 +76,8 @@ fn read_source(path: &Bound<'_, PyAny>) -> PyResult<(Source, PathBuf)> {
         });
     }
     if let Ok(file) = path.extract::<PathBuf>() {
-        let text = slimepath::io::read_capped_text(&file, output::MAX_PATH_BYTES, "path file").map_err(|e| to_py(&e))?;
+        let text =
+            slimepath::io::read_capped_text(&file, output::MAX_PATH_BYTES, "path file").map_err(|e| to_py(&e))?;
         if let Some(d) = mout::read_directed(&file, &text).map_err(|e| to_py(&e))? {
             return Ok((Source::Directed(d), file));
         }
@@ -176,7 +177,11 @@ fn check_directed(
 }
 
 /// The JSON `check` prints for a forward path (src/cli/check.rs `report`, key for key).
-fn report(checked: &CheckedPath, (curvature_limit, sharpness_limit): (Option<f64>, Option<f64>), padding: f64) -> serde_json::Value {
+fn report(
+    checked: &CheckedPath,
+    (curvature_limit, sharpness_limit): (Option<f64>, Option<f64>),
+    padding: f64,
+) -> serde_json::Value {
     let (cert, ends) = (&checked.certificate, &checked.endpoints);
     let sharpness_proof = match cert.max_sharpness_bound {
         Some(b) if b.is_finite() => slimepath::maneuver::SharpnessProof::Bound,

@@ -225,9 +225,8 @@ fn map_from_ros(
     if has_endpoints {
         // As import-ros: start and goal in free space for a point (the robot's footprint is
         // checked when it plans).
-        slimepath::planner::check_endpoints(&map.world, &Robot::paper_point(), &map.endpoints()).map_err(|e| {
-            errors::with_context(&e, &format!("{} with start/goal", yaml.display()))
-        })?;
+        slimepath::planner::check_endpoints(&map.world, &Robot::paper_point(), &map.endpoints())
+            .map_err(|e| errors::with_context(&e, &format!("{} with start/goal", yaml.display())))?;
     }
     Ok((PyMap { inner: Arc::new(MapData { map, has_endpoints }) }, grid.warnings.clone()))
 }
@@ -475,7 +474,8 @@ impl PyPlan {
                     ));
                 };
                 let (m, r) = (&c.map.map, &c.robot);
-                let title = |method: &str, seed: u64| format!("{} — {method} (seed {seed}): κ, dκ/ds and clearance", m.name);
+                let title =
+                    |method: &str, seed: u64| format!("{} — {method} (seed {seed}): κ, dκ/ds and clearance", m.name);
                 let text = match (report, &c.plan, format) {
                     (Report::Forward(_), AnyPlan::Forward(p), "svg") => output::plan_svg(&m.world, r, p, &m.name),
                     (Report::Forward(rep), _, _) => {
@@ -586,9 +586,10 @@ impl PyPlan {
         };
         match self.report() {
             Report::Forward(r) => r.samples.iter().for_each(|p| push(p.s, p.x, p.y, p.theta, p.kappa, p.dkappa, 1, 0)),
-            Report::Maneuvers(r) => r.samples.iter().for_each(|p| {
-                push(p.s, p.x, p.y, p.theta, p.kappa, p.dkappa, p.direction, p.segment as i64)
-            }),
+            Report::Maneuvers(r) => r
+                .samples
+                .iter()
+                .for_each(|p| push(p.s, p.x, p.y, p.theta, p.kappa, p.dkappa, p.direction, p.segment as i64)),
         }
         let d = PyDict::new(py);
         d.set_item("s", PyArray1::from_vec(py, c.0))?;
@@ -633,7 +634,8 @@ fn load_plan(path: PathBuf) -> PyResult<PyPlan> {
         to_py(&Error::Syntax { path: path.clone(), location, message: e.to_string() })
     };
     let value: serde_json::Value = serde_json::from_str(&text).map_err(syntax)?;
-    let invalid = |e: serde_json::Error| to_py(&Error::invalid(&path, "report", format!("not a slimepath plan report: {e}")));
+    let invalid =
+        |e: serde_json::Error| to_py(&Error::invalid(&path, "report", format!("not a slimepath plan report: {e}")));
     let (report, seed, padding, labels, endpoints) = if value.get("segments").is_some() {
         let r: ManeuverReport = serde_json::from_value(value).map_err(invalid)?;
         let e = slimepath::task::Endpoints {
@@ -717,7 +719,8 @@ fn plan(
     // so other Python threads run (and plan) meanwhile.
     let outcome: Result<PlanOutcome, Error> =
         py.detach(|| slimepath::maneuver::plan_pipeline(&data.map.world, &r, endpoints, &config, None));
-    let outcome = outcome.map_err(|e| errors::planning_err(&e, &data.map, start.is_some() || goal.is_some(), padding))?;
+    let outcome =
+        outcome.map_err(|e| errors::planning_err(&e, &data.map, start.is_some() || goal.is_some(), padding))?;
     let labels = (data.map.path.display().to_string(), robot.label.clone());
     Ok(PyPlan {
         stage: Some(outcome.provenance.stage.name()),
