@@ -28,8 +28,13 @@ Model
     length along the Dubins/Reeds-Shepp curve (a footprint corner at distance c from base_link
     moves at most (1 + c / R_min) times as far); with `--space spin`, every `--resolution` m
     along each straight and in steps that move the farthest footprint corner `--resolution` m
-    through each turn. This is sampled, not certified like slimepath: run `slimepath check` on
-    the --csv output for that.
+    through each turn. This is sampled, not certified like slimepath: `--certify URDF` certifies
+    each run's dense path in this process with the slimepath Python package (`pip install .` at
+    the repository root): `slimepath.check` on the poses (x, y, theta), which reads the reversing
+    and turning on the spot from the headings, as `slimepath check` reads a nav_msgs/Path. Each
+    run's JSON line then gains `slimepath_certified` (the verdict), `slimepath_certified_as`
+    and, for a forward path, `slimepath_min_clearance` (m); in suite mode `--certify` takes each
+    problem's robot (with the manifest's reverse / rotate_in_place).
   * Start heading: --start yaw, else the map's start_heading, else the start->goal chord
     (OMPL's Dubins/Reeds-Shepp spaces need a start heading).
   * Goal: exact pose if a goal heading is known (--goal yaw or the map's goal_heading).
@@ -443,6 +448,8 @@ def plan_once(a):
             steps.append(0 if math.hypot(x2 - x1, y2 - y1) < 1e-9 else (1 if along > 0 else -1))
         moving = [d for d in steps if d != 0]
         res["cusps"] = sum(1 for u, v in zip(moving, moving[1:]) if u != v)
+        if a.certify:
+            res.update(certify_with_slimepath(a, dense))
         if a.csv:
             # Every 5 cm, and every pose where the direction changes written once for each
             # direction (as `slimepath plan` writes a cusp: the last pose of one segment and the
@@ -459,6 +466,28 @@ def plan_once(a):
                     elif i % step == 0 or i == len(dense) - 1:
                         f.write("%.6f,%.6f,%.6f,%d\n" % (*pose, after))
     return res
+
+
+def certify_with_slimepath(a, dense):
+    """slimepath's verdict on OMPL's dense path (see the docstring's --certify), in process."""
+    try:
+        import numpy as np
+        import slimepath as sp
+    except ImportError as e:
+        return {"slimepath_certified": None, "slimepath_error": f"the slimepath package is not installed ({e})"}
+    xy = lambda t: [float(v) for v in t.split(",")] if t else None
+    try:
+        robot = sp.Robot.from_urdf(a.certify).replace(
+            reverse=True if a.space == "reeds-shepp" else None, rotate_in_place=True if a.space == "spin" else None)
+        cert = sp.check(sp.Map.load(a.map), robot, np.array(dense), start=xy(a.start), goal=xy(a.goal))
+    except sp.SlimepathError as e:
+        return {"slimepath_certified": False, "slimepath_error": str(e)}
+    out = {"slimepath_certified": cert.feasible, "slimepath_certified_as": cert.certified}
+    if not cert.feasible:
+        out["slimepath_failure"] = cert.failure_message
+    if cert.certified not in ("segments", "directed-poses"):
+        out["slimepath_min_clearance"] = cert.min_clearance
+    return out
 
 
 def spin_pieces(x1, y1, t1, x2, y2, t2):
@@ -512,6 +541,8 @@ def run_problem(a, name, map_path, footprint, radius, space, out_runs):
                 "--turning-radius", repr(radius), "--space", space, "--planner", a.planner,
                 "--time", repr(a.time), "--seed", str(a.seed + i), "--runs", "1",
                 "--resolution", repr(a.resolution), "--mem-gb", repr(a.mem_gb), "--spin-cost", repr(a.spin_cost)]
+        if a.certify:
+            argv += ["--certify", a.certify_robot]
         out = subprocess.run(argv, capture_output=True, text=True, env=dict(os.environ, **ONE_THREAD))
         line = out.stdout.strip().splitlines()[-1] if out.stdout.strip() else ""
         try:
@@ -567,6 +598,7 @@ def run_suite(a):
         footprint, radius = models[urdf]
         map_path = os.path.relpath(os.path.join(base, prob["map"]))
         space = spaces[name]
+        a.certify_robot = urdf
         runs = run_problem(a, name, map_path, footprint, radius, space, a.out_runs)
         ok = [r for r in runs if r.get("exact")]
         lengths = sorted(r["length_m"] for r in ok)
@@ -673,6 +705,9 @@ def main():
     p.add_argument("--goal-tolerance", type=float, default=0.01, help="free-heading goal region radius, m")
     p.add_argument("--goal-headings", type=int, default=36, help="goal headings sampled if the heading is free")
     p.add_argument("--csv", help="write the shortest exact path as x,y,theta every 5 cm")
+    p.add_argument("--certify", nargs="?", const="suite", metavar="URDF",
+                   help="certify each run's path with the slimepath Python package for this robot "
+                        "(suite mode: no value, each problem's robot)")
     p.add_argument("--mem-gb", type=float, default=4.0, help="address-space limit per run, GB")
     p.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     a = p.parse_args()
