@@ -49,9 +49,11 @@ pub struct SearchConfig {
     /// The sharpness limit σ_max (|dκ/ds|, 1/m²) for continuous-curvature routes; `None` (the
     /// default) searches with arcs and lines, whose curvature jumps where they meet.
     ///
-    /// With a limit, the lattice's states carry a curvature level as well as a pose, and its
-    /// primitives hold the curvature or ramp it by one level along a clothoid (|dκ/ds| ≤ σ_max);
-    /// the analytic expansions and the shortcut drive CC turns ([`cc`]). Every route then
+    /// With a limit, the route of arcs and lines is found first and re-driven by CC words
+    /// between its poses; where that fails, the lattice's states carry a curvature level as
+    /// well as a pose, and its primitives hold the curvature or ramp it by one level along a
+    /// clothoid (|dκ/ds| ≤ σ_max); the analytic expansions and the shortcut drive CC turns
+    /// ([`cc`]). Every route then
     /// starts and ends at κ = 0 and is curvature-continuous within each run of one gear; at a
     /// cusp or a turn on the spot the robot stands, and its curvature is 0 there too.
     pub max_sharpness: Option<Real>,
