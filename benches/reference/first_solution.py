@@ -75,7 +75,8 @@ def main():
     only = set(a.only.split(",")) if a.only else None
     # What ompl_reference.run_problem reads off its arguments.
     ref_args = argparse.Namespace(runs=a.runs, seed=1, planner="bitstar", time=a.time, resolution=0.01,
-                                  mem_gb=4.0, spin_cost=0.0, space="auto", first=True)
+                                  mem_gb=4.0, spin_cost=0.0, space="auto", first=True, certify=None,
+                                  certify_robot=None)
     out_runs = a.out_runs or tempfile.mktemp(suffix="-first.jsonl")
     rows, ratios = [], []
     print("| problem | slimepath median planning time (s) | wall time (s) | length (m) | BIT* median time to a first solution (s) | length (m) | time ratio |")
