@@ -21,7 +21,7 @@ for map in maps/reverse/*.ron; do
     esac
     start=$(date +%s.%N)
     code=0
-    "$bin" plan --map "$map" --robot "robots/$robot.urdf" --seed 1 --out "$out/plan.json" -q 2>/dev/null || code=$?
+    "$bin" plan --map "$map" --robot "robots/$robot.urdf" --seed 1 --out "$out/plan.json" -q >/dev/null 2>&1 || code=$?
     took=$(echo "$(date +%s.%N) - $start" | bc)
     printf '%-36s %-14s exit %d  %6.2f s\n' "$name" "$robot" "$code" "$took"
     worst=$(echo "if ($took > $worst) $took else $worst" | bc)

@@ -443,17 +443,38 @@ fn found(mut out: SearchOutcome, route: Route) -> SearchOutcome {
 /// Runs `pass` field-only, then, if that finds nothing, with exact queries (see
 /// [`FIELD_PASS_EXPANSIONS`]).
 fn run_passes(pass: &Pass, sweeper: &Sweeper, out: &mut SearchOutcome, h0: Real) -> Option<Route> {
-    for exact in [false, true] {
+    let most = pass.config.max_expansions;
+    // The field-only pass gets a share of the budget: where the route must pass closer to
+    // walls than the field's slack, it is blind to it and would spend the whole cap
+    // (racks-1-large-car: 150,000 expansions, then 565 with exact queries) or end on a long
+    // detour (racks-1-car: 46.9 m where the exact pass finds 24.3 m). A short exact probe runs
+    // before it, for those routes (see [`EXACT_PROBE_EXPANSIONS`]).
+    let passes = [(true, most.min(EXACT_PROBE_EXPANSIONS)), (false, most.min(FIELD_PASS_EXPANSIONS)), (true, most)];
+    for (exact, cap) in passes {
         sweeper.exact.set(exact);
-        if let Some(route) = pass.run(out, h0) {
+        if let Some(route) = pass.run(out, h0, cap) {
             return Some(route);
         }
-        if out.stop == SearchStop::TimeLimit {
+        // An exact pass that ran out of nodes has expanded every pose it could reach: no
+        // route at this resolution, whatever a later pass would do.
+        if out.stop == SearchStop::TimeLimit || (exact && out.stop == SearchStop::Exhausted) {
             break;
         }
     }
     None
 }
+
+/// Most expansions of the first, exact pass: a short probe with exact parry queries wherever
+/// the field cannot decide. Where the route must pass within the field's slack of a wall (the
+/// rack aisles), the field-only pass after it is blind to that route and spends its whole
+/// share; the probe finds it first (`racks-1-large-car`: 566 expansions, 0.07 s, where the
+/// field-only pass first spent 60,000 and 0.37 s). Where the field-only pass is the faster
+/// (the race tracks, close to walls all the way: 1.3-1.5 s exact, 0.3-0.5 s field-only), the
+/// probe costs at most this many exact expansions. Measured on the suite (`batch --suite
+/// maps/suite/suite.ron --seeds 1`): the rack aisles 0.37-0.39 s -> 0.06-0.07 s, the rest
+/// +0.00-0.04 s, lengths equal or up to 1.5 % shorter (at most +0.1 %); on the reversing suite
+/// the parallel parking problems 1.35-4.45 s -> 0.27-2.57 s.
+const EXACT_PROBE_EXPANSIONS: usize = 5_000;
 
 /// Most expansions of the first, field-only pass before the exact pass takes over. Every
 /// problem of the heading-constrained suite that the field-only pass solves at all, it solves
@@ -524,7 +545,7 @@ impl Pass<'_> {
     /// One A* over the bins from the start (heuristic `h0` there), with the sweeper's current
     /// mode: the route when an analytic expansion reaches the goal, else `None` with
     /// `out.stop` saying why (the expansion cap, the time limit, or every bin expanded).
-    fn run(&self, out: &mut SearchOutcome, h0: Real) -> Option<Route> {
+    fn run(&self, out: &mut SearchOutcome, h0: Real, cap: usize) -> Option<Route> {
         let config = self.config;
         out.stop = SearchStop::Exhausted;
         let spent = out.expansions;
@@ -552,15 +573,6 @@ impl Pass<'_> {
                 continue;
             }
             out.expansions += 1;
-            // The field-only pass gets a share of the budget: where the route must pass
-            // closer to walls than the field's slack, it is blind to it and would spend the
-            // whole cap (racks-1-large-car: 150,000 expansions, then 565 with exact queries)
-            // or end on a long detour (racks-1-car: 46.9 m where the exact pass finds 24.3 m).
-            let cap = if self.sweeper.exact.get() {
-                config.max_expansions
-            } else {
-                config.max_expansions.min(FIELD_PASS_EXPANSIONS)
-            };
             if out.expansions - spent > cap {
                 out.stop = SearchStop::ExpansionLimit;
                 return None;
