@@ -119,6 +119,14 @@ pub enum Error {
         /// The budget T.
         max_iterations: usize,
     },
+    /// The task is refused before planning: no path could be certified within a work budget
+    /// (the CLI's exit 5, "no feasible path within the budget"). `reason` says which budget,
+    /// what the task needs of it, and what to change.
+    #[error("no feasible path within the budget: {reason}")]
+    OverBudget {
+        /// Which budget, the work the task needs at least, and the cap.
+        reason: String,
+    },
     /// An output file could not be written.
     #[error("{}: cannot write: {message}", path.display())]
     Write {

@@ -42,6 +42,7 @@ pub fn exit_code(e: &Error) -> u8 {
         Error::Read { .. } | Error::Syntax { .. } | Error::Invalid { .. } | Error::UnsupportedGeometry { .. } => 3,
         Error::Endpoint { .. } => 4,
         Error::InvalidConfig { .. } => 2,
+        Error::OverBudget { .. } => 5,
         _ => 1,
     }
 }

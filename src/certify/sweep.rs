@@ -316,7 +316,10 @@ impl Sweep<'_> {
         if budget == 0 {
             return self.pairs.iter().map(Pair::lower).fold(self.dropped_min, Real::min);
         }
-        let mut heap: std::collections::BinaryHeap<ByLower> = self.pairs.drain(..).map(ByLower).collect();
+        // Taken, not drained: the newtype map then collects in place, and the pairs (48 B a step,
+        // up to 2 million steps) are not held twice.
+        let mut heap: std::collections::BinaryHeap<ByLower> =
+            std::mem::take(&mut self.pairs).into_iter().map(ByLower).collect();
         let mut bound = self.dropped_min;
         while let Some(ByLower(pair)) = heap.pop() {
             let lb = pair.lower();

@@ -132,6 +132,7 @@ fn code_of(e: &Error) -> u8 {
         Error::Read { .. } | Error::Syntax { .. } | Error::Invalid { .. } | Error::UnsupportedGeometry { .. } => 3,
         Error::Endpoint { .. } => 4,
         Error::InvalidConfig { .. } => 2,
+        Error::OverBudget { .. } => 5,
         _ => 1,
     }
 }

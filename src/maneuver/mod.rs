@@ -507,6 +507,7 @@ fn plan_route(
         return Ok(Maneuvers::Forward);
     }
     crate::planner::check_endpoints(world, robot, &endpoints)?;
+    crate::planner::check_budget(&endpoints, &config.certify)?;
     let deadline = config.time_limit.map(|t| started + t);
     let remaining = || deadline.map(|d| d.saturating_duration_since(Instant::now()));
     let (start, goal) = (endpoints.start, endpoints.goal);

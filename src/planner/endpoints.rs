@@ -2,6 +2,7 @@
 //! path can be feasible otherwise, and the user should hear which end is wrong, by how much
 //! and against what, rather than get an infeasible plan to puzzle over.
 
+use crate::certify::CertifyConfig;
 use crate::cost::Endpoints;
 use crate::error::Endpoint;
 use crate::geometry::{Point, Pose, Real};
@@ -104,4 +105,34 @@ fn overlap_at(world: &World, robot: &Robot, pose: &Pose) -> Option<(Real, String
         let kind = world.obstacles().get(o).map(|x| x.shape.kind()).unwrap_or("?");
         (depth, format!("in collision with obstacle {o} ({kind}): penetration {depth:.3} m"))
     })
+}
+
+/// Refuses, before any planning work, a task whose every path would exhaust the certifier's
+/// step budget ([`CertifyConfig::max_steps`]), so that it ends in bounded time with a reason
+/// instead of minutes of searches and optimizer runs whose every candidate stops unproven.
+///
+/// Why this bound is sound: a sweep step advances the footprint by at most its clearance,
+/// which a query reports up to [`CertifyConfig::search_radius`] (m), so certifying a path of
+/// length L takes at least L / `search_radius` queries, and every path is at least as long
+/// as the straight line from start to goal. The certifier's memory is linear in its steps
+/// (one 48-byte pair per step), so the same cap bounds memory too.
+///
+/// # Errors
+/// [`Error::OverBudget`] naming the distance, the steps it needs at least and the cap.
+pub fn check_budget(endpoints: &Endpoints, certify: &CertifyConfig) -> Result<()> {
+    let gap = (endpoints.goal - endpoints.start).length();
+    let radius = certify.search_radius;
+    let needed = gap / radius;
+    if needed > certify.max_steps as Real {
+        return Err(Error::OverBudget {
+            reason: format!(
+                "start and goal are {gap:.0} m apart, so certifying any path between them takes at least \
+                 {needed:.0} clearance queries (one per {radius} m at most), over the certifier's budget \
+                 of {} (at most {:.0} m between start and goal)",
+                certify.max_steps,
+                certify.max_steps as Real * radius
+            ),
+        });
+    }
+    Ok(())
 }

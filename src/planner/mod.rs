@@ -60,7 +60,7 @@ mod slimepath;
 mod window;
 
 pub use config::{Method, PlannerConfig};
-pub use endpoints::check_endpoints;
+pub use endpoints::{check_budget, check_endpoints};
 pub use problem::PathProblem;
 pub use runs::ProgressFn;
 pub use select::{select, Standing};
@@ -254,6 +254,7 @@ fn plan_context(
 ) -> Result<Plan> {
     config.validate()?;
     check_endpoints(world, robot, &endpoints)?;
+    check_budget(&endpoints, &config.certify)?;
     let started = Instant::now();
     let cover = planning_robot(world, robot, &endpoints, config);
     let mut ctx = Context {
