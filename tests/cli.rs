@@ -304,6 +304,30 @@ fn a_walled_off_goal_exits_5_with_the_best_attempt_written() {
     assert_eq!(v["collision_free"], Value::Bool(false));
 }
 
+/// The empty ±1e7 m map the limits allow, with start and goal 25,456 km apart (issue 23 item
+/// 2): no path between them can be certified within the certifier's step budget, so `plan`
+/// refuses it before any planning (it used to run for more than 300 s and grow without bound),
+/// exits 5 with the reason, and writes no attempt.
+#[test]
+fn an_empty_map_too_vast_to_certify_is_refused_with_exit_5_and_the_reason() {
+    let d = tmpdir("vast");
+    let map = d.join("vast.ron");
+    std::fs::write(
+        &map,
+        "(name: \"empty 1e7\", bounds: (min: (-1e7, -1e7), max: (1e7, 1e7)), \
+         start: (-0.9e7, -0.9e7), goal: (0.9e7, 0.9e7), obstacles: [])",
+    )
+    .unwrap();
+    let out = d.join("plan.json");
+    let o = plan(&map, &root("robots/point.urdf"), &["--seed", "1", "--out", out.to_str().unwrap()]);
+    no_panic(&o);
+    let e = stderr(&o);
+    assert_eq!(code(&o), 5, "{e}");
+    assert!(e.contains("no feasible path within the budget"), "{e}");
+    assert!(e.contains("25455844 m apart") && e.contains("budget of 2000000"), "{e}");
+    assert!(!out.exists(), "nothing was planned, so no attempt is written");
+}
+
 /// An output in a missing directory is refused before any planning starts.
 #[test]
 fn an_unwritable_output_is_an_error_before_planning() {

@@ -46,3 +46,31 @@ fn the_time_limit_cuts_the_10000_obstacle_crossing_short_and_the_verdict_stays_h
     let again = certify(&cut.curve, &world, &robot, &CertifyConfig::default());
     assert_eq!(cut.feasible(), again.feasible(), "{:?} vs {again:?}", cut.certificate);
 }
+
+/// The certifier's step budget bounds the distance between start and goal (issue 23 item 2):
+/// every sweep step moves at most `search_radius` (2 m), so 2,000,000 steps cover at most
+/// 4,000 km. Just inside that the task is planned; just past it the planner refuses it up front
+/// with `OverBudget`, naming the distance and the cap, rather than certifying path after path
+/// that each stop unproven.
+#[test]
+fn the_step_budget_caps_the_distance_between_start_and_goal() {
+    use slimepath::cost::Endpoints;
+    use slimepath::geometry::{curve::EndHeadings, Point};
+    use slimepath::planner::check_budget;
+    let config = CertifyConfig::default();
+    let cap = config.max_steps as f64 * config.search_radius;
+    assert_eq!(cap, 4.0e6);
+    let ends = |d: f64| Endpoints {
+        start: Point::new(-0.5 * d, 0.0),
+        goal: Point::new(0.5 * d, 0.0),
+        headings: EndHeadings::default(),
+    };
+    assert!(check_budget(&ends(0.999 * cap), &config).is_ok());
+    let err = check_budget(&ends(1.001 * cap), &config).unwrap_err();
+    assert!(matches!(err, slimepath::Error::OverBudget { .. }), "{err}");
+    assert!(err.to_string().contains("4004000 m apart"), "{err}");
+    // A smaller budget or search radius moves the cap with it.
+    let small = CertifyConfig { max_steps: 1_000, ..config };
+    assert!(check_budget(&ends(1_999.0), &small).is_ok());
+    assert!(check_budget(&ends(2_001.0), &small).is_err());
+}

@@ -20,7 +20,8 @@ Errors are exceptions with the CLI's message, one class per exit code: ``Invalid
 a value out of range), ``InvalidInput`` (3, a bad map, robot or path file), ``StartInCollision``
 (4, the start or goal in collision or outside the bounds) and ``OutputError`` (1), all
 ``SlimepathError``. "No feasible path" is a result (``plan.feasible`` is False), not an
-exception, as in the CLI.
+exception, as in the CLI; only a task refused before planning, its start and goal too far apart
+to certify any path within the budget, raises ``OverBudget`` (5).
 
 ``plan`` and ``check`` release the GIL while the core works: threads plan in parallel.
 
@@ -42,6 +43,7 @@ from ._slimepath import (
     InvalidConfig,
     InvalidInput,
     OutputError,
+    OverBudget,
     SlimepathError,
     StartInCollision,
 )
@@ -64,6 +66,7 @@ __all__ = [
     "InvalidConfig",
     "InvalidInput",
     "StartInCollision",
+    "OverBudget",
 ]
 __version__ = CORE_VERSION
 

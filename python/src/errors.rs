@@ -6,9 +6,11 @@
 //! | `InvalidConfig` | 2 | a value out of range ([`Error::InvalidConfig`]) |
 //! | `InvalidInput` | 3 | a bad map, robot or path file ([`Error::Read`], `Syntax`, `Invalid`, `UnsupportedGeometry`) |
 //! | `StartInCollision` | 4 | the start or goal in collision or out of bounds ([`Error::Endpoint`]) |
+//! | `OverBudget` | 5 | refused before planning: no path could be certified within the budget ([`Error::OverBudget`]) |
 //!
 //! All derive from `SlimepathError`, whose `exit_code` class attribute is the code. "No feasible
-//! path" (exit 5) is a result, not an exception: a plan with `feasible` false.
+//! path" (exit 5) is a result, not an exception: a plan with `feasible` false; only a task refused
+//! before any planning (start and goal too far apart to certify) raises `OverBudget`.
 //!
 //! The message is what the CLI prints after `error: `: the core error's text, and for a bad
 //! start or goal the map it is about first (and the padding, when there is one), as
@@ -35,6 +37,12 @@ create_exception!(
     SlimepathError,
     "Exit code 4: the start or goal is in collision or outside the map bounds (says which and by how much)."
 );
+create_exception!(
+    _slimepath,
+    OverBudget,
+    SlimepathError,
+    "Exit code 5: refused before planning, as no path could be certified within the budget (says which, and the cap)."
+);
 
 /// The CLI's exit code for a core error (`slimepath`'s `code_of`).
 pub fn exit_code(e: &Error) -> u8 {
@@ -53,6 +61,7 @@ fn raise(code: u8, message: String) -> PyErr {
         2 => InvalidConfig::new_err(message),
         3 => InvalidInput::new_err(message),
         4 => StartInCollision::new_err(message),
+        5 => OverBudget::new_err(message),
         _ => OutputError::new_err(message),
     }
 }
@@ -98,6 +107,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         ("InvalidConfig", py.get_type::<InvalidConfig>(), Some(2)),
         ("InvalidInput", py.get_type::<InvalidInput>(), Some(3)),
         ("StartInCollision", py.get_type::<StartInCollision>(), Some(4)),
+        ("OverBudget", py.get_type::<OverBudget>(), Some(5)),
     ] {
         class.setattr("exit_code", code)?;
         m.add(name, class)?;

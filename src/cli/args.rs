@@ -36,6 +36,14 @@ pub(super) mod limits {
     pub const MAX_POPULATION: usize = 10_000;
     /// `--time-limit`, s (about 11.6 days; `Duration` itself overflows near 1.8e19 s).
     pub const MAX_TIME_LIMIT: f64 = 1e6;
+    /// `plan`'s time limit without `--time-limit`, s, so that it always stops by itself (as
+    /// Nav2's Smac does with `max_planning_time`). A wall-clock cap rather than a work budget:
+    /// the planner's stages count different work (expansions, evaluations, sweep steps), and
+    /// one cap over them all is what a user waits for. It is far above every success, so no
+    /// result changes: the slowest success of `maps/suite` takes 0.55 s and of `maps/reverse`
+    /// (parallel-parking-1-car) about 5 s on the 2-core machine (`batch --suite ... --seeds 1`),
+    /// and the deadline is only ever compared with the clock, never used to size work.
+    pub const DEFAULT_TIME_LIMIT: f64 = 60.0;
     /// `--samples` of the `slimepath` method, which raises it to one per 15 cm up to 400.
     pub const MAX_SAMPLES_SLIMEPATH: usize = 400;
     /// `--samples` of every other method and of `eval`.

@@ -78,7 +78,8 @@ pub(super) struct PlanArgs {
     /// Population size N.
     #[arg(long, default_value_t = 20, allow_hyphen_values = true)]
     population: usize,
-    /// Wall-clock budget, s; the best result so far is returned.
+    /// Wall-clock budget, s; the best result so far is returned [default: 60, far above every
+    /// suite success (the slowest takes about 5 s)]
     #[arg(long, allow_hyphen_values = true)]
     time_limit: Option<f64>,
     /// Objective samples n_s.
@@ -234,7 +235,8 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
         eprintln!("method {}, seed {seed}", flags.method.name());
     }
     let outcome = plan_with_progress(&m, &r, &config, args.quiet).map_err(|e| endpoint_context(e, &args, padding))?;
-    match outcome.plan {
+    let spent = outcome.provenance.time;
+    let code = match outcome.plan {
         AnyPlan::Maneuvers(plan) => {
             let outputs = super::maneuver::Outputs {
                 out: args.out.as_deref().map(|o| (o, flags.out_format)),
@@ -244,13 +246,22 @@ pub(super) fn run(args: PlanArgs, robot_options: &urdf::UrdfOptions) -> Result<u
                 frame_id: &args.frame_id,
                 files: (&args.map, &args.robot),
             };
-            super::maneuver::finish(&plan, &m, &r, seed, padding, &outputs)
+            super::maneuver::finish(&plan, &m, &r, seed, padding, &outputs)?
         }
         AnyPlan::Forward(plan) => {
             write_outputs(&args, flags.out_format, &plan, (&m, &r), padding)?;
-            Ok(summarise(&plan, &r, &m, seed))
+            summarise(&plan, &r, &m, seed)
         }
+    };
+    // The planner stops at 95 % of its limit to certify what it has, so a failure past that
+    // mark is the default budget's doing, and the user should know it can be raised.
+    if code == 5 && args.time_limit.is_none() && spent.as_secs_f64() >= 0.95 * limits::DEFAULT_TIME_LIMIT {
+        eprintln!(
+            "note: planning stopped at the default budget of {} s; --time-limit sets another",
+            limits::DEFAULT_TIME_LIMIT
+        );
     }
+    Ok(code)
 }
 
 /// Every flag, in the order the user reads them, then the outputs: nothing is read or
@@ -304,7 +315,8 @@ fn check_ranges(a: &PlanArgs, method: Method) -> Result<(), Error> {
 
 /// `--time-limit`: a positive, finite number of seconds up to [`limits::MAX_TIME_LIMIT`]. When
 /// it runs out the planner returns its best result so far, certified as any other; the check
-/// is done here because `Duration` itself panics on NaN or negative seconds.
+/// is done here because `Duration` itself panics on NaN or negative seconds. Without the flag
+/// the limit is [`limits::DEFAULT_TIME_LIMIT`], so `plan` always stops by itself.
 fn time_limit(t: Option<f64>) -> Result<Option<Duration>, Error> {
     match t {
         Some(t) if !(t.is_finite() && t > 0.0 && t <= limits::MAX_TIME_LIMIT) => Err(Error::config(
@@ -315,7 +327,8 @@ fn time_limit(t: Option<f64>) -> Result<Option<Duration>, Error> {
                 num(limits::MAX_TIME_LIMIT)
             ),
         )),
-        t => Ok(t.map(Duration::from_secs_f64)),
+        Some(t) => Ok(Some(Duration::from_secs_f64(t))),
+        None => Ok(Some(Duration::from_secs_f64(limits::DEFAULT_TIME_LIMIT))),
     }
 }
 
@@ -534,5 +547,19 @@ fn stop_reason(stop: SearchStop) -> &'static str {
         SearchStop::TimeLimit => "it ran out of time",
         SearchStop::StartBlocked => "the start pose is blocked",
         SearchStop::Found => "it found one",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Without `--time-limit`, `plan` gets the default wall-clock budget, so it always stops by
+    /// itself; a given limit is kept as given, and a bad one is still refused.
+    #[test]
+    fn without_the_flag_the_time_limit_is_the_default_budget() {
+        assert_eq!(time_limit(None).unwrap(), Some(Duration::from_secs(60)));
+        assert_eq!(time_limit(Some(2.5)).unwrap(), Some(Duration::from_millis(2500)));
+        assert!(time_limit(Some(0.0)).is_err());
     }
 }
