@@ -266,6 +266,9 @@ pub(super) fn search_seed(
         let config = SearchConfig {
             max_expansions,
             time_limit: deadline.map(|d| d.saturating_duration_since(Instant::now())),
+            // A start for the smooth refinement: the field-only pass's route, with its room
+            // from the walls (see `SearchConfig::exact_probe_expansions`).
+            exact_probe_expansions: 0,
             ..SearchConfig::default()
         };
         let out =

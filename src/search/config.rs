@@ -57,6 +57,14 @@ pub struct SearchConfig {
     /// starts and ends at κ = 0 and is curvature-continuous within each run of one gear; at a
     /// cusp or a turn on the spot the robot stands, and its curvature is 0 there too.
     pub max_sharpness: Option<Real>,
+    /// Most expansions of a first, short pass with exact queries wherever the clearance field
+    /// cannot decide, before the field-only pass (0: none). It finds the routes that pass
+    /// within the field's slack of a wall (the rack aisles) before the blind field-only pass
+    /// spends its share on them; see `EXACT_PROBE_EXPANSIONS` in the search for the figures.
+    /// The forward planner's own seed searches turn it off: their routes are starts for a
+    /// smooth refinement, which needs the room the field-only pass keeps from walls (with the
+    /// probe, the car's refined curve into `maps/warehouse.ron`'s aisle broke κ_max).
+    pub exact_probe_expansions: usize,
 }
 
 impl Default for SearchConfig {
@@ -77,6 +85,7 @@ impl Default for SearchConfig {
             spin_penalty: ManeuverPenalties::default().spin,
             shortcut: false,
             max_sharpness: None,
+            exact_probe_expansions: super::EXACT_PROBE_EXPANSIONS,
         }
     }
 }
@@ -148,5 +157,6 @@ impl SearchConfig {
         with_spin_penalty => spin_penalty: Real,
         with_shortcut => shortcut: bool,
         with_max_sharpness => max_sharpness: Option<Real>,
+        with_exact_probe_expansions => exact_probe_expansions: usize,
     }
 }

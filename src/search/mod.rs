@@ -449,8 +449,9 @@ fn run_passes(pass: &Pass, sweeper: &Sweeper, out: &mut SearchOutcome, h0: Real)
     // (racks-1-large-car: 150,000 expansions, then 565 with exact queries) or end on a long
     // detour (racks-1-car: 46.9 m where the exact pass finds 24.3 m). A short exact probe runs
     // before it, for those routes (see [`EXACT_PROBE_EXPANSIONS`]).
-    let passes = [(true, most.min(EXACT_PROBE_EXPANSIONS)), (false, most.min(FIELD_PASS_EXPANSIONS)), (true, most)];
-    for (exact, cap) in passes {
+    let passes =
+        [(true, most.min(pass.config.exact_probe_expansions)), (false, most.min(FIELD_PASS_EXPANSIONS)), (true, most)];
+    for (exact, cap) in passes.into_iter().filter(|&(_, cap)| cap > 0) {
         sweeper.exact.set(exact);
         if let Some(route) = pass.run(out, h0, cap) {
             return Some(route);
@@ -474,7 +475,7 @@ fn run_passes(pass: &Pass, sweeper: &Sweeper, out: &mut SearchOutcome, h0: Real)
 /// maps/suite/suite.ron --seeds 1`): the rack aisles 0.37-0.39 s -> 0.06-0.07 s, the rest
 /// +0.00-0.04 s, lengths equal or up to 1.5 % shorter (at most +0.1 %); on the reversing suite
 /// the parallel parking problems 1.35-4.45 s -> 0.27-2.57 s.
-const EXACT_PROBE_EXPANSIONS: usize = 5_000;
+pub(crate) const EXACT_PROBE_EXPANSIONS: usize = 5_000;
 
 /// Most expansions of the first, field-only pass before the exact pass takes over. Every
 /// problem of the heading-constrained suite that the field-only pass solves at all, it solves
