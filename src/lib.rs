@@ -115,6 +115,7 @@ pub mod batch;
 pub mod bound;
 pub mod certify;
 pub mod cost;
+pub mod decisions;
 pub mod error;
 pub mod geometry;
 pub mod io;

@@ -400,9 +400,7 @@ pub fn certify(curve: &PathCurve, world: &World, robot: &Robot, config: &Certify
     cert
 }
 
-/// Most sweep steps of the collision proof of a curve whose curvature or sharpness is already
-/// violated (see [`certify`]); a feasible one keeps [`CertifyConfig::max_steps`].
-const INFEASIBLE_CURVE_STEPS: usize = 50_000;
+use crate::decisions::INFEASIBLE_CURVE_STEPS;
 
 /// The curvature proof over the curve's pieces: sets `max_curvature`, `max_curvature_bound`
 /// and the curvature verdict of `cert` against `limit` (1/m).

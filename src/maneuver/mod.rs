@@ -390,19 +390,11 @@ pub enum Maneuvers {
     Planned(ManeuverPlan),
 }
 
-/// Relative length a run must be able to lose to the smooth refinement (against the Dubins
-/// distance between its end poses) before the refinement is tried.
-const SMOOTHING_GAIN: Real = 0.01;
+use crate::decisions::SMOOTHING_GAIN;
 
-/// Most expansions of each pass of the route-first search for a robot that only drives
-/// forward. Every route of the heading-constrained suite found at κ_max took at most 60,415
-/// (`racks-1-car`); a search that needs more is better retried on the coarser lattice of
-/// [`RELAXED_CURVATURE`], and then left to the forward planner.
-const ROUTE_FIRST_EXPANSIONS: usize = 60_000;
+use crate::decisions::ROUTE_FIRST_EXPANSIONS;
 
-/// The fraction of κ_max of the retry after a forward route-first search ran out of expansions
-/// (the forward planner's own seed search turns at the same fraction).
-const RELAXED_CURVATURE: Real = 0.85;
+use crate::decisions::RELAXED_CURVATURE;
 
 /// Whether [`plan_maneuvers`] plans for `robot` from a Hybrid-A* route first, rather than
 /// leaving it to the forward planner: a robot that may reverse or turn on the spot, and, for
@@ -439,9 +431,7 @@ pub fn plan_maneuvers(world: &World, robot: &Robot, endpoints: Endpoints, config
     plan_route(world, robot, endpoints, config, forward_route_first(robot, &endpoints, &config.method))
 }
 
-/// Start headings [`rescue_with_route`] tries when the start heading is free: turns off the
-/// start–goal chord, rad, in order (a tie in length keeps the earlier one).
-const RESCUE_START_TURNS: [Real; 7] = [0.0, 0.25, -0.25, 0.5, -0.5, 1.0, -1.0];
+use crate::decisions::RESCUE_START_TURNS;
 
 /// The route search's arcs for a curvature-limited robot with free headings whose forward plan
 /// did not certify (for the default method): the shortest certified route-first plan over a few

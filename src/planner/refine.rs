@@ -27,8 +27,7 @@ use crate::robot::Robot;
 use crate::world::World;
 use std::time::Instant;
 
-/// Above this many free nodes, refinement goes window by window ([`super::window`]).
-pub(super) const LONG_PATH_NODES: usize = 40;
+pub(super) use crate::decisions::LONG_PATH_NODES;
 
 /// Most samples of a whole evaluation of a long path.
 const MAX_LONG_PATH_SAMPLES: usize = 50_000;

@@ -33,49 +33,26 @@ pub(super) const SEED_CLEARANCE: Real = 0.05;
 /// Node spacing of a grid-route seed, m.
 const GRID_ROUTE_NODE_SPACING: Real = 1.0;
 
-/// Most expansions of the seed search: enough for the warehouse's 40 m detour around the row
-/// ends (about 47,000), bounded so a hopeless problem costs at most a few seconds.
-const SEARCH_SEED_EXPANSIONS: usize = 150_000;
+use crate::decisions::SEARCH_SEED_EXPANSIONS;
 
-/// The seed search turns at most this fraction of κ_max: a smooth curve through points of an
-/// arc at exactly κ_max overshoots it between the points, and the refinement needs the slack.
-const SEARCH_SEED_CURVATURE: Real = 0.85;
+use crate::decisions::SEARCH_SEED_CURVATURE;
 
-/// The second route search, at the robot's own κ_max, runs when the first route is longer than
-/// this many times its lower bound ([`route_lower_bound`]). Turns that fit only at the robot's
-/// own radius (a stall entry, a cross aisle) make the 0.85 κ_max route a detour of 1.2–2.7
-/// times the bound on the suite's parking and rack maps; where the route is within 15 % of the
-/// bound (clutter, corridors), the full-curvature route was at most 2 % shorter.
-const FULL_CURVATURE_RATIO: Real = 1.15;
+use crate::decisions::FULL_CURVATURE_RATIO;
 
-/// Expansions of the full-curvature search per pass (the search makes two, the second with exact
-/// queries), as a fraction of what the first search spent (at least
-/// [`MIN_FULL_CURVATURE_EXPANSIONS`]). A route that only fits at κ_max is found quickly there:
-/// 1–1,800 expansions on the suite's parking and rack maps, or under 800 in the exact pass
-/// (`racks-1-car`, `racks-1-large-car`, after a first pass that found nothing in 44,000). A
-/// search that needs more is retracing the first route at about its length (blocks, tracks),
-/// so it is cut short: at most half the first search's expansions are added.
-const FULL_CURVATURE_EXPANSIONS: Real = 0.25;
+use crate::decisions::FULL_CURVATURE_EXPANSIONS;
 
-/// Least expansion budget of the full-curvature search.
-const MIN_FULL_CURVATURE_EXPANSIONS: usize = 2_000;
+use crate::decisions::MIN_FULL_CURVATURE_EXPANSIONS;
 
-/// A full-curvature route is a refinement start only when it is shorter than this fraction of
-/// the first route: otherwise it is the same way round and would only double the refinement.
-const FULL_CURVATURE_SHORTER: Real = 0.99;
+use crate::decisions::FULL_CURVATURE_SHORTER;
 
-/// Circumradius × κ_max from which a footprint counts as swinging out in turns, so that it gets
-/// a search seed even with free headings.
-const SWEEPING_FOOTPRINT: Real = 0.5;
+use crate::decisions::SWEEPING_FOOTPRINT;
 
 /// Node spacings of the search seeds, in turning radii: one start for refinement each. Dense
 /// nodes follow the route's arcs; sparse ones leave the C2 spline room to keep its curvature
 /// within the limit, and some problems certify only from the sparse start.
 const SEARCH_SEED_NODE_SPACING: [Real; 2] = [0.8, 1.6];
 
-/// Map area (m²) above which long disc seeds are left to the windowed refinement rather than
-/// given a route seed: 100 m × 100 m.
-const VAST_MAP_AREA: Real = 1e4;
+use crate::decisions::VAST_MAP_AREA;
 
 /// Seed node sets from start to goal: for each disc radius ([`seed_radii`]) its turn points and
 /// its path resampled evenly, and finally the straight line (no nodes) as a fallback. Also

@@ -423,14 +423,7 @@ pub fn hybrid_astar(
     }
 }
 
-/// Most CC word solves of the shortcut after [`shortcut::to_continuous_curvature`], a budget
-/// of work (so deterministic) rather than time. That route is already the farthest-reaching CC
-/// words along the arcs route, and its shortcut tries every pair of its κ = 0 poses: unbounded,
-/// it was 70 % of the plan on `blocks-3-car-free` (0.8 s against 0.2 s). Measured on the suite
-/// (`batch --suite`, against the CC lattice's routes): with no shortcut the routes were up to
-/// 2.0 % longer (`blocks-1-forklift`); with 2,000 solves up to 1.8 % at +0.05-0.3 s; with 8,000
-/// none longer, at +0.3-0.6 s.
-const CC_SHORTCUT_SOLVES: usize = 2_000;
+use crate::decisions::CC_SHORTCUT_SOLVES;
 
 /// `out` with `route` as its answer.
 fn found(mut out: SearchOutcome, route: Route) -> SearchOutcome {
@@ -465,22 +458,9 @@ fn run_passes(pass: &Pass, sweeper: &Sweeper, out: &mut SearchOutcome, h0: Real)
     None
 }
 
-/// Most expansions of the first, exact pass: a short probe with exact parry queries wherever
-/// the field cannot decide. Where the route must pass within the field's slack of a wall (the
-/// rack aisles), the field-only pass after it is blind to that route and spends its whole
-/// share; the probe finds it first (`racks-1-large-car`: 566 expansions, 0.07 s, where the
-/// field-only pass first spent 60,000 and 0.37 s). Where the field-only pass is the faster
-/// (the race tracks, close to walls all the way: 1.3-1.5 s exact, 0.3-0.5 s field-only), the
-/// probe costs at most this many exact expansions. Measured on the suite (`batch --suite
-/// maps/suite/suite.ron --seeds 1`): the rack aisles 0.37-0.39 s -> 0.06-0.07 s, the rest
-/// +0.00-0.04 s, lengths equal or up to 1.5 % shorter (at most +0.1 %); on the reversing suite
-/// the parallel parking problems 1.35-4.45 s -> 0.27-2.57 s.
-pub(crate) const EXACT_PROBE_EXPANSIONS: usize = 5_000;
+use crate::decisions::EXACT_PROBE_EXPANSIONS;
 
-/// Most expansions of the first, field-only pass before the exact pass takes over. Every
-/// problem of the heading-constrained suite that the field-only pass solves at all, it solves
-/// within 53,000 expansions; the ones it cannot solve cost it the whole cap.
-const FIELD_PASS_EXPANSIONS: usize = 60_000;
+use crate::decisions::FIELD_PASS_EXPANSIONS;
 
 /// The grids [`hybrid_astar`] builds once per search.
 struct Fields<'a> {

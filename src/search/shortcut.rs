@@ -214,11 +214,7 @@ pub(super) fn shortcut_within(
     Route { start: route.start, motions }
 }
 
-/// How much costlier than the stretch of arcs it replaces a CC word may be, as a fraction of
-/// the stretch's cost, on top of two full ramps (κ_max/σ_max each): a CC turn is longer than
-/// its arc turn by less than one ramp, so this admits every word that follows the route and
-/// refuses detours (a loop around a wall the arcs pass by).
-const CC_DETOUR: Real = 0.05;
+use crate::decisions::CC_DETOUR;
 
 /// `route` (arcs and lines, as the arcs lattice finds them) re-driven by CC words between its
 /// poses, so that the curvature is continuous within every run: from each pose, the farthest
