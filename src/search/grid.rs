@@ -106,15 +106,12 @@ impl ClearanceField {
     /// `deadline` passes first (checked once per row of cells).
     pub fn new(world: &World, cell: Real, cap: Real, deadline: Option<Instant>) -> Option<ClearanceField> {
         let lattice = Lattice::over(world, cell);
-        let point = Footprint::point();
         let mut f = ClearanceField { lattice, cap, values: Vec::with_capacity(lattice.len()) };
         for i in 0..lattice.len() {
             if i % lattice.nx == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
                 return None;
             }
-            let pose = Pose::new(lattice.centre(i), 0.0);
-            let v = if world.intersects(&point, &pose) { -1.0 } else { world.clearance(&point, &pose, cap).distance };
-            f.values.push(v);
+            f.values.push(cell_value(world, lattice.centre(i), cap));
         }
         Some(f)
     }
@@ -131,6 +128,17 @@ impl ClearanceField {
     /// The cap the values were computed with, m.
     pub fn cap(&self) -> Real {
         self.cap
+    }
+}
+
+/// A clearance field's value at a cell centre: the point clearance, capped at `cap` m, or −1
+/// inside an obstacle. Both fields compute it here, so the lazy one holds the eager one's bits.
+fn cell_value(world: &World, centre: Point, cap: Real) -> Real {
+    let (point, pose) = (Footprint::point(), Pose::new(centre, 0.0));
+    if world.intersects(&point, &pose) {
+        -1.0
+    } else {
+        world.clearance(&point, &pose, cap).distance
     }
 }
 
@@ -163,13 +171,7 @@ impl<'a> LazyClearanceField<'a> {
         let Some(i) = self.lattice.index_inside(p) else { return Real::NEG_INFINITY };
         let mut v = self.values[i].get();
         if v.is_nan() {
-            let pose = Pose::new(self.lattice.centre(i), 0.0);
-            let point = Footprint::point();
-            v = if self.world.intersects(&point, &pose) {
-                -1.0
-            } else {
-                self.world.clearance(&point, &pose, self.cap).distance
-            };
+            v = cell_value(self.world, self.lattice.centre(i), self.cap);
             self.values[i].set(v);
         }
         if v >= 0.0 {

@@ -102,19 +102,13 @@ pub(super) fn shortcut_within(
     for _ in 0..PASSES {
         let before = cost_of(&motions);
         let pieces = subdivide(&motions, step, step * kappa_max);
-        let mut poses = Vec::with_capacity(pieces.len() + 1);
-        let mut at = route.start;
-        poses.push(at);
-        for m in &pieces {
-            at = m.end(at);
-            poses.push(at);
-        }
+        let poses = poses_along(route.start, &pieces);
         // On a continuous-curvature route a shortcut (a CC word, from κ = 0 to κ = 0) may only
         // replace a stretch that starts and ends at κ = 0, or the curvature would jump there.
         let limits = config.max_sharpness.map(|sharpness| super::cc::CcLimits { kappa_max, sharpness });
         // The route's ends and its cusps and spins are where the robot stands, so any
         // curvature will do there.
-        let stands = |k: usize| k == 0 || k == pieces.len() || pieces[k - 1].gear() != pieces[k].gear();
+        let stands = |k: usize| stands_at(&pieces, k);
         let anchor = |k: usize| {
             limits.is_none()
                 || stands(k)
@@ -136,20 +130,8 @@ pub(super) fn shortcut_within(
             // The cost of a stretch depends on the gear and curvature driven before it (cusp
             // and direction-change penalties) and on the piece after it (a cusp there).
             let (last_gear, last_kappa) = last_state(&kept);
-            // The cost of pieces[i..k] for every k, folded from i in driving order (the same
-            // sums, in the same order, as costing each stretch on its own), and the state
-            // after each: one pass per i instead of one per (i, j).
-            let mut acc = Vec::with_capacity(pieces.len() + 1 - i);
-            let mut state = (last_gear, last_kappa);
-            let mut total = 0.0;
-            acc.push((total, state));
-            for m in &pieces[i..] {
-                total += motion_cost(config, m, state.0, state.1);
-                if let Motion::Drive { arc, gear } = m {
-                    state = (Some(*gear), arc.kappa_end());
-                }
-                acc.push((total, state));
-            }
+            // The cost of pieces[i..k] for every k, and the state after each.
+            let acc = costs_from(config, &pieces[i..], (last_gear, last_kappa));
             let mut jumped = false;
             for j in (i + 2..=pieces.len()).rev() {
                 if !anchor(j) {
@@ -161,7 +143,7 @@ pub(super) fn shortcut_within(
                 let cost = |c: &[Motion]| cost_then(config, c, next, last_gear, last_kappa);
                 // Cost first, on the closed forms' own lengths (polishing moves them by about
                 // 1e-8 m, far less than the slack), then polish the few that may pay.
-                let mut cheaper: Vec<(Real, Vec<Motion>)> = match limits {
+                let cheaper: Vec<(Real, Vec<Motion>)> = match limits {
                     // CC words cost tens of microseconds each: solved only where the
                     // obstacle-free lower bound leaves room to gain (no path is shorter, and
                     // a cost is never below the length driven).
@@ -185,14 +167,7 @@ pub(super) fn shortcut_within(
                         .filter(|(c, _)| *c < old - 1e-9)
                         .collect(),
                 };
-                // A stable sort on cost: ties keep the candidates' fixed order.
-                cheaper.sort_by(|a, b| a.0.total_cmp(&b.0));
-                let found = cheaper
-                    .into_iter()
-                    .take(CANDIDATES_PER_PAIR)
-                    .map(|(_, c)| c)
-                    .find(|c| !sweeper.surely_blocked(poses[i], c, 0.1) && sweeper.motions_are_free(poses[i], c));
-                if let Some(replacement) = found {
+                if let Some(replacement) = cheapest_clear(sweeper, poses[i], cheaper) {
                     kept.extend(replacement);
                     i = j;
                     jumped = true;
@@ -231,15 +206,9 @@ pub(super) fn to_continuous_curvature(
     deadline: Option<std::time::Instant>,
 ) -> Option<Route> {
     let pieces = subdivide(&merge_motions(route.motions.clone()), step, step * limits.kappa_max);
-    let mut poses = Vec::with_capacity(pieces.len() + 1);
-    let mut at = route.start;
-    poses.push(at);
-    for m in &pieces {
-        at = m.end(at);
-        poses.push(at);
-    }
+    let poses = poses_along(route.start, &pieces);
     let n = pieces.len();
-    let stands = |k: usize| k == 0 || k == n || pieces[k - 1].gear() != pieces[k].gear();
+    let stands = |k: usize| stands_at(&pieces, k);
     let ramps = 2.0 * limits.kappa_max / limits.sharpness;
     let mut out: Vec<Motion> = Vec::new();
     let mut i = 0;
@@ -247,40 +216,24 @@ pub(super) fn to_continuous_curvature(
         if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
             return None;
         }
-        // The cost of pieces[i..j] for every j, folded from i.
-        let mut acc = Vec::with_capacity(n + 1 - i);
-        let mut state = last_state(&out);
-        let mut total = 0.0;
-        acc.push(total);
-        for m in &pieces[i..] {
-            total += motion_cost(config, m, state.0, state.1);
-            if let Motion::Drive { arc, gear } = m {
-                state = (Some(*gear), arc.kappa_end());
-            }
-            acc.push(total);
-        }
         let (last_gear, last_kappa) = last_state(&out);
+        // The cost of pieces[i..j] for every j, folded from i.
+        let acc = costs_from(config, &pieces[i..], (last_gear, last_kappa));
         let mut next = None;
         for j in (i + 1..=n).rev() {
-            let allowed = acc[j - i] * (1.0 + CC_DETOUR) + ramps;
+            let allowed = acc[j - i].0 * (1.0 + CC_DETOUR) + ramps;
             // The obstacle-free lower bound first: a word cannot beat it, and it costs a
             // closed form where a CC word costs a Gauss–Newton solve.
             if lower_bound(config, poses[i], poses[j], limits.kappa_max) > allowed {
                 continue;
             }
-            let mut words: Vec<(Real, Vec<Motion>)> =
+            let words: Vec<(Real, Vec<Motion>)> =
                 super::cc::candidates(config, poses[i], poses[j], limits, true, (stands(i), stands(j)))
                     .into_iter()
                     .map(|c| (cost_then(config, &c, None, last_gear, last_kappa), c))
                     .filter(|(c, _)| *c <= allowed)
                     .collect();
-            words.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let clear = words
-                .into_iter()
-                .take(CANDIDATES_PER_PAIR)
-                .map(|(_, c)| c)
-                .find(|c| !sweeper.surely_blocked(poses[i], c, 0.1) && sweeper.motions_are_free(poses[i], c));
-            if let Some(word) = clear {
+            if let Some(word) = cheapest_clear(sweeper, poses[i], words) {
                 next = Some((j, word));
                 break;
             }
@@ -290,6 +243,61 @@ pub(super) fn to_continuous_curvature(
         i = j;
     }
     Some(Route { start: route.start, motions: merge_motions(out) })
+}
+
+/// The poses where `pieces`, driven one after another from `start`, begin and end.
+fn poses_along(start: super::Pose2, pieces: &[Motion]) -> Vec<super::Pose2> {
+    let mut poses = Vec::with_capacity(pieces.len() + 1);
+    let mut at = start;
+    poses.push(at);
+    for m in pieces {
+        at = m.end(at);
+        poses.push(at);
+    }
+    poses
+}
+
+/// Whether the robot stands at pose `k` of `pieces` (the route's ends, a change of gear, a
+/// spin), where any curvature will do.
+fn stands_at(pieces: &[Motion], k: usize) -> bool {
+    k == 0 || k == pieces.len() || pieces[k - 1].gear() != pieces[k].gear()
+}
+
+/// The cost of `pieces[..k]` for every k, driven after `state` (gear and curvature), folded
+/// in driving order (the same sums, in the same order, as costing each stretch on its own),
+/// with the state after each: one pass per start instead of one per stretch.
+fn costs_from(
+    config: &SearchConfig,
+    pieces: &[Motion],
+    mut state: (Option<Gear>, Real),
+) -> Vec<(Real, (Option<Gear>, Real))> {
+    let mut acc = Vec::with_capacity(pieces.len() + 1);
+    let mut total = 0.0;
+    acc.push((total, state));
+    for m in pieces {
+        total += motion_cost(config, m, state.0, state.1);
+        if let Motion::Drive { arc, gear } = m {
+            state = (Some(*gear), arc.kappa_end());
+        }
+        acc.push((total, state));
+    }
+    acc
+}
+
+/// The cheapest of `candidates` (cost, motions from `from`) whose sweep is clear, among the
+/// [`CANDIDATES_PER_PAIR`] cheapest; the coarse overlap test refuses one through a wall first.
+/// A stable sort on cost: ties keep the candidates' fixed order, so the choice is deterministic.
+fn cheapest_clear(
+    sweeper: &Sweeper,
+    from: super::Pose2,
+    mut candidates: Vec<(Real, Vec<Motion>)>,
+) -> Option<Vec<Motion>> {
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+    candidates
+        .into_iter()
+        .take(CANDIDATES_PER_PAIR)
+        .map(|(_, c)| c)
+        .find(|c| !sweeper.surely_blocked(from, c, 0.1) && sweeper.motions_are_free(from, c))
 }
 
 /// The gear and steering curvature of the last driven piece of `motions` (what the cost of the
